@@ -1,0 +1,30 @@
+//! # cdts-algebra: the motor-algebra trait layer
+//!
+//! Everything above this crate (kinematics, the cooperative dual-task space, tasks, optimal
+//! control) is written once against [`MotorAlgebra`] and instantiated for each algebra: dual
+//! quaternions (`cdts-dq`) and conformal geometric algebra motors (`cdts-cga`).
+//!
+//! - [`MotorAlgebra`]: identity, composition, reverse, rotation/translation conversions,
+//!   homogeneous matrices, left/right multiplication matrices, `exp`/`log`/`pow` and the
+//!   Jacobians of exp (8x6) and log (6x8) under either [`LogConvention`].
+//! - [`canonical`]: the exp/log formulas themselves, written once on the unit dual quaternion.
+//! - [`Isomorphism`] and [`check_isomorphism`]: linear maps between algebras and their proof.
+//! - [`finite_difference`]: central differences for the test suites.
+//!
+//! Nothing here knows a robot.
+
+pub mod canonical;
+pub mod chart;
+pub mod error;
+pub mod finite_difference;
+pub mod isomorphism;
+pub mod motor;
+pub mod scalar;
+pub mod series;
+
+pub use canonical::{LogConvention, UNIT_TOLERANCE};
+pub use chart::Chart;
+pub use error::AlgebraError;
+pub use isomorphism::{check_isomorphism, Isomorphism, IsomorphismReport};
+pub use motor::{inverse_of, Coefficients, Generator, MotorAlgebra};
+pub use scalar::{lit, Scalar};

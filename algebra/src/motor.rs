@@ -1,0 +1,301 @@
+//! The [`MotorAlgebra`] trait: what every algebra of rigid motions offers.
+
+use crate::canonical::{self, LogConvention};
+use crate::chart::{jacobian_to_own, Chart};
+use crate::error::AlgebraError;
+use crate::scalar::{lit, Scalar};
+use nalgebra::ComplexField;
+use nalgebra::{
+    Matrix3, Matrix4, Quaternion, SMatrix, SVector, Unit, UnitQuaternion, Vector3, Vector4,
+};
+use num_traits::{One, Zero};
+use std::fmt::Debug;
+
+/// The 8 coefficients of a motor-shaped element, in the algebra's own order ([`MotorAlgebra::BASIS`]).
+pub type Coefficients<T> = SVector<T, 8>;
+/// The 6 coefficients of a generator (logarithm), in the algebra's own order
+/// ([`MotorAlgebra::GENERATOR_BASIS`]).
+pub type Generator<T> = SVector<T, 6>;
+
+/// An algebra of rigid motions with 8 coefficients (unit dual quaternions, CGA motors, PGA
+/// motors, ...).
+///
+/// An implementation supplies only what makes the algebra itself: its coefficient names, its
+/// product and reverse, and two constant [`Chart`]s saying how its coefficients and generators map
+/// onto the canonical chart of [`crate::canonical`] (the unit dual quaternion). Everything else
+/// (exp/log and their Jacobians under both conventions, rotation and translation, homogeneous
+/// matrices, multiplication matrices, normalization, powers) is provided once, here, so that no
+/// formula exists twice. The property tests of the equivalence suite prove that each algebra's
+/// product agrees with its chart, which makes the charts isomorphisms.
+///
+/// Elements need not be unit: the columns of an analytic Jacobian are motor-shaped elements,
+/// and [`MotorAlgebra::compose`] multiplies them like any other.
+///
+/// Implementations: `cdts_dq::DualQuaternion` and `cdts_cga::Motor` (see their examples).
+pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
+    /// The scalar field.
+    type Scalar: Scalar;
+    /// Short name (`"dq"`, `"cga"`), as used on the command line.
+    const NAME: &'static str;
+    /// Names of the 8 coefficients, in order.
+    const BASIS: [&'static str; 8];
+    /// Names of the 6 generator coefficients, in order.
+    const GENERATOR_BASIS: [&'static str; 6];
+    /// Own coefficients → canonical unit-dual-quaternion coefficients.
+    const CHART: Chart<8>;
+    /// Own generator coefficients → canonical generator `[a; b]`.
+    const GENERATOR_CHART: Chart<6>;
+
+    /// The element with these coefficients.
+    fn from_coefficients(c: &Coefficients<Self::Scalar>) -> Self;
+    /// The coefficients.
+    fn coefficients(&self) -> Coefficients<Self::Scalar>;
+    /// The algebra's product `self * rhs` (apply `rhs` first, then `self`).
+    fn compose(&self, rhs: &Self) -> Self;
+    /// The reverse (the conjugate of a dual quaternion), the inverse of a unit motor.
+    fn reverse(&self) -> Self;
+
+    /// The identity motor.
+    #[inline]
+    fn identity() -> Self {
+        let mut c = SVector::<Self::Scalar, 8>::zeros();
+        c[0] = Self::Scalar::one();
+        Self::from_canonical(&c)
+    }
+
+    /// The element with these canonical (dual-quaternion `vec8`) coefficients.
+    #[inline]
+    fn from_canonical(c: &Coefficients<Self::Scalar>) -> Self {
+        Self::from_coefficients(&Self::CHART.from_canonical(c))
+    }
+
+    /// The canonical (dual-quaternion `vec8`) coefficients.
+    #[inline]
+    fn to_canonical(&self) -> Coefficients<Self::Scalar> {
+        Self::CHART.to_canonical(&self.coefficients())
+    }
+
+    /// The motor that rotates by `rotation` and then translates by `translation`.
+    #[inline]
+    fn from_rotation_translation(
+        rotation: &UnitQuaternion<Self::Scalar>,
+        translation: &Vector3<Self::Scalar>,
+    ) -> Self {
+        let r = Vector4::new(rotation.w, rotation.i, rotation.j, rotation.k);
+        Self::from_canonical(&canonical::from_rotation_translation(&r, translation))
+    }
+
+    /// The motor that rotates by `angle` about `axis` and then translates by `translation`.
+    #[inline]
+    fn from_axis_angle_translation(
+        axis: &Unit<Vector3<Self::Scalar>>,
+        angle: Self::Scalar,
+        translation: &Vector3<Self::Scalar>,
+    ) -> Self {
+        Self::from_rotation_translation(&UnitQuaternion::from_axis_angle(axis, angle), translation)
+    }
+
+    /// A pure translation.
+    #[inline]
+    fn from_translation(translation: &Vector3<Self::Scalar>) -> Self {
+        Self::from_rotation_translation(&UnitQuaternion::identity(), translation)
+    }
+
+    /// The rotation part as a quaternion `w + xi + yj + zk` (unit for a unit motor).
+    #[inline]
+    fn rotation_quaternion(&self) -> Quaternion<Self::Scalar> {
+        let c = self.to_canonical();
+        Quaternion::new(c[0], c[1], c[2], c[3])
+    }
+
+    /// The translation `t` of the motor `T(t) R`.
+    #[inline]
+    fn translation(&self) -> Vector3<Self::Scalar> {
+        canonical::rotation_translation(&self.to_canonical()).1
+    }
+
+    /// Rotation matrix and translation.
+    #[inline]
+    fn to_rotation_translation(&self) -> (Matrix3<Self::Scalar>, Vector3<Self::Scalar>) {
+        let (r, t) = canonical::rotation_translation(&self.to_canonical());
+        (canonical::rotation_matrix(&r), t)
+    }
+
+    /// The 4x4 homogeneous matrix: the same pose for `M` and `-M`.
+    #[inline]
+    fn to_homogeneous(&self) -> Matrix4<Self::Scalar> {
+        let (rot, t) = self.to_rotation_translation();
+        let mut h = Matrix4::identity();
+        h.fixed_view_mut::<3, 3>(0, 0).copy_from(&rot);
+        h.fixed_view_mut::<3, 1>(0, 3).copy_from(&t);
+        h
+    }
+
+    /// `H⁺(self)`: `coefficients(self * b) = H⁺ coefficients(b)` (DQ Robotics' `hamiplus8`).
+    fn left_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
+        SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
+            self.compose(&Self::from_coefficients(&Coefficients::ith(
+                j,
+                Self::Scalar::one(),
+            )))
+            .coefficients()
+        }))
+    }
+
+    /// `H⁻(self)`: `coefficients(a * self) = H⁻ coefficients(a)` (DQ Robotics' `haminus8`).
+    fn right_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
+        SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
+            Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one()))
+                .compose(self)
+                .coefficients()
+        }))
+    }
+
+    /// The matrix of the reverse: `coefficients(reverse(a)) = R coefficients(a)`.
+    fn reverse_matrix() -> SMatrix<Self::Scalar, 8, 8> {
+        SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
+            Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one()))
+                .reverse()
+                .coefficients()
+        }))
+    }
+
+    /// `exp(g)` under `convention`.
+    #[inline]
+    fn exp(g: &Generator<Self::Scalar>, convention: LogConvention) -> Self {
+        Self::from_canonical(&canonical::exp(
+            &Self::GENERATOR_CHART.to_canonical(g),
+            convention,
+        ))
+    }
+
+    /// `exp(g)` and its 8x6 Jacobian with respect to `g` (own coordinates on both sides).
+    #[inline]
+    fn exp_with_jacobian(
+        g: &Generator<Self::Scalar>,
+        convention: LogConvention,
+    ) -> (Self, SMatrix<Self::Scalar, 8, 6>) {
+        let (m, j) =
+            canonical::exp_with_jacobian(&Self::GENERATOR_CHART.to_canonical(g), convention);
+        (
+            Self::from_canonical(&m),
+            jacobian_to_own(&j, &Self::CHART, &inverse_of(&Self::GENERATOR_CHART)),
+        )
+    }
+
+    /// `log(self)` under `convention`: finite unit motors only (typed error otherwise). The
+    /// rotation angle is not wrapped: `log(-M) ≠ log(M)` (see [`MotorAlgebra::with_positive_scalar`]).
+    #[inline]
+    fn log(&self, convention: LogConvention) -> Result<Generator<Self::Scalar>, AlgebraError> {
+        let c = self.to_canonical();
+        canonical::check_loggable(&c, "log")?;
+        Ok(Self::GENERATOR_CHART.from_canonical(&canonical::log_unchecked(&c, convention)))
+    }
+
+    /// `log(self)` and its 6x8 Jacobian with respect to the coefficients.
+    #[inline]
+    fn log_with_jacobian(
+        &self,
+        convention: LogConvention,
+    ) -> Result<(Generator<Self::Scalar>, SMatrix<Self::Scalar, 6, 8>), AlgebraError> {
+        let c = self.to_canonical();
+        canonical::check_loggable(&c, "log")?;
+        Ok(self.log_with_jacobian_unchecked(convention))
+    }
+
+    /// [`MotorAlgebra::log_with_jacobian`] without the unit check, for elements known to be unit
+    /// motors (as in a kinematics pass); off the manifold it differentiates the formula's extension.
+    #[inline]
+    fn log_with_jacobian_unchecked(
+        &self,
+        convention: LogConvention,
+    ) -> (Generator<Self::Scalar>, SMatrix<Self::Scalar, 6, 8>) {
+        let (g, j) = canonical::log_with_jacobian_unchecked(&self.to_canonical(), convention);
+        (
+            Self::GENERATOR_CHART.from_canonical(&g),
+            jacobian_to_own(
+                &j,
+                &inverse_of(&Self::GENERATOR_CHART),
+                &inverse_of(&Self::CHART),
+            ),
+        )
+    }
+
+    /// `self^p = exp(p log self)`.
+    #[inline]
+    fn pow(&self, p: Self::Scalar, convention: LogConvention) -> Result<Self, AlgebraError> {
+        Ok(Self::exp(&(self.log(convention)? * p), convention))
+    }
+
+    /// `self^½`: under [`LogConvention::Decoupled`] the midpoint of rotation and translation,
+    /// under [`LogConvention::Screw`] the exact square root.
+    #[inline]
+    fn sqrt(&self, convention: LogConvention) -> Result<Self, AlgebraError> {
+        self.pow(lit(0.5), convention)
+    }
+
+    /// `M` or `-M`, whichever has a non-negative scalar part: the same pose, with a rotation
+    /// angle in `[0, π]` (the shortest path, for users who want it).
+    #[inline]
+    fn with_positive_scalar(&self) -> Self {
+        let c = self.to_canonical();
+        if c[0] < Self::Scalar::zero() {
+            Self::from_canonical(&(-c))
+        } else {
+            *self
+        }
+    }
+
+    /// The nearest unit motor (dual-number normalization `x / |x|`, as DQ Robotics' `normalize`).
+    fn normalize(&self) -> Result<Self, AlgebraError> {
+        let c = self.to_canonical();
+        if c.iter().any(|x| !x.is_finite()) {
+            return Err(AlgebraError::NonFinite {
+                operation: "normalize",
+            });
+        }
+        let r = Vector4::new(c[0], c[1], c[2], c[3]);
+        let d = Vector4::new(c[4], c[5], c[6], c[7]);
+        let n = r.norm();
+        if n <= lit::<Self::Scalar>(f64::MIN_POSITIVE) {
+            return Err(AlgebraError::Degenerate {
+                what: "normalize: zero rotation part",
+            });
+        }
+        let rn = r / n;
+        let dn = (d - r * (r.dot(&d) / (n * n))) / n;
+        Ok(Self::from_canonical(&SVector::from([
+            rn[0], rn[1], rn[2], rn[3], dn[0], dn[1], dn[2], dn[3],
+        ])))
+    }
+
+    /// Whether `M M̃ = 1` within `tolerance`.
+    fn is_unit(&self, tolerance: Self::Scalar) -> bool {
+        let c = self.to_canonical();
+        let r = Vector4::new(c[0], c[1], c[2], c[3]);
+        let d = Vector4::new(c[4], c[5], c[6], c[7]);
+        c.iter().all(|x| x.is_finite())
+            && (r.norm_squared() - Self::Scalar::one()).abs() <= tolerance
+            && r.dot(&d).abs() <= tolerance
+    }
+
+    /// Transforms a point: `M x M̃` read as a position.
+    #[inline]
+    fn transform_point(&self, x: &Vector3<Self::Scalar>) -> Vector3<Self::Scalar> {
+        let (rot, t) = self.to_rotation_translation();
+        rot * x + t
+    }
+}
+
+/// The inverse chart: own = inverse(canonical).
+pub const fn inverse_of<const N: usize>(chart: &Chart<N>) -> Chart<N> {
+    let mut index = [0; N];
+    let mut factor = [1.0; N];
+    let mut i = 0;
+    while i < N {
+        index[chart.index[i]] = i;
+        factor[chart.index[i]] = 1.0 / chart.factor[i];
+        i += 1;
+    }
+    Chart { index, factor }
+}

@@ -1,0 +1,253 @@
+//! The dual quaternion `x = r + ε d`, with DQ Robotics' conventions.
+
+use cdts_algebra::{lit, AlgebraError, Chart, Coefficients, LogConvention, MotorAlgebra, Scalar};
+use nalgebra::{SMatrix, Vector3, Vector4};
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// A dual quaternion `x = r + ε d` with `vec8 = [r_w, r_i, r_j, r_k, d_w, d_i, d_j, d_k]`
+/// (DQ Robotics' order). A unit dual quaternion `r + ε ½ t r` is the rigid motion that rotates by
+/// the unit quaternion `r` and then translates by `t`.
+///
+/// ```
+/// use cdts_algebra::{LogConvention, MotorAlgebra};
+/// use cdts_dq::DualQuaternion;
+/// use nalgebra::{UnitQuaternion, Vector3};
+///
+/// let x = DualQuaternion::from_rotation_translation(
+///     &UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3),
+///     &Vector3::new(1.0, 2.0, 3.0),
+/// );
+/// // Product with the conjugate is the identity.
+/// assert!(((x * x.conj()).vec8() - DualQuaternion::identity().vec8()).norm() < 1e-15);
+/// // The screw square root squares back; the decoupled one (DQ Robotics' pow) does not.
+/// let half = x.sqrt(LogConvention::Screw).unwrap();
+/// assert!(((half * half).vec8() - x.vec8()).norm() < 1e-14);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DualQuaternion<T: Scalar> {
+    c: [T; 8],
+}
+
+/// A dual quaternion over `f64`.
+pub type DQ = DualQuaternion<f64>;
+
+impl<T: Scalar> DualQuaternion<T> {
+    /// From `vec8 = [r_w, r_i, r_j, r_k, d_w, d_i, d_j, d_k]`.
+    #[inline]
+    pub fn from_vec8(c: [T; 8]) -> Self {
+        DualQuaternion { c }
+    }
+
+    /// From primary and dual quaternions `[w, i, j, k]`.
+    #[inline]
+    pub fn from_parts(r: &Vector4<T>, d: &Vector4<T>) -> Self {
+        DualQuaternion { c: [r[0], r[1], r[2], r[3], d[0], d[1], d[2], d[3]] }
+    }
+
+    /// A pure dual quaternion `ε`-free vector `v` (`i, j, k` parts) plus `ε w` (`εi, εj, εk`).
+    #[inline]
+    pub fn pure(primary: &Vector3<T>, dual: &Vector3<T>) -> Self {
+        let z = T::zero();
+        DualQuaternion { c: [z, primary.x, primary.y, primary.z, z, dual.x, dual.y, dual.z] }
+    }
+
+    /// The coefficients `vec8`.
+    #[inline]
+    pub fn vec8(&self) -> Coefficients<T> {
+        Coefficients::from(self.c)
+    }
+
+    /// The primary part `P(x) = r` as `[w, i, j, k]`.
+    #[inline]
+    pub fn primary(&self) -> Vector4<T> {
+        Vector4::new(self.c[0], self.c[1], self.c[2], self.c[3])
+    }
+
+    /// The dual part `D(x) = d` as `[w, i, j, k]`.
+    #[inline]
+    pub fn dual(&self) -> Vector4<T> {
+        Vector4::new(self.c[4], self.c[5], self.c[6], self.c[7])
+    }
+
+    /// The conjugate `x* = r* + ε d*`.
+    #[inline]
+    pub fn conj(&self) -> Self {
+        let c = &self.c;
+        DualQuaternion { c: [c[0], -c[1], -c[2], -c[3], c[4], -c[5], -c[6], -c[7]] }
+    }
+
+    /// DQ Robotics' `sharp`: `x♯ = r* - ε d*`.
+    #[inline]
+    pub fn sharp(&self) -> Self {
+        let c = &self.c;
+        DualQuaternion { c: [c[0], -c[1], -c[2], -c[3], -c[4], c[5], c[6], c[7]] }
+    }
+
+    /// The norm `‖x‖ = sqrt(x* x)`, a dual number `|r| + ε (r·d)/|r|` returned as a dual
+    /// quaternion (as DQ Robotics' `norm`).
+    pub fn norm(&self) -> Self {
+        let (r, d) = (self.primary(), self.dual());
+        let n = r.norm();
+        let z = T::zero();
+        DualQuaternion { c: [n, z, z, z, r.dot(&d) / n, z, z, z] }
+    }
+
+    /// The inverse `x⁻¹ = x* (x x*)⁻¹`; a typed error when the primary part vanishes.
+    pub fn inv(&self) -> Result<Self, AlgebraError> {
+        let (r, d) = (self.primary(), self.dual());
+        let n2 = r.norm_squared();
+        if !self.c.iter().all(|x| x.is_finite()) {
+            return Err(AlgebraError::NonFinite { operation: "inv" });
+        }
+        if n2 <= lit::<T>(f64::MIN_POSITIVE) {
+            return Err(AlgebraError::Degenerate { what: "inv: the primary part is zero" });
+        }
+        // (x x*)⁻¹ = 1/|r|² - ε 2 (r·d)/|r|⁴, a real dual number.
+        let a = T::one() / n2;
+        let b = -lit::<T>(2.0) * r.dot(&d) / (n2 * n2);
+        let cj = self.conj();
+        let (p, q) = (cj.primary(), cj.dual());
+        Ok(Self::from_parts(&(p * a), &(q * a + p * b)))
+    }
+
+    /// The translation `t = 2 d r*` of a unit dual quaternion, as a vector.
+    #[inline]
+    pub fn translation_vector(&self) -> Vector3<T> {
+        MotorAlgebra::translation(self)
+    }
+
+    /// The rotation (primary part) as a dual quaternion with zero dual part.
+    #[inline]
+    pub fn rotation(&self) -> Self {
+        let z = T::zero();
+        DualQuaternion { c: [self.c[0], self.c[1], self.c[2], self.c[3], z, z, z, z] }
+    }
+
+    /// The rotation angle `θ = 2 atan2(|r_v|, r_w)` in `[0, 2π]` (not wrapped).
+    pub fn rotation_angle(&self) -> T {
+        let r = self.primary();
+        lit::<T>(2.0) * Vector3::new(r[1], r[2], r[3]).norm().atan2(r[0])
+    }
+
+    /// The unit rotation axis (`x` axis for the identity, a convention of ours).
+    pub fn rotation_axis(&self) -> Vector3<T> {
+        let r = self.primary();
+        let v = Vector3::new(r[1], r[2], r[3]);
+        let n = v.norm();
+        if n > T::zero() {
+            v / n
+        } else {
+            Vector3::x()
+        }
+    }
+
+    /// `H⁺8(x)`: `vec8(x y) = H⁺8(x) vec8(y)` (DQ Robotics' `hamiplus8`).
+    #[inline]
+    pub fn hamiplus8(&self) -> SMatrix<T, 8, 8> {
+        self.left_matrix()
+    }
+
+    /// `H⁻8(x)`: `vec8(y x) = H⁻8(x) vec8(y)` (DQ Robotics' `haminus8`).
+    #[inline]
+    pub fn haminus8(&self) -> SMatrix<T, 8, 8> {
+        self.right_matrix()
+    }
+
+    /// `exp` of a pure dual quaternion under `convention` (see [`MotorAlgebra::exp`]).
+    pub fn exp_pure(g: &Self, convention: LogConvention) -> Self {
+        let g6 = cdts_algebra::Generator::from([g.c[1], g.c[2], g.c[3], g.c[5], g.c[6], g.c[7]]);
+        <Self as MotorAlgebra>::exp(&g6, convention)
+    }
+
+    /// `log` as a pure dual quaternion (DQ Robotics' `log` returns this form).
+    pub fn log_pure(&self, convention: LogConvention) -> Result<Self, AlgebraError> {
+        let g = MotorAlgebra::log(self, convention)?;
+        Ok(Self::pure(&Vector3::new(g[0], g[1], g[2]), &Vector3::new(g[3], g[4], g[5])))
+    }
+}
+
+/// Hamilton product of quaternions stored at `a[o..o+4]` and `b[p..p+4]`.
+#[inline(always)]
+fn hamilton<T: Scalar>(a: &[T; 8], o: usize, b: &[T; 8], p: usize) -> [T; 4] {
+    let (aw, ax, ay, az) = (a[o], a[o + 1], a[o + 2], a[o + 3]);
+    let (bw, bx, by, bz) = (b[p], b[p + 1], b[p + 2], b[p + 3]);
+    [
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    ]
+}
+
+impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
+    type Scalar = T;
+    const NAME: &'static str = "dq";
+    const BASIS: [&'static str; 8] = ["1", "i", "j", "k", "E", "Ei", "Ej", "Ek"];
+    const GENERATOR_BASIS: [&'static str; 6] = ["i", "j", "k", "Ei", "Ej", "Ek"];
+    const CHART: Chart<8> = Chart::identity();
+    const GENERATOR_CHART: Chart<6> = Chart::identity();
+
+    #[inline(always)]
+    fn from_coefficients(c: &Coefficients<T>) -> Self {
+        DualQuaternion { c: [c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]] }
+    }
+
+    #[inline(always)]
+    fn coefficients(&self) -> Coefficients<T> {
+        self.vec8()
+    }
+
+    /// `(r1 + ε d1)(r2 + ε d2) = r1 r2 + ε (r1 d2 + d1 r2)`: 48 multiplications.
+    #[inline(always)]
+    fn compose(&self, rhs: &Self) -> Self {
+        let p = hamilton(&self.c, 0, &rhs.c, 0);
+        let d1 = hamilton(&self.c, 0, &rhs.c, 4);
+        let d2 = hamilton(&self.c, 4, &rhs.c, 0);
+        DualQuaternion { c: [p[0], p[1], p[2], p[3], d1[0] + d2[0], d1[1] + d2[1], d1[2] + d2[2], d1[3] + d2[3]] }
+    }
+
+    #[inline(always)]
+    fn reverse(&self) -> Self {
+        self.conj()
+    }
+}
+
+impl<T: Scalar> Mul for DualQuaternion<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, rhs: Self) -> Self {
+        self.compose(&rhs)
+    }
+}
+
+impl<T: Scalar> Mul<T> for DualQuaternion<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn mul(self, s: T) -> Self {
+        DualQuaternion { c: self.c.map(|x| x * s) }
+    }
+}
+
+impl<T: Scalar> Add for DualQuaternion<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, rhs: Self) -> Self {
+        DualQuaternion { c: core::array::from_fn(|i| self.c[i] + rhs.c[i]) }
+    }
+}
+
+impl<T: Scalar> Sub for DualQuaternion<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, rhs: Self) -> Self {
+        DualQuaternion { c: core::array::from_fn(|i| self.c[i] - rhs.c[i]) }
+    }
+}
+
+impl<T: Scalar> Neg for DualQuaternion<T> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        DualQuaternion { c: self.c.map(|x| -x) }
+    }
+}

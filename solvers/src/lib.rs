@@ -1,0 +1,1 @@
+//! Solvers on plain vectors and matrices (filled by the solvers issue).
