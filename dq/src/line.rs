@@ -31,10 +31,15 @@ impl<T: Scalar> PluckerLine<T> {
     pub fn new(point: &Vector3<T>, direction: &Vector3<T>) -> Result<Self, AlgebraError> {
         let n = direction.norm();
         if !(n.is_finite() && n > T::zero()) || !point.iter().all(|x| x.is_finite()) {
-            return Err(AlgebraError::Degenerate { what: "Plücker line: zero or non-finite direction or point" });
+            return Err(AlgebraError::Degenerate {
+                what: "Plücker line: zero or non-finite direction or point",
+            });
         }
         let l = direction / n;
-        Ok(PluckerLine { direction: l, moment: point.cross(&l) })
+        Ok(PluckerLine {
+            direction: l,
+            moment: point.cross(&l),
+        })
     }
 
     /// As the pure dual quaternion `l + ε m`.
@@ -45,7 +50,10 @@ impl<T: Scalar> PluckerLine<T> {
     /// From a pure dual quaternion (its `i, j, k` and `εi, εj, εk` parts).
     pub fn from_dual_quaternion(x: &DualQuaternion<T>) -> Self {
         let (p, d) = (x.primary(), x.dual());
-        PluckerLine { direction: Vector3::new(p[1], p[2], p[3]), moment: Vector3::new(d[1], d[2], d[3]) }
+        PluckerLine {
+            direction: Vector3::new(p[1], p[2], p[3]),
+            moment: Vector3::new(d[1], d[2], d[3]),
+        }
     }
 
     /// The line moved by the unit dual quaternion `x`: `x (l + ε m) x*`.
@@ -69,6 +77,4 @@ impl<T: Scalar> DualQuaternion<T> {
     pub fn transform_line(&self, line: &PluckerLine<T>) -> PluckerLine<T> {
         line.transform(self)
     }
-
-}
 }
