@@ -106,10 +106,7 @@ fn null_product(a: usize, b: usize) -> Terms {
             }
         }
     }
-    (0..32)
-        .filter(|&k| out[k].abs() > 1e-12)
-        .map(|k| (k, out[k]))
-        .collect()
+    (0..32).filter(|&k| out[k].abs() > 1e-12).map(|k| (k, out[k])).collect()
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -129,14 +126,10 @@ fn grade(m: usize) -> i32 {
 fn product(kind: Kind, a: usize, b: usize) -> Terms {
     match kind {
         Kind::Geometric => null_product(a, b),
-        Kind::Outer => null_product(a, b)
-            .into_iter()
-            .filter(|&(k, _)| grade(k) == grade(a) + grade(b))
-            .collect(),
-        Kind::LeftContraction => null_product(a, b)
-            .into_iter()
-            .filter(|&(k, _)| grade(k) == grade(b) - grade(a))
-            .collect(),
+        Kind::Outer => null_product(a, b).into_iter().filter(|&(k, _)| grade(k) == grade(a) + grade(b)).collect(),
+        Kind::LeftContraction => {
+            null_product(a, b).into_iter().filter(|&(k, _)| grade(k) == grade(b) - grade(a)).collect()
+        }
         Kind::Commutator => {
             let mut out = [0.0; 32];
             for (k, c) in null_product(a, b) {
@@ -145,10 +138,7 @@ fn product(kind: Kind, a: usize, b: usize) -> Terms {
             for (k, c) in null_product(b, a) {
                 out[k] -= 0.5 * c;
             }
-            (0..32)
-                .filter(|&k| out[k].abs() > 1e-12)
-                .map(|k| (k, out[k]))
-                .collect()
+            (0..32).filter(|&k| out[k].abs() > 1e-12).map(|k| (k, out[k])).collect()
         }
     }
 }
@@ -173,32 +163,11 @@ fn blade_set(name: &str) -> Vec<usize> {
         "quadvector" => blades_of_grades(&[4]),
         "even" => blades_of_grades(&[0, 2, 4]),
         "odd" => blades_of_grades(&[1, 3, 5]),
-        "motor" => vec![
-            0,
-            E1 | E2,
-            E1 | E3,
-            E2 | E3,
-            E1 | EI,
-            E2 | EI,
-            E3 | EI,
-            E1 | E2 | E3 | EI,
-        ],
+        "motor" => vec![0, E1 | E2, E1 | E3, E2 | E3, E1 | EI, E2 | EI, E3 | EI, E1 | E2 | E3 | EI],
         "rotor" => vec![0, E1 | E2, E1 | E3, E2 | E3],
         "translator" => vec![0, E1 | EI, E2 | EI, E3 | EI],
-        "line" => vec![
-            E0 | E1 | EI,
-            E0 | E2 | EI,
-            E1 | E2 | EI,
-            E0 | E3 | EI,
-            E1 | E3 | EI,
-            E2 | E3 | EI,
-        ],
-        "plane" => vec![
-            E0 | E1 | E2 | EI,
-            E0 | E1 | E3 | EI,
-            E0 | E2 | E3 | EI,
-            E1 | E2 | E3 | EI,
-        ],
+        "line" => vec![E0 | E1 | EI, E0 | E2 | EI, E1 | E2 | EI, E0 | E3 | EI, E1 | E3 | EI, E2 | E3 | EI],
+        "plane" => vec![E0 | E1 | E2 | EI, E0 | E1 | E3 | EI, E0 | E2 | E3 | EI, E1 | E2 | E3 | EI],
         _ => panic!("unknown blade set {name}"),
     }
 }
@@ -206,147 +175,27 @@ fn blade_set(name: &str) -> Vec<usize> {
 /// (function name, product, left set, right set, output set, project onto the output set).
 /// Without projection, a term outside the output set aborts the build: the kernel is closed.
 const KERNELS: &[(&str, Kind, &str, &str, &str, bool)] = &[
-    (
-        "motor_gp_motor",
-        Kind::Geometric,
-        "motor",
-        "motor",
-        "motor",
-        false,
-    ),
-    (
-        "rotor_gp_rotor",
-        Kind::Geometric,
-        "rotor",
-        "rotor",
-        "rotor",
-        false,
-    ),
-    (
-        "translator_gp_rotor",
-        Kind::Geometric,
-        "translator",
-        "rotor",
-        "motor",
-        false,
-    ),
+    ("motor_gp_motor", Kind::Geometric, "motor", "motor", "motor", false),
+    ("rotor_gp_rotor", Kind::Geometric, "rotor", "rotor", "rotor", false),
+    ("translator_gp_rotor", Kind::Geometric, "translator", "rotor", "motor", false),
     // Sandwich M X M̃ of each grade, as (M X) then (· M̃) projected back onto the grade.
-    (
-        "motor_gp_vector",
-        Kind::Geometric,
-        "motor",
-        "vector",
-        "odd",
-        false,
-    ),
-    (
-        "odd_gp_motor_to_vector",
-        Kind::Geometric,
-        "odd",
-        "motor",
-        "vector",
-        true,
-    ),
-    (
-        "motor_gp_bivector",
-        Kind::Geometric,
-        "motor",
-        "bivector",
-        "even",
-        false,
-    ),
-    (
-        "even_gp_motor_to_bivector",
-        Kind::Geometric,
-        "even",
-        "motor",
-        "bivector",
-        true,
-    ),
-    (
-        "motor_gp_trivector",
-        Kind::Geometric,
-        "motor",
-        "trivector",
-        "odd",
-        false,
-    ),
-    (
-        "odd_gp_motor_to_trivector",
-        Kind::Geometric,
-        "odd",
-        "motor",
-        "trivector",
-        true,
-    ),
-    (
-        "motor_gp_quadvector",
-        Kind::Geometric,
-        "motor",
-        "quadvector",
-        "even",
-        false,
-    ),
-    (
-        "even_gp_motor_to_quadvector",
-        Kind::Geometric,
-        "even",
-        "motor",
-        "quadvector",
-        true,
-    ),
+    ("motor_gp_vector", Kind::Geometric, "motor", "vector", "odd", false),
+    ("odd_gp_motor_to_vector", Kind::Geometric, "odd", "motor", "vector", true),
+    ("motor_gp_bivector", Kind::Geometric, "motor", "bivector", "even", false),
+    ("even_gp_motor_to_bivector", Kind::Geometric, "even", "motor", "bivector", true),
+    ("motor_gp_trivector", Kind::Geometric, "motor", "trivector", "odd", false),
+    ("odd_gp_motor_to_trivector", Kind::Geometric, "odd", "motor", "trivector", true),
+    ("motor_gp_quadvector", Kind::Geometric, "motor", "quadvector", "even", false),
+    ("even_gp_motor_to_quadvector", Kind::Geometric, "even", "motor", "quadvector", true),
     // Constructions and incidence.
-    (
-        "vector_op_vector",
-        Kind::Outer,
-        "vector",
-        "vector",
-        "bivector",
-        false,
-    ),
-    (
-        "vector_op_bivector",
-        Kind::Outer,
-        "vector",
-        "bivector",
-        "trivector",
-        false,
-    ),
-    (
-        "vector_op_trivector",
-        Kind::Outer,
-        "vector",
-        "trivector",
-        "quadvector",
-        false,
-    ),
-    (
-        "vector_op_quadvector",
-        Kind::Outer,
-        "vector",
-        "quadvector",
-        "pseudoscalar",
-        false,
-    ),
-    (
-        "vector_ip_vector",
-        Kind::LeftContraction,
-        "vector",
-        "vector",
-        "scalar",
-        false,
-    ),
+    ("vector_op_vector", Kind::Outer, "vector", "vector", "bivector", false),
+    ("vector_op_bivector", Kind::Outer, "vector", "bivector", "trivector", false),
+    ("vector_op_trivector", Kind::Outer, "vector", "trivector", "quadvector", false),
+    ("vector_op_quadvector", Kind::Outer, "vector", "quadvector", "pseudoscalar", false),
+    ("vector_ip_vector", Kind::LeftContraction, "vector", "vector", "scalar", false),
 ];
 
-fn emit_kernel(
-    out: &mut String,
-    name: &str,
-    kind: Kind,
-    a: &str,
-    b: &str,
-    c: &str,
-    project: bool,
-) -> usize {
+fn emit_kernel(out: &mut String, name: &str, kind: Kind, a: &str, b: &str, c: &str, project: bool) -> usize {
     let (sa, sb, sc) = (blade_set(a), blade_set(b), blade_set(c));
     let mut sums: Vec<Vec<(usize, usize, f64)>> = vec![vec![]; sc.len()];
     let mut count = 0;
@@ -377,11 +226,7 @@ fn emit_kernel(
     )
     .unwrap();
     writeln!(out, "#[inline(always)]\n#[allow(clippy::all)]").unwrap();
-    writeln!(
-        out,
-        "pub fn {name}<T: Scalar>(a: &[T; {na}], b: &[T; {nb}]) -> [T; {nc}] {{"
-    )
-    .unwrap();
+    writeln!(out, "pub fn {name}<T: Scalar>(a: &[T; {na}], b: &[T; {nb}]) -> [T; {nc}] {{").unwrap();
     writeln!(out, "    [").unwrap();
     for terms in &sums {
         if terms.is_empty() {
@@ -427,16 +272,10 @@ fn emit_kernel(
 
 fn main() {
     let mut out = String::new();
-    writeln!(
-        out,
-        "// Generated by cga/build.rs from the metric of G(4,1). Do not edit.\n"
-    )
-    .unwrap();
-    for (kind, name) in [
-        (Kind::Geometric, "GEOMETRIC"),
-        (Kind::Outer, "OUTER"),
-        (Kind::LeftContraction, "LEFT_CONTRACTION"),
-    ] {
+    writeln!(out, "// Generated by cga/build.rs from the metric of G(4,1). Do not edit.\n").unwrap();
+    for (kind, name) in
+        [(Kind::Geometric, "GEOMETRIC"), (Kind::Outer, "OUTER"), (Kind::LeftContraction, "LEFT_CONTRACTION")]
+    {
         let mut terms = vec![];
         for a in 0..32 {
             for b in 0..32 {
@@ -445,14 +284,13 @@ fn main() {
                 }
             }
         }
-        writeln!(out, "/// Every non-zero term `(a, b, a*b blade, coefficient)` of the {} product of basis blades.",
-            name.to_lowercase().replace('_', " ")).unwrap();
         writeln!(
             out,
-            "pub const {name}_TERMS: [(u8, u8, u8, f64); {}] = [",
-            terms.len()
+            "/// Every non-zero term `(a, b, a*b blade, coefficient)` of the {} product of basis blades.",
+            name.to_lowercase().replace('_', " ")
         )
         .unwrap();
+        writeln!(out, "pub const {name}_TERMS: [(u8, u8, u8, f64); {}] = [", terms.len()).unwrap();
         for (a, b, k, c) in terms {
             writeln!(out, "    ({a}, {b}, {k}, {c:?}),").unwrap();
         }
@@ -467,11 +305,7 @@ fn main() {
             format!("e{}", bits(m).iter().map(|&b| idx[b]).collect::<String>())
         })
         .collect();
-    writeln!(
-        out,
-        "/// Blade names by bitmask (indices joined in the order 0 1 2 3 i)."
-    )
-    .unwrap();
+    writeln!(out, "/// Blade names by bitmask (indices joined in the order 0 1 2 3 i).").unwrap();
     writeln!(out, "pub const BLADE_NAMES: [&str; 32] = {:?};\n", names).unwrap();
     for set in [
         "vector",
@@ -487,19 +321,8 @@ fn main() {
         "plane",
     ] {
         let s = blade_set(set);
-        writeln!(
-            out,
-            "/// Blades (bitmasks) of the `{set}` container, in order."
-        )
-        .unwrap();
-        writeln!(
-            out,
-            "pub const {}_BLADES: [u8; {}] = {:?};\n",
-            set.to_uppercase(),
-            s.len(),
-            s
-        )
-        .unwrap();
+        writeln!(out, "/// Blades (bitmasks) of the `{set}` container, in order.").unwrap();
+        writeln!(out, "pub const {}_BLADES: [u8; {}] = {:?};\n", set.to_uppercase(), s.len(), s).unwrap();
     }
     for &(name, kind, a, b, c, project) in KERNELS {
         emit_kernel(&mut out, name, kind, a, b, c, project);

@@ -1,2 +1,5 @@
-//! The `cdts` program's library: the experiments and command-line front ends, shared by the
-//! binary, the tests and the benches.
+#![doc = include_str!("../README.md")]
+//! The `cdts` program's library: the reports and command-line front ends, shared by the binary,
+//! the tests and the benches.
+
+pub mod algebra_report;

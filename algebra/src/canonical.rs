@@ -64,10 +64,7 @@ pub const UNIT_TOLERANCE: f64 = 1e-6;
 
 #[inline(always)]
 fn quat_split<T: Scalar>(x: &SVector<T, 8>) -> (Vector4<T>, Vector4<T>) {
-    (
-        Vector4::new(x[0], x[1], x[2], x[3]),
-        Vector4::new(x[4], x[5], x[6], x[7]),
-    )
+    (Vector4::new(x[0], x[1], x[2], x[3]), Vector4::new(x[4], x[5], x[6], x[7]))
 }
 
 #[inline(always)]
@@ -77,17 +74,7 @@ fn join<T: Scalar>(r: &Vector4<T>, d: &Vector4<T>) -> SVector<T, 8> {
 
 #[inline(always)]
 fn skew<T: Scalar>(v: &Vector3<T>) -> Matrix3<T> {
-    Matrix3::new(
-        T::zero(),
-        -v.z,
-        v.y,
-        v.z,
-        T::zero(),
-        -v.x,
-        -v.y,
-        v.x,
-        T::zero(),
-    )
+    Matrix3::new(T::zero(), -v.z, v.y, v.z, T::zero(), -v.x, -v.y, v.x, T::zero())
 }
 
 /// Hamilton product of quaternions `[w, x, y, z]`.
@@ -128,12 +115,7 @@ struct QuatExp<T: Scalar> {
 fn quat_exp<T: Scalar>(a: &Vector3<T>) -> QuatExp<T> {
     let alpha = a.norm();
     let s = sinc(alpha);
-    QuatExp {
-        r: Vector4::new(alpha.cos(), s * a.x, s * a.y, s * a.z),
-        sinc: s,
-        sinc_d1: sinc_d1(alpha),
-        alpha,
-    }
+    QuatExp { r: Vector4::new(alpha.cos(), s * a.x, s * a.y, s * a.z), sinc: s, sinc_d1: sinc_d1(alpha), alpha }
 }
 
 /// `E(a) = ∂exp(a)/∂a` (4x3).
@@ -168,10 +150,7 @@ pub fn exp<T: Scalar>(g: &SVector<T, 6>, convention: LogConvention) -> SVector<T
 }
 
 /// The motor `exp(g)` and its 8x6 Jacobian `∂exp/∂g`, in canonical coordinates.
-pub fn exp_with_jacobian<T: Scalar>(
-    g: &SVector<T, 6>,
-    convention: LogConvention,
-) -> (SVector<T, 8>, SMatrix<T, 8, 6>) {
+pub fn exp_with_jacobian<T: Scalar>(g: &SVector<T, 6>, convention: LogConvention) -> (SVector<T, 8>, SMatrix<T, 8, 6>) {
     let a = Vector3::new(g[0], g[1], g[2]);
     let b = Vector3::new(g[3], g[4], g[5]);
     let e = quat_exp(&a);
@@ -204,8 +183,8 @@ pub fn exp_with_jacobian<T: Scalar>(
             let c1 = e.sinc_d1;
             let c2 = sinc_d2(e.alpha);
             let dw_da = -(b * e.sinc + a * (c1 * ab));
-            let dv_da = (b * a.transpose() + a * b.transpose() + Matrix3::identity() * ab) * c1
-                + a * a.transpose() * (c2 * ab);
+            let dv_da =
+                (b * a.transpose() + a * b.transpose() + Matrix3::identity() * ab) * c1 + a * a.transpose() * (c2 * ab);
             jac.fixed_view_mut::<4, 3>(4, 3).copy_from(&er);
             for j in 0..3 {
                 jac[(4, j)] = dw_da[j];
@@ -222,10 +201,7 @@ pub fn exp_with_jacobian<T: Scalar>(
 
 /// Checks that `x` is finite and a unit motor within [`UNIT_TOLERANCE`], and that its rotation
 /// is not a full turn (where the logarithm is not unique).
-pub fn check_loggable<T: Scalar>(
-    x: &SVector<T, 8>,
-    operation: &'static str,
-) -> Result<(), AlgebraError> {
+pub fn check_loggable<T: Scalar>(x: &SVector<T, 8>, operation: &'static str) -> Result<(), AlgebraError> {
     if x.iter().any(|xi| !xi.is_finite()) {
         return Err(AlgebraError::NonFinite { operation });
     }
@@ -233,10 +209,7 @@ pub fn check_loggable<T: Scalar>(
     let deviation = (r.norm_squared() - T::one()).abs().max(r.dot(&d).abs());
     if deviation > lit::<T>(UNIT_TOLERANCE) {
         let deviation = deviation.to_subset().unwrap_or(f64::NAN);
-        return Err(AlgebraError::NotUnit {
-            operation,
-            deviation,
-        });
+        return Err(AlgebraError::NotUnit { operation, deviation });
     }
     let n = Vector3::new(r[1], r[2], r[3]).norm();
     if r[0] < T::zero() && n <= lit::<T>(1e-12) * (-r[0]) {
@@ -320,13 +293,10 @@ pub fn log_with_jacobian_unchecked<T: Scalar>(
             let axaxu = a.cross(&axu);
             let db_du = Matrix3::identity() - ka + ka * ka * f;
             let db_da = skew(&u)
-                + (Matrix3::identity() * a.dot(&u) + a * u.transpose()
-                    - u * a.transpose() * lit::<T>(2.0))
-                    * f
+                + (Matrix3::identity() * a.dot(&u) + a * u.transpose() - u * a.transpose() * lit::<T>(2.0)) * f
                 + axaxu * a.transpose() * g;
             let da = jac.fixed_view::<3, 8>(0, 0).into_owned();
-            jac.fixed_view_mut::<3, 8>(3, 0)
-                .copy_from(&(db_du * du + db_da * da));
+            jac.fixed_view_mut::<3, 8>(3, 0).copy_from(&(db_du * du + db_da * da));
             u - axu + axaxu * f
         }
     };

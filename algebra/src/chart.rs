@@ -24,10 +24,7 @@ impl<const N: usize> Chart<N> {
             index[i] = i;
             i += 1;
         }
-        Chart {
-            index,
-            factor: [1.0; N],
-        }
+        Chart { index, factor: [1.0; N] }
     }
 
     /// Own coefficients to canonical ones.
@@ -59,11 +56,7 @@ impl<const N: usize> Chart<N> {
     pub fn is_valid(&self) -> bool {
         let mut seen = [false; N];
         for i in 0..N {
-            if self.index[i] >= N
-                || seen[self.index[i]]
-                || !self.factor[i].is_finite()
-                || self.factor[i] == 0.0
-            {
+            if self.index[i] >= N || seen[self.index[i]] || !self.factor[i].is_finite() || self.factor[i] == 0.0 {
                 return false;
             }
             seen[self.index[i]] = true;
@@ -73,7 +66,8 @@ impl<const N: usize> Chart<N> {
 }
 
 /// Re-expresses a Jacobian `∂canonical_out/∂canonical_in` (R x C) in own coordinates
-/// `∂own_out/∂own_in`, given the charts of the output and of the input.
+/// `∂own_out/∂own_in`, given the charts (own → canonical) of the output and of the input:
+/// `own[(out.index[i], input.index[j])] = canonical[(i, j)] · input.factor[j] / out.factor[i]`.
 #[inline]
 pub fn jacobian_to_own<T: Scalar, const R: usize, const C: usize>(
     canonical: &SMatrix<T, R, C>,
@@ -84,8 +78,7 @@ pub fn jacobian_to_own<T: Scalar, const R: usize, const C: usize>(
     for i in 0..R {
         let row_scale = T::one() / lit::<T>(out.factor[i]);
         for j in 0..C {
-            own[(out.index[i], input.index[j])] =
-                canonical[(i, j)] * row_scale * lit::<T>(input.factor[j]);
+            own[(out.index[i], input.index[j])] = canonical[(i, j)] * row_scale * lit::<T>(input.factor[j]);
         }
     }
     own

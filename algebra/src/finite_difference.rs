@@ -4,11 +4,7 @@ use nalgebra::{DMatrix, DVector};
 
 /// The central-difference Jacobian of `f` at `x` with step `h`: column j is
 /// `(f(x + h e_j) - f(x - h e_j)) / 2h`.
-pub fn central_jacobian(
-    f: impl Fn(&DVector<f64>) -> DVector<f64>,
-    x: &DVector<f64>,
-    h: f64,
-) -> DMatrix<f64> {
+pub fn central_jacobian(f: impl Fn(&DVector<f64>) -> DVector<f64>, x: &DVector<f64>, h: f64) -> DMatrix<f64> {
     let m = f(x).len();
     let mut jac = DMatrix::zeros(m, x.len());
     let mut xp = x.clone();

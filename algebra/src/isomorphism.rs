@@ -19,8 +19,7 @@ impl<A: MotorAlgebra, B: MotorAlgebra<Scalar = A::Scalar>> Isomorphism<A, B> {
 
     /// The 6x6 matrix of the map on generators.
     pub fn generator_matrix() -> SMatrix<A::Scalar, 6, 6> {
-        inverse_of(&B::GENERATOR_CHART).matrix::<A::Scalar>()
-            * A::GENERATOR_CHART.matrix::<A::Scalar>()
+        inverse_of(&B::GENERATOR_CHART).matrix::<A::Scalar>() * A::GENERATOR_CHART.matrix::<A::Scalar>()
     }
 
     /// Maps an element.
@@ -43,9 +42,7 @@ impl<A: MotorAlgebra, B: MotorAlgebra<Scalar = A::Scalar>> Isomorphism<A, B> {
 
     /// Maps every column of an 8 x N matrix (an analytic Jacobian).
     pub fn map_columns<const N: usize>(j: &SMatrix<A::Scalar, 8, N>) -> SMatrix<A::Scalar, 8, N> {
-        SMatrix::from_columns(&core::array::from_fn::<_, N, _>(|k| {
-            Self::map_coefficients(&j.column(k).into_owned())
-        }))
+        SMatrix::from_columns(&core::array::from_fn::<_, N, _>(|k| Self::map_coefficients(&j.column(k).into_owned())))
     }
 }
 
@@ -65,10 +62,7 @@ pub struct IsomorphismReport {
 impl IsomorphismReport {
     /// Whether every deviation is at most `tolerance` and the map is bijective.
     pub fn holds(&self, tolerance: f64) -> bool {
-        self.bijective
-            && self.product <= tolerance
-            && self.reverse <= tolerance
-            && self.identity <= tolerance
+        self.bijective && self.product <= tolerance && self.reverse <= tolerance && self.identity <= tolerance
     }
 }
 

@@ -26,5 +26,5 @@ pub use canonical::{LogConvention, UNIT_TOLERANCE};
 pub use chart::Chart;
 pub use error::AlgebraError;
 pub use isomorphism::{check_isomorphism, Isomorphism, IsomorphismReport};
-pub use motor::{inverse_of, Coefficients, Generator, MotorAlgebra};
+pub use motor::{inverse_of, Coefficients, ExpJacobian, Generator, LogJacobian, LogWithJacobian, MotorAlgebra};
 pub use scalar::{lit, Scalar};

@@ -5,9 +5,7 @@ use crate::chart::{jacobian_to_own, Chart};
 use crate::error::AlgebraError;
 use crate::scalar::{lit, Scalar};
 use nalgebra::ComplexField;
-use nalgebra::{
-    Matrix3, Matrix4, Quaternion, SMatrix, SVector, Unit, UnitQuaternion, Vector3, Vector4,
-};
+use nalgebra::{Matrix3, Matrix4, Quaternion, SMatrix, SVector, Unit, UnitQuaternion, Vector3, Vector4};
 use num_traits::{One, Zero};
 use std::fmt::Debug;
 
@@ -16,6 +14,12 @@ pub type Coefficients<T> = SVector<T, 8>;
 /// The 6 coefficients of a generator (logarithm), in the algebra's own order
 /// ([`MotorAlgebra::GENERATOR_BASIS`]).
 pub type Generator<T> = SVector<T, 6>;
+/// The 8x6 Jacobian of exp: `∂ coefficients / ∂ generator`.
+pub type ExpJacobian<T> = SMatrix<T, 8, 6>;
+/// The 6x8 Jacobian of log: `∂ generator / ∂ coefficients`.
+pub type LogJacobian<T> = SMatrix<T, 6, 8>;
+/// A logarithm with its Jacobian.
+pub type LogWithJacobian<T> = (Generator<T>, LogJacobian<T>);
 
 /// An algebra of rigid motions with 8 coefficients (unit dual quaternions, CGA motors, PGA
 /// motors, ...).
@@ -77,10 +81,7 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
 
     /// The motor that rotates by `rotation` and then translates by `translation`.
     #[inline]
-    fn from_rotation_translation(
-        rotation: &UnitQuaternion<Self::Scalar>,
-        translation: &Vector3<Self::Scalar>,
-    ) -> Self {
+    fn from_rotation_translation(rotation: &UnitQuaternion<Self::Scalar>, translation: &Vector3<Self::Scalar>) -> Self {
         let r = Vector4::new(rotation.w, rotation.i, rotation.j, rotation.k);
         Self::from_canonical(&canonical::from_rotation_translation(&r, translation))
     }
@@ -134,53 +135,35 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// `H⁺(self)`: `coefficients(self * b) = H⁺ coefficients(b)` (DQ Robotics' `hamiplus8`).
     fn left_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
         SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
-            self.compose(&Self::from_coefficients(&Coefficients::ith(
-                j,
-                Self::Scalar::one(),
-            )))
-            .coefficients()
+            self.compose(&Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one()))).coefficients()
         }))
     }
 
     /// `H⁻(self)`: `coefficients(a * self) = H⁻ coefficients(a)` (DQ Robotics' `haminus8`).
     fn right_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
         SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
-            Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one()))
-                .compose(self)
-                .coefficients()
+            Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one())).compose(self).coefficients()
         }))
     }
 
     /// The matrix of the reverse: `coefficients(reverse(a)) = R coefficients(a)`.
     fn reverse_matrix() -> SMatrix<Self::Scalar, 8, 8> {
         SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
-            Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one()))
-                .reverse()
-                .coefficients()
+            Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one())).reverse().coefficients()
         }))
     }
 
     /// `exp(g)` under `convention`.
     #[inline]
     fn exp(g: &Generator<Self::Scalar>, convention: LogConvention) -> Self {
-        Self::from_canonical(&canonical::exp(
-            &Self::GENERATOR_CHART.to_canonical(g),
-            convention,
-        ))
+        Self::from_canonical(&canonical::exp(&Self::GENERATOR_CHART.to_canonical(g), convention))
     }
 
     /// `exp(g)` and its 8x6 Jacobian with respect to `g` (own coordinates on both sides).
     #[inline]
-    fn exp_with_jacobian(
-        g: &Generator<Self::Scalar>,
-        convention: LogConvention,
-    ) -> (Self, SMatrix<Self::Scalar, 8, 6>) {
-        let (m, j) =
-            canonical::exp_with_jacobian(&Self::GENERATOR_CHART.to_canonical(g), convention);
-        (
-            Self::from_canonical(&m),
-            jacobian_to_own(&j, &Self::CHART, &inverse_of(&Self::GENERATOR_CHART)),
-        )
+    fn exp_with_jacobian(g: &Generator<Self::Scalar>, convention: LogConvention) -> (Self, ExpJacobian<Self::Scalar>) {
+        let (m, j) = canonical::exp_with_jacobian(&Self::GENERATOR_CHART.to_canonical(g), convention);
+        (Self::from_canonical(&m), jacobian_to_own(&j, &Self::CHART, &Self::GENERATOR_CHART))
     }
 
     /// `log(self)` under `convention`: finite unit motors only (typed error otherwise). The
@@ -194,10 +177,7 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
 
     /// `log(self)` and its 6x8 Jacobian with respect to the coefficients.
     #[inline]
-    fn log_with_jacobian(
-        &self,
-        convention: LogConvention,
-    ) -> Result<(Generator<Self::Scalar>, SMatrix<Self::Scalar, 6, 8>), AlgebraError> {
+    fn log_with_jacobian(&self, convention: LogConvention) -> Result<LogWithJacobian<Self::Scalar>, AlgebraError> {
         let c = self.to_canonical();
         canonical::check_loggable(&c, "log")?;
         Ok(self.log_with_jacobian_unchecked(convention))
@@ -206,19 +186,9 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// [`MotorAlgebra::log_with_jacobian`] without the unit check, for elements known to be unit
     /// motors (as in a kinematics pass); off the manifold it differentiates the formula's extension.
     #[inline]
-    fn log_with_jacobian_unchecked(
-        &self,
-        convention: LogConvention,
-    ) -> (Generator<Self::Scalar>, SMatrix<Self::Scalar, 6, 8>) {
+    fn log_with_jacobian_unchecked(&self, convention: LogConvention) -> LogWithJacobian<Self::Scalar> {
         let (g, j) = canonical::log_with_jacobian_unchecked(&self.to_canonical(), convention);
-        (
-            Self::GENERATOR_CHART.from_canonical(&g),
-            jacobian_to_own(
-                &j,
-                &inverse_of(&Self::GENERATOR_CHART),
-                &inverse_of(&Self::CHART),
-            ),
-        )
+        (Self::GENERATOR_CHART.from_canonical(&g), jacobian_to_own(&j, &Self::GENERATOR_CHART, &Self::CHART))
     }
 
     /// `self^p = exp(p log self)`.
@@ -250,23 +220,17 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     fn normalize(&self) -> Result<Self, AlgebraError> {
         let c = self.to_canonical();
         if c.iter().any(|x| !x.is_finite()) {
-            return Err(AlgebraError::NonFinite {
-                operation: "normalize",
-            });
+            return Err(AlgebraError::NonFinite { operation: "normalize" });
         }
         let r = Vector4::new(c[0], c[1], c[2], c[3]);
         let d = Vector4::new(c[4], c[5], c[6], c[7]);
         let n = r.norm();
         if n <= lit::<Self::Scalar>(f64::MIN_POSITIVE) {
-            return Err(AlgebraError::Degenerate {
-                what: "normalize: zero rotation part",
-            });
+            return Err(AlgebraError::Degenerate { what: "normalize: zero rotation part" });
         }
         let rn = r / n;
         let dn = (d - r * (r.dot(&d) / (n * n))) / n;
-        Ok(Self::from_canonical(&SVector::from([
-            rn[0], rn[1], rn[2], rn[3], dn[0], dn[1], dn[2], dn[3],
-        ])))
+        Ok(Self::from_canonical(&SVector::from([rn[0], rn[1], rn[2], rn[3], dn[0], dn[1], dn[2], dn[3]])))
     }
 
     /// Whether `M M̃ = 1` within `tolerance`.

@@ -133,8 +133,7 @@ pub fn cot_term_d1<T: Scalar>(alpha: T) -> T {
         let (s, c) = alpha.sin_cos();
         let cot = c / s;
         let a2 = alpha * alpha;
-        (alpha / (s * s) - cot) / (a2 * alpha)
-            - lit::<T>(2.0) * (T::one() - alpha * cot) / (a2 * a2)
+        (alpha / (s * s) - cot) / (a2 * alpha) - lit::<T>(2.0) * (T::one() - alpha * cot) / (a2 * a2)
     }
 }
 
@@ -205,8 +204,7 @@ mod tests {
             let direct_d1 = (a * c - s) / a.powi(3);
             let direct_d2 = (3.0 * s - 3.0 * a * c - a * a * s) / a.powi(5);
             let direct_cot = (1.0 - a * c / s) / (a * a);
-            let direct_cot_d1 =
-                (a / (s * s) - c / s) / a.powi(3) - 2.0 * (1.0 - a * c / s) / a.powi(4);
+            let direct_cot_d1 = (a / (s * s) - c / s) / a.powi(3) - 2.0 * (1.0 - a * c / s) / a.powi(4);
             assert!((sinc(a) - direct_sinc).abs() < 1e-15);
             assert!((sinc_d1(a) - direct_d1).abs() < 1e-14);
             assert!((sinc_d2(a) - direct_d2).abs() < 1e-13);

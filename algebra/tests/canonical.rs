@@ -16,12 +16,7 @@ fn gen(axis: Vector3<f64>, half_angle: f64, b: Vector3<f64>) -> SVector<f64, 6> 
 fn exp_fd_error(g: &SVector<f64, 6>, c: LogConvention) -> f64 {
     let (_, j) = exp_with_jacobian(g, c);
     let f = |x: &DVector<f64>| {
-        DVector::from_iterator(
-            8,
-            exp(&SVector::<f64, 6>::from_iterator(x.iter().copied()), c)
-                .iter()
-                .copied(),
-        )
+        DVector::from_iterator(8, exp(&SVector::<f64, 6>::from_iterator(x.iter().copied()), c).iter().copied())
     };
     let h = 1e-6 * (1.0 + g.norm());
     let fd = central_jacobian(f, &DVector::from_iterator(6, g.iter().copied()), h);
@@ -33,9 +28,7 @@ fn log_fd_error(x: &SVector<f64, 8>, c: LogConvention) -> f64 {
     let f = |y: &DVector<f64>| {
         DVector::from_iterator(
             6,
-            log_unchecked(&SVector::<f64, 8>::from_iterator(y.iter().copied()), c)
-                .iter()
-                .copied(),
+            log_unchecked(&SVector::<f64, 8>::from_iterator(y.iter().copied()), c).iter().copied(),
         )
     };
     let h = 1e-7;
@@ -51,13 +44,7 @@ fn edge_generators() -> Vec<SVector<f64, 6>> {
         v.push(gen(axis, 0.5 * theta, b));
     }
     // Near π (half angle π/2) and past it, and near 2π (half angle near π).
-    for &theta in &[
-        std::f64::consts::PI - 1e-6,
-        std::f64::consts::PI,
-        std::f64::consts::PI + 1e-3,
-        5.0,
-        6.0,
-    ] {
+    for &theta in &[std::f64::consts::PI - 1e-6, std::f64::consts::PI, std::f64::consts::PI + 1e-3, 5.0, 6.0] {
         v.push(gen(axis, 0.5 * theta, b));
     }
     v
@@ -81,10 +68,7 @@ fn log_inverts_exp_at_edge_cases_to_machine_precision() {
     for c in LogConvention::ALL {
         for g in edge_generators() {
             let back = log_unchecked(&exp(&g, c), c);
-            assert!(
-                (back - g).amax() < 4e-15 * (1.0 + g.amax()),
-                "{c:?} {g:?} -> {back:?}"
-            );
+            assert!((back - g).amax() < 4e-15 * (1.0 + g.amax()), "{c:?} {g:?} -> {back:?}");
         }
     }
 }
@@ -100,35 +84,19 @@ fn tiny_rotations_keep_their_precision() {
 #[test]
 fn screw_square_root_squares_back_and_decoupled_does_not() {
     use cdts_algebra::canonical::quat_mul;
-    let g = gen(
-        Vector3::new(1.0, 2.0, 0.5),
-        0.7,
-        Vector3::new(0.3, -1.0, 0.2),
-    );
+    let g = gen(Vector3::new(1.0, 2.0, 0.5), 0.7, Vector3::new(0.3, -1.0, 0.2));
     let mul = |x: &SVector<f64, 8>, y: &SVector<f64, 8>| {
-        let (r1, d1) = (
-            x.fixed_rows::<4>(0).into_owned(),
-            x.fixed_rows::<4>(4).into_owned(),
-        );
-        let (r2, d2) = (
-            y.fixed_rows::<4>(0).into_owned(),
-            y.fixed_rows::<4>(4).into_owned(),
-        );
+        let (r1, d1) = (x.fixed_rows::<4>(0).into_owned(), x.fixed_rows::<4>(4).into_owned());
+        let (r2, d2) = (y.fixed_rows::<4>(0).into_owned(), y.fixed_rows::<4>(4).into_owned());
         let r = quat_mul(&r1, &r2);
         let d = quat_mul(&r1, &d2) + quat_mul(&d1, &r2);
         SVector::<f64, 8>::from_iterator(r.iter().chain(d.iter()).copied())
     };
     let x = exp(&g, LogConvention::Screw);
-    let half = exp(
-        &(log_unchecked(&x, LogConvention::Screw) * 0.5),
-        LogConvention::Screw,
-    );
+    let half = exp(&(log_unchecked(&x, LogConvention::Screw) * 0.5), LogConvention::Screw);
     assert!((mul(&half, &half) - x).amax() < 1e-15);
     let xd = exp(&g, LogConvention::Decoupled);
-    let halfd = exp(
-        &(log_unchecked(&xd, LogConvention::Decoupled) * 0.5),
-        LogConvention::Decoupled,
-    );
+    let halfd = exp(&(log_unchecked(&xd, LogConvention::Decoupled) * 0.5), LogConvention::Decoupled);
     assert!((mul(&halfd, &halfd) - xd).amax() > 1e-3);
 }
 

@@ -57,24 +57,18 @@ impl<T: Scalar> Rotor<T> {
     pub fn from_axis_angle(axis: &nalgebra::Unit<Vector3<T>>, angle: T) -> Self {
         let half = angle * lit::<T>(0.5);
         let (s, c) = half.sin_cos();
-        Rotor {
-            c: [c, -s * axis.z, s * axis.y, -s * axis.x],
-        }
+        Rotor { c: [c, -s * axis.z, s * axis.y, -s * axis.x] }
     }
 
     /// The rotor product.
     pub fn compose(&self, rhs: &Self) -> Self {
-        Rotor {
-            c: rotor_gp_rotor(&self.c, &rhs.c),
-        }
+        Rotor { c: rotor_gp_rotor(&self.c, &rhs.c) }
     }
 
     /// As a motor.
     pub fn to_motor(&self) -> Motor<T> {
         let z = T::zero();
-        Motor {
-            c: [self.c[0], self.c[1], self.c[2], self.c[3], z, z, z, z],
-        }
+        Motor { c: [self.c[0], self.c[1], self.c[2], self.c[3], z, z, z, z] }
     }
 }
 
@@ -82,9 +76,7 @@ impl<T: Scalar> Translator<T> {
     /// The translation by `t`.
     pub fn new(t: &Vector3<T>) -> Self {
         let h = lit::<T>(-0.5);
-        Translator {
-            c: [T::one(), h * t.x, h * t.y, h * t.z],
-        }
+        Translator { c: [T::one(), h * t.x, h * t.y, h * t.z] }
     }
 
     /// The translation vector.
@@ -95,17 +87,13 @@ impl<T: Scalar> Translator<T> {
 
     /// `T R`: rotate, then translate.
     pub fn then_after(&self, rotor: &Rotor<T>) -> Motor<T> {
-        Motor {
-            c: translator_gp_rotor(&self.c, &rotor.c),
-        }
+        Motor { c: translator_gp_rotor(&self.c, &rotor.c) }
     }
 
     /// As a motor.
     pub fn to_motor(&self) -> Motor<T> {
         let z = T::zero();
-        Motor {
-            c: [self.c[0], z, z, z, self.c[1], self.c[2], self.c[3], z],
-        }
+        Motor { c: [self.c[0], z, z, z, self.c[1], self.c[2], self.c[3], z] }
     }
 }
 
@@ -117,9 +105,7 @@ impl<T: Scalar> Motor<T> {
 
     /// Rotation part `R` and translator `T` with `M = T R` (for a unit motor).
     pub fn split(&self) -> (Translator<T>, Rotor<T>) {
-        let rotor = Rotor {
-            c: [self.c[0], self.c[1], self.c[2], self.c[3]],
-        };
+        let rotor = Rotor { c: [self.c[0], self.c[1], self.c[2], self.c[3]] };
         (Translator::new(&self.translation()), rotor)
     }
 
@@ -130,9 +116,7 @@ impl<T: Scalar> Motor<T> {
 
     /// The even part of `m` on the motor blades (other blades are dropped).
     pub fn from_multivector(m: &Multivector<T>) -> Self {
-        Motor {
-            c: m.to_blades(&MOTOR_BLADES),
-        }
+        Motor { c: m.to_blades(&MOTOR_BLADES) }
     }
 }
 
@@ -144,21 +128,14 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
     const BASIS: [&'static str; 8] = CGA_BASIS;
     const GENERATOR_BASIS: [&'static str; 6] = ["e12", "e13", "e23", "e1i", "e2i", "e3i"];
     /// `vec8 = [s, -e23, e13, -e12, -e123i, -e1i, -e2i, -e3i]` (CONVENTIONS.md).
-    const CHART: Chart<8> = Chart {
-        index: [0, 3, 2, 1, 7, 4, 5, 6],
-        factor: [1.0, -1.0, 1.0, -1.0, -1.0, -1.0, -1.0, -1.0],
-    };
+    const CHART: Chart<8> =
+        Chart { index: [0, 3, 2, 1, 7, 4, 5, 6], factor: [1.0, -1.0, 1.0, -1.0, -1.0, -1.0, -1.0, -1.0] };
     /// `-½ B` maps to the pure dual quaternion `a + ε b`: `a = ½(b23, -b13, b12)`, `b = ½ t`.
-    const GENERATOR_CHART: Chart<6> = Chart {
-        index: [2, 1, 0, 3, 4, 5],
-        factor: [0.5, -0.5, 0.5, 0.5, 0.5, 0.5],
-    };
+    const GENERATOR_CHART: Chart<6> = Chart { index: [2, 1, 0, 3, 4, 5], factor: [0.5, -0.5, 0.5, 0.5, 0.5, 0.5] };
 
     #[inline(always)]
     fn from_coefficients(c: &Coefficients<T>) -> Self {
-        Motor {
-            c: [c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]],
-        }
+        Motor { c: [c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]] }
     }
 
     #[inline(always)]
@@ -168,18 +145,14 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
 
     #[inline(always)]
     fn compose(&self, rhs: &Self) -> Self {
-        Motor {
-            c: motor_gp_motor(&self.c, &rhs.c),
-        }
+        Motor { c: motor_gp_motor(&self.c, &rhs.c) }
     }
 
     /// Grade 2 changes sign, grades 0 and 4 do not.
     #[inline(always)]
     fn reverse(&self) -> Self {
         let c = &self.c;
-        Motor {
-            c: [c[0], -c[1], -c[2], -c[3], -c[4], -c[5], -c[6], c[7]],
-        }
+        Motor { c: [c[0], -c[1], -c[2], -c[3], -c[4], -c[5], -c[6], c[7]] }
     }
 }
 
@@ -195,9 +168,7 @@ impl<T: Scalar> Mul<T> for Motor<T> {
     type Output = Self;
     #[inline(always)]
     fn mul(self, s: T) -> Self {
-        Motor {
-            c: self.c.map(|x| x * s),
-        }
+        Motor { c: self.c.map(|x| x * s) }
     }
 }
 
@@ -205,9 +176,7 @@ impl<T: Scalar> Add for Motor<T> {
     type Output = Self;
     #[inline(always)]
     fn add(self, rhs: Self) -> Self {
-        Motor {
-            c: core::array::from_fn(|i| self.c[i] + rhs.c[i]),
-        }
+        Motor { c: core::array::from_fn(|i| self.c[i] + rhs.c[i]) }
     }
 }
 
@@ -215,9 +184,7 @@ impl<T: Scalar> Sub for Motor<T> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, rhs: Self) -> Self {
-        Motor {
-            c: core::array::from_fn(|i| self.c[i] - rhs.c[i]),
-        }
+        Motor { c: core::array::from_fn(|i| self.c[i] - rhs.c[i]) }
     }
 }
 
@@ -225,8 +192,6 @@ impl<T: Scalar> Neg for Motor<T> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
-        Motor {
-            c: self.c.map(|x| -x),
-        }
+        Motor { c: self.c.map(|x| -x) }
     }
 }

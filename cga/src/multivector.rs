@@ -168,36 +168,28 @@ impl<T: Scalar> Multivector<T> {
 impl<T: Scalar> Add for Multivector<T> {
     type Output = Self;
     fn add(self, rhs: Self) -> Self {
-        Multivector {
-            c: core::array::from_fn(|i| self.c[i] + rhs.c[i]),
-        }
+        Multivector { c: core::array::from_fn(|i| self.c[i] + rhs.c[i]) }
     }
 }
 
 impl<T: Scalar> Sub for Multivector<T> {
     type Output = Self;
     fn sub(self, rhs: Self) -> Self {
-        Multivector {
-            c: core::array::from_fn(|i| self.c[i] - rhs.c[i]),
-        }
+        Multivector { c: core::array::from_fn(|i| self.c[i] - rhs.c[i]) }
     }
 }
 
 impl<T: Scalar> Neg for Multivector<T> {
     type Output = Self;
     fn neg(self) -> Self {
-        Multivector {
-            c: self.c.map(|x| -x),
-        }
+        Multivector { c: self.c.map(|x| -x) }
     }
 }
 
 impl<T: Scalar> Mul<T> for Multivector<T> {
     type Output = Self;
     fn mul(self, s: T) -> Self {
-        Multivector {
-            c: self.c.map(|x| x * s),
-        }
+        Multivector { c: self.c.map(|x| x * s) }
     }
 }
 

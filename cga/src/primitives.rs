@@ -95,6 +95,11 @@ primitive!(
     Sphere, 5, QUADVECTOR_BLADES, 4, motor_gp_quadvector, even_gp_motor_to_quadvector
 );
 
+/// `x` is finite and clearly above zero (false for NaN).
+fn positive<T: Scalar>(x: T) -> bool {
+    x.is_finite() && x > lit::<T>(1e-300)
+}
+
 fn finite3<T: Scalar>(v: &Vector3<T>) -> bool {
     v.iter().all(|x| x.is_finite())
 }
@@ -103,9 +108,7 @@ impl<T: Scalar> Point<T> {
     /// The point at position `x`.
     #[inline]
     pub fn new(x: &Vector3<T>) -> Self {
-        Point {
-            c: [T::one(), x.x, x.y, x.z, x.norm_squared() * lit::<T>(0.5)],
-        }
+        Point { c: [T::one(), x.x, x.y, x.z, x.norm_squared() * lit::<T>(0.5)] }
     }
 
     /// The origin `e0`.
@@ -121,10 +124,8 @@ impl<T: Scalar> Point<T> {
 
     /// The position of a finite point of any weight; an error for a point at infinity.
     pub fn try_position(&self) -> Result<Vector3<T>, AlgebraError> {
-        if !(self.c[0].abs() > lit::<T>(1e-300)) || !self.c.iter().all(|x| x.is_finite()) {
-            return Err(AlgebraError::Degenerate {
-                what: "point: zero e0 weight (point at infinity) or non-finite",
-            });
+        if !positive(self.c[0].abs()) || !self.c.iter().all(|x| x.is_finite()) {
+            return Err(AlgebraError::Degenerate { what: "point: zero e0 weight (point at infinity) or non-finite" });
         }
         Ok(self.position())
     }
@@ -138,9 +139,7 @@ impl<T: Scalar> Point<T> {
     /// The point pair `self ∧ other`.
     #[inline]
     pub fn wedge(&self, other: &Self) -> PointPair<T> {
-        PointPair {
-            c: vector_op_vector(&self.c, &other.c),
-        }
+        PointPair { c: vector_op_vector(&self.c, &other.c) }
     }
 }
 
@@ -156,9 +155,7 @@ impl<T: Scalar> PointPair<T> {
         let p = self.to_multivector();
         let p2 = p.geometric(&p).scalar();
         if !p2.is_finite() || p2 <= lit::<T>(1e-300) {
-            return Err(AlgebraError::Degenerate {
-                what: "point pair: imaginary, coincident or non-finite points",
-            });
+            return Err(AlgebraError::Degenerate { what: "point pair: imaginary, coincident or non-finite points" });
         }
         let root = Multivector::scalar_value(p2.sqrt());
         let contraction = Multivector::blade(16).left_contraction(&p);
@@ -172,22 +169,15 @@ impl<T: Scalar> Line<T> {
     /// The line through `x1` and `x2`: `X1 ∧ X2 ∧ ei`.
     pub fn through(x1: &Vector3<T>, x2: &Vector3<T>) -> Result<Self, AlgebraError> {
         if !(finite3(x1) && finite3(x2)) || (x2 - x1).norm() <= lit::<T>(1e-300) {
-            return Err(AlgebraError::Degenerate {
-                what: "line: coincident or non-finite points",
-            });
+            return Err(AlgebraError::Degenerate { what: "line: coincident or non-finite points" });
         }
         let pp = PointPair::from_points(x1, x2);
         let ei = [T::zero(), T::zero(), T::zero(), T::zero(), T::one()];
-        Ok(Line {
-            c: reorder_op(&ei, &pp.c),
-        })
+        Ok(Line { c: reorder_op(&ei, &pp.c) })
     }
 
     /// The line through `point` along `direction`.
-    pub fn from_point_direction(
-        point: &Vector3<T>,
-        direction: &Vector3<T>,
-    ) -> Result<Self, AlgebraError> {
+    pub fn from_point_direction(point: &Vector3<T>, direction: &Vector3<T>) -> Result<Self, AlgebraError> {
         Self::through(point, &(point + direction))
     }
 
@@ -208,10 +198,8 @@ impl<T: Scalar> Line<T> {
     pub fn closest_point_to_origin(&self) -> Result<Vector3<T>, AlgebraError> {
         let u = self.direction();
         let n2 = u.norm_squared();
-        if !(n2 > lit::<T>(1e-300)) {
-            return Err(AlgebraError::Degenerate {
-                what: "line: zero direction",
-            });
+        if !positive(n2) {
+            return Err(AlgebraError::Degenerate { what: "line: zero direction" });
         }
         Ok(u.cross(&self.moment()) / n2)
     }
@@ -224,22 +212,12 @@ fn reorder_op<T: Scalar>(v: &[T; 5], b: &[T; 10]) -> [T; 10] {
 
 impl<T: Scalar> Circle<T> {
     /// The circle through three points, `X1 ∧ X2 ∧ X3`.
-    pub fn through(
-        x1: &Vector3<T>,
-        x2: &Vector3<T>,
-        x3: &Vector3<T>,
-    ) -> Result<Self, AlgebraError> {
-        if !(finite3(x1) && finite3(x2) && finite3(x3))
-            || (x2 - x1).cross(&(x3 - x1)).norm() <= lit::<T>(1e-300)
-        {
-            return Err(AlgebraError::Degenerate {
-                what: "circle: collinear, coincident or non-finite points",
-            });
+    pub fn through(x1: &Vector3<T>, x2: &Vector3<T>, x3: &Vector3<T>) -> Result<Self, AlgebraError> {
+        if !(finite3(x1) && finite3(x2) && finite3(x3)) || (x2 - x1).cross(&(x3 - x1)).norm() <= lit::<T>(1e-300) {
+            return Err(AlgebraError::Degenerate { what: "circle: collinear, coincident or non-finite points" });
         }
         let pp = PointPair::from_points(x2, x3);
-        Ok(Circle {
-            c: vector_op_bivector(&Point::new(x1).c, &pp.c),
-        })
+        Ok(Circle { c: vector_op_bivector(&Point::new(x1).c, &pp.c) })
     }
 
     /// The circle with this centre, radius and (normalized) normal.
@@ -249,16 +227,10 @@ impl<T: Scalar> Circle<T> {
         normal: &Vector3<T>,
     ) -> Result<Self, AlgebraError> {
         let (u, v) = orthonormal_pair(normal)?;
-        if !(radius.is_finite() && radius > T::zero()) || !finite3(center) {
-            return Err(AlgebraError::Degenerate {
-                what: "circle: radius must be positive and finite",
-            });
+        if !(positive(radius) && finite3(center)) {
+            return Err(AlgebraError::Degenerate { what: "circle: radius must be positive and finite" });
         }
-        Self::through(
-            &(center + u * radius),
-            &(center + v * radius),
-            &(center - u * radius),
-        )
+        Self::through(&(center + u * radius), &(center + v * radius), &(center - u * radius))
     }
 
     /// The centre, `C ei C` normalized.
@@ -280,9 +252,7 @@ impl<T: Scalar> Circle<T> {
         let den = e.geometric(&e).scalar();
         let r2 = -num / den;
         if !(r2.is_finite() && r2 >= T::zero()) {
-            return Err(AlgebraError::Degenerate {
-                what: "circle: imaginary or degenerate",
-            });
+            return Err(AlgebraError::Degenerate { what: "circle: imaginary or degenerate" });
         }
         Ok(r2.sqrt())
     }
@@ -291,40 +261,24 @@ impl<T: Scalar> Circle<T> {
 impl<T: Scalar> Plane<T> {
     /// The plane through three points, `ei ∧ X1 ∧ X2 ∧ X3`, oriented so that its normal
     /// follows the right-hand rule of `x1 → x2 → x3`.
-    pub fn through(
-        x1: &Vector3<T>,
-        x2: &Vector3<T>,
-        x3: &Vector3<T>,
-    ) -> Result<Self, AlgebraError> {
+    pub fn through(x1: &Vector3<T>, x2: &Vector3<T>, x3: &Vector3<T>) -> Result<Self, AlgebraError> {
         Ok(Self::containing(&Circle::through(x1, x2, x3)?))
     }
 
     /// The plane of a circle, `ei ∧ C`.
     pub fn containing(circle: &Circle<T>) -> Self {
         let ei = [T::zero(), T::zero(), T::zero(), T::zero(), T::one()];
-        Plane {
-            c: vector_op_trivector(&ei, &circle.c),
-        }
+        Plane { c: vector_op_trivector(&ei, &circle.c) }
     }
 
     /// The plane `{x : n·x = d}` for the (normalized) normal n: `(n + d ei) I`.
     pub fn from_normal_distance(normal: &Vector3<T>, distance: T) -> Result<Self, AlgebraError> {
         let n = normal.norm();
         if !(n.is_finite() && n > lit::<T>(1e-300) && distance.is_finite()) {
-            return Err(AlgebraError::Degenerate {
-                what: "plane: zero or non-finite normal or distance",
-            });
+            return Err(AlgebraError::Degenerate { what: "plane: zero or non-finite normal or distance" });
         }
-        let dual = Multivector::from_blades(
-            &VECTOR_BLADES,
-            &[
-                T::zero(),
-                normal.x / n,
-                normal.y / n,
-                normal.z / n,
-                distance,
-            ],
-        );
+        let dual =
+            Multivector::from_blades(&VECTOR_BLADES, &[T::zero(), normal.x / n, normal.y / n, normal.z / n, distance]);
         Ok(Plane::from_multivector(&dual.undual()))
     }
 
@@ -334,9 +288,7 @@ impl<T: Scalar> Plane<T> {
         let n = Vector3::new(d.c[2], d.c[4], d.c[8]);
         let w = n.norm();
         if !(w.is_finite() && w > lit::<T>(1e-300)) {
-            return Err(AlgebraError::Degenerate {
-                what: "plane: zero normal",
-            });
+            return Err(AlgebraError::Degenerate { what: "plane: zero normal" });
         }
         Ok((n / w, d.c[16] / w))
     }
@@ -344,20 +296,11 @@ impl<T: Scalar> Plane<T> {
 
 impl<T: Scalar> Sphere<T> {
     /// The sphere through four points, `X1 ∧ X2 ∧ X3 ∧ X4`.
-    pub fn through(
-        x1: &Vector3<T>,
-        x2: &Vector3<T>,
-        x3: &Vector3<T>,
-        x4: &Vector3<T>,
-    ) -> Result<Self, AlgebraError> {
+    pub fn through(x1: &Vector3<T>, x2: &Vector3<T>, x3: &Vector3<T>, x4: &Vector3<T>) -> Result<Self, AlgebraError> {
         let circle = Circle::through(x1, x2, x3)?;
-        let s = Sphere {
-            c: vector_op_trivector(&Point::new(x4).c, &circle.c),
-        };
-        if !(s.c.iter().fold(T::zero(), |m, x| m.max(x.abs())) > lit::<T>(1e-300)) {
-            return Err(AlgebraError::Degenerate {
-                what: "sphere: coplanar points",
-            });
+        let s = Sphere { c: vector_op_trivector(&Point::new(x4).c, &circle.c) };
+        if !positive(s.c.iter().fold(T::zero(), |m, x| m.max(x.abs()))) {
+            return Err(AlgebraError::Degenerate { what: "sphere: coplanar points" });
         }
         Ok(s)
     }
@@ -365,9 +308,7 @@ impl<T: Scalar> Sphere<T> {
     /// The sphere with this centre and radius: `(C - ½ r² ei) I` with C the centre point.
     pub fn from_center_radius(center: &Vector3<T>, radius: T) -> Result<Self, AlgebraError> {
         if !(radius.is_finite() && radius > T::zero() && finite3(center)) {
-            return Err(AlgebraError::Degenerate {
-                what: "sphere: radius must be positive and finite",
-            });
+            return Err(AlgebraError::Degenerate { what: "sphere: radius must be positive and finite" });
         }
         let mut dual = Point::new(center);
         dual.c[4] -= radius * radius * lit::<T>(0.5);
@@ -381,30 +322,20 @@ impl<T: Scalar> Sphere<T> {
         let c = d.try_position()?;
         let r2 = c.norm_squared() - lit::<T>(2.0) * d.c[4] / d.c[0];
         if !(r2.is_finite() && r2 >= T::zero()) {
-            return Err(AlgebraError::Degenerate {
-                what: "sphere: imaginary",
-            });
+            return Err(AlgebraError::Degenerate { what: "sphere: imaginary" });
         }
         Ok((c, r2.sqrt()))
     }
 }
 
 /// Two unit vectors completing the unit `normal` to a right-handed frame `(u, v, n)`.
-fn orthonormal_pair<T: Scalar>(
-    normal: &Vector3<T>,
-) -> Result<(Vector3<T>, Vector3<T>), AlgebraError> {
+fn orthonormal_pair<T: Scalar>(normal: &Vector3<T>) -> Result<(Vector3<T>, Vector3<T>), AlgebraError> {
     let n = normal.norm();
     if !(n.is_finite() && n > lit::<T>(1e-300)) {
-        return Err(AlgebraError::Degenerate {
-            what: "zero or non-finite normal",
-        });
+        return Err(AlgebraError::Degenerate { what: "zero or non-finite normal" });
     }
     let n = normal / n;
-    let helper = if n.x.abs() < lit::<T>(0.9) {
-        Vector3::x()
-    } else {
-        Vector3::y()
-    };
+    let helper = if n.x.abs() < lit::<T>(0.9) { Vector3::x() } else { Vector3::y() };
     let u = helper.cross(&n).normalize();
     Ok((u, n.cross(&u)))
 }

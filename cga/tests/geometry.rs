@@ -3,10 +3,7 @@
 
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::kernels;
-use cdts_cga::{
-    Circle, Line, Motor, Multivector, Plane, Point, PointPair, Primitive, Sphere,
-    MOTOR_GP_MOTOR_TERMS,
-};
+use cdts_cga::{Circle, Line, Motor, Multivector, Plane, Point, PointPair, Primitive, Sphere, MOTOR_GP_MOTOR_TERMS};
 use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;
 
@@ -15,15 +12,11 @@ fn vec3() -> impl Strategy<Value = Vector3<f64>> {
 }
 
 fn motor() -> impl Strategy<Value = Motor<f64>> {
-    (vec3(), vec3()).prop_map(|(r, t)| {
-        Motor::from_rotation_translation(&UnitQuaternion::from_scaled_axis(r), &t)
-    })
+    (vec3(), vec3()).prop_map(|(r, t)| Motor::from_rotation_translation(&UnitQuaternion::from_scaled_axis(r), &t))
 }
 
 fn multivector() -> impl Strategy<Value = Multivector<f64>> {
-    proptest::collection::vec(-1.0..1.0f64, 32).prop_map(|v| Multivector {
-        c: core::array::from_fn(|i| v[i]),
-    })
+    proptest::collection::vec(-1.0..1.0f64, 32).prop_map(|v| Multivector { c: core::array::from_fn(|i| v[i]) })
 }
 
 fn close(a: &Multivector<f64>, b: &Multivector<f64>, tol: f64) -> bool {
@@ -44,22 +37,11 @@ fn null_basis_metric() {
     for k in [2, 4, 8] {
         assert_eq!(e(k).geometric(&e(k)).scalar(), 1.0);
     }
-    assert_eq!(
-        Multivector::<f64>::pseudoscalar()
-            .geometric(&Multivector::pseudoscalar())
-            .scalar(),
-        -1.0
-    );
+    assert_eq!(Multivector::<f64>::pseudoscalar().geometric(&Multivector::pseudoscalar()).scalar(), -1.0);
     assert_eq!(Multivector::<f64>::BLADE_NAMES[17], "e0i");
     assert_eq!(Multivector::<f64>::BLADE_NAMES[30], "e123i");
-    assert_eq!(
-        Motor::<f64>::BASIS,
-        ["1", "e12", "e13", "e23", "e1i", "e2i", "e3i", "e123i"]
-    );
-    assert_eq!(
-        PointPair::<f64>::basis(),
-        ["e01", "e02", "e12", "e03", "e13", "e23", "e0i", "e1i", "e2i", "e3i"]
-    );
+    assert_eq!(Motor::<f64>::BASIS, ["1", "e12", "e13", "e23", "e1i", "e2i", "e3i", "e123i"]);
+    assert_eq!(PointPair::<f64>::basis(), ["e01", "e02", "e12", "e03", "e13", "e23", "e0i", "e1i", "e2i", "e3i"]);
     assert_eq!(Point::<f64>::basis(), ["e0", "e1", "e2", "e3", "ei"]);
 }
 

@@ -41,20 +41,14 @@ impl<T: Scalar> DualQuaternion<T> {
     /// From primary and dual quaternions `[w, i, j, k]`.
     #[inline]
     pub fn from_parts(r: &Vector4<T>, d: &Vector4<T>) -> Self {
-        DualQuaternion {
-            c: [r[0], r[1], r[2], r[3], d[0], d[1], d[2], d[3]],
-        }
+        DualQuaternion { c: [r[0], r[1], r[2], r[3], d[0], d[1], d[2], d[3]] }
     }
 
     /// A pure dual quaternion `ε`-free vector `v` (`i, j, k` parts) plus `ε w` (`εi, εj, εk`).
     #[inline]
     pub fn pure(primary: &Vector3<T>, dual: &Vector3<T>) -> Self {
         let z = T::zero();
-        DualQuaternion {
-            c: [
-                z, primary.x, primary.y, primary.z, z, dual.x, dual.y, dual.z,
-            ],
-        }
+        DualQuaternion { c: [z, primary.x, primary.y, primary.z, z, dual.x, dual.y, dual.z] }
     }
 
     /// The coefficients `vec8`.
@@ -79,18 +73,14 @@ impl<T: Scalar> DualQuaternion<T> {
     #[inline]
     pub fn conj(&self) -> Self {
         let c = &self.c;
-        DualQuaternion {
-            c: [c[0], -c[1], -c[2], -c[3], c[4], -c[5], -c[6], -c[7]],
-        }
+        DualQuaternion { c: [c[0], -c[1], -c[2], -c[3], c[4], -c[5], -c[6], -c[7]] }
     }
 
-    /// DQ Robotics' `sharp`: `x♯ = r* - ε d*`.
+    /// DQ Robotics' `sharp`: `x♯ = r - ε d`.
     #[inline]
     pub fn sharp(&self) -> Self {
         let c = &self.c;
-        DualQuaternion {
-            c: [c[0], -c[1], -c[2], -c[3], -c[4], c[5], c[6], c[7]],
-        }
+        DualQuaternion { c: [c[0], c[1], c[2], c[3], -c[4], -c[5], -c[6], -c[7]] }
     }
 
     /// The norm `‖x‖ = sqrt(x* x)`, a dual number `|r| + ε (r·d)/|r|` returned as a dual
@@ -99,9 +89,7 @@ impl<T: Scalar> DualQuaternion<T> {
         let (r, d) = (self.primary(), self.dual());
         let n = r.norm();
         let z = T::zero();
-        DualQuaternion {
-            c: [n, z, z, z, r.dot(&d) / n, z, z, z],
-        }
+        DualQuaternion { c: [n, z, z, z, r.dot(&d) / n, z, z, z] }
     }
 
     /// The inverse `x⁻¹ = x* (x x*)⁻¹`; a typed error when the primary part vanishes.
@@ -112,9 +100,7 @@ impl<T: Scalar> DualQuaternion<T> {
             return Err(AlgebraError::NonFinite { operation: "inv" });
         }
         if n2 <= lit::<T>(f64::MIN_POSITIVE) {
-            return Err(AlgebraError::Degenerate {
-                what: "inv: the primary part is zero",
-            });
+            return Err(AlgebraError::Degenerate { what: "inv: the primary part is zero" });
         }
         // (x x*)⁻¹ = 1/|r|² - ε 2 (r·d)/|r|⁴, a real dual number.
         let a = T::one() / n2;
@@ -134,9 +120,7 @@ impl<T: Scalar> DualQuaternion<T> {
     #[inline]
     pub fn rotation(&self) -> Self {
         let z = T::zero();
-        DualQuaternion {
-            c: [self.c[0], self.c[1], self.c[2], self.c[3], z, z, z, z],
-        }
+        DualQuaternion { c: [self.c[0], self.c[1], self.c[2], self.c[3], z, z, z, z] }
     }
 
     /// The rotation angle `θ = 2 atan2(|r_v|, r_w)` in `[0, 2π]` (not wrapped).
@@ -178,10 +162,7 @@ impl<T: Scalar> DualQuaternion<T> {
     /// `log` as a pure dual quaternion (DQ Robotics' `log` returns this form).
     pub fn log_pure(&self, convention: LogConvention) -> Result<Self, AlgebraError> {
         let g = MotorAlgebra::log(self, convention)?;
-        Ok(Self::pure(
-            &Vector3::new(g[0], g[1], g[2]),
-            &Vector3::new(g[3], g[4], g[5]),
-        ))
+        Ok(Self::pure(&Vector3::new(g[0], g[1], g[2]), &Vector3::new(g[3], g[4], g[5])))
     }
 }
 
@@ -208,9 +189,7 @@ impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
 
     #[inline(always)]
     fn from_coefficients(c: &Coefficients<T>) -> Self {
-        DualQuaternion {
-            c: [c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]],
-        }
+        DualQuaternion { c: [c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]] }
     }
 
     #[inline(always)]
@@ -224,18 +203,7 @@ impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
         let p = hamilton(&self.c, 0, &rhs.c, 0);
         let d1 = hamilton(&self.c, 0, &rhs.c, 4);
         let d2 = hamilton(&self.c, 4, &rhs.c, 0);
-        DualQuaternion {
-            c: [
-                p[0],
-                p[1],
-                p[2],
-                p[3],
-                d1[0] + d2[0],
-                d1[1] + d2[1],
-                d1[2] + d2[2],
-                d1[3] + d2[3],
-            ],
-        }
+        DualQuaternion { c: [p[0], p[1], p[2], p[3], d1[0] + d2[0], d1[1] + d2[1], d1[2] + d2[2], d1[3] + d2[3]] }
     }
 
     #[inline(always)]
@@ -256,9 +224,7 @@ impl<T: Scalar> Mul<T> for DualQuaternion<T> {
     type Output = Self;
     #[inline(always)]
     fn mul(self, s: T) -> Self {
-        DualQuaternion {
-            c: self.c.map(|x| x * s),
-        }
+        DualQuaternion { c: self.c.map(|x| x * s) }
     }
 }
 
@@ -266,9 +232,7 @@ impl<T: Scalar> Add for DualQuaternion<T> {
     type Output = Self;
     #[inline(always)]
     fn add(self, rhs: Self) -> Self {
-        DualQuaternion {
-            c: core::array::from_fn(|i| self.c[i] + rhs.c[i]),
-        }
+        DualQuaternion { c: core::array::from_fn(|i| self.c[i] + rhs.c[i]) }
     }
 }
 
@@ -276,9 +240,7 @@ impl<T: Scalar> Sub for DualQuaternion<T> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, rhs: Self) -> Self {
-        DualQuaternion {
-            c: core::array::from_fn(|i| self.c[i] - rhs.c[i]),
-        }
+        DualQuaternion { c: core::array::from_fn(|i| self.c[i] - rhs.c[i]) }
     }
 }
 
@@ -286,8 +248,6 @@ impl<T: Scalar> Neg for DualQuaternion<T> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
-        DualQuaternion {
-            c: self.c.map(|x| -x),
-        }
+        DualQuaternion { c: self.c.map(|x| -x) }
     }
 }

@@ -1,7 +1,7 @@
 //! Plücker lines `l + ε m` (direction l, moment `m = p × l`).
 
 use crate::DualQuaternion;
-use cdts_algebra::{AlgebraError, MotorAlgebra, Scalar};
+use cdts_algebra::{AlgebraError, Scalar};
 use nalgebra::Vector3;
 
 /// A line as the pure unit dual quaternion `l + ε (p × l)` through the point `p` with unit
@@ -12,7 +12,7 @@ use nalgebra::Vector3;
 /// use cdts_algebra::MotorAlgebra;
 /// use nalgebra::Vector3;
 ///
-/// let x_axis = PluckerLine::new(&Vector3::zeros(), &Vector3::x()).unwrap();
+/// let x_axis = PluckerLine::<f64>::new(&Vector3::zeros(), &Vector3::x()).unwrap();
 /// let shift = DualQuaternion::from_translation(&Vector3::new(0.0, 1.0, 0.0));
 /// let moved = x_axis.transform(&shift);
 /// assert!(moved.contains(&Vector3::new(5.0, 1.0, 0.0), 1e-15));
@@ -30,16 +30,11 @@ impl<T: Scalar> PluckerLine<T> {
     /// non-finite direction.
     pub fn new(point: &Vector3<T>, direction: &Vector3<T>) -> Result<Self, AlgebraError> {
         let n = direction.norm();
-        if !(n.is_finite() && n > T::zero()) || !point.iter().all(|x| x.is_finite()) {
-            return Err(AlgebraError::Degenerate {
-                what: "Plücker line: zero or non-finite direction or point",
-            });
+        if !(n.is_finite() && n > T::zero() && point.iter().all(|x| x.is_finite())) {
+            return Err(AlgebraError::Degenerate { what: "Plücker line: zero or non-finite direction or point" });
         }
         let l = direction / n;
-        Ok(PluckerLine {
-            direction: l,
-            moment: point.cross(&l),
-        })
+        Ok(PluckerLine { direction: l, moment: point.cross(&l) })
     }
 
     /// As the pure dual quaternion `l + ε m`.
@@ -50,10 +45,7 @@ impl<T: Scalar> PluckerLine<T> {
     /// From a pure dual quaternion (its `i, j, k` and `εi, εj, εk` parts).
     pub fn from_dual_quaternion(x: &DualQuaternion<T>) -> Self {
         let (p, d) = (x.primary(), x.dual());
-        PluckerLine {
-            direction: Vector3::new(p[1], p[2], p[3]),
-            moment: Vector3::new(d[1], d[2], d[3]),
-        }
+        PluckerLine { direction: Vector3::new(p[1], p[2], p[3]), moment: Vector3::new(d[1], d[2], d[3]) }
     }
 
     /// The line moved by the unit dual quaternion `x`: `x (l + ε m) x*`.

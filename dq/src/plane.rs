@@ -11,7 +11,7 @@ use nalgebra::Vector3;
 /// use cdts_algebra::MotorAlgebra;
 /// use nalgebra::Vector3;
 ///
-/// let floor = DqPlane::new(&Vector3::z(), 0.0).unwrap();
+/// let floor = DqPlane::<f64>::new(&Vector3::z(), 0.0).unwrap();
 /// let up = DualQuaternion::from_translation(&Vector3::new(3.0, 0.0, 2.0));
 /// let moved = floor.transform(&up);
 /// assert!((moved.distance - 2.0).abs() < 1e-15);
@@ -29,23 +29,15 @@ impl<T: Scalar> DqPlane<T> {
     pub fn new(normal: &Vector3<T>, distance: T) -> Result<Self, AlgebraError> {
         let n = normal.norm();
         if !(n.is_finite() && n > T::zero() && distance.is_finite()) {
-            return Err(AlgebraError::Degenerate {
-                what: "plane: zero or non-finite normal or distance",
-            });
+            return Err(AlgebraError::Degenerate { what: "plane: zero or non-finite normal or distance" });
         }
-        Ok(DqPlane {
-            normal: normal / n,
-            distance,
-        })
+        Ok(DqPlane { normal: normal / n, distance })
     }
 
     /// The plane through `point` with normal `normal`.
     pub fn through(point: &Vector3<T>, normal: &Vector3<T>) -> Result<Self, AlgebraError> {
         let p = Self::new(normal, T::zero())?;
-        Ok(DqPlane {
-            distance: p.normal.dot(point),
-            ..p
-        })
+        Ok(DqPlane { distance: p.normal.dot(point), ..p })
     }
 
     /// As the dual quaternion `n + ε d`.
@@ -60,10 +52,7 @@ impl<T: Scalar> DqPlane<T> {
     pub fn transform(&self, x: &DualQuaternion<T>) -> Self {
         let (rot, t) = x.to_rotation_translation();
         let normal = rot * self.normal;
-        DqPlane {
-            normal,
-            distance: self.distance + normal.dot(&t),
-        }
+        DqPlane { normal, distance: self.distance + normal.dot(&t) }
     }
 
     /// Signed distance of the point `p` from the plane, `n·p - d`.
