@@ -36,9 +36,10 @@ impl<const N: usize> Chart<N> {
     /// Canonical coefficients to own ones.
     #[inline(always)]
     pub fn from_canonical<T: Scalar>(&self, canonical: &SVector<T, N>) -> SVector<T, N> {
+        // Factors are powers of two (±1, ±½, ±2), so the reciprocal is exact.
         let mut own = SVector::<T, N>::zeros();
         for i in 0..N {
-            own[self.index[i]] = canonical[i] / lit::<T>(self.factor[i]);
+            own[self.index[i]] = canonical[i] * lit::<T>(1.0 / self.factor[i]);
         }
         own
     }
@@ -76,7 +77,7 @@ pub fn jacobian_to_own<T: Scalar, const R: usize, const C: usize>(
 ) -> SMatrix<T, R, C> {
     let mut own = SMatrix::<T, R, C>::zeros();
     for i in 0..R {
-        let row_scale = T::one() / lit::<T>(out.factor[i]);
+        let row_scale = lit::<T>(1.0 / out.factor[i]);
         for j in 0..C {
             own[(out.index[i], input.index[j])] = canonical[(i, j)] * row_scale * lit::<T>(input.factor[j]);
         }

@@ -197,3 +197,42 @@ proptest! {
         prop_assert!(close(&decoupled, &series_exp(&tra).geometric(&series_exp(&rot)), 1e-11));
     }
 }
+
+#[test]
+fn rotors_and_translators_compose_into_motors() {
+    use cdts_cga::{Rotor, Translator};
+    let axis = nalgebra::Unit::new_normalize(Vector3::new(0.2, -0.4, 0.9));
+    let (r, t) = (Rotor::from_axis_angle(&axis, 0.7), Translator::new(&Vector3::new(0.3, -1.0, 2.0)));
+    let m = Motor::from_axis_angle_translation(&axis, 0.7, &Vector3::new(0.3, -1.0, 2.0));
+    assert!((t.then_after(&r).coefficients() - m.coefficients()).amax() < 1e-15);
+    assert!(((t.to_motor() * r.to_motor()).coefficients() - m.coefficients()).amax() < 1e-15);
+    let (t2, r2) = m.split();
+    assert!((t2.translation() - Vector3::new(0.3, -1.0, 2.0)).norm() < 1e-15);
+    assert!((r2.compose(&r2).to_motor().coefficients() - (r.to_motor() * r.to_motor()).coefficients()).amax() < 1e-15);
+    // The CONVENTIONS.md rotor: R = cos(θ/2) - sin(θ/2)(n1 e23 - n2 e13 + n3 e12).
+    let (s, c) = (0.35f64.sin(), 0.35f64.cos());
+    let expected = [c, -s * axis.z, s * axis.y, -s * axis.x];
+    assert!(r.c.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-15));
+}
+
+#[test]
+fn single_precision_instantiates() {
+    let m = Motor::<f32>::from_translation(&Vector3::new(1.0, 2.0, 3.0));
+    let p = m.sandwich_point(&Point::<f32>::origin()).position();
+    assert!((p - Vector3::new(1.0, 2.0, 3.0)).norm() < 1e-6);
+}
+
+#[test]
+fn degenerate_primitives_are_errors() {
+    let o = Vector3::<f64>::zeros();
+    assert!(PointPair::from_points(&o, &o).points().is_err());
+    assert!(Line::through(&o, &o).is_err());
+    assert!(Circle::through(&o, &Vector3::x(), &(Vector3::x() * 2.0)).is_err());
+    assert!(Circle::from_center_radius_normal(&o, -1.0, &Vector3::z()).is_err());
+    assert!(Sphere::from_center_radius(&o, f64::NAN).is_err());
+    assert!(Plane::from_normal_distance(&o, 1.0).is_err());
+    assert!(Sphere::through(&o, &Vector3::x(), &Vector3::y(), &(Vector3::x() + Vector3::y())).is_err());
+    let imaginary = Sphere::from_center_radius(&o, 1.0).unwrap().scaled(-1.0);
+    assert!(imaginary.center_radius().is_ok());
+    assert!(Point::<f64>::from_multivector(&Multivector::blade(16)).try_position().is_err());
+}
