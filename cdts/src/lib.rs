@@ -1,1 +1,9 @@
-//! Robots, kinematic chains, the cooperative dual-task space and its tasks (filled by the kinematics issue).
+//! # cdts-core: robots, kinematics and the cooperative dual-task space
+//!
+//! - [`robot`]: immutable arm models from URDF, the built-in Panda.
+//! - [`kinematics`]: forward kinematics and Jacobians of a chain, generic over the algebra.
+//! - [`space`]: the two-arm cooperative dual-task space (relative and absolute motors).
+
+pub mod kinematics;
+pub mod robot;
+pub mod space;

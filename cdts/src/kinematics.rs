@@ -1,0 +1,211 @@
+//! Forward kinematics and Jacobians of a serial chain, generic over the motor algebra.
+//!
+//! A [`Chain`] instantiates an [`ArmModel`] for an algebra (placement motors, joint generators,
+//! base and tip); [`Chain::evaluate`] fills a reusable [`ChainState`] with every joint frame,
+//! the end-effector motor `M = B Π_i (P_i J_i(q_i)) E` (paper eq. 4) and the analytic Jacobian
+//! `∂M/∂q` (eq. 5), in O(n) and without allocating.
+//!
+//! With `J_i(q) = exp(q G_i)` (`G_i` half the joint axis as a pure element, commuting with
+//! `J_i`), `∂M/∂q_i = F_i G_i S_i` where `F_i` is the frame of joint i after its motion and
+//! `S_i = F̃_i M` the rest of the chain.
+
+use crate::robot::{ArmModel, JointKind, Pose};
+use cdts_algebra::{Coefficients, MotorAlgebra};
+use nalgebra::{Dyn, Matrix6xX, OMatrix, UnitQuaternion, Vector3, U8};
+use std::fmt;
+
+/// An 8 x n analytic Jacobian: column i is `∂M/∂q_i` as motor coefficients.
+pub type AnalyticJacobian<T> = OMatrix<T, U8, Dyn>;
+
+/// Why a configuration was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum KinematicsError {
+    /// Wrong number of joint values.
+    Dimension {
+        /// Expected number.
+        expected: usize,
+        /// Number given.
+        found: usize,
+    },
+    /// A joint value is NaN or infinite.
+    NonFinite {
+        /// Index of the joint.
+        joint: usize,
+    },
+}
+
+impl fmt::Display for KinematicsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            KinematicsError::Dimension { expected, found } => {
+                write!(f, "expected {expected} joint values, found {found}")
+            }
+            KinematicsError::NonFinite { joint } => write!(f, "joint {joint} is NaN or infinite"),
+        }
+    }
+}
+
+impl std::error::Error for KinematicsError {}
+
+/// A motor of the algebra from an `f64` pose.
+pub fn motor_of<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
+    A::from_rotation_translation(&pose.rotation, &pose.translation)
+}
+
+/// An arm model instantiated for the algebra `A`, with a base pose.
+#[derive(Clone, Debug)]
+pub struct Chain<A: MotorAlgebra<Scalar = f64>> {
+    model: ArmModel,
+    base: A,
+    placements: Vec<A>,
+    generators: Vec<A>,
+    tip: A,
+}
+
+/// Everything one kinematics pass computes; reuse it across calls (no allocation).
+#[derive(Clone, Debug)]
+pub struct ChainState<A: MotorAlgebra<Scalar = f64>> {
+    /// `F_i`: the world frame of joint i after its motion.
+    pub frames: Vec<A>,
+    /// The end-effector motor `M`.
+    pub ee: A,
+    /// The analytic Jacobian `∂M/∂q` (8 x n).
+    pub jacobian: AnalyticJacobian<f64>,
+    suffix: Vec<A>,
+    local: Vec<A>,
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
+    /// Instantiates `model` for the algebra, with its root link at `base` in the world.
+    pub fn new(model: ArmModel, base: &Pose) -> Self {
+        let placements = model.joints.iter().map(|j| motor_of::<A>(&j.placement)).collect();
+        let generators = model
+            .joints
+            .iter()
+            .map(|j| {
+                let h = j.axis.into_inner() * 0.5;
+                let mut c = Coefficients::<f64>::zeros();
+                match j.kind {
+                    JointKind::Revolute => c.fixed_rows_mut::<3>(1).copy_from(&h),
+                    JointKind::Prismatic => c.fixed_rows_mut::<3>(5).copy_from(&h),
+                }
+                A::from_canonical(&c)
+            })
+            .collect();
+        let tip = motor_of::<A>(&model.tip);
+        Chain { base: motor_of::<A>(base), placements, generators, tip, model }
+    }
+
+    /// The model.
+    pub fn model(&self) -> &ArmModel {
+        &self.model
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.model.joints.len()
+    }
+
+    /// The base motor.
+    pub fn base(&self) -> &A {
+        &self.base
+    }
+
+    /// A state buffer sized for this chain.
+    pub fn state(&self) -> ChainState<A> {
+        let n = self.dof();
+        ChainState {
+            frames: vec![A::identity(); n],
+            ee: A::identity(),
+            jacobian: AnalyticJacobian::zeros(n),
+            suffix: vec![A::identity(); n],
+            local: vec![A::identity(); n],
+        }
+    }
+
+    /// The motor of joint i at value q: `exp(q G_i)`.
+    #[inline]
+    fn joint_motor(&self, i: usize, q: f64) -> A {
+        let axis = self.model.joints[i].axis;
+        match self.model.joints[i].kind {
+            JointKind::Revolute => {
+                A::from_rotation_translation(&UnitQuaternion::from_axis_angle(&axis, q), &Vector3::zeros())
+            }
+            JointKind::Prismatic => A::from_translation(&(axis.into_inner() * q)),
+        }
+    }
+
+    /// Checks the configuration's length and values.
+    pub fn check(&self, q: &[f64]) -> Result<(), KinematicsError> {
+        if q.len() != self.dof() {
+            return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() });
+        }
+        match q.iter().position(|x| !x.is_finite()) {
+            Some(joint) => Err(KinematicsError::NonFinite { joint }),
+            None => Ok(()),
+        }
+    }
+
+    /// Forward kinematics only: the end-effector motor.
+    pub fn forward(&self, q: &[f64]) -> Result<A, KinematicsError> {
+        self.check(q)?;
+        let mut m = self.base;
+        for (i, &qi) in q.iter().enumerate() {
+            m = m.compose(&self.placements[i]).compose(&self.joint_motor(i, qi));
+        }
+        Ok(m.compose(&self.tip))
+    }
+
+    /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian.
+    pub fn evaluate(&self, q: &[f64], state: &mut ChainState<A>) -> Result<(), KinematicsError> {
+        self.check(q)?;
+        let n = self.dof();
+        let mut frame = self.base;
+        for i in 0..n {
+            state.local[i] = self.placements[i].compose(&self.joint_motor(i, q[i]));
+            frame = frame.compose(&state.local[i]);
+            state.frames[i] = frame;
+        }
+        state.ee = frame.compose(&self.tip);
+        let mut rest = self.tip;
+        for i in (0..n).rev() {
+            state.suffix[i] = rest;
+            rest = state.local[i].compose(&rest);
+        }
+        for i in 0..n {
+            let column = state.frames[i].compose(&self.generators[i]).compose(&state.suffix[i]);
+            state.jacobian.set_column(i, &column.coefficients());
+        }
+        Ok(())
+    }
+
+    /// The spatial geometric Jacobian (Pinocchio's WORLD frame), rows `[v; w]`: the twist of
+    /// the end effector expressed at the world origin, from an evaluated state.
+    pub fn geometric_jacobian_world(&self, state: &ChainState<A>) -> Matrix6xX<f64> {
+        let mut j = Matrix6xX::zeros(self.dof());
+        for (i, joint) in self.model.joints.iter().enumerate() {
+            let (rot, p) = state.frames[i].to_rotation_translation();
+            let axis = rot * joint.axis.into_inner();
+            let (v, w) = match joint.kind {
+                JointKind::Revolute => (p.cross(&axis), axis),
+                JointKind::Prismatic => (axis, Vector3::zeros()),
+            };
+            j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
+            j.fixed_view_mut::<3, 1>(3, i).copy_from(&w);
+        }
+        j
+    }
+
+    /// The geometric Jacobian in Pinocchio's LOCAL_WORLD_ALIGNED frame, rows `[v; w]`: the
+    /// linear velocity of the end-effector point and the angular velocity, in world axes.
+    pub fn geometric_jacobian_local_world_aligned(&self, state: &ChainState<A>) -> Matrix6xX<f64> {
+        let mut j = self.geometric_jacobian_world(state);
+        let p = state.ee.translation();
+        for i in 0..self.dof() {
+            let w = Vector3::new(j[(3, i)], j[(4, i)], j[(5, i)]);
+            let v = Vector3::new(j[(0, i)], j[(1, i)], j[(2, i)]) + w.cross(&p);
+            j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
+        }
+        j
+    }
+}

@@ -1,0 +1,111 @@
+//! The immutable arm model.
+
+use nalgebra::{Matrix3, Unit, UnitQuaternion, Vector3};
+
+/// A rigid transform: rotate by `rotation`, then translate by `translation`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// Rotation.
+    pub rotation: UnitQuaternion<f64>,
+    /// Translation.
+    pub translation: Vector3<f64>,
+}
+
+impl Pose {
+    /// The identity.
+    pub fn identity() -> Self {
+        Pose { rotation: UnitQuaternion::identity(), translation: Vector3::zeros() }
+    }
+
+    /// From URDF `xyz` and `rpy` (fixed-axis roll, pitch, yaw: `R = Rz(y) Ry(p) Rx(r)`).
+    pub fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Self {
+        Pose {
+            rotation: UnitQuaternion::from_euler_angles(rpy[0], rpy[1], rpy[2]),
+            translation: Vector3::new(xyz[0], xyz[1], xyz[2]),
+        }
+    }
+
+    /// `self ∘ other`: apply `other` first, then `self`.
+    pub fn compose(&self, other: &Pose) -> Pose {
+        Pose {
+            rotation: self.rotation * other.rotation,
+            translation: self.rotation * other.translation + self.translation,
+        }
+    }
+}
+
+/// How a joint moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about the axis (revolute or continuous).
+    Revolute,
+    /// Translation along the axis.
+    Prismatic,
+}
+
+/// Mass properties of a body, expressed in the frame of the joint that moves it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertial {
+    /// Mass (kg).
+    pub mass: f64,
+    /// Centre of mass.
+    pub com: Vector3<f64>,
+    /// Rotational inertia about the centre of mass, in the joint frame's axes.
+    pub inertia: Matrix3<f64>,
+}
+
+/// One actuated joint of a chain.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// URDF name.
+    pub name: String,
+    /// Revolute or prismatic.
+    pub kind: JointKind,
+    /// Pose of this joint's frame (at q = 0) in the previous joint's frame (or the root link's),
+    /// with the fixed joints in between folded in.
+    pub placement: Pose,
+    /// Unit axis in the joint frame.
+    pub axis: Unit<Vector3<f64>>,
+    /// Position limits.
+    pub lower: f64,
+    /// Position limits.
+    pub upper: f64,
+    /// Velocity limit.
+    pub velocity: f64,
+    /// Effort limit.
+    pub effort: f64,
+    /// Mass properties of everything rigidly attached to this joint up to the next one.
+    pub inertial: Option<Inertial>,
+}
+
+/// An immutable serial chain from a root link to an end-effector frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmModel {
+    /// Robot name.
+    pub name: String,
+    /// Root link.
+    pub root: String,
+    /// End-effector frame (a link name).
+    pub ee_frame: String,
+    /// The actuated joints, root first.
+    pub joints: Vec<Joint>,
+    /// Pose of the end-effector frame in the last joint's frame.
+    pub tip: Pose,
+}
+
+impl ArmModel {
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// Lower position limits.
+    pub fn lower_limits(&self) -> Vec<f64> {
+        self.joints.iter().map(|j| j.lower).collect()
+    }
+
+    /// Upper position limits.
+    pub fn upper_limits(&self) -> Vec<f64> {
+        self.joints.iter().map(|j| j.upper).collect()
+    }
+}

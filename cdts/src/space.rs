@@ -1,0 +1,1 @@
+//! CDTS (in progress).
