@@ -161,8 +161,8 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
         self.check(q)?;
         let n = self.dof();
         let mut frame = self.base;
-        for i in 0..n {
-            state.local[i] = self.placements[i].compose(&self.joint_motor(i, q[i]));
+        for (i, &qi) in q.iter().enumerate() {
+            state.local[i] = self.placements[i].compose(&self.joint_motor(i, qi));
             frame = frame.compose(&state.local[i]);
             state.frames[i] = frame;
         }
