@@ -1,1 +1,137 @@
-//! CDTS (in progress).
+//! The cooperative dual-task space of two arms, written once for every motor algebra.
+//!
+//! - relative motor `Mr = M̃2 M1`, `Jr = [M̃2 J1, J̃2 M1]` (paper eq. 6-7);
+//! - absolute motor `Ma = M2 exp(½ log Mr)` (eq. 8) with the exact Jacobian
+//!   `Ja = M2 J_half + [0, J2 exp(½ log Mr)]`, `J_half = J_exp(½ log Mr) · ½ · J_log(Mr) · Jr`
+//!   (eq. 9-10; the paper's eq. 10 omits the factor ½).
+//!
+//! [`DualArm::evaluate`] runs one kinematics pass per arm and derives everything from it,
+//! allocating nothing on a reused [`CdtsState`].
+
+use crate::kinematics::{AnalyticJacobian, Chain, ChainState, KinematicsError};
+use cdts_algebra::{AlgebraError, LogConvention, MotorAlgebra};
+use std::fmt;
+
+/// Why a CDTS evaluation failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CdtsError {
+    /// The configuration was refused.
+    Kinematics(KinematicsError),
+    /// The relative motor has no logarithm (a relative rotation of a full turn).
+    Algebra(AlgebraError),
+}
+
+impl fmt::Display for CdtsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CdtsError::Kinematics(e) => write!(f, "{e}"),
+            CdtsError::Algebra(e) => write!(f, "relative motor: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for CdtsError {}
+
+impl From<KinematicsError> for CdtsError {
+    fn from(e: KinematicsError) -> Self {
+        CdtsError::Kinematics(e)
+    }
+}
+
+/// Two arms and the exp/log convention of the absolute motor.
+#[derive(Clone, Debug)]
+pub struct DualArm<A: MotorAlgebra<Scalar = f64>> {
+    /// Arm 1 (its joints come first in the configuration).
+    pub arm1: Chain<A>,
+    /// Arm 2.
+    pub arm2: Chain<A>,
+    /// Convention of `exp(½ log Mr)`.
+    pub convention: LogConvention,
+}
+
+/// Everything the CDTS computes for one configuration.
+#[derive(Clone, Debug)]
+pub struct CdtsState<A: MotorAlgebra<Scalar = f64>> {
+    /// Arm 1's kinematics (M1, J1).
+    pub arm1: ChainState<A>,
+    /// Arm 2's kinematics (M2, J2).
+    pub arm2: ChainState<A>,
+    /// `Mr = M̃2 M1`.
+    pub relative: A,
+    /// `Jr` (8 x (n1 + n2)).
+    pub relative_jacobian: AnalyticJacobian<f64>,
+    /// `Mr^½ = exp(½ log Mr)`.
+    pub half_relative: A,
+    /// `J_half` (8 x (n1 + n2)).
+    pub half_relative_jacobian: AnalyticJacobian<f64>,
+    /// `Ma = M2 Mr^½`.
+    pub absolute: A,
+    /// `Ja` (8 x (n1 + n2)).
+    pub absolute_jacobian: AnalyticJacobian<f64>,
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
+    /// Two arms with the given convention.
+    pub fn new(arm1: Chain<A>, arm2: Chain<A>, convention: LogConvention) -> Self {
+        DualArm { arm1, arm2, convention }
+    }
+
+    /// Total number of joints.
+    pub fn dof(&self) -> usize {
+        self.arm1.dof() + self.arm2.dof()
+    }
+
+    /// A state buffer sized for these arms.
+    pub fn state(&self) -> CdtsState<A> {
+        let n = self.dof();
+        CdtsState {
+            arm1: self.arm1.state(),
+            arm2: self.arm2.state(),
+            relative: A::identity(),
+            relative_jacobian: AnalyticJacobian::zeros(n),
+            half_relative: A::identity(),
+            half_relative_jacobian: AnalyticJacobian::zeros(n),
+            absolute: A::identity(),
+            absolute_jacobian: AnalyticJacobian::zeros(n),
+        }
+    }
+
+    /// Evaluates the CDTS at `q = [q1; q2]`.
+    pub fn evaluate(&self, q: &[f64], state: &mut CdtsState<A>) -> Result<(), CdtsError> {
+        let n1 = self.arm1.dof();
+        if q.len() != self.dof() {
+            return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() }.into());
+        }
+        self.arm1.evaluate(&q[..n1], &mut state.arm1)?;
+        self.arm2.evaluate(&q[n1..], &mut state.arm2).map_err(|e| match e {
+            KinematicsError::NonFinite { joint } => KinematicsError::NonFinite { joint: joint + n1 },
+            other => other,
+        })?;
+        let (m1, m2) = (state.arm1.ee, state.arm2.ee);
+        let m2_rev = m2.reverse();
+        state.relative = m2_rev.compose(&m1);
+        let column = |j: &AnalyticJacobian<f64>, k: usize| A::from_coefficients(&j.column(k).into_owned());
+        for k in 0..n1 {
+            let c = m2_rev.compose(&column(&state.arm1.jacobian, k));
+            state.relative_jacobian.set_column(k, &c.coefficients());
+        }
+        for k in 0..self.arm2.dof() {
+            let c = column(&state.arm2.jacobian, k).reverse().compose(&m1);
+            state.relative_jacobian.set_column(n1 + k, &c.coefficients());
+        }
+        let (log, log_jacobian) = state.relative.log_with_jacobian(self.convention).map_err(CdtsError::Algebra)?;
+        let (half, exp_jacobian) = A::exp_with_jacobian(&(log * 0.5), self.convention);
+        state.half_relative = half;
+        let chain = exp_jacobian * log_jacobian * 0.5;
+        state.half_relative_jacobian.gemm(1.0, &chain, &state.relative_jacobian, 0.0);
+        state.absolute = m2.compose(&half);
+        for k in 0..self.dof() {
+            let mut c = m2.compose(&column(&state.half_relative_jacobian, k)).coefficients();
+            if k >= n1 {
+                c += column(&state.arm2.jacobian, k - n1).compose(&half).coefficients();
+            }
+            state.absolute_jacobian.set_column(k, &c);
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,123 @@
+//! The two-arm CDTS against DQ Robotics' dual samples (tests/data/panda_three_libraries.json),
+//! both algebras, and every CDTS Jacobian against central finite differences.
+
+mod common;
+
+use cdts_algebra::finite_difference::{central_jacobian, relative_error};
+use cdts_algebra::{Isomorphism, LogConvention, MotorAlgebra};
+use cdts_cga::Motor;
+use cdts_core::kinematics::{AnalyticJacobian, Chain};
+use cdts_core::robot::{panda, Pose};
+use cdts_core::space::DualArm;
+use cdts_dq::DualQuaternion;
+use common::*;
+use nalgebra::{DMatrix, DVector, SVector, Vector3};
+
+type Dq = DualQuaternion<f64>;
+type Cga = Motor<f64>;
+
+/// DQ Robotics' two Pandas: flange frames, bases at +0.0413 m x and (0.0413, 0.8, 0).
+fn dq_robotics_pair<A: MotorAlgebra<Scalar = f64>>(c: LogConvention) -> DualArm<A> {
+    let base1 = Pose { translation: Vector3::new(0.0413, 0.0, 0.0), ..Pose::identity() };
+    let base2 = Pose { translation: Vector3::new(0.0413, 0.8, 0.0), ..Pose::identity() };
+    let model = panda("panda_link8").unwrap();
+    DualArm::new(Chain::new(model.clone(), &base1), Chain::new(model, &base2), c)
+}
+
+fn mapped<A: MotorAlgebra<Scalar = f64>>(j: &AnalyticJacobian<f64>, sign: f64) -> DMatrix<f64> {
+    DMatrix::from_fn(8, j.ncols(), |r, k| Isomorphism::<A, Dq>::map_coefficients(&j.column(k).into_owned())[r] * sign)
+}
+
+fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>>() -> f64 {
+    let data = reference("panda_three_libraries.json");
+    let arms = dq_robotics_pair::<A>(LogConvention::Decoupled);
+    let mut s = arms.state();
+    let mut worst_dq_robotics_ja = 0.0_f64;
+    for sample in data["dual"].as_array().unwrap() {
+        arms.evaluate(&numbers(&sample["theta"]), &mut s).unwrap();
+        let check = |ours: &A, key: &str| {
+            let o = Isomorphism::<A, Dq>::map_coefficients(&ours.coefficients());
+            let t = SVector::<f64, 8>::from_iterator(numbers(&sample[key]));
+            assert!(pose_distance(&o, &t) < 1e-12, "{}: {key}", A::NAME);
+            if (o - t).amax() < 1e-9 {
+                1.0
+            } else {
+                -1.0
+            }
+        };
+        check(&s.arm1.ee, "pose1");
+        check(&s.arm2.ee, "pose2");
+        let sr = check(&s.relative, "relative_pose");
+        let sa = check(&s.absolute, "absolute_pose");
+        let jr = mapped::<A>(&s.relative_jacobian, sr);
+        assert!((&jr - matrix(&sample["relative_pose_jacobian"])).amax() < 1e-12, "{}: Jr", A::NAME);
+        let ja = mapped::<A>(&s.absolute_jacobian, sa);
+        let fd = matrix(&sample["absolute_pose_jacobian_fd"]);
+        assert!((&ja - &fd).amax() < 1e-6, "{}: Ja vs DQ Robotics' finite differences", A::NAME);
+        worst_dq_robotics_ja = worst_dq_robotics_ja.max((&ja - matrix(&sample["absolute_pose_jacobian"])).amax());
+    }
+    worst_dq_robotics_ja
+}
+
+#[test]
+fn cdts_matches_dq_robotics() {
+    for err in [against_dq_robotics::<Cga>(), against_dq_robotics::<Dq>()] {
+        // DQ Robotics' own absolute_pose_jacobian is not the derivative of its absolute_pose.
+        println!("max |Ja - DQ Robotics absolute_pose_jacobian| = {err:.3}");
+        assert!(err > 0.1);
+    }
+}
+
+fn fd_errors<A: MotorAlgebra<Scalar = f64>>(arms: &DualArm<A>, q: &[f64]) -> [f64; 4] {
+    let mut s = arms.state();
+    arms.evaluate(q, &mut s).unwrap();
+    let eval = |which: usize| {
+        move |x: &DVector<f64>| {
+            let mut t = arms.state();
+            arms.evaluate(x.as_slice(), &mut t).unwrap();
+            let m = [t.arm1.ee, t.arm2.ee, t.relative, t.absolute][which];
+            let ref_m = [s.arm1.ee, s.arm2.ee, s.relative, s.absolute][which];
+            // Keep the branch of the double cover continuous.
+            let c = m.coefficients();
+            let c = if (c - ref_m.coefficients()).amax() > 1.0 { -c } else { c };
+            DVector::from_iterator(8, c.iter().copied())
+        }
+    };
+    let x = DVector::from_column_slice(q);
+    let n1 = arms.arm1.dof();
+    let dense = |j: &AnalyticJacobian<f64>| DMatrix::from_iterator(8, j.ncols(), j.iter().copied());
+    let mut j1 = DMatrix::zeros(8, q.len());
+    j1.columns_mut(0, n1).copy_from(&dense(&s.arm1.jacobian));
+    let mut j2 = DMatrix::zeros(8, q.len());
+    j2.columns_mut(n1, arms.arm2.dof()).copy_from(&dense(&s.arm2.jacobian));
+    [
+        relative_error(&j1, &central_jacobian(eval(0), &x, 1e-6)),
+        relative_error(&j2, &central_jacobian(eval(1), &x, 1e-6)),
+        relative_error(&dense(&s.relative_jacobian), &central_jacobian(eval(2), &x, 1e-6)),
+        relative_error(&dense(&s.absolute_jacobian), &central_jacobian(eval(3), &x, 1e-6)),
+    ]
+}
+
+#[test]
+fn cdts_jacobians_match_finite_differences() {
+    let data = reference("panda_three_libraries.json");
+    for c in LogConvention::ALL {
+        for sample in data["dual"].as_array().unwrap().iter().take(8) {
+            let q = numbers(&sample["theta"]);
+            for (name, errs) in
+                [("cga", fd_errors(&dq_robotics_pair::<Cga>(c), &q)), ("dq", fd_errors(&dq_robotics_pair::<Dq>(c), &q))]
+            {
+                assert!(errs.iter().all(|e| *e < 1e-7), "{name} {c:?}: {errs:?}");
+            }
+        }
+        // Mr near the identity: both arms on the same base, the same configuration, nudged.
+        let model = panda("panda_hand_tcp").unwrap();
+        let same =
+            DualArm::<Cga>::new(Chain::new(model.clone(), &Pose::identity()), Chain::new(model, &Pose::identity()), c);
+        let q1 = [0.1, -0.3, 0.2, -1.8, 0.1, 1.6, 0.4];
+        let mut q: Vec<f64> = q1.iter().chain(q1.iter()).copied().collect();
+        q[13] += 1e-4;
+        let errs = fd_errors(&same, &q);
+        assert!(errs.iter().all(|e| *e < 1e-6), "near-identity Mr {c:?}: {errs:?}");
+    }
+}
