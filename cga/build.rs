@@ -9,6 +9,10 @@
 //!
 //! Output: `$OUT_DIR/products.rs` with the full term tables and one straight-line function per
 //! typed product listed in `KERNELS`.
+//!
+//! Error handling: this runs at build time only. `writeln!` into a `String` cannot fail, and
+//! every `panic!` is a deliberate build failure (an unknown blade set, or a kernel term outside
+//! its declared output blades), so that a wrong table can never be compiled in.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
