@@ -3,3 +3,4 @@
 //! the tests and the benches.
 
 pub mod algebra_report;
+pub mod eval;

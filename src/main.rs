@@ -1,6 +1,8 @@
 //! The `cdts` command-line program.
 
-use clap::{Parser, Subcommand};
+use cdts::eval::{self, AlgebraName, Overrides};
+use clap::{Parser, Subcommand, ValueEnum};
+use std::io::Read as _;
 use std::process::ExitCode;
 
 /// Dual-arm control in the cooperative dual-task space, in dual quaternions and conformal
@@ -21,6 +23,45 @@ enum Command {
         #[arg(long, default_value_t = 10_000)]
         samples: usize,
     },
+    /// Batch evaluation: reads one JSON request on stdin (algebra, log, robot, ee_frame, bases,
+    /// configurations) and writes the motors, analytic Jacobians and homogeneous matrices of
+    /// both arms and of the cooperative dual-task space as one JSON response on stdout.
+    Eval {
+        /// Overrides the request's "algebra".
+        #[arg(long, value_enum)]
+        algebra: Option<AlgebraArg>,
+        /// Overrides the request's "log" (exp/log convention of the absolute motor).
+        #[arg(long, value_enum)]
+        log: Option<LogArg>,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum AlgebraArg {
+    Cga,
+    Dq,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum LogArg {
+    Decoupled,
+    Screw,
+}
+
+fn run_eval(algebra: Option<AlgebraArg>, log: Option<LogArg>) -> Result<String, String> {
+    let overrides = Overrides {
+        algebra: algebra.map(|a| match a {
+            AlgebraArg::Cga => AlgebraName::Cga,
+            AlgebraArg::Dq => AlgebraName::Dq,
+        }),
+        log: log.map(|l| match l {
+            LogArg::Decoupled => cdts_algebra::LogConvention::Decoupled,
+            LogArg::Screw => cdts_algebra::LogConvention::Screw,
+        }),
+    };
+    let mut input = String::new();
+    std::io::stdin().read_to_string(&mut input).map_err(|e| format!("cannot read stdin: {e}"))?;
+    eval::run(&input, overrides).map_err(|e| e.to_string())
 }
 
 fn main() -> ExitCode {
@@ -33,6 +74,16 @@ fn main() -> ExitCode {
             }
             Err(e) => {
                 eprintln!("cdts algebra: {e}");
+                ExitCode::FAILURE
+            }
+        },
+        Command::Eval { algebra, log } => match run_eval(algebra, log) {
+            Ok(response) => {
+                println!("{response}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("cdts eval: {e}");
                 ExitCode::FAILURE
             }
         },

@@ -3,7 +3,6 @@
 
 mod common;
 
-use cdts_algebra::finite_difference::{central_jacobian, relative_error};
 use cdts_algebra::{Isomorphism, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::kinematics::{AnalyticJacobian, Chain};
@@ -11,7 +10,7 @@ use cdts_core::robot::{panda, Pose};
 use cdts_core::space::DualArm;
 use cdts_dq::DualQuaternion;
 use common::*;
-use nalgebra::{DMatrix, DVector, SVector, Vector3};
+use nalgebra::{DMatrix, SVector, Vector3};
 
 type Dq = DualQuaternion<f64>;
 type Cga = Motor<f64>;
@@ -68,45 +67,16 @@ fn cdts_matches_dq_robotics() {
     }
 }
 
-fn fd_errors<A: MotorAlgebra<Scalar = f64>>(arms: &DualArm<A>, q: &[f64]) -> [f64; 4] {
-    let mut s = arms.state();
-    arms.evaluate(q, &mut s).unwrap();
-    let eval = |which: usize| {
-        move |x: &DVector<f64>| {
-            let mut t = arms.state();
-            arms.evaluate(x.as_slice(), &mut t).unwrap();
-            let m = [t.arm1.ee, t.arm2.ee, t.relative, t.absolute][which];
-            let ref_m = [s.arm1.ee, s.arm2.ee, s.relative, s.absolute][which];
-            // Keep the branch of the double cover continuous.
-            let c = m.coefficients();
-            let c = if (c - ref_m.coefficients()).amax() > 1.0 { -c } else { c };
-            DVector::from_iterator(8, c.iter().copied())
-        }
-    };
-    let x = DVector::from_column_slice(q);
-    let n1 = arms.arm1.dof();
-    let dense = |j: &AnalyticJacobian<f64>| DMatrix::from_iterator(8, j.ncols(), j.iter().copied());
-    let mut j1 = DMatrix::zeros(8, q.len());
-    j1.columns_mut(0, n1).copy_from(&dense(&s.arm1.jacobian));
-    let mut j2 = DMatrix::zeros(8, q.len());
-    j2.columns_mut(n1, arms.arm2.dof()).copy_from(&dense(&s.arm2.jacobian));
-    [
-        relative_error(&j1, &central_jacobian(eval(0), &x, 1e-6)),
-        relative_error(&j2, &central_jacobian(eval(1), &x, 1e-6)),
-        relative_error(&dense(&s.relative_jacobian), &central_jacobian(eval(2), &x, 1e-6)),
-        relative_error(&dense(&s.absolute_jacobian), &central_jacobian(eval(3), &x, 1e-6)),
-    ]
-}
-
 #[test]
 fn cdts_jacobians_match_finite_differences() {
     let data = reference("panda_three_libraries.json");
     for c in LogConvention::ALL {
         for sample in data["dual"].as_array().unwrap().iter().take(8) {
             let q = numbers(&sample["theta"]);
-            for (name, errs) in
-                [("cga", fd_errors(&dq_robotics_pair::<Cga>(c), &q)), ("dq", fd_errors(&dq_robotics_pair::<Dq>(c), &q))]
-            {
+            for (name, errs) in [
+                ("cga", cdts_fd_errors(&dq_robotics_pair::<Cga>(c), &q)),
+                ("dq", cdts_fd_errors(&dq_robotics_pair::<Dq>(c), &q)),
+            ] {
                 assert!(errs.iter().all(|e| *e < 1e-7), "{name} {c:?}: {errs:?}");
             }
         }
@@ -117,7 +87,7 @@ fn cdts_jacobians_match_finite_differences() {
         let q1 = [0.1, -0.3, 0.2, -1.8, 0.1, 1.6, 0.4];
         let mut q: Vec<f64> = q1.iter().chain(q1.iter()).copied().collect();
         q[13] += 1e-4;
-        let errs = fd_errors(&same, &q);
+        let errs = cdts_fd_errors(&same, &q);
         assert!(errs.iter().all(|e| *e < 1e-6), "near-identity Mr {c:?}: {errs:?}");
     }
 }

@@ -249,6 +249,37 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
         let (rot, t) = self.to_rotation_translation();
         rot * x + t
     }
+
+    /// The spatial twist `[v; ω]` of a motion whose motor is `self` and whose derivative is
+    /// `rate` (`Ṁ`): `ξ = 2 Ṁ M̃`, read in the canonical chart as `ω + ε v`. `ω` is the angular
+    /// velocity and `v = ṫ - ω × t` the velocity of the point at the reference frame's origin,
+    /// both in the reference frame's axes (Pinocchio's WORLD convention).
+    #[inline]
+    fn spatial_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
+        let xi = rate.compose(&self.reverse()).to_canonical();
+        let two = lit::<Self::Scalar>(2.0);
+        SVector::<Self::Scalar, 6>::from([xi[5], xi[6], xi[7], xi[1], xi[2], xi[3]]) * two
+    }
+
+    /// The twist `[ṫ; ω]` of the moving frame's origin, in the reference frame's axes
+    /// (Pinocchio's LOCAL_WORLD_ALIGNED convention): the spatial twist shifted to `t`.
+    #[inline]
+    fn aligned_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
+        let mut xi = self.spatial_twist(rate);
+        let w = Vector3::new(xi[3], xi[4], xi[5]);
+        let dt = Vector3::new(xi[0], xi[1], xi[2]) + w.cross(&self.translation());
+        xi.fixed_rows_mut::<3>(0).copy_from(&dt);
+        xi
+    }
+
+    /// The body twist `[v; ω]` in the moving frame's own axes (Pinocchio's LOCAL convention):
+    /// `ξ_b = 2 M̃ Ṁ`.
+    #[inline]
+    fn body_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
+        let xi = self.reverse().compose(rate).to_canonical();
+        let two = lit::<Self::Scalar>(2.0);
+        SVector::<Self::Scalar, 6>::from([xi[5], xi[6], xi[7], xi[1], xi[2], xi[3]]) * two
+    }
 }
 
 /// The inverse chart: own = inverse(canonical).

@@ -47,6 +47,55 @@ impl fmt::Display for KinematicsError {
 
 impl std::error::Error for KinematicsError {}
 
+/// The frame in which a geometric (twist) Jacobian is expressed, named as in Pinocchio. Rows
+/// are always `[v; ω]` (linear, then angular).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TwistFrame {
+    /// Spatial twist in the reference frame: `ω`, and the velocity of the point at the
+    /// reference origin (`2 Ṁ M̃`, [`MotorAlgebra::spatial_twist`]).
+    World,
+    /// Velocity of the moving frame's origin and `ω`, in the reference frame's axes
+    /// ([`MotorAlgebra::aligned_twist`]).
+    LocalWorldAligned,
+    /// Body twist in the moving frame's axes (`2 M̃ Ṁ`, [`MotorAlgebra::body_twist`]).
+    Local,
+}
+
+/// The geometric Jacobian (6 x n, rows `[v; ω]`) of any motor-valued map `M(q)` from its value
+/// and analytic Jacobian `∂M/∂q`, in `frame`; the reference frame is the one `M` is expressed
+/// in (the world for an arm or the absolute motor, arm 2's end effector for `Mr = M̃2 M1`).
+/// Writes into `out` (resized only if its width differs).
+pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
+    motor: &A,
+    jacobian: &AnalyticJacobian<f64>,
+    frame: TwistFrame,
+    out: &mut Matrix6xX<f64>,
+) {
+    if out.ncols() != jacobian.ncols() {
+        *out = Matrix6xX::zeros(jacobian.ncols());
+    }
+    for k in 0..jacobian.ncols() {
+        let rate = A::from_coefficients(&jacobian.fixed_view::<8, 1>(0, k).into_owned());
+        let twist = match frame {
+            TwistFrame::World => motor.spatial_twist(&rate),
+            TwistFrame::LocalWorldAligned => motor.aligned_twist(&rate),
+            TwistFrame::Local => motor.body_twist(&rate),
+        };
+        out.set_column(k, &twist);
+    }
+}
+
+/// [`twist_jacobian_into`], allocating the result.
+pub fn twist_jacobian<A: MotorAlgebra<Scalar = f64>>(
+    motor: &A,
+    jacobian: &AnalyticJacobian<f64>,
+    frame: TwistFrame,
+) -> Matrix6xX<f64> {
+    let mut out = Matrix6xX::zeros(jacobian.ncols());
+    twist_jacobian_into(motor, jacobian, frame, &mut out);
+    out
+}
+
 /// A motor of the algebra from an `f64` pose.
 pub fn motor_of<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
     A::from_rotation_translation(&pose.rotation, &pose.translation)

@@ -8,8 +8,9 @@
 //! [`DualArm::evaluate`] runs one kinematics pass per arm and derives everything from it,
 //! allocating nothing on a reused [`CdtsState`].
 
-use crate::kinematics::{AnalyticJacobian, Chain, ChainState, KinematicsError};
+use crate::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsError, TwistFrame};
 use cdts_algebra::{AlgebraError, LogConvention, MotorAlgebra};
+use nalgebra::Matrix6xX;
 use std::fmt;
 
 /// Why a CDTS evaluation failed.
@@ -68,6 +69,34 @@ pub struct CdtsState<A: MotorAlgebra<Scalar = f64>> {
     pub absolute: A,
     /// `Ja` (8 x (n1 + n2)).
     pub absolute_jacobian: AnalyticJacobian<f64>,
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> CdtsState<A> {
+    /// The geometric Jacobian of the relative motion (6 x (n1 + n2), rows `[v; ω]`): the twist of
+    /// end effector 1 relative to end effector 2, expressed in end effector 2's frame
+    /// (`frame` as for any motor, with end effector 2 as the reference).
+    pub fn relative_twist_jacobian_into(&self, frame: TwistFrame, out: &mut Matrix6xX<f64>) {
+        twist_jacobian_into(&self.relative, &self.relative_jacobian, frame, out);
+    }
+
+    /// The geometric Jacobian of the absolute frame (6 x (n1 + n2), rows `[v; ω]`), in the world.
+    pub fn absolute_twist_jacobian_into(&self, frame: TwistFrame, out: &mut Matrix6xX<f64>) {
+        twist_jacobian_into(&self.absolute, &self.absolute_jacobian, frame, out);
+    }
+
+    /// [`CdtsState::relative_twist_jacobian_into`], allocating the result.
+    pub fn relative_twist_jacobian(&self, frame: TwistFrame) -> Matrix6xX<f64> {
+        let mut out = Matrix6xX::zeros(self.relative_jacobian.ncols());
+        self.relative_twist_jacobian_into(frame, &mut out);
+        out
+    }
+
+    /// [`CdtsState::absolute_twist_jacobian_into`], allocating the result.
+    pub fn absolute_twist_jacobian(&self, frame: TwistFrame) -> Matrix6xX<f64> {
+        let mut out = Matrix6xX::zeros(self.absolute_jacobian.ncols());
+        self.absolute_twist_jacobian_into(frame, &mut out);
+        out
+    }
 }
 
 impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {

@@ -1,0 +1,244 @@
+//! `cdts eval` as a user runs it: the binary, a JSON request on stdin, the response on stdout.
+
+mod common;
+
+use cdts_algebra::{Isomorphism, LogConvention, MotorAlgebra};
+use cdts_cga::Motor;
+use cdts_core::kinematics::Chain;
+use cdts_core::robot::{panda, Pose};
+use cdts_core::space::DualArm;
+use cdts_dq::DualQuaternion;
+use nalgebra::{SVector, UnitQuaternion, Vector3};
+use serde_json::{json, Value};
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+type Dq = DualQuaternion<f64>;
+type Cga = Motor<f64>;
+
+struct Output {
+    code: i32,
+    stdout: String,
+    stderr: String,
+}
+
+fn cdts_eval(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cdts"))
+        .arg("eval")
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn cdts");
+    child.stdin.take().expect("stdin").write_all(stdin.as_bytes()).expect("write stdin");
+    let out = child.wait_with_output().expect("wait");
+    Output {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8(out.stdout).expect("utf8"),
+        stderr: String::from_utf8(out.stderr).expect("utf8"),
+    }
+}
+
+fn ok(args: &[&str], request: &Value) -> Value {
+    let out = cdts_eval(args, &request.to_string());
+    assert_eq!(out.code, 0, "stderr: {}", out.stderr);
+    assert!(out.stderr.is_empty(), "{}", out.stderr);
+    serde_json::from_str(&out.stdout).expect("response is JSON")
+}
+
+/// Bad input: exit code non-zero, nothing on stdout, one line on stderr that mentions `needle`.
+fn refused(args: &[&str], stdin: &str, needle: &str) {
+    let out = cdts_eval(args, stdin);
+    assert_ne!(out.code, 0, "accepted: {stdin}");
+    assert!(out.stdout.is_empty(), "stdout not empty for {stdin}: {}", out.stdout);
+    assert_eq!(out.stderr.lines().count(), 1, "{}", out.stderr);
+    assert!(out.stderr.starts_with("cdts eval: "), "{}", out.stderr);
+    assert!(out.stderr.contains(needle), "'{needle}' not in: {}", out.stderr);
+}
+
+const Q1: [f64; 7] = [0.3, -0.6, 0.2, -2.1, 0.4, 1.7, -0.5];
+const Q2: [f64; 7] = [-0.4, 0.3, -0.7, -1.5, -0.2, 2.2, 1.1];
+
+fn configuration(shift: f64) -> Vec<f64> {
+    Q1.iter().chain(Q2.iter()).map(|q| q + shift).collect()
+}
+
+fn bases() -> Value {
+    let r = UnitQuaternion::from_scaled_axis(Vector3::new(0.1, -0.2, 0.9));
+    json!([
+        {"translation": [0.1, 0.45, 0.02], "quaternion": [1.0, 0.0, 0.0, 0.0]},
+        {"translation": [-0.05, -0.4, 0.1], "quaternion": [r.w, r.i, r.j, r.k]}
+    ])
+}
+
+fn request(algebra: &str, log: &str) -> Value {
+    json!({"algebra": algebra, "log": log, "robot": "panda", "ee_frame": "panda_hand_tcp", "bases": bases(),
+           "configurations": [configuration(0.0), configuration(0.1), configuration(-0.2)]})
+}
+
+fn motor(v: &Value) -> SVector<f64, 8> {
+    SVector::from_iterator(common::numbers(v))
+}
+
+#[test]
+fn round_trip_matches_the_library_and_the_algebras_agree() {
+    for log in ["decoupled", "screw"] {
+        let cga = ok(&[], &request("cga", log));
+        let dq = ok(&[], &request("dq", log));
+        assert_eq!(cga["algebra"], "cga");
+        assert_eq!(dq["algebra"], "dq");
+        assert_eq!(cga["log"], log);
+        assert_eq!(cga["motor_basis"], json!(Cga::BASIS));
+        assert_eq!(dq["motor_basis"], json!(Dq::BASIS));
+
+        // The library, on the same arms.
+        let convention = cdts_eval_convention(log);
+        let b: Vec<Pose> = bases()
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|b| {
+                let t = common::numbers(&b["translation"]);
+                let q = common::numbers(&b["quaternion"]);
+                Pose {
+                    translation: Vector3::new(t[0], t[1], t[2]),
+                    rotation: UnitQuaternion::new_normalize(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3])),
+                }
+            })
+            .collect();
+        let model = panda("panda_hand_tcp").unwrap();
+        let arms = DualArm::<Cga>::new(Chain::new(model.clone(), &b[0]), Chain::new(model, &b[1]), convention);
+        let mut s = arms.state();
+
+        let results = cga["results"].as_array().unwrap();
+        assert_eq!(results.len(), 3);
+        for (k, (rc, rd)) in results.iter().zip(dq["results"].as_array().unwrap()).enumerate() {
+            arms.evaluate(&configuration([0.0, 0.1, -0.2][k]), &mut s).unwrap();
+            assert!((motor(&rc["Ma"]) - s.absolute.coefficients()).amax() < 1e-15);
+            assert!((common::matrix(&rc["Ja"]) - &s.absolute_jacobian).amax() < 1e-15);
+            for key in ["M1", "M2", "Mr", "Ma"] {
+                let mapped = Isomorphism::<Cga, Dq>::map_coefficients(&motor(&rc[key]));
+                assert!(common::pose_distance(&mapped, &motor(&rd[key])) < 1e-12, "{log} {key}");
+            }
+            for (key, cols) in [("J1", 7), ("J2", 7), ("Jr", 14), ("Ja", 14)] {
+                let (jc, jd) = (common::matrix(&rc[key]), common::matrix(&rd[key]));
+                assert_eq!((jc.nrows(), jc.ncols()), (8, cols), "{key}");
+                let mapped = Isomorphism::<Cga, Dq>::matrix() * &jc;
+                let err = (&mapped - &jd).amax().min((&mapped + &jd).amax());
+                assert!(err < 1e-12, "{log} {key}: {err}");
+            }
+            for key in ["T1", "T2", "Tr", "Ta"] {
+                let (tc, td) = (common::matrix(&rc[key]), common::matrix(&rd[key]));
+                assert_eq!((tc.nrows(), tc.ncols()), (4, 4));
+                assert!((&tc - &td).amax() < 1e-12, "{log} {key}");
+            }
+        }
+    }
+}
+
+fn cdts_eval_convention(log: &str) -> LogConvention {
+    LogConvention::ALL.into_iter().find(|c| c.name() == log).unwrap()
+}
+
+#[test]
+fn defaults_and_overrides() {
+    // Only configurations: CGA, decoupled, the built-in two-Panda workcell.
+    let r = ok(&[], &json!({"configurations": [configuration(0.0)]}));
+    assert_eq!((r["algebra"].as_str(), r["log"].as_str()), (Some("cga"), Some("decoupled")));
+    assert!(r["results"][0]["Ja"].is_array());
+    // Flags override the request.
+    let r = ok(&["--algebra", "dq", "--log", "screw"], &request("cga", "decoupled"));
+    assert_eq!((r["algebra"].as_str(), r["log"].as_str()), (Some("dq"), Some("screw")));
+    assert_eq!(r["motor_basis"], json!(Dq::BASIS));
+}
+
+#[test]
+fn one_arm_returns_arm_one_only() {
+    let req = json!({"algebra": "dq", "ee_frame": "panda_link8",
+                     "bases": [{"translation": [0.0413, 0.0, 0.0], "quaternion": [1, 0, 0, 0]}],
+                     "configurations": [Q1]});
+    let r = ok(&[], &req);
+    let result = r["results"][0].as_object().unwrap();
+    let mut keys: Vec<&str> = result.keys().map(|k| k.as_str()).collect();
+    keys.sort();
+    assert_eq!(keys, ["J1", "M1", "T1"]);
+    let chain = Chain::<Dq>::new(
+        panda("panda_link8").unwrap(),
+        &Pose { translation: Vector3::new(0.0413, 0.0, 0.0), ..Pose::identity() },
+    );
+    let m = chain.forward(&Q1).unwrap();
+    assert!((motor(&result["M1"]) - m.coefficients()).amax() < 1e-15);
+}
+
+#[test]
+fn urdf_file_robot() {
+    let dir = std::env::temp_dir().join(format!("cdts-eval-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("panda.urdf");
+    std::fs::write(&path, cdts_core::robot::PANDA_URDF).unwrap();
+    let path = path.to_str().unwrap();
+    let from_file = ok(&[], &json!({"robot": path, "ee_frame": "panda_hand", "configurations": [configuration(0.0)]}));
+    let built_in =
+        ok(&[], &json!({"robot": "panda", "ee_frame": "panda_hand", "configurations": [configuration(0.0)]}));
+    assert_eq!(from_file["results"], built_in["results"]);
+    // A URDF file needs its end-effector frame.
+    refused(&[], &json!({"robot": path, "configurations": [configuration(0.0)]}).to_string(), "ee_frame");
+    std::fs::write(dir.join("broken.urdf"), "<robot name='x'><link name='a'/>").unwrap();
+    let broken = dir.join("broken.urdf");
+    refused(
+        &[],
+        &json!({"robot": broken.to_str().unwrap(), "ee_frame": "a", "configurations": [[]]}).to_string(),
+        "malformed URDF",
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn bad_input_is_refused_with_a_message() {
+    let good = configuration(0.0);
+    let with = |key: &str, value: Value| {
+        let mut r = request("cga", "decoupled");
+        r[key] = value;
+        r.to_string()
+    };
+    refused(&[], "{not json", "invalid request JSON");
+    refused(&[], "", "invalid request JSON");
+    refused(&[], "{}", "configurations");
+    refused(&[], &json!({"configurations": [good], "typo": 1}).to_string(), "typo");
+    refused(&[], &with("algebra", json!("pga")), "unknown algebra 'pga'");
+    refused(&[], &with("log", json!("cayley")), "unknown log convention");
+    // Wrong lengths.
+    refused(
+        &[],
+        &with("configurations", json!([good, good[..13]])),
+        "configuration 1: expected 14 joint values, found 13",
+    );
+    refused(&[], &with("bases", json!([])), "1 or 2 poses");
+    refused(&[], &with("bases", json!([bases()[0], bases()[0], bases()[0]])), "1 or 2 poses");
+    refused(&[], &with("bases", json!([{"translation": [0, 0], "quaternion": [1, 0, 0, 0]}])), "invalid request JSON");
+    // Non-finite numbers: JSON has no NaN; an overflowing literal is refused by the parser.
+    refused(&[], &with("configurations", json!([good])).replace("0.3,", "1e999,"), "invalid request JSON");
+    refused(&[], &with("configurations", json!([good])).replace("0.3,", "NaN,"), "invalid request JSON");
+    // Unknown frame and robot file.
+    refused(&[], &with("ee_frame", json!("panda_link9")), "unknown frame 'panda_link9'");
+    refused(&[], &with("robot", json!("/no/such/robot.urdf")), "cannot read URDF");
+    // Non-unit quaternion.
+    refused(&[], &with("bases", json!([{"translation": [0, 0, 0], "quaternion": [1, 0.1, 0, 0]}])), "quaternion norm");
+    refused(&[], &with("bases", json!([{"translation": [0, 0, 0], "quaternion": [0, 0, 0, 0]}])), "quaternion norm");
+    // A bad flag.
+    let out = cdts_eval(&["--algebra", "pga"], &request("cga", "decoupled").to_string());
+    assert_ne!(out.code, 0);
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn a_batch_is_all_or_nothing() {
+    // The relative motor of arms on the same base in configurations a full turn apart has no log.
+    let mut full_turn = configuration(0.0);
+    full_turn[7..].copy_from_slice(&Q1);
+    full_turn[13] = Q1[6] + 2.0 * std::f64::consts::PI;
+    let req = json!({"bases": [{"translation": [0, 0, 0]}, {"translation": [0, 0, 0]}],
+                     "configurations": [configuration(0.0), full_turn]});
+    refused(&[], &req.to_string(), "configuration 1: relative motor");
+}
