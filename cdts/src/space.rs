@@ -152,7 +152,11 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
         let (half, exp_jacobian) = A::exp_with_jacobian(&(log * 0.5), self.convention);
         state.half_relative = half;
         let chain = exp_jacobian * log_jacobian * 0.5;
-        state.half_relative_jacobian.gemm(1.0, &chain, &state.relative_jacobian, 0.0);
+        // Column by column with fixed-size products: a dynamic gemm would allocate packing buffers.
+        for k in 0..self.dof() {
+            let c = chain * state.relative_jacobian.fixed_view::<8, 1>(0, k);
+            state.half_relative_jacobian.set_column(k, &c);
+        }
         state.absolute = m2.compose(&half);
         for k in 0..self.dof() {
             let mut c = m2.compose(&column(&state.half_relative_jacobian, k)).coefficients();

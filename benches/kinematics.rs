@@ -1,0 +1,64 @@
+//! Forward kinematics, the analytic Jacobian and the full CDTS evaluation of two Pandas, both
+//! algebras (and both exp/log conventions for the CDTS). Compare with
+//! `../shared/bench/pinocchio_native.sh` run in the same minute: quote ratios.
+
+use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_cga::Motor;
+use cdts_core::kinematics::TwistFrame;
+use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
+use cdts_dq::DualQuaternion;
+use criterion::{criterion_group, criterion_main, Criterion};
+use nalgebra::Matrix6xX;
+use std::hint::black_box;
+
+/// A configuration away from the ready pose, so that no joint value is special.
+fn configuration() -> [f64; 14] {
+    let mut q = ready_configuration();
+    for (k, qk) in q.iter_mut().enumerate() {
+        *qk += 0.05 * (k as f64 + 1.0).sin();
+    }
+    q
+}
+
+fn bench_kinematics<A: MotorAlgebra<Scalar = f64>>(c: &mut Criterion) {
+    let name = A::NAME;
+    let q = configuration();
+    for convention in LogConvention::ALL {
+        let Ok(arms) = two_pandas::<A>(DEFAULT_EE_FRAME, convention) else { return };
+        let mut s = arms.state();
+        if convention == LogConvention::Decoupled {
+            c.bench_function(&format!("{name}/fk"), |b| b.iter(|| arms.arm1.forward(black_box(&q[..7]))));
+            c.bench_function(&format!("{name}/jacobian"), |b| {
+                b.iter(|| arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1))
+            });
+            let mut out = Matrix6xX::zeros(7);
+            c.bench_function(&format!("{name}/geometric_jacobian"), |b| {
+                b.iter(|| {
+                    let r = arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1);
+                    cdts_core::kinematics::twist_jacobian_into(
+                        &s.arm1.ee,
+                        &s.arm1.jacobian,
+                        TwistFrame::LocalWorldAligned,
+                        &mut out,
+                    );
+                    r
+                })
+            });
+        }
+        c.bench_function(&format!("{name}/cdts/{}", convention.name()), |b| {
+            b.iter(|| arms.evaluate(black_box(&q), &mut s))
+        });
+    }
+}
+
+fn kinematics(c: &mut Criterion) {
+    bench_kinematics::<DualQuaternion<f64>>(c);
+    bench_kinematics::<Motor<f64>>(c);
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2));
+    targets = kinematics
+}
+criterion_main!(benches);

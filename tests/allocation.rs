@@ -1,0 +1,73 @@
+//! The hot paths allocate nothing on a reused workspace: counted by a global allocator.
+
+use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_cga::Motor;
+use cdts_core::kinematics::{twist_jacobian_into, TwistFrame};
+use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
+use cdts_dq::DualQuaternion;
+use nalgebra::Matrix6xX;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct Counting;
+
+thread_local! {
+    // Per thread: the test harness allocates on other threads meanwhile.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|n| n.set(n.get() + 1));
+        // SAFETY: forwarded unchanged to the system allocator.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: forwarded unchanged to the system allocator.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.with(Cell::get);
+    f();
+    ALLOCATIONS.with(Cell::get) - before
+}
+
+fn no_allocation<A: MotorAlgebra<Scalar = f64>>() {
+    for convention in LogConvention::ALL {
+        let arms = two_pandas::<A>(DEFAULT_EE_FRAME, convention).unwrap();
+        let mut s = arms.state();
+        let mut twist = Matrix6xX::zeros(14);
+        let mut arm_twist = Matrix6xX::zeros(7);
+        let mut q = ready_configuration();
+        let n = allocations_during(|| {
+            for k in 0..100 {
+                q[k % 14] += 0.01;
+                arms.evaluate(&q, &mut s).unwrap();
+                arms.arm1.forward(&q[..7]).unwrap();
+                s.relative_twist_jacobian_into(TwistFrame::World, &mut twist);
+                s.absolute_twist_jacobian_into(TwistFrame::LocalWorldAligned, &mut twist);
+                twist_jacobian_into(&s.arm1.ee, &s.arm1.jacobian, TwistFrame::Local, &mut arm_twist);
+            }
+        });
+        assert_eq!(n, 0, "{} {convention:?}: {n} allocations", A::NAME);
+    }
+}
+
+#[test]
+fn cdts_evaluation_allocates_nothing() {
+    no_allocation::<Motor<f64>>();
+    no_allocation::<DualQuaternion<f64>>();
+}
+
+#[test]
+fn the_counter_sees_allocations() {
+    let n = allocations_during(|| {
+        std::hint::black_box(vec![1.0_f64; 3]);
+    });
+    assert_eq!(n, 1);
+}
