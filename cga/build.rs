@@ -114,7 +114,6 @@ fn null_product(a: usize, b: usize) -> Terms {
 }
 
 #[derive(Clone, Copy, PartialEq)]
-#[allow(dead_code)] // every kind is available to KERNELS, not all are used yet
 enum Kind {
     Geometric,
     Outer,
@@ -197,6 +196,13 @@ const KERNELS: &[(&str, Kind, &str, &str, &str, bool)] = &[
     ("vector_op_trivector", Kind::Outer, "vector", "trivector", "quadvector", false),
     ("vector_op_quadvector", Kind::Outer, "vector", "quadvector", "pseudoscalar", false),
     ("vector_ip_vector", Kind::LeftContraction, "vector", "vector", "scalar", false),
+    // Containment and alignment: the commutator with a bivector preserves grade; that of two
+    // trivectors (OPNS lines) is a bivector. Unprojected, so the build proves each closed.
+    ("vector_cp_bivector", Kind::Commutator, "vector", "bivector", "vector", false),
+    ("bivector_cp_bivector", Kind::Commutator, "bivector", "bivector", "bivector", false),
+    ("trivector_cp_bivector", Kind::Commutator, "trivector", "bivector", "trivector", false),
+    ("quadvector_cp_bivector", Kind::Commutator, "quadvector", "bivector", "quadvector", false),
+    ("trivector_cp_trivector", Kind::Commutator, "trivector", "trivector", "bivector", false),
 ];
 
 fn emit_kernel(out: &mut String, name: &str, kind: Kind, a: &str, b: &str, c: &str, project: bool) -> usize {

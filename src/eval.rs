@@ -8,17 +8,20 @@
 //!            "configurations": [[q_1 ... q_2n], ...]}
 //! response: {"algebra", "log", "motor_basis": [8 names],
 //!            "results": [{"M1","M2","Mr","Ma": [8], "J1","J2": 8 x n, "Jr","Ja": 8 x 2n,
-//!                         "T1","T2","Tr","Ta": 4 x 4}]}       (matrices are lists of rows)
+//!                         "T1","T2","Tr","Ta": 4 x 4,          (matrices are lists of rows)
+//!                         "pointpair": {"basis": [10], "value": [10], "jacobian": 10 x 2n,
+//!                                       "distance", "degenerate"}}]}   (CGA only)
 //! ```
 //!
 //! A request with one base returns `M1`, `J1`, `T1` only. Every error is an [`EvalError`]; the
 //! batch is all or nothing.
 
 use cdts_algebra::{LogConvention, MotorAlgebra};
-use cdts_cga::Motor;
+use cdts_cga::{Motor, PointPair};
+use cdts_core::cooperative::PointPairState;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
 use cdts_core::robot::{panda, ArmModel, ModelError, Pose};
-use cdts_core::space::{CdtsError, DualArm};
+use cdts_core::space::{CdtsError, CdtsState, DualArm};
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use nalgebra::{Matrix4, Quaternion, UnitQuaternion, Vector3};
@@ -188,6 +191,36 @@ pub struct EvalResult {
     /// Homogeneous matrix of Ma.
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub Ta: Option<Vec<Vec<f64>>>,
+    /// The cooperative point pair `X1 ∧ X2` (CGA only, two arms).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub pointpair: Option<PointPairResult>,
+}
+
+/// The cooperative point pair in a response.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct PointPairResult {
+    /// The 10 bivector blade names.
+    pub basis: Vec<String>,
+    /// `X1 ∧ X2`.
+    pub value: Vec<f64>,
+    /// `∂(X1 ∧ X2)/∂q`, 10 x 2n.
+    pub jacobian: Vec<Vec<f64>>,
+    /// The end-effector distance (metres).
+    pub distance: f64,
+    /// Whether the end effectors coincide (distance below
+    /// [`cdts_core::cooperative::COINCIDENCE_DISTANCE`]): the point pair then vanishes.
+    pub degenerate: bool,
+}
+
+fn point_pair_result(s: &CdtsState<Motor<f64>>, pair: &mut PointPairState) -> PointPairResult {
+    pair.evaluate(s);
+    PointPairResult {
+        basis: PointPair::<f64>::basis().iter().map(|b| b.to_string()).collect(),
+        value: pair.value.c.to_vec(),
+        jacobian: pair.jacobian.row_iter().map(|r| r.iter().copied().collect()).collect(),
+        distance: pair.distance,
+        degenerate: pair.check().is_err(),
+    }
 }
 
 /// A `cdts eval` response.
@@ -234,11 +267,15 @@ fn load_model(robot: &str, ee_frame: Option<&str>) -> Result<ArmModel, EvalError
     ArmModel::from_urdf_file(std::path::Path::new(robot), frame).map_err(EvalError::Model)
 }
 
+/// What an algebra adds to a two-arm result (the CGA point pair).
+type Extras<A> = fn(&CdtsState<A>, &mut PointPairState) -> Option<PointPairResult>;
+
 fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
     model: ArmModel,
     bases: &[Pose],
     convention: LogConvention,
     configurations: &[Vec<f64>],
+    extras: Extras<A>,
 ) -> Result<Vec<EvalResult>, EvalError> {
     let n = model.dof();
     let expected = n * bases.len();
@@ -269,12 +306,14 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
                 T2: None,
                 Tr: None,
                 Ta: None,
+                pointpair: None,
             });
         }
         return Ok(results);
     }
     let arms = DualArm::<A>::new(Chain::new(model.clone(), &bases[0]), Chain::new(model, &bases[1]), convention);
     let mut s = arms.state();
+    let mut pair = PointPairState::new(arms.arm1.dof(), arms.arm2.dof());
     for (index, q) in configurations.iter().enumerate() {
         arms.evaluate(q, &mut s).map_err(|error| EvalError::Configuration { index, error })?;
         results.push(EvalResult {
@@ -290,6 +329,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
             T2: Some(homogeneous(&s.arm2.ee)),
             Tr: Some(homogeneous(&s.relative)),
             Ta: Some(homogeneous(&s.absolute)),
+            pointpair: extras(&s, &mut pair),
         });
     }
     Ok(results)
@@ -314,11 +354,14 @@ pub fn evaluate(request: &Request, overrides: Overrides) -> Result<Response, Eva
     };
     let model = load_model(request.robot.as_deref().unwrap_or("panda"), request.ee_frame.as_deref())?;
     let (results, basis) = match algebra {
-        AlgebraName::Cga => {
-            (evaluate_with::<Motor<f64>>(model, &bases, convention, &request.configurations)?, Motor::<f64>::BASIS)
-        }
+        AlgebraName::Cga => (
+            evaluate_with::<Motor<f64>>(model, &bases, convention, &request.configurations, |s, pair| {
+                Some(point_pair_result(s, pair))
+            })?,
+            Motor::<f64>::BASIS,
+        ),
         AlgebraName::Dq => (
-            evaluate_with::<DualQuaternion<f64>>(model, &bases, convention, &request.configurations)?,
+            evaluate_with::<DualQuaternion<f64>>(model, &bases, convention, &request.configurations, |_, _| None)?,
             DualQuaternion::<f64>::BASIS,
         ),
     };

@@ -242,3 +242,30 @@ fn a_batch_is_all_or_nothing() {
                      "configurations": [configuration(0.0), full_turn]});
     refused(&[], &req.to_string(), "configuration 1: relative motor");
 }
+
+#[test]
+fn point_pair_for_cga_only() {
+    let cga = ok(&[], &request("cga", "decoupled"));
+    let dq = ok(&[], &request("dq", "decoupled"));
+    for (rc, rd) in cga["results"].as_array().unwrap().iter().zip(dq["results"].as_array().unwrap()) {
+        assert!(rd.get("pointpair").is_none());
+        let pp = &rc["pointpair"];
+        assert_eq!(pp["basis"], json!(["e01", "e02", "e12", "e03", "e13", "e23", "e0i", "e1i", "e2i", "e3i"]));
+        let (t1, t2) = (common::matrix(&rc["T1"]), common::matrix(&rc["T2"]));
+        let x1 = Vector3::new(t1[(0, 3)], t1[(1, 3)], t1[(2, 3)]);
+        let x2 = Vector3::new(t2[(0, 3)], t2[(1, 3)], t2[(2, 3)]);
+        let expected = cdts_cga::PointPair::from_points(&x1, &x2);
+        let value = common::numbers(&pp["value"]);
+        assert!(value.iter().zip(expected.c).all(|(a, b)| (a - b).abs() < 1e-12));
+        assert!((pp["distance"].as_f64().unwrap() - (x1 - x2).norm()).abs() < 1e-12);
+        assert_eq!(pp["degenerate"], json!(false));
+        let j = common::matrix(&pp["jacobian"]);
+        assert_eq!((j.nrows(), j.ncols()), (10, 14));
+    }
+    // Coincident end effectors: flagged, finite, no error.
+    let q: Vec<f64> = Q1.iter().chain(Q1.iter()).copied().collect();
+    let same = json!({"bases": [{"translation": [0, 0, 0]}, {"translation": [0, 0, 0]}], "configurations": [q]});
+    let r = ok(&[], &same);
+    assert_eq!(r["results"][0]["pointpair"]["degenerate"], json!(true));
+    assert!(r["results"][0]["pointpair"]["distance"].as_f64().unwrap() < 1e-9);
+}

@@ -53,6 +53,8 @@ pub struct DualArm<A: MotorAlgebra<Scalar = f64>> {
 /// Everything the CDTS computes for one configuration.
 #[derive(Clone, Debug)]
 pub struct CdtsState<A: MotorAlgebra<Scalar = f64>> {
+    /// The configuration `[q1; q2]` this state was evaluated at.
+    pub configuration: Vec<f64>,
     /// Arm 1's kinematics (M1, J1).
     pub arm1: ChainState<A>,
     /// Arm 2's kinematics (M2, J2).
@@ -114,6 +116,7 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
     pub fn state(&self) -> CdtsState<A> {
         let n = self.dof();
         CdtsState {
+            configuration: vec![0.0; n],
             arm1: self.arm1.state(),
             arm2: self.arm2.state(),
             relative: A::identity(),
@@ -136,6 +139,7 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
             KinematicsError::NonFinite { joint } => KinematicsError::NonFinite { joint: joint + n1 },
             other => other,
         })?;
+        state.configuration.copy_from_slice(q);
         let (m1, m2) = (state.arm1.ee, state.arm2.ee);
         let m2_rev = m2.reverse();
         state.relative = m2_rev.compose(&m1);

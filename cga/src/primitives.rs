@@ -18,6 +18,16 @@ pub trait Primitive<T: Scalar>: Copy + Sized {
     fn from_multivector(m: &Multivector<T>) -> Self;
     /// `M X M̃`.
     fn transform(&self, motor: &Motor<T>) -> Self;
+    /// The derivative of `M X M̃` along a motor velocity `Ṁ = rate`: `Ṁ X M̃ + M X Ṁ~`
+    /// (`rate` need not be unit: a column of an analytic Jacobian).
+    fn transform_rate(&self, motor: &Motor<T>, rate: &Motor<T>) -> Self;
+    /// The commutator `self × P = ½(self P - P self)` with a point pair (grade-preserving): zero
+    /// when both points of `P` lie on `self` (paper eq. 19).
+    fn commutator_with_point_pair(&self, pair: &PointPair<T>) -> Self;
+    /// The coefficients, in the order of [`Primitive::blades`].
+    fn coefficients(&self) -> &[T];
+    /// The blade bitmasks of the coefficients.
+    fn blades() -> &'static [u8];
     /// The outer product `X ∧ self` with a point: zero iff the point lies on the primitive.
     fn outer_with_point(&self, x: &Point<T>) -> Multivector<T> {
         x.to_multivector().outer(&self.to_multivector())
@@ -29,7 +39,7 @@ pub trait Primitive<T: Scalar>: Copy + Sized {
 }
 
 macro_rules! primitive {
-    ($(#[$doc:meta])* $name:ident, $n:literal, $blades:ident, $grade:literal, $left:ident, $right:ident) => {
+    ($(#[$doc:meta])* $name:ident, $n:literal, $blades:ident, $grade:literal, $left:ident, $right:ident, $cp:ident) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Debug, PartialEq)]
         pub struct $name<T: Scalar> {
@@ -65,34 +75,50 @@ macro_rules! primitive {
                 let mx = $left(&motor.c, &self.c);
                 $name { c: $right(&mx, &motor.reverse().c) }
             }
+            #[inline]
+            fn transform_rate(&self, motor: &Motor<T>, rate: &Motor<T>) -> Self {
+                let a = $right(&$left(&rate.c, &self.c), &motor.reverse().c);
+                let b = $right(&$left(&motor.c, &self.c), &rate.reverse().c);
+                $name { c: core::array::from_fn(|i| a[i] + b[i]) }
+            }
+            #[inline]
+            fn commutator_with_point_pair(&self, pair: &PointPair<T>) -> Self {
+                $name { c: $cp(&self.c, &pair.c) }
+            }
+            fn coefficients(&self) -> &[T] {
+                &self.c
+            }
+            fn blades() -> &'static [u8] {
+                &$blades
+            }
         }
     };
 }
 
 primitive!(
     /// A point `X = e0 + x + ½|x|² ei`, coefficients `[e0, e1, e2, e3, ei]`.
-    Point, 5, VECTOR_BLADES, 1, motor_gp_vector, odd_gp_motor_to_vector
+    Point, 5, VECTOR_BLADES, 1, motor_gp_vector, odd_gp_motor_to_vector, vector_cp_bivector
 );
 primitive!(
     /// A point pair `X1 ∧ X2`, coefficients `[e01, e02, e12, e03, e13, e23, e0i, e1i, e2i, e3i]`.
-    PointPair, 10, BIVECTOR_BLADES, 2, motor_gp_bivector, even_gp_motor_to_bivector
+    PointPair, 10, BIVECTOR_BLADES, 2, motor_gp_bivector, even_gp_motor_to_bivector, bivector_cp_bivector
 );
 primitive!(
     /// A line `X1 ∧ X2 ∧ ei` (stored as a full trivector; only the six blades with `ei` and not
     /// both `e0` ... are non-zero).
-    Line, 10, TRIVECTOR_BLADES, 3, motor_gp_trivector, odd_gp_motor_to_trivector
+    Line, 10, TRIVECTOR_BLADES, 3, motor_gp_trivector, odd_gp_motor_to_trivector, trivector_cp_bivector
 );
 primitive!(
     /// A circle `X1 ∧ X2 ∧ X3`, a trivector.
-    Circle, 10, TRIVECTOR_BLADES, 3, motor_gp_trivector, odd_gp_motor_to_trivector
+    Circle, 10, TRIVECTOR_BLADES, 3, motor_gp_trivector, odd_gp_motor_to_trivector, trivector_cp_bivector
 );
 primitive!(
     /// A plane `X1 ∧ X2 ∧ X3 ∧ ei`, a quadvector (coefficients `[e0123, e012i, e013i, e023i, e123i]`).
-    Plane, 5, QUADVECTOR_BLADES, 4, motor_gp_quadvector, even_gp_motor_to_quadvector
+    Plane, 5, QUADVECTOR_BLADES, 4, motor_gp_quadvector, even_gp_motor_to_quadvector, quadvector_cp_bivector
 );
 primitive!(
     /// A sphere `X1 ∧ X2 ∧ X3 ∧ X4`, a quadvector.
-    Sphere, 5, QUADVECTOR_BLADES, 4, motor_gp_quadvector, even_gp_motor_to_quadvector
+    Sphere, 5, QUADVECTOR_BLADES, 4, motor_gp_quadvector, even_gp_motor_to_quadvector, quadvector_cp_bivector
 );
 
 /// `x` is finite and clearly above zero (false for NaN).
@@ -192,6 +218,13 @@ impl<T: Scalar> Line<T> {
     pub fn moment(&self) -> Vector3<T> {
         let m = self.to_multivector();
         Vector3::new(m.c[0b11100], -m.c[0b11010], m.c[0b10110])
+    }
+
+    /// The commutator `self × other` of two lines, a bivector (stored in the point-pair
+    /// container): zero iff the lines are collinear (paper eq. 24).
+    #[inline]
+    pub fn commutator(&self, other: &Line<T>) -> PointPair<T> {
+        PointPair { c: trivector_cp_trivector(&self.c, &other.c) }
     }
 
     /// The point of the line closest to the origin, `u × m / |u|²`.

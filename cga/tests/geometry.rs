@@ -236,3 +236,29 @@ fn degenerate_primitives_are_errors() {
     assert!(imaginary.center_radius().is_ok());
     assert!(Point::<f64>::from_multivector(&Multivector::blade(16)).try_position().is_err());
 }
+
+proptest! {
+    /// The commutator kernels equal the general `½(AB - BA)` on random multivectors of their grades.
+    #[test]
+    fn commutator_kernels_match_the_general_product(a in multivector(), b in multivector()) {
+        use cdts_cga::kernels::*;
+        let g = |m: &Multivector<f64>, k: u32| m.grade(k);
+        let cp = |x: &Multivector<f64>, y: &Multivector<f64>| x.commutator(y);
+        let from = |blades: &[u8], c: &[f64]| Multivector::from_blades(blades, c);
+        let (a1, a2, a3, a4, b2, b3) = (g(&a, 1), g(&a, 2), g(&a, 3), g(&a, 4), g(&b, 2), g(&b, 3));
+        let b2c = b2.to_blades(&BIVECTOR_BLADES);
+        let cases = [
+            (from(&VECTOR_BLADES, &vector_cp_bivector(&a1.to_blades(&VECTOR_BLADES), &b2c)), cp(&a1, &b2)),
+            (from(&BIVECTOR_BLADES, &bivector_cp_bivector(&a2.to_blades(&BIVECTOR_BLADES), &b2c)), cp(&a2, &b2)),
+            (from(&TRIVECTOR_BLADES, &trivector_cp_bivector(&a3.to_blades(&TRIVECTOR_BLADES), &b2c)), cp(&a3, &b2)),
+            (from(&QUADVECTOR_BLADES, &quadvector_cp_bivector(&a4.to_blades(&QUADVECTOR_BLADES), &b2c)), cp(&a4, &b2)),
+            (
+                from(&BIVECTOR_BLADES, &trivector_cp_trivector(&a3.to_blades(&TRIVECTOR_BLADES), &b3.to_blades(&TRIVECTOR_BLADES))),
+                cp(&a3, &b3),
+            ),
+        ];
+        for (kernel, general) in cases {
+            prop_assert!(close(&kernel, &general, 1e-14));
+        }
+    }
+}

@@ -1,0 +1,264 @@
+//! Tasks written against [`MotorAlgebra`] alone: the DQ-CDTS formulations, which run on every
+//! algebra (dual quaternions, CGA motors, ...).
+//!
+//! Lines are *pure* elements of the motor algebra (the Plücker line `u + ε (p × u)` of a dual
+//! quaternion, the dual line bivector of CGA), moved by the sandwich `M l M̃` and compared by
+//! the commutator `a × b = ½(ab - ba)`, which vanishes iff the lines are collinear.
+
+use super::{rate, CdtsView, JacobianBlock, MotorSource, Residual, TaskError};
+use cdts_algebra::{Coefficients, LogConvention, MotorAlgebra};
+use nalgebra::{SMatrix, Vector3};
+
+/// The positions, in an algebra's own coefficient order, of the six pure (bivector)
+/// coefficients, listed in the canonical order `[i, j, k, εi, εj, εk]` so that every algebra
+/// reports them alike (up to signs).
+pub fn pure_positions<A: MotorAlgebra>() -> [usize; 6] {
+    // CHART.index[c] is the own position of canonical coefficient c.
+    [1, 2, 3, 5, 6, 7].map(|c| A::CHART.index[c])
+}
+
+fn pure_basis<A: MotorAlgebra>() -> Vec<String> {
+    pure_positions::<A>().iter().map(|&j| A::BASIS[j].to_string()).collect()
+}
+
+/// The line through `point` along the unit `direction` as a pure element of the algebra:
+/// canonical `u + ε (p × u)` (DQ Robotics' Plücker line).
+pub fn line_element<A: MotorAlgebra<Scalar = f64>>(point: &Vector3<f64>, direction: &Vector3<f64>) -> A {
+    let u = direction.normalize();
+    let m = point.cross(&u);
+    A::from_canonical(&Coefficients::from([0.0, u.x, u.y, u.z, 0.0, m.x, m.y, m.z]))
+}
+
+/// The commutator `½(ab - ba)`.
+#[inline]
+pub fn commutator<A: MotorAlgebra<Scalar = f64>>(a: &A, b: &A) -> A {
+    A::from_coefficients(&((a.compose(b).coefficients() - b.compose(a).coefficients()) * 0.5))
+}
+
+/// `M X M̃` and its derivative `Ṁ X M̃ + M X Ṁ~` for a (non-unit) velocity `Ṁ`.
+#[inline]
+fn sandwich_rate<A: MotorAlgebra<Scalar = f64>>(m: &A, x: &A, rate: &A) -> A {
+    let a = rate.compose(x).compose(&m.reverse());
+    let b = m.compose(x).compose(&rate.reverse());
+    A::from_coefficients(&(a.coefficients() + b.coefficients()))
+}
+
+fn write_pure<A: MotorAlgebra<Scalar = f64>>(x: &A, out: &mut [f64]) {
+    let c = x.coefficients();
+    for (o, &j) in out.iter_mut().zip(pure_positions::<A>().iter()) {
+        *o = c[j];
+    }
+}
+
+pub(crate) fn check_dim(task: &str, expected: usize, found: usize) -> Result<(), TaskError> {
+    if expected == found {
+        Ok(())
+    } else {
+        Err(TaskError::Dimension { task: task.to_string(), expected, found })
+    }
+}
+
+/// Reach a target motor (paper eq. 15): `E = log(M̃_target M)`, 6 generator coefficients, for
+/// `M` any of the CDTS motors.
+#[derive(Clone, Debug)]
+pub struct MotorTarget<A: MotorAlgebra<Scalar = f64>> {
+    /// The motor driven to the target.
+    pub source: MotorSource,
+    target_reverse: A,
+    convention: LogConvention,
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> MotorTarget<A> {
+    /// `source` to reach `target`, with the logarithm of `convention`.
+    pub fn new(source: MotorSource, target: &A, convention: LogConvention) -> Self {
+        MotorTarget { source, target_reverse: target.reverse(), convention }
+    }
+}
+
+impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for MotorTarget<A> {
+    fn name(&self) -> String {
+        format!("log(M̃t {})", self.source.name())
+    }
+    fn dim(&self) -> usize {
+        6
+    }
+    fn basis(&self) -> Vec<String> {
+        A::GENERATOR_BASIS.iter().map(|s| s.to_string()).collect()
+    }
+    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+        let (m, j, offset) = self.source.of(state.cdts());
+        let (log, log_jacobian) = self.target_reverse.compose(m).log_with_jacobian(self.convention)?;
+        value.copy_from_slice(log.as_slice());
+        // ∂/∂q log(M̃t M) = J_log · H⁺(M̃t) · ∂M/∂q.
+        let chain: SMatrix<f64, 6, 8> = log_jacobian * self.target_reverse.left_matrix();
+        jacobian.fill(0.0);
+        for k in 0..j.ncols() {
+            jacobian.column_mut(offset + k).copy_from(&(chain * j.fixed_view::<8, 1>(0, k)));
+        }
+        Ok(())
+    }
+}
+
+/// The velocity `ṫ` of a motor's translation along a motor velocity.
+#[inline]
+fn translation_rate<A: MotorAlgebra<Scalar = f64>>(m: &A, rate: &A) -> Vector3<f64> {
+    m.aligned_twist(rate).fixed_rows::<3>(0).into_owned()
+}
+
+/// End-effector distance from the motors' translations: `E = |t1 - t2|² - d²` (the DQ-CDTS
+/// counterpart of eq. 21).
+#[derive(Clone, Copy, Debug)]
+pub struct Distance {
+    /// Desired distance d (metres).
+    pub distance: f64,
+}
+
+impl<S: CdtsView> Residual<S> for Distance {
+    fn name(&self) -> String {
+        format!("|t1 - t2|² - {}²", self.distance)
+    }
+    fn dim(&self) -> usize {
+        1
+    }
+    fn basis(&self) -> Vec<String> {
+        vec!["m²".into()]
+    }
+    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+        let s = state.cdts();
+        let (m1, m2) = (&s.arm1.ee, &s.arm2.ee);
+        let delta = m1.translation() - m2.translation();
+        value[0] = delta.norm_squared() - self.distance * self.distance;
+        let n1 = s.arm1.jacobian.ncols();
+        for k in 0..n1 {
+            jacobian[(0, k)] = 2.0 * delta.dot(&translation_rate(m1, &rate(&s.arm1.jacobian, k)));
+        }
+        for k in 0..s.arm2.jacobian.ncols() {
+            jacobian[(0, n1 + k)] = -2.0 * delta.dot(&translation_rate(m2, &rate(&s.arm2.jacobian, k)));
+        }
+        Ok(())
+    }
+}
+
+/// The origin of a motor on a plane `{x : n·x = d}`: `E = n·t - d` (DQ Robotics' point-to-plane
+/// distance; per arm, the DQ counterpart of a point reaching a plane).
+#[derive(Clone, Copy, Debug)]
+pub struct PointOnPlane {
+    /// The motor whose translation must lie on the plane.
+    pub source: MotorSource,
+    /// Unit normal.
+    pub normal: Vector3<f64>,
+    /// Offset d.
+    pub offset: f64,
+}
+
+impl PointOnPlane {
+    /// The plane `n·x = d` (n normalized here).
+    pub fn new(source: MotorSource, normal: &Vector3<f64>, offset: f64) -> Self {
+        PointOnPlane { source, normal: normal.normalize(), offset }
+    }
+}
+
+impl<S: CdtsView> Residual<S> for PointOnPlane {
+    fn name(&self) -> String {
+        format!("n·t({}) - d", self.source.name())
+    }
+    fn dim(&self) -> usize {
+        1
+    }
+    fn basis(&self) -> Vec<String> {
+        vec!["m".into()]
+    }
+    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+        let (m, j, offset) = self.source.of(state.cdts());
+        value[0] = self.normal.dot(&m.translation()) - self.offset;
+        jacobian.fill(0.0);
+        for k in 0..j.ncols() {
+            jacobian[(0, offset + k)] = self.normal.dot(&translation_rate(m, &rate(j, k)));
+        }
+        Ok(())
+    }
+}
+
+/// Collinear end-effector lines with Plücker lines (the DQ counterpart of eq. 24):
+/// `E = (M1 l1 M̃1) × (M2 l2 M̃2)`, the six pure coefficients; `l1`, `l2` in the end-effector frames.
+#[derive(Clone, Copy, Debug)]
+pub struct LineAlignment<A: MotorAlgebra<Scalar = f64>> {
+    /// Line of arm 1, in its end-effector frame ([`line_element`]).
+    pub line1: A,
+    /// Line of arm 2, in its end-effector frame.
+    pub line2: A,
+}
+
+impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for LineAlignment<A> {
+    fn name(&self) -> String {
+        "(M1 l1 M̃1) × (M2 l2 M̃2)".into()
+    }
+    fn dim(&self) -> usize {
+        6
+    }
+    fn basis(&self) -> Vec<String> {
+        pure_basis::<A>()
+    }
+    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+        let s = state.cdts();
+        let (m1, m2) = (&s.arm1.ee, &s.arm2.ee);
+        let a = m1.compose(&self.line1).compose(&m1.reverse());
+        let b = m2.compose(&self.line2).compose(&m2.reverse());
+        write_pure(&commutator(&a, &b), value);
+        let n1 = s.arm1.jacobian.ncols();
+        let mut column = [0.0; 6];
+        for k in 0..n1 {
+            let da = sandwich_rate(m1, &self.line1, &rate(&s.arm1.jacobian, k));
+            write_pure(&commutator(&da, &b), &mut column);
+            jacobian.column_mut(k).copy_from_slice(&column);
+        }
+        for k in 0..s.arm2.jacobian.ncols() {
+            let db = sandwich_rate(m2, &self.line2, &rate(&s.arm2.jacobian, k));
+            write_pure(&commutator(&a, &db), &mut column);
+            jacobian.column_mut(n1 + k).copy_from_slice(&column);
+        }
+        Ok(())
+    }
+}
+
+/// The absolute axis with a Plücker line (the DQ counterpart of eq. 25):
+/// `E = (Ta l T̃a) × (Ma l M̃a)`, `Ta` the translation of `Ma`: zero iff the line moved by the
+/// absolute motor is parallel to `l` (its orientation about that axis is free).
+#[derive(Clone, Copy, Debug)]
+pub struct AbsoluteAxis<A: MotorAlgebra<Scalar = f64>> {
+    /// The line `l` (through the origin along the axis: [`line_element`]).
+    pub line: A,
+}
+
+impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for AbsoluteAxis<A> {
+    fn name(&self) -> String {
+        "(Ta l T̃a) × (Ma l M̃a)".into()
+    }
+    fn dim(&self) -> usize {
+        6
+    }
+    fn basis(&self) -> Vec<String> {
+        pure_basis::<A>()
+    }
+    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+        let s = state.cdts();
+        let ma = &s.absolute;
+        let ta = A::from_translation(&ma.translation());
+        let a = ta.compose(&self.line).compose(&ta.reverse());
+        let b = ma.compose(&self.line).compose(&ma.reverse());
+        write_pure(&commutator(&a, &b), value);
+        let mut column = [0.0; 6];
+        for k in 0..s.absolute_jacobian.ncols() {
+            let dm = rate(&s.absolute_jacobian, k);
+            // T(t) = 1 + ½ ε t in the canonical chart, linear in t.
+            let dt = translation_rate(ma, &dm) * 0.5;
+            let dta = A::from_canonical(&Coefficients::from([0.0, 0.0, 0.0, 0.0, 0.0, dt.x, dt.y, dt.z]));
+            let da = sandwich_rate(&ta, &self.line, &dta);
+            let db = sandwich_rate(ma, &self.line, &dm);
+            let c = commutator(&da, &b).coefficients() + commutator(&a, &db).coefficients();
+            write_pure(&A::from_coefficients(&c), &mut column);
+            jacobian.column_mut(k).copy_from_slice(&column);
+        }
+        Ok(())
+    }
+}

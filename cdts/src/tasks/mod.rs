@@ -1,0 +1,361 @@
+//! Residuals ("tasks") over the cooperative dual-task space: each a value in its own basis and
+//! its Jacobian with respect to all 2n joints, computed from an evaluated state (the kinematics
+//! run once per configuration, whatever the number of tasks), composable with weights in a
+//! [`TaskStack`], usable as objective or constraint by the solvers (which see only vectors and
+//! matrices).
+//!
+//! - [`generic`]: tasks written against [`MotorAlgebra`] alone — they run on dual quaternions and
+//!   CGA motors alike (motor reaching, eq. 15; end-effector distance; point on plane; Plücker line
+//!   alignment and the absolute axis with lines as pure motor-algebra elements).
+//! - [`conformal`]: tasks on conformal primitives (eq. 16-25): primitive reaching, the cooperative
+//!   point pair reaching a point or contained in a circle / sphere / plane / line, the conformal
+//!   distance, collinear end-effector lines, the absolute axis. They need a [`ConformalView`],
+//!   which only a [`ConformalAlgebra`] state provides.
+//! - [`joint`]: joint-space residuals (stay near `q0`, joint limits).
+
+pub mod conformal;
+pub mod generic;
+pub mod joint;
+
+use crate::cooperative::{CoincidentEndEffectors, PointPairState};
+use crate::kinematics::AnalyticJacobian;
+use crate::space::{CdtsError, CdtsState, DualArm};
+use cdts_algebra::{AlgebraError, MotorAlgebra};
+use cdts_cga::{ConformalAlgebra, Motor};
+use nalgebra::{DMatrix, DMatrixViewMut, DVector};
+use std::fmt;
+
+/// Why a residual could not be evaluated.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TaskError {
+    /// The end effectors coincide: the cooperative point pair vanishes.
+    Coincident(CoincidentEndEffectors),
+    /// A logarithm was refused (a full turn between target and motor).
+    Algebra(AlgebraError),
+    /// A task's data does not fit the arms (e.g. a joint target of the wrong length).
+    Dimension {
+        /// The task.
+        task: String,
+        /// Expected length.
+        expected: usize,
+        /// Found length.
+        found: usize,
+    },
+    /// The kinematics refused the configuration.
+    Kinematics(CdtsError),
+}
+
+impl fmt::Display for TaskError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TaskError::Coincident(e) => write!(f, "{e}"),
+            TaskError::Algebra(e) => write!(f, "{e}"),
+            TaskError::Dimension { task, expected, found } => {
+                write!(f, "task {task}: expected {expected} values, found {found}")
+            }
+            TaskError::Kinematics(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for TaskError {}
+
+impl From<CoincidentEndEffectors> for TaskError {
+    fn from(e: CoincidentEndEffectors) -> Self {
+        TaskError::Coincident(e)
+    }
+}
+
+impl From<AlgebraError> for TaskError {
+    fn from(e: AlgebraError) -> Self {
+        TaskError::Algebra(e)
+    }
+}
+
+impl From<CdtsError> for TaskError {
+    fn from(e: CdtsError) -> Self {
+        TaskError::Kinematics(e)
+    }
+}
+
+/// A block of Jacobian rows (dim x 2n) a residual writes into.
+pub type JacobianBlock<'a> = DMatrixViewMut<'a, f64>;
+
+/// Which motor of the CDTS a task acts on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MotorSource {
+    /// Arm 1's end effector `M1` (its Jacobian fills the first n1 columns).
+    Arm1,
+    /// Arm 2's end effector `M2` (its Jacobian fills the last n2 columns).
+    Arm2,
+    /// The relative motor `Mr = M̃2 M1`.
+    Relative,
+    /// The absolute motor `Ma = M2 Mr^½`.
+    Absolute,
+}
+
+impl MotorSource {
+    /// Short name (`"M1"`, `"M2"`, `"Mr"`, `"Ma"`).
+    pub fn name(self) -> &'static str {
+        match self {
+            MotorSource::Arm1 => "M1",
+            MotorSource::Arm2 => "M2",
+            MotorSource::Relative => "Mr",
+            MotorSource::Absolute => "Ma",
+        }
+    }
+
+    /// The motor, its analytic Jacobian and the first configuration column the Jacobian's
+    /// columns belong to.
+    pub fn of<A: MotorAlgebra<Scalar = f64>>(self, s: &CdtsState<A>) -> (&A, &AnalyticJacobian<f64>, usize) {
+        match self {
+            MotorSource::Arm1 => (&s.arm1.ee, &s.arm1.jacobian, 0),
+            MotorSource::Arm2 => (&s.arm2.ee, &s.arm2.jacobian, s.arm1.jacobian.ncols()),
+            MotorSource::Relative => (&s.relative, &s.relative_jacobian, 0),
+            MotorSource::Absolute => (&s.absolute, &s.absolute_jacobian, 0),
+        }
+    }
+}
+
+/// Column `k` of an analytic Jacobian as a (non-unit) motor-shaped element.
+#[inline]
+pub fn rate<A: MotorAlgebra<Scalar = f64>>(j: &AnalyticJacobian<f64>, k: usize) -> A {
+    A::from_coefficients(&j.fixed_view::<8, 1>(0, k).into_owned())
+}
+
+/// What every task can read: the CDTS quantities of one configuration.
+pub trait CdtsView {
+    /// The motor algebra.
+    type Algebra: MotorAlgebra<Scalar = f64>;
+    /// The CDTS state.
+    fn cdts(&self) -> &CdtsState<Self::Algebra>;
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> CdtsView for CdtsState<A> {
+    type Algebra = A;
+    fn cdts(&self) -> &CdtsState<A> {
+        self
+    }
+}
+
+/// What conformal tasks read in addition: the cooperative point pair and the motors as CGA
+/// motors. Only states of a [`ConformalAlgebra`] provide it.
+pub trait ConformalView: CdtsView {
+    /// The cooperative point pair, its points and Jacobians.
+    fn point_pair(&self) -> &PointPairState;
+    /// A CDTS motor as a CGA motor.
+    fn cga_motor(&self, source: MotorSource) -> Motor<f64>;
+    /// Column `k` (of the motor's own Jacobian block) of `∂M/∂q` as a CGA motor.
+    fn cga_rate(&self, source: MotorSource, k: usize) -> Motor<f64>;
+}
+
+/// The CDTS state with the cooperative point pair (for conformal tasks).
+#[derive(Clone, Debug)]
+pub struct ConformalState<A: ConformalAlgebra<Scalar = f64>> {
+    /// The CDTS quantities.
+    pub cdts: CdtsState<A>,
+    /// The point pair.
+    pub point_pair: PointPairState,
+}
+
+impl<A: ConformalAlgebra<Scalar = f64>> CdtsView for ConformalState<A> {
+    type Algebra = A;
+    fn cdts(&self) -> &CdtsState<A> {
+        &self.cdts
+    }
+}
+
+impl<A: ConformalAlgebra<Scalar = f64>> ConformalView for ConformalState<A> {
+    fn point_pair(&self) -> &PointPairState {
+        &self.point_pair
+    }
+    fn cga_motor(&self, source: MotorSource) -> Motor<f64> {
+        source.of(&self.cdts).0.to_cga()
+    }
+    fn cga_rate(&self, source: MotorSource, k: usize) -> Motor<f64> {
+        rate::<A>(source.of(&self.cdts).1, k).to_cga()
+    }
+}
+
+/// A residual `E(q)` with its Jacobian `∂E/∂q` (dim x 2n).
+pub trait Residual<S> {
+    /// A name for reports.
+    fn name(&self) -> String;
+    /// Number of components.
+    fn dim(&self) -> usize;
+    /// Names of the components (blades or coordinates), in order.
+    fn basis(&self) -> Vec<String>;
+    /// Writes the value (length [`Residual::dim`]) and the Jacobian (every entry, zeros included).
+    fn evaluate(&self, state: &S, value: &mut [f64], jacobian: JacobianBlock<'_>) -> Result<(), TaskError>;
+}
+
+/// Evaluates states from configurations: what a solver needs besides the residuals.
+pub trait Evaluator {
+    /// The state tasks read.
+    type State;
+    /// Number of joints (both arms).
+    fn dof(&self) -> usize;
+    /// A reusable state buffer.
+    fn new_state(&self) -> Self::State;
+    /// One kinematics pass per arm, and what derives from it.
+    fn evaluate(&self, q: &[f64], state: &mut Self::State) -> Result<(), TaskError>;
+    /// Lower joint limits, both arms.
+    fn lower_limits(&self) -> Vec<f64>;
+    /// Upper joint limits, both arms.
+    fn upper_limits(&self) -> Vec<f64>;
+}
+
+fn limits<A: MotorAlgebra<Scalar = f64>>(arms: &DualArm<A>, upper: bool) -> Vec<f64> {
+    let pick = |m: &crate::robot::ArmModel| if upper { m.upper_limits() } else { m.lower_limits() };
+    pick(arms.arm1.model()).into_iter().chain(pick(arms.arm2.model())).collect()
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> Evaluator for DualArm<A> {
+    type State = CdtsState<A>;
+    fn dof(&self) -> usize {
+        DualArm::dof(self)
+    }
+    fn new_state(&self) -> CdtsState<A> {
+        self.state()
+    }
+    fn evaluate(&self, q: &[f64], state: &mut CdtsState<A>) -> Result<(), TaskError> {
+        DualArm::evaluate(self, q, state).map_err(TaskError::Kinematics)
+    }
+    fn lower_limits(&self) -> Vec<f64> {
+        limits(self, false)
+    }
+    fn upper_limits(&self) -> Vec<f64> {
+        limits(self, true)
+    }
+}
+
+/// Two arms of a conformal algebra: the CDTS and the cooperative point pair per evaluation.
+#[derive(Clone, Debug)]
+pub struct ConformalDualArm<A: ConformalAlgebra<Scalar = f64>>(pub DualArm<A>);
+
+impl<A: ConformalAlgebra<Scalar = f64>> Evaluator for ConformalDualArm<A> {
+    type State = ConformalState<A>;
+    fn dof(&self) -> usize {
+        self.0.dof()
+    }
+    fn new_state(&self) -> ConformalState<A> {
+        ConformalState { cdts: self.0.state(), point_pair: PointPairState::new(self.0.arm1.dof(), self.0.arm2.dof()) }
+    }
+    fn evaluate(&self, q: &[f64], state: &mut ConformalState<A>) -> Result<(), TaskError> {
+        self.0.evaluate(q, &mut state.cdts)?;
+        state.point_pair.evaluate(&state.cdts);
+        Ok(())
+    }
+    fn lower_limits(&self) -> Vec<f64> {
+        limits(&self.0, false)
+    }
+    fn upper_limits(&self) -> Vec<f64> {
+        limits(&self.0, true)
+    }
+}
+
+/// A boxed residual over states `S`.
+pub type BoxedResidual<S> = Box<dyn Residual<S> + Send + Sync>;
+
+/// Weighted residuals stacked into one vector `[w1 E1; w2 E2; ...]` with one Jacobian; itself a
+/// [`Residual`], so stacks compose.
+pub struct TaskStack<S> {
+    tasks: Vec<(BoxedResidual<S>, f64)>,
+}
+
+impl<S> Default for TaskStack<S> {
+    fn default() -> Self {
+        TaskStack { tasks: Vec::new() }
+    }
+}
+
+impl<S> TaskStack<S> {
+    /// An empty stack.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds a task with a weight (builder style).
+    pub fn with(mut self, task: impl Residual<S> + Send + Sync + 'static, weight: f64) -> Self {
+        self.tasks.push((Box::new(task), weight));
+        self
+    }
+
+    /// Adds a task with a weight.
+    pub fn push(&mut self, task: BoxedResidual<S>, weight: f64) {
+        self.tasks.push((task, weight));
+    }
+
+    /// Number of tasks.
+    pub fn len(&self) -> usize {
+        self.tasks.len()
+    }
+
+    /// No tasks.
+    pub fn is_empty(&self) -> bool {
+        self.tasks.is_empty()
+    }
+
+    /// The tasks and weights.
+    pub fn tasks(&self) -> impl Iterator<Item = (&BoxedResidual<S>, f64)> {
+        self.tasks.iter().map(|(t, w)| (t, *w))
+    }
+
+    /// Row ranges of each task in the stacked vector.
+    pub fn blocks(&self) -> Vec<std::ops::Range<usize>> {
+        let mut start = 0;
+        self.tasks
+            .iter()
+            .map(|(t, _)| {
+                let r = start..start + t.dim();
+                start = r.end;
+                r
+            })
+            .collect()
+    }
+
+    /// Evaluates into owned buffers (resized if their shapes differ).
+    pub fn evaluate_into(
+        &self,
+        state: &S,
+        value: &mut DVector<f64>,
+        jacobian: &mut DMatrix<f64>,
+        dof: usize,
+    ) -> Result<(), TaskError> {
+        let m = Residual::<S>::dim(self);
+        if value.len() != m {
+            *value = DVector::zeros(m);
+        }
+        if jacobian.shape() != (m, dof) {
+            *jacobian = DMatrix::zeros(m, dof);
+        }
+        self.evaluate(state, value.as_mut_slice(), jacobian.rows_mut(0, m))
+    }
+}
+
+impl<S> Residual<S> for TaskStack<S> {
+    fn name(&self) -> String {
+        let names: Vec<String> = self.tasks.iter().map(|(t, w)| format!("{w}·{}", t.name())).collect();
+        names.join(" + ")
+    }
+    fn dim(&self) -> usize {
+        self.tasks.iter().map(|(t, _)| t.dim()).sum()
+    }
+    fn basis(&self) -> Vec<String> {
+        self.tasks.iter().flat_map(|(t, _)| t.basis().into_iter().map(move |b| format!("{}:{b}", t.name()))).collect()
+    }
+    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+        let mut start = 0;
+        for (task, weight) in &self.tasks {
+            let d = task.dim();
+            let (v, mut j) = (&mut value[start..start + d], jacobian.rows_mut(start, d));
+            task.evaluate(state, v, j.rows_mut(0, d))?;
+            if *weight != 1.0 {
+                v.iter_mut().for_each(|x| *x *= weight);
+                j *= *weight;
+            }
+            start += d;
+        }
+        Ok(())
+    }
+}
