@@ -1,30 +1,10 @@
 //! `cdts algebra`: a self-check of both motor algebras and of their isomorphism.
 
+use crate::rng::SplitMix;
 use cdts_algebra::{check_isomorphism, Isomorphism, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_dq::DualQuaternion;
-use nalgebra::{UnitQuaternion, Vector3};
 use std::fmt::Write as _;
-
-/// A small deterministic generator (SplitMix64), so that the report is reproducible.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        let u = ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-
-    fn motor<A: MotorAlgebra<Scalar = f64>>(&mut self) -> A {
-        let mut v = || Vector3::new(self.uniform(-2.0, 2.0), self.uniform(-2.0, 2.0), self.uniform(-2.0, 2.0));
-        let (r, t) = (v(), v());
-        A::from_rotation_translation(&UnitQuaternion::from_scaled_axis(r), &t)
-    }
-}
 
 fn max_round_trip<A: MotorAlgebra<Scalar = f64>>(motors: &[A], convention: LogConvention) -> Result<f64, String> {
     let mut worst = 0.0_f64;

@@ -4,3 +4,5 @@
 
 pub mod algebra_report;
 pub mod eval;
+pub mod rng;
+pub mod tasks_report;

@@ -23,6 +23,13 @@ enum Command {
         #[arg(long, default_value_t = 10_000)]
         samples: usize,
     },
+    /// Which task each algebra expresses, and whether the CGA and DQ formulations have the
+    /// same solutions (measured at random configurations of the built-in workcell), as a table.
+    Tasks {
+        /// Number of random configurations.
+        #[arg(long, default_value_t = 1000)]
+        samples: usize,
+    },
     /// Batch evaluation: reads one JSON request on stdin (algebra, log, robot, ee_frame, bases,
     /// configurations) and writes the motors, analytic Jacobians and homogeneous matrices of
     /// both arms and of the cooperative dual-task space as one JSON response on stdout.
@@ -74,6 +81,16 @@ fn main() -> ExitCode {
             }
             Err(e) => {
                 eprintln!("cdts algebra: {e}");
+                ExitCode::FAILURE
+            }
+        },
+        Command::Tasks { samples } => match cdts::tasks_report::run(samples) {
+            Ok(report) => {
+                print!("{report}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("cdts tasks: {e}");
                 ExitCode::FAILURE
             }
         },

@@ -4,6 +4,7 @@
 
 mod common;
 
+use cdts::tasks_report::NormalEquations;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Line, Motor, Plane, Point, PointPair, Primitive, Sphere};
@@ -349,27 +350,20 @@ fn line_and_distance_residuals_vanish_exactly_when_they_should() {
     }
 }
 
-/// Gauss-Newton sees a residual only through `|E|²`, `Jᵀ E` and `Jᵀ J`: where these agree, the
-/// two formulations have the same solutions and the same iterates.
-fn normal_equations<E: Evaluator>(
-    arms: &E,
-    task: &dyn Residual<E::State>,
-    q: &[f64],
-) -> (f64, DVector<f64>, DMatrix<f64>) {
-    let (v, j) = value_and_jacobian(arms, task, q).unwrap();
-    (v.norm_squared(), j.transpose() * &v, j.transpose() * &j)
+fn normal_equations<E: Evaluator>(arms: &E, task: &dyn Residual<E::State>, q: &[f64]) -> NormalEquations {
+    cdts::tasks_report::normal_equations(arms, task, q).unwrap()
 }
 
-fn assert_same_normal_equations(
-    a: (f64, DVector<f64>, DMatrix<f64>),
-    b: (f64, DVector<f64>, DMatrix<f64>),
-    scale: f64,
-    what: &str,
-) {
-    let tol = 1e-12;
-    assert!((a.0 - b.0 * scale * scale).abs() <= tol * (1.0 + a.0), "{what}: |E|² {} vs {}", a.0, b.0);
-    assert!((&a.1 - &b.1 * (scale * scale)).amax() <= tol * (1.0 + a.1.amax()), "{what}: JᵀE");
-    assert!((&a.2 - &b.2 * (scale * scale)).amax() <= tol * (1.0 + a.2.amax()), "{what}: JᵀJ");
+fn assert_same_normal_equations(a: NormalEquations, b: NormalEquations, scale: f64, what: &str) {
+    let d = cdts::tasks_report::deviation(&a, &b, scale);
+    assert!(d < 1e-12, "{what}: normal equations differ by {d}");
+}
+
+#[test]
+fn the_tasks_table_finds_every_counterpart_equivalent() {
+    let table = cdts::tasks_report::run(50).unwrap();
+    assert_eq!(table.matches("| yes: ").count(), 6, "{table}");
+    assert!(!table.contains("NO"), "{table}");
 }
 
 #[test]
