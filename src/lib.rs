@@ -4,5 +4,6 @@
 
 pub mod algebra_report;
 pub mod eval;
+pub mod experiments;
 pub mod rng;
 pub mod tasks_report;

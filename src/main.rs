@@ -23,6 +23,16 @@ enum Command {
         #[arg(long, default_value_t = 10_000)]
         samples: usize,
     },
+    /// The paper's inverse-kinematics experiments on two built-in Pandas (the main job): prints a
+    /// summary table and writes one JSON file and one SVG figure per experiment.
+    Experiments {
+        /// Output directory.
+        #[arg(long, default_value = "results")]
+        out: std::path::PathBuf,
+        /// Experiments to run (default: all): reach-point, reach-circle, align-axes,
+        /// absolute-axis, reach-plane.
+        names: Vec<String>,
+    },
     /// Which task each algebra expresses, and whether the CGA and DQ formulations have the
     /// same solutions (measured at random configurations of the built-in workcell), as a table.
     Tasks {
@@ -84,6 +94,23 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
+        Command::Experiments { out, names } => {
+            match cdts::experiments::run(&names, &out, |line| eprintln!("cdts experiments: {line}")) {
+                Ok(results) => {
+                    print!("{}", cdts::experiments::summary(&results));
+                    if results.iter().all(|e| e.passed()) {
+                        ExitCode::SUCCESS
+                    } else {
+                        eprintln!("cdts experiments: some checks failed (see the table)");
+                        ExitCode::FAILURE
+                    }
+                }
+                Err(e) => {
+                    eprintln!("cdts experiments: {e}");
+                    ExitCode::FAILURE
+                }
+            }
+        }
         Command::Tasks { samples } => match cdts::tasks_report::run(samples) {
             Ok(report) => {
                 print!("{report}");

@@ -71,6 +71,7 @@ fn generic_tasks<A: MotorAlgebra<Scalar = f64>>() -> Vec<Box<dyn Residual<cdts_c
             out.push(Box::new(generic::MotorTarget::new(source, &target, c)));
         }
         out.push(Box::new(generic::PointOnPlane::new(source, &Vector3::new(0.2, -0.3, 1.0), 0.4)));
+        out.push(Box::new(generic::Position { source, target: Vector3::new(0.4, 0.1, 0.3) }));
     }
     out.push(Box::new(generic::Distance { distance: 0.3 }));
     let x_axis = line_element::<A>(&Vector3::zeros(), &Vector3::x());

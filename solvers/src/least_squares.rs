@@ -84,6 +84,10 @@ pub struct NullSpacePull {
     pub reference: Vec<f64>,
     /// Fraction of the remaining distance per iteration, in (0, 1].
     pub gain: f64,
+    /// Settled when the task has converged and the pull's step is below this (`|·|∞`), or when
+    /// the curvature of the solution set lets it move only a small fraction of its step within
+    /// the residual tolerance.
+    pub tolerance: f64,
 }
 
 /// Solver options.
@@ -326,6 +330,12 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
                 ws.pull[i] -= ws.tmp[i];
             }
         }
+        if let Some(pull) = &options.pull {
+            if converged_task && inf_norm(&ws.pull) <= pull.tolerance {
+                status = Status::Converged;
+                break;
+            }
+        }
         let x_scale = 1.0 + ws.x.iter().fold(0.0_f64, |s, x| s.max(x.abs()));
         let full_norm = (0..n).fold(0.0_f64, |s, i| s.max((ws.step[i] + ws.pull[i]).abs()));
         if full_norm <= options.step_tolerance * x_scale {
@@ -347,12 +357,16 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
                 return failed(Status::Failed(e), &ws.x, iterations, r0, history);
             }
             new_cost = 0.5 * ws.r_trial.norm_squared();
+            // With a pull, a step may raise the residual a little (the null space is curved) as
+            // long as it stays within half the tolerance: the next task step takes it back.
+            let within_tolerance = with_pull && new_cost <= 0.125 * options.residual_tolerance.powi(2);
             let decrease_ok = new_cost.is_finite()
-                && match mu_lm {
-                    // LM: accept any decrease (the damping does the globalisation).
-                    Some(_) => new_cost < cost || (with_pull && new_cost <= cost + 1e-4 * cost.max(1e-30)),
-                    None => new_cost <= cost + 1e-4 * alpha * slope || (with_pull && new_cost <= cost.max(1e-30)),
-                };
+                && (within_tolerance
+                    || match mu_lm {
+                        // LM: accept any decrease (the damping does the globalisation).
+                        Some(_) => new_cost < cost,
+                        None => new_cost <= cost + 1e-4 * alpha * slope,
+                    });
             if decrease_ok {
                 accepted = true;
                 break;
@@ -414,6 +428,11 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
             step_length: alpha,
             damping: mu,
         });
+        if converged_task && with_pull && alpha < 1.0 / 64.0 {
+            // The pull is blocked by the curvature of the solution set at this tolerance.
+            status = Status::Converged;
+            break;
+        }
     }
     gradient(&ws.j, &ws.r, &mut ws.g);
     Report {

@@ -6,6 +6,7 @@
 //! - [`least_squares`]: Gauss-Newton with line search, Levenberg-Marquardt, bounds, warm starts,
 //!   a null-space pull toward a reference; exit [`Status`] with iteration counts and norms.
 //! - [`constrained`]: equality-constrained least squares by the augmented Lagrangian.
+//! - [`sqp`]: equality-constrained least squares by Gauss-Newton SQP on the KKT system.
 //! - [`linalg`]: the allocation-free dense kernels the iterations use.
 //!
 //! ```
@@ -27,7 +28,9 @@ pub mod constrained;
 pub mod least_squares;
 pub mod linalg;
 pub mod problem;
+pub mod sqp;
 
 pub use constrained::{solve_constrained, ConstrainedOptions, ConstrainedReport};
 pub use least_squares::{Iteration, Method, NullSpacePull, Options, Report, Status, Workspace};
 pub use problem::{Constrained, FnLeastSquares, LeastSquares, ProblemError};
+pub use sqp::{solve_sqp, SqpOptions, SqpReport};

@@ -1,8 +1,8 @@
 //! The solvers on problems with known solutions, and their failure reports.
 
 use cdts_solvers::{
-    least_squares, solve_constrained, Constrained, ConstrainedOptions, FnLeastSquares, LeastSquares, Method,
-    NullSpacePull, Options, ProblemError, Status,
+    least_squares, solve_constrained, solve_sqp, Constrained, ConstrainedOptions, FnLeastSquares, LeastSquares, Method,
+    NullSpacePull, Options, ProblemError, SqpOptions, Status,
 };
 use nalgebra::{DMatrix, DVector};
 
@@ -96,7 +96,10 @@ fn minimum_norm_steps_and_the_null_space_pull() {
     let r = least_squares::solve(&mut underdetermined(), &[3.0, 1.0], &Options::default());
     assert!((r.x[0] - 1.5).abs() < 1e-9 && (r.x[1] + 0.5).abs() < 1e-9, "{:?}", r.x);
     // The pull moves along the line to the point closest to the reference (5, -3): (4.5, -3.5).
-    let options = Options { pull: Some(NullSpacePull { reference: vec![5.0, -3.0], gain: 1.0 }), ..Options::default() };
+    let options = Options {
+        pull: Some(NullSpacePull { reference: vec![5.0, -3.0], gain: 1.0, tolerance: 1e-12 }),
+        ..Options::default()
+    };
     let r = least_squares::solve(&mut underdetermined(), &[3.0, 1.0], &options);
     assert_eq!(r.status, Status::Converged);
     assert!((r.x[0] - 4.5).abs() < 1e-9 && (r.x[1] + 3.5).abs() < 1e-9, "{:?}", r.x);
@@ -176,15 +179,21 @@ impl Constrained for Qp {
     }
 }
 
-#[test]
-fn equality_constrained_qp() {
-    let mut qp = Qp {
+/// The QP fixture and its closed-form solution.
+fn qp() -> (Qp, DVector<f64>) {
+    let qp = Qp {
         a: DVector::from_vec(vec![1.0, -2.0, 0.5, 3.0]),
         b: DMatrix::from_row_slice(2, 4, &[1.0, 1.0, 1.0, 1.0, 1.0, -1.0, 0.0, 2.0]),
         d: DVector::from_vec(vec![1.0, 0.5]),
     };
     let bbt = &qp.b * qp.b.transpose();
     let exact = &qp.a - qp.b.transpose() * bbt.cholesky().unwrap().solve(&(&qp.b * &qp.a - &qp.d));
+    (qp, exact)
+}
+
+#[test]
+fn equality_constrained_qp() {
+    let (mut qp, exact) = qp();
     let r = solve_constrained(&mut qp, &[0.0; 4], &ConstrainedOptions::default());
     assert_eq!(r.status, Status::Converged, "{r:?}");
     assert!(r.constraint_norm <= 1e-10);
@@ -220,4 +229,26 @@ fn an_infeasible_constraint_ends_with_a_status() {
     assert!(matches!(r.status, Status::Infeasible | Status::IterationLimit), "{r:?}");
     assert!(r.constraint_norm >= 1.0 - 1e-9);
     assert!(r.outer_iterations <= ConstrainedOptions::default().max_outer);
+}
+
+#[test]
+fn sqp_solves_the_qp_and_reports_infeasibility() {
+    let (mut qp, exact) = qp();
+    let r = solve_sqp(&mut qp, &[0.0; 4], &SqpOptions::default());
+    assert_eq!(r.status, Status::Converged, "{r:?}");
+    // A QP: one Newton step on the KKT system (a second confirms it).
+    assert!(r.iterations <= 2, "{r:?}");
+    assert!((DVector::from_vec(r.x.clone()) - &exact).amax() < 1e-9, "{:?} vs {exact}", r.x);
+    // Redundant (repeated) constraints are harmless.
+    let mut redundant = Qp {
+        b: DMatrix::from_row_slice(3, 4, &[1.0, 1.0, 1.0, 1.0, 1.0, -1.0, 0.0, 2.0, 2.0, 2.0, 2.0, 2.0]),
+        d: DVector::from_vec(vec![1.0, 0.5, 2.0]),
+        ..qp
+    };
+    let r = solve_sqp(&mut redundant, &[0.0; 4], &SqpOptions::default());
+    assert_eq!(r.status, Status::Converged, "{r:?}");
+    assert!((DVector::from_vec(r.x.clone()) - &exact).amax() < 1e-8);
+    let r = solve_sqp(&mut Infeasible, &[0.3], &SqpOptions::default());
+    assert!(matches!(r.status, Status::Infeasible | Status::Singular), "{r:?}");
+    assert!(r.constraint_norm >= 1.0 - 1e-9, "{r:?}");
 }

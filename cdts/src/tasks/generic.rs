@@ -139,6 +139,37 @@ impl<S: CdtsView> Residual<S> for Distance {
     }
 }
 
+/// The origin of a motor at a target position: `E = t - t_target` (3 coordinates, metres).
+#[derive(Clone, Copy, Debug)]
+pub struct Position {
+    /// The motor whose translation is driven.
+    pub source: MotorSource,
+    /// The target position.
+    pub target: Vector3<f64>,
+}
+
+impl<S: CdtsView> Residual<S> for Position {
+    fn name(&self) -> String {
+        format!("t({}) - t*", self.source.name())
+    }
+    fn dim(&self) -> usize {
+        3
+    }
+    fn basis(&self) -> Vec<String> {
+        vec!["x".into(), "y".into(), "z".into()]
+    }
+    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+        let (m, j, offset) = self.source.of(state.cdts());
+        let t = m.translation() - self.target;
+        value.copy_from_slice(t.as_slice());
+        jacobian.fill(0.0);
+        for k in 0..j.ncols() {
+            jacobian.fixed_view_mut::<3, 1>(0, offset + k).copy_from(&translation_rate(m, &rate(j, k)));
+        }
+        Ok(())
+    }
+}
+
 /// The origin of a motor on a plane `{x : n·x = d}`: `E = n·t - d` (DQ Robotics' point-to-plane
 /// distance; per arm, the DQ counterpart of a point reaching a plane).
 #[derive(Clone, Copy, Debug)]

@@ -12,10 +12,12 @@
 //!   distance, collinear end-effector lines, the absolute axis. They need a [`ConformalView`],
 //!   which only a [`ConformalAlgebra`] state provides.
 //! - [`joint`]: joint-space residuals (stay near `q0`, joint limits).
+//! - [`problem`]: task stacks as solver problems (`cdts-solvers` sees only vectors and matrices).
 
 pub mod conformal;
 pub mod generic;
 pub mod joint;
+pub mod problem;
 
 use crate::cooperative::{CoincidentEndEffectors, PointPairState};
 use crate::kinematics::AnalyticJacobian;

@@ -1,0 +1,271 @@
+//! Equality-constrained least squares by Gauss-Newton SQP on the KKT system: each step solves
+//!
+//! ```text
+//! [ JfᵀJf + μI   Jcᵀ ] [ Δ ]   [ -Jfᵀ f ]
+//! [ Jc          -δI  ] [ λ ] = [ -c     ]
+//! ```
+//!
+//! by its Schur complement (two Cholesky factorisations: `H = JfᵀJf + μI`, then
+//! `S = Jc H⁻¹ Jcᵀ + δI`), with a backtracking line search on the exact penalty
+//! `½|f|² + ν|c|₁`. The small `δ` makes redundant constraints (a 10-blade residual of rank 4)
+//! harmless: they are then met in the least-squares sense, exactly when they are consistent.
+//! Joint bounds by an active set, as in [`crate::least_squares`]. Iterations allocate nothing.
+
+use crate::least_squares::Status;
+use crate::linalg::{cholesky_in_place, cholesky_solve, gradient, normal_matrix};
+use crate::problem::{Constrained, ProblemError};
+use nalgebra::{DMatrix, DVector};
+
+/// Options of the SQP solver.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SqpOptions {
+    /// Iteration budget.
+    pub max_iterations: usize,
+    /// Feasible when `|c|∞ ≤` this.
+    pub constraint_tolerance: f64,
+    /// Optimal when `|Jfᵀ f + Jcᵀ λ|∞ ≤` this `· (1 + |Jfᵀ f|∞)`.
+    pub optimality_tolerance: f64,
+    /// Damping of `JfᵀJf`, relative to its largest diagonal entry.
+    pub relative_damping: f64,
+    /// Regularisation `δ` of the constraint block, relative to the largest diagonal of `Jc H⁻¹ Jcᵀ`.
+    pub relative_regularisation: f64,
+    /// Lower bounds.
+    pub lower: Option<Vec<f64>>,
+    /// Upper bounds.
+    pub upper: Option<Vec<f64>>,
+}
+
+impl Default for SqpOptions {
+    fn default() -> Self {
+        SqpOptions {
+            max_iterations: 100,
+            constraint_tolerance: 1e-10,
+            optimality_tolerance: 1e-9,
+            relative_damping: 1e-8,
+            relative_regularisation: 1e-12,
+            lower: None,
+            upper: None,
+        }
+    }
+}
+
+/// The result of an SQP solve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SqpReport {
+    /// How it ended.
+    pub status: Status,
+    /// The final iterate.
+    pub x: Vec<f64>,
+    /// Iterations.
+    pub iterations: usize,
+    /// Final `|f|`.
+    pub objective_norm: f64,
+    /// Final `|c|∞`.
+    pub constraint_norm: f64,
+    /// `(|f|, |c|∞)` at the start and after each iteration.
+    pub history: Vec<(f64, f64)>,
+}
+
+fn inf(v: &DVector<f64>) -> f64 {
+    v.iter().fold(0.0_f64, |m, x| if x.is_nan() || m.is_nan() { f64::NAN } else { m.max(x.abs()) })
+}
+
+struct Buffers {
+    f: DVector<f64>,
+    jf: DMatrix<f64>,
+    c: DVector<f64>,
+    jc: DMatrix<f64>,
+    f_t: DVector<f64>,
+    jf_t: DMatrix<f64>,
+    c_t: DVector<f64>,
+    jc_t: DMatrix<f64>,
+    h: DMatrix<f64>,
+    g: DVector<f64>,
+    hinv_g: DVector<f64>,
+    hinv_jct: DMatrix<f64>,
+    s: DMatrix<f64>,
+    lambda: DVector<f64>,
+    step: DVector<f64>,
+    column: DVector<f64>,
+    x: Vec<f64>,
+    x_t: Vec<f64>,
+    active: Vec<bool>,
+}
+
+/// Solves from `x0`.
+pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptions) -> SqpReport {
+    let (n, mf, mc) = problem.dimensions();
+    let mut b = Buffers {
+        f: DVector::zeros(mf),
+        jf: DMatrix::zeros(mf, n),
+        c: DVector::zeros(mc),
+        jc: DMatrix::zeros(mc, n),
+        f_t: DVector::zeros(mf),
+        jf_t: DMatrix::zeros(mf, n),
+        c_t: DVector::zeros(mc),
+        jc_t: DMatrix::zeros(mc, n),
+        h: DMatrix::zeros(n, n),
+        g: DVector::zeros(n),
+        hinv_g: DVector::zeros(n),
+        hinv_jct: DMatrix::zeros(n, mc),
+        s: DMatrix::zeros(mc, mc),
+        lambda: DVector::zeros(mc),
+        step: DVector::zeros(n),
+        column: DVector::zeros(n),
+        x: x0.to_vec(),
+        x_t: vec![0.0; n],
+        active: vec![false; n],
+    };
+    let mut history = Vec::with_capacity(options.max_iterations + 1);
+    let report = |status, b: &Buffers, iterations, history| SqpReport {
+        status,
+        x: b.x.clone(),
+        iterations,
+        objective_norm: b.f.norm(),
+        constraint_norm: inf(&b.c),
+        history,
+    };
+    if x0.len() != n || x0.iter().any(|v| !v.is_finite()) {
+        let e = ProblemError(format!("initial point: expected {n} finite values, found {}", x0.len()));
+        return report(Status::Failed(e), &b, 0, history);
+    }
+    let project = |x: &mut [f64]| {
+        if let Some(l) = &options.lower {
+            x.iter_mut().zip(l).for_each(|(xi, li)| *xi = xi.max(*li));
+        }
+        if let Some(u) = &options.upper {
+            x.iter_mut().zip(u).for_each(|(xi, ui)| *xi = xi.min(*ui));
+        }
+    };
+    project(&mut b.x);
+    if let Err(e) = problem.evaluate(&b.x, &mut b.f, &mut b.jf, &mut b.c, &mut b.jc) {
+        return report(Status::Failed(e), &b, 0, history);
+    }
+    history.push((b.f.norm(), inf(&b.c)));
+    let mut penalty = 1.0_f64;
+    let mut status = Status::IterationLimit;
+    let mut iterations = 0;
+    while iterations < options.max_iterations {
+        normal_matrix(&b.jf, &mut b.h);
+        gradient(&b.jf, &b.f, &mut b.g);
+        // Active bounds: unknowns at a bound whose descent direction points out stay put.
+        for i in 0..n {
+            let at_l = options.lower.as_ref().is_some_and(|l| b.x[i] <= l[i] && b.g[i] > 0.0);
+            let at_u = options.upper.as_ref().is_some_and(|u| b.x[i] >= u[i] && b.g[i] < 0.0);
+            b.active[i] = at_l || at_u;
+        }
+        let scale = (0..n).fold(1e-300_f64, |s, i| s.max(b.h[(i, i)]));
+        for i in 0..n {
+            if b.active[i] {
+                b.g[i] = 0.0;
+                for k in 0..n {
+                    b.h[(i, k)] = 0.0;
+                    b.h[(k, i)] = 0.0;
+                }
+                b.h[(i, i)] = 1.0;
+                for r in 0..mc {
+                    b.jc[(r, i)] = 0.0;
+                }
+            } else {
+                b.h[(i, i)] += options.relative_damping * scale + 1e-300;
+            }
+        }
+        if !cholesky_in_place(&mut b.h) {
+            status = Status::Singular;
+            break;
+        }
+        b.hinv_g.copy_from(&b.g);
+        cholesky_solve(&b.h, &mut b.hinv_g);
+        for r in 0..mc {
+            for k in 0..n {
+                b.column[k] = b.jc[(r, k)];
+            }
+            cholesky_solve(&b.h, &mut b.column);
+            b.hinv_jct.set_column(r, &b.column);
+        }
+        // S = Jc H⁻¹ Jcᵀ + δ I; rhs = c - Jc H⁻¹ g.
+        let mut s_scale = 1e-300_f64;
+        for r in 0..mc {
+            for q in 0..mc {
+                let v = b.jc.row(r).transpose().dot(&b.hinv_jct.column(q));
+                b.s[(r, q)] = v;
+            }
+            s_scale = s_scale.max(b.s[(r, r)]);
+            b.lambda[r] = b.c[r] - b.jc.row(r).transpose().dot(&b.hinv_g);
+        }
+        for r in 0..mc {
+            b.s[(r, r)] += options.relative_regularisation * s_scale + 1e-300;
+        }
+        if !cholesky_in_place(&mut b.s) {
+            status = Status::Singular;
+            break;
+        }
+        cholesky_solve(&b.s, &mut b.lambda);
+        // Δ = -H⁻¹ (g + Jcᵀ λ).
+        for k in 0..n {
+            let mut v = b.hinv_g[k];
+            for r in 0..mc {
+                v += b.hinv_jct[(k, r)] * b.lambda[r];
+            }
+            b.step[k] = if b.active[k] { 0.0 } else { -v };
+        }
+        // Optimality: |g + Jcᵀ λ| against |g|, and feasibility.
+        let c_norm = inf(&b.c);
+        let mut kkt = 0.0_f64;
+        for k in 0..n {
+            let mut v = b.g[k];
+            for r in 0..mc {
+                v += b.jc[(r, k)] * b.lambda[r];
+            }
+            kkt = kkt.max(v.abs());
+        }
+        if !kkt.is_finite() || !c_norm.is_finite() {
+            status = Status::Singular;
+            break;
+        }
+        let step_norm = inf(&b.step);
+        let x_scale = 1.0 + b.x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        if c_norm <= options.constraint_tolerance
+            && (kkt <= options.optimality_tolerance * (1.0 + inf(&b.g)) || step_norm <= 1e-14 * x_scale)
+        {
+            status = Status::Converged;
+            break;
+        }
+        penalty = penalty.max(1.1 * inf(&b.lambda));
+        let c1 = b.c.iter().map(|v| v.abs()).sum::<f64>();
+        let merit = 0.5 * b.f.norm_squared() + penalty * c1;
+        let slope = b.g.dot(&b.step) - penalty * c1;
+        let mut alpha = 1.0;
+        let mut accepted = false;
+        while alpha >= 1e-10 {
+            for k in 0..n {
+                b.x_t[k] = b.x[k] + alpha * b.step[k];
+            }
+            project(&mut b.x_t);
+            if let Err(e) = problem.evaluate(&b.x_t, &mut b.f_t, &mut b.jf_t, &mut b.c_t, &mut b.jc_t) {
+                return report(Status::Failed(e), &b, iterations, history);
+            }
+            let trial = 0.5 * b.f_t.norm_squared() + penalty * b.c_t.iter().map(|v| v.abs()).sum::<f64>();
+            // Short steps are taken whole: their decrease is below the merit's rounding, and
+            // Gauss-Newton is locally convergent.
+            let local = step_norm <= 1e-6 * x_scale && b.c_t.iter().all(|v| v.is_finite());
+            if trial.is_finite() && (local || trial <= merit + 1e-4 * alpha * slope.min(0.0)) {
+                accepted = true;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        iterations += 1;
+        if !accepted {
+            status = if c_norm <= options.constraint_tolerance { Status::Converged } else { Status::Infeasible };
+            break;
+        }
+        std::mem::swap(&mut b.x, &mut b.x_t);
+        std::mem::swap(&mut b.f, &mut b.f_t);
+        std::mem::swap(&mut b.jf, &mut b.jf_t);
+        std::mem::swap(&mut b.c, &mut b.c_t);
+        std::mem::swap(&mut b.jc, &mut b.jc_t);
+        history.push((b.f.norm(), inf(&b.c)));
+    }
+    report(status, &b, iterations, history)
+}

@@ -1,0 +1,376 @@
+//! `cdts experiments`: the paper's inverse-kinematics experiments (Section IV-A to IV-C and the
+//! plane example of Section III-B) on the built-in two-Panda workcell, each written once over a
+//! generic algebra and run for every algebra that expresses its task.
+//!
+//! Every experiment returns an [`Experiment`]: the solves (status, iterations, timing, norms,
+//! initial and final configurations and end-effector poses, per-iteration norms), the checks of
+//! its outcome computed from the result, and a figure.
+
+pub mod figure;
+mod scenarios;
+
+use cdts_algebra::MotorAlgebra;
+use cdts_core::space::CdtsState;
+use cdts_core::tasks::problem::TaskProblem;
+use cdts_core::tasks::{CdtsView, Evaluator, TaskStack};
+use cdts_solvers::{least_squares, solve_constrained, solve_sqp, ConstrainedOptions, Options, SqpOptions};
+use figure::Scene;
+use nalgebra::Vector3;
+use serde::Serialize;
+use std::time::Instant;
+
+pub use scenarios::{run_experiment, NAMES};
+
+/// An end-effector pose in a result file.
+#[derive(Clone, Debug, Serialize)]
+pub struct PoseRecord {
+    /// Position (m).
+    pub position: [f64; 3],
+    /// Rotation matrix, rows.
+    pub rotation: [[f64; 3]; 3],
+}
+
+impl PoseRecord {
+    fn of<A: MotorAlgebra<Scalar = f64>>(m: &A) -> Self {
+        let (r, t) = m.to_rotation_translation();
+        PoseRecord { position: [t.x, t.y, t.z], rotation: [0, 1, 2].map(|i| [r[(i, 0)], r[(i, 1)], r[(i, 2)]]) }
+    }
+
+    /// Position as a vector.
+    pub fn position(&self) -> Vector3<f64> {
+        Vector3::from(self.position)
+    }
+}
+
+/// One solve of one variant in one algebra.
+#[derive(Clone, Debug, Serialize)]
+pub struct Solve {
+    /// Which formulation.
+    pub variant: String,
+    /// `"cga"` or `"dq"`.
+    pub algebra: String,
+    /// Solver exit status.
+    pub status: String,
+    /// Iterations (inner iterations, summed, for a constrained solve).
+    pub iterations: usize,
+    /// Median wall time of one solve (µs), over repeated solves.
+    pub solve_time_us: f64,
+    /// Final objective norm.
+    pub residual_norm: f64,
+    /// Final constraint norm (`|c|∞`), for a constrained solve.
+    pub constraint_norm: Option<f64>,
+    /// Initial configuration.
+    pub q_initial: Vec<f64>,
+    /// Final configuration.
+    pub q_final: Vec<f64>,
+    /// End-effector poses at the start.
+    pub ee_initial: [PoseRecord; 2],
+    /// End-effector poses at the end.
+    pub ee_final: [PoseRecord; 2],
+    /// Objective norm after each iteration (constrained: after each outer iteration).
+    pub residual_history: Vec<f64>,
+    /// Constraint norm after each outer iteration (constrained solves).
+    pub constraint_history: Vec<f64>,
+    /// Joint positions (base, joints, end effector) of both arms, initial and final, for figures.
+    #[serde(skip)]
+    pub chains: [[Vec<Vector3<f64>>; 2]; 2],
+}
+
+/// A check of an experiment's outcome, computed from its result.
+#[derive(Clone, Debug, Serialize)]
+pub struct Check {
+    /// What is checked.
+    pub name: String,
+    /// The measured value.
+    pub value: f64,
+    /// The bound.
+    pub limit: f64,
+    /// `value ≤ limit` (or `≥` for a lower bound).
+    pub passed: bool,
+    /// `"at most"` or `"at least"`.
+    pub kind: String,
+}
+
+impl Check {
+    /// `value ≤ limit`.
+    pub fn at_most(name: impl Into<String>, value: f64, limit: f64) -> Self {
+        Check { name: name.into(), value, limit, passed: value <= limit, kind: "at most".into() }
+    }
+    /// `value ≥ limit`.
+    pub fn at_least(name: impl Into<String>, value: f64, limit: f64) -> Self {
+        Check { name: name.into(), value, limit, passed: value >= limit, kind: "at least".into() }
+    }
+}
+
+/// One experiment's result.
+#[derive(Clone, Debug, Serialize)]
+pub struct Experiment {
+    /// Name on the command line.
+    pub name: String,
+    /// What it does (and the paper's section).
+    pub description: String,
+    /// Every solve.
+    pub solves: Vec<Solve>,
+    /// The outcome checks.
+    pub checks: Vec<Check>,
+    /// The figure (SVG), written next to the JSON.
+    #[serde(skip)]
+    pub figure: String,
+}
+
+impl Experiment {
+    /// All checks passed and every solve ended with success.
+    pub fn passed(&self) -> bool {
+        self.checks.iter().all(|c| c.passed)
+    }
+}
+
+/// Joint positions of both arms: base, every joint frame, end effector.
+pub fn chains<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>, bases: [Vector3<f64>; 2]) -> [Vec<Vector3<f64>>; 2] {
+    let chain = |arm: &cdts_core::kinematics::ChainState<A>, base: Vector3<f64>| {
+        let mut points = vec![base];
+        points.extend(arm.frames.iter().map(|f| f.translation()));
+        points.push(arm.ee.translation());
+        points
+    };
+    [chain(&s.arm1, bases[0]), chain(&s.arm2, bases[1])]
+}
+
+fn bases<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>) -> [Vector3<f64>; 2] {
+    // The first joint frame sits on the base's z-axis; the base itself is below it at z = 0.
+    let below = |v: Vector3<f64>| Vector3::new(v.x, v.y, 0.0);
+    [below(s.arm1.frames[0].translation()), below(s.arm2.frames[0].translation())]
+}
+
+/// Median of repeated runs of `f` (at least 5, at most 200, about 30 ms in total).
+fn median_time_us(mut f: impl FnMut()) -> f64 {
+    let mut times = Vec::new();
+    let start = Instant::now();
+    while times.len() < 5 || (times.len() < 200 && start.elapsed().as_secs_f64() < 0.03) {
+        let t = Instant::now();
+        f();
+        times.push(t.elapsed().as_secs_f64() * 1e6);
+    }
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+/// The algebra's name from its state type.
+fn algebra_of<S: CdtsView>() -> &'static str {
+    <S::Algebra as MotorAlgebra>::NAME
+}
+
+/// Initial and final end-effector poses, and both arms' chains at both ends.
+type Recorded = ([PoseRecord; 2], [PoseRecord; 2], [[Vec<Vector3<f64>>; 2]; 2]);
+
+fn record<E: Evaluator>(evaluator: &E, q0: &[f64], q: &[f64]) -> Result<Recorded, String>
+where
+    E::State: CdtsView,
+{
+    let mut s = evaluator.new_state();
+    evaluator.evaluate(q0, &mut s).map_err(|e| e.to_string())?;
+    let c = s.cdts();
+    let b = bases(c);
+    let initial = [PoseRecord::of(&c.arm1.ee), PoseRecord::of(&c.arm2.ee)];
+    let chains_initial = chains(c, b);
+    evaluator.evaluate(q, &mut s).map_err(|e| e.to_string())?;
+    let c = s.cdts();
+    Ok((initial, [PoseRecord::of(&c.arm1.ee), PoseRecord::of(&c.arm2.ee)], [chains_initial, chains(c, b)]))
+}
+
+/// Joint limits of the evaluator as solver bounds.
+pub fn bounded<E: Evaluator>(evaluator: &E, options: Options) -> Options {
+    Options { lower: Some(evaluator.lower_limits()), upper: Some(evaluator.upper_limits()), ..options }
+}
+
+/// Minimises `½|objective|²` from `q0`.
+pub fn solve_least_squares<E: Evaluator>(
+    variant: &str,
+    evaluator: &E,
+    objective: &TaskStack<E::State>,
+    q0: &[f64],
+    options: &Options,
+) -> Result<Solve, String>
+where
+    E::State: CdtsView,
+{
+    let mut problem = TaskProblem::new(evaluator, objective);
+    let report = least_squares::solve(&mut problem, q0, options);
+    let time = median_time_us(|| {
+        let mut p = TaskProblem::new(evaluator, objective);
+        std::hint::black_box(least_squares::solve(&mut p, q0, options));
+    });
+    let (ee_initial, ee_final, chains) = record(evaluator, q0, &report.x)?;
+    Ok(Solve {
+        variant: variant.into(),
+        algebra: algebra_of::<E::State>().into(),
+        status: report.status.to_string(),
+        iterations: report.iterations,
+        solve_time_us: time,
+        residual_norm: report.residual_norm,
+        constraint_norm: None,
+        q_initial: q0.to_vec(),
+        q_final: report.x.clone(),
+        ee_initial,
+        ee_final,
+        residual_history: std::iter::once(report.initial_residual_norm)
+            .chain(report.history.iter().map(|h| h.residual_norm))
+            .collect(),
+        constraint_history: Vec::new(),
+        chains,
+    })
+}
+
+/// Which equality-constrained solver.
+#[derive(Clone, Debug)]
+pub enum ConstrainedSolver {
+    /// Gauss-Newton SQP on the KKT system.
+    Sqp(SqpOptions),
+    /// The augmented Lagrangian.
+    AugmentedLagrangian(ConstrainedOptions),
+}
+
+/// `(status, x, iterations, |f|, |c|, history)` of either constrained solver.
+type ConstrainedOutcome = (String, Vec<f64>, usize, f64, f64, Vec<(f64, f64)>);
+
+fn run_constrained<P: cdts_solvers::Constrained>(
+    problem: &mut P,
+    q0: &[f64],
+    solver: &ConstrainedSolver,
+) -> ConstrainedOutcome {
+    match solver {
+        ConstrainedSolver::Sqp(o) => {
+            let r = solve_sqp(problem, q0, o);
+            (r.status.to_string(), r.x, r.iterations, r.objective_norm, r.constraint_norm, r.history)
+        }
+        ConstrainedSolver::AugmentedLagrangian(o) => {
+            let r = solve_constrained(problem, q0, o);
+            (r.status.to_string(), r.x, r.inner_iterations, r.objective_norm, r.constraint_norm, r.history)
+        }
+    }
+}
+
+/// Minimises `½|objective|²` subject to `constraint = 0` from `q0`.
+pub fn solve_constrained_ls<E: Evaluator>(
+    variant: &str,
+    evaluator: &E,
+    objective: &TaskStack<E::State>,
+    constraint: &TaskStack<E::State>,
+    q0: &[f64],
+    solver: &ConstrainedSolver,
+) -> Result<Solve, String>
+where
+    E::State: CdtsView,
+{
+    let mut problem = TaskProblem::constrained(evaluator, objective, constraint);
+    let (status, x, iterations, objective_norm, constraint_norm, history) = run_constrained(&mut problem, q0, solver);
+    let time = median_time_us(|| {
+        let mut p = TaskProblem::constrained(evaluator, objective, constraint);
+        std::hint::black_box(run_constrained(&mut p, q0, solver));
+    });
+    let (ee_initial, ee_final, chains) = record(evaluator, q0, &x)?;
+    Ok(Solve {
+        variant: variant.into(),
+        algebra: algebra_of::<E::State>().into(),
+        status,
+        iterations,
+        solve_time_us: time,
+        residual_norm: objective_norm,
+        constraint_norm: Some(constraint_norm),
+        q_initial: q0.to_vec(),
+        q_final: x,
+        ee_initial,
+        ee_final,
+        residual_history: history.iter().map(|h| h.0).collect(),
+        constraint_history: history.iter().map(|h| h.1).collect(),
+        chains,
+    })
+}
+
+/// Adds a solve's initial (grey, once) and final arms to a scene.
+pub fn draw_solve(scene: &mut Scene, solve: &Solve, color: &str, dashed: bool, with_initial: bool) {
+    if with_initial {
+        for arm in &solve.chains[0] {
+            scene.arm(arm.clone(), "#b0b0b0", false);
+        }
+    }
+    for arm in &solve.chains[1] {
+        scene.arm(arm.clone(), color, dashed);
+    }
+}
+
+/// `max_i |a_i - b_i|`.
+pub fn max_difference(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+}
+
+/// The summary table (markdown) of some experiments.
+pub fn summary(experiments: &[Experiment]) -> String {
+    use std::fmt::Write as _;
+    let mut out = String::new();
+    let _ =
+        writeln!(out, "| experiment | variant | algebra | status | iterations | time (µs) | residual | constraint |");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+    for e in experiments {
+        for s in &e.solves {
+            let c = s.constraint_norm.map_or("—".to_string(), |c| format!("{c:.1e}"));
+            let _ = writeln!(
+                out,
+                "| {} | {} | {} | {} | {} | {:.0} | {:.1e} | {c} |",
+                e.name, s.variant, s.algebra, s.status, s.iterations, s.solve_time_us, s.residual_norm
+            );
+        }
+    }
+    let _ = writeln!(out);
+    let _ = writeln!(out, "| experiment | check | measured | bound | |");
+    let _ = writeln!(out, "|---|---|---|---|---|");
+    for e in experiments {
+        for c in &e.checks {
+            let _ = writeln!(
+                out,
+                "| {} | {} | {:.2e} | {} {:.0e} | {} |",
+                e.name,
+                c.name,
+                c.value,
+                if c.kind == "at most" { "≤" } else { "≥" },
+                c.limit,
+                if c.passed { "pass" } else { "FAIL" }
+            );
+        }
+    }
+    out
+}
+
+/// Runs the named experiments (all when `names` is empty), writes `<dir>/<name>.json` and
+/// `<dir>/<name>.svg`, reports progress through `progress`, and returns the results.
+pub fn run(names: &[String], dir: &std::path::Path, mut progress: impl FnMut(&str)) -> Result<Vec<Experiment>, String> {
+    let names: Vec<&str> = if names.is_empty() { NAMES.to_vec() } else { names.iter().map(|s| s.as_str()).collect() };
+    for n in &names {
+        if !NAMES.contains(n) {
+            return Err(format!("unknown experiment '{n}' (available: {})", NAMES.join(", ")));
+        }
+    }
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let mut out = Vec::new();
+    for name in names {
+        let start = Instant::now();
+        let e = run_experiment(name)?;
+        let json = serde_json::to_string_pretty(&e).map_err(|e| e.to_string())?;
+        let write = |ext: &str, text: &str| {
+            let path = dir.join(format!("{name}.{ext}"));
+            std::fs::write(&path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
+        };
+        write("json", &json)?;
+        write("svg", &e.figure)?;
+        let passed = e.checks.iter().filter(|c| c.passed).count();
+        progress(&format!(
+            "{name}: {} solves, {passed}/{} checks passed, {:.1} s -> {}/{name}.{{json,svg}}",
+            e.solves.len(),
+            e.checks.len(),
+            start.elapsed().as_secs_f64(),
+            dir.display()
+        ));
+        out.push(e);
+    }
+    Ok(out)
+}

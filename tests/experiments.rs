@@ -1,0 +1,146 @@
+//! Each experiment's outcome, checked from its result (the final configurations, re-evaluated
+//! here with dual-quaternion kinematics), not from the checks the experiment reports itself.
+
+use cdts::experiments::{run_experiment, Experiment, Solve};
+use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_core::space::CdtsState;
+use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
+use cdts_dq::DualQuaternion;
+use nalgebra::Vector3;
+
+type Dq = DualQuaternion<f64>;
+
+fn fk(q: &[f64]) -> CdtsState<Dq> {
+    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap();
+    let mut s = arms.state();
+    arms.evaluate(q, &mut s).unwrap();
+    s
+}
+
+fn experiment(name: &str) -> Experiment {
+    let e = run_experiment(name).unwrap();
+    for s in &e.solves {
+        assert!(
+            s.status == "converged" || s.status == "stationary",
+            "{name} / {} ({}): {}",
+            s.variant,
+            s.algebra,
+            s.status
+        );
+        assert!(s.q_final.iter().all(|q| q.is_finite()));
+    }
+    assert!(e.figure.starts_with("<svg") && e.figure.contains("</svg>"));
+    assert!(e.passed(), "{name}: {:#?}", e.checks.iter().filter(|c| !c.passed).collect::<Vec<_>>());
+    e
+}
+
+fn solve<'a>(e: &'a Experiment, variant: &str, algebra: &str) -> &'a Solve {
+    e.solves.iter().find(|s| s.variant.contains(variant) && s.algebra == algebra).unwrap()
+}
+
+fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+}
+
+#[test]
+fn reach_point() {
+    let e = experiment("reach-point");
+    for (where_, target, mover) in [
+        ("near the left arm", Vector3::new(0.45, 0.32, 0.32), 0),
+        ("near the right arm", Vector3::new(0.42, -0.28, 0.36), 1),
+    ] {
+        let paper = solve(&e, &format!("pull to q0 (paper), target {where_}"), "cga");
+        let s = fk(&paper.q_final);
+        let ee = [s.arm1.ee.translation(), s.arm2.ee.translation()];
+        assert!((ee[mover] - target).norm() < 1e-6, "{where_}: {}", (ee[mover] - target).norm());
+        let other = 1 - mover;
+        let moved = max_diff(&paper.q_final[other * 7..other * 7 + 7], &paper.q_initial[other * 7..other * 7 + 7]);
+        assert!(moved < 1e-6, "{where_}: the other arm moved {moved} rad");
+        // Plain minimum-norm Gauss-Newton reaches too, but moves both arms.
+        let plain = solve(&e, &format!("min-norm GN, target {where_}"), "cga");
+        let s = fk(&plain.q_final);
+        let d = (s.arm1.ee.translation() - target).norm().min((s.arm2.ee.translation() - target).norm());
+        assert!(d < 1e-6);
+        assert!(max_diff(&plain.q_final[other * 7..other * 7 + 7], &plain.q_initial[other * 7..other * 7 + 7]) > 1e-3);
+    }
+}
+
+#[test]
+fn reach_circle() {
+    let e = experiment("reach-circle");
+    let s = fk(&e.solves[0].q_final);
+    let (center, normal, radius) = (Vector3::new(0.45, 0.0, 0.42), Vector3::x(), 0.3);
+    for p in [s.arm1.ee.translation(), s.arm2.ee.translation()] {
+        let d = p - center;
+        let along = d.dot(&normal);
+        let off = (along * along + ((d - normal * along).norm() - radius).powi(2)).sqrt();
+        assert!(off < 1e-6, "{off}");
+    }
+}
+
+#[test]
+fn align_axes() {
+    let e = experiment("align-axes");
+    for algebra in ["cga", "dq"] {
+        let s = fk(&solve(&e, "", algebra).q_final);
+        let (r1, p1) = s.arm1.ee.to_rotation_translation();
+        let (r2, p2) = s.arm2.ee.to_rotation_translation();
+        let (u1, u2) = (r1 * Vector3::x(), r2 * Vector3::x());
+        assert!(u1.cross(&u2).norm() < 1e-9 && (p2 - p1).cross(&u1).norm() < 1e-9, "{algebra}");
+    }
+    assert!(max_diff(&solve(&e, "", "cga").q_final, &solve(&e, "", "dq").q_final) < 1e-9);
+}
+
+#[test]
+fn absolute_axis() {
+    let e = experiment("absolute-axis");
+    let start = fk(&e.solves[0].q_initial).absolute.translation();
+    for algebra in ["cga", "dq"] {
+        let s = fk(&solve(&e, "", algebra).q_final);
+        let (r, t) = s.absolute.to_rotation_translation();
+        assert!((r * Vector3::z()).cross(&Vector3::z()).norm() < 1e-9, "{algebra}");
+        assert!((t - start - Vector3::new(0.0, 0.0, 0.15)).norm() < 1e-6, "{algebra}");
+    }
+    assert!(max_diff(&solve(&e, "", "cga").q_final, &solve(&e, "", "dq").q_final) < 1e-9);
+}
+
+#[test]
+fn reach_plane() {
+    let e = experiment("reach-plane");
+    let normal = Vector3::new(-0.35, 0.0, 1.0).normalize();
+    let offset = normal.dot(&Vector3::new(0.45, 0.0, 0.3));
+    for s in &e.solves {
+        let st = fk(&s.q_final);
+        for p in [st.arm1.ee.translation(), st.arm2.ee.translation()] {
+            assert!((normal.dot(&p) - offset).abs() < 1e-6, "{}", s.variant);
+        }
+    }
+    let (individual, cooperative) = (solve(&e, "individually", "cga"), solve(&e, "cooperatively", "cga"));
+    assert!(max_diff(&individual.q_final, &solve(&e, "individually", "dq").q_final) < 1e-9);
+    assert!(max_diff(&individual.q_final, &cooperative.q_final) > 1e-3);
+}
+
+#[test]
+fn the_cli_writes_json_and_figures() {
+    let dir = std::env::temp_dir().join(format!("cdts-experiments-{}", std::process::id()));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cdts"))
+        .args(["experiments", "--out", dir.to_str().unwrap(), "align-axes"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    assert!(stdout.contains("| align-axes |") && stdout.contains("pass"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("align-axes: 2 solves"));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("align-axes.json")).unwrap()).unwrap();
+    assert_eq!(json["solves"].as_array().unwrap().len(), 2);
+    assert!(json["solves"][0]["residual_history"].as_array().unwrap().len() >= 2);
+    assert!(std::fs::read_to_string(dir.join("align-axes.svg")).unwrap().starts_with("<svg"));
+    // An unknown experiment is refused.
+    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_cdts"))
+        .args(["experiments", "--out", dir.to_str().unwrap(), "juggle"])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("unknown experiment"));
+    std::fs::remove_dir_all(&dir).ok();
+}
