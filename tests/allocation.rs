@@ -71,3 +71,34 @@ fn the_counter_sees_allocations() {
     });
     assert_eq!(n, 1);
 }
+
+/// A solve allocates its buffers once: the count does not grow with the number of iterations.
+#[test]
+fn solver_iterations_allocate_nothing() {
+    use cdts_core::tasks::conformal::CooperativePointReach;
+    use cdts_core::tasks::problem::TaskProblem;
+    use cdts_core::tasks::{ConformalDualArm, TaskStack};
+    use cdts_solvers::{least_squares, solve_sqp, Options, SqpOptions};
+    let arms = ConformalDualArm(two_pandas::<Motor<f64>>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap());
+    let stack = TaskStack::new().with(CooperativePointReach::new(&nalgebra::Vector3::new(0.45, 0.32, 0.32)), 1.0);
+    let q0 = ready_configuration();
+    let count = |iterations: usize| {
+        let options = Options { max_iterations: iterations, residual_tolerance: 0.0, ..Options::default() };
+        let mut problem = TaskProblem::new(&arms, &stack);
+        allocations_during(|| {
+            let r = least_squares::solve(&mut problem, &q0, &options);
+            assert_eq!(r.iterations, iterations);
+        })
+    };
+    assert_eq!(count(1), count(4));
+    let constraint = TaskStack::new().with(cdts_core::tasks::conformal::ConformalDistance { distance: 0.5 }, 1.0);
+    let sqp_count = |iterations: usize| {
+        let options = SqpOptions { max_iterations: iterations, constraint_tolerance: 0.0, ..SqpOptions::default() };
+        let mut problem = TaskProblem::constrained(&arms, &stack, &constraint);
+        allocations_during(|| {
+            let r = solve_sqp(&mut problem, &q0, &options);
+            assert_eq!(r.iterations, iterations, "{r:?}");
+        })
+    };
+    assert_eq!(sqp_count(1), sqp_count(3));
+}

@@ -187,11 +187,10 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
         let mut s_scale = 1e-300_f64;
         for r in 0..mc {
             for q in 0..mc {
-                let v = b.jc.row(r).transpose().dot(&b.hinv_jct.column(q));
-                b.s[(r, q)] = v;
+                b.s[(r, q)] = (0..n).map(|k| b.jc[(r, k)] * b.hinv_jct[(k, q)]).sum();
             }
             s_scale = s_scale.max(b.s[(r, r)]);
-            b.lambda[r] = b.c[r] - b.jc.row(r).transpose().dot(&b.hinv_g);
+            b.lambda[r] = b.c[r] - (0..n).map(|k| b.jc[(r, k)] * b.hinv_g[k]).sum::<f64>();
         }
         for r in 0..mc {
             b.s[(r, r)] += options.relative_regularisation * s_scale + 1e-300;
