@@ -7,6 +7,8 @@
 //!   a null-space pull toward a reference; exit [`Status`] with iteration counts and norms.
 //! - [`constrained`]: equality-constrained least squares by the augmented Lagrangian.
 //! - [`sqp`]: equality-constrained least squares by Gauss-Newton SQP on the KKT system.
+//! - [`ilqr`]: iterative LQR (Gauss-Newton DDP) with box controls and warm starts; the double
+//!   integrator; [`mpc`]: receding-horizon control over it.
 //! - [`linalg`]: the allocation-free dense kernels the iterations use.
 //!
 //! ```
@@ -25,12 +27,16 @@
 //! ```
 
 pub mod constrained;
+pub mod ilqr;
 pub mod least_squares;
 pub mod linalg;
+pub mod mpc;
 pub mod problem;
 pub mod sqp;
 
 pub use constrained::{solve_constrained, ConstrainedOptions, ConstrainedReport};
+pub use ilqr::{DoubleIntegrator, Dynamics, Ilqr, IlqrOptions, IlqrReport, StageResiduals};
 pub use least_squares::{Iteration, Method, NullSpacePull, Options, Report, Status, Workspace};
+pub use mpc::Mpc;
 pub use problem::{Constrained, FnLeastSquares, LeastSquares, ProblemError};
 pub use sqp::{solve_sqp, SqpOptions, SqpReport};

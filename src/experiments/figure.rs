@@ -256,3 +256,153 @@ pub fn render(title: &str, scenes: &[Scene]) -> String {
     out.push_str("</svg>\n");
     out
 }
+
+/// One curve of a time-series plot.
+#[derive(Clone, Debug)]
+pub struct Curve {
+    /// Legend label.
+    pub label: String,
+    /// CSS colour.
+    pub color: String,
+    /// Dashed stroke.
+    pub dashed: bool,
+    /// `(t, y)` samples.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// One panel of a time-series plot: a y-axis label, curves, and an optional limit line.
+#[derive(Clone, Debug)]
+pub struct Panel {
+    /// Y-axis label.
+    pub label: String,
+    /// Curves.
+    pub curves: Vec<Curve>,
+    /// A horizontal line (a bound) drawn dotted.
+    pub limit: Option<f64>,
+    /// Plot `log10(y)` (positive data spanning decades).
+    pub log: bool,
+}
+
+/// A time-series figure: panels stacked vertically over a shared time axis, with vertical
+/// markers `(t, label)` (pushes, phase changes).
+pub fn plot(title: &str, panels: &[Panel], markers: &[(f64, String)]) -> String {
+    let (width, panel_h, left, right) = (900.0, 190.0, 70.0, 20.0);
+    let height = 50.0 + panels.len() as f64 * (panel_h + 40.0) + 30.0;
+    let t_max =
+        panels.iter().flat_map(|p| p.curves.iter().flat_map(|c| c.points.iter().map(|q| q.0))).fold(1e-9_f64, f64::max);
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "<svg xmlns='http://www.w3.org/2000/svg' width='{width}' height='{height}' viewBox='0 0 {width} {height}' font-family='sans-serif'>\
+         <rect width='100%' height='100%' fill='white'/><text x='10' y='26' font-size='18' font-weight='bold'>{title}</text>"
+    );
+    let plot_w = width - left - right;
+    for (k, panel) in panels.iter().enumerate() {
+        let y0 = 50.0 + k as f64 * (panel_h + 40.0);
+        let value = |y: f64| if panel.log { y.max(1e-12).log10() } else { y };
+        let ys = panel.curves.iter().flat_map(|c| c.points.iter().map(|p| value(p.1))).chain(panel.limit.map(value));
+        let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+        for y in ys.filter(|y| y.is_finite()) {
+            lo = lo.min(y);
+            hi = hi.max(y);
+        }
+        if !panel.log {
+            lo = lo.min(0.0);
+        }
+        if hi - lo < 1e-12 {
+            hi = lo + 1.0;
+        }
+        let sx = |t: f64| left + t / t_max * plot_w;
+        let sy = |y: f64| y0 + panel_h - (value(y) - lo) / (hi - lo) * panel_h;
+        let _ =
+            writeln!(out, "<rect x='{left}' y='{y0}' width='{plot_w}' height='{panel_h}' fill='none' stroke='#999'/>");
+        let _ = writeln!(
+            out,
+            "<text x='12' y='{:.1}' font-size='12' transform='rotate(-90 12 {:.1})' text-anchor='middle'>{}</text>",
+            y0 + panel_h / 2.0,
+            y0 + panel_h / 2.0,
+            panel.label
+        );
+        for (v, anchor) in [(lo, y0 + panel_h), (hi, y0 + 10.0)] {
+            let shown = if panel.log { format!("1e{v:.0}") } else { format!("{v:.3}") };
+            let _ = writeln!(
+                out,
+                "<text x='{:.1}' y='{anchor:.1}' font-size='10' text-anchor='end'>{shown}</text>",
+                left - 4.0
+            );
+        }
+        let mut tick = 0.0;
+        while tick <= t_max + 1e-9 {
+            let x = sx(tick);
+            let _ = writeln!(
+                out,
+                "<line x1='{x:.1}' y1='{:.1}' x2='{x:.1}' y2='{:.1}' stroke='#999'/>",
+                y0 + panel_h,
+                y0 + panel_h + 4.0
+            );
+            if k + 1 == panels.len() {
+                let _ = writeln!(
+                    out,
+                    "<text x='{x:.1}' y='{:.1}' font-size='10' text-anchor='middle'>{tick:.1}</text>",
+                    y0 + panel_h + 28.0
+                );
+            }
+            tick += 0.5;
+        }
+        for (t, label) in markers {
+            let x = sx(*t);
+            let _ = writeln!(
+                out,
+                "<line x1='{x:.1}' y1='{y0}' x2='{x:.1}' y2='{:.1}' stroke='#d62728' stroke-dasharray='5,4'/>",
+                y0 + panel_h
+            );
+            if k == 0 {
+                let _ = writeln!(
+                    out,
+                    "<text x='{:.1}' y='{:.1}' font-size='11' fill='#d62728'>{label}</text>",
+                    x + 3.0,
+                    y0 + 12.0
+                );
+            }
+        }
+        if let Some(limit) = panel.limit {
+            let y = sy(limit);
+            let _ = writeln!(
+                out,
+                "<line x1='{left}' y1='{y:.1}' x2='{:.1}' y2='{y:.1}' stroke='#2ca02c' stroke-dasharray='2,3'/>",
+                left + plot_w
+            );
+        }
+        for curve in &panel.curves {
+            let d: String = curve
+                .points
+                .iter()
+                .filter(|p| p.1.is_finite())
+                .enumerate()
+                .map(|(i, p)| format!("{}{:.1},{:.1}", if i == 0 { "M" } else { " L" }, sx(p.0), sy(p.1)))
+                .collect();
+            let dash = if curve.dashed { " stroke-dasharray='6,4'" } else { "" };
+            let _ = writeln!(out, "<path d='{d}' fill='none' stroke='{}' stroke-width='1.6'{dash}/>", curve.color);
+        }
+        for (i, curve) in panel.curves.iter().enumerate() {
+            let lx = left + 10.0 + i as f64 * 260.0;
+            let ly = y0 + panel_h + 16.0;
+            let _ = writeln!(
+                out,
+                "<rect x='{lx:.1}' y='{:.1}' width='20' height='4' fill='{}'/><text x='{:.1}' y='{ly:.1}' font-size='11'>{}</text>",
+                ly - 5.0,
+                curve.color,
+                lx + 26.0,
+                curve.label
+            );
+        }
+    }
+    let _ = writeln!(
+        out,
+        "<text x='{:.1}' y='{:.1}' font-size='12' text-anchor='middle'>time (s)</text>",
+        left + plot_w / 2.0,
+        height - 8.0
+    );
+    out.push_str("</svg>\n");
+    out
+}

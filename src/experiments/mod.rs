@@ -6,6 +6,7 @@
 //! initial and final configurations and end-effector poses, per-iteration norms), the checks of
 //! its outcome computed from the result, and a figure.
 
+pub mod balance;
 pub mod figure;
 mod scenarios;
 
@@ -109,8 +110,12 @@ pub struct Experiment {
     pub name: String,
     /// What it does (and the paper's section).
     pub description: String,
-    /// Every solve.
+    /// Every solve (inverse-kinematics experiments).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub solves: Vec<Solve>,
+    /// Time series (control experiments).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub series: Vec<balance::TimeSeries>,
     /// The outcome checks.
     pub checks: Vec<Check>,
     /// The figure (SVG), written next to the JSON.
@@ -321,6 +326,37 @@ pub fn summary(experiments: &[Experiment]) -> String {
             );
         }
     }
+    let series: Vec<_> = experiments.iter().flat_map(|e| e.series.iter().map(move |s| (e, s))).collect();
+    if !series.is_empty() {
+        let _ = writeln!(out);
+        let _ = writeln!(out, "| experiment | algebra | MPC steps | median step (µs) | max step (µs) | max tilt after lift (deg) | iLQR statuses |");
+        let _ = writeln!(out, "|---|---|---|---|---|---|---|");
+        for (e, s) in series {
+            let mut times = s.solve_time_us.clone();
+            times.sort_by(f64::total_cmp);
+            let after: Vec<f64> =
+                s.time.iter().zip(&s.tilt_deg).filter(|(t, _)| **t >= balance::LIFT_END).map(|(_, v)| *v).collect();
+            let mut statuses: Vec<(String, usize)> = Vec::new();
+            for st in &s.status {
+                match statuses.iter_mut().find(|(name, _)| name == st) {
+                    Some((_, n)) => *n += 1,
+                    None => statuses.push((st.clone(), 1)),
+                }
+            }
+            let statuses: Vec<String> = statuses.iter().map(|(n, c)| format!("{c} {n}")).collect();
+            let _ = writeln!(
+                out,
+                "| {} | {} | {} | {:.0} | {:.0} | {:.2} | {} |",
+                e.name,
+                s.algebra,
+                s.time.len(),
+                times.get(times.len() / 2).copied().unwrap_or(f64::NAN),
+                times.last().copied().unwrap_or(f64::NAN),
+                after.iter().fold(0.0_f64, |m, v| m.max(*v)),
+                statuses.join(", ")
+            );
+        }
+    }
     let _ = writeln!(out);
     let _ = writeln!(out, "| experiment | check | measured | bound | |");
     let _ = writeln!(out, "|---|---|---|---|---|");
@@ -364,8 +400,9 @@ pub fn run(names: &[String], dir: &std::path::Path, mut progress: impl FnMut(&st
         write("svg", &e.figure)?;
         let passed = e.checks.iter().filter(|c| c.passed).count();
         progress(&format!(
-            "{name}: {} solves, {passed}/{} checks passed, {:.1} s -> {}/{name}.{{json,svg}}",
+            "{name}: {} solves, {} time series, {passed}/{} checks passed, {:.1} s -> {}/{name}.{{json,svg}}",
             e.solves.len(),
+            e.series.len(),
             e.checks.len(),
             start.elapsed().as_secs_f64(),
             dir.display()

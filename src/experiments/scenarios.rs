@@ -20,7 +20,8 @@ type Cga = Motor<f64>;
 type Dq = DualQuaternion<f64>;
 
 /// The experiments, in order.
-pub const NAMES: [&str; 5] = ["reach-point", "reach-circle", "align-axes", "absolute-axis", "reach-plane"];
+pub const NAMES: [&str; 6] =
+    ["reach-point", "reach-circle", "align-axes", "absolute-axis", "reach-plane", "balance-plate"];
 
 /// Runs one experiment by name.
 pub fn run_experiment(name: &str) -> Result<Experiment, String> {
@@ -30,6 +31,7 @@ pub fn run_experiment(name: &str) -> Result<Experiment, String> {
         "align-axes" => align_axes(),
         "absolute-axis" => absolute_axis(),
         "reach-plane" => reach_plane(),
+        "balance-plate" => super::balance::balance_plate(),
         other => Err(format!("unknown experiment '{other}'")),
     }
 }
@@ -168,6 +170,7 @@ fn reach_point() -> Result<Experiment, String> {
             .into(),
         figure: render("reach-point: cooperatively reaching a point (eq. 22)", &scenes),
         solves,
+        series: Vec::new(),
         checks,
     })
 }
@@ -230,6 +233,7 @@ fn reach_circle() -> Result<Experiment, String> {
         description:
             "Paper IV-B: min |log(M̃r(q0) Mr(q))|² s.t. C × P_cdts = 0 (eq. 23), augmented Lagrangian, CGA only".into(),
         figure: render("reach-circle: cooperatively reaching a circle (eq. 23)", &[scene]),
+        series: Vec::new(),
         solves: vec![solve],
         checks,
     })
@@ -284,6 +288,7 @@ fn align_axes() -> Result<Experiment, String> {
         name: "align-axes".into(),
         description: "Paper IV-C: collinear end-effector x-axes (eq. 24), CGA lines and DQ Plücker lines".into(),
         figure: render("align-axes: collinear end-effector lines (eq. 24)", &[scene]),
+        series: Vec::new(),
         solves: vec![s_cga, s_dq],
         checks,
     })
@@ -374,6 +379,7 @@ fn absolute_axis() -> Result<Experiment, String> {
                       CGA lines and DQ Plücker lines"
             .into(),
         figure: render("absolute-axis: the absolute motor's z-axis kept vertical (eq. 25)", &[scene]),
+        series: Vec::new(),
         solves: vec![s_cga, s_dq],
         checks,
     })
@@ -462,6 +468,7 @@ fn reach_plane() -> Result<Experiment, String> {
         description: "Paper III-B: a plane reached individually (per-arm, DQ and CGA) and cooperatively (Π × P_cdts)"
             .into(),
         figure: render("reach-plane: individually vs cooperatively (Section III-B)", &[scene]),
+        series: Vec::new(),
         solves: vec![s_dq, s_cga, s_coop],
         checks,
     })

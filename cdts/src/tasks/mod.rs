@@ -12,9 +12,11 @@
 //!   distance, collinear end-effector lines, the absolute axis. They need a [`ConformalView`],
 //!   which only a [`ConformalAlgebra`] state provides.
 //! - [`joint`]: joint-space residuals (stay near `q0`, joint limits).
+//! - [`control`]: task stacks as the state costs of iLQR / MPC over the double integrator.
 //! - [`problem`]: task stacks as solver problems (`cdts-solvers` sees only vectors and matrices).
 
 pub mod conformal;
+pub mod control;
 pub mod generic;
 pub mod joint;
 pub mod problem;

@@ -1,0 +1,109 @@
+//! The plate-balancing MPC experiment, checked from its own time series (configurations
+//! re-evaluated with dual-quaternion kinematics), and the derivatives its stage costs hand to
+//! iLQR, by finite differences.
+
+use cdts::experiments::balance::{self, windows, LIFT, LIFT_END};
+use cdts::experiments::run_experiment;
+use cdts_algebra::finite_difference::{central_jacobian, relative_error};
+use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_cga::Motor;
+use cdts_core::tasks::control::TaskCost;
+use cdts_core::tasks::{conformal, generic, ConformalDualArm, MotorSource, TaskStack};
+use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
+use cdts_dq::DualQuaternion;
+use cdts_solvers::StageResiduals;
+use nalgebra::{DMatrix, DVector, Vector3};
+
+type Dq = DualQuaternion<f64>;
+
+#[test]
+fn the_plate_stays_level_and_the_grasp_holds() {
+    let e = run_experiment("balance-plate").unwrap();
+    assert_eq!(e.series.len(), 2);
+    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap();
+    let mut s = arms.state();
+    arms.evaluate(&ready_configuration(), &mut s).unwrap();
+    let (p1, p2) = (s.arm1.ee.translation(), s.arm2.ee.translation());
+    let (z0, d0) = (s.absolute.translation().z, (p2 - p1).norm());
+    for series in &e.series {
+        assert!(series.status.iter().all(|st| st == "converged" || st == "iteration limit"), "{}", series.algebra);
+        assert_eq!(series.status.len(), series.time.len());
+        let mut tilt = Vec::new();
+        let mut distance_error = Vec::new();
+        for q in &series.q {
+            assert!(q.iter().all(|v| v.is_finite()));
+            arms.evaluate(q, &mut s).unwrap();
+            let (r, _) = s.absolute.to_rotation_translation();
+            tilt.push((r * Vector3::z()).z.abs().min(1.0).acos().to_degrees());
+            distance_error.push(((s.arm2.ee.translation() - s.arm1.ee.translation()).norm() - d0).abs());
+        }
+        let lift = series.time.iter().position(|t| *t >= LIFT_END).unwrap();
+        arms.evaluate(&series.q[lift], &mut s).unwrap();
+        assert!((s.absolute.translation().z - z0 - LIFT).abs() < 5e-3, "{}: lifted", series.algebra);
+        for (from, to, what) in windows() {
+            let inside = |t: &f64| *t >= from && *t < to;
+            let max =
+                |v: &[f64]| series.time.iter().zip(v).filter(|(t, _)| inside(t)).fold(0.0_f64, |m, (_, x)| m.max(*x));
+            assert!(max(&tilt) < 1.0, "{} {what}: tilt {}", series.algebra, max(&tilt));
+            assert!(max(&distance_error) < 1e-3, "{} {what}: grasp distance {}", series.algebra, max(&distance_error));
+            assert!(max(&series.grasp_error_m) < 1e-3, "{} {what}: grasp", series.algebra);
+        }
+        // The pushes really disturbed the plate.
+        for push in balance::pushes() {
+            let after = series
+                .time
+                .iter()
+                .zip(&tilt)
+                .filter(|(t, _)| **t >= push.time && **t < push.time + 0.2)
+                .fold(0.0_f64, |m, (_, x)| m.max(*x));
+            assert!(after > 0.5, "{}: push at {} s tilted the plate by only {after} deg", series.algebra, push.time);
+        }
+    }
+    let diff = e.series[0]
+        .q
+        .iter()
+        .zip(&e.series[1].q)
+        .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
+        .fold(0.0_f64, f64::max);
+    assert!(diff < 1e-6, "DQ vs CGA trajectories: {diff}");
+    assert!(e.figure.contains("push arm 2"));
+}
+
+#[test]
+fn stage_cost_jacobians_match_finite_differences() {
+    let arms = ConformalDualArm(two_pandas::<Motor<f64>>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap());
+    let target = Motor::<f64>::from_translation(&Vector3::new(0.3, 0.0, 0.7));
+    let stack = TaskStack::new()
+        .with(generic::MotorTarget::new(MotorSource::Absolute, &target, LogConvention::Decoupled), 2.0)
+        .with(conformal::AbsoluteAxis { line: conformal::axis_line(&Vector3::z()) }, 3.0)
+        .with(conformal::ConformalDistance { distance: 0.7 }, 1.0);
+    let mut cost = TaskCost::new(&arms, &stack, &stack, 10);
+    cost.velocity_weight = 0.4;
+    cost.terminal_velocity_weight = 0.9;
+    let m = cost.dim(0);
+    let mut x = DVector::zeros(28);
+    for (i, q) in ready_configuration().iter().enumerate() {
+        x[i] = q + 0.05 * (i as f64).sin();
+        x[14 + i] = 0.3 * (i as f64).cos();
+    }
+    for k in [0, 10] {
+        let mut r = DVector::zeros(m);
+        let mut rx = DMatrix::from_element(m, 28, f64::NAN);
+        cost.evaluate(k, &x, &mut r, &mut rx).unwrap();
+        assert!(rx.iter().all(|v| v.is_finite()));
+        let f = |y: &DVector<f64>| {
+            let mut c = TaskCost::new(&arms, &stack, &stack, 10);
+            c.velocity_weight = 0.4;
+            c.terminal_velocity_weight = 0.9;
+            let mut r = DVector::zeros(m);
+            let mut rx = DMatrix::zeros(m, 28);
+            c.evaluate(k, y, &mut r, &mut rx).unwrap();
+            r
+        };
+        let e = relative_error(&rx, &central_jacobian(f, &x, 1e-6));
+        assert!(e < 1e-6, "stage {k}: {e}");
+    }
+    // Too small a buffer is an error, not a panic.
+    let mut small = DMatrix::zeros(3, 28);
+    assert!(cost.evaluate(0, &x, &mut DVector::zeros(3), &mut small).is_err());
+}
