@@ -75,6 +75,13 @@ pub enum EvalError {
     Request(String),
     /// The robot could not be loaded.
     Model(ModelError),
+    /// A sample of a `cdts dynamics` request could not be evaluated.
+    Sample {
+        /// Index in `samples`.
+        index: usize,
+        /// Why.
+        message: String,
+    },
     /// A configuration could not be evaluated.
     Configuration {
         /// Index in `configurations`.
@@ -91,6 +98,7 @@ impl fmt::Display for EvalError {
             EvalError::Request(e) => write!(f, "invalid request: {e}"),
             EvalError::Model(e) => write!(f, "robot: {e}"),
             EvalError::Configuration { index, error } => write!(f, "configuration {index}: {error}"),
+            EvalError::Sample { index, message } => write!(f, "sample {index}: {message}"),
         }
     }
 }
@@ -258,7 +266,8 @@ fn homogeneous<A: MotorAlgebra<Scalar = f64>>(m: &A) -> Vec<Vec<f64>> {
     t.row_iter().map(|r| r.iter().copied().collect()).collect()
 }
 
-fn load_model(robot: &str, ee_frame: Option<&str>) -> Result<ArmModel, EvalError> {
+/// The built-in Panda or a URDF file's chain to `ee_frame`.
+pub fn load_model(robot: &str, ee_frame: Option<&str>) -> Result<ArmModel, EvalError> {
     if robot == "panda" {
         return panda(ee_frame.unwrap_or(DEFAULT_EE_FRAME)).map_err(EvalError::Model);
     }

@@ -33,6 +33,10 @@ enum Command {
         /// absolute-axis, reach-plane.
         names: Vec<String>,
     },
+    /// Rigid-body dynamics as a batch: reads {"robot", "gravity", "samples": [{"q", "v", "a",
+    /// "tau"}]} on stdin and writes RNEA torques, mass matrices, gravity torques and forward
+    /// dynamics accelerations as JSON on stdout.
+    Dynamics,
     /// Which task each algebra expresses, and whether the CGA and DQ formulations have the
     /// same solutions (measured at random configurations of the built-in workcell), as a table.
     Tasks {
@@ -81,14 +85,21 @@ fn run_eval(algebra: Option<AlgebraArg>, log: Option<LogArg>) -> Result<String, 
     eval::run(&input, overrides).map_err(|e| e.to_string())
 }
 
+/// Writes to stdout without panicking on a closed pipe (`cdts eval | head`).
+fn emit(text: &str) -> ExitCode {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(_) => ExitCode::FAILURE,
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Algebra { samples } => match cdts::algebra_report::run(samples) {
-            Ok(report) => {
-                print!("{report}");
-                ExitCode::SUCCESS
-            }
+            Ok(report) => emit(&report),
             Err(e) => {
                 eprintln!("cdts algebra: {e}");
                 ExitCode::FAILURE
@@ -97,9 +108,9 @@ fn main() -> ExitCode {
         Command::Experiments { out, names } => {
             match cdts::experiments::run(&names, &out, |line| eprintln!("cdts experiments: {line}")) {
                 Ok(results) => {
-                    print!("{}", cdts::experiments::summary(&results));
+                    let written = emit(&cdts::experiments::summary(&results));
                     if results.iter().all(|e| e.passed()) {
-                        ExitCode::SUCCESS
+                        written
                     } else {
                         eprintln!("cdts experiments: some checks failed (see the table)");
                         ExitCode::FAILURE
@@ -111,21 +122,29 @@ fn main() -> ExitCode {
                 }
             }
         }
-        Command::Tasks { samples } => match cdts::tasks_report::run(samples) {
-            Ok(report) => {
-                print!("{report}");
-                ExitCode::SUCCESS
+        Command::Dynamics => {
+            let mut input = String::new();
+            let result = std::io::stdin()
+                .read_to_string(&mut input)
+                .map_err(|e| format!("cannot read stdin: {e}"))
+                .and_then(|_| cdts::dynamics_cli::run(&input).map_err(|e| e.to_string()));
+            match result {
+                Ok(response) => emit(&format!("{response}\n")),
+                Err(e) => {
+                    eprintln!("cdts dynamics: {e}");
+                    ExitCode::FAILURE
+                }
             }
+        }
+        Command::Tasks { samples } => match cdts::tasks_report::run(samples) {
+            Ok(report) => emit(&report),
             Err(e) => {
                 eprintln!("cdts tasks: {e}");
                 ExitCode::FAILURE
             }
         },
         Command::Eval { algebra, log } => match run_eval(algebra, log) {
-            Ok(response) => {
-                println!("{response}");
-                ExitCode::SUCCESS
-            }
+            Ok(response) => emit(&format!("{response}\n")),
             Err(e) => {
                 eprintln!("cdts eval: {e}");
                 ExitCode::FAILURE

@@ -90,11 +90,31 @@ fn merge(a: Option<Inertial>, b: Option<Inertial>) -> Option<Inertial> {
     }
 }
 
+/// Mass properties of `link` and of every link below it (reached through any joint at its zero
+/// position, except the joint `stop`), in the frame where `link` sits at `frame`.
+fn subtree_inertial(
+    robot: &urdf_rs::Robot,
+    link: &str,
+    stop: Option<&str>,
+    frame: &Pose,
+    depth: usize,
+) -> Result<Option<Inertial>, ModelError> {
+    if depth > robot.links.len() {
+        return Err(ModelError::Invalid("the joint graph has a cycle".into()));
+    }
+    let mut total = robot.links.iter().find(|l| l.name == link).and_then(|l| inertial_in(l, frame));
+    for j in robot.joints.iter().filter(|j| j.parent.link == link && Some(j.name.as_str()) != stop) {
+        let child_frame = frame.compose(&pose(&j.origin));
+        total = merge(total, subtree_inertial(robot, &j.child.link, stop, &child_frame, depth + 1)?);
+    }
+    Ok(total)
+}
+
 impl ArmModel {
     /// The chain of `urdf` from its root link to the link `ee_frame`. Fixed joints are folded
-    /// into the next joint's placement (or the tip); the masses of the links on the path that are
-    /// rigidly attached to a joint are merged into that joint's body (links off the path, such as
-    /// the Panda's fingers, are not).
+    /// into the next joint's placement (or the tip); every link rigidly attached to a joint's
+    /// child link (through fixed joints, or through joints off the chain locked at zero, such as
+    /// the Panda's fingers) is merged into that joint's body.
     pub fn from_urdf_str(urdf: &str, ee_frame: &str) -> Result<Self, ModelError> {
         let robot = urdf_rs::read_from_string(urdf).map_err(|e| ModelError::Urdf(e.to_string()))?;
         Self::from_robot(&robot, ee_frame)
@@ -178,7 +198,20 @@ impl ArmModel {
                 }
             }
         }
-        let _ = root_inertial; // the root body does not move; kept for completeness of the walk
+        let _ = root_inertial; // the root body does not move
+                               // Each joint's body: its child link and everything rigidly attached to it, on the path to
+                               // the end effector or off it (the Panda's hand and fingers, finger joints locked at 0),
+                               // up to the next actuated joint of the chain.
+        let actuated: Vec<&str> = path
+            .iter()
+            .filter(|j| !matches!(j.joint_type, urdf_rs::JointType::Fixed))
+            .map(|j| j.name.as_str())
+            .collect();
+        for (i, joint) in joints.iter_mut().enumerate() {
+            let next = actuated.get(i + 1).copied();
+            let start = path.iter().find(|j| j.name == joint.name).map(|j| j.child.link.clone()).unwrap_or_default();
+            joint.inertial = subtree_inertial(robot, &start, next, &Pose::identity(), 0)?;
+        }
         Ok(ArmModel { name: robot.name.clone(), root, ee_frame: ee_frame.to_string(), joints, tip: pending })
     }
 }

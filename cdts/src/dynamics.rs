@@ -1,0 +1,370 @@
+//! Rigid-body dynamics of a chain, generic over the motor algebra: the link placements are the
+//! joint frames of one kinematics pass ([`Chain::evaluate`], motors), twists and wrenches are
+//! spatial 6-vectors `[ω; v]` / `[n; f]` in world coordinates at the world origin (Featherstone's
+//! Plücker coordinates), so that the base pose and gravity need no special treatment.
+//!
+//! - [`Dynamics::rnea`]: inverse dynamics `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (recursive
+//!   Newton-Euler, gravity as a base acceleration);
+//! - [`Dynamics::mass_matrix`]: `M(q)` by the composite-rigid-body algorithm;
+//! - [`Dynamics::gravity`]: `g(q)`;
+//! - [`Dynamics::forward`]: `q̈ = M⁻¹ (τ - C q̇ - g)` (mass matrix and Cholesky).
+//!
+//! Everything runs on a reusable [`DynamicsState`]: no allocation.
+
+use crate::kinematics::{Chain, ChainState, KinematicsError};
+use crate::robot::{ArmModel, JointKind, Pose};
+use cdts_algebra::MotorAlgebra;
+use nalgebra::{DMatrix, Matrix3, Vector3};
+use std::fmt;
+
+/// Why a dynamics computation failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum DynamicsError {
+    /// A joint vector was refused (length, NaN or infinite value).
+    Kinematics(KinematicsError),
+    /// An output buffer has the wrong size.
+    Output {
+        /// Expected length (rows).
+        expected: usize,
+        /// Found.
+        found: usize,
+    },
+    /// The mass matrix is not positive definite (a chain without mass on some joint).
+    MassMatrix,
+}
+
+impl fmt::Display for DynamicsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DynamicsError::Kinematics(e) => write!(f, "{e}"),
+            DynamicsError::Output { expected, found } => write!(f, "output of size {found}, expected {expected}"),
+            DynamicsError::MassMatrix => write!(f, "the mass matrix is not positive definite (a joint moves no mass)"),
+        }
+    }
+}
+
+impl std::error::Error for DynamicsError {}
+
+impl From<KinematicsError> for DynamicsError {
+    fn from(e: KinematicsError) -> Self {
+        DynamicsError::Kinematics(e)
+    }
+}
+
+/// Standard gravity, `-9.81 z`.
+pub const GRAVITY: Vector3<f64> = Vector3::new(0.0, 0.0, -9.81);
+
+/// A spatial inertia about the world origin: mass, first moment `m c`, rotational inertia
+/// about the origin `I_c + m (|c|² 1 - c cᵀ)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct SpatialInertia {
+    mass: f64,
+    moment: Vector3<f64>,
+    rotational: Matrix3<f64>,
+}
+
+impl SpatialInertia {
+    const ZERO: SpatialInertia = SpatialInertia {
+        mass: 0.0,
+        moment: Vector3::new(0.0, 0.0, 0.0),
+        rotational: Matrix3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    };
+
+    /// `I [ω; v] = [I_O ω + h × v; m v - h × ω]`.
+    #[inline]
+    fn apply(&self, w: &Vector3<f64>, v: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        (self.rotational * w + self.moment.cross(v), v * self.mass - self.moment.cross(w))
+    }
+
+    fn add(&mut self, other: &SpatialInertia) {
+        self.mass += other.mass;
+        self.moment += other.moment;
+        self.rotational += other.rotational;
+    }
+}
+
+/// A chain with its mass properties and gravity.
+#[derive(Clone, Debug)]
+pub struct Dynamics<A: MotorAlgebra<Scalar = f64>> {
+    chain: Chain<A>,
+    /// Gravity in the world (default [`GRAVITY`]).
+    pub gravity: Vector3<f64>,
+}
+
+/// The reusable workspace of [`Dynamics`].
+#[derive(Clone, Debug)]
+pub struct DynamicsState<A: MotorAlgebra<Scalar = f64>> {
+    /// The kinematics pass (frames, end effector, analytic Jacobian).
+    pub kinematics: ChainState<A>,
+    axes: Vec<(Vector3<f64>, Vector3<f64>)>,
+    bodies: Vec<SpatialInertia>,
+    composite: Vec<SpatialInertia>,
+    velocity: Vec<(Vector3<f64>, Vector3<f64>)>,
+    force: Vec<(Vector3<f64>, Vector3<f64>)>,
+    mass: DMatrix<f64>,
+    bias: Vec<f64>,
+}
+
+/// `[ω1; v1] ×m [ω2; v2] = [ω1 × ω2; ω1 × v2 + v1 × ω2]`.
+#[inline]
+fn cross_motion(a: &(Vector3<f64>, Vector3<f64>), b: &(Vector3<f64>, Vector3<f64>)) -> (Vector3<f64>, Vector3<f64>) {
+    (a.0.cross(&b.0), a.0.cross(&b.1) + a.1.cross(&b.0))
+}
+
+/// `[ω; v] ×* [n; f] = [ω × n + v × f; ω × f]`.
+#[inline]
+fn cross_force(a: &(Vector3<f64>, Vector3<f64>), f: &(Vector3<f64>, Vector3<f64>)) -> (Vector3<f64>, Vector3<f64>) {
+    (a.0.cross(&f.0) + a.1.cross(&f.1), a.0.cross(&f.1))
+}
+
+#[inline]
+fn dot(a: &(Vector3<f64>, Vector3<f64>), f: &(Vector3<f64>, Vector3<f64>)) -> f64 {
+    a.0.dot(&f.0) + a.1.dot(&f.1)
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
+    /// The dynamics of `model` with its root at `base`, under [`GRAVITY`].
+    pub fn new(model: ArmModel, base: &Pose) -> Self {
+        Dynamics { chain: Chain::new(model, base), gravity: GRAVITY }
+    }
+
+    /// The kinematic chain.
+    pub fn chain(&self) -> &Chain<A> {
+        &self.chain
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.chain.dof()
+    }
+
+    /// A workspace.
+    pub fn state(&self) -> DynamicsState<A> {
+        let n = self.dof();
+        DynamicsState {
+            kinematics: self.chain.state(),
+            axes: vec![(Vector3::zeros(), Vector3::zeros()); n],
+            bodies: vec![SpatialInertia::ZERO; n],
+            composite: vec![SpatialInertia::ZERO; n],
+            velocity: vec![(Vector3::zeros(), Vector3::zeros()); n],
+            force: vec![(Vector3::zeros(), Vector3::zeros()); n],
+            mass: DMatrix::zeros(n, n),
+            bias: vec![0.0; n],
+        }
+    }
+
+    /// A joint vector of the right length with finite values.
+    fn check(&self, x: &[f64]) -> Result<(), DynamicsError> {
+        if x.len() != self.dof() {
+            return Err(KinematicsError::Dimension { expected: self.dof(), found: x.len() }.into());
+        }
+        match x.iter().position(|v| !v.is_finite()) {
+            Some(joint) => Err(KinematicsError::NonFinite { joint }.into()),
+            None => Ok(()),
+        }
+    }
+
+    fn check_output(&self, len: usize) -> Result<(), DynamicsError> {
+        if len == self.dof() {
+            Ok(())
+        } else {
+            Err(DynamicsError::Output { expected: self.dof(), found: len })
+        }
+    }
+
+    /// One kinematics pass, then the joint motion subspaces `S_i` and body inertias in the world.
+    fn placements(&self, q: &[f64], s: &mut DynamicsState<A>) -> Result<(), KinematicsError> {
+        self.chain.evaluate(q, &mut s.kinematics)?;
+        for (i, joint) in self.chain.model().joints.iter().enumerate() {
+            let (r, p) = s.kinematics.frames[i].to_rotation_translation();
+            let axis = r * joint.axis.into_inner();
+            // S = [a; p × a] for a revolute joint (the velocity of the point at the origin), [0; a] prismatic.
+            s.axes[i] = match joint.kind {
+                JointKind::Revolute => (axis, p.cross(&axis)),
+                JointKind::Prismatic => (Vector3::zeros(), axis),
+            };
+            s.bodies[i] = match &joint.inertial {
+                Some(b) => {
+                    let c = r * b.com + p;
+                    let ic = r * b.inertia * r.transpose();
+                    SpatialInertia {
+                        mass: b.mass,
+                        moment: c * b.mass,
+                        rotational: ic + (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * b.mass,
+                    }
+                }
+                None => SpatialInertia::ZERO,
+            };
+        }
+        Ok(())
+    }
+
+    /// RNEA on evaluated placements, with gravity scaled by `with_gravity` (0 or 1).
+    fn rnea_placed(&self, v: &[f64], a: &[f64], with_gravity: f64, s: &mut DynamicsState<A>, tau: &mut [f64]) {
+        let n = self.dof();
+        // Gravity as an acceleration of the base: A_0 = [0; -g].
+        let mut vel = (Vector3::zeros(), Vector3::zeros());
+        let mut acc = (Vector3::zeros(), -self.gravity * with_gravity);
+        for i in 0..n {
+            let si = s.axes[i];
+            vel = (vel.0 + si.0 * v[i], vel.1 + si.1 * v[i]);
+            // Ṡ_i q̇_i = V_i ×m S_i q̇_i.
+            let c = cross_motion(&vel, &si);
+            acc = (acc.0 + si.0 * a[i] + c.0 * v[i], acc.1 + si.1 * a[i] + c.1 * v[i]);
+            s.velocity[i] = vel;
+            let body = &s.bodies[i];
+            let ia = body.apply(&acc.0, &acc.1);
+            let iv = body.apply(&vel.0, &vel.1);
+            let gyro = cross_force(&vel, &iv);
+            s.force[i] = (ia.0 + gyro.0, ia.1 + gyro.1);
+        }
+        for i in (0..n).rev() {
+            tau[i] = dot(&s.axes[i], &s.force[i]);
+            if i > 0 {
+                let f = s.force[i];
+                s.force[i - 1].0 += f.0;
+                s.force[i - 1].1 += f.1;
+            }
+        }
+    }
+
+    /// Inverse dynamics: `τ = M(q) a + C(q, v) v + g(q)` into `tau`.
+    pub fn rnea(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        a: &[f64],
+        s: &mut DynamicsState<A>,
+        tau: &mut [f64],
+    ) -> Result<(), DynamicsError> {
+        self.check(q)?;
+        self.check(v)?;
+        self.check(a)?;
+        self.check_output(tau.len())?;
+        self.placements(q, s)?;
+        self.rnea_placed(v, a, 1.0, s, tau);
+        Ok(())
+    }
+
+    /// The gravity torque `g(q)` into `tau`.
+    pub fn gravity_torque(&self, q: &[f64], s: &mut DynamicsState<A>, tau: &mut [f64]) -> Result<(), DynamicsError> {
+        self.check(q)?;
+        self.check_output(tau.len())?;
+        self.placements(q, s)?;
+        // Zero velocity and acceleration: the bias buffer is all zeros between uses.
+        let zeros = std::mem::take(&mut s.bias);
+        self.rnea_placed(&zeros, &zeros, 1.0, s, tau);
+        s.bias = zeros;
+        Ok(())
+    }
+
+    /// CRBA on evaluated placements into `s.mass`.
+    fn mass_placed(&self, s: &mut DynamicsState<A>) {
+        let n = self.dof();
+        let mut acc = SpatialInertia::ZERO;
+        for i in (0..n).rev() {
+            acc.add(&s.bodies[i]);
+            s.composite[i] = acc;
+        }
+        for i in 0..n {
+            // M_ij = S_iᵀ IC_max(i,j) S_j: the subtree of the later joint.
+            for j in i..n {
+                let f = s.composite[j].apply(&s.axes[j].0, &s.axes[j].1);
+                let m = dot(&s.axes[i], &f);
+                s.mass[(i, j)] = m;
+                s.mass[(j, i)] = m;
+            }
+        }
+    }
+
+    /// The joint-space mass matrix `M(q)` (n x n) into `out`.
+    pub fn mass_matrix(
+        &self,
+        q: &[f64],
+        s: &mut DynamicsState<A>,
+        out: &mut DMatrix<f64>,
+    ) -> Result<(), DynamicsError> {
+        self.check(q)?;
+        if out.shape() != (self.dof(), self.dof()) {
+            return Err(DynamicsError::Output { expected: self.dof(), found: out.nrows() });
+        }
+        self.placements(q, s)?;
+        self.mass_placed(s);
+        out.copy_from(&s.mass);
+        Ok(())
+    }
+
+    /// Forward dynamics: `q̈ = M⁻¹ (τ - C v - g)` into `ddq`, with one kinematics pass.
+    pub fn forward(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        tau: &[f64],
+        s: &mut DynamicsState<A>,
+        ddq: &mut [f64],
+    ) -> Result<(), DynamicsError> {
+        self.check(q)?;
+        self.check(v)?;
+        self.check(tau)?;
+        self.check_output(ddq.len())?;
+        self.placements(q, s)?;
+        let n = self.dof();
+        // Bias C v + g: RNEA with zero acceleration (ddq as the zero vector, then as the output).
+        ddq.iter_mut().for_each(|x| *x = 0.0);
+        let mut bias = std::mem::take(&mut s.bias);
+        self.rnea_placed(v, ddq, 1.0, s, &mut bias);
+        self.mass_placed(s);
+        for i in 0..n {
+            ddq[i] = tau[i] - bias[i];
+        }
+        bias.iter_mut().for_each(|x| *x = 0.0);
+        s.bias = bias;
+        // In-place Cholesky of M (symmetric positive definite for a physical body set).
+        let m = &mut s.mass;
+        for k in 0..n {
+            let mut d = m[(k, k)];
+            for p in 0..k {
+                d -= m[(k, p)] * m[(k, p)];
+            }
+            if !(d.is_finite() && d > 0.0) {
+                return Err(DynamicsError::MassMatrix);
+            }
+            let d = d.sqrt();
+            m[(k, k)] = d;
+            for i in k + 1..n {
+                let mut x = m[(i, k)];
+                for p in 0..k {
+                    x -= m[(i, p)] * m[(k, p)];
+                }
+                m[(i, k)] = x / d;
+            }
+        }
+        for i in 0..n {
+            let mut x = ddq[i];
+            for p in 0..i {
+                x -= m[(i, p)] * ddq[p];
+            }
+            ddq[i] = x / m[(i, i)];
+        }
+        for i in (0..n).rev() {
+            let mut x = ddq[i];
+            for p in i + 1..n {
+                x -= m[(p, i)] * ddq[p];
+            }
+            ddq[i] = x / m[(i, i)];
+        }
+        Ok(())
+    }
+
+    /// The joint torques of an external force `force` (N, world axes) applied at the end
+    /// effector of the last evaluated state: `τ = J_vᵀ f` with `J_v` the end-effector point's
+    /// velocity Jacobian.
+    pub fn external_torque(&self, s: &DynamicsState<A>, force: &Vector3<f64>, tau: &mut [f64]) {
+        let p = s.kinematics.ee.translation();
+        for (i, axis) in s.axes.iter().enumerate() {
+            // Velocity of the point p for S_i: v_o + ω × p.
+            let vp = axis.1 + axis.0.cross(&p);
+            tau[i] = vp.dot(force);
+        }
+    }
+}

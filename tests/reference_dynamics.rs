@@ -1,0 +1,143 @@
+//! Rigid-body dynamics against Pinocchio (tests/data/pinocchio_dynamics.json) at 1e-9, both
+//! algebras, and its consistency: forward inverts inverse dynamics, M is symmetric positive
+//! definite, energy is conserved without torque and gravity.
+
+mod common;
+
+use cdts_algebra::MotorAlgebra;
+use cdts_cga::Motor;
+use cdts_core::dynamics::{Dynamics, DynamicsError};
+use cdts_core::robot::{panda, Pose};
+use cdts_dq::DualQuaternion;
+use common::*;
+use nalgebra::{DMatrix, DVector, Vector3};
+
+fn against_pinocchio<A: MotorAlgebra<Scalar = f64>>() {
+    let data = reference("pinocchio_dynamics.json");
+    let dynamics = Dynamics::<A>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity());
+    let masses = numbers(&data["masses"]);
+    for (joint, m) in dynamics.chain().model().joints.iter().zip(&masses) {
+        assert!((joint.inertial.unwrap().mass - m).abs() < 1e-12, "{}: mass", joint.name);
+    }
+    let mut s = dynamics.state();
+    let (mut tau, mut g, mut ddq) = ([0.0; 7], [0.0; 7], [0.0; 7]);
+    let mut m = DMatrix::zeros(7, 7);
+    for sample in data["samples"].as_array().unwrap() {
+        let (q, v, a, tau_in) =
+            (numbers(&sample["q"]), numbers(&sample["v"]), numbers(&sample["a"]), numbers(&sample["tau_in"]));
+        dynamics.rnea(&q, &v, &a, &mut s, &mut tau).unwrap();
+        let close = |x: &[f64], key: &str| {
+            let y = numbers(&sample[key]);
+            let err = x.iter().zip(&y).fold(0.0_f64, |e, (a, b)| e.max((a - b).abs()));
+            assert!(err < 1e-9, "{} {key}: {err}", A::NAME);
+        };
+        close(&tau, "rnea_tau");
+        dynamics.gravity_torque(&q, &mut s, &mut g).unwrap();
+        close(&g, "gravity_tau");
+        dynamics.mass_matrix(&q, &mut s, &mut m).unwrap();
+        assert!((&m - matrix(&sample["mass_matrix"])).amax() < 1e-9, "{}: mass matrix", A::NAME);
+        dynamics.forward(&q, &v, &tau_in, &mut s, &mut ddq).unwrap();
+        close(&ddq, "aba_ddq");
+    }
+}
+
+#[test]
+fn dynamics_match_pinocchio() {
+    against_pinocchio::<Motor<f64>>();
+    against_pinocchio::<DualQuaternion<f64>>();
+}
+
+#[test]
+fn forward_inverts_inverse_dynamics_and_the_mass_matrix_is_spd() {
+    // A tilted base: gravity is no longer along the first joint axis.
+    let base = Pose {
+        rotation: nalgebra::UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -0.2, 0.1)),
+        translation: Vector3::new(0.1, 0.4, 0.0),
+    };
+    let dynamics = Dynamics::<Motor<f64>>::new(panda("panda_hand_tcp").unwrap(), &base);
+    let mut s = dynamics.state();
+    for k in 0..20 {
+        let q: Vec<f64> = (0..7).map(|i| ((k * 7 + i) as f64 * 0.37).sin() * 1.5).collect();
+        let v: Vec<f64> = (0..7).map(|i| ((k + i) as f64 * 0.91).cos()).collect();
+        let a: Vec<f64> = (0..7).map(|i| ((k * 3 + i) as f64 * 0.53).sin() * 2.0).collect();
+        let mut tau = [0.0; 7];
+        dynamics.rnea(&q, &v, &a, &mut s, &mut tau).unwrap();
+        let mut ddq = [0.0; 7];
+        dynamics.forward(&q, &v, &tau, &mut s, &mut ddq).unwrap();
+        let err = ddq.iter().zip(&a).fold(0.0_f64, |e, (x, y)| e.max((x - y).abs()));
+        assert!(err < 1e-10, "{err}");
+        let mut m = DMatrix::zeros(7, 7);
+        dynamics.mass_matrix(&q, &mut s, &mut m).unwrap();
+        assert!((&m - m.transpose()).amax() < 1e-14);
+        assert!(m.clone().symmetric_eigen().eigenvalues.iter().all(|e| *e > 0.0));
+        // M a = RNEA(q, 0, a) without gravity.
+        let mut no_gravity = dynamics.clone();
+        no_gravity.gravity = Vector3::zeros();
+        let mut ma = [0.0; 7];
+        no_gravity.rnea(&q, &[0.0; 7], &a, &mut s, &mut ma).unwrap();
+        let expected = &m * DVector::from_column_slice(&a);
+        assert!(ma.iter().zip(expected.iter()).all(|(x, y)| (x - y).abs() < 1e-12));
+    }
+}
+
+#[test]
+fn energy_is_conserved_without_torque_and_gravity() {
+    let mut dynamics = Dynamics::<DualQuaternion<f64>>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity());
+    dynamics.gravity = Vector3::zeros();
+    let mut s = dynamics.state();
+    let energy = |q: &[f64], v: &[f64], s: &mut cdts_core::dynamics::DynamicsState<DualQuaternion<f64>>| {
+        let mut m = DMatrix::zeros(7, 7);
+        dynamics.mass_matrix(q, s, &mut m).unwrap();
+        let v = DVector::from_column_slice(v);
+        0.5 * v.dot(&(m * &v))
+    };
+    // Classical RK4: the energy drift shrinks as dt⁴.
+    let drift = |dt: f64, s: &mut cdts_core::dynamics::DynamicsState<DualQuaternion<f64>>| {
+        let mut q = vec![0.1, -0.5, 0.3, -2.0, 0.2, 1.5, 0.4];
+        let mut v = vec![0.8, -0.6, 0.5, 0.7, -0.9, 0.4, 1.0];
+        let e0 = energy(&q, &v, s);
+        let steps = (0.5 / dt).round() as usize;
+        let f = |q: &[f64], v: &[f64], s: &mut _| {
+            let mut a = [0.0; 7];
+            dynamics.forward(q, v, &[0.0; 7], s, &mut a).unwrap();
+            a
+        };
+        for _ in 0..steps {
+            let add = |x: &[f64], d: &[f64], h: f64| -> Vec<f64> { x.iter().zip(d).map(|(a, b)| a + h * b).collect() };
+            let a1 = f(&q, &v, s);
+            let (q2, v2) = (add(&q, &v, dt / 2.0), add(&v, &a1, dt / 2.0));
+            let a2 = f(&q2, &v2, s);
+            let (q3, v3) = (add(&q, &v2, dt / 2.0), add(&v, &a2, dt / 2.0));
+            let a3 = f(&q3, &v3, s);
+            let (q4, v4) = (add(&q, &v3, dt), add(&v, &a3, dt));
+            let a4 = f(&q4, &v4, s);
+            for i in 0..7 {
+                q[i] += dt / 6.0 * (v[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]);
+                v[i] += dt / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i]);
+            }
+        }
+        (energy(&q, &v, s) - e0).abs() / e0
+    };
+    let (coarse, fine) = (drift(0.01, &mut s), drift(0.005, &mut s));
+    assert!(fine < 1e-6, "relative drift {fine}");
+    // Fourth order: halving the step divides the drift by about 16.
+    assert!(coarse / fine > 8.0, "{coarse} / {fine}");
+}
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    let dynamics = Dynamics::<Motor<f64>>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity());
+    let mut s = dynamics.state();
+    let mut tau = [0.0; 7];
+    assert!(matches!(
+        dynamics.rnea(&[0.0; 6], &[0.0; 7], &[0.0; 7], &mut s, &mut tau),
+        Err(DynamicsError::Kinematics(_))
+    ));
+    let mut nan = [0.0; 7];
+    nan[3] = f64::NAN;
+    assert!(matches!(
+        dynamics.forward(&[0.0; 7], &nan, &[0.0; 7], &mut s, &mut tau),
+        Err(DynamicsError::Kinematics(_))
+    ));
+    assert!(matches!(dynamics.gravity_torque(&[0.0; 7], &mut s, &mut [0.0; 3]), Err(DynamicsError::Output { .. })));
+}
