@@ -48,8 +48,9 @@ fn check_motor(
     assert!(plus.min(minus) < TOLERANCE, "{name}: motors differ by {}", plus.min(minus));
     if let (Some(jc), Some(jd)) = (cga_j, dq_j) {
         let mapped = Isomorphism::<Cga, Dq>::matrix() * jc * sign;
-        let err = (&mapped - jd).amax();
-        assert!(err < TOLERANCE, "{name}: Jacobians differ by {err}");
+        // Relative to the Jacobian's size: Ja's entries grow like 1/sin(θ/2) of the relative angle.
+        let err = (&mapped - jd).amax() / (1.0 + jd.amax());
+        assert!(err < TOLERANCE, "{name}: Jacobians differ by {err} (relative; max entry {})", jd.amax());
     }
     // Homogeneous matrices: no sign.
     let err = (cga.to_homogeneous() - dq.to_homogeneous()).amax();
@@ -59,9 +60,11 @@ fn check_motor(
 fn twist_difference(cga: &CdtsState<Cga>, dq: &CdtsState<Dq>) -> f64 {
     let mut worst = 0.0_f64;
     for frame in [TwistFrame::World, TwistFrame::LocalWorldAligned, TwistFrame::Local] {
-        let r = cga.relative_twist_jacobian(frame) - dq.relative_twist_jacobian(frame);
-        let a = cga.absolute_twist_jacobian(frame) - dq.absolute_twist_jacobian(frame);
-        worst = worst.max(r.amax()).max(a.amax());
+        let (rd, ad) = (dq.relative_twist_jacobian(frame), dq.absolute_twist_jacobian(frame));
+        let r = cga.relative_twist_jacobian(frame) - &rd;
+        let a = cga.absolute_twist_jacobian(frame) - &ad;
+        // Relative to the Jacobians' size, as for the analytic ones.
+        worst = worst.max(r.amax() / (1.0 + rd.amax())).max(a.amax() / (1.0 + ad.amax()));
     }
     worst
 }

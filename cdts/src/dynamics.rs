@@ -3,11 +3,11 @@
 //! spatial 6-vectors `[ω; v]` / `[n; f]` in world coordinates at the world origin (Featherstone's
 //! Plücker coordinates), so that the base pose and gravity need no special treatment.
 //!
-//! - [`Dynamics::rnea`]: inverse dynamics `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (recursive
+//! - [`Dynamics::rnea`] — inverse dynamics `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (recursive
 //!   Newton-Euler, gravity as a base acceleration);
-//! - [`Dynamics::mass_matrix`]: `M(q)` by the composite-rigid-body algorithm;
-//! - [`Dynamics::gravity`]: `g(q)`;
-//! - [`Dynamics::forward`]: `q̈ = M⁻¹ (τ - C q̇ - g)` (mass matrix and Cholesky).
+//! - [`Dynamics::mass_matrix`] — `M(q)` by the composite-rigid-body algorithm;
+//! - [`Dynamics::gravity_torque`] — `g(q)`;
+//! - [`Dynamics::forward`] — `q̈ = M⁻¹ (τ - C q̇ - g)` (mass matrix and Cholesky).
 //!
 //! Everything runs on a reusable [`DynamicsState`]: no allocation.
 
