@@ -29,8 +29,11 @@ enum Command {
         /// Output directory.
         #[arg(long, default_value = "results")]
         out: std::path::PathBuf,
+        /// The plant of balance-plate.
+        #[arg(long, value_enum, default_value_t = PlantArg::RigidBody)]
+        plant: PlantArg,
         /// Experiments to run (default: all): reach-point, reach-circle, align-axes,
-        /// absolute-axis, reach-plane.
+        /// absolute-axis, reach-plane, balance-plate.
         names: Vec<String>,
     },
     /// Rigid-body dynamics as a batch: reads {"robot", "gravity", "samples": [{"q", "v", "a",
@@ -55,6 +58,14 @@ enum Command {
         #[arg(long, value_enum)]
         log: Option<LogArg>,
     },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum PlantArg {
+    /// Rigid-body dynamics with computed-torque control at 1 kHz.
+    RigidBody,
+    /// The joint-space double integrator.
+    DoubleIntegrator,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -105,8 +116,12 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Command::Experiments { out, names } => {
-            match cdts::experiments::run(&names, &out, |line| eprintln!("cdts experiments: {line}")) {
+        Command::Experiments { out, plant, names } => {
+            let plant = match plant {
+                PlantArg::RigidBody => cdts::experiments::balance::PlantKind::RigidBody,
+                PlantArg::DoubleIntegrator => cdts::experiments::balance::PlantKind::DoubleIntegrator,
+            };
+            match cdts::experiments::run(&names, &out, plant, |line| eprintln!("cdts experiments: {line}")) {
                 Ok(results) => {
                     let written = emit(&cdts::experiments::summary(&results));
                     if results.iter().all(|e| e.passed()) {

@@ -17,8 +17,24 @@ use nalgebra::{DMatrix, DVector, Vector3};
 type Dq = DualQuaternion<f64>;
 
 #[test]
-fn the_plate_stays_level_and_the_grasp_holds() {
+fn the_plate_stays_level_and_the_grasp_holds_on_the_rigid_body_plant() {
     let e = run_experiment("balance-plate").unwrap();
+    check_outcome(&e);
+    for series in &e.series {
+        assert_eq!(series.plant, "rigid-body");
+        let worst = series.torque_ratio.iter().fold(0.0_f64, |m, v| m.max(*v));
+        assert!(worst > 0.05 && worst <= 1.0, "{}: torque / effort limit {worst}", series.algebra);
+    }
+}
+
+#[test]
+fn the_plate_stays_level_and_the_grasp_holds_on_the_double_integrator() {
+    let e = cdts::experiments::run_experiment_on("balance-plate", balance::PlantKind::DoubleIntegrator).unwrap();
+    assert!(e.series.iter().all(|s| s.plant == "double-integrator"));
+    check_outcome(&e);
+}
+
+fn check_outcome(e: &cdts::experiments::Experiment) {
     assert_eq!(e.series.len(), 2);
     let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap();
     let mut s = arms.state();

@@ -2,7 +2,13 @@
 //! iteration budget per step, warm-started) lifts a plate held by both arms 20 cm, then holds
 //! it level with the grasp kept while one arm and then the other is pushed. The state cost is
 //! built from the CDTS tasks, written once and instantiated for CGA (conformal lines) and DQ
-//! (Plücker lines); the plant is the joint-space double integrator, simulated at 1 kHz.
+//! (Plücker lines). The plant (simulated at 1 kHz) is by default both arms' rigid-body dynamics
+//! under a computed-torque controller (`τ = RNEA(q, q̇, q̈_mpc + Kp e + Kd ė)`, clamped to the
+//! effort limits) with pushes as end-effector forces, or the joint-space double integrator the
+//! MPC plans with, with pushes as joint displacements and velocity impulses.
+//!
+//! Weights were tuned on this machine; stiffer grasp weights (100) make the 0.1 s-horizon MPC
+//! oscillate and lose the plate under the rigid-body pushes (measured), softer ones keep it.
 
 use super::figure::{plot, Curve, Panel};
 use super::{Check, Experiment};
@@ -36,6 +42,106 @@ pub const DURATION: f64 = 5.0;
 pub const LIFT_END: f64 = 1.5;
 /// Height of the lift (m).
 pub const LIFT: f64 = 0.2;
+
+/// The simulated robots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum PlantKind {
+    /// Both arms' rigid-body dynamics (URDF inertias) under gravity, driven by a computed-torque
+    /// controller at 1 kHz that tracks the MPC's accelerations (the default).
+    RigidBody,
+    /// The joint-space double integrator the MPC plans with.
+    DoubleIntegrator,
+}
+
+impl PlantKind {
+    /// Name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            PlantKind::RigidBody => "rigid-body",
+            PlantKind::DoubleIntegrator => "double-integrator",
+        }
+    }
+}
+
+/// Gains of the computed-torque controller: `q̈_ref = q̈_mpc + Kp (q_des - q) + Kd (v_des - v)`.
+pub const KP: f64 = 400.0;
+/// Derivative gain (critically damped with [`KP`]).
+pub const KD: f64 = 40.0;
+/// The external force of a push on the rigid-body plant (N), held for [`PUSH_DURATION`].
+pub const PUSH_FORCE: f64 = 20.0;
+/// How long a push force lasts (s).
+pub const PUSH_DURATION: f64 = 0.1;
+
+/// Both arms' rigid-body dynamics with a computed-torque controller, simulated at 1 kHz
+/// (semi-implicit Euler), with pushes as end-effector forces.
+struct RigidBodyPlant {
+    arms: [cdts_core::dynamics::Dynamics<Dq>; 2],
+    states: [cdts_core::dynamics::DynamicsState<Dq>; 2],
+    effort: Vec<f64>,
+}
+
+impl RigidBodyPlant {
+    fn new() -> Result<Self, String> {
+        let model = cdts_core::robot::panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
+        let [b1, b2] = cdts_core::workcell::default_bases();
+        let arms = [
+            cdts_core::dynamics::Dynamics::new(model.clone(), &b1),
+            cdts_core::dynamics::Dynamics::new(model.clone(), &b2),
+        ];
+        let states = [arms[0].state(), arms[1].state()];
+        let effort: Vec<f64> =
+            model.joints.iter().map(|j| j.effort).chain(model.joints.iter().map(|j| j.effort)).collect();
+        Ok(RigidBodyPlant { arms, states, effort })
+    }
+
+    /// One control period: track `q̈ = u` from the period's start state `start` for `DT`,
+    /// applying `force` (per arm, N) at the end effectors; returns the largest commanded
+    /// torque relative to the effort limit.
+    fn period(&mut self, x: &mut DVector<f64>, u: &DVector<f64>, forces: [Vector3<f64>; 2]) -> Result<f64, String> {
+        let n = 7;
+        let start = x.clone();
+        let substeps = (DT / PLANT_DT).round() as usize;
+        let mut worst = 0.0_f64;
+        let (mut reference, mut tau, mut external, mut ddq) = ([0.0; 7], [0.0; 7], [0.0; 7], [0.0; 7]);
+        for j in 0..substeps {
+            let t = j as f64 * PLANT_DT;
+            for arm in 0..2 {
+                let (qs, vs) = (arm * n, 2 * n + arm * n);
+                let q: [f64; 7] = std::array::from_fn(|i| x[qs + i]);
+                let v: [f64; 7] = std::array::from_fn(|i| x[vs + i]);
+                for i in 0..n {
+                    let a = u[arm * n + i];
+                    let q_des = start[qs + i] + start[vs + i] * t + 0.5 * a * t * t;
+                    let v_des = start[vs + i] + a * t;
+                    reference[i] = a + KP * (q_des - q[i]) + KD * (v_des - v[i]);
+                }
+                let (dynamics, state) = (&self.arms[arm], &mut self.states[arm]);
+                dynamics.rnea(&q, &v, &reference, state, &mut tau).map_err(|e| e.to_string())?;
+                for (t, &limit) in tau.iter_mut().zip(&self.effort[arm * n..arm * n + n]) {
+                    worst = worst.max(t.abs() / limit);
+                    *t = t.clamp(-limit, limit);
+                }
+                // The push: τ_ext = J_vᵀ f at the end effector (the state holds this q's kinematics).
+                dynamics.external_torque(state, &forces[arm], &mut external);
+                for i in 0..n {
+                    tau[i] += external[i];
+                }
+                dynamics.forward(&q, &v, &tau, state, &mut ddq).map_err(|e| e.to_string())?;
+                for i in 0..n {
+                    x[vs + i] += PLANT_DT * ddq[i];
+                    x[qs + i] += PLANT_DT * x[vs + i];
+                }
+            }
+        }
+        Ok(worst)
+    }
+}
+
+/// The direction of each push force: up and sideways, so that it tilts the plate.
+fn push_force(push: &Push) -> Vector3<f64> {
+    let side = if push.arm == 0 { 1.0 } else { -1.0 };
+    Vector3::new(0.3, 0.6 * side, 1.0).normalize() * PUSH_FORCE
+}
 
 /// A push: at `time`, one arm's joints are displaced and given a velocity impulse.
 #[derive(Clone, Debug, Serialize)]
@@ -73,6 +179,8 @@ pub fn pushes() -> Vec<Push> {
 pub struct TimeSeries {
     /// `"cga"` or `"dq"`.
     pub algebra: String,
+    /// The simulated plant.
+    pub plant: String,
     /// Time of each control step (s).
     pub time: Vec<f64>,
     /// Plate tilt: angle between the absolute frame's z-axis and the vertical (degrees).
@@ -86,6 +194,9 @@ pub struct TimeSeries {
     pub residual_norm: Vec<f64>,
     /// MPC solve time per step (µs).
     pub solve_time_us: Vec<f64>,
+    /// Largest commanded joint torque over the period relative to its effort limit (rigid-body
+    /// plant; 0 for the double integrator).
+    pub torque_ratio: Vec<f64>,
     /// iLQR status per step.
     pub status: Vec<String>,
     /// iLQR iterations per step.
@@ -133,10 +244,12 @@ struct Weights {
     distance: f64,
     velocity: f64,
     terminal_velocity: f64,
+    /// A weak pull of the plate toward its lifted position while holding (compliant).
+    hold: f64,
 }
 
 const WEIGHTS: Weights =
-    Weights { lift: 60.0, grasp: 30.0, axis: 30.0, distance: 30.0, velocity: 0.1, terminal_velocity: 0.3 };
+    Weights { lift: 60.0, grasp: 30.0, axis: 30.0, distance: 30.0, velocity: 0.1, terminal_velocity: 0.3, hold: 2.0 };
 
 /// The two phases' task stacks for one algebra.
 pub struct Phases<S> {
@@ -174,7 +287,12 @@ pub fn stage_cost<'a, E: Evaluator>(evaluator: &'a E, stack: &'a TaskStack<E::St
     cost
 }
 
-fn run<E: Evaluator>(evaluator: &E, phases: &Phases<E::State>, q0: &[f64]) -> Result<TimeSeries, String>
+fn run<E: Evaluator>(
+    evaluator: &E,
+    phases: &Phases<E::State>,
+    q0: &[f64],
+    kind: PlantKind,
+) -> Result<TimeSeries, String>
 where
     E::State: CdtsView,
 {
@@ -195,25 +313,33 @@ where
     let substeps = (DT / PLANT_DT).round() as usize;
     let mut series = TimeSeries {
         algebra: <E::State as CdtsView>::Algebra::NAME.into(),
+        plant: kind.name().into(),
         time: Vec::with_capacity(steps),
         tilt_deg: Vec::with_capacity(steps),
         grasp_error_m: Vec::with_capacity(steps),
         height_m: Vec::with_capacity(steps),
         residual_norm: Vec::with_capacity(steps),
         solve_time_us: Vec::with_capacity(steps),
+        torque_ratio: Vec::with_capacity(steps),
         status: Vec::with_capacity(steps),
         iterations: Vec::with_capacity(steps),
         q: Vec::with_capacity(steps),
     };
     let pushes = pushes();
+    let mut rigid = match kind {
+        PlantKind::RigidBody => Some(RigidBodyPlant::new()?),
+        PlantKind::DoubleIntegrator => None,
+    };
     let mut stack_value = DVector::zeros(phases.lift.dim().max(phases.hold.dim()));
     let mut state = evaluator.new_state();
     for step in 0..steps {
         let t = step as f64 * DT;
-        for p in pushes.iter().filter(|p| (p.time - t).abs() < 0.5 * DT) {
-            for j in 0..7 {
-                x[p.arm * 7 + j] += p.displacement[j];
-                x[n + p.arm * 7 + j] += p.impulse[j];
+        if rigid.is_none() {
+            for p in pushes.iter().filter(|p| (p.time - t).abs() < 0.5 * DT) {
+                for j in 0..7 {
+                    x[p.arm * 7 + j] += p.displacement[j];
+                    x[n + p.arm * 7 + j] += p.impulse[j];
+                }
             }
         }
         if t >= LIFT_END {
@@ -242,9 +368,24 @@ where
         if !u.iter().all(|v| v.is_finite()) {
             return Err(format!("t = {t:.2} s: non-finite control ({})", report.status));
         }
-        for _ in 0..substeps {
-            plant.step(&x, &u, &mut next);
-            x.copy_from(&next);
+        match rigid.as_mut() {
+            Some(plant) => {
+                let mut forces = [Vector3::zeros(); 2];
+                for p in pushes.iter().filter(|p| t + 0.5 * DT >= p.time && t + 0.5 * DT < p.time + PUSH_DURATION) {
+                    forces[p.arm] = push_force(p);
+                }
+                series.torque_ratio.push(plant.period(&mut x, &u, forces)?);
+            }
+            None => {
+                for _ in 0..substeps {
+                    plant.step(&x, &u, &mut next);
+                    x.copy_from(&next);
+                }
+                series.torque_ratio.push(0.0);
+            }
+        }
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err(format!("t = {t:.2} s: the simulation diverged"));
         }
     }
     Ok(series)
@@ -285,7 +426,11 @@ pub fn cga_phases(q0: &[f64]) -> Result<(ConformalDualArm<Cga>, Phases<Conformal
             .with(lift, w.lift * generator_scale::<Cga>())
             .with(lines, w.grasp)
             .with(distance, w.distance),
-        hold: TaskStack::new().with(lines, w.grasp).with(axis, w.axis).with(distance, w.distance),
+        hold: TaskStack::new()
+            .with(lines, w.grasp)
+            .with(axis, w.axis)
+            .with(distance, w.distance)
+            .with(generic::Position { source: MotorSource::Absolute, target: target.translation() }, w.hold),
     };
     Ok((ConformalDualArm(arms), phases))
 }
@@ -308,26 +453,31 @@ pub fn dq_phases(q0: &[f64]) -> Result<(DualArm<Dq>, Phases<CdtsState<Dq>>), Str
             .with(lift, w.lift * generator_scale::<Dq>())
             .with(lines, w.grasp)
             .with(distance, w.distance),
-        hold: TaskStack::new().with(lines, w.grasp).with(axis, w.axis).with(distance, w.distance),
+        hold: TaskStack::new()
+            .with(lines, w.grasp)
+            .with(axis, w.axis)
+            .with(distance, w.distance)
+            .with(generic::Position { source: MotorSource::Absolute, target: target.translation() }, w.hold),
     };
     Ok((arms, phases))
 }
 
-/// Runs the experiment for both algebras.
-pub fn balance_plate() -> Result<Experiment, String> {
+/// Runs the experiment for both algebras on the given plant.
+pub fn balance_plate(kind: PlantKind) -> Result<Experiment, String> {
     let q0 = ready_configuration();
     let (cga_arms, cga) = cga_phases(&q0)?;
     let (dq_arms, dq) = dq_phases(&q0)?;
-    let cga = run(&cga_arms, &cga, &q0)?;
-    let dq = run(&dq_arms, &dq, &q0)?;
-    let checks = outcome_checks(&cga, &dq);
-    let figure = plate_figure(&cga, &dq);
+    let cga = run(&cga_arms, &cga, &q0, kind)?;
+    let dq = run(&dq_arms, &dq, &q0, kind)?;
+    let checks = outcome_checks(&cga, &dq, kind);
+    let figure = plate_figure(&cga, &dq, kind);
     Ok(Experiment {
         name: "balance-plate".into(),
         description: format!(
             "Paper IV-D, eq. 26: MPC (iLQR, horizon {HORIZON}, dt {DT} s, 2 iterations per step, warm-started) lifts the \
              plate {LIFT} m, then holds it level (collinear grasp lines + absolute z-axis + end-effector distance) \
-             through pushes; joint-space double-integrator plant at 1 kHz; CGA and DQ from the same code"
+             through pushes; plant: {} at 1 kHz; CGA and DQ from the same code",
+            kind.name()
         ),
         solves: Vec::new(),
         series: vec![cga, dq],
@@ -357,7 +507,7 @@ fn window_max(series: &[f64], time: &[f64], from: f64, to: f64) -> f64 {
     })
 }
 
-fn outcome_checks(cga: &TimeSeries, dq: &TimeSeries) -> Vec<Check> {
+fn outcome_checks(cga: &TimeSeries, dq: &TimeSeries, kind: PlantKind) -> Vec<Check> {
     let mut checks = Vec::new();
     for s in [cga, dq] {
         let a = &s.algebra;
@@ -387,6 +537,10 @@ fn outcome_checks(cga: &TimeSeries, dq: &TimeSeries) -> Vec<Check> {
             failed as f64,
             0.0,
         ));
+        if kind == PlantKind::RigidBody {
+            let worst = s.torque_ratio.iter().fold(0.0_f64, |m, v| m.max(*v));
+            checks.push(Check::at_most(format!("{a}: commanded torque / effort limit (87, 12 N·m)"), worst, 1.0));
+        }
     }
     let diff =
         cga.q.iter().zip(&dq.q).flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs())).fold(0.0_f64, f64::max);
@@ -394,7 +548,7 @@ fn outcome_checks(cga: &TimeSeries, dq: &TimeSeries) -> Vec<Check> {
     checks
 }
 
-fn plate_figure(cga: &TimeSeries, dq: &TimeSeries) -> String {
+fn plate_figure(cga: &TimeSeries, dq: &TimeSeries, kind: PlantKind) -> String {
     let curves = |f: &dyn Fn(&TimeSeries) -> Vec<f64>, scale: f64| {
         [(cga, "#3a6fd8", false), (dq, "#e08a1e", true)]
             .iter()
@@ -432,7 +586,23 @@ fn plate_figure(cga: &TimeSeries, dq: &TimeSeries) -> String {
             log: true,
         },
     ];
+    let mut panels = panels.to_vec();
+    if kind == PlantKind::RigidBody {
+        panels.insert(
+            3,
+            Panel {
+                label: "torque / effort limit".into(),
+                curves: curves(&|s| s.torque_ratio.clone(), 1.0),
+                limit: Some(1.0),
+                log: false,
+            },
+        );
+    }
     let mut markers = vec![(LIFT_END, "hold".to_string())];
     markers.extend(pushes().iter().map(|p| (p.time, format!("push arm {}", p.arm + 1))));
-    plot("balance-plate: MPC holding a plate level through pushes (eq. 26)", &panels, &markers)
+    plot(
+        &format!("balance-plate: MPC holding a plate level through pushes (eq. 26), {} plant", kind.name()),
+        &panels,
+        &markers,
+    )
 }

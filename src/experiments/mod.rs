@@ -20,7 +20,7 @@ use nalgebra::Vector3;
 use serde::Serialize;
 use std::time::Instant;
 
-pub use scenarios::{run_experiment, NAMES};
+pub use scenarios::{run_experiment, run_experiment_on, NAMES};
 
 /// An end-effector pose in a result file.
 #[derive(Clone, Debug, Serialize)]
@@ -329,8 +329,11 @@ pub fn summary(experiments: &[Experiment]) -> String {
     let series: Vec<_> = experiments.iter().flat_map(|e| e.series.iter().map(move |s| (e, s))).collect();
     if !series.is_empty() {
         let _ = writeln!(out);
-        let _ = writeln!(out, "| experiment | algebra | MPC steps | median step (µs) | max step (µs) | max tilt after lift (deg) | iLQR statuses |");
-        let _ = writeln!(out, "|---|---|---|---|---|---|---|");
+        let _ = writeln!(
+            out,
+            "| experiment | plant | algebra | MPC steps | median step (µs) | max step (µs) | max tilt after lift (deg) | max torque / limit | iLQR statuses |"
+        );
+        let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|");
         for (e, s) in series {
             let mut times = s.solve_time_us.clone();
             times.sort_by(f64::total_cmp);
@@ -346,13 +349,15 @@ pub fn summary(experiments: &[Experiment]) -> String {
             let statuses: Vec<String> = statuses.iter().map(|(n, c)| format!("{c} {n}")).collect();
             let _ = writeln!(
                 out,
-                "| {} | {} | {} | {:.0} | {:.0} | {:.2} | {} |",
+                "| {} | {} | {} | {} | {:.0} | {:.0} | {:.2} | {:.2} | {} |",
                 e.name,
+                s.plant,
                 s.algebra,
                 s.time.len(),
                 times.get(times.len() / 2).copied().unwrap_or(f64::NAN),
                 times.last().copied().unwrap_or(f64::NAN),
                 after.iter().fold(0.0_f64, |m, v| m.max(*v)),
+                s.torque_ratio.iter().fold(0.0_f64, |m, v| m.max(*v)),
                 statuses.join(", ")
             );
         }
@@ -379,7 +384,12 @@ pub fn summary(experiments: &[Experiment]) -> String {
 
 /// Runs the named experiments (all when `names` is empty), writes `<dir>/<name>.json` and
 /// `<dir>/<name>.svg`, reports progress through `progress`, and returns the results.
-pub fn run(names: &[String], dir: &std::path::Path, mut progress: impl FnMut(&str)) -> Result<Vec<Experiment>, String> {
+pub fn run(
+    names: &[String],
+    dir: &std::path::Path,
+    plant: balance::PlantKind,
+    mut progress: impl FnMut(&str),
+) -> Result<Vec<Experiment>, String> {
     let names: Vec<&str> = if names.is_empty() { NAMES.to_vec() } else { names.iter().map(|s| s.as_str()).collect() };
     for n in &names {
         if !NAMES.contains(n) {
@@ -390,7 +400,7 @@ pub fn run(names: &[String], dir: &std::path::Path, mut progress: impl FnMut(&st
     let mut out = Vec::new();
     for name in names {
         let start = Instant::now();
-        let e = run_experiment(name)?;
+        let e = run_experiment_on(name, plant)?;
         let json = serde_json::to_string_pretty(&e).map_err(|e| e.to_string())?;
         let write = |ext: &str, text: &str| {
             let path = dir.join(format!("{name}.{ext}"));

@@ -23,15 +23,20 @@ type Dq = DualQuaternion<f64>;
 pub const NAMES: [&str; 6] =
     ["reach-point", "reach-circle", "align-axes", "absolute-axis", "reach-plane", "balance-plate"];
 
-/// Runs one experiment by name.
+/// Runs one experiment by name (balance-plate on the rigid-body plant).
 pub fn run_experiment(name: &str) -> Result<Experiment, String> {
+    run_experiment_on(name, super::balance::PlantKind::RigidBody)
+}
+
+/// Runs one experiment by name, the control experiment on `plant`.
+pub fn run_experiment_on(name: &str, plant: super::balance::PlantKind) -> Result<Experiment, String> {
     match name {
         "reach-point" => reach_point(),
         "reach-circle" => reach_circle(),
         "align-axes" => align_axes(),
         "absolute-axis" => absolute_axis(),
         "reach-plane" => reach_plane(),
-        "balance-plate" => super::balance::balance_plate(),
+        "balance-plate" => super::balance::balance_plate(plant),
         other => Err(format!("unknown experiment '{other}'")),
     }
 }
