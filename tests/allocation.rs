@@ -102,3 +102,24 @@ fn solver_iterations_allocate_nothing() {
     };
     assert_eq!(sqp_count(1), sqp_count(3));
 }
+
+#[test]
+fn dynamics_allocate_nothing() {
+    use cdts_core::dynamics::Dynamics;
+    use cdts_core::robot::{panda, Pose};
+    let dynamics = Dynamics::<Motor<f64>>::new(panda(DEFAULT_EE_FRAME).unwrap(), &Pose::identity());
+    let mut s = dynamics.state();
+    let mut m = nalgebra::DMatrix::zeros(7, 7);
+    let (q, v, a) = ([0.1, -0.5, 0.2, -2.0, 0.3, 1.6, 0.4], [0.2; 7], [0.5; 7]);
+    let (mut tau, mut ddq) = ([0.0; 7], [0.0; 7]);
+    let n = allocations_during(|| {
+        for _ in 0..10 {
+            dynamics.rnea(&q, &v, &a, &mut s, &mut tau).unwrap();
+            dynamics.gravity_torque(&q, &mut s, &mut tau).unwrap();
+            dynamics.mass_matrix(&q, &mut s, &mut m).unwrap();
+            dynamics.forward(&q, &v, &tau, &mut s, &mut ddq).unwrap();
+            dynamics.external_torque(&s, &nalgebra::Vector3::new(1.0, 2.0, 3.0), &mut tau);
+        }
+    });
+    assert_eq!(n, 0);
+}
