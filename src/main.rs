@@ -36,6 +36,17 @@ enum Command {
         /// absolute-axis, reach-plane, balance-plate.
         names: Vec<String>,
     },
+    /// Quick benchmark of every kernel for both algebras (medians in ns): fk, jacobian,
+    /// geometric_jacobian, cdts, cdts_screw, pointpair, ik_reach_point, mpc_step, rnea,
+    /// forward_dynamics. The criterion benches (`cargo bench`) are the detailed tool.
+    Bench {
+        /// Print one JSON object (`{"fk": {"cga": ns, "dq": ns}, ...}`) instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Measurement time per kernel and algebra, in milliseconds.
+        #[arg(long, default_value_t = 300)]
+        millis: u64,
+    },
     /// Rigid-body dynamics as a batch: reads {"robot", "gravity", "samples": [{"q", "v", "a",
     /// "tau"}]} on stdin and writes RNEA torques, mass matrices, gravity torques and forward
     /// dynamics accelerations as JSON on stdout.
@@ -137,6 +148,22 @@ fn main() -> ExitCode {
                 }
             }
         }
+        Command::Bench { json, millis } => match cdts::bench::run(std::time::Duration::from_millis(millis.max(1))) {
+            Ok(report) => {
+                let text = if json {
+                    serde_json::to_string(&report)
+                        .map(|t| t + "\n")
+                        .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}\n"))
+                } else {
+                    cdts::bench::table(&report)
+                };
+                emit(&text)
+            }
+            Err(e) => {
+                eprintln!("cdts bench: {e}");
+                ExitCode::FAILURE
+            }
+        },
         Command::Dynamics => {
             let mut input = String::new();
             let result = std::io::stdin()

@@ -71,3 +71,27 @@ fn bad_input_is_refused() {
         assert_eq!(err.lines().count(), 1);
     }
 }
+
+#[test]
+fn cdts_bench_json_has_every_kernel() {
+    let out = Command::new(env!("CARGO_BIN_EXE_cdts")).args(["bench", "--json", "--millis", "2"]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    for k in [
+        "fk",
+        "jacobian",
+        "geometric_jacobian",
+        "cdts",
+        "pointpair",
+        "ik_reach_point",
+        "mpc_step",
+        "rnea",
+        "forward_dynamics",
+    ] {
+        assert!(v[k]["cga"].as_f64().is_some_and(|x| x > 0.0), "{k}");
+    }
+    for k in ["fk", "jacobian", "cdts", "mpc_step", "rnea"] {
+        assert!(v[k]["dq"].as_f64().is_some_and(|x| x > 0.0), "{k}");
+    }
+    assert!(v["pointpair"]["dq"].is_null());
+}

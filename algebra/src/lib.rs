@@ -21,6 +21,7 @@ pub mod isomorphism;
 pub mod motor;
 pub mod scalar;
 pub mod series;
+pub mod trig;
 
 pub use canonical::{LogConvention, UNIT_TOLERANCE};
 pub use chart::Chart;

@@ -119,3 +119,40 @@ proptest! {
         }
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
+    /// The fast sin_cos agrees with the library's to about one ulp.
+    #[test]
+    fn fast_sin_cos_matches_the_library(x in -50.0..50.0f64) {
+        let (s, c) = cdts_algebra::trig::sin_cos(x);
+        let (s0, c0) = x.sin_cos();
+        proptest::prop_assert!((s - s0).abs() <= 2.3e-16 && (c - c0).abs() <= 2.3e-16, "{x}: {s} {s0} {c} {c0}");
+    }
+}
+
+#[test]
+fn fast_sin_cos_edge_cases() {
+    use cdts_algebra::trig::sin_cos;
+    for x in [
+        0.0,
+        -0.0,
+        1e-300,
+        1e-8,
+        std::f64::consts::FRAC_PI_4,
+        std::f64::consts::FRAC_PI_2,
+        std::f64::consts::PI,
+        -3.0 * std::f64::consts::FRAC_PI_4,
+        1e5,
+        -2.5e5,
+        1e6,
+        1e7,
+        1e300,
+    ] {
+        let (s, c) = sin_cos(x);
+        let (s0, c0) = x.sin_cos();
+        let tol = 4e-16 * (1.0 + (x.abs() / 1e5).max(0.0));
+        assert!((s - s0).abs() <= tol && (c - c0).abs() <= tol, "{x}: {s} vs {s0}, {c} vs {c0}");
+    }
+    assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
+}

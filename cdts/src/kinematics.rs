@@ -11,7 +11,7 @@
 
 use crate::robot::{ArmModel, JointKind, Pose};
 use cdts_algebra::{Coefficients, MotorAlgebra};
-use nalgebra::{Dyn, Matrix6xX, OMatrix, UnitQuaternion, Vector3, U8};
+use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, U8};
 use std::fmt;
 
 /// An 8 x n analytic Jacobian: column i is `∂M/∂q_i` as motor coefficients.
@@ -101,13 +101,62 @@ pub fn motor_of<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
     A::from_rotation_translation(&pose.rotation, &pose.translation)
 }
 
+/// Right multiplication by a joint generator `G_i`, precomputed: for an axis along a frame
+/// axis (every Panda joint) the product is a signed, scaled permutation of the coefficients.
+#[derive(Clone, Debug)]
+enum RightFactor {
+    /// `(x G)[r] = factor[r] · x[index[r]]`.
+    Permutation { index: [usize; 8], factor: [f64; 8] },
+    /// The general 8 x 8 right-multiplication matrix.
+    Dense(Box<nalgebra::SMatrix<f64, 8, 8>>),
+}
+
+impl RightFactor {
+    fn of<A: MotorAlgebra<Scalar = f64>>(g: &A) -> Self {
+        let m = g.right_matrix();
+        let mut index = [0; 8];
+        let mut factor = [0.0; 8];
+        for r in 0..8 {
+            let nonzero: Vec<usize> = (0..8).filter(|&c| m[(r, c)] != 0.0).collect();
+            match nonzero.as_slice() {
+                [c] => {
+                    index[r] = *c;
+                    factor[r] = m[(r, *c)];
+                }
+                [] => {}
+                _ => return RightFactor::Dense(Box::new(m)),
+            }
+        }
+        RightFactor::Permutation { index, factor }
+    }
+
+    #[inline(always)]
+    fn apply<A: MotorAlgebra<Scalar = f64>>(&self, x: &A) -> A {
+        let c = x.coefficients();
+        match self {
+            RightFactor::Permutation { index, factor } => {
+                A::from_coefficients(&Coefficients::from(core::array::from_fn::<f64, 8, _>(|r| {
+                    factor[r] * c[index[r]]
+                })))
+            }
+            RightFactor::Dense(m) => A::from_coefficients(&(**m * c)),
+        }
+    }
+}
+
 /// An arm model instantiated for the algebra `A`, with a base pose.
+///
+/// Each joint's local motor is `P_i exp(q_i G_i) = α(q) P_i + β(q) P_i Ĝ_i` with `(α, β) =
+/// (cos ½q, sin ½q)` and `Ĝ_i = 2 G_i` for a revolute joint (`Ĝ² = -1`), `(1, q)` and `Ĝ_i = G_i`
+/// for a prismatic one (`G² = 0`): the products `P_i` and `P_i Ĝ_i` are precomputed, so that a
+/// joint costs one sine/cosine pair and 16 multiplications before its frame product.
 #[derive(Clone, Debug)]
 pub struct Chain<A: MotorAlgebra<Scalar = f64>> {
     model: ArmModel,
     base: A,
     placements: Vec<A>,
-    generators: Vec<A>,
+    placed_generators: Vec<A>,
+    generators: Vec<RightFactor>,
     tip: A,
 }
 
@@ -127,22 +176,32 @@ pub struct ChainState<A: MotorAlgebra<Scalar = f64>> {
 impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     /// Instantiates `model` for the algebra, with its root link at `base` in the world.
     pub fn new(model: ArmModel, base: &Pose) -> Self {
-        let placements = model.joints.iter().map(|j| motor_of::<A>(&j.placement)).collect();
-        let generators = model
+        let placements: Vec<A> = model.joints.iter().map(|j| motor_of::<A>(&j.placement)).collect();
+        // G_i: half the joint axis as a pure element; Ĝ_i the unit one of the local-motor formula.
+        let generator = |j: &crate::robot::Joint, scale: f64| {
+            let h = j.axis.into_inner() * scale;
+            let mut c = Coefficients::<f64>::zeros();
+            match j.kind {
+                JointKind::Revolute => c.fixed_rows_mut::<3>(1).copy_from(&h),
+                JointKind::Prismatic => c.fixed_rows_mut::<3>(5).copy_from(&h),
+            }
+            A::from_canonical(&c)
+        };
+        let placed_generators = model
             .joints
             .iter()
-            .map(|j| {
-                let h = j.axis.into_inner() * 0.5;
-                let mut c = Coefficients::<f64>::zeros();
-                match j.kind {
-                    JointKind::Revolute => c.fixed_rows_mut::<3>(1).copy_from(&h),
-                    JointKind::Prismatic => c.fixed_rows_mut::<3>(5).copy_from(&h),
-                }
-                A::from_canonical(&c)
+            .zip(&placements)
+            .map(|(j, p)| {
+                let unit = match j.kind {
+                    JointKind::Revolute => 1.0,
+                    JointKind::Prismatic => 0.5,
+                };
+                p.compose(&generator(j, unit))
             })
             .collect();
+        let generators = model.joints.iter().map(|j| RightFactor::of(&generator(j, 0.5))).collect();
         let tip = motor_of::<A>(&model.tip);
-        Chain { base: motor_of::<A>(base), placements, generators, tip, model }
+        Chain { base: motor_of::<A>(base), placements, placed_generators, generators, tip, model }
     }
 
     /// The model.
@@ -172,16 +231,19 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
         }
     }
 
-    /// The motor of joint i at value q: `exp(q G_i)`.
-    #[inline]
-    fn joint_motor(&self, i: usize, q: f64) -> A {
-        let axis = self.model.joints[i].axis;
-        match self.model.joints[i].kind {
+    /// The local motor `P_i exp(q G_i)` of joint i.
+    #[inline(always)]
+    fn local_motor(&self, i: usize, q: f64) -> A {
+        let (alpha, beta) = match self.model.joints[i].kind {
             JointKind::Revolute => {
-                A::from_rotation_translation(&UnitQuaternion::from_axis_angle(&axis, q), &Vector3::zeros())
+                let (s, c) = cdts_algebra::trig::sin_cos(0.5 * q);
+                (c, s)
             }
-            JointKind::Prismatic => A::from_translation(&(axis.into_inner() * q)),
-        }
+            JointKind::Prismatic => (1.0, q),
+        };
+        A::from_coefficients(
+            &(self.placements[i].coefficients() * alpha + self.placed_generators[i].coefficients() * beta),
+        )
     }
 
     /// Checks the configuration's length and values.
@@ -200,18 +262,19 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
         self.check(q)?;
         let mut m = self.base;
         for (i, &qi) in q.iter().enumerate() {
-            m = m.compose(&self.placements[i]).compose(&self.joint_motor(i, qi));
+            m = m.compose(&self.local_motor(i, qi));
         }
         Ok(m.compose(&self.tip))
     }
 
-    /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian.
+    /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian
+    /// `∂M/∂q_i = (F_i G_i) S_i`, `S_i` the rest of the chain after joint i.
     pub fn evaluate(&self, q: &[f64], state: &mut ChainState<A>) -> Result<(), KinematicsError> {
         self.check(q)?;
         let n = self.dof();
         let mut frame = self.base;
         for (i, &qi) in q.iter().enumerate() {
-            state.local[i] = self.placements[i].compose(&self.joint_motor(i, qi));
+            state.local[i] = self.local_motor(i, qi);
             frame = frame.compose(&state.local[i]);
             state.frames[i] = frame;
         }
@@ -222,7 +285,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
             rest = state.local[i].compose(&rest);
         }
         for i in 0..n {
-            let column = state.frames[i].compose(&self.generators[i]).compose(&state.suffix[i]);
+            let column = self.generators[i].apply(&state.frames[i]).compose(&state.suffix[i]);
             state.jacobian.set_column(i, &column.coefficients());
         }
         Ok(())

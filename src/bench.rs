@@ -1,0 +1,175 @@
+//! `cdts bench`: the quick benchmark a user runs (criterion, `cargo bench`, is the detailed one).
+//! Every kernel for both algebras, with warm-up and repetitions, medians in nanoseconds.
+
+use crate::experiments::balance::{cga_phases, controller, dq_phases, stage_cost};
+use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_cga::Motor;
+use cdts_core::cooperative::PointPairState;
+use cdts_core::dynamics::Dynamics;
+use cdts_core::kinematics::{twist_jacobian_into, TwistFrame};
+use cdts_core::robot::{panda, Pose};
+use cdts_core::tasks::conformal::CooperativePointReach;
+use cdts_core::tasks::problem::TaskProblem;
+use cdts_core::tasks::{ConformalDualArm, Evaluator, TaskStack};
+use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
+use cdts_dq::DualQuaternion;
+use cdts_solvers::{least_squares, DoubleIntegrator, Method, Options};
+use nalgebra::{DVector, Matrix6xX, Vector3};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+type Dq = DualQuaternion<f64>;
+type Cga = Motor<f64>;
+
+/// Median nanoseconds per call of `f`: about `budget` of batches after a warm-up.
+pub fn median_ns(budget: Duration, mut f: impl FnMut()) -> f64 {
+    let start = Instant::now();
+    while start.elapsed() < budget / 10 {
+        f();
+    }
+    // Batch size: about 1/40 of the budget per batch.
+    let t = Instant::now();
+    let mut calls = 0u64;
+    while t.elapsed() < budget / 40 {
+        f();
+        calls += 1;
+    }
+    let batch = calls.max(1);
+    let mut samples = Vec::new();
+    let measure = Instant::now();
+    while samples.len() < 11 || (measure.elapsed() < budget && samples.len() < 200) {
+        let t = Instant::now();
+        for _ in 0..batch {
+            f();
+        }
+        samples.push(t.elapsed().as_secs_f64() * 1e9 / batch as f64);
+    }
+    samples.sort_by(f64::total_cmp);
+    samples[samples.len() / 2]
+}
+
+/// The measured kernels: name → algebra → ns (`None` where the algebra lacks the kernel).
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct BenchReport {
+    /// Medians.
+    #[serde(flatten)]
+    pub kernels: BTreeMap<String, BTreeMap<String, Option<f64>>>,
+}
+
+fn configuration() -> [f64; 14] {
+    let mut q = ready_configuration();
+    for (k, qk) in q.iter_mut().enumerate() {
+        *qk += 0.05 * (k as f64 + 1.0).sin();
+    }
+    q
+}
+
+fn kinematics<A: MotorAlgebra<Scalar = f64>>(budget: Duration, out: &mut BenchReport) -> Result<(), String> {
+    let put = |out: &mut BenchReport, k: &str, v: f64| {
+        out.kernels.entry(k.to_string()).or_default().insert(A::NAME.to_string(), Some(v));
+    };
+    let q = configuration();
+    let arms = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+    let mut s = arms.state();
+    put(out, "fk", median_ns(budget, || drop(black_box(arms.arm1.forward(black_box(&q[..7]))))));
+    put(out, "jacobian", median_ns(budget, || drop(black_box(arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1)))));
+    let mut twist = Matrix6xX::zeros(7);
+    put(
+        out,
+        "geometric_jacobian",
+        median_ns(budget, || {
+            let _ = arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1);
+            twist_jacobian_into(&s.arm1.ee, &s.arm1.jacobian, TwistFrame::LocalWorldAligned, &mut twist);
+        }),
+    );
+    put(out, "cdts", median_ns(budget, || drop(black_box(arms.evaluate(black_box(&q), &mut s)))));
+    let screw = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Screw).map_err(|e| e.to_string())?;
+    put(out, "cdts_screw", median_ns(budget, || drop(black_box(screw.evaluate(black_box(&q), &mut s)))));
+    let dynamics = Dynamics::<A>::new(panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?, &Pose::identity());
+    let mut ds = dynamics.state();
+    let (v, a) = ([0.4, -0.3, 0.2, 0.5, -0.6, 0.3, 0.7], [1.0, -0.5, 0.8, 0.2, -1.1, 0.4, 0.9]);
+    let mut tau = [0.0; 7];
+    put(
+        out,
+        "rnea",
+        median_ns(budget, || drop(black_box(dynamics.rnea(black_box(&q[..7]), &v, &a, &mut ds, &mut tau)))),
+    );
+    put(
+        out,
+        "forward_dynamics",
+        median_ns(budget, || drop(black_box(dynamics.forward(black_box(&q[..7]), &v, &a, &mut ds, &mut tau)))),
+    );
+    Ok(())
+}
+
+fn mpc_step<E: Evaluator>(budget: Duration, evaluator: &E, stack: &TaskStack<E::State>, rows: usize) -> f64 {
+    let n = evaluator.dof();
+    let mut cost = stage_cost(evaluator, stack);
+    let mut mpc = controller(n, rows);
+    let model = DoubleIntegrator { dof: n, dt: 0.01 };
+    let mut x = DVector::zeros(2 * n);
+    for (i, q) in ready_configuration().iter().enumerate() {
+        x[i] = q + 0.02 * (i as f64).sin();
+        x[n + i] = 0.1 * (i as f64).cos();
+    }
+    let mut u = DVector::zeros(n);
+    median_ns(budget, || drop(black_box(mpc.step(&model, &mut cost, black_box(&x), &mut u))))
+}
+
+/// Runs every kernel with about `budget` of measurement each.
+pub fn run(budget: Duration) -> Result<BenchReport, String> {
+    let mut out = BenchReport::default();
+    kinematics::<Dq>(budget, &mut out)?;
+    kinematics::<Cga>(budget, &mut out)?;
+    let q = configuration();
+    let cga =
+        ConformalDualArm(two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?);
+    let mut s = cga.new_state();
+    let mut pair = PointPairState::new(7, 7);
+    let pointpair = median_ns(budget, || {
+        let _ = cga.0.evaluate(black_box(&q), &mut s.cdts);
+        pair.evaluate(&s.cdts);
+    });
+    let ik_stack = TaskStack::new().with(CooperativePointReach::new(&Vector3::new(0.45, 0.32, 0.32)), 1.0);
+    let options = Options {
+        method: Method::GaussNewton { relative_damping: 1e-6 },
+        residual_tolerance: 1e-12,
+        ..Options::default()
+    };
+    let q0 = ready_configuration();
+    let ik = median_ns(budget, || {
+        let mut p = TaskProblem::new(&cga, &ik_stack);
+        black_box(least_squares::solve(&mut p, black_box(&q0), &options));
+    });
+    let (dq_arms, dq_ph) = dq_phases(&q0)?;
+    let (cga_arms, cga_ph) = cga_phases(&q0)?;
+    let mpc_dq = mpc_step(budget, &dq_arms, &dq_ph.hold, dq_ph.rows(14));
+    let mpc_cga = mpc_step(budget, &cga_arms, &cga_ph.hold, cga_ph.rows(14));
+    let mut put = |k: &str, c: Option<f64>, d: Option<f64>| {
+        let e = out.kernels.entry(k.to_string()).or_default();
+        e.insert("cga".into(), c);
+        e.insert("dq".into(), d);
+    };
+    put("pointpair", Some(pointpair), None);
+    put("ik_reach_point", Some(ik), None);
+    put("mpc_step", Some(mpc_cga), Some(mpc_dq));
+    Ok(out)
+}
+
+/// The report as a markdown table.
+pub fn table(report: &BenchReport) -> String {
+    use std::fmt::Write as _;
+    let mut out = String::from("| kernel | cga (ns) | dq (ns) | cga / dq |\n|---|---|---|---|\n");
+    let show = |v: Option<f64>| v.map_or("—".to_string(), |x| format!("{x:.0}"));
+    for (k, v) in &report.kernels {
+        let (c, d) = (v.get("cga").copied().flatten(), v.get("dq").copied().flatten());
+        let ratio = match (c, d) {
+            (Some(c), Some(d)) => format!("{:.2}", c / d),
+            _ => "—".into(),
+        };
+        let _ = writeln!(out, "| {k} | {} | {} | {ratio} |", show(c), show(d));
+    }
+    out
+}
