@@ -51,7 +51,9 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         // Large or non-finite arguments: the library handles them (NaN in, NaN out).
         return x.sin_cos();
     }
-    let k = (x * FRAC_2_PI).round();
+    // Round to nearest by the 1.5·2⁵² trick (|x 2/π| < 2²⁰ here): `f64::round` is a libm call.
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let k = (x * FRAC_2_PI + SHIFT) - SHIFT;
     let r = (x - k * P1) - k * P1T;
     let (s, c) = (kernel_sin(r), kernel_cos(r));
     match (k as i64) & 3 {

@@ -67,20 +67,22 @@ pub struct PointPairState {
     pub value: PointPair<f64>,
     /// `∂P_cdts/∂q` (10 x (n1 + n2), eq. 12-14).
     pub jacobian: PointPairJacobian,
-    /// `|x1 - x2| = sqrt(-2 X1·X2)`.
+    /// `|x1 - x2|` (`= sqrt(-2 X1·X2)`).
     pub distance: f64,
 }
 
-/// `∂(M e0 M̃)/∂q` column by column (eq. 13).
+/// `∂(M e0 M̃)/∂q` column by column: eq. 13's `J e0 M̃ + M e0 J̃`, computed as
+/// `-2 X × (J M̃)` from the point `X` itself (the same derivative, one commutator per column).
 fn point_jacobian<A: ConformalAlgebra<Scalar = f64>>(
     m: &Motor<f64>,
+    x: &Point<f64>,
     j: &AnalyticJacobian<f64>,
     out: &mut PointJacobian,
 ) {
-    let origin = Point::<f64>::origin();
     for k in 0..j.ncols() {
         let rate = A::from_coefficients(&j.fixed_view::<8, 1>(0, k).into_owned()).to_cga();
-        out.set_column(k, &nalgebra::Vector5::from(origin.transform_rate(m, &rate).c));
+        let dx = Point::moved_rate(x, &m.velocity_bivector(&rate));
+        out.set_column(k, &nalgebra::Vector5::from(dx.c));
     }
 }
 
@@ -104,8 +106,8 @@ impl PointPairState {
         let origin = Point::<f64>::origin();
         self.x1 = origin.transform(&m1);
         self.x2 = origin.transform(&m2);
-        point_jacobian::<A>(&m1, &cdts.arm1.jacobian, &mut self.x1_jacobian);
-        point_jacobian::<A>(&m2, &cdts.arm2.jacobian, &mut self.x2_jacobian);
+        point_jacobian::<A>(&m1, &self.x1, &cdts.arm1.jacobian, &mut self.x1_jacobian);
+        point_jacobian::<A>(&m2, &self.x2, &cdts.arm2.jacobian, &mut self.x2_jacobian);
         self.value = self.x1.wedge(&self.x2);
         let n1 = self.x1_jacobian.ncols();
         let column = |j: &PointJacobian, k: usize| Point { c: j.fixed_view::<5, 1>(0, k).into_owned().into() };
@@ -117,7 +119,8 @@ impl PointPairState {
             let c = self.x1.wedge(&column(&self.x2_jacobian, k)).c;
             self.jacobian.set_column(n1 + k, &nalgebra::SVector::<f64, 10>::from(c));
         }
-        self.distance = (-2.0 * self.x1.inner(&self.x2)).max(0.0).sqrt();
+        // From the positions: sqrt(-2 X1·X2) would lose half the digits near coincidence.
+        self.distance = (cdts.arm1.ee.translation() - cdts.arm2.ee.translation()).norm();
     }
 
     /// An error if the end effectors are closer than [`COINCIDENCE_DISTANCE`] (or the state is

@@ -74,13 +74,22 @@ pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
     if out.ncols() != jacobian.ncols() {
         *out = Matrix6xX::zeros(jacobian.ncols());
     }
+    // The shift to the moving origin uses one translation for all columns.
+    let t = match frame {
+        TwistFrame::LocalWorldAligned => motor.translation(),
+        _ => Vector3::zeros(),
+    };
     for k in 0..jacobian.ncols() {
         let rate = A::from_coefficients(&jacobian.fixed_view::<8, 1>(0, k).into_owned());
-        let twist = match frame {
-            TwistFrame::World => motor.spatial_twist(&rate),
-            TwistFrame::LocalWorldAligned => motor.aligned_twist(&rate),
+        let mut twist = match frame {
+            TwistFrame::World | TwistFrame::LocalWorldAligned => motor.spatial_twist(&rate),
             TwistFrame::Local => motor.body_twist(&rate),
         };
+        if frame == TwistFrame::LocalWorldAligned {
+            let w = Vector3::new(twist[3], twist[4], twist[5]);
+            let v = Vector3::new(twist[0], twist[1], twist[2]) + w.cross(&t);
+            twist.fixed_rows_mut::<3>(0).copy_from(&v);
+        }
         out.set_column(k, &twist);
     }
 }
@@ -101,63 +110,116 @@ pub fn motor_of<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
     A::from_rotation_translation(&pose.rotation, &pose.translation)
 }
 
-/// Right multiplication by a joint generator `G_i`, precomputed: for an axis along a frame
-/// axis (every Panda joint) the product is a signed, scaled permutation of the coefficients.
-#[derive(Clone, Debug)]
-enum RightFactor {
-    /// `(x G)[r] = factor[r] · x[index[r]]`.
-    Permutation { index: [usize; 8], factor: [f64; 8] },
-    /// The general 8 x 8 right-multiplication matrix.
-    Dense(Box<nalgebra::SMatrix<f64, 8, 8>>),
+/// A rigid transform in the canonical chart: rotation quaternion `[w, x, y, z]` and translation.
+/// The kinematics pass runs on these (42 multiplications per joint instead of a 48-term motor
+/// product plus the joint motor) and maps each result into the algebra by its chart, which is an
+/// exact signed permutation: the numbers are the algebra's own, to the last bit of the chart.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Frame {
+    r: [f64; 4],
+    t: [f64; 3],
 }
 
-impl RightFactor {
-    fn of<A: MotorAlgebra<Scalar = f64>>(g: &A) -> Self {
-        let m = g.right_matrix();
-        let mut index = [0; 8];
-        let mut factor = [0.0; 8];
-        for r in 0..8 {
-            let nonzero: Vec<usize> = (0..8).filter(|&c| m[(r, c)] != 0.0).collect();
-            match nonzero.as_slice() {
-                [c] => {
-                    index[r] = *c;
-                    factor[r] = m[(r, *c)];
-                }
-                [] => {}
-                _ => return RightFactor::Dense(Box::new(m)),
-            }
-        }
-        RightFactor::Permutation { index, factor }
+#[inline(always)]
+fn qmul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
+    [
+        a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+        a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+        a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+        a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
+    ]
+}
+
+/// `v ↦ R(r) v` for a unit quaternion: `v + 2w (u × v) + 2 u × (u × v)`.
+#[inline(always)]
+fn rotate(r: &[f64; 4], v: &[f64; 3]) -> [f64; 3] {
+    let (w, u) = (r[0], [r[1], r[2], r[3]]);
+    let c = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    let cc = [u[1] * c[2] - u[2] * c[1], u[2] * c[0] - u[0] * c[2], u[0] * c[1] - u[1] * c[0]];
+    [v[0] + 2.0 * (w * c[0] + cc[0]), v[1] + 2.0 * (w * c[1] + cc[1]), v[2] + 2.0 * (w * c[2] + cc[2])]
+}
+
+#[inline(always)]
+fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
+/// The product of a pure quaternion `(0, a)` and a quaternion.
+#[inline(always)]
+fn pure_mul(a: &[f64; 3], b: &[f64; 4]) -> [f64; 4] {
+    [
+        -a[0] * b[1] - a[1] * b[2] - a[2] * b[3],
+        a[0] * b[0] + a[1] * b[3] - a[2] * b[2],
+        -a[0] * b[3] + a[1] * b[0] + a[2] * b[1],
+        a[0] * b[2] - a[1] * b[1] + a[2] * b[0],
+    ]
+}
+
+impl Frame {
+    fn of(pose: &Pose) -> Self {
+        let q = pose.rotation.quaternion();
+        Frame { r: [q.w, q.i, q.j, q.k], t: [pose.translation.x, pose.translation.y, pose.translation.z] }
     }
 
     #[inline(always)]
-    fn apply<A: MotorAlgebra<Scalar = f64>>(&self, x: &A) -> A {
-        let c = x.coefficients();
-        match self {
-            RightFactor::Permutation { index, factor } => {
-                A::from_coefficients(&Coefficients::from(core::array::from_fn::<f64, 8, _>(|r| {
-                    factor[r] * c[index[r]]
-                })))
+    fn compose(&self, other: &Frame) -> Frame {
+        let rt = rotate(&self.r, &other.t);
+        Frame { r: qmul(&self.r, &other.r), t: [self.t[0] + rt[0], self.t[1] + rt[1], self.t[2] + rt[2]] }
+    }
+
+    /// The canonical unit dual quaternion `r + ε ½ t r`.
+    #[inline(always)]
+    fn canonical(&self) -> Coefficients<f64> {
+        let d = pure_mul(&self.t, &self.r);
+        let r = &self.r;
+        Coefficients::from([r[0], r[1], r[2], r[3], 0.5 * d[0], 0.5 * d[1], 0.5 * d[2], 0.5 * d[3]])
+    }
+}
+
+/// A joint's constant data in the canonical chart.
+#[derive(Clone, Copy, Debug)]
+struct JointFrame {
+    kind: JointKind,
+    /// Placement rotation `r_P` and `r_P â` (â the axis as a pure quaternion).
+    r: [f64; 4],
+    r_axis: [f64; 4],
+    /// Placement translation, and the axis in the parent frame `R_P a` (prismatic motion).
+    t: [f64; 3],
+    moved_axis: [f64; 3],
+    /// The axis in the joint frame.
+    axis: [f64; 3],
+}
+
+impl JointFrame {
+    /// The joint's local transform at value q: `P exp(q G)`.
+    #[inline(always)]
+    fn local(&self, q: f64) -> Frame {
+        match self.kind {
+            JointKind::Revolute => {
+                let (s, c) = cdts_algebra::trig::sin_cos(0.5 * q);
+                Frame { r: core::array::from_fn(|i| c * self.r[i] + s * self.r_axis[i]), t: self.t }
             }
-            RightFactor::Dense(m) => A::from_coefficients(&(**m * c)),
+            JointKind::Prismatic => {
+                Frame { r: self.r, t: core::array::from_fn(|i| self.t[i] + q * self.moved_axis[i]) }
+            }
         }
     }
 }
 
 /// An arm model instantiated for the algebra `A`, with a base pose.
 ///
-/// Each joint's local motor is `P_i exp(q_i G_i) = α(q) P_i + β(q) P_i Ĝ_i` with `(α, β) =
-/// (cos ½q, sin ½q)` and `Ĝ_i = 2 G_i` for a revolute joint (`Ĝ² = -1`), `(1, q)` and `Ĝ_i = G_i`
-/// for a prismatic one (`G² = 0`): the products `P_i` and `P_i Ĝ_i` are precomputed, so that a
-/// joint costs one sine/cosine pair and 16 multiplications before its frame product.
+/// One kinematics pass composes the joint transforms in the canonical chart (rotation
+/// quaternion and translation) and maps the frames, the end effector and each Jacobian column
+/// into the algebra's coefficients by its chart. The Jacobian column of joint i is
+/// `∂M/∂q_i = W_i M` (eq. 5 rewritten: `F_i G_i S_i = (F_i G_i F̃_i) M`), with `W_i` the joint's
+/// world axis line `½(u + ε p × u)` (revolute) or `½ ε u` (prismatic): no suffix products.
 #[derive(Clone, Debug)]
 pub struct Chain<A: MotorAlgebra<Scalar = f64>> {
     model: ArmModel,
     base: A,
-    placements: Vec<A>,
-    placed_generators: Vec<A>,
-    generators: Vec<RightFactor>,
-    tip: A,
+    base_frame: Frame,
+    joints: Vec<JointFrame>,
+    tip: Frame,
 }
 
 /// Everything one kinematics pass computes; reuse it across calls (no allocation).
@@ -169,39 +231,29 @@ pub struct ChainState<A: MotorAlgebra<Scalar = f64>> {
     pub ee: A,
     /// The analytic Jacobian `∂M/∂q` (8 x n).
     pub jacobian: AnalyticJacobian<f64>,
-    suffix: Vec<A>,
-    local: Vec<A>,
+    canonical: Vec<Frame>,
 }
 
 impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     /// Instantiates `model` for the algebra, with its root link at `base` in the world.
     pub fn new(model: ArmModel, base: &Pose) -> Self {
-        let placements: Vec<A> = model.joints.iter().map(|j| motor_of::<A>(&j.placement)).collect();
-        // G_i: half the joint axis as a pure element; Ĝ_i the unit one of the local-motor formula.
-        let generator = |j: &crate::robot::Joint, scale: f64| {
-            let h = j.axis.into_inner() * scale;
-            let mut c = Coefficients::<f64>::zeros();
-            match j.kind {
-                JointKind::Revolute => c.fixed_rows_mut::<3>(1).copy_from(&h),
-                JointKind::Prismatic => c.fixed_rows_mut::<3>(5).copy_from(&h),
-            }
-            A::from_canonical(&c)
-        };
-        let placed_generators = model
+        let joints = model
             .joints
             .iter()
-            .zip(&placements)
-            .map(|(j, p)| {
-                let unit = match j.kind {
-                    JointKind::Revolute => 1.0,
-                    JointKind::Prismatic => 0.5,
-                };
-                p.compose(&generator(j, unit))
+            .map(|j| {
+                let p = Frame::of(&j.placement);
+                let a = [j.axis.x, j.axis.y, j.axis.z];
+                JointFrame {
+                    kind: j.kind,
+                    r: p.r,
+                    r_axis: qmul(&p.r, &[0.0, a[0], a[1], a[2]]),
+                    t: p.t,
+                    moved_axis: rotate(&p.r, &a),
+                    axis: a,
+                }
             })
             .collect();
-        let generators = model.joints.iter().map(|j| RightFactor::of(&generator(j, 0.5))).collect();
-        let tip = motor_of::<A>(&model.tip);
-        Chain { base: motor_of::<A>(base), placements, placed_generators, generators, tip, model }
+        Chain { base: motor_of::<A>(base), base_frame: Frame::of(base), tip: Frame::of(&model.tip), joints, model }
     }
 
     /// The model.
@@ -226,24 +278,8 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
             frames: vec![A::identity(); n],
             ee: A::identity(),
             jacobian: AnalyticJacobian::zeros(n),
-            suffix: vec![A::identity(); n],
-            local: vec![A::identity(); n],
+            canonical: vec![self.base_frame; n],
         }
-    }
-
-    /// The local motor `P_i exp(q G_i)` of joint i.
-    #[inline(always)]
-    fn local_motor(&self, i: usize, q: f64) -> A {
-        let (alpha, beta) = match self.model.joints[i].kind {
-            JointKind::Revolute => {
-                let (s, c) = cdts_algebra::trig::sin_cos(0.5 * q);
-                (c, s)
-            }
-            JointKind::Prismatic => (1.0, q),
-        };
-        A::from_coefficients(
-            &(self.placements[i].coefficients() * alpha + self.placed_generators[i].coefficients() * beta),
-        )
     }
 
     /// Checks the configuration's length and values.
@@ -260,33 +296,42 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     /// Forward kinematics only: the end-effector motor.
     pub fn forward(&self, q: &[f64]) -> Result<A, KinematicsError> {
         self.check(q)?;
-        let mut m = self.base;
-        for (i, &qi) in q.iter().enumerate() {
-            m = m.compose(&self.local_motor(i, qi));
+        let mut frame = self.base_frame;
+        for (joint, &qi) in self.joints.iter().zip(q) {
+            frame = frame.compose(&joint.local(qi));
         }
-        Ok(m.compose(&self.tip))
+        Ok(A::from_canonical(&frame.compose(&self.tip).canonical()))
     }
 
-    /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian
-    /// `∂M/∂q_i = (F_i G_i) S_i`, `S_i` the rest of the chain after joint i.
+    /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian.
     pub fn evaluate(&self, q: &[f64], state: &mut ChainState<A>) -> Result<(), KinematicsError> {
         self.check(q)?;
-        let n = self.dof();
-        let mut frame = self.base;
-        for (i, &qi) in q.iter().enumerate() {
-            state.local[i] = self.local_motor(i, qi);
-            frame = frame.compose(&state.local[i]);
-            state.frames[i] = frame;
+        let mut frame = self.base_frame;
+        for (i, (joint, &qi)) in self.joints.iter().zip(q).enumerate() {
+            frame = frame.compose(&joint.local(qi));
+            state.canonical[i] = frame;
+            state.frames[i] = A::from_canonical(&frame.canonical());
         }
-        state.ee = frame.compose(&self.tip);
-        let mut rest = self.tip;
-        for i in (0..n).rev() {
-            state.suffix[i] = rest;
-            rest = state.local[i].compose(&rest);
-        }
-        for i in 0..n {
-            let column = self.generators[i].apply(&state.frames[i]).compose(&state.suffix[i]);
-            state.jacobian.set_column(i, &column.coefficients());
+        let ee = frame.compose(&self.tip).canonical();
+        state.ee = A::from_canonical(&ee);
+        let (mr, md) = ([ee[0], ee[1], ee[2], ee[3]], [ee[4], ee[5], ee[6], ee[7]]);
+        for (i, joint) in self.joints.iter().enumerate() {
+            let f = &state.canonical[i];
+            let u = rotate(&f.r, &joint.axis);
+            let u = [0.5 * u[0], 0.5 * u[1], 0.5 * u[2]];
+            // W M with W = u + ε m: [u M_r; u M_d + m M_r].
+            let column = match joint.kind {
+                JointKind::Revolute => {
+                    let m = cross(&f.t, &u);
+                    let (a, b, c) = (pure_mul(&u, &mr), pure_mul(&u, &md), pure_mul(&m, &mr));
+                    Coefficients::from([a[0], a[1], a[2], a[3], b[0] + c[0], b[1] + c[1], b[2] + c[2], b[3] + c[3]])
+                }
+                JointKind::Prismatic => {
+                    let c = pure_mul(&u, &mr);
+                    Coefficients::from([0.0, 0.0, 0.0, 0.0, c[0], c[1], c[2], c[3]])
+                }
+            };
+            state.jacobian.set_column(i, &A::CHART.from_canonical(&column));
         }
         Ok(())
     }

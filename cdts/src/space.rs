@@ -155,11 +155,23 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
         let (log, log_jacobian) = state.relative.log_with_jacobian(self.convention).map_err(CdtsError::Algebra)?;
         let (half, exp_jacobian) = A::exp_with_jacobian(&(log * 0.5), self.convention);
         state.half_relative = half;
-        let chain = exp_jacobian * log_jacobian * 0.5;
-        // Column by column with fixed-size products: a dynamic gemm would allocate packing buffers.
+        // chain = ½ J_exp J_log (8 x 8), then J_half = chain Jr column by column: plain loops on
+        // arrays (nalgebra's generic products were not inlined here: a quarter of the time).
+        let mut chain = [[0.0_f64; 8]; 8];
+        for (r, row) in chain.iter_mut().enumerate() {
+            for (c, entry) in row.iter_mut().enumerate() {
+                let mut acc = 0.0;
+                for p in 0..6 {
+                    acc += exp_jacobian[(r, p)] * log_jacobian[(p, c)];
+                }
+                *entry = 0.5 * acc;
+            }
+        }
         for k in 0..self.dof() {
-            let c = chain * state.relative_jacobian.fixed_view::<8, 1>(0, k);
-            state.half_relative_jacobian.set_column(k, &c);
+            let jr: [f64; 8] = core::array::from_fn(|i| state.relative_jacobian[(i, k)]);
+            for (r, row) in chain.iter().enumerate() {
+                state.half_relative_jacobian[(r, k)] = row.iter().zip(&jr).map(|(a, b)| a * b).sum();
+            }
         }
         state.absolute = m2.compose(&half);
         for k in 0..self.dof() {

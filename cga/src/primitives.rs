@@ -21,6 +21,17 @@ pub trait Primitive<T: Scalar>: Copy + Sized {
     /// The derivative of `M X M̃` along a motor velocity `Ṁ = rate`: `Ṁ X M̃ + M X Ṁ~`
     /// (`rate` need not be unit: a column of an analytic Jacobian).
     fn transform_rate(&self, motor: &Motor<T>, rate: &Motor<T>) -> Self;
+    /// The derivative of `X' = M X M̃` from `X'` itself and the motor's velocity bivector
+    /// `Ξ = Ṁ M̃` ([`Motor::velocity_bivector`]): `d(M X M̃) = Ξ X' - X' Ξ = -2 X' × Ξ`, one
+    /// commutator instead of the four products of [`Primitive::transform_rate`].
+    #[inline]
+    fn moved_rate(moved: &Self, velocity: &PointPair<T>) -> Self {
+        let mut out = moved.commutator_with_point_pair(velocity);
+        out.coefficients_mut().iter_mut().for_each(|x| *x *= lit::<T>(-2.0));
+        out
+    }
+    /// The coefficients, mutable.
+    fn coefficients_mut(&mut self) -> &mut [T];
     /// The commutator `self × P = ½(self P - P self)` with a point pair (grade-preserving): zero
     /// when both points of `P` lie on `self` (paper eq. 19).
     fn commutator_with_point_pair(&self, pair: &PointPair<T>) -> Self;
@@ -87,6 +98,9 @@ macro_rules! primitive {
             }
             fn coefficients(&self) -> &[T] {
                 &self.c
+            }
+            fn coefficients_mut(&mut self) -> &mut [T] {
+                &mut self.c
             }
             fn blades() -> &'static [u8] {
                 &$blades
@@ -374,6 +388,16 @@ fn orthonormal_pair<T: Scalar>(normal: &Vector3<T>) -> Result<(Vector3<T>, Vecto
 }
 
 impl<T: Scalar> Motor<T> {
+    /// The velocity bivector `Ξ = Ṁ M̃` of a motion with motor `self` and derivative `rate`
+    /// (its scalar and pseudoscalar parts vanish for a unit motor), in the bivector container.
+    #[inline]
+    pub fn velocity_bivector(&self, rate: &Motor<T>) -> PointPair<T> {
+        let x = motor_gp_motor(&rate.c, &self.reverse().c);
+        let z = T::zero();
+        // Motor order [1, e12, e13, e23, e1i, e2i, e3i, e123i] into [e01, e02, e12, e03, e13, e23, e0i, e1i, e2i, e3i].
+        PointPair { c: [z, z, x[1], z, x[2], x[3], z, x[4], x[5], x[6]] }
+    }
+
     /// `M X M̃` for any primitive.
     #[inline]
     pub fn sandwich<X: Primitive<T>>(&self, x: &X) -> X {

@@ -75,7 +75,7 @@ fn constrained<E: Evaluator>(evaluator: &E) -> ConstrainedSolver {
 /// ends 0.1 m off the circle after 200 iterations) where the penalty method converges.
 fn augmented_lagrangian<E: Evaluator>(evaluator: &E) -> ConstrainedSolver {
     // The objective keeps a non-zero residual: stationarity, not a zero residual, ends each inner solve.
-    let inner = bounded(evaluator, Options { max_iterations: 100, gradient_tolerance: 1e-10, ..gauss_newton() });
+    let inner = bounded(evaluator, Options { max_iterations: 100, gradient_tolerance: 1e-8, ..gauss_newton() });
     ConstrainedSolver::AugmentedLagrangian(ConstrainedOptions { inner, ..ConstrainedOptions::default() })
 }
 

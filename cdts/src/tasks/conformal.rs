@@ -65,14 +65,15 @@ impl<X: Primitive<f64>, S: ConformalView> Residual<S> for PrimitiveReach<X> {
     fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let m = state.cga_motor(self.source);
         let (_, j, offset) = self.source.of(state.cdts());
-        let e = self.target.outer(&self.object.transform(&m).to_multivector());
+        let moved = self.object.transform(&m);
+        let e = self.target.outer(&moved.to_multivector());
         for (v, &b) in value.iter_mut().zip(&self.blades) {
             *v = e.c[b as usize];
         }
         jacobian.fill(0.0);
         for k in 0..j.ncols() {
             let dm = state.cga_rate(self.source, k);
-            let de = self.target.outer(&self.object.transform_rate(&m, &dm).to_multivector());
+            let de = self.target.outer(&X::moved_rate(&moved, &m.velocity_bivector(&dm)).to_multivector());
             for (r, &b) in self.blades.iter().enumerate() {
                 jacobian[(r, offset + k)] = de.c[b as usize];
             }
@@ -209,11 +210,11 @@ impl<S: ConformalView> Residual<S> for LineAlignment {
         value.copy_from_slice(&a.commutator(&b).c);
         let n1 = state.cdts().arm1.jacobian.ncols();
         for k in 0..n1 {
-            let da = self.line1.transform_rate(&m1, &state.cga_rate(MotorSource::Arm1, k));
+            let da = Line::moved_rate(&a, &m1.velocity_bivector(&state.cga_rate(MotorSource::Arm1, k)));
             jacobian.column_mut(k).copy_from_slice(&da.commutator(&b).c);
         }
         for k in 0..state.cdts().arm2.jacobian.ncols() {
-            let db = self.line2.transform_rate(&m2, &state.cga_rate(MotorSource::Arm2, k));
+            let db = Line::moved_rate(&b, &m2.velocity_bivector(&state.cga_rate(MotorSource::Arm2, k)));
             jacobian.column_mut(n1 + k).copy_from_slice(&a.commutator(&db).c);
         }
         Ok(())
@@ -249,8 +250,8 @@ impl<S: ConformalView> Residual<S> for AbsoluteAxis {
             // T(t) is affine in t: its derivative is the pure translation part of ṫ.
             let dt = ma.aligned_twist(&dm).fixed_rows::<3>(0).into_owned() * 0.5;
             let dta = Motor::<f64>::from_canonical(&Coefficients::from([0.0, 0.0, 0.0, 0.0, 0.0, dt.x, dt.y, dt.z]));
-            let da = self.line.transform_rate(&ta, &dta);
-            let db = self.line.transform_rate(&ma, &dm);
+            let da = Line::moved_rate(&a, &ta.velocity_bivector(&dta));
+            let db = Line::moved_rate(&b, &ma.velocity_bivector(&dm));
             let c1 = da.commutator(&b).c;
             let c2 = a.commutator(&db).c;
             let column: [f64; 10] = core::array::from_fn(|i| c1[i] + c2[i]);

@@ -1,0 +1,50 @@
+//! A fixed workload per kernel for instruction counting (valgrind's callgrind counts
+//! repeatably on a noisy machine): `valgrind --tool=callgrind target/release/examples/profile
+//! <kernel> <algebra> <iterations>`; instructions per call = (total - setup) / iterations.
+
+use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_cga::Motor;
+use cdts_core::cooperative::PointPairState;
+use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
+use cdts_dq::DualQuaternion;
+use std::hint::black_box;
+
+fn run<A: MotorAlgebra<Scalar = f64>>(kernel: &str, iterations: usize) -> Result<(), String> {
+    let arms = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+    let mut s = arms.state();
+    let mut q = ready_configuration();
+    for k in 0..iterations {
+        q[k % 14] += 1e-3;
+        match kernel {
+            "fk" => drop(black_box(arms.arm1.forward(black_box(&q[..7])))),
+            "jacobian" => drop(black_box(arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1))),
+            "cdts" => drop(black_box(arms.evaluate(black_box(&q), &mut s))),
+            other => return Err(format!("unknown kernel {other}")),
+        }
+    }
+    Ok(())
+}
+
+fn main() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().collect();
+    let kernel = args.get(1).map_or("cdts", |s| s.as_str());
+    let algebra = args.get(2).map_or("cga", |s| s.as_str());
+    let iterations = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1000);
+    match algebra {
+        "cga" => run::<Motor<f64>>(kernel, iterations),
+        "dq" => run::<DualQuaternion<f64>>(kernel, iterations),
+        "pointpair" => {
+            let arms =
+                two_pandas::<Motor<f64>>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+            let mut s = arms.state();
+            let mut pair = PointPairState::new(7, 7);
+            let q = ready_configuration();
+            for _ in 0..iterations {
+                let _ = arms.evaluate(black_box(&q), &mut s);
+                pair.evaluate(&s);
+            }
+            Ok(())
+        }
+        other => Err(format!("unknown algebra {other}")),
+    }
+}
