@@ -9,7 +9,7 @@
 //! allocating nothing on a reused [`CdtsState`].
 
 use crate::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsError, TwistFrame};
-use cdts_algebra::{AlgebraError, LogConvention, MotorAlgebra};
+use cdts_algebra::{AlgebraError, Coefficients, LogConvention, MotorAlgebra};
 use nalgebra::Matrix6xX;
 use std::fmt;
 
@@ -65,8 +65,6 @@ pub struct CdtsState<A: MotorAlgebra<Scalar = f64>> {
     pub relative_jacobian: AnalyticJacobian<f64>,
     /// `Mr^½ = exp(½ log Mr)`.
     pub half_relative: A,
-    /// `J_half` (8 x (n1 + n2)).
-    pub half_relative_jacobian: AnalyticJacobian<f64>,
     /// `Ma = M2 Mr^½`.
     pub absolute: A,
     /// `Ja` (8 x (n1 + n2)).
@@ -122,7 +120,6 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
             relative: A::identity(),
             relative_jacobian: AnalyticJacobian::zeros(n),
             half_relative: A::identity(),
-            half_relative_jacobian: AnalyticJacobian::zeros(n),
             absolute: A::identity(),
             absolute_jacobian: AnalyticJacobian::zeros(n),
         }
@@ -152,30 +149,41 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
             let c = column(&state.arm2.jacobian, k).reverse().compose(&m1);
             state.relative_jacobian.set_column(n1 + k, &c.coefficients());
         }
-        let (log, log_jacobian) = state.relative.log_with_jacobian(self.convention).map_err(CdtsError::Algebra)?;
-        let (half, exp_jacobian) = A::exp_with_jacobian(&(log * 0.5), self.convention);
+        // exp(½ log Mr) and the chain ½ J_exp J_log in the canonical chart, where the trait's
+        // formulas live (eq. 9-10), mapped to the algebra's coefficients once: the chart is a
+        // signed permutation of the motor coefficients, chain_own[ι(i)][ι(j)] = chain[i][j] f_j / f_i.
+        let relative = state.relative.to_canonical();
+        cdts_algebra::canonical::check_loggable(&relative, "log").map_err(CdtsError::Algebra)?;
+        let (log, log_jacobian) = cdts_algebra::canonical::log_with_jacobian_unchecked(&relative, self.convention);
+        let (half, exp_jacobian) = cdts_algebra::canonical::exp_with_jacobian(&(log * 0.5), self.convention);
+        let half = A::from_canonical(&half);
         state.half_relative = half;
-        // chain = ½ J_exp J_log (8 x 8), then J_half = chain Jr column by column: plain loops on
-        // arrays (nalgebra's generic products were not inlined here: a quarter of the time).
+        let (index, factor) = (A::CHART.index, A::CHART.factor);
         let mut chain = [[0.0_f64; 8]; 8];
-        for (r, row) in chain.iter_mut().enumerate() {
-            for (c, entry) in row.iter_mut().enumerate() {
+        for i in 0..8 {
+            for j in 0..8 {
                 let mut acc = 0.0;
                 for p in 0..6 {
-                    acc += exp_jacobian[(r, p)] * log_jacobian[(p, c)];
+                    acc += exp_jacobian[(i, p)] * log_jacobian[(p, j)];
                 }
-                *entry = 0.5 * acc;
+                chain[index[i]][index[j]] = 0.5 * acc * factor[j] / factor[i];
+            }
+        }
+        // Ja = M2 J_half + [0, J2 Mr^½] with J_half = chain Jr: fold M2's left-multiplication
+        // matrix into the chain once (8x8x8) instead of one motor product per column.
+        state.absolute = m2.compose(&half);
+        let mut folded = [[0.0_f64; 8]; 8];
+        for c in 0..8 {
+            let column = m2.compose(&A::from_coefficients(&Coefficients::from(core::array::from_fn(|r| chain[r][c]))));
+            for (r, v) in column.coefficients().iter().enumerate() {
+                folded[r][c] = *v;
             }
         }
         for k in 0..self.dof() {
             let jr: [f64; 8] = core::array::from_fn(|i| state.relative_jacobian[(i, k)]);
-            for (r, row) in chain.iter().enumerate() {
-                state.half_relative_jacobian[(r, k)] = row.iter().zip(&jr).map(|(a, b)| a * b).sum();
-            }
-        }
-        state.absolute = m2.compose(&half);
-        for k in 0..self.dof() {
-            let mut c = m2.compose(&column(&state.half_relative_jacobian, k)).coefficients();
+            let mut c: Coefficients<f64> = Coefficients::from(core::array::from_fn(|r| {
+                folded[r].iter().zip(&jr).map(|(a, b)| a * b).sum::<f64>()
+            }));
             if k >= n1 {
                 c += column(&state.arm2.jacobian, k - n1).compose(&half).coefficients();
             }
