@@ -84,8 +84,8 @@ proptest! {
             check_motor("M2", &sc.arm2.ee, Some(&sc.arm2.jacobian), &sd.arm2.ee, Some(&sd.arm2.jacobian));
             check_motor("Mr", &sc.relative, Some(&sc.relative_jacobian), &sd.relative, Some(&sd.relative_jacobian));
             check_motor("Ma", &sc.absolute, Some(&sc.absolute_jacobian), &sd.absolute, Some(&sd.absolute_jacobian));
-            for (fc, fd) in sc.arm1.frames.iter().zip(&sd.arm1.frames) {
-                check_motor("joint frame", fc, None, fd, None);
+            for (fc, fd) in sc.arm1.frames().zip(sd.arm1.frames()) {
+                check_motor("joint frame", &fc, None, &fd, None);
             }
             let twist = twist_difference(&sc, &sd);
             prop_assert!(twist < TOLERANCE, "geometric Jacobians differ by {}", twist);

@@ -176,7 +176,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
     fn placements(&self, q: &[f64], s: &mut DynamicsState<A>) -> Result<(), KinematicsError> {
         self.chain.evaluate(q, &mut s.kinematics)?;
         for (i, joint) in self.chain.model().joints.iter().enumerate() {
-            let (r, p) = s.kinematics.frames[i].to_rotation_translation();
+            let (r, p) = s.kinematics.frame_rotation_translation(i);
             let axis = r * joint.axis.into_inner();
             // S = [a; p × a] for a revolute joint (the velocity of the point at the origin), [0; a] prismatic.
             s.axes[i] = match joint.kind {

@@ -188,6 +188,8 @@ struct JointFrame {
     moved_axis: [f64; 3],
     /// The axis in the joint frame.
     axis: [f64; 3],
+    /// The axis is the frame's z-axis (the usual URDF convention, every Panda joint).
+    z_axis: bool,
 }
 
 impl JointFrame {
@@ -225,13 +227,36 @@ pub struct Chain<A: MotorAlgebra<Scalar = f64>> {
 /// Everything one kinematics pass computes; reuse it across calls (no allocation).
 #[derive(Clone, Debug)]
 pub struct ChainState<A: MotorAlgebra<Scalar = f64>> {
-    /// `F_i`: the world frame of joint i after its motion.
-    pub frames: Vec<A>,
     /// The end-effector motor `M`.
     pub ee: A,
     /// The analytic Jacobian `∂M/∂q` (8 x n).
     pub jacobian: AnalyticJacobian<f64>,
+    /// The joint frames `F_i` in the canonical chart (mapped into the algebra on request).
     canonical: Vec<Frame>,
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> ChainState<A> {
+    /// `F_i`: the world frame of joint i after its motion, as a motor of the algebra.
+    pub fn frame(&self, i: usize) -> A {
+        A::from_canonical(&self.canonical[i].canonical())
+    }
+
+    /// Every joint frame, as motors of the algebra.
+    pub fn frames(&self) -> impl Iterator<Item = A> + '_ {
+        self.canonical.iter().map(|f| A::from_canonical(&f.canonical()))
+    }
+
+    /// Rotation matrix and position of joint frame i (no conversion through the algebra).
+    pub fn frame_rotation_translation(&self, i: usize) -> (nalgebra::Matrix3<f64>, Vector3<f64>) {
+        let f = &self.canonical[i];
+        let q = nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(f.r[0], f.r[1], f.r[2], f.r[3]));
+        (q.to_rotation_matrix().into_inner(), Vector3::new(f.t[0], f.t[1], f.t[2]))
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.canonical.len()
+    }
 }
 
 impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
@@ -250,6 +275,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
                     t: p.t,
                     moved_axis: rotate(&p.r, &a),
                     axis: a,
+                    z_axis: a == [0.0, 0.0, 1.0],
                 }
             })
             .collect();
@@ -274,12 +300,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     /// A state buffer sized for this chain.
     pub fn state(&self) -> ChainState<A> {
         let n = self.dof();
-        ChainState {
-            frames: vec![A::identity(); n],
-            ee: A::identity(),
-            jacobian: AnalyticJacobian::zeros(n),
-            canonical: vec![self.base_frame; n],
-        }
+        ChainState { ee: A::identity(), jacobian: AnalyticJacobian::zeros(n), canonical: vec![self.base_frame; n] }
     }
 
     /// Checks the configuration's length and values.
@@ -310,15 +331,20 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
         for (i, (joint, &qi)) in self.joints.iter().zip(q).enumerate() {
             frame = frame.compose(&joint.local(qi));
             state.canonical[i] = frame;
-            state.frames[i] = A::from_canonical(&frame.canonical());
         }
         let ee = frame.compose(&self.tip).canonical();
         state.ee = A::from_canonical(&ee);
         let (mr, md) = ([ee[0], ee[1], ee[2], ee[3]], [ee[4], ee[5], ee[6], ee[7]]);
         for (i, joint) in self.joints.iter().enumerate() {
             let f = &state.canonical[i];
-            let u = rotate(&f.r, &joint.axis);
-            let u = [0.5 * u[0], 0.5 * u[1], 0.5 * u[2]];
+            // ½ R a; for a = z, ½ R's third column.
+            let [w, x, y, z] = f.r;
+            let u = if joint.z_axis {
+                [x * z + w * y, y * z - w * x, 0.5 - (x * x + y * y)]
+            } else {
+                let u = rotate(&f.r, &joint.axis);
+                [0.5 * u[0], 0.5 * u[1], 0.5 * u[2]]
+            };
             // W M with W = u + ε m: [u M_r; u M_d + m M_r].
             let column = match joint.kind {
                 JointKind::Revolute => {
@@ -341,7 +367,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     pub fn geometric_jacobian_world(&self, state: &ChainState<A>) -> Matrix6xX<f64> {
         let mut j = Matrix6xX::zeros(self.dof());
         for (i, joint) in self.model.joints.iter().enumerate() {
-            let (rot, p) = state.frames[i].to_rotation_translation();
+            let (rot, p) = state.frame_rotation_translation(i);
             let axis = rot * joint.axis.into_inner();
             let (v, w) = match joint.kind {
                 JointKind::Revolute => (p.cross(&axis), axis),

@@ -134,7 +134,7 @@ impl Experiment {
 pub fn chains<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>, bases: [Vector3<f64>; 2]) -> [Vec<Vector3<f64>>; 2] {
     let chain = |arm: &cdts_core::kinematics::ChainState<A>, base: Vector3<f64>| {
         let mut points = vec![base];
-        points.extend(arm.frames.iter().map(|f| f.translation()));
+        points.extend((0..arm.dof()).map(|i| arm.frame_rotation_translation(i).1));
         points.push(arm.ee.translation());
         points
     };
@@ -144,7 +144,7 @@ pub fn chains<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>, bases: [Vector3<f
 fn bases<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>) -> [Vector3<f64>; 2] {
     // The first joint frame sits on the base's z-axis; the base itself is below it at z = 0.
     let below = |v: Vector3<f64>| Vector3::new(v.x, v.y, 0.0);
-    [below(s.arm1.frames[0].translation()), below(s.arm2.frames[0].translation())]
+    [below(s.arm1.frame_rotation_translation(0).1), below(s.arm2.frame_rotation_translation(0).1)]
 }
 
 /// Median of repeated runs of `f` (at least 5, at most 200, about 30 ms in total).
