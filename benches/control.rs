@@ -1,7 +1,7 @@
 //! One warm-started MPC step of the plate-balancing controller (dual arm, 28 states, 14
 //! controls, horizon 10, 2 iLQR iterations), both algebras; and one reach-point IK solve.
 
-use cdts::experiments::balance::{cga_phases, controller, dq_phases, stage_cost};
+use cdts::experiments::balance::{cga_phases, controller, dq_phases, perturbed_state, stage_cost};
 use cdts_cga::Motor;
 use cdts_core::tasks::conformal::CooperativePointReach;
 use cdts_core::tasks::problem::TaskProblem;
@@ -23,11 +23,7 @@ fn step<E: Evaluator>(
     let mut cost = stage_cost(evaluator, stack);
     let mut mpc = controller(n, rows);
     let model = DoubleIntegrator { dof: n, dt: 0.01 };
-    let mut x = DVector::zeros(2 * n);
-    for (i, q) in ready_configuration().iter().enumerate() {
-        x[i] = q + 0.02 * (i as f64).sin();
-        x[n + i] = 0.1 * (i as f64).cos();
-    }
+    let x = perturbed_state(n);
     let mut u = DVector::zeros(n);
     c.bench_function(name, |b| b.iter(|| mpc.step(&model, &mut cost, black_box(&x), &mut u)));
 }

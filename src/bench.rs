@@ -1,7 +1,7 @@
 //! `cdts bench`: the quick benchmark a user runs (criterion, `cargo bench`, is the detailed one).
 //! Every kernel for both algebras, with warm-up and repetitions, medians in nanoseconds.
 
-use crate::experiments::balance::{cga_phases, controller, dq_phases, stage_cost};
+use crate::experiments::balance::{cga_phases, controller, dq_phases, perturbed_state, stage_cost};
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::cooperative::PointPairState;
@@ -109,11 +109,7 @@ fn mpc_step<E: Evaluator>(budget: Duration, evaluator: &E, stack: &TaskStack<E::
     let mut cost = stage_cost(evaluator, stack);
     let mut mpc = controller(n, rows);
     let model = DoubleIntegrator { dof: n, dt: 0.01 };
-    let mut x = DVector::zeros(2 * n);
-    for (i, q) in ready_configuration().iter().enumerate() {
-        x[i] = q + 0.02 * (i as f64).sin();
-        x[n + i] = 0.1 * (i as f64).cos();
-    }
+    let x = perturbed_state(n);
     let mut u = DVector::zeros(n);
     median_ns(budget, || drop(black_box(mpc.step(&model, &mut cost, black_box(&x), &mut u))))
 }

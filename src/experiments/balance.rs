@@ -410,35 +410,43 @@ fn grasp_of_workcell(q0: &[f64]) -> Result<Grasp, String> {
     Ok(grasp_at(&s))
 }
 
+/// The two phases from one algebra's grasp-lines, absolute-axis and distance tasks (eq. 26),
+/// written once for both formulations.
+fn phases<A, S, L, X, D>(target: &A, lines: L, axis: X, distance: D) -> Phases<S>
+where
+    A: MotorAlgebra<Scalar = f64>,
+    S: CdtsView<Algebra = A> + 'static,
+    L: Residual<S> + Copy + Send + Sync + 'static,
+    X: Residual<S> + Send + Sync + 'static,
+    D: Residual<S> + Copy + Send + Sync + 'static,
+{
+    let w = &WEIGHTS;
+    let lift = generic::MotorTarget::new(MotorSource::Absolute, target, LogConvention::Decoupled);
+    let hold_at = generic::Position { source: MotorSource::Absolute, target: target.translation() };
+    Phases {
+        lift: TaskStack::new()
+            .with(lift, w.lift * generator_scale::<A>())
+            .with(lines, w.grasp)
+            .with(distance, w.distance),
+        hold: TaskStack::new().with(lines, w.grasp).with(axis, w.axis).with(distance, w.distance).with(hold_at, w.hold),
+    }
+}
+
 /// The CGA-CDTS formulation (conformal lines and axis) on the built-in workcell, from `q0`.
 pub fn cga_phases(q0: &[f64]) -> Result<(ConformalDualArm<Cga>, Phases<ConformalState<Cga>>), String> {
     let grasp = grasp_of_workcell(q0)?;
-    let w = &WEIGHTS;
     let arms = two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
     let target = lift_target(&arms, q0)?;
     let line = |u: &Vector3<f64>| Line::from_point_direction(&Vector3::zeros(), u).map_err(|e| e.to_string());
     let lines = conformal::LineAlignment { line1: line(&grasp.direction1)?, line2: line(&grasp.direction2)? };
     let axis = conformal::AbsoluteAxis { line: conformal::axis_line(&Vector3::z()) };
     let distance = conformal::ConformalDistance { distance: grasp.distance };
-    let lift = generic::MotorTarget::new(MotorSource::Absolute, &target, LogConvention::Decoupled);
-    let phases = Phases {
-        lift: TaskStack::new()
-            .with(lift, w.lift * generator_scale::<Cga>())
-            .with(lines, w.grasp)
-            .with(distance, w.distance),
-        hold: TaskStack::new()
-            .with(lines, w.grasp)
-            .with(axis, w.axis)
-            .with(distance, w.distance)
-            .with(generic::Position { source: MotorSource::Absolute, target: target.translation() }, w.hold),
-    };
-    Ok((ConformalDualArm(arms), phases))
+    Ok((ConformalDualArm(arms), phases(&target, lines, axis, distance)))
 }
 
 /// The DQ-CDTS formulation (Plücker lines and axis) on the built-in workcell, from `q0`.
 pub fn dq_phases(q0: &[f64]) -> Result<(DualArm<Dq>, Phases<CdtsState<Dq>>), String> {
     let grasp = grasp_of_workcell(q0)?;
-    let w = &WEIGHTS;
     let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
     let target = lift_target(&arms, q0)?;
     let lines = generic::LineAlignment {
@@ -447,19 +455,17 @@ pub fn dq_phases(q0: &[f64]) -> Result<(DualArm<Dq>, Phases<CdtsState<Dq>>), Str
     };
     let axis = generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z()) };
     let distance = generic::Distance { distance: grasp.distance };
-    let lift = generic::MotorTarget::new(MotorSource::Absolute, &target, LogConvention::Decoupled);
-    let phases = Phases {
-        lift: TaskStack::new()
-            .with(lift, w.lift * generator_scale::<Dq>())
-            .with(lines, w.grasp)
-            .with(distance, w.distance),
-        hold: TaskStack::new()
-            .with(lines, w.grasp)
-            .with(axis, w.axis)
-            .with(distance, w.distance)
-            .with(generic::Position { source: MotorSource::Absolute, target: target.translation() }, w.hold),
-    };
-    Ok((arms, phases))
+    Ok((arms, phases(&target, lines, axis, distance)))
+}
+
+/// A state near the ready pose with some velocity: the MPC benchmarks' fixture.
+pub fn perturbed_state(dof: usize) -> DVector<f64> {
+    let mut x = DVector::zeros(2 * dof);
+    for (i, q) in ready_configuration().iter().enumerate().take(dof) {
+        x[i] = q + 0.02 * (i as f64).sin();
+        x[dof + i] = 0.1 * (i as f64).cos();
+    }
+    x
 }
 
 /// Runs the experiment for both algebras on the given plant.
