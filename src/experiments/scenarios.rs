@@ -82,7 +82,7 @@ fn augmented_lagrangian<E: Evaluator>(evaluator: &E) -> ConstrainedSolver {
         Options {
             max_iterations: 100,
             gradient_tolerance: 1e-8,
-            method: Method::GaussNewton { relative_damping: 1e-12 },
+            method: Method::LevenbergMarquardt { initial_damping: 1e-4 },
             ..gauss_newton()
         },
     );
