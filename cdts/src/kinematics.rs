@@ -7,7 +7,8 @@
 //!
 //! With `J_i(q) = exp(q G_i)` (`G_i` half the joint axis as a pure element, commuting with
 //! `J_i`), `∂M/∂q_i = F_i G_i S_i` where `F_i` is the frame of joint i after its motion and
-//! `S_i = F̃_i M` the rest of the chain.
+//! `S_i = F̃_i M` the rest of the chain; that is `W_i M` with `W_i = F_i G_i F̃_i` the joint's axis
+//! line in the world, which is how it is computed (no products of the rest of the chain).
 
 use crate::robot::{ArmModel, JointKind, Pose};
 use cdts_algebra::{Coefficients, MotorAlgebra};
