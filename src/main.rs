@@ -23,7 +23,8 @@ enum Command {
         #[arg(long, default_value_t = 10_000)]
         samples: usize,
     },
-    /// The paper's inverse-kinematics experiments on two built-in Pandas (the main job): prints a
+    /// The paper's experiments (inverse kinematics, and plate balancing by MPC) on two built-in
+    /// Pandas (the main job): prints a
     /// summary table and writes one JSON file and one SVG figure per experiment.
     Experiments {
         /// Output directory.
