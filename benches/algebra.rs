@@ -19,7 +19,9 @@ fn bench_algebra<A: MotorAlgebra<Scalar = f64>>(c: &mut Criterion) {
     let name = A::NAME;
     c.bench_function(&format!("{name}/product"), |bench| bench.iter(|| black_box(a).compose(&black_box(b))));
     for conv in LogConvention::ALL {
-        let g: Generator<f64> = a.log(conv).unwrap();
+        // The sample motors are unit and far from a full turn: their log exists.
+        let Ok(g) = a.log(conv) else { continue };
+        let g: Generator<f64> = g;
         let cn = conv.name();
         c.bench_function(&format!("{name}/exp/{cn}"), |bench| bench.iter(|| A::exp(&black_box(g), conv)));
         c.bench_function(&format!("{name}/log/{cn}"), |bench| bench.iter(|| black_box(a).log(conv)));

@@ -10,12 +10,15 @@
 //! Output: `$OUT_DIR/products.rs` with the full term tables and one straight-line function per
 //! typed product listed in `KERNELS`.
 //!
-//! Error handling: this runs at build time only. `writeln!` into a `String` cannot fail, and
-//! every `panic!` is a deliberate build failure (an unknown blade set, or a kernel term outside
-//! its declared output blades), so that a wrong table can never be compiled in.
+//! Error handling: this runs at build time only. An unknown blade set or a kernel term outside
+//! its declared output blades is returned as an error, which fails the build, so that a wrong
+//! table can never be compiled in.
 
 use std::collections::BTreeMap;
+use std::error::Error;
 use std::fmt::Write as _;
+
+type BuildResult<T> = Result<T, Box<dyn Error>>;
 
 type Terms = Vec<(usize, f64)>;
 
@@ -25,7 +28,8 @@ fn null_vector(bit: usize) -> Terms {
         0 => vec![(0, -0.5), (4, 0.5)],
         1..=3 => vec![(bit, 1.0)],
         4 => vec![(0, 1.0), (4, 1.0)],
-        _ => unreachable!(),
+        // Callers pass the bits of a 5-bit blade mask only.
+        _ => unreachable!("basis vector index {bit} > 4"),
     }
 }
 
@@ -35,7 +39,8 @@ fn orth_vector(bit: usize) -> Terms {
         0 => vec![(4, 0.5), (0, -1.0)],
         1..=3 => vec![(bit, 1.0)],
         4 => vec![(4, 0.5), (0, 1.0)],
-        _ => unreachable!(),
+        // Callers pass the bits of a 5-bit blade mask only.
+        _ => unreachable!("basis vector index {bit} > 4"),
     }
 }
 
@@ -151,13 +156,13 @@ fn blades_of_grades(grades: &[i32]) -> Vec<usize> {
 }
 
 /// Blade sets of the typed containers (ascending bitmask order = the canonical order).
-fn blade_set(name: &str) -> Vec<usize> {
+fn blade_set(name: &str) -> BuildResult<Vec<usize>> {
     const E0: usize = 1;
     const E1: usize = 2;
     const E2: usize = 4;
     const E3: usize = 8;
     const EI: usize = 16;
-    match name {
+    Ok(match name {
         "scalar" => vec![0],
         "pseudoscalar" => vec![31],
         "vector" => blades_of_grades(&[1]),
@@ -171,8 +176,8 @@ fn blade_set(name: &str) -> Vec<usize> {
         "translator" => vec![0, E1 | EI, E2 | EI, E3 | EI],
         "line" => vec![E0 | E1 | EI, E0 | E2 | EI, E1 | E2 | EI, E0 | E3 | EI, E1 | E3 | EI, E2 | E3 | EI],
         "plane" => vec![E0 | E1 | E2 | EI, E0 | E1 | E3 | EI, E0 | E2 | E3 | EI, E1 | E2 | E3 | EI],
-        _ => panic!("unknown blade set {name}"),
-    }
+        _ => return Err(format!("unknown blade set {name}").into()),
+    })
 }
 
 /// (function name, product, left set, right set, output set, project onto the output set).
@@ -205,8 +210,16 @@ const KERNELS: &[(&str, Kind, &str, &str, &str, bool)] = &[
     ("trivector_cp_trivector", Kind::Commutator, "trivector", "trivector", "bivector", false),
 ];
 
-fn emit_kernel(out: &mut String, name: &str, kind: Kind, a: &str, b: &str, c: &str, project: bool) -> usize {
-    let (sa, sb, sc) = (blade_set(a), blade_set(b), blade_set(c));
+fn emit_kernel(
+    out: &mut String,
+    name: &str,
+    kind: Kind,
+    a: &str,
+    b: &str,
+    c: &str,
+    project: bool,
+) -> BuildResult<usize> {
+    let (sa, sb, sc) = (blade_set(a)?, blade_set(b)?, blade_set(c)?);
     let mut sums: Vec<Vec<(usize, usize, f64)>> = vec![vec![]; sc.len()];
     let mut count = 0;
     for (ia, &ma) in sa.iter().enumerate() {
@@ -218,7 +231,7 @@ fn emit_kernel(out: &mut String, name: &str, kind: Kind, a: &str, b: &str, c: &s
                         count += 1;
                     }
                     None if project => {}
-                    None => panic!("{name}: term in blade {mk:05b} outside the output set {c}"),
+                    None => return Err(format!("{name}: term in blade {mk:05b} outside the output set {c}").into()),
                 }
             }
         }
@@ -233,14 +246,13 @@ fn emit_kernel(out: &mut String, name: &str, kind: Kind, a: &str, b: &str, c: &s
             Kind::LeftContraction => "⌋",
             Kind::Commutator => "×",
         }
-    )
-    .unwrap();
-    writeln!(out, "#[inline(always)]\n#[allow(clippy::all)]").unwrap();
-    writeln!(out, "pub fn {name}<T: Scalar>(a: &[T; {na}], b: &[T; {nb}]) -> [T; {nc}] {{").unwrap();
-    writeln!(out, "    [").unwrap();
+    )?;
+    writeln!(out, "#[inline(always)]\n#[allow(clippy::all)]")?;
+    writeln!(out, "pub fn {name}<T: Scalar>(a: &[T; {na}], b: &[T; {nb}]) -> [T; {nc}] {{")?;
+    writeln!(out, "    [")?;
     for terms in &sums {
         if terms.is_empty() {
-            writeln!(out, "        T::zero(),").unwrap();
+            writeln!(out, "        T::zero(),")?;
             continue;
         }
         let mut expr = String::new();
@@ -268,21 +280,20 @@ fn emit_kernel(out: &mut String, name: &str, kind: Kind, a: &str, b: &str, c: &s
             };
             expr.push_str(&piece);
         }
-        writeln!(out, "        {expr},").unwrap();
+        writeln!(out, "        {expr},")?;
     }
-    writeln!(out, "    ]\n}}\n").unwrap();
+    writeln!(out, "    ]\n}}\n")?;
     writeln!(
         out,
         "/// Number of multiplications of [`{name}`].\npub const {}_TERMS: usize = {count};\n",
         name.to_uppercase()
-    )
-    .unwrap();
-    count
+    )?;
+    Ok(count)
 }
 
-fn main() {
+fn main() -> BuildResult<()> {
     let mut out = String::new();
-    writeln!(out, "// Generated by cga/build.rs from the metric of G(4,1). Do not edit.\n").unwrap();
+    writeln!(out, "// Generated by cga/build.rs from the metric of G(4,1). Do not edit.\n")?;
     for (kind, name) in
         [(Kind::Geometric, "GEOMETRIC"), (Kind::Outer, "OUTER"), (Kind::LeftContraction, "LEFT_CONTRACTION")]
     {
@@ -298,13 +309,12 @@ fn main() {
             out,
             "/// Every non-zero term `(a, b, a*b blade, coefficient)` of the {} product of basis blades.",
             name.to_lowercase().replace('_', " ")
-        )
-        .unwrap();
-        writeln!(out, "pub const {name}_TERMS: [(u8, u8, u8, f64); {}] = [", terms.len()).unwrap();
+        )?;
+        writeln!(out, "pub const {name}_TERMS: [(u8, u8, u8, f64); {}] = [", terms.len())?;
         for (a, b, k, c) in terms {
-            writeln!(out, "    ({a}, {b}, {k}, {c:?}),").unwrap();
+            writeln!(out, "    ({a}, {b}, {k}, {c:?}),")?;
         }
-        writeln!(out, "];\n").unwrap();
+        writeln!(out, "];\n")?;
     }
     let names: Vec<String> = (0..32usize)
         .map(|m| {
@@ -315,8 +325,8 @@ fn main() {
             format!("e{}", bits(m).iter().map(|&b| idx[b]).collect::<String>())
         })
         .collect();
-    writeln!(out, "/// Blade names by bitmask (indices joined in the order 0 1 2 3 i).").unwrap();
-    writeln!(out, "pub const BLADE_NAMES: [&str; 32] = {:?};\n", names).unwrap();
+    writeln!(out, "/// Blade names by bitmask (indices joined in the order 0 1 2 3 i).")?;
+    writeln!(out, "pub const BLADE_NAMES: [&str; 32] = {:?};\n", names)?;
     for set in [
         "vector",
         "bivector",
@@ -330,14 +340,15 @@ fn main() {
         "line",
         "plane",
     ] {
-        let s = blade_set(set);
-        writeln!(out, "/// Blades (bitmasks) of the `{set}` container, in order.").unwrap();
-        writeln!(out, "pub const {}_BLADES: [u8; {}] = {:?};\n", set.to_uppercase(), s.len(), s).unwrap();
+        let s = blade_set(set)?;
+        writeln!(out, "/// Blades (bitmasks) of the `{set}` container, in order.")?;
+        writeln!(out, "pub const {}_BLADES: [u8; {}] = {:?};\n", set.to_uppercase(), s.len(), s)?;
     }
     for &(name, kind, a, b, c, project) in KERNELS {
-        emit_kernel(&mut out, name, kind, a, b, c, project);
+        emit_kernel(&mut out, name, kind, a, b, c, project)?;
     }
-    let path = std::path::Path::new(&std::env::var("OUT_DIR").unwrap()).join("products.rs");
-    std::fs::write(path, out).unwrap();
+    let path = std::path::Path::new(&std::env::var("OUT_DIR")?).join("products.rs");
+    std::fs::write(path, out)?;
     println!("cargo:rerun-if-changed=build.rs");
+    Ok(())
 }
