@@ -10,7 +10,7 @@ use cdts_core::kinematics::{twist_jacobian_into, TwistFrame};
 use cdts_core::robot::{panda, Pose};
 use cdts_core::tasks::conformal::CooperativePointReach;
 use cdts_core::tasks::problem::TaskProblem;
-use cdts_core::tasks::{ConformalDualArm, Evaluator, TaskStack};
+use cdts_core::tasks::{ConformalDualArm, ConformalState, Evaluator, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use cdts_solvers::{least_squares, DoubleIntegrator, Method, Options};
@@ -104,14 +104,50 @@ fn kinematics<A: MotorAlgebra<Scalar = f64>>(budget: Duration, out: &mut BenchRe
     Ok(())
 }
 
+/// One warm-started step of the plate-balancing MPC from a fixed state near the ready pose:
+/// the `mpc_step` kernel (also run by the criterion bench `control`).
+pub struct MpcFixture<'a, E: Evaluator> {
+    cost: cdts_core::tasks::control::TaskCost<'a, E>,
+    mpc: cdts_solvers::Mpc,
+    model: DoubleIntegrator,
+    x: DVector<f64>,
+    u: DVector<f64>,
+}
+
+impl<'a, E: Evaluator> MpcFixture<'a, E> {
+    /// The fixture over `stack` with `rows` residual rows.
+    pub fn new(evaluator: &'a E, stack: &'a TaskStack<E::State>, rows: usize) -> Self {
+        let n = evaluator.dof();
+        MpcFixture {
+            cost: stage_cost(evaluator, stack),
+            mpc: controller(n, rows),
+            model: DoubleIntegrator { dof: n, dt: 0.01 },
+            x: perturbed_state(n),
+            u: DVector::zeros(n),
+        }
+    }
+
+    /// One MPC step.
+    pub fn step(&mut self) -> cdts_solvers::IlqrReport {
+        self.mpc.step(&self.model, &mut self.cost, black_box(&self.x), &mut self.u)
+    }
+}
+
+/// The `ik_reach_point` kernel: the point-reaching task and the solver options of a full solve
+/// from the ready pose (also run by the criterion bench `control`).
+pub fn reach_point_problem() -> (TaskStack<ConformalState<Cga>>, Options) {
+    let stack = TaskStack::new().with(CooperativePointReach::new(&Vector3::new(0.45, 0.32, 0.32)), 1.0);
+    let options = Options {
+        method: Method::GaussNewton { relative_damping: 1e-6 },
+        residual_tolerance: 1e-12,
+        ..Options::default()
+    };
+    (stack, options)
+}
+
 fn mpc_step<E: Evaluator>(budget: Duration, evaluator: &E, stack: &TaskStack<E::State>, rows: usize) -> f64 {
-    let n = evaluator.dof();
-    let mut cost = stage_cost(evaluator, stack);
-    let mut mpc = controller(n, rows);
-    let model = DoubleIntegrator { dof: n, dt: 0.01 };
-    let x = perturbed_state(n);
-    let mut u = DVector::zeros(n);
-    median_ns(budget, || drop(black_box(mpc.step(&model, &mut cost, black_box(&x), &mut u))))
+    let mut fixture = MpcFixture::new(evaluator, stack, rows);
+    median_ns(budget, || drop(black_box(fixture.step())))
 }
 
 /// Runs every kernel with about `budget` of measurement each.
@@ -128,12 +164,7 @@ pub fn run(budget: Duration) -> Result<BenchReport, String> {
         let _ = cga.0.evaluate(black_box(&q), &mut s.cdts);
         pair.evaluate(&s.cdts);
     });
-    let ik_stack = TaskStack::new().with(CooperativePointReach::new(&Vector3::new(0.45, 0.32, 0.32)), 1.0);
-    let options = Options {
-        method: Method::GaussNewton { relative_damping: 1e-6 },
-        residual_tolerance: 1e-12,
-        ..Options::default()
-    };
+    let (ik_stack, options) = reach_point_problem();
     let q0 = ready_configuration();
     let ik = median_ns(budget, || {
         let mut p = TaskProblem::new(&cga, &ik_stack);
