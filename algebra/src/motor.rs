@@ -261,14 +261,26 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
         SVector::<Self::Scalar, 6>::from([xi[5], xi[6], xi[7], xi[1], xi[2], xi[3]]) * two
     }
 
+    /// The velocity `ṫ` of the translation of a unit motor with derivative `rate`: with
+    /// `x = r + ε d` in the canonical chart, `t = 2 d r̄`, so `ṫ = 2 (ḋ r̄ + d ṙ̄)`. No product with
+    /// the reverse and no translation are needed (tasks call it once per Jacobian column).
+    #[inline]
+    fn translation_rate(&self, rate: &Self) -> Vector3<Self::Scalar> {
+        let (x, dx) = (self.to_canonical(), rate.to_canonical());
+        let q = |c: &Coefficients<Self::Scalar>, i: usize| Vector4::new(c[i], c[i + 1], c[i + 2], c[i + 3]);
+        let conj = |v: Vector4<Self::Scalar>| Vector4::new(v[0], -v[1], -v[2], -v[3]);
+        let (r, d, dr, dd) = (q(&x, 0), q(&x, 4), q(&dx, 0), q(&dx, 4));
+        let v = (canonical::quat_mul(&dd, &conj(r)) + canonical::quat_mul(&d, &conj(dr))) * lit::<Self::Scalar>(2.0);
+        Vector3::new(v[1], v[2], v[3])
+    }
+
     /// The twist `[ṫ; ω]` of the moving frame's origin, in the reference frame's axes
-    /// (Pinocchio's LOCAL_WORLD_ALIGNED convention): the spatial twist shifted to `t`.
+    /// (Pinocchio's LOCAL_WORLD_ALIGNED convention): [`MotorAlgebra::translation_rate`] and the
+    /// angular velocity of [`MotorAlgebra::spatial_twist`].
     #[inline]
     fn aligned_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
         let mut xi = self.spatial_twist(rate);
-        let w = Vector3::new(xi[3], xi[4], xi[5]);
-        let dt = Vector3::new(xi[0], xi[1], xi[2]) + w.cross(&self.translation());
-        xi.fixed_rows_mut::<3>(0).copy_from(&dt);
+        xi.fixed_rows_mut::<3>(0).copy_from(&self.translation_rate(rate));
         xi
     }
 

@@ -248,7 +248,7 @@ impl<S: ConformalView> Residual<S> for AbsoluteAxis {
         for k in 0..state.cdts().absolute_jacobian.ncols() {
             let dm = state.cga_rate(MotorSource::Absolute, k);
             // T(t) is affine in t: its derivative is the pure translation part of ṫ.
-            let dt = ma.aligned_twist(&dm).fixed_rows::<3>(0).into_owned() * 0.5;
+            let dt = ma.translation_rate(&dm) * 0.5;
             let dta = Motor::<f64>::from_canonical(&Coefficients::from([0.0, 0.0, 0.0, 0.0, 0.0, dt.x, dt.y, dt.z]));
             let da = Line::moved_rate(&a, &ta.velocity_bivector(&dta));
             let db = Line::moved_rate(&b, &ma.velocity_bivector(&dm));

@@ -99,12 +99,6 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Mo
     }
 }
 
-/// The velocity `ṫ` of a motor's translation along a motor velocity.
-#[inline]
-fn translation_rate<A: MotorAlgebra<Scalar = f64>>(m: &A, rate: &A) -> Vector3<f64> {
-    m.aligned_twist(rate).fixed_rows::<3>(0).into_owned()
-}
-
 /// End-effector distance from the motors' translations: `E = |t1 - t2|² - d²` (the DQ-CDTS
 /// counterpart of eq. 21).
 #[derive(Clone, Copy, Debug)]
@@ -130,10 +124,10 @@ impl<S: CdtsView> Residual<S> for Distance {
         value[0] = delta.norm_squared() - self.distance * self.distance;
         let n1 = s.arm1.jacobian.ncols();
         for k in 0..n1 {
-            jacobian[(0, k)] = 2.0 * delta.dot(&translation_rate(m1, &rate(&s.arm1.jacobian, k)));
+            jacobian[(0, k)] = 2.0 * delta.dot(&m1.translation_rate(&rate(&s.arm1.jacobian, k)));
         }
         for k in 0..s.arm2.jacobian.ncols() {
-            jacobian[(0, n1 + k)] = -2.0 * delta.dot(&translation_rate(m2, &rate(&s.arm2.jacobian, k)));
+            jacobian[(0, n1 + k)] = -2.0 * delta.dot(&m2.translation_rate(&rate(&s.arm2.jacobian, k)));
         }
         Ok(())
     }
@@ -164,7 +158,7 @@ impl<S: CdtsView> Residual<S> for Position {
         value.copy_from_slice(t.as_slice());
         jacobian.fill(0.0);
         for k in 0..j.ncols() {
-            jacobian.fixed_view_mut::<3, 1>(0, offset + k).copy_from(&translation_rate(m, &rate(j, k)));
+            jacobian.fixed_view_mut::<3, 1>(0, offset + k).copy_from(&m.translation_rate(&rate(j, k)));
         }
         Ok(())
     }
@@ -204,7 +198,7 @@ impl<S: CdtsView> Residual<S> for PointOnPlane {
         value[0] = self.normal.dot(&m.translation()) - self.offset;
         jacobian.fill(0.0);
         for k in 0..j.ncols() {
-            jacobian[(0, offset + k)] = self.normal.dot(&translation_rate(m, &rate(j, k)));
+            jacobian[(0, offset + k)] = self.normal.dot(&m.translation_rate(&rate(j, k)));
         }
         Ok(())
     }
@@ -282,7 +276,7 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Ab
         for k in 0..s.absolute_jacobian.ncols() {
             let dm = rate(&s.absolute_jacobian, k);
             // T(t) = 1 + ½ ε t in the canonical chart, linear in t.
-            let dt = translation_rate(ma, &dm) * 0.5;
+            let dt = ma.translation_rate(&dm) * 0.5;
             let dta = A::from_canonical(&Coefficients::from([0.0, 0.0, 0.0, 0.0, 0.0, dt.x, dt.y, dt.z]));
             let da = sandwich_rate(&ta, &self.line, &dta);
             let db = sandwich_rate(ma, &self.line, &dm);
