@@ -18,12 +18,10 @@ pub trait Primitive<T: Scalar>: Copy + Sized {
     fn from_multivector(m: &Multivector<T>) -> Self;
     /// `M X M̃`.
     fn transform(&self, motor: &Motor<T>) -> Self;
-    /// The derivative of `M X M̃` along a motor velocity `Ṁ = rate`: `Ṁ X M̃ + M X Ṁ~`
-    /// (`rate` need not be unit: a column of an analytic Jacobian).
-    fn transform_rate(&self, motor: &Motor<T>, rate: &Motor<T>) -> Self;
-    /// The derivative of `X' = M X M̃` from `X'` itself and the motor's velocity bivector
-    /// `Ξ = Ṁ M̃` ([`Motor::velocity_bivector`]): `d(M X M̃) = Ξ X' - X' Ξ = -2 X' × Ξ`, one
-    /// commutator instead of the four products of [`Primitive::transform_rate`].
+    /// The derivative of `X' = M X M̃` along a motor velocity `Ṁ` (paper eq. 13's
+    /// `Ṁ X M̃ + M X Ṁ~`), from `X'` itself and the velocity bivector `Ξ = Ṁ M̃`
+    /// ([`Motor::velocity_bivector`]): `Ξ X' - X' Ξ = -2 X' × Ξ`, one commutator instead of four
+    /// products.
     #[inline]
     fn moved_rate(moved: &Self, velocity: &PointPair<T>) -> Self {
         let mut out = moved.commutator_with_point_pair(velocity);
@@ -85,12 +83,6 @@ macro_rules! primitive {
             fn transform(&self, motor: &Motor<T>) -> Self {
                 let mx = $left(&motor.c, &self.c);
                 $name { c: $right(&mx, &motor.reverse().c) }
-            }
-            #[inline]
-            fn transform_rate(&self, motor: &Motor<T>, rate: &Motor<T>) -> Self {
-                let a = $right(&$left(&rate.c, &self.c), &motor.reverse().c);
-                let b = $right(&$left(&motor.c, &self.c), &rate.reverse().c);
-                $name { c: core::array::from_fn(|i| a[i] + b[i]) }
             }
             #[inline]
             fn commutator_with_point_pair(&self, pair: &PointPair<T>) -> Self {

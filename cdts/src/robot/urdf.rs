@@ -147,12 +147,10 @@ impl ArmModel {
         }
         path.reverse();
         let root = link;
-        let link_by_name = |name: &str| robot.links.iter().find(|l| l.name == name);
 
         let mut joints: Vec<Joint> = vec![];
         // Pose of the current link in the current joint frame (or the root frame).
         let mut pending = Pose::identity();
-        let mut root_inertial = None;
         for j in &path {
             let origin = pose(&j.origin);
             if !finite(&origin) {
@@ -164,16 +162,8 @@ impl ArmModel {
                 urdf_rs::JointType::Fixed => None,
                 ref other => return Err(ModelError::UnsupportedJoint(format!("{} ({other:?})", j.name))),
             };
-            let child = link_by_name(&j.child.link);
             match kind {
-                None => {
-                    pending = pending.compose(&origin);
-                    let body = child.and_then(|l| inertial_in(l, &pending));
-                    match joints.last_mut() {
-                        Some(last) => last.inertial = merge(last.inertial, body),
-                        None => root_inertial = merge(root_inertial, body),
-                    }
-                }
+                None => pending = pending.compose(&origin),
                 Some(kind) => {
                     let axis = Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]);
                     let axis = Unit::try_new(axis, 1e-12)
@@ -192,16 +182,15 @@ impl ArmModel {
                         upper,
                         velocity: j.limit.velocity,
                         effort: j.limit.effort,
-                        inertial: child.and_then(|l| inertial_in(l, &Pose::identity())),
+                        inertial: None, // filled below, with everything rigidly attached
                     });
                     pending = Pose::identity();
                 }
             }
         }
-        let _ = root_inertial; // the root body does not move
-                               // Each joint's body: its child link and everything rigidly attached to it, on the path to
-                               // the end effector or off it (the Panda's hand and fingers, finger joints locked at 0),
-                               // up to the next actuated joint of the chain.
+        // Each joint's body: its child link and everything rigidly attached to it, on the path to
+        // the end effector or off it (the Panda's hand and fingers, finger joints locked at 0),
+        // up to the next actuated joint of the chain.
         let actuated: Vec<&str> = path
             .iter()
             .filter(|j| !matches!(j.joint_type, urdf_rs::JointType::Fixed))
