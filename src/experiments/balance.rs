@@ -78,6 +78,8 @@ struct RigidBodyPlant {
     arms: [cdts_core::dynamics::Dynamics<Dq>; 2],
     states: [cdts_core::dynamics::DynamicsState<Dq>; 2],
     effort: Vec<f64>,
+    /// The state at the start of the control period (the computed-torque reference starts there).
+    start: DVector<f64>,
 }
 
 impl RigidBodyPlant {
@@ -91,7 +93,7 @@ impl RigidBodyPlant {
         let states = [arms[0].state(), arms[1].state()];
         let effort: Vec<f64> =
             model.joints.iter().map(|j| j.effort).chain(model.joints.iter().map(|j| j.effort)).collect();
-        Ok(RigidBodyPlant { arms, states, effort })
+        Ok(RigidBodyPlant { arms, states, effort, start: DVector::zeros(28) })
     }
 
     /// One control period: track `q̈ = u` from the period's start state `start` for `DT`,
@@ -99,7 +101,8 @@ impl RigidBodyPlant {
     /// torque relative to the effort limit.
     fn period(&mut self, x: &mut DVector<f64>, u: &DVector<f64>, forces: [Vector3<f64>; 2]) -> Result<f64, String> {
         let n = 7;
-        let start = x.clone();
+        self.start.copy_from(x);
+        let start = &self.start;
         let substeps = (DT / PLANT_DT).round() as usize;
         let mut worst = 0.0_f64;
         let (mut reference, mut tau, mut external, mut ddq) = ([0.0; 7], [0.0; 7], [0.0; 7], [0.0; 7]);
@@ -332,6 +335,8 @@ where
     };
     let mut stack_value = DVector::zeros(phases.lift.dim().max(phases.hold.dim()));
     let mut state = evaluator.new_state();
+    // Resized by evaluate_into at the phase change only.
+    let mut stack_jacobian = nalgebra::DMatrix::zeros(0, n);
     for step in 0..steps {
         let t = step as f64 * DT;
         if rigid.is_none() {
@@ -354,8 +359,7 @@ where
         let active = if t >= LIFT_END { &phases.hold } else { &phases.lift };
         evaluator.evaluate(&q, &mut state).map_err(|e| e.to_string())?;
         let m = active.dim();
-        let mut j = nalgebra::DMatrix::zeros(m, n);
-        active.evaluate_into(&state, &mut stack_value, &mut j, n).map_err(|e| e.to_string())?;
+        active.evaluate_into(&state, &mut stack_value, &mut stack_jacobian, n).map_err(|e| e.to_string())?;
         series.time.push(t);
         series.tilt_deg.push(tilt);
         series.grasp_error_m.push(error);
