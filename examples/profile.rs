@@ -1,6 +1,7 @@
 //! A fixed workload per kernel for instruction counting (valgrind's callgrind counts
 //! repeatably on a noisy machine): `valgrind --tool=callgrind target/release/examples/profile
-//! <kernel> <algebra> <iterations>`; instructions per call = (total - setup) / iterations.
+//! <kernel> <algebra> <iterations>` (or `x mpc <iterations>`, `x pointpair <iterations>`);
+//! instructions per call = (total - setup) / iterations.
 
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
@@ -33,6 +34,15 @@ fn main() -> Result<(), String> {
     match algebra {
         "cga" => run::<Motor<f64>>(kernel, iterations),
         "dq" => run::<DualQuaternion<f64>>(kernel, iterations),
+        "mpc" => {
+            // One warm-started MPC step of balance-plate's hold phase (the `mpc_step` kernel).
+            let (arms, phases) = cdts::experiments::balance::cga_phases(&ready_configuration())?;
+            let mut fixture = cdts::bench::MpcFixture::new(&arms, &phases.hold, phases.rows(14));
+            for _ in 0..iterations {
+                black_box(fixture.step());
+            }
+            Ok(())
+        }
         "pointpair" => {
             let arms =
                 two_pandas::<Motor<f64>>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;

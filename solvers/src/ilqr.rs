@@ -137,8 +137,12 @@ pub struct Ilqr {
     feedforward: Vec<DVector<f64>>,
     fx: DMatrix<f64>,
     fu: DMatrix<f64>,
-    r: DVector<f64>,
-    rx: DMatrix<f64>,
+    /// Stage residuals and their Jacobians along the current trajectory (kept from the accepted
+    /// rollout, so that the backward pass does not evaluate them again) and along the trial one.
+    rs: Vec<DVector<f64>>,
+    rxs: Vec<DMatrix<f64>>,
+    rs_new: Vec<DVector<f64>>,
+    rxs_new: Vec<DMatrix<f64>>,
     vx: DVector<f64>,
     vxx: DMatrix<f64>,
     qx: DVector<f64>,
@@ -167,6 +171,22 @@ fn clamp(u: &mut DVector<f64>, options: &IlqrOptions, clamped: &mut [bool]) {
     }
 }
 
+/// `qxx = r_xᵀ r_x`, `qx = r_xᵀ r` over the first `m` rows, as dot products of the (contiguous)
+/// columns. A free function: separate borrows let the compiler keep the loops tight.
+fn gauss_newton_terms(r: &DVector<f64>, rx: &DMatrix<f64>, m: usize, qxx: &mut DMatrix<f64>, qx: &mut DVector<f64>) {
+    let nx = rx.ncols();
+    let r = r.rows(0, m);
+    for i in 0..nx {
+        let ci = rx.view((0, i), (m, 1));
+        for j in i..nx {
+            let v = ci.dot(&rx.view((0, j), (m, 1)));
+            qxx[(i, j)] = v;
+            qxx[(j, i)] = v;
+        }
+        qx[i] = ci.dot(&r);
+    }
+}
+
 /// Marks the controls sitting on a bound.
 fn at_bounds(u: &DVector<f64>, options: &IlqrOptions, out: &mut [bool]) {
     for i in 0..u.len() {
@@ -191,8 +211,10 @@ impl Ilqr {
             feedforward: vec![DVector::zeros(nu); n],
             fx: DMatrix::zeros(nx, nx),
             fu: DMatrix::zeros(nx, nu),
-            r: DVector::zeros(m),
-            rx: DMatrix::zeros(m, nx),
+            rs: vec![DVector::zeros(m); n + 1],
+            rxs: vec![DMatrix::zeros(m, nx); n + 1],
+            rs_new: vec![DVector::zeros(m); n + 1],
+            rxs_new: vec![DMatrix::zeros(m, nx); n + 1],
             vx: DVector::zeros(nx),
             vxx: DMatrix::zeros(nx, nx),
             qx: DVector::zeros(nx),
@@ -239,24 +261,32 @@ impl Ilqr {
         }
     }
 
+    /// The cost of stage k of the trial trajectory, its residual and Jacobian kept in `rs_new[k]`,
+    /// `rxs_new[k]`.
     fn stage_cost<C: StageResiduals>(
         &mut self,
         cost: &mut C,
         k: usize,
-        x_is_new: bool,
         options: &IlqrOptions,
     ) -> Result<f64, ProblemError> {
-        let x = if x_is_new { &self.xs_new[k] } else { &self.xs[k] };
         let m = cost.dim(k);
-        cost.evaluate(k, x, &mut self.r, &mut self.rx)?;
-        let mut c = 0.5 * self.r.rows(0, m).norm_squared();
+        cost.evaluate(k, &self.xs_new[k], &mut self.rs_new[k], &mut self.rxs_new[k])?;
+        let mut c = 0.5 * self.rs_new[k].rows(0, m).norm_squared();
         if k < self.n {
-            let u = if x_is_new { &self.us_new[k] } else { &self.us[k] };
+            let u = &self.us_new[k];
             for i in 0..self.nu {
                 c += 0.5 * options.control_weight.get(i).copied().unwrap_or(0.0) * u[i] * u[i];
             }
         }
         Ok(c)
+    }
+
+    /// Makes the trial trajectory (states, controls, residuals) the current one.
+    fn accept(&mut self) {
+        std::mem::swap(&mut self.xs, &mut self.xs_new);
+        std::mem::swap(&mut self.us, &mut self.us_new);
+        std::mem::swap(&mut self.rs, &mut self.rs_new);
+        std::mem::swap(&mut self.rxs, &mut self.rxs_new);
     }
 
     /// Rolls out `us_new` from `x0` (with feedback `K (x - x̄)` and step `α k`) and returns its cost.
@@ -288,9 +318,9 @@ impl Ilqr {
             clamp(&mut self.us_new[k], options, &mut self.clamped);
             let (head, tail) = self.xs_new.split_at_mut(k + 1);
             dynamics.step(&head[k], &self.us_new[k], &mut tail[0]);
-            total += self.stage_cost(cost, k, true, options)?;
+            total += self.stage_cost(cost, k, options)?;
         }
-        total += self.stage_cost(cost, self.n, true, options)?;
+        total += self.stage_cost(cost, self.n, options)?;
         if !total.is_finite() {
             return Err(ProblemError("the rollout diverged (non-finite cost)".into()));
         }
@@ -364,17 +394,10 @@ impl Ilqr {
         }
     }
 
-    /// Gauss-Newton `r_xᵀ r_x` into `qxx` and `r_xᵀ r` into `qx`.
-    fn residual_terms(&mut self, m: usize) {
-        let nx = self.nx;
-        for i in 0..nx {
-            for j in i..nx {
-                let v: f64 = (0..m).map(|p| self.rx[(p, i)] * self.rx[(p, j)]).sum();
-                self.qxx[(i, j)] = v;
-                self.qxx[(j, i)] = v;
-            }
-            self.qx[i] = (0..m).map(|p| self.rx[(p, i)] * self.r[p]).sum();
-        }
+    /// Gauss-Newton `r_xᵀ r_x` into `qxx` and `r_xᵀ r` into `qx`, for stage k of the current
+    /// trajectory.
+    fn residual_terms(&mut self, k: usize, m: usize) {
+        gauss_newton_terms(&self.rs[k], &self.rxs[k], m, &mut self.qxx, &mut self.qx);
     }
 
     /// The backward pass with regularisation `mu`; false if `Q_uu` is not positive definite.
@@ -386,16 +409,12 @@ impl Ilqr {
         options: &IlqrOptions,
     ) -> Result<bool, ProblemError> {
         let (nx, nu) = (self.nx, self.nu);
-        let m = cost.dim(self.n);
-        cost.evaluate(self.n, &self.xs[self.n], &mut self.r, &mut self.rx)?;
-        self.residual_terms(m);
+        self.residual_terms(self.n, cost.dim(self.n));
         self.vx.copy_from(&self.qx);
         self.vxx.copy_from(&self.qxx);
         let structure = dynamics.double_integrator();
         for k in (0..self.n).rev() {
-            let m = cost.dim(k);
-            cost.evaluate(k, &self.xs[k], &mut self.r, &mut self.rx)?;
-            self.residual_terms(m);
+            self.residual_terms(k, cost.dim(k));
             self.quu.fill(0.0);
             for i in 0..nu {
                 let w = options.control_weight.get(i).copied().unwrap_or(0.0);
@@ -478,8 +497,7 @@ impl Ilqr {
             Ok(c) => c,
             Err(e) => return failed(e, 0, f64::NAN),
         };
-        std::mem::swap(&mut self.xs, &mut self.xs_new);
-        std::mem::swap(&mut self.us, &mut self.us_new);
+        self.accept();
         let initial_cost = cost_value;
         let mut mu = options.regularisation;
         let mut status = Status::IterationLimit;
@@ -504,8 +522,7 @@ impl Ilqr {
                 match self.rollout(dynamics, cost, x0, Some(alpha), options) {
                     Ok(c) if c < cost_value => {
                         let decrease = cost_value - c;
-                        std::mem::swap(&mut self.xs, &mut self.xs_new);
-                        std::mem::swap(&mut self.us, &mut self.us_new);
+                        self.accept();
                         accepted = true;
                         let converged = decrease <= options.tolerance * cost_value.max(1e-300);
                         cost_value = c;
