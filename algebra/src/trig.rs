@@ -28,38 +28,67 @@ const C4: f64 = -2.755_731_435_139_066_330_35e-07;
 const C5: f64 = 2.087_572_321_298_174_827_90e-09;
 const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 
+/// Arguments at or beyond this go to the standard library (the two-part reduction holds for
+/// `|x 2/π| < 2²⁰`).
+const REDUCIBLE: f64 = 1_647_099.0;
+
+/// `(sin x, cos x)` for `|x| < REDUCIBLE`, without branches: the quadrant `k` is read off the
+/// mantissa of the rounding sum (`x 2/π + 1.5·2⁵²` has unit spacing, so its low bits are `k` in
+/// two's complement), and the swap and signs it selects are bit masks. Branch-free lanes let the
+/// compiler vectorise [`sin_cos_lanes`] (two lanes per SSE2 register).
 #[inline(always)]
-fn kernel_sin(x: f64) -> f64 {
-    let z = x * x;
-    let r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-    x + z * x * (S1 + z * r)
+fn reduced_sin_cos(x: f64) -> (f64, f64) {
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    let shifted = x * FRAC_2_PI + SHIFT;
+    let k = shifted - SHIFT;
+    let quadrant = shifted.to_bits();
+    let r = (x - k * P1) - k * P1T;
+    // fdlibm's __kernel_sin and __kernel_cos, operation for operation.
+    let z = r * r;
+    let sin_tail = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+    let sin = r + z * r * (S1 + z * sin_tail);
+    let cos_tail = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let cos = w + (((1.0 - w) - hz) + z * cos_tail);
+    // Quadrant k: (sin, cos) -> (s, c), (c, -s), (-s, -c), (-c, s).
+    let swap = 0u64.wrapping_sub(quadrant & 1);
+    let (sin, cos) = (sin.to_bits(), cos.to_bits());
+    let (s, c) = ((sin & !swap) | (cos & swap), (cos & !swap) | (sin & swap));
+    let (s_sign, c_sign) = ((quadrant & 2) << 62, (quadrant.wrapping_add(1) & 2) << 62);
+    (f64::from_bits(s ^ s_sign), f64::from_bits(c ^ c_sign))
 }
 
 #[inline(always)]
-fn kernel_cos(x: f64) -> f64 {
-    let z = x * x;
-    let r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    w + (((1.0 - w) - hz) + z * r)
+fn needs_library(x: f64) -> bool {
+    x.is_nan() || x.abs() >= REDUCIBLE
 }
 
 /// `(sin x, cos x)`, within about one ulp of the standard library's.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if x.is_nan() || x.abs() >= 1_647_099.0 {
+    if needs_library(x) {
         // Large or non-finite arguments: the library handles them (NaN in, NaN out).
         return x.sin_cos();
     }
-    // Round to nearest by the 1.5·2⁵² trick (|x 2/π| < 2²⁰ here): `f64::round` is a libm call.
-    const SHIFT: f64 = 6_755_399_441_055_744.0;
-    let k = (x * FRAC_2_PI + SHIFT) - SHIFT;
-    let r = (x - k * P1) - k * P1T;
-    let (s, c) = (kernel_sin(r), kernel_cos(r));
-    match (k as i64) & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
+    reduced_sin_cos(x)
+}
+
+/// [`sin_cos`] of every element, as `(sines, cosines)`: the lanes are independent and branch
+/// free, so the compiler evaluates them two at a time (a kinematics pass takes all its joints'
+/// half angles in one call).
+#[inline]
+pub fn sin_cos_lanes<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
+    let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
+    for k in 0..N {
+        (sin[k], cos[k]) = reduced_sin_cos(x[k]);
     }
+    if x.iter().any(|&v| needs_library(v)) {
+        for k in 0..N {
+            if needs_library(x[k]) {
+                (sin[k], cos[k]) = x[k].sin_cos();
+            }
+        }
+    }
+    (sin, cos)
 }

@@ -156,3 +156,21 @@ fn fast_sin_cos_edge_cases() {
     }
     assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(500))]
+    /// The batched lanes are the scalar function, bit for bit, including lanes that fall back to
+    /// the library (large, infinite, NaN) next to ordinary ones.
+    #[test]
+    fn sin_cos_lanes_equal_the_scalar_function(x in proptest::array::uniform8(-10.0..10.0f64), odd in 0..8usize) {
+        use cdts_algebra::trig::{sin_cos, sin_cos_lanes};
+        let mut x = x;
+        x[odd] = [1e7, f64::INFINITY, f64::NAN, -3e300, x[odd], 1e-310, -0.0, 1_647_099.0][odd];
+        let (s, c) = sin_cos_lanes(&x);
+        for k in 0..8 {
+            let (s0, c0) = sin_cos(x[k]);
+            proptest::prop_assert!(s[k].to_bits() == s0.to_bits() || (s[k].is_nan() && s0.is_nan()), "{}", x[k]);
+            proptest::prop_assert!(c[k].to_bits() == c0.to_bits() || (c[k].is_nan() && c0.is_nan()), "{}", x[k]);
+        }
+    }
+}

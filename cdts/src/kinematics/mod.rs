@@ -1,0 +1,323 @@
+//! Forward kinematics and Jacobians of a serial chain, generic over the motor algebra.
+//!
+//! A [`Chain`] instantiates an [`ArmModel`] for an algebra (placement motors, joint generators,
+//! base and tip); [`Chain::evaluate`] fills a reusable [`ChainState`] with every joint frame,
+//! the end-effector motor `M = B Π_i (P_i J_i(q_i)) E` (paper eq. 4) and the analytic Jacobian
+//! `∂M/∂q` (eq. 5), in O(n) and without allocating.
+//!
+//! With `J_i(q) = exp(q G_i)` (`G_i` half the joint axis as a pure element, commuting with
+//! `J_i`), `∂M/∂q_i = F_i G_i S_i` where `F_i` is the frame of joint i after its motion and
+//! `S_i = F̃_i M` the rest of the chain; that is `W_i M` with `W_i = F_i G_i F̃_i` the joint's axis
+//! line in the world, which is how it is computed (no products of the rest of the chain).
+
+use crate::robot::{ArmModel, JointKind, Pose};
+use cdts_algebra::{Coefficients, MotorAlgebra};
+use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, U8};
+use std::fmt;
+
+mod frame;
+use frame::{cross, pure_mul, Axis, Frame, Placement};
+
+/// An 8 x n analytic Jacobian: column i is `∂M/∂q_i` as motor coefficients.
+pub type AnalyticJacobian<T> = OMatrix<T, U8, Dyn>;
+
+/// Why a configuration was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum KinematicsError {
+    /// Wrong number of joint values.
+    Dimension {
+        /// Expected number.
+        expected: usize,
+        /// Number given.
+        found: usize,
+    },
+    /// A joint value is NaN or infinite.
+    NonFinite {
+        /// Index of the joint.
+        joint: usize,
+    },
+}
+
+impl fmt::Display for KinematicsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            KinematicsError::Dimension { expected, found } => {
+                write!(f, "expected {expected} joint values, found {found}")
+            }
+            KinematicsError::NonFinite { joint } => write!(f, "joint {joint} is NaN or infinite"),
+        }
+    }
+}
+
+impl std::error::Error for KinematicsError {}
+
+/// The frame in which a geometric (twist) Jacobian is expressed, named as in Pinocchio. Rows
+/// are always `[v; ω]` (linear, then angular).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TwistFrame {
+    /// Spatial twist in the reference frame: `ω`, and the velocity of the point at the
+    /// reference origin (`2 Ṁ M̃`, [`MotorAlgebra::spatial_twist`]).
+    World,
+    /// Velocity of the moving frame's origin and `ω`, in the reference frame's axes
+    /// ([`MotorAlgebra::aligned_twist`]).
+    LocalWorldAligned,
+    /// Body twist in the moving frame's axes (`2 M̃ Ṁ`, [`MotorAlgebra::body_twist`]).
+    Local,
+}
+
+/// The geometric Jacobian (6 x n, rows `[v; ω]`) of any motor-valued map `M(q)` from its value
+/// and analytic Jacobian `∂M/∂q`, in `frame`; the reference frame is the one `M` is expressed
+/// in (the world for an arm or the absolute motor, arm 2's end effector for `Mr = M̃2 M1`).
+/// Writes into `out` (resized only if its width differs).
+pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
+    motor: &A,
+    jacobian: &AnalyticJacobian<f64>,
+    frame: TwistFrame,
+    out: &mut Matrix6xX<f64>,
+) {
+    if out.ncols() != jacobian.ncols() {
+        *out = Matrix6xX::zeros(jacobian.ncols());
+    }
+    // The shift to the moving origin uses one translation for all columns.
+    let t = match frame {
+        TwistFrame::LocalWorldAligned => motor.translation(),
+        _ => Vector3::zeros(),
+    };
+    for k in 0..jacobian.ncols() {
+        let rate = A::from_coefficients(&jacobian.fixed_view::<8, 1>(0, k).into_owned());
+        let mut twist = match frame {
+            TwistFrame::World | TwistFrame::LocalWorldAligned => motor.spatial_twist(&rate),
+            TwistFrame::Local => motor.body_twist(&rate),
+        };
+        if frame == TwistFrame::LocalWorldAligned {
+            let w = Vector3::new(twist[3], twist[4], twist[5]);
+            let v = Vector3::new(twist[0], twist[1], twist[2]) + w.cross(&t);
+            twist.fixed_rows_mut::<3>(0).copy_from(&v);
+        }
+        out.set_column(k, &twist);
+    }
+}
+
+/// [`twist_jacobian_into`], allocating the result.
+pub fn twist_jacobian<A: MotorAlgebra<Scalar = f64>>(
+    motor: &A,
+    jacobian: &AnalyticJacobian<f64>,
+    frame: TwistFrame,
+) -> Matrix6xX<f64> {
+    let mut out = Matrix6xX::zeros(jacobian.ncols());
+    twist_jacobian_into(motor, jacobian, frame, &mut out);
+    out
+}
+
+/// A motor of the algebra from an `f64` pose.
+pub fn motor_of<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
+    A::from_rotation_translation(&pose.rotation, &pose.translation)
+}
+
+/// A joint's constant data in the canonical chart.
+#[derive(Clone, Copy, Debug)]
+struct JointFrame {
+    kind: JointKind,
+    /// The placement `P`, classified by its zeros.
+    placement: Placement,
+    /// The axis in the joint frame, classified.
+    axis: Axis,
+    /// Prismatic motion: the placement, and the axis in the parent frame `R_P a`.
+    dense: Frame,
+    moved_axis: [f64; 3],
+}
+
+impl JointFrame {
+    /// `F P exp(q G)`: the joint's frame after its motion, from its parent's frame `F`.
+    #[inline(always)]
+    fn advance(&self, parent: &Frame, q: f64) -> Frame {
+        match self.kind {
+            JointKind::Revolute => {
+                let placed = self.placement.after(parent);
+                let (s, c) = cdts_algebra::trig::sin_cos(0.5 * q);
+                Frame { r: self.axis.turned(&placed.r, c, s), t: placed.t }
+            }
+            JointKind::Prismatic => parent.compose(&Frame {
+                r: self.dense.r,
+                t: core::array::from_fn(|i| self.dense.t[i] + q * self.moved_axis[i]),
+            }),
+        }
+    }
+}
+
+/// An arm model instantiated for the algebra `A`, with a base pose.
+///
+/// One kinematics pass composes the joint transforms in the canonical chart (rotation
+/// quaternion and translation) and maps the frames, the end effector and each Jacobian column
+/// into the algebra's coefficients by its chart. The Jacobian column of joint i is
+/// `∂M/∂q_i = W_i M` (eq. 5 rewritten: `F_i G_i S_i = (F_i G_i F̃_i) M`), with `W_i` the joint's
+/// world axis line `½(u + ε p × u)` (revolute) or `½ ε u` (prismatic): no suffix products.
+#[derive(Clone, Debug)]
+pub struct Chain<A: MotorAlgebra<Scalar = f64>> {
+    model: ArmModel,
+    base: A,
+    base_frame: Frame,
+    joints: Vec<JointFrame>,
+    tip: Placement,
+}
+
+/// Everything one kinematics pass computes; reuse it across calls (no allocation).
+#[derive(Clone, Debug)]
+pub struct ChainState<A: MotorAlgebra<Scalar = f64>> {
+    /// The end-effector motor `M`.
+    pub ee: A,
+    /// The analytic Jacobian `∂M/∂q` (8 x n).
+    pub jacobian: AnalyticJacobian<f64>,
+    /// The joint frames `F_i` in the canonical chart (mapped into the algebra on request).
+    canonical: Vec<Frame>,
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> ChainState<A> {
+    /// `F_i`: the world frame of joint i after its motion, as a motor of the algebra.
+    pub fn frame(&self, i: usize) -> A {
+        A::from_canonical(&self.canonical[i].canonical())
+    }
+
+    /// Every joint frame, as motors of the algebra.
+    pub fn frames(&self) -> impl Iterator<Item = A> + '_ {
+        self.canonical.iter().map(|f| A::from_canonical(&f.canonical()))
+    }
+
+    /// Rotation matrix and position of joint frame i (no conversion through the algebra).
+    pub fn frame_rotation_translation(&self, i: usize) -> (nalgebra::Matrix3<f64>, Vector3<f64>) {
+        let f = &self.canonical[i];
+        let q = nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(f.r[0], f.r[1], f.r[2], f.r[3]));
+        (q.to_rotation_matrix().into_inner(), Vector3::new(f.t[0], f.t[1], f.t[2]))
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.canonical.len()
+    }
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
+    /// Instantiates `model` for the algebra, with its root link at `base` in the world.
+    pub fn new(model: ArmModel, base: &Pose) -> Self {
+        let joints = model
+            .joints
+            .iter()
+            .map(|j| {
+                let dense = Frame::of(&j.placement);
+                let a = [j.axis.x, j.axis.y, j.axis.z];
+                JointFrame {
+                    kind: j.kind,
+                    placement: Placement::new(&dense),
+                    axis: Axis::classify(&a),
+                    dense,
+                    moved_axis: frame::rotate(&dense.r, &a),
+                }
+            })
+            .collect();
+        let tip = Placement::new(&Frame::of(&model.tip));
+        Chain { base: motor_of::<A>(base), base_frame: Frame::of(base), tip, joints, model }
+    }
+
+    /// The model.
+    pub fn model(&self) -> &ArmModel {
+        &self.model
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.model.joints.len()
+    }
+
+    /// The base motor.
+    pub fn base(&self) -> &A {
+        &self.base
+    }
+
+    /// A state buffer sized for this chain.
+    pub fn state(&self) -> ChainState<A> {
+        let n = self.dof();
+        ChainState { ee: A::identity(), jacobian: AnalyticJacobian::zeros(n), canonical: vec![self.base_frame; n] }
+    }
+
+    /// Checks the configuration's length and values.
+    pub fn check(&self, q: &[f64]) -> Result<(), KinematicsError> {
+        if q.len() != self.dof() {
+            return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() });
+        }
+        match q.iter().position(|x| !x.is_finite()) {
+            Some(joint) => Err(KinematicsError::NonFinite { joint }),
+            None => Ok(()),
+        }
+    }
+
+    /// Forward kinematics only: the end-effector motor.
+    pub fn forward(&self, q: &[f64]) -> Result<A, KinematicsError> {
+        self.check(q)?;
+        let mut frame = self.base_frame;
+        for (joint, &qi) in self.joints.iter().zip(q) {
+            frame = joint.advance(&frame, qi);
+        }
+        Ok(A::from_canonical(&self.tip.after(&frame).canonical()))
+    }
+
+    /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian.
+    pub fn evaluate(&self, q: &[f64], state: &mut ChainState<A>) -> Result<(), KinematicsError> {
+        self.check(q)?;
+        let mut frame = self.base_frame;
+        for (i, (joint, &qi)) in self.joints.iter().zip(q).enumerate() {
+            frame = joint.advance(&frame, qi);
+            state.canonical[i] = frame;
+        }
+        let ee = self.tip.after(&frame).canonical();
+        state.ee = A::from_canonical(&ee);
+        let (mr, md) = ([ee[0], ee[1], ee[2], ee[3]], [ee[4], ee[5], ee[6], ee[7]]);
+        for (i, joint) in self.joints.iter().enumerate() {
+            let f = &state.canonical[i];
+            let u = joint.axis.half_moved(&f.r);
+            // W M with W = u + ε m: [u M_r; u M_d + m M_r].
+            let column = match joint.kind {
+                JointKind::Revolute => {
+                    let m = cross(&f.t, &u);
+                    let (a, b, c) = (pure_mul(&u, &mr), pure_mul(&u, &md), pure_mul(&m, &mr));
+                    Coefficients::from([a[0], a[1], a[2], a[3], b[0] + c[0], b[1] + c[1], b[2] + c[2], b[3] + c[3]])
+                }
+                JointKind::Prismatic => {
+                    let c = pure_mul(&u, &mr);
+                    Coefficients::from([0.0, 0.0, 0.0, 0.0, c[0], c[1], c[2], c[3]])
+                }
+            };
+            state.jacobian.set_column(i, &A::CHART.from_canonical(&column));
+        }
+        Ok(())
+    }
+
+    /// The spatial geometric Jacobian (Pinocchio's WORLD frame), rows `[v; w]`: the twist of
+    /// the end effector expressed at the world origin, from an evaluated state.
+    pub fn geometric_jacobian_world(&self, state: &ChainState<A>) -> Matrix6xX<f64> {
+        let mut j = Matrix6xX::zeros(self.dof());
+        for (i, joint) in self.model.joints.iter().enumerate() {
+            let (rot, p) = state.frame_rotation_translation(i);
+            let axis = rot * joint.axis.into_inner();
+            let (v, w) = match joint.kind {
+                JointKind::Revolute => (p.cross(&axis), axis),
+                JointKind::Prismatic => (axis, Vector3::zeros()),
+            };
+            j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
+            j.fixed_view_mut::<3, 1>(3, i).copy_from(&w);
+        }
+        j
+    }
+
+    /// The geometric Jacobian in Pinocchio's LOCAL_WORLD_ALIGNED frame, rows `[v; w]`: the
+    /// linear velocity of the end-effector point and the angular velocity, in world axes.
+    pub fn geometric_jacobian_local_world_aligned(&self, state: &ChainState<A>) -> Matrix6xX<f64> {
+        let mut j = self.geometric_jacobian_world(state);
+        let p = state.ee.translation();
+        for i in 0..self.dof() {
+            let w = Vector3::new(j[(3, i)], j[(4, i)], j[(5, i)]);
+            let v = Vector3::new(j[(0, i)], j[(1, i)], j[(2, i)]) + w.cross(&p);
+            j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
+        }
+        j
+    }
+}
