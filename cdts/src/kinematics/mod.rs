@@ -11,12 +11,12 @@
 //! line in the world, which is how it is computed (no products of the rest of the chain).
 
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::{Coefficients, MotorAlgebra};
+use cdts_algebra::MotorAlgebra;
 use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, U8};
 use std::fmt;
 
 mod frame;
-use frame::{cross, pure_mul, Axis, Frame, Placement};
+use frame::{Axis, Frame, Placement};
 
 /// An 8 x n analytic Jacobian: column i is `∂M/∂q_i` as motor coefficients.
 pub type AnalyticJacobian<T> = OMatrix<T, U8, Dyn>;
@@ -114,6 +114,31 @@ pub fn motor_of<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
     A::from_rotation_translation(&pose.rotation, &pose.translation)
 }
 
+/// Joints processed together: the half angles' sines and cosines, and the Jacobian columns.
+const LANES: usize = 8;
+
+/// The canonical Jacobian column `W_i M` of a revolute joint (eq. 5 as `∂M/∂q_i = W_i M`): with
+/// the joint's world axis line `W_i = u + ε t_i × u` (`u` half the world axis) and
+/// `M_d = ½ t_e M_r`, the column is `[u M_r; n M_r]` with `n = ½ u t_e + t_i × u
+/// = (-u·½t_e, u × (½t_e - t_i))`: two quaternion products with `M_r`.
+#[inline(always)]
+fn joint_column(u: &[f64; 3], t: &[f64; 3], half_ee: &[f64; 3], mr: &[f64; 4]) -> [f64; 8] {
+    let [w, x, y, z] = *mr;
+    let h = [half_ee[0] - t[0], half_ee[1] - t[1], half_ee[2] - t[2]];
+    let n0 = -(u[0] * half_ee[0] + u[1] * half_ee[1] + u[2] * half_ee[2]);
+    let [n1, n2, n3] = frame::cross(u, &h);
+    [
+        -(u[0] * x + u[1] * y + u[2] * z),
+        u[0] * w + u[1] * z - u[2] * y,
+        -u[0] * z + u[1] * w + u[2] * x,
+        u[0] * y - u[1] * x + u[2] * w,
+        n0 * w - n1 * x - n2 * y - n3 * z,
+        n0 * x + n1 * w + n2 * z - n3 * y,
+        n0 * y - n1 * z + n2 * w + n3 * x,
+        n0 * z + n1 * y - n2 * x + n3 * w,
+    ]
+}
+
 /// A joint's constant data in the canonical chart.
 #[derive(Clone, Copy, Debug)]
 struct JointFrame {
@@ -128,13 +153,13 @@ struct JointFrame {
 }
 
 impl JointFrame {
-    /// `F P exp(q G)`: the joint's frame after its motion, from its parent's frame `F`.
+    /// `F P exp(q G)`: the joint's frame after its motion, from its parent's frame `F`, with
+    /// `(c, s)` the cosine and sine of `q / 2` (unused by a prismatic joint).
     #[inline(always)]
-    fn advance(&self, parent: &Frame, q: f64) -> Frame {
+    fn advance(&self, parent: &Frame, q: f64, c: f64, s: f64) -> Frame {
         match self.kind {
             JointKind::Revolute => {
                 let placed = self.placement.after(parent);
-                let (s, c) = cdts_algebra::trig::sin_cos(0.5 * q);
                 Frame { r: self.axis.turned(&placed.r, c, s), t: placed.t }
             }
             JointKind::Prismatic => parent.compose(&Frame {
@@ -253,40 +278,52 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     /// Forward kinematics only: the end-effector motor.
     pub fn forward(&self, q: &[f64]) -> Result<A, KinematicsError> {
         self.check(q)?;
+        let last = self.pass(q, |_, _| ());
+        Ok(A::from_canonical(&self.tip.after(&last).canonical()))
+    }
+
+    /// The kinematics pass over a checked configuration: hands each joint frame to `visit` and
+    /// returns the last. The half angles' sines and cosines are taken eight joints at a time
+    /// (independent of the chain of products, and vectorised).
+    #[inline(always)]
+    fn pass(&self, q: &[f64], mut visit: impl FnMut(usize, &Frame)) -> Frame {
         let mut frame = self.base_frame;
-        for (joint, &qi) in self.joints.iter().zip(q) {
-            frame = joint.advance(&frame, qi);
+        for (chunk, (joints, q)) in self.joints.chunks(LANES).zip(q.chunks(LANES)).enumerate() {
+            let mut half = [0.0; LANES];
+            for (h, &qi) in half.iter_mut().zip(q) {
+                *h = 0.5 * qi;
+            }
+            let (sin, cos) = cdts_algebra::trig::sin_cos_lanes(&half);
+            for (k, (joint, &qk)) in joints.iter().zip(q).enumerate() {
+                frame = joint.advance(&frame, qk, cos[k], sin[k]);
+                visit(chunk * LANES + k, &frame);
+            }
         }
-        Ok(A::from_canonical(&self.tip.after(&frame).canonical()))
+        frame
     }
 
     /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian.
     pub fn evaluate(&self, q: &[f64], state: &mut ChainState<A>) -> Result<(), KinematicsError> {
         self.check(q)?;
-        let mut frame = self.base_frame;
-        for (i, (joint, &qi)) in self.joints.iter().zip(q).enumerate() {
-            frame = joint.advance(&frame, qi);
-            state.canonical[i] = frame;
-        }
-        let ee = self.tip.after(&frame).canonical();
+        let last = self.pass(q, |i, frame| state.canonical[i] = *frame);
+        let tip = self.tip.after(&last);
+        let ee = tip.canonical();
         state.ee = A::from_canonical(&ee);
-        let (mr, md) = ([ee[0], ee[1], ee[2], ee[3]], [ee[4], ee[5], ee[6], ee[7]]);
+        let mr = [ee[0], ee[1], ee[2], ee[3]];
+        let half_ee = tip.t.map(|v| 0.5 * v);
+        let columns = state.jacobian.as_mut_slice();
         for (i, joint) in self.joints.iter().enumerate() {
             let f = &state.canonical[i];
-            let u = joint.axis.half_moved(&f.r);
-            // W M with W = u + ε m: [u M_r; u M_d + m M_r].
-            let column = match joint.kind {
-                JointKind::Revolute => {
-                    let m = cross(&f.t, &u);
-                    let (a, b, c) = (pure_mul(&u, &mr), pure_mul(&u, &md), pure_mul(&m, &mr));
-                    Coefficients::from([a[0], a[1], a[2], a[3], b[0] + c[0], b[1] + c[1], b[2] + c[2], b[3] + c[3]])
-                }
-                JointKind::Prismatic => {
-                    let c = pure_mul(&u, &mr);
-                    Coefficients::from([0.0, 0.0, 0.0, 0.0, c[0], c[1], c[2], c[3]])
-                }
+            let c = joint_column(&joint.axis.half_moved(&f.r), &f.t, &half_ee, &mr);
+            let c = match joint.kind {
+                JointKind::Revolute => c,
+                // ½ ε u M: the revolute column's real part moves to the dual part.
+                JointKind::Prismatic => [0.0, 0.0, 0.0, 0.0, c[0], c[1], c[2], c[3]],
             };
-            state.jacobian.set_column(i, &A::CHART.from_canonical(&column));
+            let out = &mut columns[8 * i..8 * (i + 1)];
+            for r in 0..8 {
+                out[A::CHART.index[r]] = c[r] / A::CHART.factor[r];
+            }
         }
         Ok(())
     }

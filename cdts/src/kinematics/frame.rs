@@ -1,0 +1,272 @@
+//! The kinematics pass's arithmetic: rigid transforms in the canonical chart (rotation
+//! quaternion `[w, x, y, z]` and translation), and a chain's constant transforms classified once
+//! so that each product costs only what its zeros require.
+//!
+//! URDF placements are mostly rotations about one principal axis (`rpy` of `±π/2`, or none) and
+//! translations along one axis, and joint axes are mostly `z`: a quaternion product with
+//! `α + β e_a` is 8 multiplications instead of 16, `R(r) t_a e_a` is one column of the rotation
+//! matrix instead of a full rotation, and the joint's `c + s e_b` is a signed permutation. The
+//! classification tests exact zeros, so a sparse product returns the same numbers as the dense
+//! one it replaces (the dropped terms are exact zeros).
+
+use crate::robot::Pose;
+use cdts_algebra::Coefficients;
+
+/// A rigid transform in the canonical chart.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Frame {
+    pub r: [f64; 4],
+    pub t: [f64; 3],
+}
+
+/// The Hamilton product.
+#[inline(always)]
+pub(super) fn qmul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
+    [
+        a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+        a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+        a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+        a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
+    ]
+}
+
+/// `q e_a` for the unit quaternion `e_a` (`a` = 1, 2, 3 for i, j, k): a signed permutation.
+#[inline(always)]
+fn times_unit(q: &[f64; 4], a: Principal) -> [f64; 4] {
+    let [w, x, y, z] = *q;
+    match a {
+        Principal::X => [-x, w, z, -y],
+        Principal::Y => [-y, -z, w, x],
+        Principal::Z => [-z, y, -x, w],
+    }
+}
+
+/// `v ↦ R(r) v` for a unit quaternion: `v + 2w (u × v) + 2 u × (u × v)`.
+#[inline(always)]
+pub(super) fn rotate(r: &[f64; 4], v: &[f64; 3]) -> [f64; 3] {
+    let (w, u) = (r[0], [r[1], r[2], r[3]]);
+    let c = cross(&u, v);
+    let cc = cross(&u, &c);
+    [v[0] + 2.0 * (w * c[0] + cc[0]), v[1] + 2.0 * (w * c[1] + cc[1]), v[2] + 2.0 * (w * c[2] + cc[2])]
+}
+
+/// `½ R(r) e_a`: half a column of the rotation matrix of a unit quaternion.
+#[inline(always)]
+pub(super) fn half_column(r: &[f64; 4], a: Principal) -> [f64; 3] {
+    let [w, x, y, z] = *r;
+    match a {
+        Principal::X => [0.5 - (y * y + z * z), x * y + w * z, x * z - w * y],
+        Principal::Y => [x * y - w * z, 0.5 - (x * x + z * z), y * z + w * x],
+        Principal::Z => [x * z + w * y, y * z - w * x, 0.5 - (x * x + y * y)],
+    }
+}
+
+#[inline(always)]
+pub(super) fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
+/// The product of a pure quaternion `(0, a)` and a quaternion.
+#[inline(always)]
+pub(super) fn pure_mul(a: &[f64; 3], b: &[f64; 4]) -> [f64; 4] {
+    [
+        -a[0] * b[1] - a[1] * b[2] - a[2] * b[3],
+        a[0] * b[0] + a[1] * b[3] - a[2] * b[2],
+        -a[0] * b[3] + a[1] * b[0] + a[2] * b[1],
+        a[0] * b[2] - a[1] * b[1] + a[2] * b[0],
+    ]
+}
+
+impl Frame {
+    pub fn of(pose: &Pose) -> Self {
+        let q = pose.rotation.quaternion();
+        Frame { r: [q.w, q.i, q.j, q.k], t: [pose.translation.x, pose.translation.y, pose.translation.z] }
+    }
+
+    #[inline(always)]
+    pub fn compose(&self, other: &Frame) -> Frame {
+        let rt = rotate(&self.r, &other.t);
+        Frame { r: qmul(&self.r, &other.r), t: [self.t[0] + rt[0], self.t[1] + rt[1], self.t[2] + rt[2]] }
+    }
+
+    /// The canonical unit dual quaternion `r + ε ½ t r`.
+    #[inline(always)]
+    pub fn canonical(&self) -> Coefficients<f64> {
+        let d = pure_mul(&self.t, &self.r);
+        let r = &self.r;
+        Coefficients::from([r[0], r[1], r[2], r[3], 0.5 * d[0], 0.5 * d[1], 0.5 * d[2], 0.5 * d[3]])
+    }
+}
+
+/// A principal axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Principal {
+    X,
+    Y,
+    Z,
+}
+
+impl Principal {
+    const ALL: [Principal; 3] = [Principal::X, Principal::Y, Principal::Z];
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// A constant rotation quaternion `r_P`, by its zeros.
+#[derive(Clone, Copy, Debug)]
+enum Rotation {
+    Identity,
+    /// `α + β e_a`: about a principal axis.
+    Principal {
+        axis: Principal,
+        alpha: f64,
+        beta: f64,
+    },
+    General([f64; 4]),
+}
+
+impl Rotation {
+    fn classify(r: &[f64; 4]) -> Self {
+        if r[1..] == [0.0; 3] && r[0] == 1.0 {
+            return Rotation::Identity;
+        }
+        for axis in Principal::ALL {
+            let a = axis.index() + 1;
+            if (1..4).all(|k| k == a || r[k] == 0.0) {
+                return Rotation::Principal { axis, alpha: r[0], beta: r[a] };
+            }
+        }
+        Rotation::General(*r)
+    }
+
+    /// `q r_P`.
+    #[inline(always)]
+    fn right_of(&self, q: &[f64; 4]) -> [f64; 4] {
+        match *self {
+            Rotation::Identity => *q,
+            Rotation::Principal { axis, alpha, beta } => {
+                let e = times_unit(q, axis);
+                core::array::from_fn(|k| alpha * q[k] + beta * e[k])
+            }
+            Rotation::General(r) => qmul(q, &r),
+        }
+    }
+}
+
+/// A constant translation `t_P`, by its zeros.
+#[derive(Clone, Copy, Debug)]
+enum Translation {
+    Zero,
+    /// `t_a e_a`, stored as `2 t_a` (the rotation-matrix column is computed halved).
+    Principal {
+        axis: Principal,
+        twice: f64,
+    },
+    General([f64; 3]),
+}
+
+impl Translation {
+    fn classify(t: &[f64; 3]) -> Self {
+        if *t == [0.0; 3] {
+            return Translation::Zero;
+        }
+        for axis in Principal::ALL {
+            let a = axis.index();
+            if (0..3).all(|k| k == a || t[k] == 0.0) {
+                return Translation::Principal { axis, twice: 2.0 * t[a] };
+            }
+        }
+        Translation::General(*t)
+    }
+
+    /// `t + R(r) t_P`.
+    #[inline(always)]
+    fn moved(&self, r: &[f64; 4], t: &[f64; 3]) -> [f64; 3] {
+        match *self {
+            Translation::Zero => *t,
+            Translation::Principal { axis, twice } => {
+                let c = half_column(r, axis);
+                core::array::from_fn(|k| t[k] + twice * c[k])
+            }
+            Translation::General(v) => {
+                let rv = rotate(r, &v);
+                core::array::from_fn(|k| t[k] + rv[k])
+            }
+        }
+    }
+}
+
+/// A constant transform `P` (a joint's placement, a chain's tip), classified.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Placement {
+    rotation: Rotation,
+    translation: Translation,
+}
+
+impl Placement {
+    pub fn new(frame: &Frame) -> Self {
+        Placement { rotation: Rotation::classify(&frame.r), translation: Translation::classify(&frame.t) }
+    }
+
+    /// `F P`.
+    #[inline(always)]
+    pub fn after(&self, f: &Frame) -> Frame {
+        Frame { r: self.rotation.right_of(&f.r), t: self.translation.moved(&f.r, &f.t) }
+    }
+}
+
+/// A joint axis `a` (unit, in the joint frame), by its zeros.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Axis {
+    /// `σ e_b`, `σ = ±1`.
+    Principal {
+        axis: Principal,
+        sign: f64,
+    },
+    General([f64; 3]),
+}
+
+impl Axis {
+    pub fn classify(a: &[f64; 3]) -> Self {
+        for axis in Principal::ALL {
+            let b = axis.index();
+            if (0..3).all(|k| k == b || a[k] == 0.0) && a[b].abs() == 1.0 {
+                return Axis::Principal { axis, sign: a[b] };
+            }
+        }
+        Axis::General(*a)
+    }
+
+    /// `q (c + s â)`: a frame's rotation turned about this axis by the half angle `(c, s)`.
+    #[inline(always)]
+    pub fn turned(&self, q: &[f64; 4], c: f64, s: f64) -> [f64; 4] {
+        match *self {
+            Axis::Principal { axis, sign } => {
+                let e = times_unit(q, axis);
+                let s = sign * s;
+                core::array::from_fn(|k| c * q[k] + s * e[k])
+            }
+            Axis::General(a) => {
+                let e = qmul(q, &[0.0, a[0], a[1], a[2]]);
+                core::array::from_fn(|k| c * q[k] + s * e[k])
+            }
+        }
+    }
+
+    /// `½ R(r) a`: half the axis in the frame with rotation `r`.
+    #[inline(always)]
+    pub fn half_moved(&self, r: &[f64; 4]) -> [f64; 3] {
+        match *self {
+            Axis::Principal { axis, sign } => {
+                let c = half_column(r, axis);
+                [sign * c[0], sign * c[1], sign * c[2]]
+            }
+            Axis::General(a) => {
+                let u = rotate(r, &a);
+                [0.5 * u[0], 0.5 * u[1], 0.5 * u[2]]
+            }
+        }
+    }
+}
