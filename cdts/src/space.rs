@@ -6,11 +6,15 @@
 //!   (eq. 9-10; the paper's eq. 10 omits the factor ½).
 //!
 //! [`DualArm::evaluate`] runs one kinematics pass per arm and derives everything from it,
-//! allocating nothing on a reused [`CdtsState`].
+//! allocating nothing on a reused [`CdtsState`]. The products run in the canonical chart (every
+//! algebra's [`MotorAlgebra::CHART`] is a signed permutation onto it): a motor product is three
+//! quaternion products there whatever the algebra's own product costs, and the exp/log
+//! Jacobians' zero blocks are where the chain of eq. 10 can skip them.
 
+use crate::kinematics::frame::{dq_mul, dq_reverse, qmul, Canonical};
 use crate::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsError, TwistFrame};
-use cdts_algebra::{AlgebraError, Coefficients, LogConvention, MotorAlgebra};
-use nalgebra::Matrix6xX;
+use cdts_algebra::{AlgebraError, LogConvention, MotorAlgebra};
+use nalgebra::{Matrix6xX, SMatrix};
 use std::fmt;
 
 /// Why a CDTS evaluation failed.
@@ -36,6 +40,70 @@ impl std::error::Error for CdtsError {}
 impl From<KinematicsError> for CdtsError {
     fn from(e: KinematicsError) -> Self {
         CdtsError::Kinematics(e)
+    }
+}
+
+/// Column k of an analytic Jacobian in the canonical chart.
+#[inline(always)]
+fn canonical_column<A: MotorAlgebra<Scalar = f64>>(j: &AnalyticJacobian<f64>, k: usize) -> Canonical {
+    let own = &j.as_slice()[8 * k..8 * k + 8];
+    core::array::from_fn(|i| own[A::CHART.index[i]] * A::CHART.factor[i])
+}
+
+/// Writes a canonical column into column k of an analytic Jacobian in the algebra's chart.
+#[inline(always)]
+fn set_canonical_column<A: MotorAlgebra<Scalar = f64>>(j: &mut AnalyticJacobian<f64>, k: usize, c: &Canonical) {
+    let own = &mut j.as_mut_slice()[8 * k..8 * k + 8];
+    for i in 0..8 {
+        own[A::CHART.index[i]] = c[i] / A::CHART.factor[i];
+    }
+}
+
+/// The linear map `δMr ↦ M2 · ½ J_exp(½ log Mr) J_log(Mr) · δMr` of eq. 9-10 (the absolute
+/// motor's rate from the relative motor's, arm 2 held still), in the canonical chart.
+///
+/// `J_log`'s rotation rows do not depend on the dual part and `J_exp`'s rotation rows do not
+/// depend on the translation generator, so the chain `½ J_exp J_log` is block lower triangular
+/// `[C_rr 0; C_dr C_dd]` (192 multiplications instead of 384), and so is its product with
+/// `M2`'s left-multiplication matrix `[L(r) 0; L(d) L(r)]`; each column then costs 48
+/// multiplications instead of 64.
+struct AbsoluteChain {
+    /// `L(r) C_rr`, `L(d) C_rr + L(r) C_dr`, `L(r) C_dd`, as 4 columns of 4.
+    rr: [[f64; 4]; 4],
+    dr: [[f64; 4]; 4],
+    dd: [[f64; 4]; 4],
+}
+
+impl AbsoluteChain {
+    #[inline(always)]
+    fn new(m2: &Canonical, exp_jacobian: &SMatrix<f64, 8, 6>, log_jacobian: &SMatrix<f64, 6, 8>) -> Self {
+        let (e, l) = (exp_jacobian, log_jacobian);
+        let (m2r, m2d) = ([m2[0], m2[1], m2[2], m2[3]], [m2[4], m2[5], m2[6], m2[7]]);
+        let half_sum =
+            |i: usize, j: usize, p: core::ops::Range<usize>| 0.5 * p.map(|p| e[(i, p)] * l[(p, j)]).sum::<f64>();
+        let (mut rr, mut dr, mut dd) = ([[0.0; 4]; 4], [[0.0; 4]; 4], [[0.0; 4]; 4]);
+        for j in 0..4 {
+            let c_rr: [f64; 4] = core::array::from_fn(|i| half_sum(i, j, 0..3));
+            let c_dr: [f64; 4] = core::array::from_fn(|i| half_sum(4 + i, j, 0..6));
+            let c_dd: [f64; 4] = core::array::from_fn(|i| half_sum(4 + i, 4 + j, 3..6));
+            let (a, b) = (qmul(&m2d, &c_rr), qmul(&m2r, &c_dr));
+            rr[j] = qmul(&m2r, &c_rr);
+            dr[j] = core::array::from_fn(|i| a[i] + b[i]);
+            dd[j] = qmul(&m2r, &c_dd);
+        }
+        AbsoluteChain { rr, dr, dd }
+    }
+
+    #[inline(always)]
+    fn apply(&self, x: &Canonical) -> Canonical {
+        let mut out = [0.0; 8];
+        for j in 0..4 {
+            for i in 0..4 {
+                out[i] += self.rr[j][i] * x[j];
+                out[4 + i] += self.dr[j][i] * x[j] + self.dd[j][i] * x[4 + j];
+            }
+        }
+        out
     }
 }
 
@@ -137,57 +205,34 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
             other => other,
         })?;
         state.configuration.copy_from_slice(q);
-        let (m1, m2) = (state.arm1.ee, state.arm2.ee);
-        let m2_rev = m2.reverse();
-        state.relative = m2_rev.compose(&m1);
-        let column = |j: &AnalyticJacobian<f64>, k: usize| A::from_coefficients(&j.column(k).into_owned());
-        for k in 0..n1 {
-            let c = m2_rev.compose(&column(&state.arm1.jacobian, k));
-            state.relative_jacobian.set_column(k, &c.coefficients());
-        }
-        for k in 0..self.arm2.dof() {
-            let c = column(&state.arm2.jacobian, k).reverse().compose(&m1);
-            state.relative_jacobian.set_column(n1 + k, &c.coefficients());
-        }
-        // exp(½ log Mr) and the chain ½ J_exp J_log in the canonical chart, where the trait's
-        // formulas live (eq. 9-10), mapped to the algebra's coefficients once: the chart is a
-        // signed permutation of the motor coefficients, chain_own[ι(i)][ι(j)] = chain[i][j] f_j / f_i.
-        let relative = state.relative.to_canonical();
-        cdts_algebra::canonical::check_loggable(&relative, "log").map_err(CdtsError::Algebra)?;
-        let (log, log_jacobian) = cdts_algebra::canonical::log_with_jacobian_unchecked(&relative, self.convention);
+        // Everything below runs in the canonical chart, where the algebra's products are three
+        // quaternion products and the exp/log Jacobians have their zero blocks in known places;
+        // the chart is a signed permutation, so the results are the algebra's own numbers.
+        let (m1, m2) = (state.arm1.ee.to_canonical().into(), state.arm2.ee.to_canonical().into());
+        let m2_rev = dq_reverse(&m2);
+        let relative = dq_mul(&m2_rev, &m1);
+        state.relative = A::from_canonical(&relative.into());
+        cdts_algebra::canonical::check_loggable(&relative.into(), "log").map_err(CdtsError::Algebra)?;
+        let (log, log_jacobian) =
+            cdts_algebra::canonical::log_with_jacobian_unchecked(&relative.into(), self.convention);
         let (half, exp_jacobian) = cdts_algebra::canonical::exp_with_jacobian(&(log * 0.5), self.convention);
-        let half = A::from_canonical(&half);
-        state.half_relative = half;
-        let (index, factor) = (A::CHART.index, A::CHART.factor);
-        let mut chain = [[0.0_f64; 8]; 8];
-        for i in 0..8 {
-            for j in 0..8 {
-                let mut acc = 0.0;
-                for p in 0..6 {
-                    acc += exp_jacobian[(i, p)] * log_jacobian[(p, j)];
-                }
-                chain[index[i]][index[j]] = 0.5 * acc * factor[j] / factor[i];
-            }
-        }
-        // Ja = M2 J_half + [0, J2 Mr^½] with J_half = chain Jr: fold M2's left-multiplication
-        // matrix into the chain once (8x8x8) instead of one motor product per column.
-        state.absolute = m2.compose(&half);
-        let mut folded = [[0.0_f64; 8]; 8];
-        for c in 0..8 {
-            let column = m2.compose(&A::from_coefficients(&Coefficients::from(core::array::from_fn(|r| chain[r][c]))));
-            for (r, v) in column.coefficients().iter().enumerate() {
-                folded[r][c] = *v;
-            }
-        }
+        let half: Canonical = half.into();
+        state.half_relative = A::from_canonical(&half.into());
+        state.absolute = A::from_canonical(&dq_mul(&m2, &half).into());
+        let absolute = AbsoluteChain::new(&m2, &exp_jacobian, &log_jacobian);
         for k in 0..self.dof() {
-            let jr: [f64; 8] = core::array::from_fn(|i| state.relative_jacobian[(i, k)]);
-            let mut c: Coefficients<f64> = Coefficients::from(core::array::from_fn(|r| {
-                folded[r].iter().zip(&jr).map(|(a, b)| a * b).sum::<f64>()
-            }));
-            if k >= n1 {
-                c += column(&state.arm2.jacobian, k - n1).compose(&half).coefficients();
-            }
-            state.absolute_jacobian.set_column(k, &c);
+            // Jr (eq. 7): M̃2 J1 for arm 1, J̃2 M1 for arm 2; Ja = M2 J_half + [0, J2 Mr^½].
+            let (jr, ja) = if k < n1 {
+                let jr = dq_mul(&m2_rev, &canonical_column::<A>(&state.arm1.jacobian, k));
+                (jr, absolute.apply(&jr))
+            } else {
+                let j2 = canonical_column::<A>(&state.arm2.jacobian, k - n1);
+                let jr = dq_mul(&dq_reverse(&j2), &m1);
+                let (ja, tail) = (absolute.apply(&jr), dq_mul(&j2, &half));
+                (jr, core::array::from_fn(|i| ja[i] + tail[i]))
+            };
+            set_canonical_column::<A>(&mut state.relative_jacobian, k, &jr);
+            set_canonical_column::<A>(&mut state.absolute_jacobian, k, &ja);
         }
         Ok(())
     }

@@ -14,20 +14,39 @@ use cdts_algebra::Coefficients;
 
 /// A rigid transform in the canonical chart.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct Frame {
+pub(crate) struct Frame {
     pub r: [f64; 4],
     pub t: [f64; 3],
 }
 
 /// The Hamilton product.
 #[inline(always)]
-pub(super) fn qmul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
+pub(crate) fn qmul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
     [
         a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
         a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
         a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
         a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
     ]
+}
+
+/// A unit dual quaternion `[r; d]` in the canonical chart (any motor algebra's coefficients map
+/// onto it by a signed permutation, [`cdts_algebra::Chart`]).
+pub(crate) type Canonical = [f64; 8];
+
+/// The dual-quaternion product `(a_r + ε a_d)(b_r + ε b_d)`: three quaternion products.
+#[inline(always)]
+pub(crate) fn dq_mul(a: &Canonical, b: &Canonical) -> Canonical {
+    let (ar, ad) = ([a[0], a[1], a[2], a[3]], [a[4], a[5], a[6], a[7]]);
+    let (br, bd) = ([b[0], b[1], b[2], b[3]], [b[4], b[5], b[6], b[7]]);
+    let (r, d1, d2) = (qmul(&ar, &br), qmul(&ar, &bd), qmul(&ad, &br));
+    [r[0], r[1], r[2], r[3], d1[0] + d2[0], d1[1] + d2[1], d1[2] + d2[2], d1[3] + d2[3]]
+}
+
+/// The reverse (quaternion conjugate of both parts).
+#[inline(always)]
+pub(crate) fn dq_reverse(a: &Canonical) -> Canonical {
+    [a[0], -a[1], -a[2], -a[3], a[4], -a[5], -a[6], -a[7]]
 }
 
 /// `q e_a` for the unit quaternion `e_a` (`a` = 1, 2, 3 for i, j, k): a signed permutation.
@@ -43,7 +62,7 @@ fn times_unit(q: &[f64; 4], a: Principal) -> [f64; 4] {
 
 /// `v ↦ R(r) v` for a unit quaternion: `v + 2w (u × v) + 2 u × (u × v)`.
 #[inline(always)]
-pub(super) fn rotate(r: &[f64; 4], v: &[f64; 3]) -> [f64; 3] {
+pub(crate) fn rotate(r: &[f64; 4], v: &[f64; 3]) -> [f64; 3] {
     let (w, u) = (r[0], [r[1], r[2], r[3]]);
     let c = cross(&u, v);
     let cc = cross(&u, &c);
@@ -52,7 +71,7 @@ pub(super) fn rotate(r: &[f64; 4], v: &[f64; 3]) -> [f64; 3] {
 
 /// `½ R(r) e_a`: half a column of the rotation matrix of a unit quaternion.
 #[inline(always)]
-pub(super) fn half_column(r: &[f64; 4], a: Principal) -> [f64; 3] {
+pub(crate) fn half_column(r: &[f64; 4], a: Principal) -> [f64; 3] {
     let [w, x, y, z] = *r;
     match a {
         Principal::X => [0.5 - (y * y + z * z), x * y + w * z, x * z - w * y],
@@ -62,13 +81,13 @@ pub(super) fn half_column(r: &[f64; 4], a: Principal) -> [f64; 3] {
 }
 
 #[inline(always)]
-pub(super) fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+pub(crate) fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
 /// The product of a pure quaternion `(0, a)` and a quaternion.
 #[inline(always)]
-pub(super) fn pure_mul(a: &[f64; 3], b: &[f64; 4]) -> [f64; 4] {
+pub(crate) fn pure_mul(a: &[f64; 3], b: &[f64; 4]) -> [f64; 4] {
     [
         -a[0] * b[1] - a[1] * b[2] - a[2] * b[3],
         a[0] * b[0] + a[1] * b[3] - a[2] * b[2],
@@ -100,7 +119,7 @@ impl Frame {
 
 /// A principal axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum Principal {
+pub(crate) enum Principal {
     X,
     Y,
     Z,
@@ -200,7 +219,7 @@ impl Translation {
 
 /// A constant transform `P` (a joint's placement, a chain's tip), classified.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct Placement {
+pub(crate) struct Placement {
     rotation: Rotation,
     translation: Translation,
 }
@@ -219,7 +238,7 @@ impl Placement {
 
 /// A joint axis `a` (unit, in the joint frame), by its zeros.
 #[derive(Clone, Copy, Debug)]
-pub(super) enum Axis {
+pub(crate) enum Axis {
     /// `σ e_b`, `σ = ±1`.
     Principal {
         axis: Principal,

@@ -15,7 +15,7 @@ use cdts_algebra::MotorAlgebra;
 use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, U8};
 use std::fmt;
 
-mod frame;
+pub(crate) mod frame;
 use frame::{Axis, Frame, Placement};
 
 /// An 8 x n analytic Jacobian: column i is `∂M/∂q_i` as motor coefficients.
