@@ -77,7 +77,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// [`sin_cos`] of every element, as `(sines, cosines)`: the lanes are independent and branch
 /// free, so the compiler evaluates them two at a time (a kinematics pass takes all its joints'
 /// half angles in one call).
-#[inline]
+#[inline(always)]
 pub fn sin_cos_lanes<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
     let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
     for k in 0..N {

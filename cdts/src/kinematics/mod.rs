@@ -269,10 +269,12 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
         if q.len() != self.dof() {
             return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() });
         }
-        match q.iter().position(|x| !x.is_finite()) {
-            Some(joint) => Err(KinematicsError::NonFinite { joint }),
-            None => Ok(()),
+        // 0 x is NaN exactly for NaN and ±∞: one branch for the whole configuration.
+        if q.iter().fold(0.0, |acc, x| acc + 0.0 * x) == 0.0 {
+            return Ok(());
         }
+        let joint = q.iter().position(|x| !x.is_finite()).unwrap_or_default();
+        Err(KinematicsError::NonFinite { joint })
     }
 
     /// Forward kinematics only: the end-effector motor.

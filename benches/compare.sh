@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# This project against native Pinocchio, in the same minutes: ROUNDS rounds (default 3) of
+# ../shared/bench/pinocchio_native.sh, benches/pinocchio_dynamics.sh and `cdts bench --json`,
+# interleaved so that every round sees the same machine load; prints the README's comparison tables.
+# Every tool reports medians of its own repetitions; over the rounds the table keeps each kernel's
+# best (least disturbed) round, the same estimator for both sides, because load bursts on this
+# shared 2-core machine only ever add time.
+# Usage: benches/compare.sh [ROUNDS] [PINOCCHIO_NATIVE_SCRIPT]
+set -euo pipefail
+HERE=$(cd "$(dirname "$0")" && pwd)
+ROUNDS=${1:-5}
+NATIVE=${2:-$HERE/../../shared/bench/pinocchio_native.sh}
+OUT=$(mktemp -d)
+cargo build --release --quiet --manifest-path "$HERE/../Cargo.toml"
+for r in $(seq "$ROUNDS"); do
+  "$NATIVE" 2>/dev/null | tail -1 >"$OUT/pin_kin.$r"
+  "$HERE/pinocchio_dynamics.sh" 2>/dev/null | tail -1 >"$OUT/pin_dyn.$r"
+  "$HERE/../target/release/cdts" bench --json >"$OUT/cdts.$r"
+done
+python3 - "$OUT" "$ROUNDS" <<'EOF'
+import json, sys
+out, rounds = sys.argv[1], int(sys.argv[2])
+load = lambda name: [json.load(open(f"{out}/{name}.{r}")) for r in range(1, rounds + 1)]
+kin, dyn, ours = load("pin_kin"), load("pin_dyn"), load("cdts")
+best = min
+def mine(kernel, algebra):
+    values = [r[kernel][algebra] for r in ours if r[kernel][algebra] is not None]
+    return best(values) if values else None
+def pin(runs, key):
+    return best(r[key] for r in runs)
+dyn_keys = {k: k for k in dyn[0]}
+rows = [
+    ("FK (end-effector motor)", "fk", "FK + tcp frame", pin(kin, "fk_plus_tcp_frame_ns")),
+    ("FK + analytic Jacobian 8x7", "jacobian", "frame Jacobian LWA", pin(kin, "frame_jacobian_tcp_LWA_ns")),
+    ("FK + geometric Jacobian (LWA)", "geometric_jacobian", "frame Jacobian LWA", pin(kin, "frame_jacobian_tcp_LWA_ns")),
+    ("RNEA", "rnea", "rnea", pin(dyn, next(k for k in dyn_keys if k.startswith("rnea")))),
+    ("forward dynamics", "forward_dynamics", "aba", pin(dyn, next(k for k in dyn_keys if k.startswith("aba")))),
+]
+print(f"best of {rounds} rounds (ns)\n")
+print("| kernel | this project dq / cga (ns) | Pinocchio (same rounds) | ratio dq / cga |")
+print("|---|---|---|---|")
+for label, kernel, pname, p in rows:
+    d, c = mine(kernel, "dq"), mine(kernel, "cga")
+    print(f"| {label} | {d:.0f} / {c:.0f} | {pname} {p:.0f} | {d / p:.2f}x / {c / p:.2f}x |")
+print("\n| kernel | dq (ns) | cga (ns) | cga / dq |")
+print("|---|---|---|---|")
+fmt = lambda v: "—" if v is None else f"{v:.0f}"
+for kernel in sorted(ours[0]):
+    d, c = mine(kernel, "dq"), mine(kernel, "cga")
+    ratio = f"{c / d:.2f}" if d and c else "—"
+    print(f"| {kernel} | {fmt(d)} | {fmt(c)} | {ratio} |")
+EOF
+rm -r "$OUT"
