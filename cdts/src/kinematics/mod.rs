@@ -78,23 +78,29 @@ pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
     if out.ncols() != jacobian.ncols() {
         *out = Matrix6xX::zeros(jacobian.ncols());
     }
+    // In the canonical chart, as MotorAlgebra::spatial_twist / body_twist (`2 Ṁ M̃`, `2 M̃ Ṁ`),
+    // keeping only the six vector parts of the product.
+    let m: frame::Canonical = motor.to_canonical().into();
+    let m_rev = frame::dq_reverse(&m);
     // The shift to the moving origin uses one translation for all columns.
     let t = match frame {
-        TwistFrame::LocalWorldAligned => motor.translation(),
-        _ => Vector3::zeros(),
+        TwistFrame::LocalWorldAligned => motor.translation().into(),
+        _ => [0.0; 3],
     };
-    for k in 0..jacobian.ncols() {
-        let rate = A::from_coefficients(&jacobian.fixed_view::<8, 1>(0, k).into_owned());
-        let mut twist = match frame {
-            TwistFrame::World | TwistFrame::LocalWorldAligned => motor.spatial_twist(&rate),
-            TwistFrame::Local => motor.body_twist(&rate),
+    for (k, own) in jacobian.as_slice().chunks_exact(8).enumerate() {
+        let rate: frame::Canonical = core::array::from_fn(|i| own[A::CHART.index[i]] * A::CHART.factor[i]);
+        let (a, b) = match frame {
+            TwistFrame::World | TwistFrame::LocalWorldAligned => (&rate, &m_rev),
+            TwistFrame::Local => (&m_rev, &rate),
         };
+        let (w, v) = frame::dq_vector_parts(a, b);
+        let mut v = v.map(|x| 2.0 * x);
+        let w = w.map(|x| 2.0 * x);
         if frame == TwistFrame::LocalWorldAligned {
-            let w = Vector3::new(twist[3], twist[4], twist[5]);
-            let v = Vector3::new(twist[0], twist[1], twist[2]) + w.cross(&t);
-            twist.fixed_rows_mut::<3>(0).copy_from(&v);
+            let shift = frame::cross(&w, &t);
+            v = core::array::from_fn(|i| v[i] + shift[i]);
         }
-        out.set_column(k, &twist);
+        out.fixed_view_mut::<6, 1>(0, k).copy_from_slice(&[v[0], v[1], v[2], w[0], w[1], w[2]]);
     }
 }
 
