@@ -12,7 +12,7 @@
 //! constant, sparse `A` and `B`, whose products the backward pass exploits.
 
 use crate::least_squares::Status;
-use crate::linalg::{cholesky_in_place, cholesky_solve};
+use crate::linalg::{cholesky_in_place, cholesky_solve, column, dot};
 use crate::problem::ProblemError;
 use nalgebra::{DMatrix, DVector};
 
@@ -155,6 +155,8 @@ pub struct Ilqr {
     column: DVector<f64>,
     dx: DVector<f64>,
     clamped: Vec<bool>,
+    /// The rows `[first, end)` outside which a column of a stage's `r_x` is zero.
+    spans: Vec<(usize, usize)>,
 }
 
 fn clamp(u: &mut DVector<f64>, options: &IlqrOptions, clamped: &mut [bool]) {
@@ -172,18 +174,34 @@ fn clamp(u: &mut DVector<f64>, options: &IlqrOptions, clamped: &mut [bool]) {
 }
 
 /// `qxx = r_xᵀ r_x`, `qx = r_xᵀ r` over the first `m` rows, as dot products of the (contiguous)
-/// columns. A free function: separate borrows let the compiler keep the loops tight.
-fn gauss_newton_terms(r: &DVector<f64>, rx: &DMatrix<f64>, m: usize, qxx: &mut DMatrix<f64>, qx: &mut DVector<f64>) {
+/// columns, each over the rows where both columns can be non-zero. A stage's residuals are
+/// usually blocks — task rows that depend on the configuration, penalty rows on the velocities —
+/// so most pairs of columns overlap in few rows or none (the skipped products are exact zeros).
+/// A free function: separate borrows let the compiler keep the loops tight.
+fn gauss_newton_terms(
+    r: &DVector<f64>,
+    rx: &DMatrix<f64>,
+    m: usize,
+    qxx: &mut DMatrix<f64>,
+    qx: &mut DVector<f64>,
+    spans: &mut [(usize, usize)],
+) {
     let nx = rx.ncols();
-    let r = r.rows(0, m);
+    for (i, span) in spans.iter_mut().enumerate().take(nx) {
+        let c = column(rx, i, 0..m);
+        let first = c.iter().position(|&v| v != 0.0).unwrap_or(m);
+        let end = c.iter().rposition(|&v| v != 0.0).map_or(first, |last| last + 1);
+        *span = (first, end);
+    }
     for i in 0..nx {
-        let ci = rx.view((0, i), (m, 1));
+        let (lo_i, hi_i) = spans[i];
         for j in i..nx {
-            let v = ci.dot(&rx.view((0, j), (m, 1)));
+            let (lo, hi) = (lo_i.max(spans[j].0), hi_i.min(spans[j].1));
+            let v = if lo < hi { dot(column(rx, i, lo..hi), column(rx, j, lo..hi)) } else { 0.0 };
             qxx[(i, j)] = v;
             qxx[(j, i)] = v;
         }
-        qx[i] = ci.dot(&r);
+        qx[i] = if lo_i < hi_i { dot(column(rx, i, lo_i..hi_i), &r.as_slice()[lo_i..hi_i]) } else { 0.0 };
     }
 }
 
@@ -227,6 +245,7 @@ impl Ilqr {
             column: DVector::zeros(nu),
             dx: DVector::zeros(nx),
             clamped: vec![false; nu],
+            spans: vec![(0, 0); nx],
         }
     }
 
@@ -397,7 +416,7 @@ impl Ilqr {
     /// Gauss-Newton `r_xᵀ r_x` into `qxx` and `r_xᵀ r` into `qx`, for stage k of the current
     /// trajectory.
     fn residual_terms(&mut self, k: usize, m: usize) {
-        gauss_newton_terms(&self.rs[k], &self.rxs[k], m, &mut self.qxx, &mut self.qx);
+        gauss_newton_terms(&self.rs[k], &self.rxs[k], m, &mut self.qxx, &mut self.qx, &mut self.spans);
     }
 
     /// The backward pass with regularisation `mu`; false if `Q_uu` is not positive definite.
@@ -460,13 +479,13 @@ impl Ilqr {
                 }
             }
             // With the optimal k, K: Vx = Qx + Quxᵀ k, Vxx = Qxx + Quxᵀ K (symmetrised).
+            let gains = &self.gains[k];
             for i in 0..nx {
-                self.vx[i] = self.qx[i] + (0..nu).map(|p| self.qux[(p, i)] * self.feedforward[k][p]).sum::<f64>();
-            }
-            for i in 0..nx {
+                let qux_i = column(&self.qux, i, 0..nu);
+                self.vx[i] = self.qx[i] + dot(qux_i, self.feedforward[k].as_slice());
                 for j in i..nx {
-                    let a: f64 = (0..nu).map(|p| self.qux[(p, i)] * self.gains[k][(p, j)]).sum();
-                    let b: f64 = (0..nu).map(|p| self.qux[(p, j)] * self.gains[k][(p, i)]).sum();
+                    let a = dot(qux_i, column(gains, j, 0..nu));
+                    let b = dot(column(&self.qux, j, 0..nu), column(gains, i, 0..nu));
                     let v = self.qxx[(i, j)] + 0.5 * (a + b);
                     self.vxx[(i, j)] = v;
                     self.vxx[(j, i)] = v;
@@ -549,5 +568,31 @@ impl Ilqr {
             }
         }
         IlqrReport { status, iterations, initial_cost, cost: cost_value }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gauss_newton_terms_skip_only_zero_products() {
+        // Task rows on the first three columns, a penalty row per later column, a zero column,
+        // a column with a hole, and rows past m that must be ignored.
+        let (m, nx) = (9, 6);
+        let mut rx = DMatrix::from_fn(m + 2, nx, |i, j| if i < 4 && j < 3 { ((i * nx + j) as f64).sin() } else { 0.0 });
+        rx[(5, 3)] = 2.0;
+        rx[(6, 4)] = -1.5;
+        rx[(0, 4)] = 0.25;
+        rx[(8, 4)] = 0.5;
+        rx[(10, 5)] = 7.0; // beyond m
+        let r = DVector::from_fn(m + 2, |i, _| 1.0 + i as f64);
+        let (mut qxx, mut qx, mut spans) = (DMatrix::zeros(nx, nx), DVector::zeros(nx), vec![(0, 0); nx]);
+        gauss_newton_terms(&r, &rx, m, &mut qxx, &mut qx, &mut spans);
+        let j = rx.rows(0, m);
+        assert!((qxx - j.transpose() * j).amax() < 1e-14);
+        assert!((qx - j.transpose() * r.rows(0, m)).amax() < 1e-14);
+        assert_eq!(spans[5], (m, m));
+        assert_eq!(spans[4], (0, 9));
     }
 }

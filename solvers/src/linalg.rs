@@ -3,6 +3,31 @@
 
 use nalgebra::{DMatrix, DVector};
 
+/// `aᵀ b` with four partial sums: the additions of one long chain wait on each other, four
+/// independent chains keep the adder busy (and map onto packed instructions).
+#[inline]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// Column j of a column-major matrix, rows `rows`.
+#[inline(always)]
+pub fn column(m: &DMatrix<f64>, j: usize, rows: core::ops::Range<usize>) -> &[f64] {
+    let n = m.nrows();
+    &m.as_slice()[j * n + rows.start..j * n + rows.end]
+}
+
 /// `out = Jᵀ J` (n x n) for `J` (m x n).
 pub fn normal_matrix(j: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     let n = j.ncols();
@@ -75,5 +100,29 @@ pub fn cholesky_solve(l: &DMatrix<f64>, b: &mut DVector<f64>) {
             s -= l[(p, i)] * b[p];
         }
         b[i] = s / l[(i, i)];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cholesky_solves_like_nalgebra() {
+        for n in [1, 2, 3, 5, 8, 14] {
+            let j = DMatrix::from_fn(n + 3, n, |i, k| {
+                ((i * 7 + k * 3) as f64 * 0.37).sin() + if i == k { 1.5 } else { 0.0 }
+            });
+            let mut a = DMatrix::zeros(n, n);
+            normal_matrix(&j, &mut a);
+            assert!((&a - j.transpose() * &j).amax() < 1e-14);
+            let b = DVector::from_fn(n, |i, _| (i as f64 * 1.3).cos());
+            let exact = a.clone().cholesky().unwrap().solve(&b);
+            let mut x = b.clone();
+            cholesky_in_place(&mut a);
+            cholesky_solve(&a, &mut x);
+            assert!((&x - &exact).amax() < 1e-12 * (1.0 + exact.amax()), "n = {n}: {x} vs {exact}");
+            assert!((dot(&[1.0, 2.0, 3.0, 4.0, 5.0], &[1.0, 1.0, 1.0, 1.0, 2.0]) - 20.0).abs() == 0.0);
+        }
     }
 }
