@@ -12,7 +12,7 @@
 //! constant, sparse `A` and `B`, whose products the backward pass exploits.
 
 use crate::least_squares::Status;
-use crate::linalg::{cholesky_in_place, cholesky_solve, column, dot};
+use crate::linalg::{cholesky_in_place, cholesky_solve, cholesky_solve_many, column, dot};
 use crate::problem::ProblemError;
 use nalgebra::{DMatrix, DVector};
 
@@ -157,6 +157,8 @@ pub struct Ilqr {
     clamped: Vec<bool>,
     /// The rows `[first, end)` outside which a column of a stage's `r_x` is zero.
     spans: Vec<(usize, usize)>,
+    /// `-Q_ux`, then `K`, row-major (the multi-right-hand-side solve's layout).
+    gain_rows: Vec<f64>,
 }
 
 fn clamp(u: &mut DVector<f64>, options: &IlqrOptions, clamped: &mut [bool]) {
@@ -246,6 +248,7 @@ impl Ilqr {
             dx: DVector::zeros(nx),
             clamped: vec![false; nu],
             spans: vec![(0, 0); nx],
+            gain_rows: vec![0.0; nu * nx],
         }
     }
 
@@ -469,13 +472,16 @@ impl Ilqr {
             }
             cholesky_solve(&self.quu, &mut self.column);
             self.feedforward[k].copy_from(&self.column);
+            // All nx columns of K in one multi-right-hand-side solve (row-major scratch).
+            for i in 0..nu {
+                for j in 0..nx {
+                    self.gain_rows[i * nx + j] = -self.qux[(i, j)];
+                }
+            }
+            cholesky_solve_many(&self.quu, &mut self.gain_rows, nx);
             for j in 0..nx {
                 for i in 0..nu {
-                    self.column[i] = -self.qux[(i, j)];
-                }
-                cholesky_solve(&self.quu, &mut self.column);
-                for i in 0..nu {
-                    self.gains[k][(i, j)] = self.column[i];
+                    self.gains[k][(i, j)] = self.gain_rows[i * nx + j];
                 }
             }
             // With the optimal k, K: Vx = Qx + Quxᵀ k, Vxx = Qxx + Quxᵀ K (symmetrised).

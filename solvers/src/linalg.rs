@@ -103,6 +103,41 @@ pub fn cholesky_solve(l: &DMatrix<f64>, b: &mut DVector<f64>) {
     }
 }
 
+/// [`cholesky_solve`] for `width` right-hand sides at once, stored row-major in `x` (row i holds
+/// the i-th entry of every system). The innermost loops run across the independent systems, so
+/// they have no chain of dependent additions; every entry goes through the same operations in
+/// the same order as with [`cholesky_solve`].
+pub fn cholesky_solve_many(l: &DMatrix<f64>, x: &mut [f64], width: usize) {
+    // Row i -= coefficient * row p.
+    fn subtract(x: &mut [f64], width: usize, i: usize, p: usize, coefficient: f64) {
+        let (xi, xp) = if p < i {
+            let (head, tail) = x.split_at_mut(i * width);
+            (&mut tail[..width], &head[p * width..(p + 1) * width])
+        } else {
+            let (head, tail) = x.split_at_mut(p * width);
+            (&mut head[i * width..(i + 1) * width], &tail[..width])
+        };
+        for (a, b) in xi.iter_mut().zip(xp.iter()) {
+            *a -= coefficient * b;
+        }
+    }
+    let n = l.nrows();
+    for i in 0..n {
+        for p in 0..i {
+            subtract(x, width, i, p, l[(i, p)]);
+        }
+        let d = l[(i, i)];
+        x[i * width..(i + 1) * width].iter_mut().for_each(|v| *v /= d);
+    }
+    for i in (0..n).rev() {
+        for p in i + 1..n {
+            subtract(x, width, i, p, l[(p, i)]);
+        }
+        let d = l[(i, i)];
+        x[i * width..(i + 1) * width].iter_mut().for_each(|v| *v /= d);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -123,6 +158,16 @@ mod tests {
             cholesky_solve(&a, &mut x);
             assert!((&x - &exact).amax() < 1e-12 * (1.0 + exact.amax()), "n = {n}: {x} vs {exact}");
             assert!((dot(&[1.0, 2.0, 3.0, 4.0, 5.0], &[1.0, 1.0, 1.0, 1.0, 2.0]) - 20.0).abs() == 0.0);
+            // Three right-hand sides at once: bit for bit the single solves.
+            let rhs: Vec<DVector<f64>> =
+                (0..3).map(|c| DVector::from_fn(n, |i, _| ((i + 5 * c) as f64).sin())).collect();
+            let mut many: Vec<f64> = (0..n * 3).map(|k| rhs[k % 3][k / 3]).collect();
+            cholesky_solve_many(&a, &mut many, 3);
+            for (c, b) in rhs.iter().enumerate() {
+                let mut single = b.clone();
+                cholesky_solve(&a, &mut single);
+                assert!((0..n).all(|i| single[i].to_bits() == many[i * 3 + c].to_bits()), "n = {n}, system {c}");
+            }
         }
     }
 }
