@@ -12,7 +12,9 @@
 //! constant, sparse `A` and `B`, whose products the backward pass exploits.
 
 use crate::least_squares::Status;
-use crate::linalg::{cholesky_in_place, cholesky_solve, cholesky_solve_many, column, dot};
+use crate::linalg::{
+    backward_substitute_many, cholesky_in_place, cholesky_solve, column, dot, forward_substitute_many,
+};
 use crate::problem::ProblemError;
 use nalgebra::{DMatrix, DVector};
 
@@ -472,29 +474,40 @@ impl Ilqr {
             }
             cholesky_solve(&self.quu, &mut self.column);
             self.feedforward[k].copy_from(&self.column);
-            // All nx columns of K in one multi-right-hand-side solve (row-major scratch).
+            // With Q_uu = L Lᵀ and G = -L⁻¹ Q_ux (all nx columns in one multi-right-hand-side
+            // substitution, row-major): K = L⁻ᵀ G, and Q_uxᵀ K = -Gᵀ G, so
+            // Vxx = Qxx - Gᵀ G is symmetric by construction; Vx = Qx + Q_uxᵀ k.
+            let g = &mut self.gain_rows;
             for i in 0..nu {
                 for j in 0..nx {
-                    self.gain_rows[i * nx + j] = -self.qux[(i, j)];
+                    g[i * nx + j] = -self.qux[(i, j)];
                 }
             }
-            cholesky_solve_many(&self.quu, &mut self.gain_rows, nx);
+            forward_substitute_many(&self.quu, g, nx);
+            self.vxx.copy_from(&self.qxx);
+            let vxx = self.vxx.as_mut_slice();
+            for p in 0..nu {
+                let row = &g[p * nx..(p + 1) * nx];
+                for j in 0..nx {
+                    // The upper triangle, column by column (contiguous in column-major storage).
+                    let coefficient = row[j];
+                    for (v, gi) in vxx[j * nx..j * nx + j + 1].iter_mut().zip(&row[..=j]) {
+                        *v -= gi * coefficient;
+                    }
+                }
+            }
+            for j in 0..nx {
+                for i in j + 1..nx {
+                    self.vxx[(i, j)] = self.vxx[(j, i)];
+                }
+            }
+            for i in 0..nx {
+                self.vx[i] = self.qx[i] + dot(column(&self.qux, i, 0..nu), self.feedforward[k].as_slice());
+            }
+            backward_substitute_many(&self.quu, &mut self.gain_rows, nx);
             for j in 0..nx {
                 for i in 0..nu {
                     self.gains[k][(i, j)] = self.gain_rows[i * nx + j];
-                }
-            }
-            // With the optimal k, K: Vx = Qx + Quxᵀ k, Vxx = Qxx + Quxᵀ K (symmetrised).
-            let gains = &self.gains[k];
-            for i in 0..nx {
-                let qux_i = column(&self.qux, i, 0..nu);
-                self.vx[i] = self.qx[i] + dot(qux_i, self.feedforward[k].as_slice());
-                for j in i..nx {
-                    let a = dot(qux_i, column(gains, j, 0..nu));
-                    let b = dot(column(&self.qux, j, 0..nu), column(gains, i, 0..nu));
-                    let v = self.qxx[(i, j)] + 0.5 * (a + b);
-                    self.vxx[(i, j)] = v;
-                    self.vxx[(j, i)] = v;
                 }
             }
         }

@@ -103,39 +103,54 @@ pub fn cholesky_solve(l: &DMatrix<f64>, b: &mut DVector<f64>) {
     }
 }
 
-/// [`cholesky_solve`] for `width` right-hand sides at once, stored row-major in `x` (row i holds
-/// the i-th entry of every system). The innermost loops run across the independent systems, so
-/// they have no chain of dependent additions; every entry goes through the same operations in
-/// the same order as with [`cholesky_solve`].
-pub fn cholesky_solve_many(l: &DMatrix<f64>, x: &mut [f64], width: usize) {
-    // Row i -= coefficient * row p.
-    fn subtract(x: &mut [f64], width: usize, i: usize, p: usize, coefficient: f64) {
-        let (xi, xp) = if p < i {
-            let (head, tail) = x.split_at_mut(i * width);
-            (&mut tail[..width], &head[p * width..(p + 1) * width])
-        } else {
-            let (head, tail) = x.split_at_mut(p * width);
-            (&mut head[i * width..(i + 1) * width], &tail[..width])
-        };
-        for (a, b) in xi.iter_mut().zip(xp.iter()) {
-            *a -= coefficient * b;
-        }
+/// Row i of a row-major block `x` (rows of `width`) minus `coefficient` times row p.
+#[inline(always)]
+fn subtract_row(x: &mut [f64], width: usize, i: usize, p: usize, coefficient: f64) {
+    let (xi, xp) = if p < i {
+        let (head, tail) = x.split_at_mut(i * width);
+        (&mut tail[..width], &head[p * width..(p + 1) * width])
+    } else {
+        let (head, tail) = x.split_at_mut(p * width);
+        (&mut head[i * width..(i + 1) * width], &tail[..width])
+    };
+    for (a, b) in xi.iter_mut().zip(xp.iter()) {
+        *a -= coefficient * b;
     }
-    let n = l.nrows();
-    for i in 0..n {
+}
+
+fn divide_row(x: &mut [f64], width: usize, i: usize, d: f64) {
+    x[i * width..(i + 1) * width].iter_mut().for_each(|v| *v /= d);
+}
+
+/// `X ← L⁻¹ X` for `width` right-hand sides stored row-major in `x` (row i holds the i-th entry
+/// of every system), with the factor of [`cholesky_in_place`]. The innermost loop runs across
+/// the independent systems, so it has no chain of dependent additions; every entry goes through
+/// the same operations in the same order as in [`cholesky_solve`].
+pub fn forward_substitute_many(l: &DMatrix<f64>, x: &mut [f64], width: usize) {
+    for i in 0..l.nrows() {
         for p in 0..i {
-            subtract(x, width, i, p, l[(i, p)]);
+            subtract_row(x, width, i, p, l[(i, p)]);
         }
-        let d = l[(i, i)];
-        x[i * width..(i + 1) * width].iter_mut().for_each(|v| *v /= d);
+        divide_row(x, width, i, l[(i, i)]);
     }
+}
+
+/// `X ← L⁻ᵀ X`, as [`forward_substitute_many`].
+pub fn backward_substitute_many(l: &DMatrix<f64>, x: &mut [f64], width: usize) {
+    let n = l.nrows();
     for i in (0..n).rev() {
         for p in i + 1..n {
-            subtract(x, width, i, p, l[(p, i)]);
+            subtract_row(x, width, i, p, l[(p, i)]);
         }
-        let d = l[(i, i)];
-        x[i * width..(i + 1) * width].iter_mut().for_each(|v| *v /= d);
+        divide_row(x, width, i, l[(i, i)]);
     }
+}
+
+/// [`cholesky_solve`] for `width` right-hand sides at once (layout of [`forward_substitute_many`]),
+/// bit for bit.
+pub fn cholesky_solve_many(l: &DMatrix<f64>, x: &mut [f64], width: usize) {
+    forward_substitute_many(l, x, width);
+    backward_substitute_many(l, x, width);
 }
 
 #[cfg(test)]
