@@ -59,7 +59,7 @@ impl LogConvention {
     }
 }
 
-/// Tolerance of the unit check of [`log`]: `| |r|² - 1 |` and `|r·d|` must not exceed it.
+/// Tolerance of the unit check of [`check_loggable`]: `| |r|² - 1 |` and `|r·d|` must not exceed it.
 pub const UNIT_TOLERANCE: f64 = 1e-6;
 
 #[inline(always)]
