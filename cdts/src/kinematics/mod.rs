@@ -183,6 +183,27 @@ impl JointFrame {
 /// into the algebra's coefficients by its chart. The Jacobian column of joint i is
 /// `∂M/∂q_i = W_i M` (eq. 5 rewritten: `F_i G_i S_i = (F_i G_i F̃_i) M`), with `W_i` the joint's
 /// world axis line `½(u + ε p × u)` (revolute) or `½ ε u` (prismatic): no suffix products.
+/// [`Chain::new`] classifies every constant transform by its zeros (a placement about one
+/// principal axis, a translation along one axis, a principal joint axis), so that each product
+/// of the pass costs only the multiplications its non-zero terms need, with the same result as
+/// the dense product.
+///
+/// ```
+/// use cdts_algebra::MotorAlgebra;
+/// use cdts_core::kinematics::Chain;
+/// use cdts_core::robot::{panda, Pose};
+/// use cdts_core::workcell::{DEFAULT_EE_FRAME, PANDA_READY};
+/// use cdts_dq::DualQuaternion;
+///
+/// let chain = Chain::<DualQuaternion<f64>>::new(panda(DEFAULT_EE_FRAME)?, &Pose::identity());
+/// let mut state = chain.state(); // reuse it: evaluation allocates nothing
+/// chain.evaluate(&PANDA_READY, &mut state)?;
+/// assert_eq!(state.jacobian.shape(), (8, 7));
+/// assert_eq!(state.ee.coefficients(), chain.forward(&PANDA_READY)?.coefficients());
+/// // Bad input is a typed error, not a panic or a NaN.
+/// assert!(chain.forward(&[0.0; 6]).is_err() && chain.forward(&[f64::NAN; 7]).is_err());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct Chain<A: MotorAlgebra<Scalar = f64>> {
     model: ArmModel,
