@@ -123,3 +123,13 @@ fn dynamics_allocate_nothing() {
     });
     assert_eq!(n, 0);
 }
+
+/// A warm MPC step of the plate-balancing controller (dual arm, horizon 10, the task stack's
+/// residuals and Jacobians, the iLQR passes) allocates nothing.
+#[test]
+fn mpc_steps_allocate_nothing() {
+    let (arms, phases) = cdts::experiments::balance::cga_phases(&ready_configuration()).unwrap();
+    let mut fixture = cdts::bench::MpcFixture::new(&arms, &phases.hold, phases.rows(14));
+    fixture.step();
+    assert_eq!(allocations_during(|| drop(fixture.step())), 0);
+}
