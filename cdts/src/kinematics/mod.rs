@@ -300,6 +300,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
         if q.iter().fold(0.0, |acc, x| acc + 0.0 * x) == 0.0 {
             return Ok(());
         }
+        // The sum is NaN only if some value is not finite, so the search always finds one.
         let joint = q.iter().position(|x| !x.is_finite()).unwrap_or_default();
         Err(KinematicsError::NonFinite { joint })
     }
@@ -349,6 +350,8 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
                 // ½ ε u M: the revolute column's real part moves to the dual part.
                 JointKind::Prismatic => [0.0, 0.0, 0.0, 0.0, c[0], c[1], c[2], c[3]],
             };
+            // The chart map (as in space.rs) written in place: moved into a shared helper, the
+            // compiler schedules this loop worse (CGA FK + Jacobian 151 -> 164 ns, measured).
             let out = &mut columns[8 * i..8 * (i + 1)];
             for r in 0..8 {
                 out[A::CHART.index[r]] = c[r] / A::CHART.factor[r];
