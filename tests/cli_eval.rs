@@ -8,36 +8,16 @@ use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};
 use cdts_core::space::DualArm;
 use cdts_dq::DualQuaternion;
+use common::cli::Output;
 use nalgebra::{SVector, UnitQuaternion, Vector3};
 use serde_json::{json, Value};
-use std::io::Write;
-use std::process::{Command, Stdio};
 
 type Dq = DualQuaternion<f64>;
 type Cga = Motor<f64>;
 
-struct Output {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
 fn cdts_eval(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_cdts"))
-        .arg("eval")
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("spawn cdts");
-    child.stdin.take().expect("stdin").write_all(stdin.as_bytes()).expect("write stdin");
-    let out = child.wait_with_output().expect("wait");
-    Output {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).expect("utf8"),
-        stderr: String::from_utf8(out.stderr).expect("utf8"),
-    }
+    let args: Vec<&str> = std::iter::once("eval").chain(args.iter().copied()).collect();
+    common::cli::run(&args, stdin)
 }
 
 fn ok(args: &[&str], request: &Value) -> Value {

@@ -2,6 +2,8 @@
 //! of the trait layer's maps in an algebra's own coordinates.
 #![allow(dead_code)]
 
+pub mod cli;
+
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
 use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
 use cdts_core::kinematics::AnalyticJacobian;
