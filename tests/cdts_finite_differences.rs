@@ -133,9 +133,9 @@ fn jacobians_at_singular_configurations() {
             (1e-5, "Mr near the identity"),
             (0.0, "Mr = identity"),
             (PI - 1e-3, "relative angle just below π"),
-            (PI, "relative angle π"),
-            (PI + 1e-3, "relative angle just above π"),
-            (2.0 * PI - 1e-2, "relative angle near a full turn"),
+            (PI + 1e-3, "relative angle just above π (the other hemisphere)"),
+            (2.0 * PI - 1e-2, "a turn of nearly 2π (Mr near the identity)"),
+            (2.0 * PI, "a full turn (Mr = identity)"),
         ] {
             let q = relative_turn(delta);
             assert_fd(&arms::<Cga>(&same, &same, c), &q, 1e-5, what);
@@ -146,15 +146,38 @@ fn jacobians_at_singular_configurations() {
 
 #[test]
 fn relative_turn_builds_the_intended_relative_angle() {
-    // The construction above really produces those relative rotations.
+    // The construction above really produces those relative rotations, with Mr in the identity's
+    // hemisphere: a turn by δ about the flange is a relative angle of min(δ, 2π - δ).
     let same = Pose::identity();
     let a = arms::<Dq>(&same, &same, LogConvention::Decoupled);
     let mut s: CdtsState<Dq> = a.state();
-    for delta in [PI - 1e-3, PI, 2.0 * PI - 1e-2] {
+    for delta in [1e-5, PI - 1e-3, PI + 1e-3, 2.0 * PI - 1e-2, 2.0 * PI] {
         a.evaluate(&relative_turn(delta), &mut s).unwrap();
         let r = s.relative.rotation_quaternion();
+        assert!(r.w >= 0.0, "{delta}: Mr outside the identity's hemisphere");
         let angle = 2.0 * r.vector().norm().atan2(r.w);
-        assert!((angle - delta).abs() < 1e-9, "{angle} vs {delta}");
+        let expected = delta.min(2.0 * PI - delta);
+        assert!((angle - expected).abs() < 1e-9, "{angle} vs {expected}");
+    }
+}
+
+/// Where the relative rotation passes π the absolute motor jumps by half a turn about the
+/// relative axis (the two midpoints of the double cover swap); Mr itself is continuous as a pose.
+#[test]
+fn absolute_motor_jumps_half_a_turn_where_the_relative_angle_passes_pi() {
+    let same = Pose::identity();
+    for c in LogConvention::ALL {
+        let a = arms::<Cga>(&same, &same, c);
+        let (mut below, mut above) = (a.state(), a.state());
+        a.evaluate(&relative_turn(PI - 1e-9), &mut below).unwrap();
+        a.evaluate(&relative_turn(PI + 1e-9), &mut above).unwrap();
+        let (rb, _) = below.relative.to_rotation_translation();
+        let (ra, _) = above.relative.to_rotation_translation();
+        assert!((rb - ra).amax() < 1e-8, "Tr is continuous");
+        let (tb, ta) = (below.absolute.to_homogeneous(), above.absolute.to_homogeneous());
+        let jump = tb.fixed_view::<3, 3>(0, 0).transpose() * ta.fixed_view::<3, 3>(0, 0);
+        let angle = ((jump.trace() - 1.0) / 2.0).clamp(-1.0, 1.0).acos();
+        assert!((angle - PI).abs() < 1e-6, "{c:?}: Ta jumps by {angle} rad, expected π");
     }
 }
 
@@ -186,15 +209,40 @@ fn arm_twist_jacobians_match_the_joint_axis_formula() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(8))]
+    #![proptest_config(ProptestConfig::with_cases(16))]
+    /// The sign a user gives a base quaternion (q or -q, one rotation) changes no pose-level
+    /// output: T1, T2, Tr, Ta are the same numbers, and a full relative turn is the identity.
     #[test]
-    fn full_turn_is_refused_not_nan(q in proptest::collection::vec(-2.5..2.5f64, 7)) {
-        // Arm 2 = arm 1 turned by 2π at its last joint: Mr = -1, no logarithm.
+    fn base_quaternion_sign_changes_no_pose(
+        q in proptest::collection::vec(-2.5..2.5f64, 14),
+        r1 in common::vec3(),
+        r2 in common::vec3(),
+        flip1 in any::<bool>(),
+        flip2 in any::<bool>(),
+    ) {
+        let base = |r: Vector3<f64>, flip: bool, y: f64| {
+            let u = UnitQuaternion::from_scaled_axis(r);
+            let u = if flip { UnitQuaternion::new_unchecked(-u.into_inner()) } else { u };
+            Pose { rotation: u, translation: Vector3::new(0.1, y, 0.0) }
+        };
+        for c in LogConvention::ALL {
+            let given = arms::<Cga>(&base(r1, flip1, 0.4), &base(r2, flip2, -0.4), c);
+            let plain = arms::<Cga>(&base(r1, false, 0.4), &base(r2, false, -0.4), c);
+            let (mut s, mut t) = (given.state(), plain.state());
+            given.evaluate(&q, &mut s).unwrap();
+            plain.evaluate(&q, &mut t).unwrap();
+            for (a, b) in [(s.arm1.ee, t.arm1.ee), (s.arm2.ee, t.arm2.ee), (s.relative, t.relative), (s.absolute, t.absolute)] {
+                prop_assert!((a.to_homogeneous() - b.to_homogeneous()).amax() < 1e-14);
+            }
+        }
+        // Arm 2 = arm 1 turned by 2π at its last joint: Mr = +1, Ma = M2.
         let same = Pose::identity();
         let a = arms::<Cga>(&same, &same, LogConvention::Decoupled);
-        let mut q2 = q.clone();
+        let mut q2 = q[..7].to_vec();
         q2[6] += 2.0 * PI;
         let mut s = a.state();
-        prop_assert!(a.evaluate(&joined(&q, &q2), &mut s).is_err());
+        a.evaluate(&joined(&q[..7], &q2), &mut s).unwrap();
+        prop_assert!((s.relative.coefficients() - Cga::identity().coefficients()).amax() < 1e-12);
+        prop_assert!((s.absolute.to_homogeneous() - s.arm2.ee.to_homogeneous()).amax() < 1e-12);
     }
 }

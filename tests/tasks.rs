@@ -483,3 +483,27 @@ fn stacks_weight_and_compose() {
     let mut j = DMatrix::zeros(3, 14);
     assert!(matches!(bad.evaluate(&s, &mut v, j.rows_mut(0, 3)), Err(TaskError::Dimension { .. })));
 }
+
+/// A target motor and its negative are one pose: the pose-error residual log(±M̃t M) and its
+/// Jacobian are the same numbers for both, for every source and convention, and they match
+/// finite differences on the far side of the hemisphere too.
+#[test]
+fn motor_target_ignores_the_sign_of_the_target() {
+    let arms = workcell::<Dq>();
+    let target = Dq::from_rotation_translation(
+        &UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -1.2, 0.4)),
+        &Vector3::new(0.4, 0.1, 0.5),
+    );
+    let negated = Dq::from_coefficients(&(-target.coefficients()));
+    for source in [MotorSource::Arm1, MotorSource::Arm2, MotorSource::Relative, MotorSource::Absolute] {
+        for c in LogConvention::ALL {
+            let (plus, minus) =
+                (generic::MotorTarget::new(source, &target, c), generic::MotorTarget::new(source, &negated, c));
+            let (v1, j1) = value_and_jacobian(&arms, &plus, &Q).unwrap();
+            let (v2, j2) = value_and_jacobian(&arms, &minus, &Q).unwrap();
+            assert!((&v1 - &v2).amax() < 1e-14 && (&j1 - &j2).amax() < 1e-14, "{source:?} {c:?}");
+            assert!(v1.norm() < std::f64::consts::PI * 2.0, "the shorter way: {}", v1.norm());
+            assert!(fd_error(&arms, &minus, &Q) < 1e-6);
+        }
+    }
+}

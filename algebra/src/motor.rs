@@ -204,13 +204,37 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
         self.pow(lit(0.5), convention)
     }
 
-    /// `M` or `-M`, whichever has a non-negative scalar part: the same pose, with a rotation
-    /// angle in `[0, π]` (the shortest path, for users who want it).
+    /// `+1` or `-1`: the sign that puts `M` in the hemisphere of the identity, where the rotation
+    /// angle lies in `[0, π]`. `M` and `-M` are one pose; `M · hemisphere(M)` is the same
+    /// motor whichever of the two was given. The scalar part decides; on the equator (a half
+    /// turn, scalar part `±0`) the first non-zero bivector coefficient of the rotation does, so
+    /// that the rule is exactly sign-invariant there too.
+    #[inline]
+    fn hemisphere(&self) -> Self::Scalar {
+        let c = self.to_canonical();
+        let zero = Self::Scalar::zero();
+        let decisive = if c[0] != zero {
+            c[0]
+        } else if c[1] != zero {
+            c[1]
+        } else if c[2] != zero {
+            c[2]
+        } else {
+            c[3]
+        };
+        if decisive < zero {
+            -Self::Scalar::one()
+        } else {
+            Self::Scalar::one()
+        }
+    }
+
+    /// `M` or `-M`, whichever lies in the identity's hemisphere ([`MotorAlgebra::hemisphere`]):
+    /// the same pose, with a rotation angle in `[0, π]` (the shortest path).
     #[inline]
     fn with_positive_scalar(&self) -> Self {
-        let c = self.to_canonical();
-        if c[0] < Self::Scalar::zero() {
-            Self::from_canonical(&(-c))
+        if self.hemisphere() < Self::Scalar::zero() {
+            Self::from_canonical(&(-self.to_canonical()))
         } else {
             *self
         }

@@ -22,7 +22,8 @@ use std::fmt;
 pub enum CdtsError {
     /// The configuration was refused.
     Kinematics(KinematicsError),
-    /// The relative motor has no logarithm (a relative rotation of a full turn).
+    /// The relative motor has no logarithm (it is not a unit motor to working precision: the
+    /// arms' coordinates are too large for the double-precision product `M̃2 M1`).
     Algebra(AlgebraError),
 }
 
@@ -208,9 +209,19 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
         // Everything below runs in the canonical chart, where the algebra's products are three
         // quaternion products and the exp/log Jacobians have their zero blocks in known places;
         // the chart is a signed permutation, so the results are the algebra's own numbers.
-        let (m1, m2) = (state.arm1.ee.to_canonical().into(), state.arm2.ee.to_canonical().into());
+        let (m1, m2): (Canonical, Canonical) =
+            (state.arm1.ee.to_canonical().into(), state.arm2.ee.to_canonical().into());
+        // The double cover: M̃2 M1 and -M̃2 M1 are one relative pose but their halves are two
+        // poses half a turn apart. Mr = ±M̃2 M1 is taken in the identity's hemisphere (relative rotation
+        // angle in [0, π]), so Ma is the midpoint along the shorter arc, whatever signs M1 and
+        // M2 carry. The sign s is folded into
+        // M̃2 for arm 1's Jr columns (s M̃2 J1) and into M1 for arm 2's (J̃2 s M1).
         let m2_rev = dq_reverse(&m2);
         let relative = dq_mul(&m2_rev, &m1);
+        let sign = A::from_canonical(&relative.into()).hemisphere();
+        let relative: Canonical = core::array::from_fn(|i| relative[i] * sign);
+        let m2_rev: Canonical = core::array::from_fn(|i| m2_rev[i] * sign);
+        let m1: Canonical = core::array::from_fn(|i| m1[i] * sign);
         state.relative = A::from_canonical(&relative.into());
         cdts_algebra::canonical::check_loggable(&relative.into(), "log").map_err(CdtsError::Algebra)?;
         let (log, log_jacobian) =

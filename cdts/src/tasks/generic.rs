@@ -87,10 +87,14 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Mo
     }
     fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
-        let (log, log_jacobian) = self.target_reverse.compose(m).log_with_jacobian(self.convention)?;
+        // The error motor in the identity's hemisphere (±M̃t M, one pose): the residual is the
+        // shorter way to the target, the same whichever sign M and the target carry.
+        let error = self.target_reverse.compose(m);
+        let sign = error.hemisphere();
+        let (log, log_jacobian) = error.with_positive_scalar().log_with_jacobian(self.convention)?;
         value.copy_from_slice(log.as_slice());
-        // ∂/∂q log(M̃t M) = J_log · H⁺(M̃t) · ∂M/∂q.
-        let chain: SMatrix<f64, 6, 8> = log_jacobian * self.target_reverse.left_matrix();
+        // ∂/∂q log(s M̃t M) = s J_log · H⁺(M̃t) · ∂M/∂q.
+        let chain: SMatrix<f64, 6, 8> = log_jacobian * self.target_reverse.left_matrix() * sign;
         jacobian.fill(0.0);
         for k in 0..j.ncols() {
             jacobian.column_mut(offset + k).copy_from(&(chain * j.fixed_view::<8, 1>(0, k)));
