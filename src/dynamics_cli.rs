@@ -7,18 +7,25 @@
 //!                                                  (v, a, tau default to zeros)
 //! response: {"robot", "dof", "gravity",
 //!            "results": [{"rnea_tau": τ(q, v, a), "mass_matrix": n x n (rows),
-//!                         "gravity_tau": g(q), "aba_ddq": q̈(q, v, tau)}]}
+//!                         "gravity_tau": g(q),
+//!                         "aba_ddq": q̈(q, v, tau)  or  "aba_error": "why",
+//!                         "outside_limits": [joint indices]}]}   (only when some are)
 //! ```
 //!
 //! The same bad-input rules as `cdts eval`: one message on stderr, nothing on stdout, a non-zero
-//! exit, all or nothing.
+//! exit, all or nothing, the results streamed ([`crate::batch`]). One exception keeps a batch
+//! whole: forward dynamics can fail at a sample where the rest is well defined (a mass matrix
+//! singular to working precision, as where a chain ends in massless fingers); that sample then
+//! carries `aba_error` with the reason instead of `aba_ddq`, and the batch goes on.
 
+use crate::batch::{self, fixed, show, ResultsWriter, LENGTH_LIMIT, REQUEST_LIMIT};
 use crate::eval::{load_model, EvalError};
 use cdts_cga::Motor;
-use cdts_core::dynamics::{Dynamics, GRAVITY};
-use cdts_core::robot::Pose;
+use cdts_core::dynamics::{Dynamics, DynamicsError, GRAVITY};
+use cdts_core::robot::{JointKind, Pose};
 use nalgebra::{DMatrix, Vector3};
 use serde::{Deserialize, Serialize};
+use std::io::{Read, Write};
 
 /// One sample of a request.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
@@ -49,7 +56,7 @@ pub struct Request {
     pub ee_frame: Option<String>,
     /// Gravity in the base frame (default `[0, 0, -9.81]`).
     #[serde(default)]
-    pub gravity: Option<[f64; 3]>,
+    pub gravity: Option<Vec<f64>>,
     /// The samples.
     pub samples: Vec<Sample>,
 }
@@ -63,8 +70,15 @@ pub struct SampleResult {
     pub mass_matrix: Vec<Vec<f64>>,
     /// `g(q)`.
     pub gravity_tau: Vec<f64>,
-    /// `q̈ = M⁻¹ (τ - C v - g)`.
-    pub aba_ddq: Vec<f64>,
+    /// `q̈ = M⁻¹ (τ - C v - g)`, absent where forward dynamics has no finite answer.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub aba_ddq: Option<Vec<f64>>,
+    /// Why forward dynamics has no answer at this sample (present exactly when `aba_ddq` is not).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub aba_error: Option<String>,
+    /// Indices of the joints of `q` outside their URDF position limits (evaluated all the same).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub outside_limits: Option<Vec<usize>>,
 }
 
 /// A `cdts dynamics` response.
@@ -78,51 +92,126 @@ pub struct Response {
     pub gravity: [f64; 3],
     /// One per sample.
     pub results: Vec<SampleResult>,
+    /// What the URDF reader noticed without refusing the file ([`cdts_core::robot::ArmModel::warnings`]);
+    /// absent when there is nothing to say.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
-/// Evaluates a parsed request.
-pub fn evaluate(request: &Request) -> Result<Response, EvalError> {
+/// A validated request.
+struct Batch<'a> {
+    robot: String,
+    dynamics: Dynamics<Motor<f64>>,
+    gravity: [f64; 3],
+    samples: &'a [Sample],
+}
+
+fn prepare(request: &Request) -> Result<Batch<'_>, EvalError> {
     let robot = request.robot.clone().unwrap_or_else(|| "panda".into());
+    let gravity = match &request.gravity {
+        None => [GRAVITY.x, GRAVITY.y, GRAVITY.z],
+        Some(g) => fixed::<3>("\"gravity\"", g).map_err(EvalError::Request)?,
+    };
     let model = load_model(&robot, request.ee_frame.as_deref())?;
     let mut dynamics = Dynamics::<Motor<f64>>::new(model, &Pose::identity());
-    let gravity = request.gravity.unwrap_or([GRAVITY.x, GRAVITY.y, GRAVITY.z]);
-    if gravity.iter().any(|g| !g.is_finite()) {
-        return Err(EvalError::Request("\"gravity\": non-finite number".into()));
-    }
     dynamics.gravity = Vector3::from(gravity);
-    let n = dynamics.dof();
-    let mut s = dynamics.state();
-    let mut results = Vec::with_capacity(request.samples.len());
-    let zeros = vec![0.0; n];
-    for (index, sample) in request.samples.iter().enumerate() {
-        let fail = |message: String| EvalError::Sample { index, message };
-        let field = |name: &str, x: &Option<Vec<f64>>| -> Result<Vec<f64>, EvalError> {
-            let x = x.clone().unwrap_or_else(|| zeros.clone());
-            if x.len() != n {
-                return Err(fail(format!("\"{name}\": expected {n} values, found {}", x.len())));
-            }
-            Ok(x)
-        };
-        let (v, a, tau) = (field("v", &sample.v)?, field("a", &sample.a)?, field("tau", &sample.tau)?);
-        let q = field("q", &Some(sample.q.clone()))?;
-        let (mut rnea, mut g, mut ddq) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        let mut m = DMatrix::zeros(n, n);
-        dynamics.rnea(&q, &v, &a, &mut s, &mut rnea).map_err(|e| fail(e.to_string()))?;
-        dynamics.gravity_torque(&q, &mut s, &mut g).map_err(|e| fail(e.to_string()))?;
-        dynamics.mass_matrix(&q, &mut s, &mut m).map_err(|e| fail(e.to_string()))?;
-        dynamics.forward(&q, &v, &tau, &mut s, &mut ddq).map_err(|e| fail(e.to_string()))?;
-        results.push(SampleResult {
-            rnea_tau: rnea,
-            mass_matrix: m.row_iter().map(|r| r.iter().copied().collect()).collect(),
-            gravity_tau: g,
-            aba_ddq: ddq,
-        });
-    }
-    Ok(Response { robot, dof: n, gravity, results })
+    Ok(Batch { robot, dynamics, gravity, samples: &request.samples })
 }
 
-/// Parses the request text, evaluates it and returns the response text.
-pub fn run(input: &str) -> Result<String, EvalError> {
-    let request: Request = serde_json::from_str(input).map_err(|e| EvalError::Json(e.to_string()))?;
-    serde_json::to_string(&evaluate(&request)?).map_err(|e| EvalError::Json(e.to_string()))
+/// Evaluates every sample in order and hands each result to `sink`.
+/// A sample's joint vector (`zeros` where the field is absent), of length `n`.
+fn joint_field<'a>(
+    index: usize,
+    name: &str,
+    given: Option<&'a Vec<f64>>,
+    zeros: &'a [f64],
+) -> Result<&'a [f64], EvalError> {
+    let x = given.map_or(zeros, |x| &x[..]);
+    if x.len() != zeros.len() {
+        let message = format!("\"{name}\": expected {} values, found {}", zeros.len(), x.len());
+        return Err(EvalError::Sample { index, message });
+    }
+    Ok(x)
+}
+
+fn evaluate_samples(
+    batch: &Batch<'_>,
+    sink: &mut dyn FnMut(SampleResult) -> Result<(), EvalError>,
+) -> Result<(), EvalError> {
+    let dynamics = &batch.dynamics;
+    let model = dynamics.chain().model();
+    let n = dynamics.dof();
+    let (lower, upper) = (model.lower_limits(), model.upper_limits());
+    let mut s = dynamics.state();
+    let zeros = vec![0.0; n];
+    let (mut rnea, mut g, mut ddq) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut m = DMatrix::zeros(n, n);
+    for (index, sample) in batch.samples.iter().enumerate() {
+        let fail = |message: String| EvalError::Sample { index, message };
+        let q = joint_field(index, "q", Some(&sample.q), &zeros)?;
+        let v = joint_field(index, "v", sample.v.as_ref(), &zeros)?;
+        let a = joint_field(index, "a", sample.a.as_ref(), &zeros)?;
+        let tau = joint_field(index, "tau", sample.tau.as_ref(), &zeros)?;
+        if let Some(k) = (0..n).find(|&k| model.joints[k].kind == JointKind::Prismatic && !batch::length_in_range(q[k]))
+        {
+            return Err(fail(format!(
+                "\"q\": joint {k} (prismatic) at {} m is outside the validity range of ±{} m",
+                show(q[k]),
+                show(LENGTH_LIMIT)
+            )));
+        }
+        // Overflow anywhere is a refusal naming the quantity; only a singular mass matrix, a
+        // property of the robot at q, leaves the sample's other results standing.
+        let named = |quantity: &'static str| move |e: DynamicsError| fail(format!("{quantity}: {e}"));
+        dynamics.rnea(q, v, a, &mut s, &mut rnea).map_err(named("rnea_tau"))?;
+        dynamics.gravity_torque(q, &mut s, &mut g).map_err(named("gravity_tau"))?;
+        dynamics.mass_matrix(q, &mut s, &mut m).map_err(named("mass_matrix"))?;
+        let (aba_ddq, aba_error) = match dynamics.forward(q, v, tau, &mut s, &mut ddq) {
+            Ok(()) => (Some(ddq.clone()), None),
+            Err(e @ DynamicsError::MassMatrix { .. }) => (None, Some(e.to_string())),
+            Err(e) => return Err(named("aba_ddq")(e)),
+        };
+        sink(SampleResult {
+            rnea_tau: rnea.clone(),
+            mass_matrix: m.row_iter().map(|r| r.iter().copied().collect()).collect(),
+            gravity_tau: g.clone(),
+            aba_ddq,
+            aba_error,
+            outside_limits: Some(batch::outside_limits(q, &lower, &upper)).filter(|v| !v.is_empty()),
+        })?;
+    }
+    Ok(())
+}
+
+/// Evaluates a parsed request into memory (a library convenience; the program streams with
+/// [`run`]).
+pub fn evaluate(request: &Request) -> Result<Response, EvalError> {
+    let batch = prepare(request)?;
+    let mut results = Vec::with_capacity(batch.samples.len());
+    evaluate_samples(&batch, &mut |r| {
+        results.push(r);
+        Ok(())
+    })?;
+    let warnings = batch.dynamics.chain().model().warnings.clone();
+    Ok(Response { robot: batch.robot, dof: batch.dynamics.dof(), gravity: batch.gravity, results, warnings })
+}
+
+/// Reads a request from `input` (at most [`REQUEST_LIMIT`] bytes), checks every sample, then
+/// writes the response to `output` one result at a time. On an error nothing is written.
+pub fn run(input: impl Read, output: impl Write) -> Result<(), EvalError> {
+    let request: Request = batch::read_json(input, REQUEST_LIMIT)?;
+    let batch = prepare(&request)?;
+    evaluate_samples(&batch, &mut |_| Ok(()))?;
+    let mut head = serde_json::Map::new();
+    head.insert("robot".into(), batch.robot.clone().into());
+    head.insert("dof".into(), batch.dynamics.dof().into());
+    head.insert("gravity".into(), batch.gravity.to_vec().into());
+    let warnings = &batch.dynamics.chain().model().warnings;
+    if !warnings.is_empty() {
+        head.insert("warnings".into(), warnings.clone().into());
+    }
+    let mut writer = ResultsWriter::begin(output, &head)?;
+    evaluate_samples(&batch, &mut |r| writer.push(&r).map_err(EvalError::from))?;
+    writer.finish()?;
+    Ok(())
 }

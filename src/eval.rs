@@ -10,23 +10,28 @@
 //!            "results": [{"M1","M2","Mr","Ma": [8], "J1","J2": 8 x n, "Jr","Ja": 8 x 2n,
 //!                         "T1","T2","Tr","Ta": 4 x 4,          (matrices are lists of rows)
 //!                         "pointpair": {"basis": [10], "value": [10], "jacobian": 10 x 2n,
-//!                                       "distance", "degenerate"}}]}   (CGA only)
+//!                                       "distance", "degenerate"},   (CGA only)
+//!                         "outside_limits": [joint indices]}]}      (only when some are)
 //! ```
 //!
 //! A request with one base returns `M1`, `J1`, `T1` only. Every error is an [`EvalError`]; the
-//! batch is all or nothing.
+//! batch is all or nothing: every configuration is evaluated and checked (finite, in range)
+//! before the first result is written, then the results are written as they are computed again
+//! ([`crate::batch`]), so that memory does not grow with the batch.
 
+use crate::batch::{self, finite, fixed, show, BatchError, ResultsWriter, LENGTH_LIMIT, REQUEST_LIMIT};
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Motor, PointPair};
 use cdts_core::cooperative::PointPairState;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
-use cdts_core::robot::{panda, ArmModel, ModelError, Pose};
+use cdts_core::robot::{panda, ArmModel, JointKind, ModelError, Pose};
 use cdts_core::space::{CdtsError, CdtsState, DualArm};
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use nalgebra::{Matrix4, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use std::fmt;
+use std::io::{Read, Write};
 
 /// How far from 1 a base quaternion's norm may be before it is refused.
 pub const QUATERNION_TOLERANCE: f64 = 1e-6;
@@ -69,7 +74,7 @@ pub fn parse_convention(s: &str) -> Result<LogConvention, EvalError> {
 /// Why a request was refused.
 #[derive(Debug, Clone, PartialEq)]
 pub enum EvalError {
-    /// Not JSON, or not a request.
+    /// Not JSON, not a request, or larger than [`REQUEST_LIMIT`].
     Json(String),
     /// A field with a wrong value or length.
     Request(String),
@@ -82,13 +87,22 @@ pub enum EvalError {
         /// Why.
         message: String,
     },
-    /// A configuration could not be evaluated.
+    /// A configuration was refused by the kinematics or the CDTS.
     Configuration {
         /// Index in `configurations`.
         index: usize,
         /// Why.
         error: CdtsError,
     },
+    /// A configuration outside the validity range, or whose results would not be finite.
+    Unanswerable {
+        /// Index in `configurations`.
+        index: usize,
+        /// Which value or quantity, and why.
+        message: String,
+    },
+    /// The response could not be written.
+    Output(String),
 }
 
 impl fmt::Display for EvalError {
@@ -98,7 +112,18 @@ impl fmt::Display for EvalError {
             EvalError::Request(e) => write!(f, "invalid request: {e}"),
             EvalError::Model(e) => write!(f, "robot: {e}"),
             EvalError::Configuration { index, error } => write!(f, "configuration {index}: {error}"),
+            EvalError::Unanswerable { index, message } => write!(f, "configuration {index}: {message}"),
             EvalError::Sample { index, message } => write!(f, "sample {index}: {message}"),
+            EvalError::Output(e) => write!(f, "cannot write the response: {e}"),
+        }
+    }
+}
+
+impl From<BatchError> for EvalError {
+    fn from(e: BatchError) -> Self {
+        match e {
+            BatchError::Json(e) => EvalError::Json(e),
+            BatchError::Output(e) => EvalError::Output(e),
         }
     }
 }
@@ -109,31 +134,41 @@ impl std::error::Error for EvalError {}
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct BaseSpec {
-    /// `[x, y, z]` in metres.
-    #[serde(default)]
-    pub translation: [f64; 3],
-    /// `[w, x, y, z]`, unit.
+    /// `[x, y, z]` in metres, each at most [`LENGTH_LIMIT`] in magnitude.
+    #[serde(default = "zero_translation")]
+    pub translation: Vec<f64>,
+    /// `[w, x, y, z]`, unit; `q` and `-q` are the same rotation and give the same results.
     #[serde(default = "identity_quaternion")]
-    pub quaternion: [f64; 4],
+    pub quaternion: Vec<f64>,
 }
 
-fn identity_quaternion() -> [f64; 4] {
-    [1.0, 0.0, 0.0, 0.0]
+fn zero_translation() -> Vec<f64> {
+    vec![0.0; 3]
+}
+
+fn identity_quaternion() -> Vec<f64> {
+    vec![1.0, 0.0, 0.0, 0.0]
 }
 
 impl BaseSpec {
-    /// The pose, refusing non-finite numbers and quaternions whose norm is not 1.
+    /// The pose, refusing wrong lengths, translations beyond [`LENGTH_LIMIT`] and quaternions
+    /// whose norm is not 1.
     pub fn pose(&self, arm: usize) -> Result<Pose, EvalError> {
-        let bad = |what: &str| EvalError::Request(format!("bases[{arm}]: {what}"));
-        if self.translation.iter().chain(self.quaternion.iter()).any(|x| !x.is_finite()) {
-            return Err(bad("non-finite number"));
+        let bad = |what: &str| EvalError::Request(format!("bases[{arm}].{what}"));
+        let [tx, ty, tz] = fixed::<3>("translation", &self.translation).map_err(|e| bad(&e))?;
+        let [w, x, y, z] = fixed::<4>("quaternion", &self.quaternion).map_err(|e| bad(&e))?;
+        if let Some(t) = self.translation.iter().find(|t| !batch::length_in_range(**t)) {
+            return Err(bad(&format!(
+                "translation: {} is outside the validity range of ±{} m",
+                show(*t),
+                show(LENGTH_LIMIT)
+            )));
         }
-        let [w, x, y, z] = self.quaternion;
+        let norm = batch::norm(&self.quaternion);
+        if !(norm - 1.0).abs().le(&QUATERNION_TOLERANCE) {
+            return Err(bad(&format!("quaternion: norm {} is not 1 (tolerance {QUATERNION_TOLERANCE:e})", show(norm))));
+        }
         let q = Quaternion::new(w, x, y, z);
-        if (q.norm() - 1.0).abs() > QUATERNION_TOLERANCE {
-            return Err(bad(&format!("quaternion norm {} is not 1 (tolerance {QUATERNION_TOLERANCE:e})", q.norm())));
-        }
-        let [tx, ty, tz] = self.translation;
         Ok(Pose { rotation: UnitQuaternion::new_normalize(q), translation: Vector3::new(tx, ty, tz) })
     }
 }
@@ -202,6 +237,35 @@ pub struct EvalResult {
     /// The cooperative point pair `X1 ∧ X2` (CGA only, two arms).
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub pointpair: Option<PointPairResult>,
+    /// Indices (in the configuration) of the joints outside their URDF position limits: they
+    /// are evaluated all the same, and this says so. Absent when every joint is inside.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub outside_limits: Option<Vec<usize>>,
+}
+
+impl EvalResult {
+    /// `Ok` when every number is finite, else the first quantity that is not.
+    pub fn check_finite(&self) -> Result<(), String> {
+        let none = Vec::new();
+        let flat = |m: &Option<Vec<Vec<f64>>>| m.iter().flatten().flatten().copied().collect::<Vec<f64>>();
+        finite("M1", &self.M1)?;
+        for (name, m) in [("M2", &self.M2), ("Mr", &self.Mr), ("Ma", &self.Ma)] {
+            finite(name, m.as_ref().unwrap_or(&none))?;
+        }
+        finite("J1", self.J1.iter().flatten())?;
+        finite("T1", self.T1.iter().flatten())?;
+        for (name, m) in
+            [("J2", &self.J2), ("Jr", &self.Jr), ("Ja", &self.Ja), ("T2", &self.T2), ("Tr", &self.Tr), ("Ta", &self.Ta)]
+        {
+            finite(name, &flat(m))?;
+        }
+        if let Some(p) = &self.pointpair {
+            finite("pointpair.value", &p.value)?;
+            finite("pointpair.jacobian", p.jacobian.iter().flatten())?;
+            finite("pointpair.distance", [&p.distance])?;
+        }
+        Ok(())
+    }
 }
 
 /// The cooperative point pair in a response.
@@ -242,6 +306,10 @@ pub struct Response {
     pub motor_basis: Vec<String>,
     /// One entry per configuration.
     pub results: Vec<EvalResult>,
+    /// What the URDF reader noticed without refusing the file ([`cdts_core::robot::ArmModel::warnings`]);
+    /// absent when there is nothing to say.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 /// Command-line overrides of the request's `algebra` and `log`.
@@ -279,81 +347,113 @@ pub fn load_model(robot: &str, ee_frame: Option<&str>) -> Result<ArmModel, EvalE
 /// What an algebra adds to a two-arm result (the CGA point pair).
 type Extras<A> = fn(&CdtsState<A>, &mut PointPairState) -> Option<PointPairResult>;
 
-fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
+/// A validated request: the robot, the arms' bases, and how to evaluate.
+struct Batch<'a> {
     model: ArmModel,
-    bases: &[Pose],
+    bases: Vec<Pose>,
     convention: LogConvention,
-    configurations: &[Vec<f64>],
+    configurations: &'a [Vec<f64>],
+}
+
+/// Evaluates every configuration of `batch` in order and hands each result to `sink`.
+fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
+    batch: &Batch<'_>,
     extras: Extras<A>,
-) -> Result<Vec<EvalResult>, EvalError> {
+    sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
+) -> Result<(), EvalError> {
+    let model = &batch.model;
     let n = model.dof();
-    let expected = n * bases.len();
-    for (index, q) in configurations.iter().enumerate() {
+    let (lower, upper) =
+        (model.lower_limits().repeat(batch.bases.len()), model.upper_limits().repeat(batch.bases.len()));
+    let prismatic: Vec<bool> =
+        model.joints.iter().map(|j| j.kind == JointKind::Prismatic).collect::<Vec<_>>().repeat(batch.bases.len());
+    let expected = n * batch.bases.len();
+    for (index, q) in batch.configurations.iter().enumerate() {
         if q.len() != expected {
             let error = CdtsError::Kinematics(KinematicsError::Dimension { expected, found: q.len() });
             return Err(EvalError::Configuration { index, error });
         }
+        if let Some(k) = (0..q.len()).find(|&k| prismatic[k] && !batch::length_in_range(q[k])) {
+            let message = format!(
+                "joint {k} (prismatic) at {} m is outside the validity range of ±{} m",
+                show(q[k]),
+                show(LENGTH_LIMIT)
+            );
+            return Err(EvalError::Unanswerable { index, message });
+        }
     }
-    let mut results = Vec::with_capacity(configurations.len());
-    if let [base] = bases {
-        let chain = Chain::<A>::new(model, base);
+    let limits = |q: &[f64]| Some(batch::outside_limits(q, &lower, &upper)).filter(|v| !v.is_empty());
+    let checked = |index: usize, r: EvalResult| {
+        r.check_finite().map(|()| r).map_err(|message| EvalError::Unanswerable { index, message })
+    };
+    if let [base] = batch.bases[..] {
+        let chain = Chain::<A>::new(model.clone(), &base);
         let mut s = chain.state();
-        for (index, q) in configurations.iter().enumerate() {
+        for (index, q) in batch.configurations.iter().enumerate() {
             chain
                 .evaluate(q, &mut s)
                 .map_err(|e| EvalError::Configuration { index, error: CdtsError::Kinematics(e) })?;
-            results.push(EvalResult {
-                M1: motor_row(&s.ee),
-                M2: None,
-                Mr: None,
-                Ma: None,
-                J1: rows(&s.jacobian),
-                J2: None,
-                Jr: None,
-                Ja: None,
-                T1: homogeneous(&s.ee),
-                T2: None,
-                Tr: None,
-                Ta: None,
-                pointpair: None,
-            });
+            sink(checked(
+                index,
+                EvalResult {
+                    M1: motor_row(&s.ee),
+                    M2: None,
+                    Mr: None,
+                    Ma: None,
+                    J1: rows(&s.jacobian),
+                    J2: None,
+                    Jr: None,
+                    Ja: None,
+                    T1: homogeneous(&s.ee),
+                    T2: None,
+                    Tr: None,
+                    Ta: None,
+                    pointpair: None,
+                    outside_limits: limits(q),
+                },
+            )?)?;
         }
-        return Ok(results);
+        return Ok(());
     }
-    let arms = DualArm::<A>::new(Chain::new(model.clone(), &bases[0]), Chain::new(model, &bases[1]), convention);
+    let arms = DualArm::<A>::new(
+        Chain::new(model.clone(), &batch.bases[0]),
+        Chain::new(model.clone(), &batch.bases[1]),
+        batch.convention,
+    );
     let mut s = arms.state();
     let mut pair = PointPairState::new(arms.arm1.dof(), arms.arm2.dof());
-    for (index, q) in configurations.iter().enumerate() {
+    for (index, q) in batch.configurations.iter().enumerate() {
         arms.evaluate(q, &mut s).map_err(|error| EvalError::Configuration { index, error })?;
-        results.push(EvalResult {
-            M1: motor_row(&s.arm1.ee),
-            M2: Some(motor_row(&s.arm2.ee)),
-            Mr: Some(motor_row(&s.relative)),
-            Ma: Some(motor_row(&s.absolute)),
-            J1: rows(&s.arm1.jacobian),
-            J2: Some(rows(&s.arm2.jacobian)),
-            Jr: Some(rows(&s.relative_jacobian)),
-            Ja: Some(rows(&s.absolute_jacobian)),
-            T1: homogeneous(&s.arm1.ee),
-            T2: Some(homogeneous(&s.arm2.ee)),
-            Tr: Some(homogeneous(&s.relative)),
-            Ta: Some(homogeneous(&s.absolute)),
-            pointpair: extras(&s, &mut pair),
-        });
+        sink(checked(
+            index,
+            EvalResult {
+                M1: motor_row(&s.arm1.ee),
+                M2: Some(motor_row(&s.arm2.ee)),
+                Mr: Some(motor_row(&s.relative)),
+                Ma: Some(motor_row(&s.absolute)),
+                J1: rows(&s.arm1.jacobian),
+                J2: Some(rows(&s.arm2.jacobian)),
+                Jr: Some(rows(&s.relative_jacobian)),
+                Ja: Some(rows(&s.absolute_jacobian)),
+                T1: homogeneous(&s.arm1.ee),
+                T2: Some(homogeneous(&s.arm2.ee)),
+                Tr: Some(homogeneous(&s.relative)),
+                Ta: Some(homogeneous(&s.absolute)),
+                pointpair: extras(&s, &mut pair),
+                outside_limits: limits(q),
+            },
+        )?)?;
     }
-    Ok(results)
+    Ok(())
 }
 
-/// Evaluates a parsed request.
-pub fn evaluate(request: &Request, overrides: Overrides) -> Result<Response, EvalError> {
-    let algebra = match overrides.algebra {
-        Some(a) => a,
-        None => AlgebraName::parse(request.algebra.as_deref().unwrap_or("cga"))?,
-    };
-    let convention = match overrides.log {
-        Some(c) => c,
-        None => parse_convention(request.log.as_deref().unwrap_or("decoupled"))?,
-    };
+/// The algebra, the convention and the batch of a request; every field is checked, including
+/// those a command-line override replaces.
+fn prepare<'a>(request: &'a Request, overrides: Overrides) -> Result<(AlgebraName, Batch<'a>), EvalError> {
+    let requested_algebra = AlgebraName::parse(request.algebra.as_deref().unwrap_or("cga"))?;
+    let requested_convention = parse_convention(request.log.as_deref().unwrap_or("decoupled"))?;
+    let algebra = overrides.algebra.unwrap_or(requested_algebra);
+    let convention = overrides.log.unwrap_or(requested_convention);
     let bases: Vec<Pose> = match &request.bases {
         None => default_bases().to_vec(),
         Some(specs) if specs.is_empty() || specs.len() > 2 => {
@@ -362,29 +462,60 @@ pub fn evaluate(request: &Request, overrides: Overrides) -> Result<Response, Eva
         Some(specs) => specs.iter().enumerate().map(|(i, b)| b.pose(i)).collect::<Result<_, _>>()?,
     };
     let model = load_model(request.robot.as_deref().unwrap_or("panda"), request.ee_frame.as_deref())?;
-    let (results, basis) = match algebra {
-        AlgebraName::Cga => (
-            evaluate_with::<Motor<f64>>(model, &bases, convention, &request.configurations, |s, pair| {
-                Some(point_pair_result(s, pair))
-            })?,
-            Motor::<f64>::BASIS,
-        ),
-        AlgebraName::Dq => (
-            evaluate_with::<DualQuaternion<f64>>(model, &bases, convention, &request.configurations, |_, _| None)?,
-            DualQuaternion::<f64>::BASIS,
-        ),
-    };
-    Ok(Response {
-        algebra: algebra.name().to_string(),
-        log: convention.name().to_string(),
-        motor_basis: basis.iter().map(|s| s.to_string()).collect(),
-        results,
-    })
+    Ok((algebra, Batch { model, bases, convention, configurations: &request.configurations }))
 }
 
-/// Parses the request text, evaluates it and returns the response text.
-pub fn run(input: &str, overrides: Overrides) -> Result<String, EvalError> {
-    let request: Request = serde_json::from_str(input).map_err(|e| EvalError::Json(e.to_string()))?;
-    let response = evaluate(&request, overrides)?;
-    serde_json::to_string(&response).map_err(|e| EvalError::Json(e.to_string()))
+/// Runs `batch` in `algebra`, handing each result to `sink`.
+fn dispatch(
+    algebra: AlgebraName,
+    batch: &Batch<'_>,
+    sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
+) -> Result<(), EvalError> {
+    match algebra {
+        AlgebraName::Cga => evaluate_with::<Motor<f64>>(batch, |s, pair| Some(point_pair_result(s, pair)), sink),
+        AlgebraName::Dq => evaluate_with::<DualQuaternion<f64>>(batch, |_, _| None, sink),
+    }
+}
+
+fn header(algebra: AlgebraName, convention: LogConvention) -> (String, String, Vec<String>) {
+    let basis = match algebra {
+        AlgebraName::Cga => Motor::<f64>::BASIS,
+        AlgebraName::Dq => DualQuaternion::<f64>::BASIS,
+    };
+    (algebra.name().to_string(), convention.name().to_string(), basis.iter().map(|s| s.to_string()).collect())
+}
+
+/// Evaluates a parsed request into memory (a library convenience; the program streams with
+/// [`run`]).
+pub fn evaluate(request: &Request, overrides: Overrides) -> Result<Response, EvalError> {
+    let (algebra, batch) = prepare(request, overrides)?;
+    let mut results = Vec::with_capacity(batch.configurations.len());
+    dispatch(algebra, &batch, &mut |r| {
+        results.push(r);
+        Ok(())
+    })?;
+    let (algebra, log, motor_basis) = header(algebra, batch.convention);
+    Ok(Response { algebra, log, motor_basis, results, warnings: batch.model.warnings.clone() })
+}
+
+/// Reads a request from `input` (at most [`REQUEST_LIMIT`] bytes), checks every configuration,
+/// then writes the response to `output` one result at a time. On an error nothing is written.
+pub fn run(input: impl Read, output: impl Write, overrides: Overrides) -> Result<(), EvalError> {
+    let request: Request = batch::read_json(input, REQUEST_LIMIT)?;
+    let (algebra, batch) = prepare(&request, overrides)?;
+    // Pass 1: the whole batch is answerable (all or nothing), without keeping any result.
+    dispatch(algebra, &batch, &mut |_| Ok(()))?;
+    // Pass 2: write as we go.
+    let (name, log, basis) = header(algebra, batch.convention);
+    let mut head = serde_json::Map::new();
+    head.insert("algebra".into(), name.into());
+    head.insert("log".into(), log.into());
+    head.insert("motor_basis".into(), basis.into());
+    if !batch.model.warnings.is_empty() {
+        head.insert("warnings".into(), batch.model.warnings.clone().into());
+    }
+    let mut writer = ResultsWriter::begin(output, &head)?;
+    dispatch(algebra, &batch, &mut |r| writer.push(&r).map_err(EvalError::from))?;
+    writer.finish()?;
+    Ok(())
 }

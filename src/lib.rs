@@ -3,6 +3,7 @@
 //! the tests and the benches.
 
 pub mod algebra_report;
+pub mod batch;
 pub mod bench;
 pub mod dynamics_cli;
 pub mod eval;

@@ -2,7 +2,6 @@
 
 use cdts::eval::{self, AlgebraName, Overrides};
 use clap::{Parser, Subcommand, ValueEnum};
-use std::io::Read as _;
 use std::process::ExitCode;
 
 /// Dual-arm control in the cooperative dual-task space, in dual quaternions and conformal
@@ -44,8 +43,8 @@ enum Command {
         /// Print one JSON object (`{"fk": {"cga": ns, "dq": ns}, ...}`) instead of a table.
         #[arg(long)]
         json: bool,
-        /// Measurement time per kernel and algebra, in milliseconds.
-        #[arg(long, default_value_t = 300)]
+        /// Measurement time per kernel and algebra, in milliseconds (1 to 60000).
+        #[arg(long, default_value_t = 300, value_parser = clap::value_parser!(u64).range(1..=60_000))]
         millis: u64,
     },
     /// Rigid-body dynamics as a batch: reads {"robot", "gravity", "samples": [{"q", "v", "a",
@@ -92,8 +91,8 @@ enum LogArg {
     Screw,
 }
 
-fn run_eval(algebra: Option<AlgebraArg>, log: Option<LogArg>) -> Result<String, String> {
-    let overrides = Overrides {
+fn overrides(algebra: Option<AlgebraArg>, log: Option<LogArg>) -> Overrides {
+    Overrides {
         algebra: algebra.map(|a| match a {
             AlgebraArg::Cga => AlgebraName::Cga,
             AlgebraArg::Dq => AlgebraName::Dq,
@@ -102,96 +101,93 @@ fn run_eval(algebra: Option<AlgebraArg>, log: Option<LogArg>) -> Result<String, 
             LogArg::Decoupled => cdts_algebra::LogConvention::Decoupled,
             LogArg::Screw => cdts_algebra::LogConvention::Screw,
         }),
-    };
-    let mut input = String::new();
-    std::io::stdin().read_to_string(&mut input).map_err(|e| format!("cannot read stdin: {e}"))?;
-    eval::run(&input, overrides).map_err(|e| e.to_string())
+    }
 }
 
-/// Writes to stdout without panicking on a closed pipe (`cdts eval | head`).
-fn emit(text: &str) -> ExitCode {
-    use std::io::Write as _;
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(_) => ExitCode::FAILURE,
+/// Whether standard output is open. A program started with file descriptor 1 closed finds it
+/// reopened by the Rust runtime on `/dev/null`, read-write, and its writes succeed into nothing;
+/// a user's `> /dev/null` opens it write-only. So: `/dev/null` opened read-write means closed.
+#[cfg(unix)]
+fn stdout_is_open() -> bool {
+    // SAFETY: fcntl and fstat only read the state of descriptor 1 into a local struct.
+    unsafe {
+        let flags = libc::fcntl(1, libc::F_GETFL);
+        if flags < 0 {
+            return false;
+        }
+        let (mut fd1, mut null) = (std::mem::zeroed::<libc::stat>(), std::mem::zeroed::<libc::stat>());
+        let is_null = libc::fstat(1, &mut fd1) == 0
+            && libc::stat(c"/dev/null".as_ptr(), &mut null) == 0
+            && (fd1.st_mode & libc::S_IFMT) == libc::S_IFCHR
+            && fd1.st_rdev == null.st_rdev;
+        !(is_null && flags & libc::O_ACCMODE == libc::O_RDWR)
     }
+}
+
+#[cfg(not(unix))]
+fn stdout_is_open() -> bool {
+    true
+}
+
+/// Runs `command`, whose output goes to stdout; any failure, including one to write, is one
+/// line `cdts NAME: why` on stderr and a non-zero exit.
+fn report(name: &str, command: impl FnOnce(&mut dyn std::io::Write) -> Result<(), String>) -> ExitCode {
+    if !stdout_is_open() {
+        eprintln!("cdts {name}: cannot write the response: standard output is closed");
+        return ExitCode::FAILURE;
+    }
+    let mut out = std::io::stdout().lock();
+    match command(&mut out) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("cdts {name}: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Writes a finished text to `out`.
+fn emit(out: &mut dyn std::io::Write, text: &str) -> Result<(), String> {
+    out.write_all(text.as_bytes()).and_then(|_| out.flush()).map_err(|e| format!("cannot write the response: {e}"))
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
-        Command::Algebra { samples } => match cdts::algebra_report::run(samples) {
-            Ok(report) => emit(&report),
-            Err(e) => {
-                eprintln!("cdts algebra: {e}");
-                ExitCode::FAILURE
-            }
-        },
+        Command::Algebra { samples } => {
+            report("algebra", |out| emit(out, &cdts::algebra_report::run(samples).map_err(|e| e.to_string())?))
+        }
         Command::Experiments { out, plant, names } => {
             let plant = match plant {
                 PlantArg::RigidBody => cdts::experiments::balance::PlantKind::RigidBody,
                 PlantArg::DoubleIntegrator => cdts::experiments::balance::PlantKind::DoubleIntegrator,
             };
-            match cdts::experiments::run(&names, &out, plant, |line| eprintln!("cdts experiments: {line}")) {
-                Ok(results) => {
-                    let written = emit(&cdts::experiments::summary(&results));
-                    if results.iter().all(|e| e.passed()) {
-                        written
-                    } else {
-                        eprintln!("cdts experiments: some checks failed (see the table)");
-                        ExitCode::FAILURE
-                    }
+            report("experiments", |stdout| {
+                let results = cdts::experiments::run(&names, &out, plant, |line| eprintln!("cdts experiments: {line}"))
+                    .map_err(|e| e.to_string())?;
+                emit(stdout, &cdts::experiments::summary(&results))?;
+                match results.iter().all(|e| e.passed()) {
+                    true => Ok(()),
+                    false => Err("some checks failed (see the table)".into()),
                 }
-                Err(e) => {
-                    eprintln!("cdts experiments: {e}");
-                    ExitCode::FAILURE
-                }
-            }
+            })
         }
-        Command::Bench { json, millis } => match cdts::bench::run(std::time::Duration::from_millis(millis.max(1))) {
-            Ok(report) => {
-                let text = if json {
-                    serde_json::to_string(&report)
-                        .map(|t| t + "\n")
-                        .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}\n"))
-                } else {
-                    cdts::bench::table(&report)
-                };
-                emit(&text)
-            }
-            Err(e) => {
-                eprintln!("cdts bench: {e}");
-                ExitCode::FAILURE
-            }
-        },
+        Command::Bench { json, millis } => report("bench", |out| {
+            let report = cdts::bench::run(std::time::Duration::from_millis(millis)).map_err(|e| e.to_string())?;
+            let text = match json {
+                true => serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n",
+                false => cdts::bench::table(&report),
+            };
+            emit(out, &text)
+        }),
         Command::Dynamics => {
-            let mut input = String::new();
-            let result = std::io::stdin()
-                .read_to_string(&mut input)
-                .map_err(|e| format!("cannot read stdin: {e}"))
-                .and_then(|_| cdts::dynamics_cli::run(&input).map_err(|e| e.to_string()));
-            match result {
-                Ok(response) => emit(&format!("{response}\n")),
-                Err(e) => {
-                    eprintln!("cdts dynamics: {e}");
-                    ExitCode::FAILURE
-                }
-            }
+            report("dynamics", |out| cdts::dynamics_cli::run(std::io::stdin().lock(), out).map_err(|e| e.to_string()))
         }
-        Command::Tasks { samples } => match cdts::tasks_report::run(samples) {
-            Ok(report) => emit(&report),
-            Err(e) => {
-                eprintln!("cdts tasks: {e}");
-                ExitCode::FAILURE
-            }
-        },
-        Command::Eval { algebra, log } => match run_eval(algebra, log) {
-            Ok(response) => emit(&format!("{response}\n")),
-            Err(e) => {
-                eprintln!("cdts eval: {e}");
-                ExitCode::FAILURE
-            }
-        },
+        Command::Tasks { samples } => {
+            report("tasks", |out| emit(out, &cdts::tasks_report::run(samples).map_err(|e| e.to_string())?))
+        }
+        Command::Eval { algebra, log } => report("eval", |out| {
+            eval::run(std::io::stdin().lock(), out, overrides(algebra, log)).map_err(|e| e.to_string())
+        }),
     }
 }

@@ -196,16 +196,31 @@ fn bad_input_is_refused_with_a_message() {
     );
     refused(&[], &with("bases", json!([])), "1 or 2 poses");
     refused(&[], &with("bases", json!([bases()[0], bases()[0], bases()[0]])), "1 or 2 poses");
-    refused(&[], &with("bases", json!([{"translation": [0, 0], "quaternion": [1, 0, 0, 0]}])), "invalid request JSON");
+    refused(
+        &[],
+        &with("bases", json!([{"translation": [0, 0], "quaternion": [1, 0, 0, 0]}])),
+        "bases[0].translation: expected 3 numbers, got 2",
+    );
+    refused(
+        &[],
+        &with("bases", json!([{"translation": [0, 0, 0, 1], "quaternion": [1, 0, 0, 0]}])),
+        "bases[0].translation: expected 3 numbers, got 4",
+    );
     // Non-finite numbers: JSON has no NaN; an overflowing literal is refused by the parser.
     refused(&[], &with("configurations", json!([good])).replace("0.3,", "1e999,"), "invalid request JSON");
     refused(&[], &with("configurations", json!([good])).replace("0.3,", "NaN,"), "invalid request JSON");
     // Unknown frame and robot file.
     refused(&[], &with("ee_frame", json!("panda_link9")), "unknown frame 'panda_link9'");
     refused(&[], &with("robot", json!("/no/such/robot.urdf")), "cannot read URDF");
-    // Non-unit quaternion.
-    refused(&[], &with("bases", json!([{"translation": [0, 0, 0], "quaternion": [1, 0.1, 0, 0]}])), "quaternion norm");
-    refused(&[], &with("bases", json!([{"translation": [0, 0, 0], "quaternion": [0, 0, 0, 0]}])), "quaternion norm");
+    // Non-unit quaternions, their norms computed without overflow or underflow.
+    let quaternion = |q: Value| with("bases", json!([{"translation": [0, 0, 0], "quaternion": q}]));
+    refused(&[], &quaternion(json!([1, 0.1, 0, 0])), "quaternion: norm 1.004987562112089 is not 1");
+    refused(&[], &quaternion(json!([0, 0, 0, 0])), "quaternion: norm 0 is not 1");
+    refused(&[], &quaternion(json!([1e155, 0, 0, 0])), "quaternion: norm 1e155 is not 1");
+    refused(&[], &quaternion(json!([1e-300, 0, 0, 0])), "quaternion: norm 1e-300 is not 1");
+    // An invalid field is an error even where a flag overrides it.
+    refused(&["--algebra", "dq"], &with("algebra", json!("nonsense")), "unknown algebra 'nonsense'");
+    refused(&["--log", "screw"], &with("log", json!("nonsense")), "unknown log convention 'nonsense'");
     // A bad flag.
     let out = cdts_eval(&["--algebra", "pga"], &request("cga", "decoupled").to_string());
     assert_ne!(out.code, 0);
@@ -214,13 +229,16 @@ fn bad_input_is_refused_with_a_message() {
 
 #[test]
 fn a_batch_is_all_or_nothing() {
-    // The relative motor of arms on the same base in configurations a full turn apart has no log.
-    let mut full_turn = configuration(0.0);
-    full_turn[7..].copy_from_slice(&Q1);
-    full_turn[13] = Q1[6] + 2.0 * std::f64::consts::PI;
-    let req = json!({"bases": [{"translation": [0, 0, 0]}, {"translation": [0, 0, 0]}],
-                     "configurations": [configuration(0.0), full_turn]});
-    refused(&[], &req.to_string(), "configuration 1: relative motor");
+    // Configuration 1 of a prismatic chain is outside the validity range: nothing is written,
+    // though configuration 0 was fine.
+    let dir = common::TempDir::new("all-or-nothing");
+    let path = dir.write("slider.urdf", &common::urdf::slider_arm(1.0));
+    let req = json!({"robot": path, "ee_frame": "tip", "bases": [{"translation": [0, 0, 0]}],
+                     "configurations": [[0.1, 0.2], [0.1, 2e6]]});
+    refused(&[], &req.to_string(), "configuration 1: joint 1 (prismatic) at 2e6 m is outside the validity range");
+    let req = json!({"robot": path, "ee_frame": "tip", "bases": [{"translation": [0, 0, 0]}],
+                     "configurations": [[0.1, 0.2], [0.1, 1e6]]});
+    assert_eq!(ok(&[], &req)["results"].as_array().unwrap().len(), 2);
 }
 
 #[test]

@@ -84,6 +84,7 @@ fn model() -> impl Strategy<Value = ArmModel> {
         ee_frame: "tip".into(),
         joints,
         tip,
+        warnings: vec![],
     })
 }
 
@@ -181,6 +182,7 @@ fn chains_longer_than_one_batch_of_half_angles() {
         ee_frame: "tip".into(),
         joints: (0..17).map(joint).collect(),
         tip: Pose::identity(),
+        warnings: vec![],
     };
     let q: Vec<f64> = (0..17).map(|k| 0.3 * (k as f64).cos()).collect();
     check::<DualQuaternion<f64>>(&model, &Pose::identity(), &q).unwrap();

@@ -32,6 +32,7 @@ fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>>() -> f64 {
     let arms = dq_robotics_pair::<A>(LogConvention::Decoupled);
     let mut s = arms.state();
     let mut worst_dq_robotics_ja = 0.0_f64;
+    let mut other_hemisphere = 0;
     for sample in data["dual"].as_array().unwrap() {
         arms.evaluate(&numbers(&sample["theta"]), &mut s).unwrap();
         let check = |ours: &A, key: &str| {
@@ -47,14 +48,34 @@ fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>>() -> f64 {
         check(&s.arm1.ee, "pose1");
         check(&s.arm2.ee, "pose2");
         let sr = check(&s.relative, "relative_pose");
-        let sa = check(&s.absolute, "absolute_pose");
         let jr = mapped::<A>(&s.relative_jacobian, sr);
         assert!((&jr - matrix(&sample["relative_pose_jacobian"])).amax() < 1e-12, "{}: Jr", A::NAME);
+        // DQ Robotics halves the relative pose in whichever lift its product gave; we take the
+        // identity's hemisphere. Where its lift has a negative scalar part, its absolute pose is
+        // the other midpoint: the same translation (decoupled halving), rotated by π about the
+        // relative axis (expressed in arm 2's frame) from ours.
+        let theirs = SVector::<f64, 8>::from_iterator(numbers(&sample["absolute_pose"]));
+        if numbers(&sample["relative_pose"])[0] < 0.0 {
+            other_hemisphere += 1;
+            let ours = Isomorphism::<A, Dq>::map_coefficients(&s.absolute.coefficients());
+            let (ours, theirs) = (Dq::from_coefficients(&ours), Dq::from_coefficients(&theirs));
+            assert!((ours.translation() - theirs.translation()).amax() < 1e-12, "{}: Ta translation", A::NAME);
+            let (r_ours, _) = ours.to_rotation_translation();
+            let (r_theirs, _) = theirs.to_rotation_translation();
+            // Ours is M2 (θ/2 about n), theirs M2 (π - θ/2 about -n): they differ by R(n, π) = 2nnᵀ - 1.
+            let n = s.relative.rotation_quaternion().vector().normalize();
+            let half_turn = n * n.transpose() * 2.0 - nalgebra::Matrix3::identity();
+            let turn = r_ours.transpose() * r_theirs;
+            assert!((turn - half_turn).amax() < 1e-12, "{}: a half turn about the relative axis", A::NAME);
+            continue;
+        }
+        let sa = check(&s.absolute, "absolute_pose");
         let ja = mapped::<A>(&s.absolute_jacobian, sa);
         let fd = matrix(&sample["absolute_pose_jacobian_fd"]);
         assert!((&ja - &fd).amax() < 1e-6, "{}: Ja vs DQ Robotics' finite differences", A::NAME);
         worst_dq_robotics_ja = worst_dq_robotics_ja.max((&ja - matrix(&sample["absolute_pose_jacobian"])).amax());
     }
+    assert!(other_hemisphere > 0 && other_hemisphere < data["dual"].as_array().unwrap().len());
     worst_dq_robotics_ja
 }
 

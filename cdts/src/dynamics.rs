@@ -29,8 +29,23 @@ pub enum DynamicsError {
         /// Found.
         found: usize,
     },
-    /// The mass matrix is not positive definite (a chain without mass on some joint).
-    MassMatrix,
+    /// The mass matrix is singular to working precision: its Cholesky pivot at `joint` is
+    /// below `n ε` times its largest diagonal entry, or below the smallest normal number (a joint
+    /// that moves no mass, or moves only a subnormal one).
+    MassMatrix {
+        /// The joint whose pivot vanished.
+        joint: usize,
+        /// The pivot `M_kk - Σ L_kp²`.
+        pivot: f64,
+        /// The largest diagonal entry of M.
+        largest: f64,
+    },
+    /// A result would not be finite: the inputs (velocities, accelerations, torques, gravity)
+    /// are beyond what double precision can answer.
+    NotFinite {
+        /// `"tau"`, `"mass matrix"`, `"ddq"`.
+        quantity: &'static str,
+    },
 }
 
 impl fmt::Display for DynamicsError {
@@ -38,7 +53,14 @@ impl fmt::Display for DynamicsError {
         match self {
             DynamicsError::Kinematics(e) => write!(f, "{e}"),
             DynamicsError::Output { expected, found } => write!(f, "output of size {found}, expected {expected}"),
-            DynamicsError::MassMatrix => write!(f, "the mass matrix is not positive definite (a joint moves no mass)"),
+            DynamicsError::MassMatrix { joint, pivot, largest } => write!(
+                f,
+                "the mass matrix is singular to working precision at joint {joint} (Cholesky pivot {pivot:e}, \
+                 largest diagonal entry {largest:e}): a joint moves no mass"
+            ),
+            DynamicsError::NotFinite { quantity } => {
+                write!(f, "{quantity} is not finite: the inputs are beyond what double precision can answer")
+            }
         }
     }
 }
@@ -120,6 +142,54 @@ fn cross_force(a: &(Vector3<f64>, Vector3<f64>), f: &(Vector3<f64>, Vector3<f64>
 #[inline]
 fn dot(a: &(Vector3<f64>, Vector3<f64>), f: &(Vector3<f64>, Vector3<f64>)) -> f64 {
     a.0.dot(&f.0) + a.1.dot(&f.1)
+}
+
+fn all_finite(x: &[f64], quantity: &'static str) -> Result<(), DynamicsError> {
+    match x.iter().all(|v| v.is_finite()) {
+        true => Ok(()),
+        false => Err(DynamicsError::NotFinite { quantity }),
+    }
+}
+
+/// Solves `M x = b` in place (`b` becomes `x`) from the upper triangle of the symmetric `m`,
+/// which becomes the Cholesky factor `U` with `M = Uᵀ U`. Every inner loop runs down a column
+/// (contiguous in nalgebra's column-major storage), so a chain of thousands of joints streams
+/// through memory instead of striding across it.
+fn cholesky_solve_upper(m: &mut DMatrix<f64>, b: &mut [f64]) -> Result<(), DynamicsError> {
+    let n = m.nrows();
+    let largest = (0..n).map(|k| m[(k, k)]).fold(0.0_f64, f64::max);
+    let threshold = (n as f64 * f64::EPSILON * largest).max(f64::MIN_POSITIVE);
+    for k in 0..n {
+        // U_pk for p < k is column k above the diagonal; U_ki = (M_ki - Σ_p U_pk U_pi) / U_kk.
+        let (done, rest) = m.as_mut_slice().split_at_mut(k * n + n);
+        let column_k = &done[k * n..k * n + n];
+        let pivot = column_k[k] - column_k[..k].iter().map(|u| u * u).sum::<f64>();
+        if pivot.is_nan() || pivot <= threshold {
+            return Err(DynamicsError::MassMatrix { joint: k, pivot, largest });
+        }
+        let d = pivot.sqrt();
+        done[k * n + k] = d;
+        let column_k = &done[k * n..k * n + k];
+        for column_i in rest.chunks_exact_mut(n) {
+            let x = column_i[k] - column_k.iter().zip(&column_i[..k]).map(|(a, b)| a * b).sum::<f64>();
+            column_i[k] = x / d;
+        }
+    }
+    let u = m.as_slice();
+    // Uᵀ y = b: y_i = (b_i - Σ_{p<i} U_pi y_p) / U_ii, column i of U.
+    for i in 0..n {
+        let column = &u[i * n..i * n + i];
+        b[i] = (b[i] - column.iter().zip(&b[..i]).map(|(a, y)| a * y).sum::<f64>()) / u[i * n + i];
+    }
+    // U x = y, by columns: x_i = y_i / U_ii, then y_p -= U_pi x_i for p < i.
+    for i in (0..n).rev() {
+        b[i] /= u[i * n + i];
+        let x = b[i];
+        for (bp, upi) in b[..i].iter_mut().zip(&u[i * n..i * n + i]) {
+            *bp -= upi * x;
+        }
+    }
+    Ok(())
 }
 
 impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
@@ -243,7 +313,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
         self.check_output(tau.len())?;
         self.placements(q, s)?;
         self.rnea_placed(v, a, 1.0, s, tau);
-        Ok(())
+        all_finite(tau, "tau")
     }
 
     /// The gravity torque `g(q)` into `tau`.
@@ -255,10 +325,11 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
         let zeros = std::mem::take(&mut s.bias);
         self.rnea_placed(&zeros, &zeros, 1.0, s, tau);
         s.bias = zeros;
-        Ok(())
+        all_finite(tau, "gravity torque")
     }
 
-    /// CRBA on evaluated placements into `s.mass`.
+    /// CRBA on evaluated placements: the upper triangle of `s.mass` (column j holds
+    /// `M_ij = S_iᵀ IC_j S_j` for i ≤ j, the subtree of the later joint; contiguous in memory).
     fn mass_placed(&self, s: &mut DynamicsState<A>) {
         let n = self.dof();
         let mut acc = SpatialInertia::ZERO;
@@ -266,13 +337,10 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
             acc.add(&s.bodies[i]);
             s.composite[i] = acc;
         }
-        for i in 0..n {
-            // M_ij = S_iᵀ IC_max(i,j) S_j: the subtree of the later joint.
-            for j in i..n {
-                let f = s.composite[j].apply(&s.axes[j].0, &s.axes[j].1);
-                let m = dot(&s.axes[i], &f);
-                s.mass[(i, j)] = m;
-                s.mass[(j, i)] = m;
+        for j in 0..n {
+            let f = s.composite[j].apply(&s.axes[j].0, &s.axes[j].1);
+            for i in 0..=j {
+                s.mass[(i, j)] = dot(&s.axes[i], &f);
             }
         }
     }
@@ -290,8 +358,15 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
         }
         self.placements(q, s)?;
         self.mass_placed(s);
-        out.copy_from(&s.mass);
-        Ok(())
+        let n = self.dof();
+        for j in 0..n {
+            for i in 0..j {
+                out[(i, j)] = s.mass[(i, j)];
+                out[(j, i)] = s.mass[(i, j)];
+            }
+            out[(j, j)] = s.mass[(j, j)];
+        }
+        all_finite(out.as_slice(), "mass matrix")
     }
 
     /// Forward dynamics: `q̈ = M⁻¹ (τ - C v - g)` into `ddq`, with one kinematics pass.
@@ -319,41 +394,9 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
         }
         bias.iter_mut().for_each(|x| *x = 0.0);
         s.bias = bias;
-        // In-place Cholesky of M (symmetric positive definite for a physical body set).
-        let m = &mut s.mass;
-        for k in 0..n {
-            let mut d = m[(k, k)];
-            for p in 0..k {
-                d -= m[(k, p)] * m[(k, p)];
-            }
-            if !(d.is_finite() && d > 0.0) {
-                return Err(DynamicsError::MassMatrix);
-            }
-            let d = d.sqrt();
-            m[(k, k)] = d;
-            for i in k + 1..n {
-                let mut x = m[(i, k)];
-                for p in 0..k {
-                    x -= m[(i, p)] * m[(k, p)];
-                }
-                m[(i, k)] = x / d;
-            }
-        }
-        for i in 0..n {
-            let mut x = ddq[i];
-            for p in 0..i {
-                x -= m[(i, p)] * ddq[p];
-            }
-            ddq[i] = x / m[(i, i)];
-        }
-        for i in (0..n).rev() {
-            let mut x = ddq[i];
-            for p in i + 1..n {
-                x -= m[(p, i)] * ddq[p];
-            }
-            ddq[i] = x / m[(i, i)];
-        }
-        Ok(())
+        all_finite(ddq, "tau - C v - g")?;
+        cholesky_solve_upper(&mut s.mass, ddq)?;
+        all_finite(ddq, "ddq")
     }
 
     /// The joint torques of an external force `force` (N, world axes) applied at the end

@@ -3,6 +3,31 @@
 #![allow(dead_code)]
 
 pub mod cli;
+pub mod urdf;
+
+/// A directory of this test process's own, removed when dropped.
+pub struct TempDir(pub std::path::PathBuf);
+
+impl TempDir {
+    pub fn new(name: &str) -> Self {
+        let dir = std::env::temp_dir().join(format!("cdts-{name}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        TempDir(dir)
+    }
+
+    /// Writes `text` to `file` in the directory and returns its path.
+    pub fn write(&self, file: &str, text: &str) -> String {
+        let path = self.0.join(file);
+        std::fs::write(&path, text).expect("write temp file");
+        path.to_str().expect("UTF-8 path").to_string()
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        std::fs::remove_dir_all(&self.0).ok();
+    }
+}
 
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
 use cdts_algebra::{Generator, LogConvention, MotorAlgebra};

@@ -5,6 +5,18 @@
 
 mod model;
 mod urdf;
+mod urdf_xml;
 
 pub use model::{ArmModel, Inertial, Joint, JointKind, Pose};
+
+/// The validity range of lengths, in metres: a URDF origin (and, in the command-line program,
+/// a base translation or a prismatic joint value) beyond it in magnitude is refused. Double
+/// precision at coordinates of size L resolves about `2e-16 L`; the relative motor `M̃2 M1` of
+/// two arms at such coordinates is off the unit manifold by about `3e-17 L` (measured), which at
+/// 1e6 m is 3e-11, five orders below the logarithm's tolerance, while at 1e12 m it exceeds it.
+pub const LENGTH_LIMIT: f64 = 1e6;
+
+/// The largest URDF file read, in bytes (64 MiB; the largest of `example-robot-data`'s 68 files
+/// is under 1 MiB): a larger file, or an endless one such as `/dev/zero`, is refused.
+pub const URDF_SIZE_LIMIT: u64 = 64 << 20;
 pub use urdf::{panda, ModelError, PANDA_URDF};

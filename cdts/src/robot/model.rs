@@ -91,6 +91,9 @@ pub struct ArmModel {
     pub joints: Vec<Joint>,
     /// Pose of the end-effector frame in the last joint's frame.
     pub tip: Pose,
+    /// What the URDF reader noticed in the chain's bodies without refusing it (an inertia that
+    /// no rigid body has); empty for a clean file.
+    pub warnings: Vec<String>,
 }
 
 impl ArmModel {

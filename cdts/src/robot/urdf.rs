@@ -1,7 +1,19 @@
-//! Reading chains from URDF (urdf-rs), and the built-in Panda.
+//! Chains from URDF, and the built-in Panda.
+//!
+//! The text is read by [`super::urdf_xml`]; this module checks the whole description as
+//! urdfdom (and so Pinocchio) would, and stricter where a silent acceptance would give wrong
+//! numbers: every link and joint name once, every joint's parent and child links defined, one
+//! parent per link, one root, known joint types, `<limit>` on revolute and prismatic joints with
+//! `lower <= upper`, finite origins inside [`LENGTH_LIMIT`], non-zero axes, finite masses
+//! `>= 0` and inertias with non-negative diagonals. Each refusal names the element and its
+//! line. Inertias no rigid body has (indefinite, or breaking the triangle inequality of
+//! principal moments), common in real files, load with a warning in [`ArmModel::warnings`].
 
 use super::model::{ArmModel, Inertial, Joint, JointKind, Pose};
+use super::urdf_xml::{self, Description, InertialElement, JointElement};
+use super::{LENGTH_LIMIT, URDF_SIZE_LIMIT};
 use nalgebra::{Matrix3, Unit, Vector3};
+use std::collections::HashMap;
 use std::fmt;
 
 /// The built-in Franka Emika Panda description (kinematics, limits, inertias).
@@ -43,44 +55,247 @@ impl fmt::Display for ModelError {
 
 impl std::error::Error for ModelError {}
 
-fn pose(p: &urdf_rs::Pose) -> Pose {
-    Pose::from_xyz_rpy(*p.xyz, *p.rpy)
+/// `Invalid` with the element's line.
+fn invalid(line: usize, message: impl fmt::Display) -> ModelError {
+    ModelError::Invalid(format!("line {line}: {message}"))
 }
 
-fn finite(p: &Pose) -> bool {
-    p.translation.iter().chain(p.rotation.coords.iter()).all(|x| x.is_finite())
-}
+/// Relative tolerance of the inertia checks: URDF files round their inertias to a few digits.
+const INERTIA_TOLERANCE: f64 = 1e-6;
 
-/// Mass properties of `link`, moved into the frame `frame_of_link` (pose of the link in the
-/// joint frame).
-fn inertial_in(link: &urdf_rs::Link, frame_of_link: &Pose) -> Option<Inertial> {
-    let i = &link.inertial;
-    if i.mass.value <= 0.0 {
-        return None;
+fn check_origin(pose: &Pose, line: usize, what: &str) -> Result<(), ModelError> {
+    if !pose.translation.iter().chain(pose.rotation.coords.iter()).all(|x| x.is_finite()) {
+        return Err(invalid(line, format_args!("{what}: non-finite origin")));
     }
-    let origin = frame_of_link.compose(&pose(&i.origin));
-    let r = origin.rotation.to_rotation_matrix().into_inner();
-    let local = Matrix3::new(
-        i.inertia.ixx,
-        i.inertia.ixy,
-        i.inertia.ixz,
-        i.inertia.ixy,
-        i.inertia.iyy,
-        i.inertia.iyz,
-        i.inertia.ixz,
-        i.inertia.iyz,
-        i.inertia.izz,
-    );
-    Some(Inertial { mass: i.mass.value, com: origin.translation, inertia: r * local * r.transpose() })
+    if let Some(x) = pose.translation.iter().find(|x| x.abs() > LENGTH_LIMIT) {
+        return Err(invalid(
+            line,
+            format_args!("{what}: origin coordinate {x:e} m is outside the validity range of ±{LENGTH_LIMIT:e} m"),
+        ));
+    }
+    Ok(())
 }
 
-/// Combines two bodies' mass properties (same frame) into one.
+/// What makes an inertial element no body at all: refused.
+fn check_inertial(i: &InertialElement, link: &str) -> Result<(), ModelError> {
+    let what = format!("link '{link}'");
+    check_origin(&i.origin, i.line, &what)?;
+    if !(i.mass.is_finite() && i.mass >= 0.0) {
+        return Err(invalid(i.line, format_args!("{what}: mass {} is not a finite non-negative number", i.mass)));
+    }
+    if !i.inertia.iter().all(|x| x.is_finite()) {
+        return Err(invalid(i.line, format_args!("{what}: non-finite inertia")));
+    }
+    // Rounding noise passes (iCub writes ixx="-5.42101e-20"); a negative moment does not.
+    let largest = i.inertia[0].max(i.inertia[3]).max(i.inertia[5]);
+    for (k, name) in [(0, "ixx"), (3, "iyy"), (5, "izz")] {
+        if i.inertia[k] < -(INERTIA_TOLERANCE * largest + 1e-12) {
+            return Err(invalid(i.line, format_args!("{what}: {name}=\"{}\" is negative", i.inertia[k])));
+        }
+    }
+    Ok(())
+}
+
+/// What no rigid body has but real URDF files carry (20 of the 69 in example-robot-data, among
+/// them PR2, Tiago, iCub, ANYmal, Allegro): an indefinite inertia, or principal moments that
+/// violate the triangle inequality. Pinocchio loads them; so does this reader, with a warning
+/// for each such body that the chain uses.
+fn inertia_warning(i: &InertialElement, link: &str) -> Option<String> {
+    let moments = nalgebra::SymmetricEigen::new(inertia_matrix(&i.inertia)).eigenvalues;
+    let mut m = [moments[0], moments[1], moments[2]];
+    m.sort_by(f64::total_cmp);
+    // Relative to the largest moment, with a floor far below any physical inertia (1e-12 kg m²).
+    let tolerance = INERTIA_TOLERANCE * m[2].abs() + 1e-12;
+    let problem = if m[0] < -tolerance {
+        "has a negative principal moment"
+    } else if m[2] > m[0] + m[1] + tolerance {
+        "violates the triangle inequality of principal moments"
+    } else {
+        return None;
+    };
+    Some(format!(
+        "line {}: link '{link}': the inertia (principal moments {:e}, {:e}, {:e}) {problem}: no rigid body has it",
+        i.line, m[0], m[1], m[2]
+    ))
+}
+
+fn inertia_matrix(i: &[f64; 6]) -> Matrix3<f64> {
+    let [xx, xy, xz, yy, yz, zz] = *i;
+    Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+}
+
+/// The joint types of URDF.
+const JOINT_TYPES: [&str; 6] = ["revolute", "continuous", "prismatic", "fixed", "floating", "planar"];
+
+fn check_joint(j: &JointElement) -> Result<(), ModelError> {
+    let what = format!("joint '{}'", j.name);
+    if !JOINT_TYPES.contains(&j.kind.as_str()) {
+        return Err(invalid(
+            j.line,
+            format_args!("{what}: unknown type '{}' (expected one of {})", j.kind, JOINT_TYPES.join(", ")),
+        ));
+    }
+    check_origin(&j.origin, j.line, &what)?;
+    if matches!(j.kind.as_str(), "revolute" | "continuous" | "prismatic") {
+        let a = j.axis;
+        if !(a.iter().all(|x| x.is_finite()) && a.iter().any(|x| *x != 0.0)) {
+            return Err(invalid(j.line, format_args!("{what}: zero or non-finite axis")));
+        }
+    }
+    if let Some(l) = &j.limit {
+        if [l.lower, l.upper, l.effort, l.velocity].iter().any(|x| x.is_nan()) {
+            return Err(invalid(j.line, format_args!("{what}: <limit> holds NaN")));
+        }
+        if matches!(j.kind.as_str(), "revolute" | "prismatic") && l.lower > l.upper {
+            return Err(invalid(j.line, format_args!("{what}: lower limit {} > upper limit {}", l.lower, l.upper)));
+        }
+    } else if matches!(j.kind.as_str(), "revolute" | "prismatic") {
+        return Err(invalid(j.line, format_args!("{what} ({}) has no <limit>", j.kind)));
+    }
+    Ok(())
+}
+
+/// The description's tree: links and joints by name, each link's parent joint and child joints.
+struct Tree<'a> {
+    d: &'a Description,
+    link: HashMap<&'a str, usize>,
+    parent: HashMap<&'a str, usize>,
+    children: HashMap<&'a str, Vec<usize>>,
+}
+
+impl<'a> Tree<'a> {
+    /// Checks the description whole and indexes it.
+    fn new(d: &'a Description) -> Result<Self, ModelError> {
+        let mut link = HashMap::new();
+        for (k, l) in d.links.iter().enumerate() {
+            if let Some(first) = link.insert(l.name.as_str(), k) {
+                return Err(invalid(
+                    l.line,
+                    format_args!("link '{}' is defined twice (first at line {})", l.name, d.links[first].line),
+                ));
+            }
+            if let Some(i) = &l.inertial {
+                check_inertial(i, &l.name)?;
+            }
+        }
+        let (mut joint, mut parent, mut children) =
+            (HashMap::new(), HashMap::new(), HashMap::<&str, Vec<usize>>::new());
+        for (k, j) in d.joints.iter().enumerate() {
+            if let Some(first) = joint.insert(j.name.as_str(), k) {
+                return Err(invalid(
+                    j.line,
+                    format_args!("joint '{}' is defined twice (first at line {})", j.name, d.joints[first].line),
+                ));
+            }
+            check_joint(j)?;
+            for (role, name) in [("parent", &j.parent), ("child", &j.child)] {
+                if !link.contains_key(name.as_str()) {
+                    return Err(invalid(
+                        j.line,
+                        format_args!("joint '{}': {role} link '{name}' does not exist", j.name),
+                    ));
+                }
+            }
+            if let Some(first) = parent.insert(j.child.as_str(), k) {
+                let f = &d.joints[first];
+                return Err(invalid(
+                    j.line,
+                    format_args!(
+                        "link '{}' has two parent joints, '{}' (line {}) and '{}'",
+                        j.child, f.name, f.line, j.name
+                    ),
+                ));
+            }
+            children.entry(j.parent.as_str()).or_default().push(k);
+        }
+        let roots: Vec<usize> =
+            (0..d.links.len()).filter(|&k| !parent.contains_key(d.links[k].name.as_str())).collect();
+        let root = match roots[..] {
+            [root] => root,
+            [] => return Err(ModelError::Invalid("no root link: every link has a parent joint (a cycle)".into())),
+            [a, b, ..] => {
+                let (a, b) = (&d.links[a], &d.links[b]);
+                return Err(invalid(
+                    b.line,
+                    format_args!(
+                        "two root links, '{}' (line {}) and '{}': every link but one needs a parent joint",
+                        a.name, a.line, b.name
+                    ),
+                ));
+            }
+        };
+        let tree = Tree { d, link, parent, children };
+        // One root and one parent per link: the joints form a tree unless some links form a cycle
+        // apart from the root; count the links reached from it.
+        let mut reached = 0;
+        let mut stack = vec![d.links[root].name.as_str()];
+        while let Some(l) = stack.pop() {
+            reached += 1;
+            stack.extend(tree.children_of(l).map(|j| j.child.as_str()));
+        }
+        if reached != d.links.len() {
+            return Err(ModelError::Invalid(format!(
+                "{} links are not connected to the root link '{}' (their joints form a cycle)",
+                d.links.len() - reached,
+                d.links[root].name
+            )));
+        }
+        Ok(tree)
+    }
+
+    fn children_of(&self, link: &str) -> impl Iterator<Item = &'a JointElement> + '_ {
+        self.children.get(link).into_iter().flatten().map(|&k| &self.d.joints[k])
+    }
+
+    fn parent_of(&self, link: &str) -> Option<&'a JointElement> {
+        self.parent.get(link).map(|&k| &self.d.joints[k])
+    }
+
+    /// Mass properties of `link` and of every link below it (reached through any joint at its
+    /// zero position, except the joint `stop`), in the frame where `link` sits at `frame`; the
+    /// warnings of the inertials used go to `warnings`.
+    fn subtree_inertial(
+        &self,
+        link: &str,
+        stop: Option<&str>,
+        frame: &Pose,
+        warnings: &mut Vec<String>,
+    ) -> Option<Inertial> {
+        let element = &self.d.links[self.link[link]];
+        let own = element.inertial.as_ref().map(|i| {
+            warnings.extend(inertia_warning(i, link));
+            inertial_in(i, frame)
+        });
+        let mut total = own;
+        for j in self.children_of(link).filter(|j| Some(j.name.as_str()) != stop) {
+            let below = self.subtree_inertial(&j.child, stop, &frame.compose(&j.origin), warnings);
+            total = merge(total, below);
+        }
+        total
+    }
+}
+
+/// Mass properties of an inertial element, moved into the frame `frame_of_link` (pose of the
+/// link in the joint frame). A massless inertial keeps its rotational inertia.
+fn inertial_in(i: &InertialElement, frame_of_link: &Pose) -> Inertial {
+    let origin = frame_of_link.compose(&i.origin);
+    let r = origin.rotation.to_rotation_matrix().into_inner();
+    Inertial { mass: i.mass, com: origin.translation, inertia: r * inertia_matrix(&i.inertia) * r.transpose() }
+}
+
+/// Combines two bodies' mass properties (same frame) into one. Massless bodies contribute
+/// their rotational inertia and no parallel-axis term; without any mass the centre stays put.
 fn merge(a: Option<Inertial>, b: Option<Inertial>) -> Option<Inertial> {
     match (a, b) {
         (None, x) | (x, None) => x,
         (Some(a), Some(b)) => {
             let mass = a.mass + b.mass;
-            let com = (a.com * a.mass + b.com * b.mass) / mass;
+            // A massless side leaves the other's centre exactly where it is.
+            let com = match (a.mass > 0.0, b.mass > 0.0) {
+                (true, true) => (a.com * a.mass + b.com * b.mass) / mass,
+                (false, true) => b.com,
+                _ => a.com,
+            };
             let shift = |i: &Inertial| {
                 let d = i.com - com;
                 i.inertia + (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * i.mass
@@ -90,98 +305,82 @@ fn merge(a: Option<Inertial>, b: Option<Inertial>) -> Option<Inertial> {
     }
 }
 
-/// Mass properties of `link` and of every link below it (reached through any joint at its zero
-/// position, except the joint `stop`), in the frame where `link` sits at `frame`.
-fn subtree_inertial(
-    robot: &urdf_rs::Robot,
-    link: &str,
-    stop: Option<&str>,
-    frame: &Pose,
-    depth: usize,
-) -> Result<Option<Inertial>, ModelError> {
-    if depth > robot.links.len() {
-        return Err(ModelError::Invalid("the joint graph has a cycle".into()));
-    }
-    let mut total = robot.links.iter().find(|l| l.name == link).and_then(|l| inertial_in(l, frame));
-    for j in robot.joints.iter().filter(|j| j.parent.link == link && Some(j.name.as_str()) != stop) {
-        let child_frame = frame.compose(&pose(&j.origin));
-        total = merge(total, subtree_inertial(robot, &j.child.link, stop, &child_frame, depth + 1)?);
-    }
-    Ok(total)
-}
-
 impl ArmModel {
     /// The chain of `urdf` from its root link to the link `ee_frame`. Fixed joints are folded
     /// into the next joint's placement (or the tip); every link rigidly attached to a joint's
     /// child link (through fixed joints, or through joints off the chain locked at zero, such as
     /// the Panda's fingers) is merged into that joint's body.
     pub fn from_urdf_str(urdf: &str, ee_frame: &str) -> Result<Self, ModelError> {
-        let robot = urdf_rs::read_from_string(urdf).map_err(|e| ModelError::Urdf(e.to_string()))?;
-        Self::from_robot(&robot, ee_frame)
+        let description = urdf_xml::parse(urdf)?;
+        Self::from_description(&description, ee_frame)
     }
 
-    /// As [`ArmModel::from_urdf_str`], reading a file.
+    /// As [`ArmModel::from_urdf_str`], reading a file of at most [`URDF_SIZE_LIMIT`] bytes.
     pub fn from_urdf_file(path: &std::path::Path, ee_frame: &str) -> Result<Self, ModelError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io(format!("{}: {e}", path.display())))?;
+        use std::io::Read as _;
+        let io = |e: std::io::Error| ModelError::Io(format!("{}: {e}", path.display()));
+        let mut text = String::new();
+        std::fs::File::open(path).map_err(io)?.take(URDF_SIZE_LIMIT + 1).read_to_string(&mut text).map_err(io)?;
+        if text.len() as u64 > URDF_SIZE_LIMIT {
+            return Err(ModelError::Io(format!(
+                "{}: larger than the limit of {URDF_SIZE_LIMIT} bytes for a URDF file",
+                path.display()
+            )));
+        }
         Self::from_urdf_str(&text, ee_frame)
     }
 
-    fn from_robot(robot: &urdf_rs::Robot, ee_frame: &str) -> Result<Self, ModelError> {
-        let unknown = || ModelError::UnknownFrame {
-            frame: ee_frame.to_string(),
-            available: robot.links.iter().map(|l| l.name.clone()).collect(),
-        };
-        if !robot.links.iter().any(|l| l.name == ee_frame) {
-            return Err(unknown());
+    fn from_description(d: &Description, ee_frame: &str) -> Result<Self, ModelError> {
+        let tree = Tree::new(d)?;
+        if !tree.link.contains_key(ee_frame) {
+            return Err(ModelError::UnknownFrame {
+                frame: ee_frame.to_string(),
+                available: d.links.iter().map(|l| l.name.clone()).collect(),
+            });
         }
-        let parent_joint = |link: &str| robot.joints.iter().find(|j| j.child.link == link);
-        // Walk from the end effector to the root.
+        // Walk from the end effector to the root (the tree has no cycle).
         let mut path = vec![];
-        let mut link = ee_frame.to_string();
-        while let Some(j) = parent_joint(&link) {
-            if path.len() > robot.joints.len() {
-                return Err(ModelError::Invalid("the joint graph has a cycle".into()));
-            }
+        let mut link = ee_frame;
+        while let Some(j) = tree.parent_of(link) {
             path.push(j);
-            link = j.parent.link.clone();
+            link = &j.parent;
         }
         path.reverse();
-        let root = link;
+        let root = link.to_string();
 
         let mut joints: Vec<Joint> = vec![];
         // Pose of the current link in the current joint frame (or the root frame).
         let mut pending = Pose::identity();
         for j in &path {
-            let origin = pose(&j.origin);
-            if !finite(&origin) {
-                return Err(ModelError::Invalid(format!("joint {}: non-finite origin", j.name)));
-            }
-            let kind = match j.joint_type {
-                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => Some(JointKind::Revolute),
-                urdf_rs::JointType::Prismatic => Some(JointKind::Prismatic),
-                urdf_rs::JointType::Fixed => None,
-                ref other => return Err(ModelError::UnsupportedJoint(format!("{} ({other:?})", j.name))),
+            let kind = match j.kind.as_str() {
+                "revolute" | "continuous" => Some(JointKind::Revolute),
+                "prismatic" => Some(JointKind::Prismatic),
+                "fixed" => None,
+                other => return Err(ModelError::UnsupportedJoint(format!("{} ({other})", j.name))),
             };
             match kind {
-                None => pending = pending.compose(&origin),
+                None => pending = pending.compose(&j.origin),
                 Some(kind) => {
-                    let axis = Vector3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]);
-                    let axis = Unit::try_new(axis, 1e-12)
-                        .filter(|a| a.iter().all(|x| x.is_finite()))
-                        .ok_or_else(|| ModelError::Invalid(format!("joint {}: zero or non-finite axis", j.name)))?;
-                    let (lower, upper) = match j.joint_type {
-                        urdf_rs::JointType::Continuous => (f64::NEG_INFINITY, f64::INFINITY),
-                        _ => (j.limit.lower, j.limit.upper),
+                    let axis = Unit::new_normalize(Vector3::from(j.axis));
+                    let limit = j.limit.unwrap_or(urdf_xml::LimitElement {
+                        lower: 0.0,
+                        upper: 0.0,
+                        effort: 0.0,
+                        velocity: 0.0,
+                    });
+                    let (lower, upper) = match j.kind.as_str() {
+                        "continuous" => (f64::NEG_INFINITY, f64::INFINITY),
+                        _ => (limit.lower, limit.upper),
                     };
                     joints.push(Joint {
                         name: j.name.clone(),
                         kind,
-                        placement: pending.compose(&origin),
+                        placement: pending.compose(&j.origin),
                         axis,
                         lower,
                         upper,
-                        velocity: j.limit.velocity,
-                        effort: j.limit.effort,
+                        velocity: limit.velocity,
+                        effort: limit.effort,
                         inertial: None, // filled below, with everything rigidly attached
                     });
                     pending = Pose::identity();
@@ -191,17 +390,13 @@ impl ArmModel {
         // Each joint's body: its child link and everything rigidly attached to it, on the path to
         // the end effector or off it (the Panda's hand and fingers, finger joints locked at 0),
         // up to the next actuated joint of the chain.
-        let actuated: Vec<&str> = path
-            .iter()
-            .filter(|j| !matches!(j.joint_type, urdf_rs::JointType::Fixed))
-            .map(|j| j.name.as_str())
-            .collect();
+        let actuated: Vec<&JointElement> = path.iter().copied().filter(|j| j.kind != "fixed").collect();
+        let mut warnings = vec![];
         for (i, joint) in joints.iter_mut().enumerate() {
-            let next = actuated.get(i + 1).copied();
-            let start = path.iter().find(|j| j.name == joint.name).map(|j| j.child.link.clone()).unwrap_or_default();
-            joint.inertial = subtree_inertial(robot, &start, next, &Pose::identity(), 0)?;
+            let next = actuated.get(i + 1).map(|j| j.name.as_str());
+            joint.inertial = tree.subtree_inertial(&actuated[i].child, next, &Pose::identity(), &mut warnings);
         }
-        Ok(ArmModel { name: robot.name.clone(), root, ee_frame: ee_frame.to_string(), joints, tip: pending })
+        Ok(ArmModel { name: d.name.clone(), root, ee_frame: ee_frame.to_string(), joints, tip: pending, warnings })
     }
 }
 

@@ -1,0 +1,293 @@
+//! URDF text to a [`Description`]: the elements that kinematics and dynamics need (links with
+//! their inertials, joints with origin, axis and limits), each with the line it starts on.
+//! Everything else (visuals, collisions, materials, textures, transmissions, plug-ins) is
+//! skipped unread, so that an unusual visual never stops a model from loading.
+
+use super::model::Pose;
+use super::urdf::ModelError;
+use quick_xml::events::{BytesStart, Event};
+use quick_xml::Reader;
+
+/// A `<link>`.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct LinkElement {
+    pub name: String,
+    pub line: usize,
+    pub inertial: Option<InertialElement>,
+}
+
+/// An `<inertial>`: mass, and the inertia about the centre of mass in the `origin` frame.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct InertialElement {
+    pub line: usize,
+    pub origin: Pose,
+    pub mass: f64,
+    /// `ixx, ixy, ixz, iyy, iyz, izz`.
+    pub inertia: [f64; 6],
+}
+
+/// A `<limit>`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct LimitElement {
+    pub lower: f64,
+    pub upper: f64,
+    pub effort: f64,
+    pub velocity: f64,
+}
+
+/// A `<joint>`.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct JointElement {
+    pub name: String,
+    pub line: usize,
+    /// The `type` attribute as written.
+    pub kind: String,
+    pub origin: Pose,
+    pub parent: String,
+    pub child: String,
+    pub axis: [f64; 3],
+    pub limit: Option<LimitElement>,
+}
+
+/// A URDF document, as far as a chain needs it.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Description {
+    pub name: String,
+    pub links: Vec<LinkElement>,
+    pub joints: Vec<JointElement>,
+}
+
+/// Line numbers from byte offsets, counted incrementally (offsets only grow).
+struct Lines<'a> {
+    text: &'a [u8],
+    offset: usize,
+    line: usize,
+}
+
+impl Lines<'_> {
+    fn at(&mut self, offset: u64) -> usize {
+        let offset = (offset as usize).min(self.text.len());
+        if offset > self.offset {
+            self.line += self.text[self.offset..offset].iter().filter(|&&b| b == b'\n').count();
+            self.offset = offset;
+        }
+        self.line
+    }
+}
+
+fn malformed(line: usize, message: impl std::fmt::Display) -> ModelError {
+    ModelError::Urdf(format!("line {line}: {message}"))
+}
+
+/// The attributes of an element, unescaped.
+fn attributes(e: &BytesStart<'_>, reader: &Reader<&[u8]>, line: usize) -> Result<Vec<(String, String)>, ModelError> {
+    let tag = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+    e.attributes()
+        .map(|a| {
+            let a = a.map_err(|err| malformed(line, format!("<{tag}>: {err}")))?;
+            let value = a
+                .decode_and_unescape_value(reader.decoder())
+                .map_err(|err| malformed(line, format!("<{tag}>: {err}")))?;
+            Ok((String::from_utf8_lossy(a.key.as_ref()).into_owned(), value.into_owned()))
+        })
+        .collect()
+}
+
+/// One element's attributes, with typed look-ups whose errors name the element and its line.
+struct Element {
+    tag: String,
+    line: usize,
+    attributes: Vec<(String, String)>,
+}
+
+impl Element {
+    fn get(&self, key: &str) -> Option<&str> {
+        self.attributes.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str())
+    }
+
+    fn error(&self, message: impl std::fmt::Display) -> ModelError {
+        malformed(self.line, format!("<{}>: {message}", self.tag))
+    }
+
+    fn required(&self, key: &str) -> Result<&str, ModelError> {
+        self.get(key).ok_or_else(|| self.error(format_args!("missing attribute '{key}'")))
+    }
+
+    fn numbers<const N: usize>(&self, key: &str, default: [f64; N]) -> Result<[f64; N], ModelError> {
+        let Some(text) = self.get(key) else { return Ok(default) };
+        let values: Vec<f64> = text
+            .split_whitespace()
+            .map(|x| x.parse::<f64>().map_err(|_| self.error(format_args!("{key}=\"{text}\": '{x}' is not a number"))))
+            .collect::<Result<_, _>>()?;
+        <[f64; N]>::try_from(values.as_slice())
+            .map_err(|_| self.error(format_args!("{key}=\"{text}\": expected {N} numbers, got {}", values.len())))
+    }
+
+    fn number(&self, key: &str, default: Option<f64>) -> Result<f64, ModelError> {
+        match (self.get(key), default) {
+            (None, Some(d)) => Ok(d),
+            (None, None) => Err(self.error(format_args!("missing attribute '{key}'"))),
+            (Some(_), _) => Ok(self.numbers::<1>(key, [0.0])?[0]),
+        }
+    }
+
+    /// An `<origin>`: `xyz`, and `rpy` or (URDF 1.1) `quat_xyzw`.
+    fn pose(&self) -> Result<Pose, ModelError> {
+        let xyz = self.numbers::<3>("xyz", [0.0; 3])?;
+        match (self.get("rpy"), self.get("quat_xyzw")) {
+            (Some(_), Some(_)) => Err(self.error("both 'rpy' and 'quat_xyzw' given")),
+            (_, Some(_)) => {
+                let [x, y, z, w] = self.numbers::<4>("quat_xyzw", [0.0, 0.0, 0.0, 1.0])?;
+                let q = nalgebra::Quaternion::new(w, x, y, z);
+                let rotation = nalgebra::UnitQuaternion::try_new(q, 1e-12)
+                    .ok_or_else(|| self.error("quat_xyzw: zero or non-finite quaternion"))?;
+                Ok(Pose { rotation, translation: xyz.into() })
+            }
+            _ => Ok(Pose::from_xyz_rpy(xyz, self.numbers::<3>("rpy", [0.0; 3])?)),
+        }
+    }
+}
+
+/// What is being read: the element under construction.
+enum Open {
+    Link(LinkElement),
+    Inertial { link: LinkElement, inertial: InertialElement, mass: Option<f64>, inertia: Option<[f64; 6]> },
+    Joint { joint: JointElement, parent: Option<String>, child: Option<String> },
+}
+
+/// Parses the URDF `text` into its links and joints.
+pub(crate) fn parse(text: &str) -> Result<Description, ModelError> {
+    let mut reader = Reader::from_str(text);
+    let mut lines = Lines { text: text.as_bytes(), offset: 0, line: 1 };
+    let mut robot: Option<String> = None;
+    let mut description = Description { name: String::new(), links: vec![], joints: vec![] };
+    // Depth of the element stack; `open` is what a link or joint element at depth 2 builds.
+    let mut depth = 0usize;
+    let mut open: Option<Open> = None;
+    // Elements inside something skipped (a <visual>) are not read: depth where skipping began.
+    let mut skipping: Option<usize> = None;
+    loop {
+        let start = reader.buffer_position();
+        let event = reader.read_event().map_err(|e| malformed(lines.at(reader.error_position()), e))?;
+        // Whitespace between elements is an event of its own: `start` is the element's `<`.
+        let line = lines.at(start);
+        let (e, empty) = match &event {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(_) => {
+                if skipping == Some(depth) {
+                    skipping = None;
+                }
+                if skipping.is_none() {
+                    close(depth, &mut open, &mut description)?;
+                }
+                depth = depth.saturating_sub(1);
+                continue;
+            }
+            Event::Eof if depth > 0 => {
+                return Err(malformed(line, "unexpected end of file: an element is not closed (a truncated file?)"));
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        depth += 1;
+        if skipping.is_some() {
+            if empty {
+                depth -= 1;
+            }
+            continue;
+        }
+        let element = Element {
+            tag: String::from_utf8_lossy(e.name().as_ref()).into_owned(),
+            line,
+            attributes: attributes(e, &reader, line)?,
+        };
+        match (depth, element.tag.as_str(), &mut open) {
+            (1, "robot", _) => {
+                robot = Some(element.get("name").unwrap_or_default().to_string());
+            }
+            (1, other, _) => return Err(element.error(format_args!("the root element is <{other}>, not <robot>"))),
+            (2, "link", None) => {
+                open = Some(Open::Link(LinkElement { name: element.required("name")?.into(), line, inertial: None }));
+            }
+            (2, "joint", None) => {
+                let joint = JointElement {
+                    name: element.required("name")?.into(),
+                    line,
+                    kind: element.required("type")?.into(),
+                    origin: Pose::identity(),
+                    parent: String::new(),
+                    child: String::new(),
+                    axis: [1.0, 0.0, 0.0],
+                    limit: None,
+                };
+                open = Some(Open::Joint { joint, parent: None, child: None });
+            }
+            (3, "inertial", Some(Open::Link(_))) => {
+                let Some(Open::Link(link)) = open.take() else { unreachable!() };
+                if link.inertial.is_some() {
+                    return Err(element.error(format_args!("link '{}' has a second <inertial>", link.name)));
+                }
+                let inertial = InertialElement { line, origin: Pose::identity(), mass: 0.0, inertia: [0.0; 6] };
+                open = Some(Open::Inertial { link, inertial, mass: None, inertia: None });
+            }
+            (4, "origin", Some(Open::Inertial { inertial, .. })) => inertial.origin = element.pose()?,
+            (4, "mass", Some(Open::Inertial { mass, .. })) => *mass = Some(element.number("value", None)?),
+            (4, "inertia", Some(Open::Inertial { inertia, .. })) => {
+                let mut six = [0.0; 6];
+                for (k, key) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"].iter().enumerate() {
+                    six[k] = element.number(key, None)?;
+                }
+                *inertia = Some(six);
+            }
+            (3, "origin", Some(Open::Joint { joint, .. })) => joint.origin = element.pose()?,
+            (3, "parent", Some(Open::Joint { parent, .. })) => *parent = Some(element.required("link")?.into()),
+            (3, "child", Some(Open::Joint { child, .. })) => *child = Some(element.required("link")?.into()),
+            (3, "axis", Some(Open::Joint { joint, .. })) => {
+                joint.axis = element.numbers::<3>("xyz", [1.0, 0.0, 0.0])?
+            }
+            (3, "limit", Some(Open::Joint { joint, .. })) => {
+                joint.limit = Some(LimitElement {
+                    lower: element.number("lower", Some(0.0))?,
+                    upper: element.number("upper", Some(0.0))?,
+                    effort: element.number("effort", Some(0.0))?,
+                    velocity: element.number("velocity", Some(0.0))?,
+                });
+            }
+            // Anything else is not read, with everything inside it.
+            _ => skipping = Some(depth),
+        }
+        if empty {
+            if skipping == Some(depth) {
+                skipping = None;
+            } else {
+                close(depth, &mut open, &mut description)?;
+            }
+            depth -= 1;
+        }
+    }
+    description.name = robot.ok_or_else(|| ModelError::Urdf("no <robot> element".into()))?;
+    Ok(description)
+}
+
+/// Finishes the element at `depth` when it is a link, an inertial or a joint.
+fn close(depth: usize, open: &mut Option<Open>, description: &mut Description) -> Result<(), ModelError> {
+    match (depth, open.take()) {
+        (2, Some(Open::Link(link))) => description.links.push(link),
+        (3, Some(Open::Inertial { mut link, mut inertial, mass, inertia })) => {
+            let what = |w: &str| malformed(inertial.line, format!("<inertial> of link '{}': no {w}", link.name));
+            inertial.mass = mass.ok_or_else(|| what("<mass>"))?;
+            inertial.inertia = inertia.ok_or_else(|| what("<inertia>"))?;
+            link.inertial = Some(inertial);
+            *open = Some(Open::Link(link));
+        }
+        (2, Some(Open::Joint { mut joint, parent, child })) => {
+            let what = |w: &str| malformed(joint.line, format!("joint '{}': no {w}", joint.name));
+            joint.parent = parent.ok_or_else(|| what("<parent>"))?;
+            joint.child = child.ok_or_else(|| what("<child>"))?;
+            description.joints.push(joint);
+        }
+        (_, other) => *open = other,
+    }
+    Ok(())
+}

@@ -1,0 +1,148 @@
+//! What `cdts eval` and `cdts dynamics` share: a request read with a size limit, a response
+//! written as it is computed, and the checks that keep every number in it finite.
+//!
+//! A batch is evaluated twice: once to find the first sample that cannot be answered (nothing
+//! is written then, and the error names the sample and the quantity), once to write each result
+//! as it is computed. Memory stays flat in the batch size; the kinematics cost twice, which is
+//! small beside the JSON formatting of the same results.
+
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use std::fmt;
+use std::io::{BufReader, BufWriter, Read, Write};
+
+/// The largest request read from standard input, in bytes (512 MiB, about 1.9 million two-arm
+/// configurations): a larger one is refused once this much has been read.
+pub const REQUEST_LIMIT: u64 = 512 << 20;
+
+/// The validity range of lengths, in metres: base translations and prismatic joint values must
+/// not exceed it in magnitude (URDF origins: [`cdts_core::robot::LENGTH_LIMIT`], the same
+/// number). At coordinates of size L the product `M̃2 M1` of two arms rounds to about `3e-17 L`
+/// off the unit manifold; at 1e6 m that is 3e-11, five orders below the logarithm's tolerance.
+pub const LENGTH_LIMIT: f64 = cdts_core::robot::LENGTH_LIMIT;
+
+/// Whether a length (metres) lies in the validity range; NaN does not.
+pub fn length_in_range(x: f64) -> bool {
+    x.abs() <= LENGTH_LIMIT
+}
+
+/// Why a batch could not be read or written.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BatchError {
+    /// Not JSON, not a request, or larger than [`REQUEST_LIMIT`].
+    Json(String),
+    /// The response could not be written (a full disk, a closed pipe).
+    Output(String),
+}
+
+impl fmt::Display for BatchError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BatchError::Json(e) => write!(f, "invalid request JSON: {e}"),
+            BatchError::Output(e) => write!(f, "cannot write the response: {e}"),
+        }
+    }
+}
+
+/// Counts the bytes a reader has given.
+struct Counting<R> {
+    inner: R,
+    count: u64,
+}
+
+impl<R: Read> Read for Counting<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.count += n as u64;
+        Ok(n)
+    }
+}
+
+/// Parses one JSON document from `reader`, reading at most `limit` bytes: a longer input is
+/// refused as soon as the limit is passed, whatever it holds (`/dev/zero` is refused at its
+/// first byte, an endless array at the limit).
+pub fn read_json<T: DeserializeOwned>(reader: impl Read, limit: u64) -> Result<T, BatchError> {
+    let mut counting = Counting { inner: BufReader::with_capacity(1 << 16, reader.take(limit + 1)), count: 0 };
+    let parsed = serde_json::from_reader(&mut counting);
+    if counting.count > limit {
+        return Err(BatchError::Json(format!("the request is larger than the limit of {limit} bytes")));
+    }
+    parsed.map_err(|e| BatchError::Json(e.to_string()))
+}
+
+/// Writes `{header fields..., "results": [r0, r1, ...]}` one result at a time.
+pub struct ResultsWriter<W: Write> {
+    out: BufWriter<W>,
+    first: bool,
+}
+
+fn io(e: impl fmt::Display) -> BatchError {
+    BatchError::Output(e.to_string())
+}
+
+impl<W: Write> ResultsWriter<W> {
+    /// Writes the header (a JSON object's fields) and opens the results array.
+    pub fn begin(out: W, header: &serde_json::Map<String, serde_json::Value>) -> Result<Self, BatchError> {
+        let mut out = BufWriter::with_capacity(1 << 16, out);
+        let text = serde_json::to_string(header).map_err(io)?;
+        // `{...}` without its closing brace, then the results field.
+        let open = &text[..text.len() - 1];
+        let separator = if header.is_empty() { "" } else { "," };
+        write!(out, "{open}{separator}\"results\":[").map_err(io)?;
+        Ok(ResultsWriter { out, first: true })
+    }
+
+    /// Appends one result.
+    pub fn push(&mut self, result: &impl Serialize) -> Result<(), BatchError> {
+        if !self.first {
+            self.out.write_all(b",").map_err(io)?;
+        }
+        self.first = false;
+        serde_json::to_writer(&mut self.out, result).map_err(io)
+    }
+
+    /// Closes the array and the object, and flushes.
+    pub fn finish(mut self) -> Result<(), BatchError> {
+        self.out.write_all(b"]}\n").map_err(io)?;
+        self.out.flush().map_err(io)
+    }
+}
+
+/// `Ok` when every number of `values` is finite; otherwise the quantity's name.
+pub fn finite<'a>(name: &str, values: impl IntoIterator<Item = &'a f64>) -> Result<(), String> {
+    if values.into_iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(format!("{name} is not finite (the inputs are beyond what double precision can answer)"))
+    }
+}
+
+/// Exactly `N` numbers, or a message naming the field and the count.
+pub fn fixed<const N: usize>(name: &str, values: &[f64]) -> Result<[f64; N], String> {
+    <[f64; N]>::try_from(values).map_err(|_| format!("{name}: expected {N} numbers, got {}", values.len()))
+}
+
+/// A number for a message: plain where it reads well, in exponent notation otherwise.
+pub fn show(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// The Euclidean norm without overflow or underflow on the way (`[1e155, 0, 0, 0]` has norm
+/// 1e155, not infinity).
+pub fn norm(values: &[f64]) -> f64 {
+    let scale = values.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if scale == 0.0 || !scale.is_finite() {
+        return scale;
+    }
+    scale * values.iter().map(|x| (x / scale).powi(2)).sum::<f64>().sqrt()
+}
+
+/// The indices of the joints outside their position limits (informative: joint values are
+/// evaluated wherever they are).
+pub fn outside_limits(q: &[f64], lower: &[f64], upper: &[f64]) -> Vec<usize> {
+    (0..q.len()).filter(|&i| q[i] < lower[i] || q[i] > upper[i]).collect()
+}
