@@ -58,7 +58,7 @@ struct Row {
     dq: (&'static str, Option<(DqTask, f64)>),
 }
 
-fn rows() -> Vec<Row> {
+fn rows() -> Result<Vec<Row>, String> {
     let (a, b, c, d) = (
         Vector3::new(0.5, 0.1, 0.3),
         Vector3::new(0.4, -0.3, 0.5),
@@ -91,7 +91,7 @@ fn rows() -> Vec<Row> {
                 .and_then(|p| conformal::PrimitiveReach::<Point<f64>>::point(MotorSource::Arm1, &p))
                 .map(|t| Box::new(t) as CgaTask),
         ),
-        dq: ("n·t1 - d", Some((Box::new(generic::PointOnPlane::new(MotorSource::Arm1, &normal, 0.4)), 1.0))),
+        dq: ("n·t1 - d", Some((Box::new(generic::PointOnPlane::new(MotorSource::Arm1, &normal, 0.4)?), 1.0))),
     });
     out.push(Row {
         task: "end effector on a sphere / circle (per arm)",
@@ -129,6 +129,7 @@ fn rows() -> Vec<Row> {
         dq: ("‖t1 - t2‖² - d²", Some((Box::new(generic::Distance { distance: 0.3 }), 1.0))),
     });
     let (p2, u2) = (Vector3::new(0.1, 0.0, -0.03), Vector3::new(0.2, 1.0, -0.1).normalize());
+    let x_axis = axis_line(&Vector3::x())?;
     out.push(Row {
         task: "collinear end-effector lines",
         equation: "24",
@@ -136,14 +137,14 @@ fn rows() -> Vec<Row> {
             "(M1 L1 M̃1) × (M2 L2 M̃2)",
             Line::from_point_direction(&p2, &u2)
                 .ok()
-                .map(|l2| Box::new(conformal::LineAlignment { line1: axis_line(&Vector3::x()), line2: l2 }) as CgaTask),
+                .map(|l2| Box::new(conformal::LineAlignment { line1: x_axis, line2: l2 }) as CgaTask),
         ),
         dq: (
             "Plücker (x1 l1 x1*) × (x2 l2 x2*)",
             Some((
                 Box::new(generic::LineAlignment {
-                    line1: line_element::<Dq>(&Vector3::zeros(), &Vector3::x()),
-                    line2: line_element::<Dq>(&p2, &u2),
+                    line1: line_element::<Dq>(&Vector3::zeros(), &Vector3::x())?,
+                    line2: line_element::<Dq>(&p2, &u2)?,
                 }),
                 1.0,
             )),
@@ -152,13 +153,16 @@ fn rows() -> Vec<Row> {
     out.push(Row {
         task: "absolute axis",
         equation: "25",
-        cga: ("(Ta L T̃a) × (Ma L M̃a)", Some(Box::new(conformal::AbsoluteAxis { line: axis_line(&Vector3::z()) }))),
+        cga: ("(Ta L T̃a) × (Ma L M̃a)", Some(Box::new(conformal::AbsoluteAxis { line: axis_line(&Vector3::z())? }))),
         dq: (
             "Plücker (ta l ta*) × (xa l xa*)",
-            Some((Box::new(generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z()) }), 1.0)),
+            Some((
+                Box::new(generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z())? }),
+                1.0,
+            )),
         ),
     });
-    out
+    Ok(out)
 }
 
 impl Row {
@@ -188,7 +192,7 @@ pub fn run(samples: usize) -> Result<String, String> {
     let w = &mut out;
     writeln!(w, "| task | eq. | CGA-CDTS | DQ-CDTS | same solutions? (max deviation of \\|E\\|², JᵀE, JᵀJ over {samples} configurations) |").ok();
     writeln!(w, "|---|---|---|---|---|").ok();
-    for row in rows() {
+    for row in rows()? {
         let verdict = match (&row.cga.1, &row.dq.1) {
             (Some(c), Some((d, factor))) => {
                 let mut worst = 0.0_f64;

@@ -118,7 +118,7 @@ fn dynamics_allocate_nothing() {
             dynamics.gravity_torque(&q, &mut s, &mut tau).unwrap();
             dynamics.mass_matrix(&q, &mut s, &mut m).unwrap();
             dynamics.forward(&q, &v, &tau, &mut s, &mut ddq).unwrap();
-            dynamics.external_torque(&s, &nalgebra::Vector3::new(1.0, 2.0, 3.0), &mut tau);
+            dynamics.external_torque(&s, &nalgebra::Vector3::new(1.0, 2.0, 3.0), &mut tau).unwrap();
         }
     });
     assert_eq!(n, 0);

@@ -70,14 +70,14 @@ fn generic_tasks<A: MotorAlgebra<Scalar = f64>>() -> Vec<Box<dyn Residual<cdts_c
         for c in LogConvention::ALL {
             out.push(Box::new(generic::MotorTarget::new(source, &target, c)));
         }
-        out.push(Box::new(generic::PointOnPlane::new(source, &Vector3::new(0.2, -0.3, 1.0), 0.4)));
+        out.push(Box::new(generic::PointOnPlane::new(source, &Vector3::new(0.2, -0.3, 1.0), 0.4).unwrap()));
         out.push(Box::new(generic::Position { source, target: Vector3::new(0.4, 0.1, 0.3) }));
     }
     out.push(Box::new(generic::Distance { distance: 0.3 }));
-    let x_axis = line_element::<A>(&Vector3::zeros(), &Vector3::x());
-    let offset = line_element::<A>(&Vector3::new(0.0, 0.02, 0.1), &Vector3::new(0.3, 1.0, 0.2));
+    let x_axis = line_element::<A>(&Vector3::zeros(), &Vector3::x()).unwrap();
+    let offset = line_element::<A>(&Vector3::new(0.0, 0.02, 0.1), &Vector3::new(0.3, 1.0, 0.2)).unwrap();
     out.push(Box::new(generic::LineAlignment { line1: x_axis, line2: offset }));
-    out.push(Box::new(generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), &Vector3::z()) }));
+    out.push(Box::new(generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), &Vector3::z()).unwrap() }));
     out.push(Box::new(JointTarget { reference: vec![0.1; 14] }));
     let model = panda("panda_hand_tcp").unwrap();
     let (mut lower, mut upper) = (model.lower_limits(), model.upper_limits());
@@ -109,8 +109,11 @@ fn conformal_tasks() -> Vec<Box<dyn Residual<cdts_core::tasks::ConformalState<Cg
         Box::new(conformal::Containment { target: plane }),
         Box::new(conformal::Containment { target: line }),
         Box::new(conformal::ConformalDistance { distance: 0.3 }),
-        Box::new(conformal::LineAlignment { line1: axis_line(&Vector3::x()), line2: Line::through(&a, &d).unwrap() }),
-        Box::new(conformal::AbsoluteAxis { line: axis_line(&Vector3::z()) }),
+        Box::new(conformal::LineAlignment {
+            line1: axis_line(&Vector3::x()).unwrap(),
+            line2: Line::through(&a, &d).unwrap(),
+        }),
+        Box::new(conformal::AbsoluteAxis { line: axis_line(&Vector3::z()).unwrap() }),
     ];
     for source in [MotorSource::Arm1, MotorSource::Arm2, MotorSource::Relative, MotorSource::Absolute] {
         out.push(Box::new(conformal::PrimitiveReach::<Point<f64>>::point(source, &plane).unwrap()));
@@ -171,10 +174,11 @@ fn jacobians_near_singular_cases() {
         assert!(e < 1e-5, "near-coincident {}: {e}", task.name());
     }
     // Nearly collinear lines: the same end-effector x-axis for both arms, nudged.
-    let lines = conformal::LineAlignment { line1: axis_line(&Vector3::x()), line2: axis_line(&Vector3::x()) };
+    let lines =
+        conformal::LineAlignment { line1: axis_line(&Vector3::x()).unwrap(), line2: axis_line(&Vector3::x()).unwrap() };
     let e = fd_error(&conformal, &lines, &q);
     assert!(e < 1e-5, "nearly collinear CGA lines: {e}");
-    let x = line_element::<Cga>(&Vector3::zeros(), &Vector3::x());
+    let x = line_element::<Cga>(&Vector3::zeros(), &Vector3::x()).unwrap();
     let plucker = generic::LineAlignment { line1: x, line2: x };
     let e = fd_error(&arms, &plucker, &q);
     assert!(e < 1e-5, "nearly collinear Plücker lines: {e}");
@@ -322,7 +326,7 @@ fn line_and_distance_residuals_vanish_exactly_when_they_should() {
         let x_axis = r * Vector3::x();
         let same = conformal::LineAlignment {
             line1: Line::from_point_direction(&t, &x_axis).unwrap(),
-            line2: axis_line(&Vector3::x()),
+            line2: axis_line(&Vector3::x()).unwrap(),
         };
         assert!(value_norm(&conformal_arms, &same, &q) < 1e-12);
         // Opposite direction is the same line too; a parallel shift or a tilt is not.
@@ -339,8 +343,8 @@ fn line_and_distance_residuals_vanish_exactly_when_they_should() {
         };
         assert!(value_norm(&conformal_arms, &tilted, &q) > 1e-4);
         let plucker = generic::LineAlignment {
-            line1: line_element::<Cga>(&t, &x_axis),
-            line2: line_element::<Cga>(&Vector3::zeros(), &Vector3::x()),
+            line1: line_element::<Cga>(&t, &x_axis).unwrap(),
+            line2: line_element::<Cga>(&Vector3::zeros(), &Vector3::x()).unwrap(),
         };
         assert!(value_norm(&arms, &plucker, &q) < 1e-12);
         // Distance.
@@ -373,7 +377,7 @@ fn dq_and_cga_formulations_agree() {
     let conformal_arms = ConformalDualArm(cga.clone());
     let normal = Vector3::new(0.2, -0.3, 1.0);
     let plane = Plane::from_normal_distance(&normal, 0.4).unwrap();
-    let dq_line = |p: Vector3<f64>, u: Vector3<f64>| line_element::<Dq>(&p, &u);
+    let dq_line = |p: Vector3<f64>, u: Vector3<f64>| line_element::<Dq>(&p, &u).unwrap();
     let cga_line = |p: Vector3<f64>, u: Vector3<f64>| Line::from_point_direction(&p, &u.normalize()).unwrap();
     let (p1, u1, p2, u2) =
         (Vector3::new(0.0, 0.01, 0.02), Vector3::x(), Vector3::new(0.1, 0.0, -0.03), Vector3::new(0.2, 1.0, -0.1));
@@ -392,7 +396,7 @@ fn dq_and_cga_formulations_agree() {
                     &conformal::PrimitiveReach::<Point<f64>>::point(source, &plane).unwrap(),
                     &q,
                 ),
-                normal_equations(&dq, &generic::PointOnPlane::new(source, &normal, 0.4), &q),
+                normal_equations(&dq, &generic::PointOnPlane::new(source, &normal, 0.4).unwrap(), &q),
                 1.0,
                 "point on plane",
             );
@@ -444,7 +448,10 @@ fn dq_and_cga_formulations_agree() {
         n(
             normal_equations(
                 &cga,
-                &generic::LineAlignment { line1: line_element::<Cga>(&p1, &x), line2: line_element::<Cga>(&p2, &u2) },
+                &generic::LineAlignment {
+                    line1: line_element::<Cga>(&p1, &x).unwrap(),
+                    line2: line_element::<Cga>(&p2, &u2).unwrap(),
+                },
                 &q,
             ),
             normal_equations(&dq, &generic::LineAlignment { line1: dq_line(p1, x), line2: dq_line(p2, u2) }, &q),
@@ -471,8 +478,9 @@ fn stacks_weight_and_compose() {
     assert!((j.rows(0, 10) - &j1 * 2.0).amax() < 1e-15);
     assert!((j.rows(11, 14) - DMatrix::<f64>::identity(14, 14) * 0.1).amax() < 1e-15);
     // A stack of stacks is a residual too.
-    let nested =
-        TaskStack::new().with(stack, 1.0).with(conformal::AbsoluteAxis { line: axis_line(&Vector3::z()) }, 1.0);
+    let nested = TaskStack::new()
+        .with(stack, 1.0)
+        .with(conformal::AbsoluteAxis { line: axis_line(&Vector3::z()).unwrap() }, 1.0);
     assert_eq!(nested.dim(), 35);
     assert!(fd_error(&arms, &nested, &Q) < 1e-6);
     // A wrong-length joint target is a typed error, not a panic.

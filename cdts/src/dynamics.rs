@@ -402,12 +402,22 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
     /// The joint torques of an external force `force` (N, world axes) applied at the end
     /// effector of the last evaluated state: `τ = J_vᵀ f` with `J_v` the end-effector point's
     /// velocity Jacobian.
-    pub fn external_torque(&self, s: &DynamicsState<A>, force: &Vector3<f64>, tau: &mut [f64]) {
+    pub fn external_torque(
+        &self,
+        s: &DynamicsState<A>,
+        force: &Vector3<f64>,
+        tau: &mut [f64],
+    ) -> Result<(), DynamicsError> {
+        self.check_output(tau.len())?;
+        if !force.iter().all(|f| f.is_finite()) {
+            return Err(DynamicsError::NotFinite { quantity: "force" });
+        }
         let p = s.kinematics.ee.translation();
         for (i, axis) in s.axes.iter().enumerate() {
             // Velocity of the point p for S_i: v_o + ω × p.
             let vp = axis.1 + axis.0.cross(&p);
             tau[i] = vp.dot(force);
         }
+        all_finite(tau, "external torque")
     }
 }

@@ -346,7 +346,7 @@ impl Ilqr {
         }
         total += self.stage_cost(cost, self.n, options)?;
         if !total.is_finite() {
-            return Err(ProblemError("the rollout diverged (non-finite cost)".into()));
+            return Err(ProblemError::new("the rollout diverged (non-finite cost)"));
         }
         Ok(total)
     }
@@ -529,7 +529,11 @@ impl Ilqr {
             cost: f64::NAN,
         };
         if x0.len() != self.nx || x0.iter().any(|v| !v.is_finite()) {
-            return failed(ProblemError(format!("initial state: expected {} finite values", self.nx)), 0, f64::NAN);
+            return failed(
+                ProblemError::new(format!("initial state: expected {} finite values", self.nx)),
+                0,
+                f64::NAN,
+            );
         }
         let mut cost_value = match self.rollout(dynamics, cost, x0, None, options) {
             Ok(c) => c,

@@ -253,7 +253,7 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
     }
     let mut history = Vec::with_capacity(options.max_iterations + 1);
     if x0.len() != n || x0.iter().any(|x| !x.is_finite()) {
-        let e = ProblemError(format!("initial point: expected {n} finite values, found {}", x0.len()));
+        let e = ProblemError::new(format!("initial point: expected {n} finite values, found {}", x0.len()));
         return failed(Status::Failed(e), x0, 0, f64::NAN, history);
     }
     ws.x.copy_from_slice(x0);

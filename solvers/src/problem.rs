@@ -1,19 +1,59 @@
 //! What a solver sees of a problem: vectors and matrices, nothing else.
 
 use nalgebra::{DMatrix, DVector};
+use std::error::Error;
 use std::fmt;
+use std::sync::Arc;
 
-/// A problem could not be evaluated at a point (it says why).
-#[derive(Clone, Debug, PartialEq)]
-pub struct ProblemError(pub String);
+/// A problem could not be evaluated at a point: why, and the typed error behind it when there
+/// is one, so that a caller can still match it after a solve
+/// (`status.error().downcast_ref::<TaskError>()`).
+#[derive(Clone, Debug)]
+pub struct ProblemError {
+    message: String,
+    source: Option<Arc<dyn Error + Send + Sync>>,
+}
 
-impl fmt::Display for ProblemError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+impl ProblemError {
+    /// An error with a message only.
+    pub fn new(message: impl Into<String>) -> Self {
+        ProblemError { message: message.into(), source: None }
+    }
+
+    /// An error that keeps `source`, typed, with its message.
+    pub fn from_source<E: Error + Send + Sync + 'static>(source: E) -> Self {
+        ProblemError { message: source.to_string(), source: Some(Arc::new(source)) }
+    }
+
+    /// The message.
+    pub fn message(&self) -> &str {
+        &self.message
+    }
+
+    /// The source error as a `T`, if it is one.
+    pub fn downcast_ref<T: Error + 'static>(&self) -> Option<&T> {
+        self.source.as_deref().and_then(|e| (e as &(dyn Error + 'static)).downcast_ref::<T>())
     }
 }
 
-impl std::error::Error for ProblemError {}
+/// Equal messages (a source error need not be comparable).
+impl PartialEq for ProblemError {
+    fn eq(&self, other: &Self) -> bool {
+        self.message == other.message
+    }
+}
+
+impl fmt::Display for ProblemError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl Error for ProblemError {
+    fn source(&self) -> Option<&(dyn Error + 'static)> {
+        self.source.as_deref().map(|e| e as &(dyn Error + 'static))
+    }
+}
 
 /// A nonlinear least-squares problem: minimise `½ |r(x)|²`.
 pub trait LeastSquares {

@@ -126,7 +126,7 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
         history,
     };
     if x0.len() != n || x0.iter().any(|v| !v.is_finite()) {
-        let e = ProblemError(format!("initial point: expected {n} finite values, found {}", x0.len()));
+        let e = ProblemError::new(format!("initial point: expected {n} finite values, found {}", x0.len()));
         return report(Status::Failed(e), &b, 0, history);
     }
     let project = |x: &mut [f64]| {

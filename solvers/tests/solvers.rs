@@ -130,7 +130,7 @@ fn failures_are_statuses() {
         dimensions: (1, 1),
         evaluate: |x: &[f64], r: &mut DVector<f64>, j: &mut DMatrix<f64>| {
             if x[0] > 0.5 {
-                return Err(ProblemError("outside the domain".into()));
+                return Err(ProblemError::new("outside the domain"));
             }
             r[0] = x[0] - 2.0;
             j[(0, 0)] = 1.0;

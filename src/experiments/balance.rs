@@ -125,7 +125,7 @@ impl RigidBodyPlant {
                     *t = t.clamp(-limit, limit);
                 }
                 // The push: τ_ext = J_vᵀ f at the end effector (the state holds this q's kinematics).
-                dynamics.external_torque(state, &forces[arm], &mut external);
+                dynamics.external_torque(state, &forces[arm], &mut external).map_err(|e| e.to_string())?;
                 for i in 0..n {
                     tau[i] += external[i];
                 }
@@ -262,7 +262,7 @@ pub struct Phases<S> {
     pub hold: TaskStack<S>,
 }
 
-impl<S> Phases<S> {
+impl<S: cdts_core::tasks::CdtsView> Phases<S> {
     /// Residual rows of the larger phase plus the velocity rows.
     pub fn rows(&self, dof: usize) -> usize {
         self.lift.dim().max(self.hold.dim()) + dof
@@ -443,7 +443,7 @@ pub fn cga_phases(q0: &[f64]) -> Result<(ConformalDualArm<Cga>, Phases<Conformal
     let target = lift_target(&arms, q0)?;
     let line = |u: &Vector3<f64>| Line::from_point_direction(&Vector3::zeros(), u).map_err(|e| e.to_string());
     let lines = conformal::LineAlignment { line1: line(&grasp.direction1)?, line2: line(&grasp.direction2)? };
-    let axis = conformal::AbsoluteAxis { line: conformal::axis_line(&Vector3::z()) };
+    let axis = conformal::AbsoluteAxis { line: conformal::axis_line(&Vector3::z())? };
     let distance = conformal::ConformalDistance { distance: grasp.distance };
     Ok((ConformalDualArm(arms), phases(&target, lines, axis, distance)))
 }
@@ -454,10 +454,10 @@ pub fn dq_phases(q0: &[f64]) -> Result<(DualArm<Dq>, Phases<CdtsState<Dq>>), Str
     let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
     let target = lift_target(&arms, q0)?;
     let lines = generic::LineAlignment {
-        line1: line_element::<Dq>(&Vector3::zeros(), &grasp.direction1),
-        line2: line_element::<Dq>(&Vector3::zeros(), &grasp.direction2),
+        line1: line_element::<Dq>(&Vector3::zeros(), &grasp.direction1)?,
+        line2: line_element::<Dq>(&Vector3::zeros(), &grasp.direction2)?,
     };
-    let axis = generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z()) };
+    let axis = generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z())? };
     let distance = generic::Distance { distance: grasp.distance };
     Ok((arms, phases(&target, lines, axis, distance)))
 }
@@ -507,9 +507,11 @@ pub fn windows() -> Vec<(f64, f64, String)> {
     out
 }
 
+/// The largest value in `[from, to)`; NaN if any value there is NaN (a NaN must fail a check,
+/// and `f64::max` would drop it).
 fn window_max(series: &[f64], time: &[f64], from: f64, to: f64) -> f64 {
     time.iter().zip(series).filter(|(t, _)| **t >= from && **t < to).fold(0.0_f64, |m, (_, v)| {
-        if v.is_nan() {
+        if m.is_nan() || v.is_nan() {
             f64::NAN
         } else {
             m.max(*v)
@@ -615,4 +617,22 @@ fn plate_figure(cga: &TimeSeries, dq: &TimeSeries, kind: PlantKind) -> String {
         &panels,
         &markers,
     )
+}
+
+#[cfg(test)]
+mod window_tests {
+    use super::window_max;
+
+    #[test]
+    fn a_nan_anywhere_in_the_window_is_the_maximum() {
+        let time = [0.0, 1.0, 2.0, 3.0];
+        assert_eq!(window_max(&[1.0, 3.0, 2.0, 9.0], &time, 0.0, 3.0), 3.0);
+        for k in 0..3 {
+            let mut series = [1.0, 3.0, 2.0, 9.0];
+            series[k] = f64::NAN;
+            assert!(window_max(&series, &time, 0.0, 3.0).is_nan(), "NaN at {k} lost");
+        }
+        // Outside the window it does not count.
+        assert_eq!(window_max(&[1.0, 3.0, 2.0, f64::NAN], &time, 0.0, 3.0), 3.0);
+    }
 }

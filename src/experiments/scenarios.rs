@@ -267,9 +267,9 @@ fn align_axes() -> Result<Experiment, String> {
     let q0 = ready_configuration();
     let cga = ConformalDualArm(arms::<Cga>()?);
     let conformal_stack = TaskStack::new()
-        .with(conformal::LineAlignment { line1: axis_line(&Vector3::x()), line2: axis_line(&Vector3::x()) }, 1.0);
+        .with(conformal::LineAlignment { line1: axis_line(&Vector3::x())?, line2: axis_line(&Vector3::x())? }, 1.0);
     let dq = arms::<Dq>()?;
-    let x = line_element::<Dq>(&Vector3::zeros(), &Vector3::x());
+    let x = line_element::<Dq>(&Vector3::zeros(), &Vector3::x())?;
     let dq_stack = TaskStack::new().with(generic::LineAlignment { line1: x, line2: x }, 1.0);
     let options = bounded(&dq, gauss_newton());
     let s_cga = solve_least_squares("(M1 L1 M̃1) × (M2 L2 M̃2), CGA lines", &cga, &conformal_stack, &q0, &options)?;
@@ -332,7 +332,7 @@ fn absolute_axis() -> Result<Experiment, String> {
         "raise Ma s.t. (Ta L T̃a) × (Ma L M̃a) = 0, CGA",
         &cga,
         &TaskStack::new().with(raise, 1.0),
-        &TaskStack::new().with(conformal::AbsoluteAxis { line: axis_line(&Vector3::z()) }, 1.0),
+        &TaskStack::new().with(conformal::AbsoluteAxis { line: axis_line(&Vector3::z())? }, 1.0),
         &q0,
         &options,
     )?;
@@ -341,7 +341,7 @@ fn absolute_axis() -> Result<Experiment, String> {
         &dq,
         &TaskStack::new().with(raise, 1.0),
         &TaskStack::new()
-            .with(generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z()) }, 1.0),
+            .with(generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z())? }, 1.0),
         &q0,
         &options,
     )?;
@@ -415,7 +415,7 @@ fn reach_plane() -> Result<Experiment, String> {
     let s_dq = solve_least_squares(
         "individually: [n·t1 - d; n·t2 - d], DQ",
         &dq,
-        &TaskStack::new().with(individual(MotorSource::Arm1), 1.0).with(individual(MotorSource::Arm2), 1.0),
+        &TaskStack::new().with(individual(MotorSource::Arm1)?, 1.0).with(individual(MotorSource::Arm2)?, 1.0),
         &q0,
         &options,
     )?;

@@ -6,7 +6,7 @@
 //! columns of the point pair's Jacobian (eq. 18 and 20, the latter with `J_P` where the paper
 //! writes `J_E`).
 
-use super::{ConformalView, JacobianBlock, MotorSource, Residual, TaskError};
+use super::{unit_direction, ConformalView, JacobianBlock, MotorSource, Residual, TaskError};
 use cdts_algebra::{Coefficients, MotorAlgebra};
 use cdts_cga::kernels::{vector_op_bivector, TRIVECTOR_BLADES};
 use cdts_cga::{Line, Motor, Multivector, Point, PointPair, Primitive, BLADE_NAMES};
@@ -62,7 +62,7 @@ impl<X: Primitive<f64>, S: ConformalView> Residual<S> for PrimitiveReach<X> {
     fn basis(&self) -> Vec<String> {
         names(&self.blades)
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let m = state.cga_motor(self.source);
         let (_, j, offset) = self.source.of(state.cdts());
         let moved = self.object.transform(&m);
@@ -107,7 +107,7 @@ impl<S: ConformalView> Residual<S> for CooperativePointReach {
     fn basis(&self) -> Vec<String> {
         names(&TRIVECTOR_BLADES)
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let pp = state.point_pair();
         pp.check()?;
         value.copy_from_slice(&vector_op_bivector(&self.target.c, &pp.value.c));
@@ -137,7 +137,7 @@ impl<X: Primitive<f64> + Send + Sync, S: ConformalView> Residual<S> for Containm
     fn basis(&self) -> Vec<String> {
         names(X::blades())
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let pp = state.point_pair();
         pp.check()?;
         value.copy_from_slice(self.target.commutator_with_point_pair(&pp.value).coefficients());
@@ -166,7 +166,7 @@ impl<S: ConformalView> Residual<S> for ConformalDistance {
     fn basis(&self) -> Vec<String> {
         vec!["1".into()]
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let pp = state.point_pair();
         let (x1, x2) = (&pp.x1, &pp.x2);
         value[0] = -2.0 * x1.inner(x2) - self.distance * self.distance;
@@ -204,7 +204,7 @@ impl<S: ConformalView> Residual<S> for LineAlignment {
     fn basis(&self) -> Vec<String> {
         names(PointPair::<f64>::blades())
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let (m1, m2) = (state.cga_motor(MotorSource::Arm1), state.cga_motor(MotorSource::Arm2));
         let (a, b) = (self.line1.transform(&m1), self.line2.transform(&m2));
         value.copy_from_slice(&a.commutator(&b).c);
@@ -240,7 +240,7 @@ impl<S: ConformalView> Residual<S> for AbsoluteAxis {
     fn basis(&self) -> Vec<String> {
         names(PointPair::<f64>::blades())
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let ma = state.cga_motor(MotorSource::Absolute);
         let ta = Motor::<f64>::from_translation(&ma.translation());
         let (a, b) = (self.line.transform(&ta), self.line.transform(&ma));
@@ -262,9 +262,9 @@ impl<S: ConformalView> Residual<S> for AbsoluteAxis {
 }
 
 /// The line through the origin along a frame axis (`e0 ∧ (e0 + a + ½ ei) ∧ ei` for the paper's
-/// x-axis `a = e1`).
-pub fn axis_line(axis: &Vector3<f64>) -> Line<f64> {
-    let u = if axis.norm() > 0.0 { axis.normalize() } else { Vector3::z() };
-    // A unit direction through the origin is never degenerate.
-    Line::from_point_direction(&Vector3::zeros(), &u).unwrap_or(Line { c: [0.0; 10] })
+/// x-axis `a = e1`). A zero or non-finite axis is [`TaskError::Degenerate`].
+pub fn axis_line(axis: &Vector3<f64>) -> Result<Line<f64>, TaskError> {
+    let u = unit_direction(axis, "axis_line")?;
+    Line::from_point_direction(&Vector3::zeros(), &u)
+        .map_err(|_| TaskError::Degenerate { task: "axis_line".into(), what: "zero or non-finite direction" })
 }

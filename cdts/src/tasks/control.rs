@@ -76,7 +76,7 @@ impl<E: Evaluator> StageResiduals for TaskCost<'_, E> {
         let stack = self.stack(k);
         let m = stack.dim();
         if r.len() < m + n || rx.nrows() < m + n || rx.ncols() != 2 * n || x.len() != 2 * n {
-            return Err(ProblemError(format!(
+            return Err(ProblemError::new(format!(
                 "stage {k}: buffers of {} rows x {} columns for {} residuals of a {}-joint state",
                 rx.nrows(),
                 rx.ncols(),
@@ -85,10 +85,10 @@ impl<E: Evaluator> StageResiduals for TaskCost<'_, E> {
             )));
         }
         self.evaluations += 1;
-        self.evaluator.evaluate(&x.as_slice()[..n], &mut self.state).map_err(|e| ProblemError(e.to_string()))?;
+        self.evaluator.evaluate(&x.as_slice()[..n], &mut self.state).map_err(ProblemError::from_source)?;
         stack
             .evaluate(&self.state, &mut r.as_mut_slice()[..m], rx.view_mut((0, 0), (m, n)))
-            .map_err(|e| ProblemError(e.to_string()))?;
+            .map_err(ProblemError::from_source)?;
         let w = if k >= self.horizon { self.terminal_velocity_weight } else { self.velocity_weight };
         rx.view_mut((0, n), (m + n, n)).fill(0.0);
         rx.view_mut((m, 0), (n, n)).fill(0.0);

@@ -5,7 +5,7 @@
 //! quaternion, the dual line bivector of CGA), moved by the sandwich `M l M̃` and compared by
 //! the commutator `a × b = ½(ab - ba)`, which vanishes iff the lines are collinear.
 
-use super::{rate, CdtsView, JacobianBlock, MotorSource, Residual, TaskError};
+use super::{rate, unit_direction, CdtsView, JacobianBlock, MotorSource, Residual, TaskError};
 use cdts_algebra::{Coefficients, LogConvention, MotorAlgebra};
 use nalgebra::{SMatrix, Vector3};
 
@@ -22,11 +22,18 @@ fn pure_basis<A: MotorAlgebra>() -> Vec<String> {
 }
 
 /// The line through `point` along the unit `direction` as a pure element of the algebra:
-/// canonical `u + ε (p × u)` (DQ Robotics' Plücker line).
-pub fn line_element<A: MotorAlgebra<Scalar = f64>>(point: &Vector3<f64>, direction: &Vector3<f64>) -> A {
-    let u = direction.normalize();
+/// canonical `u + ε (p × u)` (DQ Robotics' Plücker line). A zero or non-finite direction, or a
+/// non-finite point, is [`TaskError::Degenerate`].
+pub fn line_element<A: MotorAlgebra<Scalar = f64>>(
+    point: &Vector3<f64>,
+    direction: &Vector3<f64>,
+) -> Result<A, TaskError> {
+    let u = unit_direction(direction, "line_element")?;
+    if !point.iter().all(|x| x.is_finite()) {
+        return Err(TaskError::Degenerate { task: "line_element".into(), what: "non-finite point" });
+    }
     let m = point.cross(&u);
-    A::from_canonical(&Coefficients::from([0.0, u.x, u.y, u.z, 0.0, m.x, m.y, m.z]))
+    Ok(A::from_canonical(&Coefficients::from([0.0, u.x, u.y, u.z, 0.0, m.x, m.y, m.z])))
 }
 
 /// The commutator `½(ab - ba)`.
@@ -85,7 +92,7 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Mo
     fn basis(&self) -> Vec<String> {
         A::GENERATOR_BASIS.iter().map(|s| s.to_string()).collect()
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         // The error motor in the identity's hemisphere (±M̃t M, one pose): the residual is the
         // shorter way to the target, the same whichever sign M and the target carry.
@@ -121,7 +128,7 @@ impl<S: CdtsView> Residual<S> for Distance {
     fn basis(&self) -> Vec<String> {
         vec!["m²".into()]
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let s = state.cdts();
         let (m1, m2) = (&s.arm1.ee, &s.arm2.ee);
         let delta = m1.translation() - m2.translation();
@@ -156,7 +163,7 @@ impl<S: CdtsView> Residual<S> for Position {
     fn basis(&self) -> Vec<String> {
         vec!["x".into(), "y".into(), "z".into()]
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         let t = m.translation() - self.target;
         value.copy_from_slice(t.as_slice());
@@ -181,9 +188,14 @@ pub struct PointOnPlane {
 }
 
 impl PointOnPlane {
-    /// The plane `n·x = d` (n normalized here).
-    pub fn new(source: MotorSource, normal: &Vector3<f64>, offset: f64) -> Self {
-        PointOnPlane { source, normal: normal.normalize(), offset }
+    /// The plane `n·x = d` (n normalized here; a zero or non-finite normal, or a non-finite
+    /// offset, is [`TaskError::Degenerate`]).
+    pub fn new(source: MotorSource, normal: &Vector3<f64>, offset: f64) -> Result<Self, TaskError> {
+        let normal = unit_direction(normal, "PointOnPlane")?;
+        if !offset.is_finite() {
+            return Err(TaskError::Degenerate { task: "PointOnPlane".into(), what: "non-finite offset" });
+        }
+        Ok(PointOnPlane { source, normal, offset })
     }
 }
 
@@ -197,7 +209,7 @@ impl<S: CdtsView> Residual<S> for PointOnPlane {
     fn basis(&self) -> Vec<String> {
         vec!["m".into()]
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         value[0] = self.normal.dot(&m.translation()) - self.offset;
         jacobian.fill(0.0);
@@ -228,7 +240,7 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Li
     fn basis(&self) -> Vec<String> {
         pure_basis::<A>()
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let s = state.cdts();
         let (m1, m2) = (&s.arm1.ee, &s.arm2.ee);
         let a = m1.compose(&self.line1).compose(&m1.reverse());
@@ -269,7 +281,7 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Ab
     fn basis(&self) -> Vec<String> {
         pure_basis::<A>()
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let s = state.cdts();
         let ma = &s.absolute;
         let ta = A::from_translation(&ma.translation());

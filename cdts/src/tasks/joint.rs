@@ -21,7 +21,7 @@ impl<S: CdtsView> Residual<S> for JointTarget {
     fn basis(&self) -> Vec<String> {
         (0..self.reference.len()).map(|i| format!("q{i}")).collect()
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let q = &state.cdts().configuration;
         check_dim("q - q0", q.len(), self.reference.len())?;
         for (i, (v, (qi, ri))) in value.iter_mut().zip(q.iter().zip(&self.reference)).enumerate() {
@@ -53,7 +53,7 @@ impl<S: CdtsView> Residual<S> for JointLimits {
     fn basis(&self) -> Vec<String> {
         (0..self.lower.len()).map(|i| format!("q{i}")).collect()
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let q = &state.cdts().configuration;
         check_dim("joint limits", q.len(), self.lower.len())?;
         check_dim("joint limits", q.len(), self.upper.len())?;

@@ -26,7 +26,7 @@ use crate::kinematics::AnalyticJacobian;
 use crate::space::{CdtsError, CdtsState, DualArm};
 use cdts_algebra::{AlgebraError, MotorAlgebra};
 use cdts_cga::{ConformalAlgebra, Motor};
-use nalgebra::{DMatrix, DMatrixViewMut, DVector};
+use nalgebra::{DMatrix, DMatrixViewMut, DVector, Vector3};
 use std::fmt;
 
 /// Why a residual could not be evaluated.
@@ -47,6 +47,24 @@ pub enum TaskError {
     },
     /// The kinematics refused the configuration.
     Kinematics(CdtsError),
+    /// A value or Jacobian buffer handed to [`Residual::evaluate`] has the wrong size.
+    Buffer {
+        /// The task.
+        task: String,
+        /// `"value"`, `"jacobian rows"` or `"jacobian columns"`.
+        what: &'static str,
+        /// Expected length.
+        expected: usize,
+        /// Found length.
+        found: usize,
+    },
+    /// A task's geometric data is degenerate (a zero direction or axis).
+    Degenerate {
+        /// The task or constructor.
+        task: String,
+        /// What is degenerate.
+        what: &'static str,
+    },
 }
 
 impl fmt::Display for TaskError {
@@ -58,11 +76,22 @@ impl fmt::Display for TaskError {
                 write!(f, "task {task}: expected {expected} values, found {found}")
             }
             TaskError::Kinematics(e) => write!(f, "{e}"),
+            TaskError::Buffer { task, what, expected, found } => {
+                write!(f, "task {task}: {what}: expected {expected}, found {found}")
+            }
+            TaskError::Degenerate { task, what } => write!(f, "{task}: {what}"),
         }
     }
 }
 
 impl std::error::Error for TaskError {}
+
+/// The message, so that `?` works in programs whose errors are messages.
+impl From<TaskError> for String {
+    fn from(e: TaskError) -> String {
+        e.to_string()
+    }
+}
 
 impl From<CoincidentEndEffectors> for TaskError {
     fn from(e: CoincidentEndEffectors) -> Self {
@@ -181,6 +210,17 @@ impl<A: ConformalAlgebra<Scalar = f64>> ConformalView for ConformalState<A> {
     }
 }
 
+/// `v / |v|`, refusing a zero, subnormal or non-finite direction (it has no unit direction; a
+/// silent NaN or a substituted axis would be worse).
+pub(crate) fn unit_direction(v: &Vector3<f64>, task: &str) -> Result<Vector3<f64>, TaskError> {
+    let n = v.norm();
+    if n.is_finite() && n >= f64::MIN_POSITIVE && v.iter().all(|x| x.is_finite()) {
+        Ok(v / n)
+    } else {
+        Err(TaskError::Degenerate { task: task.to_string(), what: "zero or non-finite direction" })
+    }
+}
+
 /// A residual `E(q)` with its Jacobian `∂E/∂q` (dim x 2n).
 pub trait Residual<S> {
     /// A name for reports.
@@ -189,14 +229,36 @@ pub trait Residual<S> {
     fn dim(&self) -> usize;
     /// Names of the components (blades or coordinates), in order.
     fn basis(&self) -> Vec<String>;
-    /// Writes the value (length [`Residual::dim`]) and the Jacobian (every entry, zeros included).
-    fn evaluate(&self, state: &S, value: &mut [f64], jacobian: JacobianBlock<'_>) -> Result<(), TaskError>;
+    /// Writes the value (length [`Residual::dim`]) and the Jacobian (dim x the configuration's
+    /// length; every entry, zeros included) into buffers of those sizes: what a task
+    /// implements. Callers use [`Residual::evaluate`], which checks the sizes first.
+    fn write(&self, state: &S, value: &mut [f64], jacobian: JacobianBlock<'_>) -> Result<(), TaskError>;
+
+    /// [`Residual::write`] after checking the buffers: a value of length [`Residual::dim`], a
+    /// Jacobian of `dim` rows and one column per joint of the state's configuration; otherwise
+    /// [`TaskError::Buffer`].
+    fn evaluate(&self, state: &S, value: &mut [f64], jacobian: JacobianBlock<'_>) -> Result<(), TaskError>
+    where
+        S: CdtsView,
+    {
+        let (dim, dof) = (self.dim(), state.cdts().configuration.len());
+        for (what, expected, found) in [
+            ("value", dim, value.len()),
+            ("jacobian rows", dim, jacobian.nrows()),
+            ("jacobian columns", dof, jacobian.ncols()),
+        ] {
+            if expected != found {
+                return Err(TaskError::Buffer { task: self.name(), what, expected, found });
+            }
+        }
+        self.write(state, value, jacobian)
+    }
 }
 
 /// Evaluates states from configurations: what a solver needs besides the residuals.
 pub trait Evaluator {
     /// The state tasks read.
-    type State;
+    type State: CdtsView;
     /// Number of joints (both arms).
     fn dof(&self) -> usize;
     /// A reusable state buffer.
@@ -325,7 +387,10 @@ impl<S> TaskStack<S> {
         value: &mut DVector<f64>,
         jacobian: &mut DMatrix<f64>,
         dof: usize,
-    ) -> Result<(), TaskError> {
+    ) -> Result<(), TaskError>
+    where
+        S: CdtsView,
+    {
         let m = Residual::<S>::dim(self);
         if value.len() != m {
             *value = DVector::zeros(m);
@@ -337,7 +402,7 @@ impl<S> TaskStack<S> {
     }
 }
 
-impl<S> Residual<S> for TaskStack<S> {
+impl<S: CdtsView> Residual<S> for TaskStack<S> {
     fn name(&self) -> String {
         let names: Vec<String> = self.tasks.iter().map(|(t, w)| format!("{w}·{}", t.name())).collect();
         names.join(" + ")
@@ -348,7 +413,7 @@ impl<S> Residual<S> for TaskStack<S> {
     fn basis(&self) -> Vec<String> {
         self.tasks.iter().flat_map(|(t, _)| t.basis().into_iter().map(move |b| format!("{}:{b}", t.name()))).collect()
     }
-    fn evaluate(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let mut start = 0;
         for (task, weight) in &self.tasks {
             let d = task.dim();

@@ -1,7 +1,7 @@
 //! Task stacks as solver problems: one kinematics pass per evaluation feeds the objective and
 //! the constraint stacks alike.
 
-use super::{Evaluator, Residual, TaskStack};
+use super::{CdtsView, Evaluator, Residual, TaskStack};
 use cdts_solvers::{Constrained, LeastSquares, ProblemError};
 use nalgebra::{DMatrix, DVector};
 
@@ -38,18 +38,18 @@ impl<'a, E: Evaluator> TaskProblem<'a, E> {
 
     fn kinematics(&mut self, q: &[f64]) -> Result<(), ProblemError> {
         self.evaluations += 1;
-        self.evaluator.evaluate(q, &mut self.state).map_err(|e| ProblemError(e.to_string()))
+        self.evaluator.evaluate(q, &mut self.state).map_err(ProblemError::from_source)
     }
 }
 
-fn stack_into<S>(
+fn stack_into<S: CdtsView>(
     stack: &TaskStack<S>,
     state: &S,
     r: &mut DVector<f64>,
     j: &mut DMatrix<f64>,
 ) -> Result<(), ProblemError> {
     let m = stack.dim();
-    stack.evaluate(state, &mut r.as_mut_slice()[..m], j.rows_mut(0, m)).map_err(|e| ProblemError(e.to_string()))
+    stack.evaluate(state, &mut r.as_mut_slice()[..m], j.rows_mut(0, m)).map_err(ProblemError::from_source)
 }
 
 impl<E: Evaluator> LeastSquares for TaskProblem<'_, E> {

@@ -1,0 +1,14 @@
+//! `cdts dynamics`' request handling on arbitrary bytes: it answers or refuses, never panics,
+//! and an answer is JSON holding only finite numbers.
+#![no_main]
+
+mod check;
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let mut out = Vec::new();
+    if cdts::dynamics_cli::run(data, &mut out).is_ok() {
+        check::response(&out);
+    }
+});
