@@ -86,3 +86,98 @@ fn cdts_bench_json_has_every_kernel() {
     }
     assert!(v["pointpair"]["dq"].is_null());
 }
+
+fn accepted(stdin: &str) -> Value {
+    let (code, out, err) = cdts_dynamics(stdin);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.is_empty(), "{err}");
+    serde_json::from_str(&out).unwrap()
+}
+
+fn refused(stdin: &str, needles: &[&str]) {
+    let (code, out, err) = cdts_dynamics(stdin);
+    assert_ne!(code, 0, "accepted: {stdin}");
+    assert!(out.is_empty(), "{out}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    for needle in needles {
+        assert!(err.contains(needle), "'{needle}' not in {err}");
+    }
+}
+
+#[test]
+fn results_that_would_not_be_finite_are_refused_naming_sample_and_quantity() {
+    let q = [0.1, -0.3, 0.2, -1.5, 0.0, 1.2, 0.3];
+    let fine = json!({"q": q});
+    let sample = |key: &str, x: f64| json!({"q": q, key: [x, 0, 0, 0, 0, 0, 0]});
+    refused(&json!({"samples": [fine, sample("v", 1e155)]}).to_string(), &["sample 1", "rnea_tau", "not finite"]);
+    refused(&json!({"samples": [sample("tau", 1e308)]}).to_string(), &["sample 0", "aba_ddq", "not finite"]);
+    refused(
+        &json!({"gravity": [1e308, 1e308, -1e308], "samples": [fine]}).to_string(),
+        &["sample 0", "rnea_tau", "not finite"],
+    );
+    refused(&json!({"gravity": [0, 0], "samples": [fine]}).to_string(), &["\"gravity\": expected 3 numbers, got 2"]);
+    // Large but representable: an answer, finite.
+    let r = accepted(&json!({"samples": [sample("a", 1e300)]}).to_string());
+    assert!(common::numbers(&r["results"][0]["rnea_tau"]).iter().all(|x| x.is_finite()));
+}
+
+#[test]
+fn a_singular_sample_keeps_the_batch_and_says_why() {
+    let dir = common::TempDir::new("singular");
+    let q = json!([0.3, 0.1]);
+    // The prismatic joint moves no mass (and then a subnormal one): M is singular to working
+    // precision, forward dynamics has no answer there; RNEA, M and g do.
+    for (mass, file) in [(0.0, "massless.urdf"), (1e-310, "subnormal.urdf")] {
+        let path = dir.write(file, &common::urdf::slider_arm(mass));
+        let request = json!({"robot": path, "ee_frame": "tip", "samples": [{"q": q}, {"q": q, "v": [1, 2]}]});
+        let r = accepted(&request.to_string());
+        for result in r["results"].as_array().unwrap() {
+            assert!(result.get("aba_ddq").is_none(), "{result}");
+            let why = result["aba_error"].as_str().unwrap();
+            assert!(why.contains("singular to working precision") && why.contains("joint 1"), "{why}");
+            assert!(common::numbers(&result["rnea_tau"]).iter().all(|x| x.is_finite()));
+            assert_eq!(common::matrix(&result["mass_matrix"]).shape(), (2, 2));
+        }
+    }
+    // With mass the same request has forward dynamics.
+    let path = dir.write("massive.urdf", &common::urdf::slider_arm(2.0));
+    let r = accepted(&json!({"robot": path, "ee_frame": "tip", "samples": [{"q": q}]}).to_string());
+    assert!(r["results"][0].get("aba_error").is_none());
+    assert_eq!(common::numbers(&r["results"][0]["aba_ddq"]).len(), 2);
+}
+
+#[test]
+fn a_massless_link_keeps_its_rotational_inertia() {
+    // One revolute joint about z whose only body has no mass but izz = 0.5 (as bolt.urdf's
+    // feet): M = [0.5], and a torque of 1 gives q̈ = 2.
+    use common::urdf::{joint, link, robot, LIMIT};
+    let text = robot(&[
+        link("base", "1", common::urdf::UNIT),
+        link("foot", "0", ["0.1", "0", "0", "0.2", "0", "0.5"]),
+        joint("j0", "revolute", "base", "foot", LIMIT),
+    ]);
+    let dir = common::TempDir::new("massless");
+    let path = dir.write("foot.urdf", &text);
+    let r = accepted(&json!({"robot": path, "ee_frame": "foot", "samples": [{"q": [0.4], "tau": [1.0]}]}).to_string());
+    assert_eq!(common::matrix(&r["results"][0]["mass_matrix"])[(0, 0)], 0.5);
+    assert!((common::numbers(&r["results"][0]["aba_ddq"])[0] - 2.0).abs() < 1e-15);
+}
+
+#[test]
+fn inertias_no_body_has_load_with_a_warning() {
+    // ixx + iyy < izz: no rigid body (many real files carry such values; Pinocchio loads them).
+    use common::urdf::{joint, link, robot, LIMIT};
+    let text = robot(&[
+        link("base", "1", common::urdf::UNIT),
+        link("l1", "1", ["0.01", "0", "0", "0.01", "0", "0.1"]),
+        joint("j0", "revolute", "base", "l1", LIMIT),
+    ]);
+    let dir = common::TempDir::new("warning");
+    let path = dir.write("odd.urdf", &text);
+    let r = accepted(&json!({"robot": path, "ee_frame": "l1", "samples": [{"q": [0.0]}]}).to_string());
+    let warnings = r["warnings"].as_array().unwrap();
+    assert_eq!(warnings.len(), 1);
+    assert!(warnings[0].as_str().unwrap().contains("link 'l1'") && warnings[0].as_str().unwrap().contains("triangle"));
+    // The clean built-in Panda has none, and the field is absent.
+    assert!(accepted(&json!({"samples": [{"q": [0, 0, 0, -1, 0, 1, 0]}]}).to_string()).get("warnings").is_none());
+}
