@@ -98,8 +98,9 @@ fn joints_must_be_complete_and_consistent() {
 #[test]
 fn masses_and_inertias_must_be_a_body() {
     let j = joint("j0", "revolute", "base", "l1", LIMIT);
-    let with =
-        |mass: &str, inertia: [&str; 6]| arm(&[link("base", "2", UNIT), link("l1", mass, inertia)], &[j.clone()]);
+    let with = |mass: &str, inertia: [&str; 6]| {
+        arm(&[link("base", "2", UNIT), link("l1", mass, inertia)], std::slice::from_ref(&j))
+    };
     refused(&with("-1", UNIT), "l1", &["link 'l1'", "mass -1 is not a finite non-negative number", "line "]);
     refused(&with("nan", UNIT), "l1", &["mass NaN"]);
     refused(&with("1", ["-5", "0", "0", "1", "0", "1"]), "l1", &["ixx=\"-5\" is negative"]);
