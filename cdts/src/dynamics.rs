@@ -151,35 +151,60 @@ fn all_finite(x: &[f64], quantity: &'static str) -> Result<(), DynamicsError> {
     }
 }
 
+/// `Σ a_i b_i` with four independent sums: one chain of dependent additions would bound a long
+/// chain's factorisation by the adder's latency.
+#[inline]
+fn dot4(a: &[f64], b: &[f64]) -> f64 {
+    if a.len() < 8 {
+        // An arm's few joints: the plain sum is shorter than the set-up of four.
+        return a.iter().zip(b).map(|(x, y)| x * y).sum();
+    }
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
+    let mut acc = [0.0; 4];
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// Pivots factored together: each column of the trailing matrix then streams from memory once
+/// per block rather than once per pivot (a 5000-joint chain's M is 200 MB).
+const CHOLESKY_BLOCK: usize = 32;
+
 /// Solves `M x = b` in place (`b` becomes `x`) from the upper triangle of the symmetric `m`,
 /// which becomes the Cholesky factor `U` with `M = Uᵀ U`. Every inner loop runs down a column
-/// (contiguous in nalgebra's column-major storage), so a chain of thousands of joints streams
-/// through memory instead of striding across it.
+/// (contiguous in nalgebra's column-major storage).
 fn cholesky_solve_upper(m: &mut DMatrix<f64>, b: &mut [f64]) -> Result<(), DynamicsError> {
     let n = m.nrows();
     let largest = (0..n).map(|k| m[(k, k)]).fold(0.0_f64, f64::max);
     let threshold = (n as f64 * f64::EPSILON * largest).max(f64::MIN_POSITIVE);
-    for k in 0..n {
-        // U_pk for p < k is column k above the diagonal; U_ki = (M_ki - Σ_p U_pk U_pi) / U_kk.
-        let (done, rest) = m.as_mut_slice().split_at_mut(k * n + n);
-        let column_k = &done[k * n..k * n + n];
-        let pivot = column_k[k] - column_k[..k].iter().map(|u| u * u).sum::<f64>();
-        if pivot.is_nan() || pivot <= threshold {
-            return Err(DynamicsError::MassMatrix { joint: k, pivot, largest });
-        }
-        let d = pivot.sqrt();
-        done[k * n + k] = d;
-        let column_k = &done[k * n..k * n + k];
-        for column_i in rest.chunks_exact_mut(n) {
-            let x = column_i[k] - column_k.iter().zip(&column_i[..k]).map(|(a, b)| a * b).sum::<f64>();
-            column_i[k] = x / d;
+    // U_ki = (M_ki - Σ_{p<k} U_pk U_pi) / U_kk for k < i, U_ii = sqrt(M_ii - Σ_{p<i} U_pi²): the
+    // same dot products in any order of (block, column, pivot) that has U_pk before U_ki.
+    for k0 in (0..n).step_by(CHOLESKY_BLOCK) {
+        let k1 = (k0 + CHOLESKY_BLOCK).min(n);
+        for i in k0..n {
+            let (done, rest) = m.as_mut_slice().split_at_mut(i * n);
+            let column_i = &mut rest[..n];
+            for k in k0..k1.min(i) {
+                let column_k = &done[k * n..k * n + n];
+                column_i[k] = (column_i[k] - dot4(&column_k[..k], &column_i[..k])) / column_k[k];
+            }
+            if i < k1 {
+                let pivot = column_i[i] - dot4(&column_i[..i], &column_i[..i]);
+                if pivot.is_nan() || pivot <= threshold {
+                    return Err(DynamicsError::MassMatrix { joint: i, pivot, largest });
+                }
+                column_i[i] = pivot.sqrt();
+            }
         }
     }
     let u = m.as_slice();
     // Uᵀ y = b: y_i = (b_i - Σ_{p<i} U_pi y_p) / U_ii, column i of U.
     for i in 0..n {
-        let column = &u[i * n..i * n + i];
-        b[i] = (b[i] - column.iter().zip(&b[..i]).map(|(a, y)| a * y).sum::<f64>()) / u[i * n + i];
+        b[i] = (b[i] - dot4(&u[i * n..i * n + i], &b[..i])) / u[i * n + i];
     }
     // U x = y, by columns: x_i = y_i / U_ii, then y_p -= U_pi x_i for p < i.
     for i in (0..n).rev() {
