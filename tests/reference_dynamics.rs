@@ -47,6 +47,41 @@ fn dynamics_match_pinocchio() {
     against_pinocchio::<DualQuaternion<f64>>();
 }
 
+/// `|x - y|∞ / max(1, |y|∞)`.
+fn relative(x: &[f64], y: &[f64]) -> f64 {
+    let scale = y.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+    x.iter().zip(y).fold(0.0_f64, |e, (a, b)| e.max((a - b).abs())) / scale
+}
+
+/// bolt's left leg: its foot has zero mass but rotational inertia, which must be kept (dropping it
+/// put M, RNEA and ABA 2.3e-3 off Pinocchio).
+#[test]
+fn a_massless_body_with_inertia_matches_pinocchio() {
+    let data = reference("pinocchio_bolt.json");
+    let text = std::fs::read_to_string(format!("{}/tests/data/bolt.urdf", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let model = cdts_core::robot::ArmModel::from_urdf_str(&text, "FL_FOOT").unwrap();
+    let names: Vec<&str> = model.joints.iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(serde_json::json!(names), data["joints"]);
+    let dynamics = Dynamics::<Motor<f64>>::new(model, &Pose::identity());
+    let mut s = dynamics.state();
+    let (mut tau, mut g, mut ddq) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+    let mut m = DMatrix::zeros(3, 3);
+    for sample in data["samples"].as_array().unwrap() {
+        let (q, v, a, tau_in) =
+            (numbers(&sample["q"]), numbers(&sample["v"]), numbers(&sample["a"]), numbers(&sample["tau"]));
+        dynamics.rnea(&q, &v, &a, &mut s, &mut tau).unwrap();
+        dynamics.gravity_torque(&q, &mut s, &mut g).unwrap();
+        dynamics.mass_matrix(&q, &mut s, &mut m).unwrap();
+        dynamics.forward(&q, &v, &tau_in, &mut s, &mut ddq).unwrap();
+        let theirs = matrix(&sample["mass_matrix"]);
+        assert!(relative(m.as_slice(), theirs.as_slice()) < 1e-12, "mass matrix");
+        for (ours, key) in [(&tau[..], "rnea_tau"), (&g[..], "gravity_tau"), (&ddq[..], "aba_ddq")] {
+            let err = relative(ours, &numbers(&sample[key]));
+            assert!(err < 1e-12, "{key}: {err:e}");
+        }
+    }
+}
+
 #[test]
 fn forward_inverts_inverse_dynamics_and_the_mass_matrix_is_spd() {
     // A tilted base: gravity is no longer along the first joint axis.
