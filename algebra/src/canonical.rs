@@ -77,15 +77,10 @@ fn skew<T: Scalar>(v: &Vector3<T>) -> Matrix3<T> {
     Matrix3::new(T::zero(), -v.z, v.y, v.z, T::zero(), -v.x, -v.y, v.x, T::zero())
 }
 
-/// Hamilton product of quaternions `[w, x, y, z]`.
+/// Hamilton product of quaternions `[w, x, y, z]` ([`crate::quaternion::hamilton`]).
 #[inline(always)]
 pub fn quat_mul<T: Scalar>(p: &Vector4<T>, q: &Vector4<T>) -> Vector4<T> {
-    Vector4::new(
-        p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3],
-        p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2],
-        p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1],
-        p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0],
-    )
+    Vector4::from(crate::quaternion::hamilton(&[p[0], p[1], p[2], p[3]], &[q[0], q[1], q[2], q[3]]))
 }
 
 /// Vector part of the product of the pure quaternion `b` with `q`.

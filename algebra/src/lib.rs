@@ -19,6 +19,7 @@ pub mod error;
 pub mod finite_difference;
 pub mod isomorphism;
 pub mod motor;
+pub mod quaternion;
 pub mod scalar;
 pub mod series;
 pub mod trig;

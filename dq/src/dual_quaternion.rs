@@ -166,19 +166,6 @@ impl<T: Scalar> DualQuaternion<T> {
     }
 }
 
-/// Hamilton product of quaternions stored at `a[o..o+4]` and `b[p..p+4]`.
-#[inline(always)]
-fn hamilton<T: Scalar>(a: &[T; 8], o: usize, b: &[T; 8], p: usize) -> [T; 4] {
-    let (aw, ax, ay, az) = (a[o], a[o + 1], a[o + 2], a[o + 3]);
-    let (bw, bx, by, bz) = (b[p], b[p + 1], b[p + 2], b[p + 3]);
-    [
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ]
-}
-
 impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
     type Scalar = T;
     const NAME: &'static str = "dq";
@@ -200,10 +187,7 @@ impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
     /// `(r1 + ε d1)(r2 + ε d2) = r1 r2 + ε (r1 d2 + d1 r2)`: 48 multiplications.
     #[inline(always)]
     fn compose(&self, rhs: &Self) -> Self {
-        let p = hamilton(&self.c, 0, &rhs.c, 0);
-        let d1 = hamilton(&self.c, 0, &rhs.c, 4);
-        let d2 = hamilton(&self.c, 4, &rhs.c, 0);
-        DualQuaternion { c: [p[0], p[1], p[2], p[3], d1[0] + d2[0], d1[1] + d2[1], d1[2] + d2[2], d1[3] + d2[3]] }
+        DualQuaternion { c: cdts_algebra::quaternion::dual_hamilton(&self.c, &rhs.c) }
     }
 
     #[inline(always)]

@@ -19,45 +19,15 @@ pub(crate) struct Frame {
     pub t: [f64; 3],
 }
 
-/// The Hamilton product.
-#[inline(always)]
-pub(crate) fn qmul(a: &[f64; 4], b: &[f64; 4]) -> [f64; 4] {
-    let v = qvec(a, b);
-    [a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], v[0], v[1], v[2]]
-}
-
 /// A unit dual quaternion `[r; d]` in the canonical chart (any motor algebra's coefficients map
 /// onto it by a signed permutation, [`cdts_algebra::Chart`]).
 pub(crate) type Canonical = [f64; 8];
 
-/// The dual-quaternion product `(a_r + ε a_d)(b_r + ε b_d)`: three quaternion products.
-#[inline(always)]
-pub(crate) fn dq_mul(a: &Canonical, b: &Canonical) -> Canonical {
-    let (ar, ad) = ([a[0], a[1], a[2], a[3]], [a[4], a[5], a[6], a[7]]);
-    let (br, bd) = ([b[0], b[1], b[2], b[3]], [b[4], b[5], b[6], b[7]]);
-    let (r, d1, d2) = (qmul(&ar, &br), qmul(&ar, &bd), qmul(&ad, &br));
-    [r[0], r[1], r[2], r[3], d1[0] + d2[0], d1[1] + d2[1], d1[2] + d2[2], d1[3] + d2[3]]
-}
-
-/// The vector parts of the real and dual parts of `a b` (a twist's `ω` and `v` when `a b` is a
-/// pure bivector): 36 multiplications instead of the product's 48.
-#[inline(always)]
-pub(crate) fn dq_vector_parts(a: &Canonical, b: &Canonical) -> ([f64; 3], [f64; 3]) {
-    let (ar, ad) = ([a[0], a[1], a[2], a[3]], [a[4], a[5], a[6], a[7]]);
-    let (br, bd) = ([b[0], b[1], b[2], b[3]], [b[4], b[5], b[6], b[7]]);
-    let (r, d1, d2) = (qvec(&ar, &br), qvec(&ar, &bd), qvec(&ad, &br));
-    (r, [d1[0] + d2[0], d1[1] + d2[1], d1[2] + d2[2]])
-}
-
-/// The vector part of the Hamilton product.
-#[inline(always)]
-fn qvec(a: &[f64; 4], b: &[f64; 4]) -> [f64; 3] {
-    [
-        a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-        a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-        a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
-    ]
-}
+// One Hamilton product for the workspace (cdts_algebra::quaternion), under the names this
+// module's arithmetic reads best with.
+pub(crate) use cdts_algebra::quaternion::{
+    dual_hamilton as dq_mul, dual_hamilton_vectors as dq_vector_parts, hamilton as qmul,
+};
 
 /// The reverse (quaternion conjugate of both parts).
 #[inline(always)]
