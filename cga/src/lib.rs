@@ -12,6 +12,7 @@
 //! `CONVENTIONS.md` of the project (pygafro's coefficient orders).
 
 mod conformal;
+pub mod exp;
 mod generated;
 mod motor;
 mod multivector;

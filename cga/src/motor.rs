@@ -2,7 +2,7 @@
 
 use crate::generated::{motor_gp_motor, rotor_gp_rotor, translator_gp_rotor, MOTOR_BLADES};
 use crate::multivector::Multivector;
-use cdts_algebra::{lit, Chart, Coefficients, MotorAlgebra, Scalar};
+use cdts_algebra::{lit, Chart, Coefficients, ExpJacobian, Generator, LogConvention, MotorAlgebra, Scalar};
 use nalgebra::Vector3;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -153,6 +153,18 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
     fn reverse(&self) -> Self {
         let c = &self.c;
         Motor { c: [c[0], -c[1], -c[2], -c[3], -c[4], -c[5], -c[6], c[7]] }
+    }
+
+    /// `exp(-½ B)` in blades ([`crate::exp`]), not through the chart.
+    #[inline]
+    fn exp(g: &Generator<T>, convention: LogConvention) -> Self {
+        crate::exp::exp(g, convention)
+    }
+
+    /// `exp(-½ B)` and its Jacobian in blades ([`crate::exp`]), not through the chart.
+    #[inline]
+    fn exp_with_jacobian(g: &Generator<T>, convention: LogConvention) -> (Self, ExpJacobian<T>) {
+        crate::exp::exp_with_jacobian(g, convention)
     }
 }
 
