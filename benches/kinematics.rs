@@ -1,6 +1,6 @@
 //! Forward kinematics, the analytic Jacobian and the full CDTS evaluation of two Pandas, both
-//! algebras (and both exp/log conventions for the CDTS). Compare with
-//! `../shared/bench/pinocchio_native.sh` run in the same minute: quote ratios.
+//! algebras (and both exp/log conventions for the CDTS). Compare with native Pinocchio in the same
+//! run (`benches/compare.sh`): quote ratios.
 
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::Motor;

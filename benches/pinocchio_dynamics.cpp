@@ -1,6 +1,6 @@
 // Native Pinocchio RNEA and ABA timings for the Panda arm with the URDF's link inertias (hand and
 // fingers merged into link 7), for comparison with `cargo bench --bench dynamics`.
-// Build and run: benches/pinocchio_dynamics.sh (reuses the environment of ../shared/bench/pinocchio_native.sh).
+// Build and run: benches/pinocchio_dynamics.sh, which benches/compare.sh calls after installing Pinocchio.
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/math.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>

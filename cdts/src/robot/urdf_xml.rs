@@ -223,11 +223,11 @@ pub(crate) fn parse(text: &str) -> Result<Description, ModelError> {
                 };
                 open = Some(Open::Joint { joint, parent: None, child: None });
             }
-            (3, "inertial", Some(Open::Link(_))) => {
-                let Some(Open::Link(link)) = open.take() else { unreachable!() };
+            (3, "inertial", Some(Open::Link(link))) => {
                 if link.inertial.is_some() {
                     return Err(element.error(format_args!("link '{}' has a second <inertial>", link.name)));
                 }
+                let link = link.clone();
                 let inertial = InertialElement { line, origin: Pose::identity(), mass: 0.0, inertia: [0.0; 6] };
                 open = Some(Open::Inertial { link, inertial, mass: None, inertia: None });
             }
