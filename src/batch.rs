@@ -26,6 +26,19 @@ pub fn length_in_range(x: f64) -> bool {
     x.abs() <= LENGTH_LIMIT
 }
 
+/// The first prismatic joint of `q` outside the validity range, as a message; `q` holds one or
+/// more arms of `model` one after another.
+pub fn prismatic_out_of_range(model: &cdts_core::robot::ArmModel, q: &[f64]) -> Option<String> {
+    let n = model.dof().max(1);
+    let k = (0..q.len())
+        .find(|&k| model.joints[k % n].kind == cdts_core::robot::JointKind::Prismatic && !length_in_range(q[k]))?;
+    Some(format!(
+        "joint {k} (prismatic) at {} m is outside the validity range of ±{} m",
+        show(q[k]),
+        show(LENGTH_LIMIT)
+    ))
+}
+
 /// Why a batch could not be read or written.
 #[derive(Debug, Clone, PartialEq)]
 pub enum BatchError {
@@ -81,10 +94,16 @@ fn io(e: impl fmt::Display) -> BatchError {
 }
 
 impl<W: Write> ResultsWriter<W> {
-    /// Writes the header (a JSON object's fields) and opens the results array.
-    pub fn begin(out: W, header: &serde_json::Map<String, serde_json::Value>) -> Result<Self, BatchError> {
+    /// Writes every field of `response` but its `results` (given empty), and opens the results
+    /// array: the streamed document has the fields the in-memory response has.
+    pub fn begin(out: W, response: &impl Serialize) -> Result<Self, BatchError> {
         let mut out = BufWriter::with_capacity(1 << 16, out);
-        let text = serde_json::to_string(header).map_err(io)?;
+        let mut header = match serde_json::to_value(response).map_err(io)? {
+            serde_json::Value::Object(fields) => fields,
+            other => return Err(BatchError::Output(format!("a response must be a JSON object, not {other}"))),
+        };
+        header.remove("results");
+        let text = serde_json::to_string(&header).map_err(io)?;
         // `{...}` without its closing brace, then the results field.
         let open = &text[..text.len() - 1];
         let separator = if header.is_empty() { "" } else { "," };

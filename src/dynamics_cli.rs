@@ -18,11 +18,11 @@
 //! singular to working precision, as where a chain ends in massless fingers); that sample then
 //! carries `aba_error` with the reason instead of `aba_ddq`, and the batch goes on.
 
-use crate::batch::{self, fixed, show, ResultsWriter, LENGTH_LIMIT, REQUEST_LIMIT};
+use crate::batch::{self, fixed, ResultsWriter, REQUEST_LIMIT};
 use crate::eval::{load_model, EvalError};
 use cdts_cga::Motor;
 use cdts_core::dynamics::{Dynamics, DynamicsError, GRAVITY};
-use cdts_core::robot::{JointKind, Pose};
+use cdts_core::robot::Pose;
 use nalgebra::{DMatrix, Vector3};
 use serde::{Deserialize, Serialize};
 use std::io::{Read, Write};
@@ -118,7 +118,6 @@ fn prepare(request: &Request) -> Result<Batch<'_>, EvalError> {
     Ok(Batch { robot, dynamics, gravity, samples: &request.samples })
 }
 
-/// Evaluates every sample in order and hands each result to `sink`.
 /// A sample's joint vector (`zeros` where the field is absent), of length `n`.
 fn joint_field<'a>(
     index: usize,
@@ -134,6 +133,7 @@ fn joint_field<'a>(
     Ok(x)
 }
 
+/// Evaluates every sample in order and hands each result to `sink`.
 fn evaluate_samples(
     batch: &Batch<'_>,
     sink: &mut dyn FnMut(SampleResult) -> Result<(), EvalError>,
@@ -152,13 +152,8 @@ fn evaluate_samples(
         let v = joint_field(index, "v", sample.v.as_ref(), &zeros)?;
         let a = joint_field(index, "a", sample.a.as_ref(), &zeros)?;
         let tau = joint_field(index, "tau", sample.tau.as_ref(), &zeros)?;
-        if let Some(k) = (0..n).find(|&k| model.joints[k].kind == JointKind::Prismatic && !batch::length_in_range(q[k]))
-        {
-            return Err(fail(format!(
-                "\"q\": joint {k} (prismatic) at {} m is outside the validity range of ±{} m",
-                show(q[k]),
-                show(LENGTH_LIMIT)
-            )));
+        if let Some(message) = batch::prismatic_out_of_range(model, q) {
+            return Err(fail(format!("\"q\": {message}")));
         }
         // Overflow anywhere is a refusal naming the quantity; only a singular mass matrix, a
         // property of the robot at q, leaves the sample's other results standing.
@@ -202,14 +197,13 @@ pub fn run(input: impl Read, output: impl Write) -> Result<(), EvalError> {
     let request: Request = batch::read_json(input, REQUEST_LIMIT)?;
     let batch = prepare(&request)?;
     evaluate_samples(&batch, &mut |_| Ok(()))?;
-    let mut head = serde_json::Map::new();
-    head.insert("robot".into(), batch.robot.clone().into());
-    head.insert("dof".into(), batch.dynamics.dof().into());
-    head.insert("gravity".into(), batch.gravity.to_vec().into());
-    let warnings = &batch.dynamics.chain().model().warnings;
-    if !warnings.is_empty() {
-        head.insert("warnings".into(), warnings.clone().into());
-    }
+    let head = Response {
+        robot: batch.robot.clone(),
+        dof: batch.dynamics.dof(),
+        gravity: batch.gravity,
+        results: vec![],
+        warnings: batch.dynamics.chain().model().warnings.clone(),
+    };
     let mut writer = ResultsWriter::begin(output, &head)?;
     evaluate_samples(&batch, &mut |r| writer.push(&r).map_err(EvalError::from))?;
     writer.finish()?;

@@ -24,7 +24,7 @@ use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Motor, PointPair};
 use cdts_core::cooperative::PointPairState;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
-use cdts_core::robot::{panda, ArmModel, JointKind, ModelError, Pose};
+use cdts_core::robot::{panda, ArmModel, ModelError, Pose};
 use cdts_core::space::{CdtsError, CdtsState, DualArm};
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
@@ -246,18 +246,16 @@ pub struct EvalResult {
 impl EvalResult {
     /// `Ok` when every number is finite, else the first quantity that is not.
     pub fn check_finite(&self) -> Result<(), String> {
-        let none = Vec::new();
-        let flat = |m: &Option<Vec<Vec<f64>>>| m.iter().flatten().flatten().copied().collect::<Vec<f64>>();
         finite("M1", &self.M1)?;
         for (name, m) in [("M2", &self.M2), ("Mr", &self.Mr), ("Ma", &self.Ma)] {
-            finite(name, m.as_ref().unwrap_or(&none))?;
+            finite(name, m.iter().flatten())?;
         }
         finite("J1", self.J1.iter().flatten())?;
         finite("T1", self.T1.iter().flatten())?;
         for (name, m) in
             [("J2", &self.J2), ("Jr", &self.Jr), ("Ja", &self.Ja), ("T2", &self.T2), ("Tr", &self.Tr), ("Ta", &self.Ta)]
         {
-            finite(name, &flat(m))?;
+            finite(name, m.iter().flatten().flatten())?;
         }
         if let Some(p) = &self.pointpair {
             finite("pointpair.value", &p.value)?;
@@ -365,20 +363,13 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
     let n = model.dof();
     let (lower, upper) =
         (model.lower_limits().repeat(batch.bases.len()), model.upper_limits().repeat(batch.bases.len()));
-    let prismatic: Vec<bool> =
-        model.joints.iter().map(|j| j.kind == JointKind::Prismatic).collect::<Vec<_>>().repeat(batch.bases.len());
     let expected = n * batch.bases.len();
     for (index, q) in batch.configurations.iter().enumerate() {
         if q.len() != expected {
             let error = CdtsError::Kinematics(KinematicsError::Dimension { expected, found: q.len() });
             return Err(EvalError::Configuration { index, error });
         }
-        if let Some(k) = (0..q.len()).find(|&k| prismatic[k] && !batch::length_in_range(q[k])) {
-            let message = format!(
-                "joint {k} (prismatic) at {} m is outside the validity range of ±{} m",
-                show(q[k]),
-                show(LENGTH_LIMIT)
-            );
+        if let Some(message) = batch::prismatic_out_of_range(model, q) {
             return Err(EvalError::Unanswerable { index, message });
         }
     }
@@ -506,14 +497,8 @@ pub fn run(input: impl Read, output: impl Write, overrides: Overrides) -> Result
     // Pass 1: the whole batch is answerable (all or nothing), without keeping any result.
     dispatch(algebra, &batch, &mut |_| Ok(()))?;
     // Pass 2: write as we go.
-    let (name, log, basis) = header(algebra, batch.convention);
-    let mut head = serde_json::Map::new();
-    head.insert("algebra".into(), name.into());
-    head.insert("log".into(), log.into());
-    head.insert("motor_basis".into(), basis.into());
-    if !batch.model.warnings.is_empty() {
-        head.insert("warnings".into(), batch.model.warnings.clone().into());
-    }
+    let (name, log, motor_basis) = header(algebra, batch.convention);
+    let head = Response { algebra: name, log, motor_basis, results: vec![], warnings: batch.model.warnings.clone() };
     let mut writer = ResultsWriter::begin(output, &head)?;
     dispatch(algebra, &batch, &mut |r| writer.push(&r).map_err(EvalError::from))?;
     writer.finish()?;
