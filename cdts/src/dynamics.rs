@@ -151,23 +151,15 @@ fn all_finite(x: &[f64], quantity: &'static str) -> Result<(), DynamicsError> {
     }
 }
 
-/// `Σ a_i b_i` with four independent sums: one chain of dependent additions would bound a long
-/// chain's factorisation by the adder's latency.
+/// `Σ a_i b_i`: the solvers' four-accumulator dot product ([`cdts_solvers::linalg::dot`]; one
+/// chain of dependent additions would bound a long chain's factorisation by the adder's latency),
+/// and the plain sum for an arm's few joints, where the set-up of four costs more than it saves.
 #[inline]
 fn dot4(a: &[f64], b: &[f64]) -> f64 {
     if a.len() < 8 {
-        // An arm's few joints: the plain sum is shorter than the set-up of four.
         return a.iter().zip(b).map(|(x, y)| x * y).sum();
     }
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
-    let mut acc = [0.0; 4];
-    for (x, y) in ca.zip(cb) {
-        for l in 0..4 {
-            acc[l] += x[l] * y[l];
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+    cdts_solvers::linalg::dot(a, b)
 }
 
 /// Pivots factored together: each column of the trailing matrix then streams from memory once
