@@ -15,10 +15,8 @@ use std::io::{BufReader, BufWriter, Read, Write};
 /// configurations): a larger one is refused once this much has been read.
 pub const REQUEST_LIMIT: u64 = 512 << 20;
 
-/// The validity range of lengths, in metres: base translations and prismatic joint values must
-/// not exceed it in magnitude (URDF origins: [`cdts_core::robot::LENGTH_LIMIT`], the same
-/// number). At coordinates of size L the product `M̃2 M1` of two arms rounds to about `3e-17 L`
-/// off the unit manifold; at 1e6 m that is 3e-11, five orders below the logarithm's tolerance.
+/// The validity range of lengths ([`cdts_core::robot::LENGTH_LIMIT`], where the reason is given):
+/// base translations and prismatic joint values must not exceed it in magnitude.
 pub const LENGTH_LIMIT: f64 = cdts_core::robot::LENGTH_LIMIT;
 
 /// Whether a length (metres) lies in the validity range; NaN does not.

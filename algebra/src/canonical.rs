@@ -59,6 +59,21 @@ impl LogConvention {
     }
 }
 
+/// `+1` or `-1`: the sign that puts the canonical motor `x` in the identity's hemisphere (rotation
+/// angle in `[0, π]`; see [`crate::MotorAlgebra::hemisphere`]). The scalar part decides; on the
+/// equator the first non-zero rotation coefficient does, so that `x` and `-x` always get
+/// opposite signs.
+#[inline]
+pub fn hemisphere<T: Scalar>(x: &SVector<T, 8>) -> T {
+    let zero = T::zero();
+    let decisive = [x[0], x[1], x[2]].into_iter().find(|c| *c != zero).unwrap_or(x[3]);
+    if decisive < zero {
+        -T::one()
+    } else {
+        T::one()
+    }
+}
+
 /// Tolerance of the unit check of [`check_loggable`]: `| |r|² - 1 |` and `|r·d|` must not exceed it.
 pub const UNIT_TOLERANCE: f64 = 1e-6;
 

@@ -211,22 +211,7 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// that the rule is exactly sign-invariant there too.
     #[inline]
     fn hemisphere(&self) -> Self::Scalar {
-        let c = self.to_canonical();
-        let zero = Self::Scalar::zero();
-        let decisive = if c[0] != zero {
-            c[0]
-        } else if c[1] != zero {
-            c[1]
-        } else if c[2] != zero {
-            c[2]
-        } else {
-            c[3]
-        };
-        if decisive < zero {
-            -Self::Scalar::one()
-        } else {
-            Self::Scalar::one()
-        }
+        canonical::hemisphere(&self.to_canonical())
     }
 
     /// `M` or `-M`, whichever lies in the identity's hemisphere ([`MotorAlgebra::hemisphere`]):

@@ -218,7 +218,7 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
         // M̃2 for arm 1's Jr columns (s M̃2 J1) and into M1 for arm 2's (J̃2 s M1).
         let m2_rev = dq_reverse(&m2);
         let relative = dq_mul(&m2_rev, &m1);
-        let sign = A::from_canonical(&relative.into()).hemisphere();
+        let sign = cdts_algebra::canonical::hemisphere(&relative.into());
         let relative: Canonical = core::array::from_fn(|i| relative[i] * sign);
         let m2_rev: Canonical = core::array::from_fn(|i| m2_rev[i] * sign);
         let m1: Canonical = core::array::from_fn(|i| m1[i] * sign);

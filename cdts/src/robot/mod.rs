@@ -16,7 +16,7 @@ pub use model::{ArmModel, Inertial, Joint, JointKind, Pose};
 /// 1e6 m is 3e-11, five orders below the logarithm's tolerance, while at 1e12 m it exceeds it.
 pub const LENGTH_LIMIT: f64 = 1e6;
 
-/// The largest URDF file read, in bytes (64 MiB; the largest of `example-robot-data`'s 68 files
-/// is under 1 MiB): a larger file, or an endless one such as `/dev/zero`, is refused.
+/// The largest URDF file read, in bytes (64 MiB; each of `example-robot-data`'s 69 files is
+/// under 1 MiB): a larger file, or an endless one such as `/dev/zero`, is refused.
 pub const URDF_SIZE_LIMIT: u64 = 64 << 20;
 pub use urdf::{panda, ModelError, PANDA_URDF};
