@@ -137,6 +137,58 @@ pub fn cot_term_d1<T: Scalar>(alpha: T) -> T {
     }
 }
 
+/// `(cos h - h/sin h)/h²`: with `1/sinc h`, the coefficient that turns the `e∞` part of a CGA
+/// motor into the screw generator's translation (`cga::log`). Singular at h = π (a full turn).
+#[inline]
+pub fn secant_term<T: Scalar>(h: T) -> T {
+    if h.abs() < lit(ENTIRE_SERIES_LIMIT) {
+        const C: [f64; 12] = [
+            -2.0 / 3.0,
+            1.0 / 45.0,
+            -13.0 / 3780.0,
+            -1.0 / 5400.0,
+            -647.0 / 29937600.0,
+            -176639.0 / 81729648000.0,
+            -2867.0 / 13076743680.0,
+            -284899.0 / 12825267840000.0,
+            -1437422989.0 / 638636777146368000.0,
+            -11443284649.0 / 50178603918643200000.0,
+            -448010698133.0 / 19389012554163732480000.0,
+            -123922841769367.0 / 52932004272866989670400000.0,
+        ];
+        horner(h * h, &C)
+    } else {
+        let (s, c) = h.sin_cos();
+        (c - h / s) / (h * h)
+    }
+}
+
+/// `secant_term'(h)/h`.
+#[inline]
+pub fn secant_term_d1<T: Scalar>(h: T) -> T {
+    if h.abs() < lit(ENTIRE_SERIES_LIMIT) {
+        const C: [f64; 12] = [
+            2.0 / 45.0,
+            -13.0 / 945.0,
+            -1.0 / 900.0,
+            -647.0 / 3742200.0,
+            -176639.0 / 8172964800.0,
+            -2867.0 / 1089728640.0,
+            -284899.0 / 916090560000.0,
+            -1437422989.0 / 39914798571648000.0,
+            -11443284649.0 / 2787700217702400000.0,
+            -448010698133.0 / 969450627708186624000.0,
+            -123922841769367.0 / 2406000194221226803200000.0,
+            -71748626112349.0 / 12602858160206426112000000.0,
+        ];
+        horner(h * h, &C)
+    } else {
+        let (s, c) = h.sin_cos();
+        let h2 = h * h;
+        (-s - (s - h * c) / (s * s)) / (h2 * h) - lit::<T>(2.0) * (c - h / s) / (h2 * h2)
+    }
+}
+
 const ATAN_SERIES_LIMIT: f64 = 0.2;
 
 /// The two coefficients of the quaternion logarithm `a = P v` and its derivative
@@ -190,6 +242,38 @@ pub fn atan_terms<T: Scalar>(w: T, n: T) -> (T, T) {
     }
 }
 
+/// `R = (∂Q/∂n)/n` for [`atan_terms`]' `Q` (with `∂P/∂v = Q v`, `∂Q/∂v = R v` and
+/// `∂Q/∂w = 2/(w² + n²)²`): the second derivative of the quaternion logarithm, which the
+/// dual-number logarithm of a dual quaternion needs for its Jacobian (`cdts-dq`).
+#[inline]
+pub fn atan_terms_d1<T: Scalar>(w: T, n: T) -> T {
+    if w > T::zero() && n < lit::<T>(ATAN_SERIES_LIMIT) * w {
+        // Σ 2k Q_k u^(2k-2) / w⁵ with the Q_k of atan_terms.
+        const R: [f64; 13] = [
+            8.0 / 5.0,
+            -24.0 / 7.0,
+            48.0 / 9.0,
+            -80.0 / 11.0,
+            120.0 / 13.0,
+            -168.0 / 15.0,
+            224.0 / 17.0,
+            -288.0 / 19.0,
+            360.0 / 21.0,
+            -440.0 / 23.0,
+            528.0 / 25.0,
+            -624.0 / 27.0,
+            728.0 / 29.0,
+        ];
+        let u = n / w;
+        let w2 = w * w;
+        horner(u * u, &R) / (w2 * w2 * w)
+    } else {
+        let s = w * w + n * n;
+        let (_, q) = atan_terms(w, n);
+        (lit::<T>(-2.0) * w / (s * s) - lit::<T>(3.0) * q) / (n * n)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -210,6 +294,10 @@ mod tests {
             assert!((sinc_d2(a) - direct_d2).abs() < 1e-13);
             assert!((cot_term(a) - direct_cot).abs() < 1e-14);
             assert!((cot_term_d1(a) - direct_cot_d1).abs() < 1e-12);
+            let direct_sec = (c - a / s) / (a * a);
+            let direct_sec_d1 = (-s - (s - a * c) / (s * s)) / a.powi(3) - 2.0 * (c - a / s) / a.powi(4);
+            assert!((secant_term(a) - direct_sec).abs() < 1e-14);
+            assert!((secant_term_d1(a) - direct_sec_d1).abs() < 1e-11, "{a}");
         }
         for &u in &[0.1, 0.19999999, 0.2, 0.2000001] {
             let (w, n): (f64, f64) = (0.8, 0.8 * u);
@@ -218,6 +306,9 @@ mod tests {
             let (ps, qs) = atan_terms(w, n);
             assert!((ps - p).abs() < 1e-15);
             assert!((qs - q).abs() < 1e-12, "{qs} {q}");
+            let s = w * w + n * n;
+            let r = (-2.0 * w / (s * s) - 3.0 * q) / (n * n);
+            assert!((atan_terms_d1(w, n) - r).abs() < 1e-9 * r.abs(), "{} {r}", atan_terms_d1(w, n));
         }
     }
 

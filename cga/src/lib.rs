@@ -14,6 +14,7 @@
 mod conformal;
 pub mod exp;
 mod generated;
+pub mod log;
 mod motor;
 mod multivector;
 mod primitives;
