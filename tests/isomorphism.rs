@@ -103,9 +103,12 @@ proptest! {
             let p = Isomorphism::<Cga, Dq>::matrix();
             let gm = Isomorphism::<Cga, Dq>::generator_matrix();
             prop_assert!((p * jc - jd * gm).amax() < 1e-13);
-            let (_, lc) = m.log_with_jacobian(c).unwrap();
+            // The log Jacobians agree along the manifold (on the tangent directions, the columns
+            // of exp's Jacobian at log m); off it each algebra's log extends its own formula.
+            let (lm, lc) = m.log_with_jacobian(c).unwrap();
             let (_, ld) = to_dq(&m).log_with_jacobian(c).unwrap();
-            prop_assert!((gm * lc - ld * p).amax() < 1e-12);
+            let (_, tangent) = Cga::exp_with_jacobian(&lm, c);
+            prop_assert!(((gm * lc - ld * p) * tangent).amax() < 1e-12);
         }
         // Homogeneous matrices agree without any sign.
         prop_assert!((m.to_homogeneous() - to_dq(&m).to_homogeneous()).amax() < 1e-15);

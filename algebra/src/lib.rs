@@ -13,8 +13,10 @@
 //!
 //! Nothing here knows a robot.
 
+pub mod backend;
 pub mod canonical;
 pub mod chart;
+pub mod conformance;
 pub mod error;
 pub mod finite_difference;
 pub mod isomorphism;
@@ -24,6 +26,7 @@ pub mod scalar;
 pub mod series;
 pub mod trig;
 
+pub use backend::Backend;
 pub use canonical::{LogConvention, UNIT_TOLERANCE};
 pub use chart::Chart;
 pub use error::AlgebraError;

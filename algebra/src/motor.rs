@@ -1,7 +1,7 @@
 //! The [`MotorAlgebra`] trait: what every algebra of rigid motions offers.
 
 use crate::canonical::{self, LogConvention};
-use crate::chart::{jacobian_to_own, Chart};
+use crate::chart::Chart;
 use crate::error::AlgebraError;
 use crate::scalar::{lit, Scalar};
 use nalgebra::ComplexField;
@@ -156,23 +156,20 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// `exp(g)` under `convention`.
     #[inline]
     fn exp(g: &Generator<Self::Scalar>, convention: LogConvention) -> Self {
-        Self::from_canonical(&canonical::exp(&Self::GENERATOR_CHART.to_canonical(g), convention))
+        crate::backend::chart_exp(g, convention)
     }
 
     /// `exp(g)` and its 8x6 Jacobian with respect to `g` (own coordinates on both sides).
     #[inline]
     fn exp_with_jacobian(g: &Generator<Self::Scalar>, convention: LogConvention) -> (Self, ExpJacobian<Self::Scalar>) {
-        let (m, j) = canonical::exp_with_jacobian(&Self::GENERATOR_CHART.to_canonical(g), convention);
-        (Self::from_canonical(&m), jacobian_to_own(&j, &Self::CHART, &Self::GENERATOR_CHART))
+        crate::backend::chart_exp_with_jacobian(g, convention)
     }
 
     /// `log(self)` under `convention`: finite unit motors only (typed error otherwise). The
     /// rotation angle is not wrapped: `log(-M) ≠ log(M)` (see [`MotorAlgebra::with_positive_scalar`]).
     #[inline]
     fn log(&self, convention: LogConvention) -> Result<Generator<Self::Scalar>, AlgebraError> {
-        let c = self.to_canonical();
-        canonical::check_loggable(&c, "log")?;
-        Ok(Self::GENERATOR_CHART.from_canonical(&canonical::log_unchecked(&c, convention)))
+        crate::backend::Backend::Canonical.log(self, convention)
     }
 
     /// `log(self)` and its 6x8 Jacobian with respect to the coefficients.
@@ -187,8 +184,7 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// motors (as in a kinematics pass); off the manifold it differentiates the formula's extension.
     #[inline]
     fn log_with_jacobian_unchecked(&self, convention: LogConvention) -> LogWithJacobian<Self::Scalar> {
-        let (g, j) = canonical::log_with_jacobian_unchecked(&self.to_canonical(), convention);
-        (Self::GENERATOR_CHART.from_canonical(&g), jacobian_to_own(&j, &Self::GENERATOR_CHART, &Self::CHART))
+        crate::backend::chart_log_with_jacobian_unchecked(self, convention)
     }
 
     /// `self^p = exp(p log self)`.

@@ -19,6 +19,7 @@
 
 use crate::kinematics::AnalyticJacobian;
 use crate::space::CdtsState;
+use cdts_algebra::Backend;
 use cdts_cga::{ConformalAlgebra, Motor, Point, PointPair, Primitive};
 use nalgebra::{Dyn, OMatrix, U10, U5};
 use std::fmt;
@@ -71,17 +72,26 @@ pub struct PointPairState {
     pub distance: f64,
 }
 
-/// `∂(M e0 M̃)/∂q` column by column: eq. 13's `J e0 M̃ + M e0 J̃`, computed as
-/// `-2 X × (J M̃)` from the point `X` itself (the same derivative, one commutator per column).
+/// `∂(M e0 M̃)/∂q` column by column. The native backend evaluates eq. 13's `J e0 M̃ + M e0 J̃`
+/// as written (two sandwiches per column); the canonical one the same derivative as
+/// `-2 X × (J M̃)` from the point `X` itself (one commutator per column).
 fn point_jacobian<A: ConformalAlgebra<Scalar = f64>>(
+    backend: Backend,
     m: &Motor<f64>,
     x: &Point<f64>,
     j: &AnalyticJacobian<f64>,
     out: &mut PointJacobian,
 ) {
+    let origin = Point::<f64>::origin();
     for k in 0..j.ncols() {
         let rate = A::from_coefficients(&j.fixed_view::<8, 1>(0, k).into_owned()).to_cga();
-        let dx = Point::moved_rate(x, &m.velocity_bivector(&rate));
+        let dx = match backend {
+            Backend::Native => {
+                let (a, b) = (origin.between(&rate, m), origin.between(m, &rate));
+                Point { c: core::array::from_fn(|i| a.c[i] + b.c[i]) }
+            }
+            Backend::Canonical => Point::moved_rate(x, &m.velocity_bivector(&rate)),
+        };
         out.set_column(k, &nalgebra::Vector5::from(dx.c));
     }
 }
@@ -106,8 +116,8 @@ impl PointPairState {
         let origin = Point::<f64>::origin();
         self.x1 = origin.transform(&m1);
         self.x2 = origin.transform(&m2);
-        point_jacobian::<A>(&m1, &self.x1, &cdts.arm1.jacobian, &mut self.x1_jacobian);
-        point_jacobian::<A>(&m2, &self.x2, &cdts.arm2.jacobian, &mut self.x2_jacobian);
+        point_jacobian::<A>(cdts.backend, &m1, &self.x1, &cdts.arm1.jacobian, &mut self.x1_jacobian);
+        point_jacobian::<A>(cdts.backend, &m2, &self.x2, &cdts.arm2.jacobian, &mut self.x2_jacobian);
         self.value = self.x1.wedge(&self.x2);
         let n1 = self.x1_jacobian.ncols();
         let column = |j: &PointJacobian, k: usize| Point { c: j.fixed_view::<5, 1>(0, k).into_owned().into() };

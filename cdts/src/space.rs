@@ -13,7 +13,7 @@
 
 use crate::kinematics::frame::{dq_mul, dq_reverse, qmul, Canonical};
 use crate::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsError, TwistFrame};
-use cdts_algebra::{AlgebraError, LogConvention, MotorAlgebra};
+use cdts_algebra::{AlgebraError, Backend, LogConvention, MotorAlgebra};
 use nalgebra::{Matrix6xX, SMatrix};
 use std::fmt;
 
@@ -138,6 +138,8 @@ pub struct CdtsState<A: MotorAlgebra<Scalar = f64>> {
     pub absolute: A,
     /// `Ja` (8 x (n1 + n2)).
     pub absolute_jacobian: AnalyticJacobian<f64>,
+    /// The backend that computed this state (tasks take their logarithms from the same one).
+    pub backend: Backend,
 }
 
 impl<A: MotorAlgebra<Scalar = f64>> CdtsState<A> {
@@ -191,7 +193,19 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
             half_relative: A::identity(),
             absolute: A::identity(),
             absolute_jacobian: AnalyticJacobian::zeros(n),
+            backend: self.backend(),
         }
+    }
+
+    /// The backend of the kinematics and of the CDTS products (arm 1's; [`DualArm::with_backend`]
+    /// sets both arms').
+    pub fn backend(&self) -> Backend {
+        self.arm1.backend()
+    }
+
+    /// The same arms, evaluated by `backend`.
+    pub fn with_backend(self, backend: Backend) -> Self {
+        DualArm { arm1: self.arm1.with_backend(backend), arm2: self.arm2.with_backend(backend), ..self }
     }
 
     /// Evaluates the CDTS at `q = [q1; q2]`.
@@ -206,6 +220,10 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
             other => other,
         })?;
         state.configuration.copy_from_slice(q);
+        state.backend = self.backend();
+        if state.backend == Backend::Native {
+            return self.evaluate_native(state);
+        }
         // Everything below runs in the canonical chart, where the algebra's products are three
         // quaternion products and the exp/log Jacobians have their zero blocks in known places;
         // the chart is a signed permutation, so the results are the algebra's own numbers.
@@ -244,6 +262,44 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
             };
             set_canonical_column::<A>(&mut state.relative_jacobian, k, &jr);
             set_canonical_column::<A>(&mut state.absolute_jacobian, k, &ja);
+        }
+        Ok(())
+    }
+
+    /// eq. 6-10 in the algebra's own terms: its product, reverse, exp and log and their
+    /// Jacobians, on the kinematics already in `state`.
+    fn evaluate_native(&self, state: &mut CdtsState<A>) -> Result<(), CdtsError> {
+        let n1 = self.arm1.dof();
+        let (m1, m2) = (state.arm1.ee, state.arm2.ee);
+        // The hemisphere rule of the canonical path, on the algebra's own product.
+        let m2_rev = m2.reverse();
+        let relative = m2_rev.compose(&m1);
+        let sign = relative.hemisphere();
+        let scaled = |m: &A| A::from_coefficients(&(m.coefficients() * sign));
+        let (relative, m2_rev, m1) = (scaled(&relative), scaled(&m2_rev), scaled(&m1));
+        state.relative = relative;
+        cdts_algebra::canonical::check_loggable(&relative.to_canonical(), "log").map_err(CdtsError::Algebra)?;
+        let (log, log_jacobian) = relative.log_with_jacobian_unchecked(self.convention);
+        let (half, exp_jacobian) = A::exp_with_jacobian(&(log * 0.5), self.convention);
+        state.half_relative = half;
+        state.absolute = m2.compose(&half);
+        // δMa = M2 · ½ J_exp J_log · δMr for arm 1's motion and arm 2's through Mr.
+        let chain = m2.left_matrix() * (exp_jacobian * log_jacobian * 0.5);
+        for k in 0..self.dof() {
+            let (jr, tail) = if k < n1 {
+                let j1 = A::from_coefficients(&state.arm1.jacobian.fixed_view::<8, 1>(0, k).into_owned());
+                (m2_rev.compose(&j1), None)
+            } else {
+                let j2 = A::from_coefficients(&state.arm2.jacobian.fixed_view::<8, 1>(0, k - n1).into_owned());
+                (j2.reverse().compose(&m1), Some(j2.compose(&half)))
+            };
+            let jr = jr.coefficients();
+            let mut ja = chain * jr;
+            if let Some(tail) = tail {
+                ja += tail.coefficients();
+            }
+            state.relative_jacobian.fixed_view_mut::<8, 1>(0, k).copy_from(&jr);
+            state.absolute_jacobian.fixed_view_mut::<8, 1>(0, k).copy_from(&ja);
         }
         Ok(())
     }

@@ -18,6 +18,8 @@ pub trait Primitive<T: Scalar>: Copy + Sized {
     fn from_multivector(m: &Multivector<T>) -> Self;
     /// `M X M̃`.
     fn transform(&self, motor: &Motor<T>) -> Self;
+    /// `A X B̃` for two motor-shaped elements (the terms of eq. 13's `J X M̃ + M X J̃`).
+    fn between(&self, left: &Motor<T>, right: &Motor<T>) -> Self;
     /// The derivative of `X' = M X M̃` along a motor velocity `Ṁ` (paper eq. 13's
     /// `Ṁ X M̃ + M X Ṁ~`), from `X'` itself and the velocity bivector `Ξ = Ṁ M̃`
     /// ([`Motor::velocity_bivector`]): `Ξ X' - X' Ξ = -2 X' × Ξ`, one commutator instead of four
@@ -81,8 +83,12 @@ macro_rules! primitive {
             }
             #[inline]
             fn transform(&self, motor: &Motor<T>) -> Self {
-                let mx = $left(&motor.c, &self.c);
-                $name { c: $right(&mx, &motor.reverse().c) }
+                self.between(motor, motor)
+            }
+            #[inline]
+            fn between(&self, left: &Motor<T>, right: &Motor<T>) -> Self {
+                let mx = $left(&left.c, &self.c);
+                $name { c: $right(&mx, &right.reverse().c) }
             }
             #[inline]
             fn commutator_with_point_pair(&self, pair: &PointPair<T>) -> Self {

@@ -9,6 +9,7 @@
 //! invert), and small rotations keep full precision (`atan2` and series, not `acos`).
 
 mod dual_quaternion;
+pub mod exp_log;
 mod line;
 mod plane;
 

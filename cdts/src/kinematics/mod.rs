@@ -11,12 +11,14 @@
 //! line in the world, which is how it is computed (no products of the rest of the chain).
 
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::MotorAlgebra;
+use cdts_algebra::{Backend, MotorAlgebra};
 use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, U8};
 use std::fmt;
 
 pub(crate) mod frame;
+mod native;
 use frame::{Axis, Frame, Placement};
+use native::NativeChain;
 
 /// An 8 x n analytic Jacobian: column i is `∂M/∂q_i` as motor coefficients.
 pub type AnalyticJacobian<T> = OMatrix<T, U8, Dyn>;
@@ -211,6 +213,8 @@ pub struct Chain<A: MotorAlgebra<Scalar = f64>> {
     base_frame: Frame,
     joints: Vec<JointFrame>,
     tip: Placement,
+    backend: Backend,
+    native: NativeChain<A>,
 }
 
 /// Everything one kinematics pass computes; reuse it across calls (no allocation).
@@ -220,23 +224,39 @@ pub struct ChainState<A: MotorAlgebra<Scalar = f64>> {
     pub ee: A,
     /// The analytic Jacobian `∂M/∂q` (8 x n).
     pub jacobian: AnalyticJacobian<f64>,
-    /// The joint frames `F_i` in the canonical chart (mapped into the algebra on request).
+    /// The joint frames `F_i` in the canonical chart (canonical backend; mapped into the
+    /// algebra on request).
     canonical: Vec<Frame>,
+    /// The joint frames `F_i` as motors of the algebra (native backend).
+    frames: Vec<A>,
+    /// The backend that filled this state.
+    backend: Backend,
 }
 
 impl<A: MotorAlgebra<Scalar = f64>> ChainState<A> {
     /// `F_i`: the world frame of joint i after its motion, as a motor of the algebra.
     pub fn frame(&self, i: usize) -> A {
-        A::from_canonical(&self.canonical[i].canonical())
+        match self.backend {
+            Backend::Native => self.frames[i],
+            Backend::Canonical => A::from_canonical(&self.canonical[i].canonical()),
+        }
     }
 
     /// Every joint frame, as motors of the algebra.
     pub fn frames(&self) -> impl Iterator<Item = A> + '_ {
-        self.canonical.iter().map(|f| A::from_canonical(&f.canonical()))
+        (0..self.dof()).map(|i| self.frame(i))
     }
 
-    /// Rotation matrix and position of joint frame i (no conversion through the algebra).
+    /// The backend that filled this state.
+    pub fn backend(&self) -> Backend {
+        self.backend
+    }
+
+    /// Rotation matrix and position of joint frame i.
     pub fn frame_rotation_translation(&self, i: usize) -> (nalgebra::Matrix3<f64>, Vector3<f64>) {
+        if self.backend == Backend::Native {
+            return self.frames[i].to_rotation_translation();
+        }
         let f = &self.canonical[i];
         let q = nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(f.r[0], f.r[1], f.r[2], f.r[3]));
         (q.to_rotation_matrix().into_inner(), Vector3::new(f.t[0], f.t[1], f.t[2]))
@@ -267,7 +287,27 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
             })
             .collect();
         let tip = Placement::new(&Frame::of(&model.tip));
-        Chain { base: motor_of::<A>(base), base_frame: Frame::of(base), tip, joints, model }
+        let native = NativeChain::new(&model, base);
+        Chain {
+            base: motor_of::<A>(base),
+            base_frame: Frame::of(base),
+            tip,
+            joints,
+            model,
+            backend: Backend::default(),
+            native,
+        }
+    }
+
+    /// The same chain, evaluated by `backend` ([`Backend::Canonical`] unless set).
+    pub fn with_backend(mut self, backend: Backend) -> Self {
+        self.backend = backend;
+        self
+    }
+
+    /// The backend that evaluates this chain.
+    pub fn backend(&self) -> Backend {
+        self.backend
     }
 
     /// The model.
@@ -288,7 +328,13 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     /// A state buffer sized for this chain.
     pub fn state(&self) -> ChainState<A> {
         let n = self.dof();
-        ChainState { ee: A::identity(), jacobian: AnalyticJacobian::zeros(n), canonical: vec![self.base_frame; n] }
+        ChainState {
+            ee: A::identity(),
+            jacobian: AnalyticJacobian::zeros(n),
+            canonical: vec![self.base_frame; n],
+            frames: vec![self.base; n],
+            backend: self.backend,
+        }
     }
 
     /// Checks the configuration's length and values.
@@ -308,6 +354,9 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     /// Forward kinematics only: the end-effector motor.
     pub fn forward(&self, q: &[f64]) -> Result<A, KinematicsError> {
         self.check(q)?;
+        if self.backend == Backend::Native {
+            return Ok(self.native.forward(q));
+        }
         let last = self.pass(q, |_, _| ());
         Ok(A::from_canonical(&self.tip.after(&last).canonical()))
     }
@@ -335,6 +384,11 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian.
     pub fn evaluate(&self, q: &[f64], state: &mut ChainState<A>) -> Result<(), KinematicsError> {
         self.check(q)?;
+        state.backend = self.backend;
+        if self.backend == Backend::Native {
+            self.native.evaluate(q, state);
+            return Ok(());
+        }
         let last = self.pass(q, |i, frame| state.canonical[i] = *frame);
         let tip = self.tip.after(&last);
         let ee = tip.canonical();

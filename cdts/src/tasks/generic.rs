@@ -98,7 +98,10 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Mo
         // shorter way to the target, the same whichever sign M and the target carry.
         let error = self.target_reverse.compose(m);
         let sign = error.hemisphere();
-        let (log, log_jacobian) = error.with_positive_scalar().log_with_jacobian(self.convention)?;
+        let error = error.with_positive_scalar();
+        cdts_algebra::canonical::check_loggable(&error.to_canonical(), "log").map_err(TaskError::Algebra)?;
+        // The logarithm of the backend that computed the state: the algebra's own, or the chart's.
+        let (log, log_jacobian) = state.cdts().backend.log_with_jacobian_unchecked(&error, self.convention);
         value.copy_from_slice(log.as_slice());
         // ∂/∂q log(s M̃t M) = s J_log · H⁺(M̃t) · ∂M/∂q.
         let chain: SMatrix<f64, 6, 8> = log_jacobian * self.target_reverse.left_matrix() * sign;

@@ -1,0 +1,57 @@
+//! What every algebra's own exp and log must satisfy, as numbers a test suite can bound: the
+//! round trip, agreement with the canonical chart (an independent computation), and central
+//! differences of both Jacobians. `cdts-dq` and `cdts-cga` run it; a new algebra runs it too.
+
+use crate::backend::{chart_exp_with_jacobian, chart_log_with_jacobian_unchecked};
+use crate::canonical::LogConvention;
+use crate::finite_difference::{central_jacobian, relative_error};
+use crate::motor::{Coefficients, Generator, MotorAlgebra};
+use nalgebra::{DMatrix, DVector};
+
+/// The largest deviations found at one generator.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ExpLogReport {
+    /// `|log(exp g) - g|∞`.
+    pub round_trip: f64,
+    /// `|exp g - chart exp g|∞` over the motor and its Jacobian.
+    pub exp_vs_chart: f64,
+    /// `|log M - chart log M|∞`, and of `J_log J_exp` (their Jacobians along the manifold).
+    pub log_vs_chart: f64,
+    /// `|J_log J_exp - I|∞`: the Jacobians are inverse along the manifold.
+    pub inverse: f64,
+    /// Relative error of the exp Jacobian against central differences.
+    pub exp_fd: f64,
+    /// Relative error of the log Jacobian against central differences (off-manifold directions
+    /// included: they differentiate the log formula's own extension).
+    pub log_fd: f64,
+    /// Number of coefficients of exp and log that differ in some bit from the chart's.
+    pub differing_bits: usize,
+}
+
+/// Measures the algebra's own exp and log at `g` under convention `c`.
+pub fn exp_log_report<A: MotorAlgebra<Scalar = f64>>(g: &Generator<f64>, c: LogConvention) -> ExpLogReport {
+    let (m, je) = A::exp_with_jacobian(g, c);
+    let (mc, jec) = chart_exp_with_jacobian::<A>(g, c);
+    let (l, jl) = m.log_with_jacobian_unchecked(c);
+    let (lc, jlc) = chart_log_with_jacobian_unchecked(&m, c);
+    let exp_f = |x: &DVector<f64>| {
+        DVector::from_column_slice(A::exp(&Generator::from_column_slice(x.as_slice()), c).coefficients().as_slice())
+    };
+    let log_f = |x: &DVector<f64>| {
+        let m = A::from_coefficients(&Coefficients::from_column_slice(x.as_slice()));
+        DVector::from_column_slice(m.log_with_jacobian_unchecked(c).0.as_slice())
+    };
+    let exp_fd = central_jacobian(exp_f, &DVector::from_column_slice(g.as_slice()), 1e-6);
+    let log_fd = central_jacobian(log_f, &DVector::from_column_slice(m.coefficients().as_slice()), 1e-6);
+    let differing = |a: &[f64], b: &[f64]| a.iter().zip(b).filter(|(x, y)| x != y).count();
+    ExpLogReport {
+        round_trip: (l - g).amax(),
+        exp_vs_chart: (m.coefficients() - mc.coefficients()).amax().max((je - jec).amax()),
+        log_vs_chart: (l - lc).amax().max((jl * je - jlc * je).amax()),
+        inverse: (jl * je - nalgebra::SMatrix::<f64, 6, 6>::identity()).amax(),
+        exp_fd: relative_error(&DMatrix::from_column_slice(8, 6, je.as_slice()), &exp_fd),
+        log_fd: relative_error(&DMatrix::from_column_slice(6, 8, jl.as_slice()), &log_fd),
+        differing_bits: differing(m.coefficients().as_slice(), mc.coefficients().as_slice())
+            + differing(l.as_slice(), lc.as_slice()),
+    }
+}

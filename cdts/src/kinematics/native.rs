@@ -1,0 +1,99 @@
+//! The native kinematics pass: eq. 4 and 5 in the algebra's own terms, written once.
+//!
+//! `M = B Π_i P_i exp(q_i G_i) E` with [`MotorAlgebra::compose`] and the algebra's own
+//! [`MotorAlgebra::exp`]; the Jacobian column `∂M/∂q_i = F_i Ġ_i F̃_i M`, where `F_i` is joint
+//! i's frame after its motion and `Ġ_i = ∂exp(q G_i)/∂q` at `q = 0` is the joint's generator as
+//! an element of the algebra (read off the algebra's own exp Jacobian, so that a CGA chain
+//! differentiates `exp(-½ B)` and a dual-quaternion chain `exp(a + ε b)`). No chart, no
+//! classification of zeros: the algebra's product does all the work, which is what a comparison
+//! of algebras measures.
+
+use super::{AnalyticJacobian, ChainState};
+use crate::robot::{ArmModel, JointKind, Pose};
+use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
+use nalgebra::Vector3;
+
+/// A joint in the algebra: its placement, its generator and the generator as an element.
+#[derive(Clone, Debug)]
+struct NativeJoint<A: MotorAlgebra<Scalar = f64>> {
+    placement: A,
+    generator: Generator<f64>,
+    rate: A,
+}
+
+/// An arm's constant motors and generators in the algebra `A`.
+#[derive(Clone, Debug)]
+pub(crate) struct NativeChain<A: MotorAlgebra<Scalar = f64>> {
+    base: A,
+    joints: Vec<NativeJoint<A>>,
+    tip: A,
+}
+
+/// The unit joint generator in the algebra's coordinates: a rotation about the joint axis
+/// through the joint frame's origin (`a = ½ axis` in the canonical chart) or a translation
+/// along it (`b = ½ axis`).
+fn joint_generator<A: MotorAlgebra<Scalar = f64>>(kind: JointKind, axis: &Vector3<f64>) -> Generator<f64> {
+    let h = axis * 0.5;
+    let z = 0.0;
+    let canonical = match kind {
+        JointKind::Revolute => Generator::from([h.x, h.y, h.z, z, z, z]),
+        JointKind::Prismatic => Generator::from([z, z, z, h.x, h.y, h.z]),
+    };
+    A::GENERATOR_CHART.from_canonical(&canonical)
+}
+
+fn motor<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
+    A::from_rotation_translation(&pose.rotation, &pose.translation)
+}
+
+impl<A: MotorAlgebra<Scalar = f64>> NativeChain<A> {
+    pub(crate) fn new(model: &ArmModel, base: &Pose) -> Self {
+        let joints = model
+            .joints
+            .iter()
+            .map(|j| {
+                let generator = joint_generator::<A>(j.kind, &j.axis);
+                // Ġ = J_exp(0) G: the algebra's own exp Jacobian at the identity.
+                let (_, jacobian) = A::exp_with_jacobian(&Generator::zeros(), LogConvention::Decoupled);
+                NativeJoint {
+                    placement: motor::<A>(&j.placement),
+                    generator,
+                    rate: A::from_coefficients(&(jacobian * generator)),
+                }
+            })
+            .collect();
+        NativeChain { base: motor::<A>(base), joints, tip: motor::<A>(&model.tip) }
+    }
+
+    /// `F_i = F_{i-1} P_i exp(q_i G_i)` for every joint (into `frames`), and the end effector.
+    #[inline]
+    fn pass(&self, q: &[f64], mut visit: impl FnMut(usize, &A)) -> A {
+        let mut frame = self.base;
+        for (i, (joint, &qi)) in self.joints.iter().zip(q).enumerate() {
+            // A rotation about a line through the origin or a translation: both conventions agree.
+            let motion = A::exp(&(joint.generator * qi), LogConvention::Decoupled);
+            frame = frame.compose(&joint.placement).compose(&motion);
+            visit(i, &frame);
+        }
+        frame.compose(&self.tip)
+    }
+
+    /// The end-effector motor of a checked configuration.
+    pub(crate) fn forward(&self, q: &[f64]) -> A {
+        self.pass(q, |_, _| ())
+    }
+
+    /// Frames, end effector and analytic Jacobian of a checked configuration.
+    pub(crate) fn evaluate(&self, q: &[f64], state: &mut ChainState<A>) {
+        let frames = &mut state.frames;
+        let ee = self.pass(q, |i, f| frames[i] = *f);
+        state.ee = ee;
+        let columns: &mut AnalyticJacobian<f64> = &mut state.jacobian;
+        for (i, joint) in self.joints.iter().enumerate() {
+            // eq. 5: ∂M/∂q_i = F_i Ġ_i F̃_i M.
+            let f = &state.frames[i];
+            let column = f.compose(&joint.rate).compose(&f.reverse()).compose(&ee);
+            columns.fixed_view_mut::<8, 1>(0, i).copy_from(&column.coefficients());
+        }
+    }
+}
