@@ -1,16 +1,26 @@
-//! The equivalence suite: the DQ and CGA instantiations of the same generic kinematics and CDTS
-//! code, mapped by the isomorphism, agree on every quantity at random configurations and random
-//! base poses, under each exp/log convention.
+//! The equivalence suite: native CGA, native DQ and the canonical backend (for either algebra)
+//! are independent computations of the same quantities, and agree on every one of them — joint
+//! frames, M1, M2, Mr, Ma and their analytic and geometric Jacobians, the point pair and its
+//! Jacobian, task residuals and their Jacobians — at 256 random configurations and base poses,
+//! under each exp/log convention. They agree to rounding, not bit for bit. Two deliberately
+//! broken algebras (a wrong chart sign, an exp that ignores the screw convention) make the suite
+//! fail, and tests below assert that they do.
 
 mod common;
 
-use cdts_algebra::{Isomorphism, LogConvention, MotorAlgebra};
-use cdts_cga::Motor;
+use cdts_algebra::{
+    Backend, Chart, Coefficients, ExpJacobian, Generator, LogConvention, LogWithJacobian, MotorAlgebra,
+};
+use cdts_cga::{ConformalAlgebra, Motor};
+use cdts_core::cooperative::PointPairState;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, TwistFrame};
 use cdts_core::robot::{panda, ArmModel, Pose};
 use cdts_core::space::{CdtsState, DualArm};
+use cdts_core::tasks::conformal::CooperativePointReach;
+use cdts_core::tasks::generic::{Distance, MotorTarget, PointOnPlane};
+use cdts_core::tasks::{ConformalState, MotorSource, Residual};
 use cdts_dq::DualQuaternion;
-use nalgebra::{SMatrix, UnitQuaternion};
+use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 use proptest::prelude::*;
 
 type Dq = DualQuaternion<f64>;
@@ -29,86 +39,260 @@ fn configuration(model: &ArmModel) -> impl Strategy<Value = Vec<f64>> {
     (ranges.clone(), ranges).prop_map(|(a, b)| a.into_iter().chain(b).collect())
 }
 
-fn pair<A: MotorAlgebra<Scalar = f64>>(model: &ArmModel, b1: &Pose, b2: &Pose, c: LogConvention) -> DualArm<A> {
-    DualArm::new(Chain::new(model.clone(), b1), Chain::new(model.clone(), b2), c)
+/// Every quantity of one evaluation, in the canonical chart's coordinates (each algebra's
+/// results mapped by its constant chart), named for the failure message.
+#[derive(Debug, Default)]
+struct Snapshot {
+    values: Vec<(String, DMatrix<f64>)>,
 }
 
-/// Maps a CGA motor and its Jacobian to DQ; returns the sign that aligns it with `dq`.
-fn check_motor(
+impl Snapshot {
+    fn push(&mut self, name: &str, m: DMatrix<f64>) {
+        self.values.push((name.to_string(), m));
+    }
+
+    fn motor<A: MotorAlgebra<Scalar = f64>>(&mut self, name: &str, m: &A, j: Option<&AnalyticJacobian<f64>>) {
+        self.push(name, DMatrix::from_column_slice(8, 1, m.to_canonical().as_slice()));
+        if let Some(j) = j {
+            let mapped = A::CHART.matrix::<f64>() * j;
+            self.push(&format!("∂{name}/∂q"), DMatrix::from_column_slice(8, j.ncols(), mapped.as_slice()));
+        }
+    }
+
+    /// `max |a - b| / (1 + max |b|)` over the quantities, with the worst one's name.
+    fn difference(&self, reference: &Snapshot) -> (f64, String) {
+        let mut worst = (0.0, String::new());
+        for ((name, a), (_, b)) in self.values.iter().zip(&reference.values) {
+            let e = (a - b).amax() / (1.0 + b.amax());
+            let e = if e.is_nan() { f64::INFINITY } else { e };
+            if e > worst.0 {
+                worst = (e, name.clone());
+            }
+        }
+        worst
+    }
+
+    fn differing_bits(&self, other: &Snapshot) -> usize {
+        self.values
+            .iter()
+            .zip(&other.values)
+            .map(|((_, a), (_, b))| a.iter().zip(b.iter()).filter(|(x, y)| x != y).count())
+            .sum()
+    }
+}
+
+fn arms<A: MotorAlgebra<Scalar = f64>>(
+    m: &ArmModel,
+    b1: &Pose,
+    b2: &Pose,
+    c: LogConvention,
+    be: Backend,
+) -> DualArm<A> {
+    DualArm::new(Chain::new(m.clone(), b1), Chain::new(m.clone(), b2), c).with_backend(be)
+}
+
+fn task<S: cdts_core::tasks::CdtsView>(
+    snap: &mut Snapshot,
     name: &str,
-    cga: &Cga,
-    cga_j: Option<&AnalyticJacobian<f64>>,
-    dq: &Dq,
-    dq_j: Option<&AnalyticJacobian<f64>>,
+    r: &dyn Residual<S>,
+    s: &S,
+    map: &DMatrix<f64>,
 ) {
-    let mapped = Isomorphism::<Cga, Dq>::map(cga);
-    let (plus, minus) =
-        ((mapped.coefficients() - dq.coefficients()).amax(), (mapped.coefficients() + dq.coefficients()).amax());
-    let sign = if plus <= minus { 1.0 } else { -1.0 };
-    assert!(plus.min(minus) < TOLERANCE, "{name}: motors differ by {}", plus.min(minus));
-    if let (Some(jc), Some(jd)) = (cga_j, dq_j) {
-        let mapped = Isomorphism::<Cga, Dq>::matrix() * jc * sign;
-        // Relative to the Jacobian's size: Ja's entries grow like 1/sin(θ/2) of the relative angle.
-        let err = (&mapped - jd).amax() / (1.0 + jd.amax());
-        assert!(err < TOLERANCE, "{name}: Jacobians differ by {err} (relative; max entry {})", jd.amax());
-    }
-    // Homogeneous matrices: no sign.
-    let err = (cga.to_homogeneous() - dq.to_homogeneous()).amax();
-    assert!(err < TOLERANCE, "{name}: homogeneous matrices differ by {err}");
+    let dof = s.cdts().configuration.len();
+    let (mut v, mut j) = (DVector::zeros(r.dim()), DMatrix::zeros(r.dim(), dof));
+    r.evaluate(s, v.as_mut_slice(), j.as_view_mut()).unwrap();
+    snap.push(name, map * DMatrix::from_column_slice(r.dim(), 1, v.as_slice()));
+    snap.push(&format!("∂{name}/∂q"), map * j);
 }
 
-fn twist_difference(cga: &CdtsState<Cga>, dq: &CdtsState<Dq>) -> f64 {
-    let mut worst = 0.0_f64;
-    for frame in [TwistFrame::World, TwistFrame::LocalWorldAligned, TwistFrame::Local] {
-        let (rd, ad) = (dq.relative_twist_jacobian(frame), dq.absolute_twist_jacobian(frame));
-        let r = cga.relative_twist_jacobian(frame) - &rd;
-        let a = cga.absolute_twist_jacobian(frame) - &ad;
-        // Relative to the Jacobians' size, as for the analytic ones.
-        worst = worst.max(r.amax() / (1.0 + rd.amax())).max(a.amax() / (1.0 + ad.amax()));
+/// Everything the generic code computes for algebra `A` by `backend` (an error if the CDTS
+/// refuses the configuration, which a correct algebra never does here).
+fn try_snapshot<A: MotorAlgebra<Scalar = f64>>(
+    q: &[f64],
+    b1: &Pose,
+    b2: &Pose,
+    c: LogConvention,
+    backend: Backend,
+) -> Result<Snapshot, String> {
+    let model = panda("panda_hand_tcp").unwrap();
+    let arms = arms::<A>(&model, b1, b2, c, backend);
+    let mut s = arms.state();
+    arms.evaluate(q, &mut s).map_err(|e| e.to_string())?;
+    let mut snap = Snapshot::default();
+    for (i, f) in s.arm1.frames().chain(s.arm2.frames()).enumerate() {
+        snap.motor(&format!("joint frame {i}"), &f, None);
     }
-    worst
+    snap.motor("M1", &s.arm1.ee, Some(&s.arm1.jacobian));
+    snap.motor("M2", &s.arm2.ee, Some(&s.arm2.jacobian));
+    snap.motor("Mr", &s.relative, Some(&s.relative_jacobian));
+    snap.motor("Ma", &s.absolute, Some(&s.absolute_jacobian));
+    for frame in [TwistFrame::World, TwistFrame::LocalWorldAligned, TwistFrame::Local] {
+        snap.push(
+            &format!("Jr twist {frame:?}"),
+            DMatrix::from_column_slice(6, q.len(), s.relative_twist_jacobian(frame).as_slice()),
+        );
+        snap.push(
+            &format!("Ja twist {frame:?}"),
+            DMatrix::from_column_slice(6, q.len(), s.absolute_twist_jacobian(frame).as_slice()),
+        );
+    }
+    let target =
+        A::from_rotation_translation(&UnitQuaternion::from_euler_angles(0.3, -0.2, 0.9), &Vector3::new(0.4, 0.1, 0.5));
+    let generator_map = A::GENERATOR_CHART.matrix::<f64>();
+    let generator_map = DMatrix::from_column_slice(6, 6, generator_map.as_slice());
+    for source in [MotorSource::Arm1, MotorSource::Relative, MotorSource::Absolute] {
+        task(
+            &mut snap,
+            &format!("log(M̃t {})", source.name()),
+            &MotorTarget::new(source, &target, c),
+            &s,
+            &generator_map,
+        );
+    }
+    let one = DMatrix::identity(1, 1);
+    task(&mut snap, "distance", &Distance { distance: 0.3 }, &s, &one);
+    let plane = PointOnPlane::new(MotorSource::Absolute, &Vector3::new(0.2, 0.1, 1.0), 0.4).unwrap();
+    task(&mut snap, "point on plane", &plane, &s, &one);
+    Ok(snap)
+}
+
+fn snapshot<A: MotorAlgebra<Scalar = f64>>(
+    q: &[f64],
+    b1: &Pose,
+    b2: &Pose,
+    c: LogConvention,
+    backend: Backend,
+) -> Snapshot {
+    try_snapshot::<A>(q, b1, b2, c, backend).unwrap()
+}
+
+/// The conformal extension: the point pair and a task on it, for CGA by `backend`.
+fn conformal_snapshot(q: &[f64], b1: &Pose, b2: &Pose, c: LogConvention, backend: Backend) -> Snapshot {
+    let model = panda("panda_hand_tcp").unwrap();
+    let arms = arms::<Cga>(&model, b1, b2, c, backend);
+    let mut cdts: CdtsState<Cga> = arms.state();
+    arms.evaluate(q, &mut cdts).unwrap();
+    let mut point_pair = PointPairState::new(7, 7);
+    point_pair.evaluate(&cdts);
+    let mut snap = Snapshot::default();
+    snap.push("X1 ∧ X2", DMatrix::from_column_slice(10, 1, &point_pair.value.c));
+    snap.push("∂(X1 ∧ X2)/∂q", DMatrix::from_column_slice(10, 14, point_pair.jacobian.as_slice()));
+    let state = ConformalState { cdts, point_pair };
+    let reach = CooperativePointReach::new(&Vector3::new(0.5, 0.0, 0.4));
+    let dim = Residual::<ConformalState<Cga>>::dim(&reach);
+    task(&mut snap, "cooperative point reach", &reach, &state, &DMatrix::identity(dim, dim));
+    snap
 }
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
     #[test]
-    fn dq_and_cga_cdts_agree(q in configuration(&panda("panda_hand_tcp").unwrap()), b1 in pose(), b2 in pose()) {
-        let model = panda("panda_hand_tcp").unwrap();
+    fn native_cga_native_dq_and_canonical_agree(q in configuration(&panda("panda_hand_tcp").unwrap()), b1 in pose(), b2 in pose()) {
         for c in LogConvention::ALL {
-            let (cga, dq) = (pair::<Cga>(&model, &b1, &b2, c), pair::<Dq>(&model, &b1, &b2, c));
-            let (mut sc, mut sd) = (cga.state(), dq.state());
-            cga.evaluate(&q, &mut sc).unwrap();
-            dq.evaluate(&q, &mut sd).unwrap();
-            check_motor("M1", &sc.arm1.ee, Some(&sc.arm1.jacobian), &sd.arm1.ee, Some(&sd.arm1.jacobian));
-            check_motor("M2", &sc.arm2.ee, Some(&sc.arm2.jacobian), &sd.arm2.ee, Some(&sd.arm2.jacobian));
-            check_motor("Mr", &sc.relative, Some(&sc.relative_jacobian), &sd.relative, Some(&sd.relative_jacobian));
-            check_motor("Ma", &sc.absolute, Some(&sc.absolute_jacobian), &sd.absolute, Some(&sd.absolute_jacobian));
-            for (fc, fd) in sc.arm1.frames().zip(sd.arm1.frames()) {
-                check_motor("joint frame", &fc, None, &fd, None);
+            let reference = snapshot::<Dq>(&q, &b1, &b2, c, Backend::Canonical);
+            for (name, snap) in [
+                ("native CGA", snapshot::<Cga>(&q, &b1, &b2, c, Backend::Native)),
+                ("native DQ", snapshot::<Dq>(&q, &b1, &b2, c, Backend::Native)),
+                ("canonical CGA", snapshot::<Cga>(&q, &b1, &b2, c, Backend::Canonical)),
+            ] {
+                let (err, what) = snap.difference(&reference);
+                prop_assert!(err < TOLERANCE, "{name} {c:?}: {what} differs by {err:e}");
             }
-            let twist = twist_difference(&sc, &sd);
-            prop_assert!(twist < TOLERANCE, "geometric Jacobians differ by {}", twist);
+            let (err, what) = conformal_snapshot(&q, &b1, &b2, c, Backend::Native)
+                .difference(&conformal_snapshot(&q, &b1, &b2, c, Backend::Canonical));
+            prop_assert!(err < TOLERANCE, "point pair {c:?}: {what} differs by {err:e}");
         }
-    }
-
-    #[test]
-    fn dq_and_cga_geometric_jacobians_of_one_arm_agree(q in configuration(&panda("panda_link8").unwrap()), b in pose()) {
-        let model = panda("panda_link8").unwrap();
-        let (cga, dq) = (Chain::<Cga>::new(model.clone(), &b), Chain::<Dq>::new(model, &b));
-        let (mut sc, mut sd) = (cga.state(), dq.state());
-        cga.evaluate(&q[..7], &mut sc).unwrap();
-        dq.evaluate(&q[..7], &mut sd).unwrap();
-        let world = cga.geometric_jacobian_world(&sc) - dq.geometric_jacobian_world(&sd);
-        let aligned = cga.geometric_jacobian_local_world_aligned(&sc) - dq.geometric_jacobian_local_world_aligned(&sd);
-        prop_assert!(world.amax() < TOLERANCE && aligned.amax() < TOLERANCE);
     }
 }
 
 #[test]
-fn isomorphism_matrix_is_a_signed_permutation() {
-    // The map used above is exact (no rounding): entries are 0 and ±1 only.
-    let m: SMatrix<f64, 8, 8> = Isomorphism::<Cga, Dq>::matrix();
-    assert!(m.iter().all(|x| *x == 0.0 || x.abs() == 1.0));
-    assert!((m.transpose() * m - SMatrix::<f64, 8, 8>::identity()).amax() == 0.0);
+fn the_computations_are_independent() {
+    // Agreeing to rounding is not being one computation: the backends differ in bits.
+    let q = [0.1, -0.4, 0.3, -2.0, 0.2, 1.8, 0.7, -0.2, -0.5, 0.1, -1.9, -0.1, 1.6, 0.9];
+    let (b1, b2) =
+        (Pose::from_xyz_rpy([0.0, 0.3, 0.0], [0.1, 0.0, 0.2]), Pose::from_xyz_rpy([0.0, -0.3, 0.1], [0.0, 0.3, -0.1]));
+    for c in LogConvention::ALL {
+        let canonical = snapshot::<Dq>(&q, &b1, &b2, c, Backend::Canonical);
+        let (cga, dq) =
+            (snapshot::<Cga>(&q, &b1, &b2, c, Backend::Native), snapshot::<Dq>(&q, &b1, &b2, c, Backend::Native));
+        assert!(cga.differing_bits(&canonical) > 0 && dq.differing_bits(&canonical) > 0 && cga.differing_bits(&dq) > 0);
+        let pair = |b| conformal_snapshot(&q, &b1, &b2, c, b);
+        assert!(pair(Backend::Native).differing_bits(&pair(Backend::Canonical)) > 0);
+    }
+}
+
+/// CGA motors with one deliberate defect: `K = 0` flips the chart's sign of `e1∞`; `K = 1` has an
+/// exp that ignores the convention (always decoupled).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Mutant<const K: u8>(Cga);
+
+const fn flipped_chart() -> Chart<8> {
+    let mut chart = Cga::CHART;
+    chart.factor[5] = -chart.factor[5];
+    chart
+}
+
+impl<const K: u8> MotorAlgebra for Mutant<K> {
+    type Scalar = f64;
+    const NAME: &'static str = "mutant";
+    const BASIS: [&'static str; 8] = Cga::BASIS;
+    const GENERATOR_BASIS: [&'static str; 6] = Cga::GENERATOR_BASIS;
+    const CHART: Chart<8> = if K == 0 { flipped_chart() } else { Cga::CHART };
+    const GENERATOR_CHART: Chart<6> = Cga::GENERATOR_CHART;
+    fn from_coefficients(c: &Coefficients<f64>) -> Self {
+        Mutant(Cga::from_coefficients(c))
+    }
+    fn coefficients(&self) -> Coefficients<f64> {
+        self.0.coefficients()
+    }
+    fn compose(&self, rhs: &Self) -> Self {
+        Mutant(self.0.compose(&rhs.0))
+    }
+    fn reverse(&self) -> Self {
+        Mutant(self.0.reverse())
+    }
+    fn exp(g: &Generator<f64>, c: LogConvention) -> Self {
+        Mutant(Cga::exp(g, if K == 1 { LogConvention::Decoupled } else { c }))
+    }
+    fn exp_with_jacobian(g: &Generator<f64>, c: LogConvention) -> (Self, ExpJacobian<f64>) {
+        let (m, j) = Cga::exp_with_jacobian(g, if K == 1 { LogConvention::Decoupled } else { c });
+        (Mutant(m), j)
+    }
+    fn log_with_jacobian_unchecked(&self, c: LogConvention) -> LogWithJacobian<f64> {
+        self.0.log_with_jacobian_unchecked(c)
+    }
+}
+
+/// The suite's comparison for a mutant at a fixed sample (infinite if the mutant's CDTS refuses
+/// the configuration, which fails the suite as surely).
+fn mutant_difference<const K: u8>(c: LogConvention) -> f64 {
+    let q = [0.1, -0.4, 0.3, -2.0, 0.2, 1.8, 0.7, -0.2, -0.5, 0.1, -1.9, -0.1, 1.6, 0.9];
+    let (b1, b2) =
+        (Pose::from_xyz_rpy([0.0, 0.3, 0.0], [0.1, 0.0, 0.2]), Pose::from_xyz_rpy([0.0, -0.3, 0.1], [0.0, 0.3, -0.1]));
+    let reference = snapshot::<Dq>(&q, &b1, &b2, c, Backend::Canonical);
+    try_snapshot::<Mutant<K>>(&q, &b1, &b2, c, Backend::Native).map_or(f64::INFINITY, |s| s.difference(&reference).0)
+}
+
+#[test]
+fn the_suite_fails_for_a_wrong_chart_sign() {
+    for c in LogConvention::ALL {
+        let err = mutant_difference::<0>(c);
+        assert!(err > 1e-3, "{c:?}: a flipped chart sign went unnoticed ({err:e})");
+    }
+}
+
+#[test]
+fn the_suite_fails_for_an_exp_that_ignores_the_screw_convention() {
+    assert!(mutant_difference::<1>(LogConvention::Decoupled) < TOLERANCE, "the mutant is right where it should be");
+    let err = mutant_difference::<1>(LogConvention::Screw);
+    assert!(err > 1e-3, "a wrong screw exp went unnoticed ({err:e})");
+}
+
+#[test]
+fn conformal_states_hold_the_backend_of_their_kinematics() {
+    let model = panda("panda_hand_tcp").unwrap();
+    let arms = arms::<Cga>(&model, &Pose::identity(), &Pose::identity(), LogConvention::Decoupled, Backend::Native);
+    assert_eq!(arms.state().backend, Backend::Native);
+    assert_eq!(Cga::identity().to_cga(), Cga::identity());
 }

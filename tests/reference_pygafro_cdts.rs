@@ -1,12 +1,12 @@
 //! The two-arm CDTS of the CGA instantiation against pygafro 1.3.5's sample
 //! (`tests/data/pygafro_values.json`, field `cdts`): M1, M2, Mr and the relative Jacobian at
-//! 1e-12. pygafro's logarithm is accurate to about 1e-10 here (exp of twice its ½ log Mr misses
+//! 1e-12, by both backends (the native one in CGA's own products, exp and log). pygafro's logarithm is accurate to about 1e-10 here (exp of twice its ½ log Mr misses
 //! Mr by 9e-11, ours by 2e-16), so ½ log Mr, Ma and the absolute Jacobian, which derive from it,
 //! agree to 1e-9 and the test says which side is exact.
 
 mod common;
 
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};
@@ -22,6 +22,13 @@ fn motor(v: &serde_json::Value) -> SVector<f64, 8> {
 
 #[test]
 fn cga_cdts_matches_pygafro() {
+    for backend in Backend::ALL {
+        println!("backend {backend}");
+        cga_cdts_matches_pygafro_with(backend);
+    }
+}
+
+fn cga_cdts_matches_pygafro_with(backend: Backend) {
     let data = reference("pygafro_values.json");
     let sample = &data["cdts"];
     // The bases are given as motors (translators by ±0.3 m along y).
@@ -35,7 +42,8 @@ fn cga_cdts_matches_pygafro() {
         Chain::new(model.clone(), &pose("base1")),
         Chain::new(model, &pose("base2")),
         LogConvention::Decoupled,
-    );
+    )
+    .with_backend(backend);
     let q: Vec<f64> = numbers(&sample["q1"]).into_iter().chain(numbers(&sample["q2"])).collect();
     let mut s = arms.state();
     arms.evaluate(&q, &mut s).unwrap();
@@ -48,7 +56,7 @@ fn cga_cdts_matches_pygafro() {
     for (key, ours) in [("M1", s.arm1.ee), ("M2", s.arm2.ee), ("Mr", s.relative), ("Ma", s.absolute)] {
         worst.push((key, report(key, ours.coefficients().as_slice(), motor(&sample[key]).as_slice())));
     }
-    let half = s.relative.log(LogConvention::Decoupled).unwrap() * 0.5;
+    let half = backend.log(&s.relative, LogConvention::Decoupled).unwrap() * 0.5;
     worst.push(("half_log_Mr", report("half_log_Mr", half.as_slice(), &numbers(&sample["half_log_Mr"]))));
     for (key, ours) in
         [("relative_analytic_jacobian", &s.relative_jacobian), ("absolute_analytic_jacobian", &s.absolute_jacobian)]
