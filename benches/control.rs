@@ -4,6 +4,7 @@
 
 use cdts::bench::{reach_point_problem, MpcFixture};
 use cdts::experiments::balance::{cga_phases, dq_phases};
+use cdts_algebra::Backend;
 use cdts_cga::Motor;
 use cdts_core::tasks::problem::TaskProblem;
 use cdts_core::tasks::ConformalDualArm;
@@ -14,7 +15,11 @@ use std::hint::black_box;
 
 fn control(c: &mut Criterion) {
     let q0 = ready_configuration();
-    let (Ok((dq, dq_phases)), Ok((cga, cga_phases))) = (dq_phases(&q0), cga_phases(&q0)) else { return };
+    let (Ok((dq, dq_phases)), Ok((cga, cga_phases))) =
+        (dq_phases(&q0, Backend::Canonical), cga_phases(&q0, Backend::Canonical))
+    else {
+        return;
+    };
     let mut fixture = MpcFixture::new(&dq, &dq_phases.hold, dq_phases.rows(14));
     c.bench_function("dq/mpc_step", |b| b.iter(|| fixture.step()));
     let mut fixture = MpcFixture::new(&cga, &cga_phases.hold, cga_phases.rows(14));

@@ -1,17 +1,18 @@
 //! A fixed workload per kernel for instruction counting (valgrind's callgrind counts
 //! repeatably on a noisy machine): `valgrind --tool=callgrind target/release/examples/profile
-//! <kernel> <algebra> <iterations>` (or `x mpc <iterations>`, `x pointpair <iterations>`);
-//! instructions per call = (total - setup) / iterations.
+//! <kernel> <algebra> <iterations> [native|canonical]` (or `x mpc <iterations>`,
+//! `x pointpair <iterations>`); instructions per call = (total - setup) / iterations.
 
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::cooperative::PointPairState;
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use std::hint::black_box;
 
-fn run<A: MotorAlgebra<Scalar = f64>>(kernel: &str, iterations: usize) -> Result<(), String> {
-    let arms = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+fn run<A: MotorAlgebra<Scalar = f64>>(kernel: &str, iterations: usize, backend: Backend) -> Result<(), String> {
+    let arms =
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
     let mut s = arms.state();
     let mut q = ready_configuration();
     for k in 0..iterations {
@@ -31,12 +32,13 @@ fn main() -> Result<(), String> {
     let kernel = args.get(1).map_or("cdts", |s| s.as_str());
     let algebra = args.get(2).map_or("cga", |s| s.as_str());
     let iterations = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1000);
+    let backend: Backend = args.get(4).map_or(Ok(Backend::Canonical), |s| s.parse())?;
     match algebra {
-        "cga" => run::<Motor<f64>>(kernel, iterations),
-        "dq" => run::<DualQuaternion<f64>>(kernel, iterations),
+        "cga" => run::<Motor<f64>>(kernel, iterations, backend),
+        "dq" => run::<DualQuaternion<f64>>(kernel, iterations, backend),
         "mpc" => {
             // One warm-started MPC step of balance-plate's hold phase (the `mpc_step` kernel).
-            let (arms, phases) = cdts::experiments::balance::cga_phases(&ready_configuration())?;
+            let (arms, phases) = cdts::experiments::balance::cga_phases(&ready_configuration(), backend)?;
             let mut fixture = cdts::bench::MpcFixture::new(&arms, &phases.hold, phases.rows(14));
             for _ in 0..iterations {
                 black_box(fixture.step());
@@ -44,8 +46,9 @@ fn main() -> Result<(), String> {
             Ok(())
         }
         "pointpair" => {
-            let arms =
-                two_pandas::<Motor<f64>>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+            let arms = two_pandas::<Motor<f64>>(DEFAULT_EE_FRAME, LogConvention::Decoupled)
+                .map_err(|e| e.to_string())?
+                .with_backend(backend);
             let mut s = arms.state();
             let mut pair = PointPairState::new(7, 7);
             let q = ready_configuration();

@@ -2,7 +2,7 @@
 //! Every kernel for both algebras, with warm-up and repetitions, medians in nanoseconds.
 
 use crate::experiments::balance::{cga_phases, controller, dq_phases, perturbed_state, stage_cost};
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::cooperative::PointPairState;
 use cdts_core::dynamics::Dynamics;
@@ -66,12 +66,17 @@ fn configuration() -> [f64; 14] {
     q
 }
 
-fn kinematics<A: MotorAlgebra<Scalar = f64>>(budget: Duration, out: &mut BenchReport) -> Result<(), String> {
+fn kinematics<A: MotorAlgebra<Scalar = f64>>(
+    budget: Duration,
+    backend: Backend,
+    out: &mut BenchReport,
+) -> Result<(), String> {
     let put = |out: &mut BenchReport, k: &str, v: f64| {
         out.kernels.entry(k.to_string()).or_default().insert(A::NAME.to_string(), Some(v));
     };
     let q = configuration();
-    let arms = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+    let arms =
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
     let mut s = arms.state();
     put(out, "fk", median_ns(budget, || drop(black_box(arms.arm1.forward(black_box(&q[..7]))))));
     put(out, "jacobian", median_ns(budget, || drop(black_box(arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1)))));
@@ -85,9 +90,11 @@ fn kinematics<A: MotorAlgebra<Scalar = f64>>(budget: Duration, out: &mut BenchRe
         }),
     );
     put(out, "cdts", median_ns(budget, || drop(black_box(arms.evaluate(black_box(&q), &mut s)))));
-    let screw = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Screw).map_err(|e| e.to_string())?;
+    let screw =
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Screw).map_err(|e| e.to_string())?.with_backend(backend);
     put(out, "cdts_screw", median_ns(budget, || drop(black_box(screw.evaluate(black_box(&q), &mut s)))));
-    let dynamics = Dynamics::<A>::new(panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?, &Pose::identity());
+    let dynamics = Dynamics::<A>::new(panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?, &Pose::identity())
+        .with_backend(backend);
     let mut ds = dynamics.state();
     let (v, a) = ([0.4, -0.3, 0.2, 0.5, -0.6, 0.3, 0.7], [1.0, -0.5, 0.8, 0.2, -1.1, 0.4, 0.9]);
     let mut tau = [0.0; 7];
@@ -150,14 +157,15 @@ fn mpc_step<E: Evaluator>(budget: Duration, evaluator: &E, stack: &TaskStack<E::
     median_ns(budget, || drop(black_box(fixture.step())))
 }
 
-/// Runs every kernel with about `budget` of measurement each.
-pub fn run(budget: Duration) -> Result<BenchReport, String> {
+/// Runs every kernel by `backend` with about `budget` of measurement each.
+pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
     let mut out = BenchReport::default();
-    kinematics::<Dq>(budget, &mut out)?;
-    kinematics::<Cga>(budget, &mut out)?;
+    kinematics::<Dq>(budget, backend, &mut out)?;
+    kinematics::<Cga>(budget, backend, &mut out)?;
     let q = configuration();
-    let cga =
-        ConformalDualArm(two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?);
+    let cga = ConformalDualArm(
+        two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend),
+    );
     let mut s = cga.new_state();
     let mut pair = PointPairState::new(7, 7);
     let pointpair = median_ns(budget, || {
@@ -170,8 +178,8 @@ pub fn run(budget: Duration) -> Result<BenchReport, String> {
         let mut p = TaskProblem::new(&cga, &ik_stack);
         black_box(least_squares::solve(&mut p, black_box(&q0), &options));
     });
-    let (dq_arms, dq_ph) = dq_phases(&q0)?;
-    let (cga_arms, cga_ph) = cga_phases(&q0)?;
+    let (dq_arms, dq_ph) = dq_phases(&q0, backend)?;
+    let (cga_arms, cga_ph) = cga_phases(&q0, backend)?;
     let mpc_dq = mpc_step(budget, &dq_arms, &dq_ph.hold, dq_ph.rows(14));
     let mpc_cga = mpc_step(budget, &cga_arms, &cga_ph.hold, cga_ph.rows(14));
     let mut put = |k: &str, c: Option<f64>, d: Option<f64>| {

@@ -2,10 +2,11 @@
 //!
 //! ```text
 //! request:  {"robot": "panda" | "<URDF path>", "ee_frame": "...",   (panda default: panda_hand_tcp)
+//!            "backend": "native" | "canonical",                       (default: canonical)
 //!            "gravity": [0, 0, -9.81],                                (optional)
 //!            "samples": [{"q": [...], "v": [...], "a": [...], "tau": [...]}, ...]}
 //!                                                  (v, a, tau default to zeros)
-//! response: {"robot", "dof", "gravity",
+//! response: {"robot", "dof", "gravity", "backend",
 //!            "results": [{"rnea_tau": τ(q, v, a), "mass_matrix": n x n (rows),
 //!                         "gravity_tau": g(q),
 //!                         "aba_ddq": q̈(q, v, tau)  or  "aba_error": "why",
@@ -19,7 +20,8 @@
 //! carries `aba_error` with the reason instead of `aba_ddq`, and the batch goes on.
 
 use crate::batch::{self, fixed, ResultsWriter, REQUEST_LIMIT};
-use crate::eval::{load_model, EvalError};
+use crate::eval::{load_model, parse_backend, EvalError};
+use cdts_algebra::Backend;
 use cdts_cga::Motor;
 use cdts_core::dynamics::{Dynamics, DynamicsError, GRAVITY};
 use cdts_core::robot::Pose;
@@ -57,6 +59,10 @@ pub struct Request {
     /// Gravity in the base frame (default `[0, 0, -9.81]`).
     #[serde(default)]
     pub gravity: Option<Vec<f64>>,
+    /// The kinematics pass under the dynamics: `"canonical"` (default) or `"native"` (CGA
+    /// motors composed by their own product).
+    #[serde(default)]
+    pub backend: Option<String>,
     /// The samples.
     pub samples: Vec<Sample>,
 }
@@ -90,6 +96,8 @@ pub struct Response {
     pub dof: usize,
     /// Gravity used.
     pub gravity: [f64; 3],
+    /// The backend that answered.
+    pub backend: String,
     /// One per sample.
     pub results: Vec<SampleResult>,
     /// What the URDF reader noticed without refusing the file ([`cdts_core::robot::ArmModel::warnings`]);
@@ -106,14 +114,16 @@ struct Batch<'a> {
     samples: &'a [Sample],
 }
 
-fn prepare(request: &Request) -> Result<Batch<'_>, EvalError> {
+fn prepare(request: &Request, backend: Option<Backend>) -> Result<Batch<'_>, EvalError> {
+    let requested = parse_backend(request.backend.as_deref().unwrap_or("canonical"))?;
+    let backend = backend.unwrap_or(requested);
     let robot = request.robot.clone().unwrap_or_else(|| "panda".into());
     let gravity = match &request.gravity {
         None => [GRAVITY.x, GRAVITY.y, GRAVITY.z],
         Some(g) => fixed::<3>("\"gravity\"", g).map_err(EvalError::Request)?,
     };
     let model = load_model(&robot, request.ee_frame.as_deref())?;
-    let mut dynamics = Dynamics::<Motor<f64>>::new(model, &Pose::identity());
+    let mut dynamics = Dynamics::<Motor<f64>>::new(model, &Pose::identity()).with_backend(backend);
     dynamics.gravity = Vector3::from(gravity);
     Ok(Batch { robot, dynamics, gravity, samples: &request.samples })
 }
@@ -180,31 +190,36 @@ fn evaluate_samples(
 
 /// Evaluates a parsed request into memory (a library convenience; the program streams with
 /// [`run`]).
-pub fn evaluate(request: &Request) -> Result<Response, EvalError> {
-    let batch = prepare(request)?;
+pub fn evaluate(request: &Request, backend: Option<Backend>) -> Result<Response, EvalError> {
+    let batch = prepare(request, backend)?;
     let mut results = Vec::with_capacity(batch.samples.len());
     evaluate_samples(&batch, &mut |r| {
         results.push(r);
         Ok(())
     })?;
-    let warnings = batch.dynamics.chain().model().warnings.clone();
-    Ok(Response { robot: batch.robot, dof: batch.dynamics.dof(), gravity: batch.gravity, results, warnings })
+    Ok(Response { results, ..header(&batch) })
+}
+
+/// The response without its results.
+fn header(batch: &Batch<'_>) -> Response {
+    Response {
+        robot: batch.robot.clone(),
+        dof: batch.dynamics.dof(),
+        gravity: batch.gravity,
+        backend: batch.dynamics.chain().backend().name().to_string(),
+        results: vec![],
+        warnings: batch.dynamics.chain().model().warnings.clone(),
+    }
 }
 
 /// Reads a request from `input` (at most [`REQUEST_LIMIT`] bytes), checks every sample, then
 /// writes the response to `output` one result at a time. On an error nothing is written.
-pub fn run(input: impl Read, output: impl Write) -> Result<(), EvalError> {
+/// `backend` overrides the request's.
+pub fn run(input: impl Read, output: impl Write, backend: Option<Backend>) -> Result<(), EvalError> {
     let request: Request = batch::read_json(input, REQUEST_LIMIT)?;
-    let batch = prepare(&request)?;
+    let batch = prepare(&request, backend)?;
     evaluate_samples(&batch, &mut |_| Ok(()))?;
-    let head = Response {
-        robot: batch.robot.clone(),
-        dof: batch.dynamics.dof(),
-        gravity: batch.gravity,
-        results: vec![],
-        warnings: batch.dynamics.chain().model().warnings.clone(),
-    };
-    let mut writer = ResultsWriter::begin(output, &head)?;
+    let mut writer = ResultsWriter::begin(output, &header(&batch))?;
     evaluate_samples(&batch, &mut |r| writer.push(&r).map_err(EvalError::from))?;
     writer.finish()?;
     Ok(())

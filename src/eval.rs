@@ -2,11 +2,12 @@
 //!
 //! ```text
 //! request:  {"algebra": "cga"|"dq", "log": "decoupled"|"screw",          (defaults: cga, decoupled)
+//!            "backend": "native"|"canonical",                           (default: canonical)
 //!            "robot": "panda" | "<path to a URDF>", "ee_frame": "...",  (defaults: panda, panda_hand_tcp)
 //!            "bases": [{"translation": [x,y,z], "quaternion": [w,x,y,z]}, ...],  (1 or 2 arms;
 //!                                                    default: the built-in two-Panda workcell)
 //!            "configurations": [[q_1 ... q_2n], ...]}
-//! response: {"algebra", "log", "motor_basis": [8 names],
+//! response: {"algebra", "log", "backend", "motor_basis": [8 names],
 //!            "results": [{"M1","M2","Mr","Ma": [8], "J1","J2": 8 x n, "Jr","Ja": 8 x 2n,
 //!                         "T1","T2","Tr","Ta": 4 x 4,          (matrices are lists of rows)
 //!                         "pointpair": {"basis": [10], "value": [10], "jacobian": 10 x 2n,
@@ -20,7 +21,7 @@
 //! ([`crate::batch`]), so that memory does not grow with the batch.
 
 use crate::batch::{self, finite, fixed, show, BatchError, ResultsWriter, LENGTH_LIMIT, REQUEST_LIMIT};
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::{Motor, PointPair};
 use cdts_core::cooperative::PointPairState;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
@@ -62,6 +63,11 @@ impl AlgebraName {
             AlgebraName::Dq => "dq",
         }
     }
+}
+
+/// Parses `"native"` or `"canonical"`.
+pub fn parse_backend(s: &str) -> Result<Backend, EvalError> {
+    s.parse().map_err(EvalError::Request)
 }
 
 /// Parses `"decoupled"` or `"screw"`.
@@ -183,6 +189,10 @@ pub struct Request {
     /// `"decoupled"` (default) or `"screw"`.
     #[serde(default)]
     pub log: Option<String>,
+    /// `"canonical"` (default: the fast chart kernel) or `"native"` (each algebra in its own
+    /// products, exp and log).
+    #[serde(default)]
+    pub backend: Option<String>,
     /// `"panda"` (default) or a URDF path.
     #[serde(default)]
     pub robot: Option<String>,
@@ -300,6 +310,8 @@ pub struct Response {
     pub algebra: String,
     /// The log convention used.
     pub log: String,
+    /// The backend that answered (`"native"` or `"canonical"`).
+    pub backend: String,
     /// Names of the 8 motor coefficients, in order.
     pub motor_basis: Vec<String>,
     /// One entry per configuration.
@@ -317,6 +329,8 @@ pub struct Overrides {
     pub algebra: Option<AlgebraName>,
     /// `--log`.
     pub log: Option<LogConvention>,
+    /// `--backend`.
+    pub backend: Option<Backend>,
 }
 
 fn motor_row<A: MotorAlgebra<Scalar = f64>>(m: &A) -> Vec<f64> {
@@ -350,6 +364,7 @@ struct Batch<'a> {
     model: ArmModel,
     bases: Vec<Pose>,
     convention: LogConvention,
+    backend: Backend,
     configurations: &'a [Vec<f64>],
 }
 
@@ -378,7 +393,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
         r.check_finite().map(|()| r).map_err(|message| EvalError::Unanswerable { index, message })
     };
     if let [base] = batch.bases[..] {
-        let chain = Chain::<A>::new(model.clone(), &base);
+        let chain = Chain::<A>::new(model.clone(), &base).with_backend(batch.backend);
         let mut s = chain.state();
         for (index, q) in batch.configurations.iter().enumerate() {
             chain
@@ -410,7 +425,8 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
         Chain::new(model.clone(), &batch.bases[0]),
         Chain::new(model.clone(), &batch.bases[1]),
         batch.convention,
-    );
+    )
+    .with_backend(batch.backend);
     let mut s = arms.state();
     let mut pair = PointPairState::new(arms.arm1.dof(), arms.arm2.dof());
     for (index, q) in batch.configurations.iter().enumerate() {
@@ -443,8 +459,10 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
 fn prepare<'a>(request: &'a Request, overrides: Overrides) -> Result<(AlgebraName, Batch<'a>), EvalError> {
     let requested_algebra = AlgebraName::parse(request.algebra.as_deref().unwrap_or("cga"))?;
     let requested_convention = parse_convention(request.log.as_deref().unwrap_or("decoupled"))?;
+    let requested_backend = parse_backend(request.backend.as_deref().unwrap_or("canonical"))?;
     let algebra = overrides.algebra.unwrap_or(requested_algebra);
     let convention = overrides.log.unwrap_or(requested_convention);
+    let backend = overrides.backend.unwrap_or(requested_backend);
     let bases: Vec<Pose> = match &request.bases {
         None => default_bases().to_vec(),
         Some(specs) if specs.is_empty() || specs.len() > 2 => {
@@ -453,7 +471,7 @@ fn prepare<'a>(request: &'a Request, overrides: Overrides) -> Result<(AlgebraNam
         Some(specs) => specs.iter().enumerate().map(|(i, b)| b.pose(i)).collect::<Result<_, _>>()?,
     };
     let model = load_model(request.robot.as_deref().unwrap_or("panda"), request.ee_frame.as_deref())?;
-    Ok((algebra, Batch { model, bases, convention, configurations: &request.configurations }))
+    Ok((algebra, Batch { model, bases, convention, backend, configurations: &request.configurations }))
 }
 
 /// Runs `batch` in `algebra`, handing each result to `sink`.
@@ -468,12 +486,20 @@ fn dispatch(
     }
 }
 
-fn header(algebra: AlgebraName, convention: LogConvention) -> (String, String, Vec<String>) {
+/// The response without its results: what answered, and how.
+fn header(algebra: AlgebraName, batch: &Batch<'_>) -> Response {
     let basis = match algebra {
         AlgebraName::Cga => Motor::<f64>::BASIS,
         AlgebraName::Dq => DualQuaternion::<f64>::BASIS,
     };
-    (algebra.name().to_string(), convention.name().to_string(), basis.iter().map(|s| s.to_string()).collect())
+    Response {
+        algebra: algebra.name().to_string(),
+        log: batch.convention.name().to_string(),
+        backend: batch.backend.name().to_string(),
+        motor_basis: basis.iter().map(|s| s.to_string()).collect(),
+        results: vec![],
+        warnings: batch.model.warnings.clone(),
+    }
 }
 
 /// Evaluates a parsed request into memory (a library convenience; the program streams with
@@ -485,8 +511,7 @@ pub fn evaluate(request: &Request, overrides: Overrides) -> Result<Response, Eva
         results.push(r);
         Ok(())
     })?;
-    let (algebra, log, motor_basis) = header(algebra, batch.convention);
-    Ok(Response { algebra, log, motor_basis, results, warnings: batch.model.warnings.clone() })
+    Ok(Response { results, ..header(algebra, &batch) })
 }
 
 /// Reads a request from `input` (at most [`REQUEST_LIMIT`] bytes), checks every configuration,
@@ -497,9 +522,7 @@ pub fn run(input: impl Read, output: impl Write, overrides: Overrides) -> Result
     // Pass 1: the whole batch is answerable (all or nothing), without keeping any result.
     dispatch(algebra, &batch, &mut |_| Ok(()))?;
     // Pass 2: write as we go.
-    let (name, log, motor_basis) = header(algebra, batch.convention);
-    let head = Response { algebra: name, log, motor_basis, results: vec![], warnings: batch.model.warnings.clone() };
-    let mut writer = ResultsWriter::begin(output, &head)?;
+    let mut writer = ResultsWriter::begin(output, &header(algebra, &batch))?;
     dispatch(algebra, &batch, &mut |r| writer.push(&r).map_err(EvalError::from))?;
     writer.finish()?;
     Ok(())

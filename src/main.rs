@@ -32,6 +32,9 @@ enum Command {
         /// The plant of balance-plate.
         #[arg(long, value_enum, default_value_t = PlantArg::RigidBody)]
         plant: PlantArg,
+        /// The backend of the kinematics, the CDTS and the tasks.
+        #[arg(long, value_enum, default_value_t = BackendArg::Canonical)]
+        backend: BackendArg,
         /// Experiments to run (default: all): reach-point, reach-circle, align-axes,
         /// absolute-axis, reach-plane, balance-plate.
         names: Vec<String>,
@@ -46,11 +49,18 @@ enum Command {
         /// Measurement time per kernel and algebra, in milliseconds (1 to 60000).
         #[arg(long, default_value_t = 300, value_parser = clap::value_parser!(u64).range(1..=60_000))]
         millis: u64,
+        /// The backend measured.
+        #[arg(long, value_enum, default_value_t = BackendArg::Canonical)]
+        backend: BackendArg,
     },
     /// Rigid-body dynamics as a batch: reads {"robot", "gravity", "samples": [{"q", "v", "a",
     /// "tau"}]} on stdin and writes RNEA torques, mass matrices, gravity torques and forward
     /// dynamics accelerations as JSON on stdout.
-    Dynamics,
+    Dynamics {
+        /// Overrides the request's "backend" (of the kinematics pass under the dynamics).
+        #[arg(long, value_enum)]
+        backend: Option<BackendArg>,
+    },
     /// Which task each algebra expresses, and whether the CGA and DQ formulations have the
     /// same solutions (measured at random configurations of the built-in workcell), as a table.
     Tasks {
@@ -68,7 +78,28 @@ enum Command {
         /// Overrides the request's "log" (exp/log convention of the absolute motor).
         #[arg(long, value_enum)]
         log: Option<LogArg>,
+        /// Overrides the request's "backend".
+        #[arg(long, value_enum)]
+        backend: Option<BackendArg>,
     },
+}
+
+/// Which computation answers: each algebra's own operations, or the canonical chart.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum BackendArg {
+    /// Each algebra in its own terms: its product, exp and log.
+    Native,
+    /// Every algebra mapped onto the unit dual quaternion: the fast kernel.
+    Canonical,
+}
+
+impl From<BackendArg> for cdts_algebra::Backend {
+    fn from(b: BackendArg) -> Self {
+        match b {
+            BackendArg::Native => cdts_algebra::Backend::Native,
+            BackendArg::Canonical => cdts_algebra::Backend::Canonical,
+        }
+    }
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -91,7 +122,7 @@ enum LogArg {
     Screw,
 }
 
-fn overrides(algebra: Option<AlgebraArg>, log: Option<LogArg>) -> Overrides {
+fn overrides(algebra: Option<AlgebraArg>, log: Option<LogArg>, backend: Option<BackendArg>) -> Overrides {
     Overrides {
         algebra: algebra.map(|a| match a {
             AlgebraArg::Cga => AlgebraName::Cga,
@@ -101,6 +132,7 @@ fn overrides(algebra: Option<AlgebraArg>, log: Option<LogArg>) -> Overrides {
             LogArg::Decoupled => cdts_algebra::LogConvention::Decoupled,
             LogArg::Screw => cdts_algebra::LogConvention::Screw,
         }),
+        backend: backend.map(Into::into),
     }
 }
 
@@ -157,14 +189,16 @@ fn main() -> ExitCode {
         Command::Algebra { samples } => {
             report("algebra", |out| emit(out, &cdts::algebra_report::run(samples).map_err(|e| e.to_string())?))
         }
-        Command::Experiments { out, plant, names } => {
+        Command::Experiments { out, plant, backend, names } => {
             let plant = match plant {
                 PlantArg::RigidBody => cdts::experiments::balance::PlantKind::RigidBody,
                 PlantArg::DoubleIntegrator => cdts::experiments::balance::PlantKind::DoubleIntegrator,
             };
             report("experiments", |stdout| {
-                let results = cdts::experiments::run(&names, &out, plant, |line| eprintln!("cdts experiments: {line}"))
-                    .map_err(|e| e.to_string())?;
+                let results = cdts::experiments::run(&names, &out, plant, backend.into(), |line| {
+                    eprintln!("cdts experiments: {line}")
+                })
+                .map_err(|e| e.to_string())?;
                 emit(stdout, &cdts::experiments::summary(&results))?;
                 match results.iter().all(|e| e.passed()) {
                     true => Ok(()),
@@ -172,22 +206,23 @@ fn main() -> ExitCode {
                 }
             })
         }
-        Command::Bench { json, millis } => report("bench", |out| {
-            let report = cdts::bench::run(std::time::Duration::from_millis(millis)).map_err(|e| e.to_string())?;
+        Command::Bench { json, millis, backend } => report("bench", |out| {
+            let report = cdts::bench::run(std::time::Duration::from_millis(millis), backend.into())
+                .map_err(|e| e.to_string())?;
             let text = match json {
                 true => serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n",
                 false => cdts::bench::table(&report),
             };
             emit(out, &text)
         }),
-        Command::Dynamics => {
-            report("dynamics", |out| cdts::dynamics_cli::run(std::io::stdin().lock(), out).map_err(|e| e.to_string()))
-        }
+        Command::Dynamics { backend } => report("dynamics", |out| {
+            cdts::dynamics_cli::run(std::io::stdin().lock(), out, backend.map(Into::into)).map_err(|e| e.to_string())
+        }),
         Command::Tasks { samples } => {
             report("tasks", |out| emit(out, &cdts::tasks_report::run(samples).map_err(|e| e.to_string())?))
         }
-        Command::Eval { algebra, log } => report("eval", |out| {
-            eval::run(std::io::stdin().lock(), out, overrides(algebra, log)).map_err(|e| e.to_string())
+        Command::Eval { algebra, log, backend } => report("eval", |out| {
+            eval::run(std::io::stdin().lock(), out, overrides(algebra, log, backend)).map_err(|e| e.to_string())
         }),
     }
 }

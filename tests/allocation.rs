@@ -128,7 +128,8 @@ fn dynamics_allocate_nothing() {
 /// residuals and Jacobians, the iLQR passes) allocates nothing.
 #[test]
 fn mpc_steps_allocate_nothing() {
-    let (arms, phases) = cdts::experiments::balance::cga_phases(&ready_configuration()).unwrap();
+    let (arms, phases) =
+        cdts::experiments::balance::cga_phases(&ready_configuration(), cdts_algebra::Backend::Canonical).unwrap();
     let mut fixture = cdts::bench::MpcFixture::new(&arms, &phases.hold, phases.rows(14));
     fixture.step();
     assert_eq!(allocations_during(|| drop(fixture.step())), 0);

@@ -29,7 +29,12 @@ fn the_plate_stays_level_and_the_grasp_holds_on_the_rigid_body_plant() {
 
 #[test]
 fn the_plate_stays_level_and_the_grasp_holds_on_the_double_integrator() {
-    let e = cdts::experiments::run_experiment_on("balance-plate", balance::PlantKind::DoubleIntegrator).unwrap();
+    let e = cdts::experiments::run_experiment_on(
+        "balance-plate",
+        balance::PlantKind::DoubleIntegrator,
+        cdts_algebra::Backend::Canonical,
+    )
+    .unwrap();
     assert!(e.series.iter().all(|s| s.plant == "double-integrator"));
     check_outcome(&e);
 }

@@ -1,4 +1,5 @@
-//! `cdts dynamics` as a user runs it: Pinocchio's samples in, the same numbers out (1e-9).
+//! `cdts dynamics` as a user runs it: Pinocchio's samples in, the same numbers out (1e-9), by
+//! either backend of the kinematics pass.
 
 mod common;
 
@@ -12,6 +13,12 @@ fn cdts_dynamics(stdin: &str) -> (i32, String, String) {
 
 #[test]
 fn pinocchio_samples_round_trip() {
+    for backend in ["canonical", "native"] {
+        pinocchio_samples_round_trip_with(backend);
+    }
+}
+
+fn pinocchio_samples_round_trip_with(backend: &str) {
     let data = common::reference("pinocchio_dynamics.json");
     let samples: Vec<Value> = data["samples"]
         .as_array()
@@ -19,10 +26,11 @@ fn pinocchio_samples_round_trip() {
         .iter()
         .map(|s| json!({"q": s["q"], "v": s["v"], "a": s["a"], "tau": s["tau_in"]}))
         .collect();
-    let (code, out, err) = cdts_dynamics(&json!({"robot": "panda", "samples": samples}).to_string());
+    let request = json!({"robot": "panda", "backend": backend, "samples": samples});
+    let (code, out, err) = cdts_dynamics(&request.to_string());
     assert_eq!(code, 0, "{err}");
     let response: Value = serde_json::from_str(&out).unwrap();
-    assert_eq!(response["dof"], 7);
+    assert_eq!((response["dof"].as_u64(), response["backend"].as_str()), (Some(7), Some(backend)));
     for (r, s) in response["results"].as_array().unwrap().iter().zip(data["samples"].as_array().unwrap()) {
         for (ours, theirs) in [("rnea_tau", "rnea_tau"), ("gravity_tau", "gravity_tau"), ("aba_ddq", "aba_ddq")] {
             let (a, b) = (common::numbers(&r[ours]), common::numbers(&s[theirs]));

@@ -267,3 +267,37 @@ fn point_pair_for_cga_only() {
     assert_eq!(r["results"][0]["pointpair"]["degenerate"], json!(true));
     assert!(r["results"][0]["pointpair"]["distance"].as_f64().unwrap() < 1e-9);
 }
+
+/// Every number of two responses, flattened in order.
+fn numbers_of(v: &Value, out: &mut Vec<f64>) {
+    match v {
+        Value::Number(n) => out.push(n.as_f64().unwrap()),
+        Value::Array(a) => a.iter().for_each(|x| numbers_of(x, out)),
+        Value::Object(o) => o.values().for_each(|x| numbers_of(x, out)),
+        _ => {}
+    }
+}
+
+#[test]
+fn the_native_backend_answers_and_agrees_with_the_canonical_one() {
+    for (algebra, log) in [("cga", "decoupled"), ("cga", "screw"), ("dq", "decoupled"), ("dq", "screw")] {
+        let canonical = ok(&[], &request(algebra, log));
+        let mut native_request = request(algebra, log);
+        native_request["backend"] = json!("native");
+        let native = ok(&[], &native_request);
+        assert_eq!(canonical["backend"], "canonical");
+        assert_eq!(native["backend"], "native");
+        assert_eq!(ok(&["--backend", "native"], &request(algebra, log)), native, "the flag and the field agree");
+        let (mut a, mut b) = (vec![], vec![]);
+        numbers_of(&native["results"], &mut a);
+        numbers_of(&canonical["results"], &mut b);
+        assert_eq!(a.len(), b.len());
+        let worst = a.iter().zip(&b).map(|(x, y)| (x - y).abs() / (1.0 + y.abs())).fold(0.0, f64::max);
+        assert!(worst < 1e-12, "{algebra} {log}: native and canonical differ by {worst:e}");
+        assert!(a != b, "{algebra} {log}: the two backends returned the same bits (one computation?)");
+    }
+    assert_ne!(cdts_eval(&["--backend", "fast"], "{}").code, 0);
+    let mut bad = request("cga", "decoupled");
+    bad["backend"] = json!("fast");
+    refused(&[], &bad.to_string(), "unknown backend \"fast\"");
+}

@@ -9,6 +9,7 @@
 
 mod common;
 
+use cdts_algebra::Backend;
 use cdts_algebra::MotorAlgebra;
 use cdts_cga::Motor;
 use cdts_core::kinematics::Chain;
@@ -116,8 +117,13 @@ fn homogeneous_error<A: MotorAlgebra<Scalar = f64>>(m: &A, iso: &Isometry3<f64>)
     (m.to_homogeneous() - iso.to_homogeneous()).amax()
 }
 
-fn check<A: MotorAlgebra<Scalar = f64>>(model: &ArmModel, base: &Pose, q: &[f64]) -> Result<(), TestCaseError> {
-    let chain = Chain::<A>::new(model.clone(), base);
+fn check<A: MotorAlgebra<Scalar = f64>>(
+    model: &ArmModel,
+    base: &Pose,
+    q: &[f64],
+    backend: Backend,
+) -> Result<(), TestCaseError> {
+    let chain = Chain::<A>::new(model.clone(), base).with_backend(backend);
     let mut state = chain.state();
     chain.evaluate(q, &mut state).map_err(|e| TestCaseError::fail(e.to_string()))?;
     let (frames, ee) = reference(model, base, q);
@@ -157,8 +163,10 @@ proptest! {
         seed in proptest::collection::vec(-3.0..3.0f64, 10),
     ) {
         let q = &seed[..model.dof()];
-        check::<DualQuaternion<f64>>(&model, &base, q)?;
-        check::<Motor<f64>>(&model, &base, q)?;
+        for backend in Backend::ALL {
+            check::<DualQuaternion<f64>>(&model, &base, q, backend)?;
+            check::<Motor<f64>>(&model, &base, q, backend)?;
+        }
     }
 }
 
@@ -185,6 +193,8 @@ fn chains_longer_than_one_batch_of_half_angles() {
         warnings: vec![],
     };
     let q: Vec<f64> = (0..17).map(|k| 0.3 * (k as f64).cos()).collect();
-    check::<DualQuaternion<f64>>(&model, &Pose::identity(), &q).unwrap();
-    check::<Motor<f64>>(&model, &Pose::identity(), &q).unwrap();
+    for backend in Backend::ALL {
+        check::<DualQuaternion<f64>>(&model, &Pose::identity(), &q, backend).unwrap();
+        check::<Motor<f64>>(&model, &Pose::identity(), &q, backend).unwrap();
+    }
 }

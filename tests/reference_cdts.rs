@@ -3,7 +3,7 @@
 
 mod common;
 
-use cdts_algebra::{Isomorphism, LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, Isomorphism, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::kinematics::{AnalyticJacobian, Chain};
 use cdts_core::robot::{panda, Pose};
@@ -27,9 +27,9 @@ fn mapped<A: MotorAlgebra<Scalar = f64>>(j: &AnalyticJacobian<f64>, sign: f64) -
     DMatrix::from_fn(8, j.ncols(), |r, k| Isomorphism::<A, Dq>::map_coefficients(&j.column(k).into_owned())[r] * sign)
 }
 
-fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>>() -> f64 {
+fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>>(backend: Backend) -> f64 {
     let data = reference("panda_three_libraries.json");
-    let arms = dq_robotics_pair::<A>(LogConvention::Decoupled);
+    let arms = dq_robotics_pair::<A>(LogConvention::Decoupled).with_backend(backend);
     let mut s = arms.state();
     let mut worst_dq_robotics_ja = 0.0_f64;
     let mut other_hemisphere = 0;
@@ -81,7 +81,8 @@ fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>>() -> f64 {
 
 #[test]
 fn cdts_matches_dq_robotics() {
-    for err in [against_dq_robotics::<Cga>(), against_dq_robotics::<Dq>()] {
+    let errors = Backend::ALL.map(|b| [against_dq_robotics::<Cga>(b), against_dq_robotics::<Dq>(b)]);
+    for err in errors.into_iter().flatten() {
         // DQ Robotics' own absolute_pose_jacobian is not the derivative of its absolute_pose.
         println!("max |Ja - DQ Robotics absolute_pose_jacobian| = {err:.3}");
         assert!(err > 0.1);

@@ -4,6 +4,7 @@
 
 mod common;
 
+use cdts_algebra::Backend;
 use cdts_algebra::MotorAlgebra;
 use cdts_cga::Motor;
 use cdts_core::dynamics::{Dynamics, DynamicsError};
@@ -12,9 +13,9 @@ use cdts_dq::DualQuaternion;
 use common::*;
 use nalgebra::{DMatrix, DVector, Vector3};
 
-fn against_pinocchio<A: MotorAlgebra<Scalar = f64>>() {
+fn against_pinocchio<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
     let data = reference("pinocchio_dynamics.json");
-    let dynamics = Dynamics::<A>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity());
+    let dynamics = Dynamics::<A>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity()).with_backend(backend);
     let masses = numbers(&data["masses"]);
     for (joint, m) in dynamics.chain().model().joints.iter().zip(&masses) {
         assert!((joint.inertial.unwrap().mass - m).abs() < 1e-12, "{}: mass", joint.name);
@@ -43,8 +44,10 @@ fn against_pinocchio<A: MotorAlgebra<Scalar = f64>>() {
 
 #[test]
 fn dynamics_match_pinocchio() {
-    against_pinocchio::<Motor<f64>>();
-    against_pinocchio::<DualQuaternion<f64>>();
+    for backend in Backend::ALL {
+        against_pinocchio::<Motor<f64>>(backend);
+        against_pinocchio::<DualQuaternion<f64>>(backend);
+    }
 }
 
 /// `|x - y|∞ / max(1, |y|∞)`.

@@ -215,6 +215,11 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
         Dynamics { chain: Chain::new(model, base), gravity: GRAVITY }
     }
 
+    /// The same dynamics with the kinematics pass of `backend`.
+    pub fn with_backend(self, backend: cdts_algebra::Backend) -> Self {
+        Dynamics { chain: self.chain.with_backend(backend), ..self }
+    }
+
     /// The kinematic chain.
     pub fn chain(&self) -> &Chain<A> {
         &self.chain

@@ -12,6 +12,7 @@
 
 use super::figure::{plot, Curve, Panel};
 use super::{Check, Experiment};
+use cdts_algebra::Backend;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Line, Motor};
 use cdts_core::space::{CdtsState, DualArm};
@@ -437,9 +438,13 @@ where
 }
 
 /// The CGA-CDTS formulation (conformal lines and axis) on the built-in workcell, from `q0`.
-pub fn cga_phases(q0: &[f64]) -> Result<(ConformalDualArm<Cga>, Phases<ConformalState<Cga>>), String> {
+pub fn cga_phases(
+    q0: &[f64],
+    backend: Backend,
+) -> Result<(ConformalDualArm<Cga>, Phases<ConformalState<Cga>>), String> {
     let grasp = grasp_of_workcell(q0)?;
-    let arms = two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+    let arms =
+        two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
     let target = lift_target(&arms, q0)?;
     let line = |u: &Vector3<f64>| Line::from_point_direction(&Vector3::zeros(), u).map_err(|e| e.to_string());
     let lines = conformal::LineAlignment { line1: line(&grasp.direction1)?, line2: line(&grasp.direction2)? };
@@ -449,9 +454,10 @@ pub fn cga_phases(q0: &[f64]) -> Result<(ConformalDualArm<Cga>, Phases<Conformal
 }
 
 /// The DQ-CDTS formulation (Plücker lines and axis) on the built-in workcell, from `q0`.
-pub fn dq_phases(q0: &[f64]) -> Result<(DualArm<Dq>, Phases<CdtsState<Dq>>), String> {
+pub fn dq_phases(q0: &[f64], backend: Backend) -> Result<(DualArm<Dq>, Phases<CdtsState<Dq>>), String> {
     let grasp = grasp_of_workcell(q0)?;
-    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+    let arms =
+        two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
     let target = lift_target(&arms, q0)?;
     let lines = generic::LineAlignment {
         line1: line_element::<Dq>(&Vector3::zeros(), &grasp.direction1)?,
@@ -473,15 +479,16 @@ pub fn perturbed_state(dof: usize) -> DVector<f64> {
 }
 
 /// Runs the experiment for both algebras on the given plant.
-pub fn balance_plate(kind: PlantKind) -> Result<Experiment, String> {
+pub fn balance_plate(kind: PlantKind, backend: Backend) -> Result<Experiment, String> {
     let q0 = ready_configuration();
-    let (cga_arms, cga) = cga_phases(&q0)?;
-    let (dq_arms, dq) = dq_phases(&q0)?;
+    let (cga_arms, cga) = cga_phases(&q0, backend)?;
+    let (dq_arms, dq) = dq_phases(&q0, backend)?;
     let cga = run(&cga_arms, &cga, &q0, kind)?;
     let dq = run(&dq_arms, &dq, &q0, kind)?;
     let checks = outcome_checks(&cga, &dq, kind);
     let figure = plate_figure(&cga, &dq, kind);
     Ok(Experiment {
+        backend: backend.name().into(),
         name: "balance-plate".into(),
         description: format!(
             "Paper IV-D, eq. 26: MPC (iLQR, horizon {HORIZON}, dt {DT} s, 2 iterations per step, warm-started) lifts the \

@@ -110,6 +110,8 @@ pub struct Experiment {
     pub name: String,
     /// What it does (and the paper's section).
     pub description: String,
+    /// The backend of the kinematics, the CDTS and the tasks (`"native"` or `"canonical"`).
+    pub backend: String,
     /// Every solve (inverse-kinematics experiments).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub solves: Vec<Solve>,
@@ -388,6 +390,7 @@ pub fn run(
     names: &[String],
     dir: &std::path::Path,
     plant: balance::PlantKind,
+    backend: cdts_algebra::Backend,
     mut progress: impl FnMut(&str),
 ) -> Result<Vec<Experiment>, String> {
     let names: Vec<&str> = if names.is_empty() { NAMES.to_vec() } else { names.iter().map(|s| s.as_str()).collect() };
@@ -400,7 +403,7 @@ pub fn run(
     let mut out = Vec::new();
     for name in names {
         let start = Instant::now();
-        let e = run_experiment_on(name, plant)?;
+        let e = run_experiment_on(name, plant, backend)?;
         let json = serde_json::to_string_pretty(&e).map_err(|e| e.to_string())?;
         let write = |ext: &str, text: &str| {
             let path = dir.join(format!("{name}.{ext}"));

@@ -5,6 +5,7 @@ use super::{
     bounded, draw_solve, max_difference, solve_constrained_ls, solve_least_squares, Check, ConstrainedSolver,
     Experiment, Solve,
 };
+use cdts_algebra::Backend;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Motor, Plane};
 use cdts_core::space::DualArm;
@@ -25,24 +26,25 @@ pub const NAMES: [&str; 6] =
 
 /// Runs one experiment by name (balance-plate on the rigid-body plant).
 pub fn run_experiment(name: &str) -> Result<Experiment, String> {
-    run_experiment_on(name, super::balance::PlantKind::RigidBody)
+    run_experiment_on(name, super::balance::PlantKind::RigidBody, Backend::default())
 }
 
-/// Runs one experiment by name, the control experiment on `plant`.
-pub fn run_experiment_on(name: &str, plant: super::balance::PlantKind) -> Result<Experiment, String> {
+/// Runs one experiment by name, the control experiment on `plant`, the kinematics, CDTS and
+/// tasks by `backend`.
+pub fn run_experiment_on(name: &str, plant: super::balance::PlantKind, backend: Backend) -> Result<Experiment, String> {
     match name {
-        "reach-point" => reach_point(),
-        "reach-circle" => reach_circle(),
-        "align-axes" => align_axes(),
-        "absolute-axis" => absolute_axis(),
-        "reach-plane" => reach_plane(),
-        "balance-plate" => super::balance::balance_plate(plant),
+        "reach-point" => reach_point(backend),
+        "reach-circle" => reach_circle(backend),
+        "align-axes" => align_axes(backend),
+        "absolute-axis" => absolute_axis(backend),
+        "reach-plane" => reach_plane(backend),
+        "balance-plate" => super::balance::balance_plate(plant, backend),
         other => Err(format!("unknown experiment '{other}'")),
     }
 }
 
-fn arms<A: MotorAlgebra<Scalar = f64>>() -> Result<DualArm<A>, String> {
-    two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())
+fn arms<A: MotorAlgebra<Scalar = f64>>(backend: Backend) -> Result<DualArm<A>, String> {
+    Ok(two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend))
 }
 
 /// Gauss-Newton with a small relative damping: the arms are redundant, so the Jacobians are rank
@@ -107,8 +109,8 @@ fn joint_motion(solve: &Solve, arm: usize) -> f64 {
 }
 
 /// Paper Section IV-A: one point, two arms, `min |P_target ∧ P_cdts|²` (eq. 22).
-fn reach_point() -> Result<Experiment, String> {
-    let evaluator = ConformalDualArm(arms::<Cga>()?);
+fn reach_point(backend: Backend) -> Result<Experiment, String> {
+    let evaluator = ConformalDualArm(arms::<Cga>(backend)?);
     let q0 = ready_configuration();
     let targets = [
         ("near the left arm", Vector3::new(0.45, 0.32, 0.32)),
@@ -179,6 +181,7 @@ fn reach_point() -> Result<Experiment, String> {
         solves.push(pulled);
     }
     Ok(Experiment {
+        backend: backend.name().into(),
         name: "reach-point".into(),
         description: "Paper IV-A: min |P_target ∧ P_cdts|² (eq. 22), CGA only; plain minimum-norm Gauss-Newton vs \
                       Gauss-Newton with a null-space pull toward the initial configuration"
@@ -204,8 +207,8 @@ fn circle_distance(p: &Vector3<f64>, center: &Vector3<f64>, normal: &Vector3<f64
 }
 
 /// Paper Section IV-B: `min |log(M̃r(q0) Mr(q))|²` s.t. `C × P_cdts = 0` (eq. 23).
-fn reach_circle() -> Result<Experiment, String> {
-    let evaluator = ConformalDualArm(arms::<Cga>()?);
+fn reach_circle(backend: Backend) -> Result<Experiment, String> {
+    let evaluator = ConformalDualArm(arms::<Cga>(backend)?);
     let q0 = ready_configuration();
     let (center, normal, radius) = target_circle();
     let circle = Circle::from_center_radius_normal(&center, radius, &normal).map_err(|e| e.to_string())?;
@@ -244,6 +247,7 @@ fn reach_circle() -> Result<Experiment, String> {
     scene.label("#3a6fd8", "solution");
     scene.label("#d62728", "target circle");
     Ok(Experiment {
+        backend: backend.name().into(),
         name: "reach-circle".into(),
         description:
             "Paper IV-B: min |log(M̃r(q0) Mr(q))|² s.t. C × P_cdts = 0 (eq. 23), augmented Lagrangian, CGA only".into(),
@@ -263,12 +267,12 @@ fn x_axes(solve: &Solve) -> [(Vector3<f64>, Vector3<f64>); 2] {
 }
 
 /// Paper Section IV-C: `min |(M1 L1 M̃1) × (M2 L2 M̃2)|²` (eq. 24), L1 = L2 = the x-axis.
-fn align_axes() -> Result<Experiment, String> {
+fn align_axes(backend: Backend) -> Result<Experiment, String> {
     let q0 = ready_configuration();
-    let cga = ConformalDualArm(arms::<Cga>()?);
+    let cga = ConformalDualArm(arms::<Cga>(backend)?);
     let conformal_stack = TaskStack::new()
         .with(conformal::LineAlignment { line1: axis_line(&Vector3::x())?, line2: axis_line(&Vector3::x())? }, 1.0);
-    let dq = arms::<Dq>()?;
+    let dq = arms::<Dq>(backend)?;
     let x = line_element::<Dq>(&Vector3::zeros(), &Vector3::x())?;
     let dq_stack = TaskStack::new().with(generic::LineAlignment { line1: x, line2: x }, 1.0);
     let options = bounded(&dq, gauss_newton());
@@ -300,6 +304,7 @@ fn align_axes() -> Result<Experiment, String> {
     scene.label("#3a6fd8", "solution (CGA; DQ identical)");
     scene.label("#d62728", "end-effector x-axes");
     Ok(Experiment {
+        backend: backend.name().into(),
         name: "align-axes".into(),
         description: "Paper IV-C: collinear end-effector x-axes (eq. 24), CGA lines and DQ Plücker lines".into(),
         figure: render("align-axes: collinear end-effector lines (eq. 24)", &[scene]),
@@ -319,10 +324,10 @@ fn tilted_start() -> [f64; 14] {
 }
 
 /// Paper eq. 25: the absolute frame raised by 15 cm while its z-axis stays vertical.
-fn absolute_axis() -> Result<Experiment, String> {
+fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
     let q0 = tilted_start();
-    let cga = ConformalDualArm(arms::<Cga>()?);
-    let dq = arms::<Dq>()?;
+    let cga = ConformalDualArm(arms::<Cga>(backend)?);
+    let dq = arms::<Dq>(backend)?;
     let mut s = dq.state();
     dq.evaluate(&q0, &mut s).map_err(|e| e.to_string())?;
     let target = s.absolute.translation() + Vector3::new(0.0, 0.0, 0.15);
@@ -389,6 +394,7 @@ fn absolute_axis() -> Result<Experiment, String> {
     scene.label("#3a6fd8", "solution (CGA; DQ identical)");
     scene.label("#d62728", "target and final absolute z-axis");
     Ok(Experiment {
+        backend: backend.name().into(),
         name: "absolute-axis".into(),
         description: "Paper eq. 25: reach a position with the absolute motor subject to its z-axis staying vertical, \
                       CGA lines and DQ Plücker lines"
@@ -402,14 +408,14 @@ fn absolute_axis() -> Result<Experiment, String> {
 
 /// Paper Section III-B: a plane reached individually (stacked per-arm residuals) and
 /// cooperatively (the point pair contained in the plane).
-fn reach_plane() -> Result<Experiment, String> {
+fn reach_plane(backend: Backend) -> Result<Experiment, String> {
     let q0 = ready_configuration();
     let normal = Vector3::new(-0.35, 0.0, 1.0).normalize();
     let point = Vector3::new(0.45, 0.0, 0.3);
     let offset = normal.dot(&point);
     let plane = Plane::from_normal_distance(&normal, offset).map_err(|e| e.to_string())?;
-    let cga = ConformalDualArm(arms::<Cga>()?);
-    let dq = arms::<Dq>()?;
+    let cga = ConformalDualArm(arms::<Cga>(backend)?);
+    let dq = arms::<Dq>(backend)?;
     let options = bounded(&dq, gauss_newton());
     let individual = |source| generic::PointOnPlane::new(source, &normal, offset);
     let s_dq = solve_least_squares(
@@ -479,6 +485,7 @@ fn reach_plane() -> Result<Experiment, String> {
     scene.label("#3a6fd8", "cooperatively (point pair in the plane)");
     scene.label("#d62728", "target plane");
     Ok(Experiment {
+        backend: backend.name().into(),
         name: "reach-plane".into(),
         description: "Paper III-B: a plane reached individually (per-arm, DQ and CGA) and cooperatively (Π × P_cdts)"
             .into(),
