@@ -151,61 +151,20 @@ fn all_finite(x: &[f64], quantity: &'static str) -> Result<(), DynamicsError> {
     }
 }
 
-/// `Σ a_i b_i`: the solvers' four-accumulator dot product ([`cdts_solvers::linalg::dot`]; one
-/// chain of dependent additions would bound a long chain's factorisation by the adder's latency),
-/// and the plain sum for an arm's few joints, where the set-up of four costs more than it saves.
-#[inline]
-fn dot4(a: &[f64], b: &[f64]) -> f64 {
-    if a.len() < 8 {
-        return a.iter().zip(b).map(|(x, y)| x * y).sum();
-    }
-    cdts_solvers::linalg::dot(a, b)
-}
-
-/// Pivots factored together: each column of the trailing matrix then streams from memory once
-/// per block rather than once per pivot (a 5000-joint chain's M is 200 MB).
-const CHOLESKY_BLOCK: usize = 32;
-
-/// Solves `M x = b` in place (`b` becomes `x`) from the upper triangle of the symmetric `m`,
-/// which becomes the Cholesky factor `U` with `M = Uᵀ U`. Every inner loop runs down a column
-/// (contiguous in nalgebra's column-major storage).
+/// Solves `M x = b` in place (`b` becomes `x`) with the workspace's one Cholesky factorisation
+/// ([`cdts_solvers::linalg::cholesky_upper`]), from the upper triangle of `m`. A pivot below
+/// `n ε` times the largest diagonal entry (or the smallest normal number) is a singular mass
+/// matrix to working precision.
 fn cholesky_solve_upper(m: &mut DMatrix<f64>, b: &mut [f64]) -> Result<(), DynamicsError> {
     let n = m.nrows();
     let largest = (0..n).map(|k| m[(k, k)]).fold(0.0_f64, f64::max);
     let threshold = (n as f64 * f64::EPSILON * largest).max(f64::MIN_POSITIVE);
-    // U_ki = (M_ki - Σ_{p<k} U_pk U_pi) / U_kk for k < i, U_ii = sqrt(M_ii - Σ_{p<i} U_pi²): the
-    // same dot products in any order of (block, column, pivot) that has U_pk before U_ki.
-    for k0 in (0..n).step_by(CHOLESKY_BLOCK) {
-        let k1 = (k0 + CHOLESKY_BLOCK).min(n);
-        for i in k0..n {
-            let (done, rest) = m.as_mut_slice().split_at_mut(i * n);
-            let column_i = &mut rest[..n];
-            for k in k0..k1.min(i) {
-                let column_k = &done[k * n..k * n + n];
-                column_i[k] = (column_i[k] - dot4(&column_k[..k], &column_i[..k])) / column_k[k];
-            }
-            if i < k1 {
-                let pivot = column_i[i] - dot4(&column_i[..i], &column_i[..i]);
-                if pivot.is_nan() || pivot <= threshold {
-                    return Err(DynamicsError::MassMatrix { joint: i, pivot, largest });
-                }
-                column_i[i] = pivot.sqrt();
-            }
-        }
-    }
-    let u = m.as_slice();
-    // Uᵀ y = b: y_i = (b_i - Σ_{p<i} U_pi y_p) / U_ii, column i of U.
-    for i in 0..n {
-        b[i] = (b[i] - dot4(&u[i * n..i * n + i], &b[..i])) / u[i * n + i];
-    }
-    // U x = y, by columns: x_i = y_i / U_ii, then y_p -= U_pi x_i for p < i.
-    for i in (0..n).rev() {
-        b[i] /= u[i * n + i];
-        let x = b[i];
-        for (bp, upi) in b[..i].iter_mut().zip(&u[i * n..i * n + i]) {
-            *bp -= upi * x;
-        }
-    }
+    cdts_solvers::linalg::cholesky_upper(m, threshold).map_err(|e| DynamicsError::MassMatrix {
+        joint: e.index,
+        pivot: e.pivot,
+        largest,
+    })?;
+    cdts_solvers::linalg::cholesky_upper_solve(m, b);
     Ok(())
 }
 

@@ -59,48 +59,93 @@ pub fn mat_vec(a: &DMatrix<f64>, x: &DVector<f64>, out: &mut DVector<f64>) {
     }
 }
 
-/// In-place Cholesky factorisation `A = L Lᵀ` (lower triangle of `a` becomes `L`); false if `A` is
-/// not (numerically) positive definite or not finite.
-pub fn cholesky_in_place(a: &mut DMatrix<f64>) -> bool {
-    let n = a.nrows();
-    for k in 0..n {
-        let mut d = a[(k, k)];
-        for p in 0..k {
-            d -= a[(k, p)] * a[(k, p)];
-        }
-        if !(d.is_finite() && d > 0.0) {
-            return false;
-        }
-        let d = d.sqrt();
-        a[(k, k)] = d;
-        for i in k + 1..n {
-            let mut s = a[(i, k)];
-            for p in 0..k {
-                s -= a[(i, p)] * a[(k, p)];
-            }
-            a[(i, k)] = s / d;
-        }
+/// `Σ a_i b_i` for the factorisation's long dot products: [`dot`]'s four accumulators (one chain
+/// of dependent additions would bound a long chain's factorisation by the adder's latency), and
+/// the plain sum for short ones, where the set-up of four costs more than it saves.
+#[inline]
+fn dot_of_any_length(a: &[f64], b: &[f64]) -> f64 {
+    if a.len() < 8 {
+        return a.iter().zip(b).map(|(x, y)| x * y).sum();
     }
-    true
+    dot(a, b)
 }
 
-/// Solves `L Lᵀ x = b` in place (`b` becomes `x`) with the factor of [`cholesky_in_place`].
-pub fn cholesky_solve(l: &DMatrix<f64>, b: &mut DVector<f64>) {
-    let n = l.nrows();
+/// Pivots factored together: each column of the trailing matrix then streams from memory once
+/// per block rather than once per pivot (a 5000-joint chain's mass matrix is 200 MB).
+const CHOLESKY_BLOCK: usize = 32;
+
+/// A Cholesky pivot at or below its threshold, or not finite: the matrix is not positive definite
+/// to the precision asked for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NotPositiveDefinite {
+    /// The row and column of the pivot.
+    pub index: usize,
+    /// Its value before the square root.
+    pub pivot: f64,
+}
+
+/// The one Cholesky factorisation of the workspace, in place: `M = Uᵀ U` from the upper triangle
+/// of the symmetric `m`, which becomes `U` (the strict lower triangle is left as it was). A pivot
+/// that is NaN, infinite or `≤ threshold` stops it. Every inner loop runs down a column
+/// (contiguous in nalgebra's column-major storage), blocked so that long chains stream their
+/// matrix a few times rather than once per pivot.
+pub fn cholesky_upper(m: &mut DMatrix<f64>, threshold: f64) -> Result<(), NotPositiveDefinite> {
+    let n = m.nrows();
+    // U_ki = (M_ki - Σ_{p<k} U_pk U_pi) / U_kk for k < i, U_ii = sqrt(M_ii - Σ_{p<i} U_pi²): the
+    // same dot products in any order of (block, column, pivot) that has U_pk before U_ki.
+    for k0 in (0..n).step_by(CHOLESKY_BLOCK) {
+        let k1 = (k0 + CHOLESKY_BLOCK).min(n);
+        for i in k0..n {
+            let (done, rest) = m.as_mut_slice().split_at_mut(i * n);
+            let column_i = &mut rest[..n];
+            for k in k0..k1.min(i) {
+                let column_k = &done[k * n..k * n + n];
+                column_i[k] = (column_i[k] - dot_of_any_length(&column_k[..k], &column_i[..k])) / column_k[k];
+            }
+            if i < k1 {
+                let pivot = column_i[i] - dot_of_any_length(&column_i[..i], &column_i[..i]);
+                if pivot.is_nan() || pivot <= threshold || pivot == f64::INFINITY {
+                    return Err(NotPositiveDefinite { index: i, pivot });
+                }
+                column_i[i] = pivot.sqrt();
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Solves `Uᵀ U x = b` in place (`b` becomes `x`) with the factor of [`cholesky_upper`].
+pub fn cholesky_upper_solve(u: &DMatrix<f64>, b: &mut [f64]) {
+    let n = u.nrows();
+    let u = u.as_slice();
+    // Uᵀ y = b: y_i = (b_i - Σ_{p<i} U_pi y_p) / U_ii, column i of U.
     for i in 0..n {
         let mut s = b[i];
-        for p in 0..i {
-            s -= l[(i, p)] * b[p];
+        for (upi, bp) in u[i * n..i * n + i].iter().zip(&b[..i]) {
+            s -= upi * bp;
         }
-        b[i] = s / l[(i, i)];
+        b[i] = s / u[i * n + i];
     }
+    // U x = y: x_i = (y_i - Σ_{p>i} U_ip x_p) / U_ii, in the order of backward_substitute_many
+    // (so that one and many right-hand sides agree bit for bit).
     for i in (0..n).rev() {
         let mut s = b[i];
         for p in i + 1..n {
-            s -= l[(p, i)] * b[p];
+            s -= u[p * n + i] * b[p];
         }
-        b[i] = s / l[(i, i)];
+        b[i] = s / u[i * n + i];
     }
+}
+
+/// [`cholesky_upper`] with a zero threshold: false if `A` is not (numerically) positive definite
+/// or not finite. The factor is `U = Lᵀ` in the upper triangle.
+pub fn cholesky_in_place(a: &mut DMatrix<f64>) -> bool {
+    cholesky_upper(a, 0.0).is_ok()
+}
+
+/// Solves `Uᵀ U x = b` in place with the factor of [`cholesky_in_place`].
+pub fn cholesky_solve(u: &DMatrix<f64>, b: &mut DVector<f64>) {
+    cholesky_upper_solve(u, b.as_mut_slice());
 }
 
 /// Row i of a row-major block `x` (rows of `width`) minus `coefficient` times row p.
@@ -122,27 +167,26 @@ fn divide_row(x: &mut [f64], width: usize, i: usize, d: f64) {
     x[i * width..(i + 1) * width].iter_mut().for_each(|v| *v /= d);
 }
 
-/// `X ← L⁻¹ X` for `width` right-hand sides stored row-major in `x` (row i holds the i-th entry
-/// of every system), with the factor of [`cholesky_in_place`]. The innermost loop runs across
-/// the independent systems, so it has no chain of dependent additions; every entry goes through
-/// the same operations in the same order as in [`cholesky_solve`].
-pub fn forward_substitute_many(l: &DMatrix<f64>, x: &mut [f64], width: usize) {
-    for i in 0..l.nrows() {
+/// `X ← U⁻ᵀ X` (`L⁻¹ X` with `L = Uᵀ`) for `width` right-hand sides stored row-major in `x` (row i
+/// holds the i-th entry of every system), with the factor of [`cholesky_in_place`]. The innermost
+/// loop runs across the independent systems, so it has no chain of dependent additions.
+pub fn forward_substitute_many(u: &DMatrix<f64>, x: &mut [f64], width: usize) {
+    for i in 0..u.nrows() {
         for p in 0..i {
-            subtract_row(x, width, i, p, l[(i, p)]);
+            subtract_row(x, width, i, p, u[(p, i)]);
         }
-        divide_row(x, width, i, l[(i, i)]);
+        divide_row(x, width, i, u[(i, i)]);
     }
 }
 
-/// `X ← L⁻ᵀ X`, as [`forward_substitute_many`].
-pub fn backward_substitute_many(l: &DMatrix<f64>, x: &mut [f64], width: usize) {
-    let n = l.nrows();
+/// `X ← U⁻¹ X` (`L⁻ᵀ X`), as [`forward_substitute_many`].
+pub fn backward_substitute_many(u: &DMatrix<f64>, x: &mut [f64], width: usize) {
+    let n = u.nrows();
     for i in (0..n).rev() {
         for p in i + 1..n {
-            subtract_row(x, width, i, p, l[(p, i)]);
+            subtract_row(x, width, i, p, u[(i, p)]);
         }
-        divide_row(x, width, i, l[(i, i)]);
+        divide_row(x, width, i, u[(i, i)]);
     }
 }
 
