@@ -98,12 +98,10 @@ pub fn quat_mul<T: Scalar>(p: &Vector4<T>, q: &Vector4<T>) -> Vector4<T> {
     Vector4::from(crate::quaternion::hamilton(&[p[0], p[1], p[2], p[3]], &[q[0], q[1], q[2], q[3]]))
 }
 
-/// Vector part of the product of the pure quaternion `b` with `q`.
+/// The product of the pure quaternion `b` with `q` ([`crate::quaternion::pure_hamilton`]).
 #[inline(always)]
 fn pure_mul<T: Scalar>(b: &Vector3<T>, q: &Vector4<T>) -> Vector4<T> {
-    let qv = Vector3::new(q[1], q[2], q[3]);
-    let v = b * q[0] + b.cross(&qv);
-    Vector4::new(-b.dot(&qv), v.x, v.y, v.z)
+    Vector4::from(crate::quaternion::pure_hamilton(&[b.x, b.y, b.z], &[q[0], q[1], q[2], q[3]]))
 }
 
 /// `vec(d r*)`: for a unit motor, half the translation (decoupled reading).

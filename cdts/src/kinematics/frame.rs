@@ -26,7 +26,8 @@ pub(crate) type Canonical = [f64; 8];
 // One Hamilton product for the workspace (cdts_algebra::quaternion), under the names this
 // module's arithmetic reads best with.
 pub(crate) use cdts_algebra::quaternion::{
-    dual_hamilton as dq_mul, dual_hamilton_vectors as dq_vector_parts, hamilton as qmul,
+    cross, dual_hamilton as dq_mul, dual_hamilton_vectors as dq_vector_parts, hamilton as qmul,
+    pure_hamilton as pure_mul, rotate,
 };
 
 /// The reverse (quaternion conjugate of both parts).
@@ -46,15 +47,6 @@ fn times_unit(q: &[f64; 4], a: Principal) -> [f64; 4] {
     }
 }
 
-/// `v ↦ R(r) v` for a unit quaternion: `v + 2w (u × v) + 2 u × (u × v)`.
-#[inline(always)]
-pub(crate) fn rotate(r: &[f64; 4], v: &[f64; 3]) -> [f64; 3] {
-    let (w, u) = (r[0], [r[1], r[2], r[3]]);
-    let c = cross(&u, v);
-    let cc = cross(&u, &c);
-    [v[0] + 2.0 * (w * c[0] + cc[0]), v[1] + 2.0 * (w * c[1] + cc[1]), v[2] + 2.0 * (w * c[2] + cc[2])]
-}
-
 /// `½ R(r) e_a`: half a column of the rotation matrix of a unit quaternion.
 #[inline(always)]
 pub(crate) fn half_column(r: &[f64; 4], a: Principal) -> [f64; 3] {
@@ -64,22 +56,6 @@ pub(crate) fn half_column(r: &[f64; 4], a: Principal) -> [f64; 3] {
         Principal::Y => [x * y - w * z, 0.5 - (x * x + z * z), y * z + w * x],
         Principal::Z => [x * z + w * y, y * z - w * x, 0.5 - (x * x + y * y)],
     }
-}
-
-#[inline(always)]
-pub(crate) fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-
-/// The product of a pure quaternion `(0, a)` and a quaternion.
-#[inline(always)]
-pub(crate) fn pure_mul(a: &[f64; 3], b: &[f64; 4]) -> [f64; 4] {
-    [
-        -a[0] * b[1] - a[1] * b[2] - a[2] * b[3],
-        a[0] * b[0] + a[1] * b[3] - a[2] * b[2],
-        -a[0] * b[3] + a[1] * b[0] + a[2] * b[1],
-        a[0] * b[2] - a[1] * b[1] + a[2] * b[0],
-    ]
 }
 
 impl Frame {

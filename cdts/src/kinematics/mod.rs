@@ -131,20 +131,11 @@ const LANES: usize = 8;
 /// = (-u·½t_e, u × (½t_e - t_i))`: two quaternion products with `M_r`.
 #[inline(always)]
 fn joint_column(u: &[f64; 3], t: &[f64; 3], half_ee: &[f64; 3], mr: &[f64; 4]) -> [f64; 8] {
-    let [w, x, y, z] = *mr;
     let h = [half_ee[0] - t[0], half_ee[1] - t[1], half_ee[2] - t[2]];
     let n0 = -(u[0] * half_ee[0] + u[1] * half_ee[1] + u[2] * half_ee[2]);
     let [n1, n2, n3] = frame::cross(u, &h);
-    [
-        -(u[0] * x + u[1] * y + u[2] * z),
-        u[0] * w + u[1] * z - u[2] * y,
-        -u[0] * z + u[1] * w + u[2] * x,
-        u[0] * y - u[1] * x + u[2] * w,
-        n0 * w - n1 * x - n2 * y - n3 * z,
-        n0 * x + n1 * w + n2 * z - n3 * y,
-        n0 * y - n1 * z + n2 * w + n3 * x,
-        n0 * z + n1 * y - n2 * x + n3 * w,
-    ]
+    let (r, d) = (frame::pure_mul(u, mr), frame::qmul(&[n0, n1, n2, n3], mr));
+    [r[0], r[1], r[2], r[3], d[0], d[1], d[2], d[3]]
 }
 
 /// A joint's constant data in the canonical chart.
