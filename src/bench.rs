@@ -4,13 +4,14 @@
 use crate::experiments::balance::{cga_phases, controller, dq_phases, perturbed_state, stage_cost};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
-use cdts_core::cooperative::PointPairState;
+use cdts_conformal::cooperative::PointPairState;
+use cdts_conformal::tasks::CooperativePointReach;
+use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::dynamics::Dynamics;
 use cdts_core::kinematics::{twist_jacobian_into, TwistFrame};
 use cdts_core::robot::{panda, Pose};
-use cdts_core::tasks::conformal::CooperativePointReach;
 use cdts_core::tasks::problem::TaskProblem;
-use cdts_core::tasks::{ConformalDualArm, ConformalState, Evaluator, TaskStack};
+use cdts_core::tasks::{Evaluator, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use cdts_solvers::{least_squares, DoubleIntegrator, Method, Options};

@@ -23,7 +23,7 @@
 use crate::batch::{self, finite, fixed, show, BatchError, ResultsWriter, LENGTH_LIMIT, REQUEST_LIMIT};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::{Motor, PointPair};
-use cdts_core::cooperative::PointPairState;
+use cdts_conformal::cooperative::PointPairState;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
 use cdts_core::robot::{panda, ArmModel, ModelError, Pose};
 use cdts_core::space::{CdtsError, CdtsState, DualArm};
@@ -288,7 +288,7 @@ pub struct PointPairResult {
     /// The end-effector distance (metres).
     pub distance: f64,
     /// Whether the end effectors coincide (distance below
-    /// [`cdts_core::cooperative::COINCIDENCE_DISTANCE`]): the point pair then vanishes.
+    /// [`cdts_conformal::cooperative::COINCIDENCE_DISTANCE`]): the point pair then vanishes.
     pub degenerate: bool,
 }
 

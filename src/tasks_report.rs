@@ -8,10 +8,11 @@
 use crate::rng::SplitMix;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Line, Motor, Plane, Point, Sphere};
+use cdts_conformal::tasks::{self as conformal, axis_line};
+use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::space::CdtsState;
-use cdts_core::tasks::conformal::{self, axis_line};
 use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::{ConformalDualArm, ConformalState, Evaluator, MotorSource, Residual, TaskError};
+use cdts_core::tasks::{Evaluator, MotorSource, Residual, TaskError};
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};

@@ -75,9 +75,10 @@ fn the_counter_sees_allocations() {
 /// A solve allocates its buffers once: the count does not grow with the number of iterations.
 #[test]
 fn solver_iterations_allocate_nothing() {
-    use cdts_core::tasks::conformal::CooperativePointReach;
+    use cdts_conformal::tasks::CooperativePointReach;
+    use cdts_conformal::ConformalDualArm;
     use cdts_core::tasks::problem::TaskProblem;
-    use cdts_core::tasks::{ConformalDualArm, TaskStack};
+    use cdts_core::tasks::TaskStack;
     use cdts_solvers::{least_squares, solve_sqp, Options, SqpOptions};
     let arms = ConformalDualArm(two_pandas::<Motor<f64>>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap());
     let stack = TaskStack::new().with(CooperativePointReach::new(&nalgebra::Vector3::new(0.45, 0.32, 0.32)), 1.0);
@@ -91,7 +92,7 @@ fn solver_iterations_allocate_nothing() {
         })
     };
     assert_eq!(count(1), count(4));
-    let constraint = TaskStack::new().with(cdts_core::tasks::conformal::ConformalDistance { distance: 0.5 }, 1.0);
+    let constraint = TaskStack::new().with(cdts_conformal::tasks::ConformalDistance { distance: 0.5 }, 1.0);
     let sqp_count = |iterations: usize| {
         let options = SqpOptions { max_iterations: iterations, constraint_tolerance: 0.0, ..SqpOptions::default() };
         let mut problem = TaskProblem::constrained(&arms, &stack, &constraint);

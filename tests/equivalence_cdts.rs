@@ -12,13 +12,14 @@ use cdts_algebra::{
     Backend, Chart, Coefficients, ExpJacobian, Generator, LogConvention, LogWithJacobian, MotorAlgebra,
 };
 use cdts_cga::{ConformalAlgebra, Motor};
-use cdts_core::cooperative::PointPairState;
+use cdts_conformal::cooperative::PointPairState;
+use cdts_conformal::tasks::CooperativePointReach;
+use cdts_conformal::ConformalState;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, TwistFrame};
 use cdts_core::robot::{panda, ArmModel, Pose};
 use cdts_core::space::{CdtsState, DualArm};
-use cdts_core::tasks::conformal::CooperativePointReach;
 use cdts_core::tasks::generic::{Distance, MotorTarget, PointOnPlane};
-use cdts_core::tasks::{ConformalState, MotorSource, Residual};
+use cdts_core::tasks::{MotorSource, Residual};
 use cdts_dq::DualQuaternion;
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 use proptest::prelude::*;

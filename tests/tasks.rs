@@ -8,13 +8,14 @@ use cdts::tasks_report::NormalEquations;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Line, Motor, Plane, Point, PointPair, Primitive, Sphere};
+use cdts_conformal::tasks::{self as conformal, axis_line};
+use cdts_conformal::ConformalDualArm;
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};
 use cdts_core::space::DualArm;
-use cdts_core::tasks::conformal::{self, axis_line};
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::joint::{JointLimits, JointTarget};
-use cdts_core::tasks::{ConformalDualArm, Evaluator, MotorSource, Residual, TaskError, TaskStack};
+use cdts_core::tasks::{Evaluator, MotorSource, Residual, TaskError, TaskStack};
 use cdts_dq::DualQuaternion;
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -91,7 +92,7 @@ fn generic_tasks<A: MotorAlgebra<Scalar = f64>>() -> Vec<Box<dyn Residual<cdts_c
     out
 }
 
-fn conformal_tasks() -> Vec<Box<dyn Residual<cdts_core::tasks::ConformalState<Cga>>>> {
+fn conformal_tasks() -> Vec<Box<dyn Residual<cdts_conformal::ConformalState<Cga>>>> {
     let (a, b, c, d) = (
         Vector3::new(0.5, 0.1, 0.3),
         Vector3::new(0.4, -0.3, 0.5),
@@ -208,7 +209,7 @@ fn coincident_end_effectors_are_a_typed_error() {
     }
 }
 
-fn end_effector_positions<E: Evaluator<State = cdts_core::tasks::ConformalState<Cga>>>(
+fn end_effector_positions<E: Evaluator<State = cdts_conformal::ConformalState<Cga>>>(
     arms: &E,
     q: &[f64],
 ) -> (Vector3<f64>, Vector3<f64>) {
@@ -276,7 +277,7 @@ fn containment_is_zero_exactly_on_the_primitive() {
         // Each residual relative to the primitive's own scale (primitives are homogeneous).
         fn scaled<X: Primitive<f64> + Send + Sync + 'static>(
             x: X,
-        ) -> (Box<dyn Residual<cdts_core::tasks::ConformalState<Cga>>>, f64) {
+        ) -> (Box<dyn Residual<cdts_conformal::ConformalState<Cga>>>, f64) {
             let scale = x.coefficients().iter().fold(0.0_f64, |m, c| m.max(c.abs()));
             (Box::new(conformal::Containment { target: x }), scale)
         }

@@ -4,14 +4,15 @@
 
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
+use cdts_conformal::tasks::{self as conformal, axis_line};
+use cdts_conformal::ConformalDualArm;
 use cdts_core::dynamics::{Dynamics, DynamicsError};
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};
 use cdts_core::space::DualArm;
-use cdts_core::tasks::conformal::{self, axis_line};
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::problem::TaskProblem;
-use cdts_core::tasks::{ConformalDualArm, Evaluator, MotorSource, Residual, TaskError, TaskStack};
+use cdts_core::tasks::{Evaluator, MotorSource, Residual, TaskError, TaskStack};
 use cdts_solvers::{least_squares, Options, Status};
 use nalgebra::{DMatrix, DVector, Vector3};
 

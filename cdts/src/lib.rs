@@ -1,14 +1,16 @@
 //! # cdts-core: robots, kinematics and the cooperative dual-task space
 //!
+//! Generic over [`cdts_algebra::MotorAlgebra`]: this crate knows the traits, not a particular
+//! algebra (its tests instantiate dual quaternions).
+//!
 //! - [`robot`]: immutable arm models from URDF, the built-in Panda.
 //! - [`dynamics`]: inverse dynamics, mass matrix, gravity, forward dynamics of a chain.
 //! - [`kinematics`]: forward kinematics and Jacobians of a chain, generic over the algebra.
 //! - [`space`]: the two-arm cooperative dual-task space (relative and absolute motors).
-//! - [`cooperative`]: the cooperative point pair `X1 ∧ X2` (conformal algebras only).
-//! - [`tasks`]: residuals with Jacobians, weighted stacks, generic and conformal.
+//! - [`tasks`]: residuals with Jacobians and weighted stacks, written against the motor-algebra
+//!   traits alone (the conformal ones, which need CGA's primitives, are in `cdts-conformal`).
 //! - [`workcell`]: the built-in default, two table-top Pandas side by side.
 
-pub mod cooperative;
 pub mod dynamics;
 pub mod kinematics;
 pub mod robot;

@@ -15,12 +15,12 @@ use super::{Check, Experiment};
 use cdts_algebra::Backend;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Line, Motor};
+use cdts_conformal::tasks as conformal;
+use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::space::{CdtsState, DualArm};
 use cdts_core::tasks::control::TaskCost;
 use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::{
-    conformal, CdtsView, ConformalDualArm, ConformalState, Evaluator, MotorSource, Residual, TaskStack,
-};
+use cdts_core::tasks::{CdtsView, Evaluator, MotorSource, Residual, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use cdts_solvers::{DoubleIntegrator, Dynamics, IlqrOptions, Mpc};

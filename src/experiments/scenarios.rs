@@ -8,10 +8,11 @@ use super::{
 use cdts_algebra::Backend;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Motor, Plane};
+use cdts_conformal::tasks::{self as conformal, axis_line};
+use cdts_conformal::ConformalDualArm;
 use cdts_core::space::DualArm;
-use cdts_core::tasks::conformal::{self, axis_line};
 use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::{ConformalDualArm, Evaluator, MotorSource, TaskStack};
+use cdts_core::tasks::{Evaluator, MotorSource, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use cdts_solvers::{ConstrainedOptions, Method, NullSpacePull, Options, SqpOptions};

@@ -7,27 +7,45 @@
 //! - [`generic`]: tasks written against [`MotorAlgebra`] alone — they run on dual quaternions and
 //!   CGA motors alike (motor reaching, eq. 15; end-effector distance; point on plane; Plücker line
 //!   alignment and the absolute axis with lines as pure motor-algebra elements).
-//! - [`conformal`]: tasks on conformal primitives (eq. 16-25): primitive reaching, the cooperative
-//!   point pair reaching a point or contained in a circle / sphere / plane / line, the conformal
-//!   distance, collinear end-effector lines, the absolute axis. They need a [`ConformalView`],
-//!   which only a [`ConformalAlgebra`] state provides.
+//! - the tasks on conformal primitives (eq. 16-25) are in `cdts-conformal`, over states that carry
+//!   the cooperative point pair; they use this module's [`Residual`] and [`TaskStack`].
 //! - [`joint`]: joint-space residuals (stay near `q0`, joint limits).
 //! - [`control`]: task stacks as the state costs of iLQR / MPC over the double integrator.
 //! - [`problem`]: task stacks as solver problems (`cdts-solvers` sees only vectors and matrices).
 
-pub mod conformal;
 pub mod control;
 pub mod generic;
 pub mod joint;
 pub mod problem;
 
-use crate::cooperative::{CoincidentEndEffectors, PointPairState};
 use crate::kinematics::AnalyticJacobian;
 use crate::space::{CdtsError, CdtsState, DualArm};
 use cdts_algebra::{AlgebraError, MotorAlgebra};
-use cdts_cga::{ConformalAlgebra, Motor};
 use nalgebra::{DMatrix, DMatrixViewMut, DVector, Vector3};
 use std::fmt;
+
+/// Below this end-effector distance (metres) the point pair is degenerate: `P_cdts → 0` and its
+/// Jacobian loses rank (paper Section III-B). Tasks built on it refuse such a state.
+pub const COINCIDENCE_DISTANCE: f64 = 1e-6;
+
+/// The end effectors (nearly) coincide: the cooperative point pair vanishes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CoincidentEndEffectors {
+    /// Their distance (metres).
+    pub distance: f64,
+}
+
+impl fmt::Display for CoincidentEndEffectors {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "the end effectors coincide (distance {:.3e} m < {COINCIDENCE_DISTANCE:e} m): the cooperative point pair vanishes",
+            self.distance
+        )
+    }
+}
+
+impl std::error::Error for CoincidentEndEffectors {}
 
 /// Why a residual could not be evaluated.
 #[derive(Clone, Debug, PartialEq)]
@@ -171,48 +189,9 @@ impl<A: MotorAlgebra<Scalar = f64>> CdtsView for CdtsState<A> {
     }
 }
 
-/// What conformal tasks read in addition: the cooperative point pair and the motors as CGA
-/// motors. Only states of a [`ConformalAlgebra`] provide it.
-pub trait ConformalView: CdtsView {
-    /// The cooperative point pair, its points and Jacobians.
-    fn point_pair(&self) -> &PointPairState;
-    /// A CDTS motor as a CGA motor.
-    fn cga_motor(&self, source: MotorSource) -> Motor<f64>;
-    /// Column `k` (of the motor's own Jacobian block) of `∂M/∂q` as a CGA motor.
-    fn cga_rate(&self, source: MotorSource, k: usize) -> Motor<f64>;
-}
-
-/// The CDTS state with the cooperative point pair (for conformal tasks).
-#[derive(Clone, Debug)]
-pub struct ConformalState<A: ConformalAlgebra<Scalar = f64>> {
-    /// The CDTS quantities.
-    pub cdts: CdtsState<A>,
-    /// The point pair.
-    pub point_pair: PointPairState,
-}
-
-impl<A: ConformalAlgebra<Scalar = f64>> CdtsView for ConformalState<A> {
-    type Algebra = A;
-    fn cdts(&self) -> &CdtsState<A> {
-        &self.cdts
-    }
-}
-
-impl<A: ConformalAlgebra<Scalar = f64>> ConformalView for ConformalState<A> {
-    fn point_pair(&self) -> &PointPairState {
-        &self.point_pair
-    }
-    fn cga_motor(&self, source: MotorSource) -> Motor<f64> {
-        source.of(&self.cdts).0.to_cga()
-    }
-    fn cga_rate(&self, source: MotorSource, k: usize) -> Motor<f64> {
-        rate::<A>(source.of(&self.cdts).1, k).to_cga()
-    }
-}
-
 /// `v / |v|`, refusing a zero, subnormal or non-finite direction (it has no unit direction; a
 /// silent NaN or a substituted axis would be worse).
-pub(crate) fn unit_direction(v: &Vector3<f64>, task: &str) -> Result<Vector3<f64>, TaskError> {
+pub fn unit_direction(v: &Vector3<f64>, task: &str) -> Result<Vector3<f64>, TaskError> {
     let n = v.norm();
     if n.is_finite() && n >= f64::MIN_POSITIVE && v.iter().all(|x| x.is_finite()) {
         Ok(v / n)
@@ -292,31 +271,6 @@ impl<A: MotorAlgebra<Scalar = f64>> Evaluator for DualArm<A> {
     }
     fn upper_limits(&self) -> Vec<f64> {
         limits(self, true)
-    }
-}
-
-/// Two arms of a conformal algebra: the CDTS and the cooperative point pair per evaluation.
-#[derive(Clone, Debug)]
-pub struct ConformalDualArm<A: ConformalAlgebra<Scalar = f64>>(pub DualArm<A>);
-
-impl<A: ConformalAlgebra<Scalar = f64>> Evaluator for ConformalDualArm<A> {
-    type State = ConformalState<A>;
-    fn dof(&self) -> usize {
-        self.0.dof()
-    }
-    fn new_state(&self) -> ConformalState<A> {
-        ConformalState { cdts: self.0.state(), point_pair: PointPairState::new(self.0.arm1.dof(), self.0.arm2.dof()) }
-    }
-    fn evaluate(&self, q: &[f64], state: &mut ConformalState<A>) -> Result<(), TaskError> {
-        self.0.evaluate(q, &mut state.cdts)?;
-        state.point_pair.evaluate(&state.cdts);
-        Ok(())
-    }
-    fn lower_limits(&self) -> Vec<f64> {
-        limits(&self.0, false)
-    }
-    fn upper_limits(&self) -> Vec<f64> {
-        limits(&self.0, true)
     }
 }
 

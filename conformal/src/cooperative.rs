@@ -6,7 +6,7 @@
 //!
 //! ```compile_fail,E0277
 //! use cdts_algebra::LogConvention;
-//! use cdts_core::cooperative::PointPairState;
+//! use cdts_conformal::cooperative::PointPairState;
 //! use cdts_core::workcell::{ready_configuration, two_pandas};
 //! use cdts_dq::DualQuaternion;
 //!
@@ -17,40 +17,17 @@
 //! pair.evaluate(&s); // DualQuaternion is not a ConformalAlgebra
 //! ```
 
-use crate::kinematics::AnalyticJacobian;
-use crate::space::CdtsState;
 use cdts_algebra::Backend;
 use cdts_cga::{ConformalAlgebra, Motor, Point, PointPair, Primitive};
+use cdts_core::kinematics::AnalyticJacobian;
+use cdts_core::space::CdtsState;
+pub use cdts_core::tasks::{CoincidentEndEffectors, COINCIDENCE_DISTANCE};
 use nalgebra::{Dyn, OMatrix, U10, U5};
-use std::fmt;
-
-/// Below this end-effector distance (metres) the point pair is degenerate: `P_cdts → 0` and its
-/// Jacobian loses rank (paper Section III-B). Tasks built on it refuse such a state.
-pub const COINCIDENCE_DISTANCE: f64 = 1e-6;
 
 /// A 5 x n Jacobian of a conformal point (rows `[e0, e1, e2, e3, ei]`).
 pub type PointJacobian = OMatrix<f64, U5, Dyn>;
 /// A 10 x n Jacobian of a point pair (rows in [`PointPair::basis`] order).
 pub type PointPairJacobian = OMatrix<f64, U10, Dyn>;
-
-/// The end effectors (nearly) coincide: the cooperative point pair vanishes.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CoincidentEndEffectors {
-    /// Their distance (metres).
-    pub distance: f64,
-}
-
-impl fmt::Display for CoincidentEndEffectors {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "the end effectors coincide (distance {:.3e} m < {COINCIDENCE_DISTANCE:e} m): the cooperative point pair vanishes",
-            self.distance
-        )
-    }
-}
-
-impl std::error::Error for CoincidentEndEffectors {}
 
 /// The two end-effector points, the cooperative point pair and their Jacobians, derived from an
 /// evaluated [`CdtsState`] without another kinematics pass. Reuse it across calls.

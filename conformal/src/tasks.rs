@@ -6,10 +6,11 @@
 //! columns of the point pair's Jacobian (eq. 18 and 20, the latter with `J_P` where the paper
 //! writes `J_E`).
 
-use super::{unit_direction, ConformalView, JacobianBlock, MotorSource, Residual, TaskError};
+use crate::state::ConformalView;
 use cdts_algebra::{Coefficients, MotorAlgebra};
 use cdts_cga::kernels::{vector_op_bivector, TRIVECTOR_BLADES};
 use cdts_cga::{Line, Motor, Multivector, Point, PointPair, Primitive, BLADE_NAMES};
+use cdts_core::tasks::{unit_direction, JacobianBlock, MotorSource, Residual, TaskError};
 use nalgebra::Vector3;
 
 fn names(blades: &[u8]) -> Vec<String> {

@@ -1,0 +1,19 @@
+//! # cdts-conformal: the conformal extensions of the cooperative dual-task space
+//!
+//! What needs CGA's primitives, on top of the algebra-generic `cdts-core`:
+//!
+//! - [`cooperative`]: the cooperative point pair `X1 ∧ X2` (paper eq. 11-14) and its Jacobian;
+//! - [`state`]: [`ConformalState`] (the CDTS and the point pair) and [`ConformalDualArm`], the
+//!   evaluator that fills it; [`ConformalView`], what conformal tasks read;
+//! - [`tasks`]: tasks on conformal primitives (eq. 16-25): primitive reaching, the cooperative
+//!   point pair reaching a point or contained in a circle / sphere / plane / line, the conformal
+//!   distance, collinear end-effector lines, the absolute axis.
+//!
+//! Everything here is written against [`cdts_cga::ConformalAlgebra`], so a dual-quaternion
+//! instantiation cannot reach it.
+
+pub mod cooperative;
+pub mod state;
+pub mod tasks;
+
+pub use state::{ConformalDualArm, ConformalState, ConformalView};

@@ -1,0 +1,71 @@
+//! The states conformal tasks read: the CDTS with the cooperative point pair, and the evaluator
+//! that fills both from one kinematics pass per arm.
+
+use crate::cooperative::PointPairState;
+use cdts_cga::{ConformalAlgebra, Motor};
+use cdts_core::space::{CdtsState, DualArm};
+use cdts_core::tasks::{rate, CdtsView, Evaluator, MotorSource, TaskError};
+
+/// What conformal tasks read in addition: the cooperative point pair and the motors as CGA
+/// motors. Only states of a [`ConformalAlgebra`] provide it.
+pub trait ConformalView: CdtsView {
+    /// The cooperative point pair, its points and Jacobians.
+    fn point_pair(&self) -> &PointPairState;
+    /// A CDTS motor as a CGA motor.
+    fn cga_motor(&self, source: MotorSource) -> Motor<f64>;
+    /// Column `k` (of the motor's own Jacobian block) of `∂M/∂q` as a CGA motor.
+    fn cga_rate(&self, source: MotorSource, k: usize) -> Motor<f64>;
+}
+
+/// The CDTS state with the cooperative point pair (for conformal tasks).
+#[derive(Clone, Debug)]
+pub struct ConformalState<A: ConformalAlgebra<Scalar = f64>> {
+    /// The CDTS quantities.
+    pub cdts: CdtsState<A>,
+    /// The point pair.
+    pub point_pair: PointPairState,
+}
+
+impl<A: ConformalAlgebra<Scalar = f64>> CdtsView for ConformalState<A> {
+    type Algebra = A;
+    fn cdts(&self) -> &CdtsState<A> {
+        &self.cdts
+    }
+}
+
+impl<A: ConformalAlgebra<Scalar = f64>> ConformalView for ConformalState<A> {
+    fn point_pair(&self) -> &PointPairState {
+        &self.point_pair
+    }
+    fn cga_motor(&self, source: MotorSource) -> Motor<f64> {
+        source.of(&self.cdts).0.to_cga()
+    }
+    fn cga_rate(&self, source: MotorSource, k: usize) -> Motor<f64> {
+        rate::<A>(source.of(&self.cdts).1, k).to_cga()
+    }
+}
+
+/// Two arms of a conformal algebra: the CDTS and the cooperative point pair per evaluation.
+#[derive(Clone, Debug)]
+pub struct ConformalDualArm<A: ConformalAlgebra<Scalar = f64>>(pub DualArm<A>);
+
+impl<A: ConformalAlgebra<Scalar = f64>> Evaluator for ConformalDualArm<A> {
+    type State = ConformalState<A>;
+    fn dof(&self) -> usize {
+        self.0.dof()
+    }
+    fn new_state(&self) -> ConformalState<A> {
+        ConformalState { cdts: self.0.state(), point_pair: PointPairState::new(self.0.arm1.dof(), self.0.arm2.dof()) }
+    }
+    fn evaluate(&self, q: &[f64], state: &mut ConformalState<A>) -> Result<(), TaskError> {
+        self.0.evaluate(q, &mut state.cdts)?;
+        state.point_pair.evaluate(&state.cdts);
+        Ok(())
+    }
+    fn lower_limits(&self) -> Vec<f64> {
+        self.0.lower_limits()
+    }
+    fn upper_limits(&self) -> Vec<f64> {
+        self.0.upper_limits()
+    }
+}
