@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # This project against native Pinocchio, in the same minutes: ROUNDS rounds (default 3) of
-# ../shared/bench/pinocchio_native.sh, benches/pinocchio_dynamics.sh and `cdts bench --json`,
+# ../shared/bench/pinocchio_native.sh, benches/pinocchio_dynamics.sh and `cdts bench --json` for
+# both backends (canonical, native),
 # interleaved so that every round sees the same machine load; prints the README's comparison tables.
 # Every tool reports medians of its own repetitions; over the rounds the table keeps each kernel's
 # best (least disturbed) round, the same estimator for both sides, because load bursts on this
@@ -16,15 +17,16 @@ for r in $(seq "$ROUNDS"); do
   "$NATIVE" 2>/dev/null | tail -1 >"$OUT/pin_kin.$r"
   "$HERE/pinocchio_dynamics.sh" 2>/dev/null | tail -1 >"$OUT/pin_dyn.$r"
   "$HERE/../target/release/cdts" bench --json >"$OUT/cdts.$r"
+  "$HERE/../target/release/cdts" bench --json --backend native >"$OUT/native.$r"
 done
 python3 - "$OUT" "$ROUNDS" <<'EOF'
 import json, sys
 out, rounds = sys.argv[1], int(sys.argv[2])
 load = lambda name: [json.load(open(f"{out}/{name}.{r}")) for r in range(1, rounds + 1)]
-kin, dyn, ours = load("pin_kin"), load("pin_dyn"), load("cdts")
+kin, dyn, ours, native = load("pin_kin"), load("pin_dyn"), load("cdts"), load("native")
 best = min
-def mine(kernel, algebra):
-    values = [r[kernel][algebra] for r in ours if r[kernel][algebra] is not None]
+def mine(kernel, algebra, runs=None):
+    values = [r[kernel][algebra] for r in (runs or ours) if r[kernel][algebra] is not None]
     return best(values) if values else None
 def pin(runs, key):
     return best(r[key] for r in runs)
@@ -37,17 +39,19 @@ rows = [
     ("forward dynamics", "forward_dynamics", "aba", pin(dyn, next(k for k in dyn_keys if k.startswith("aba")))),
 ]
 print(f"best of {rounds} rounds (ns)\n")
-print("| kernel | this project dq / cga (ns) | Pinocchio (same rounds) | ratio dq / cga |")
-print("|---|---|---|---|")
+print("| kernel | canonical dq / cga (ns) | native dq / cga (ns) | Pinocchio (same rounds) | canonical / Pinocchio | native / Pinocchio |")
+print("|---|---|---|---|---|---|")
 for label, kernel, pname, p in rows:
     d, c = mine(kernel, "dq"), mine(kernel, "cga")
-    print(f"| {label} | {d:.0f} / {c:.0f} | {pname} {p:.0f} | {d / p:.2f}x / {c / p:.2f}x |")
-print("\n| kernel | dq (ns) | cga (ns) | cga / dq |")
-print("|---|---|---|---|")
+    nd, nc = mine(kernel, "dq", native), mine(kernel, "cga", native)
+    print(f"| {label} | {d:.0f} / {c:.0f} | {nd:.0f} / {nc:.0f} | {pname} {p:.0f} | {d / p:.2f}x / {c / p:.2f}x | {nd / p:.2f}x / {nc / p:.2f}x |")
+print("\n| kernel | canonical dq (ns) | canonical cga (ns) | native dq (ns) | native cga (ns) | native cga / native dq |")
+print("|---|---|---|---|---|---|")
 fmt = lambda v: "—" if v is None else f"{v:.0f}"
 for kernel in sorted(ours[0]):
     d, c = mine(kernel, "dq"), mine(kernel, "cga")
-    ratio = f"{c / d:.2f}" if d and c else "—"
-    print(f"| {kernel} | {fmt(d)} | {fmt(c)} | {ratio} |")
+    nd, nc = mine(kernel, "dq", native), mine(kernel, "cga", native)
+    ratio = f"{nc / nd:.2f}" if nd and nc else "—"
+    print(f"| {kernel} | {fmt(d)} | {fmt(c)} | {fmt(nd)} | {fmt(nc)} | {ratio} |")
 EOF
 rm -r "$OUT"
