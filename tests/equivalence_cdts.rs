@@ -12,8 +12,12 @@ use cdts_algebra::{
     Backend, Chart, Coefficients, ExpJacobian, Generator, LogConvention, LogWithJacobian, MotorAlgebra,
 };
 use cdts_cga::{ConformalAlgebra, Motor};
+use cdts_cga::{Line, Plane, Point, Sphere};
 use cdts_conformal::cooperative::PointPairState;
-use cdts_conformal::tasks::CooperativePointReach;
+use cdts_conformal::tasks::{
+    AbsoluteAxis as ConformalAbsoluteAxis, Containment, CooperativePointReach, LineAlignment as ConformalLineAlignment,
+    PrimitiveReach,
+};
 use cdts_conformal::ConformalState;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, TwistFrame};
 use cdts_core::robot::{panda, ArmModel, Pose};
@@ -167,7 +171,8 @@ fn snapshot<A: MotorAlgebra<Scalar = f64>>(
     try_snapshot::<A>(q, b1, b2, c, backend).unwrap()
 }
 
-/// The conformal extension: the point pair and a task on it, for CGA by `backend`.
+/// The conformal extension: the point pair and the tasks on conformal primitives, for CGA by
+/// `backend`.
 fn conformal_snapshot(q: &[f64], b1: &Pose, b2: &Pose, c: LogConvention, backend: Backend) -> Snapshot {
     let model = panda("panda_hand_tcp").unwrap();
     let arms = arms::<Cga>(&model, b1, b2, c, backend);
@@ -179,9 +184,27 @@ fn conformal_snapshot(q: &[f64], b1: &Pose, b2: &Pose, c: LogConvention, backend
     snap.push("X1 ∧ X2", DMatrix::from_column_slice(10, 1, &point_pair.value.c));
     snap.push("∂(X1 ∧ X2)/∂q", DMatrix::from_column_slice(10, 14, point_pair.jacobian.as_slice()));
     let state = ConformalState { cdts, point_pair };
+    let id = |r: &dyn Residual<ConformalState<Cga>>| DMatrix::identity(r.dim(), r.dim());
     let reach = CooperativePointReach::new(&Vector3::new(0.5, 0.0, 0.4));
-    let dim = Residual::<ConformalState<Cga>>::dim(&reach);
-    task(&mut snap, "cooperative point reach", &reach, &state, &DMatrix::identity(dim, dim));
+    task(&mut snap, "cooperative point reach", &reach, &state, &id(&reach));
+    let sphere = Sphere::from_center_radius(&Vector3::new(0.4, 0.1, 0.5), 0.3).unwrap();
+    task(
+        &mut snap,
+        "point pair in a sphere",
+        &Containment { target: sphere },
+        &state,
+        &id(&Containment { target: sphere }),
+    );
+    let plane = Plane::from_normal_distance(&Vector3::new(0.1, 0.2, 1.0), 0.4).unwrap();
+    for source in [MotorSource::Arm1, MotorSource::Absolute] {
+        let on_plane = PrimitiveReach::<Point<f64>>::point(source, &plane).unwrap();
+        task(&mut snap, &format!("{} on a plane", source.name()), &on_plane, &state, &id(&on_plane));
+    }
+    let line = |d: Vector3<f64>| Line::from_point_direction(&Vector3::zeros(), &d).unwrap();
+    let lines = ConformalLineAlignment { line1: line(Vector3::x()), line2: line(Vector3::new(0.0, 1.0, 0.3)) };
+    task(&mut snap, "collinear lines", &lines, &state, &id(&lines));
+    let axis = ConformalAbsoluteAxis { line: line(Vector3::z()) };
+    task(&mut snap, "absolute axis", &axis, &state, &id(&axis));
     snap
 }
 

@@ -49,9 +49,29 @@ pub struct PointPairState {
     pub distance: f64,
 }
 
-/// `∂(M e0 M̃)/∂q` column by column. The native backend evaluates eq. 13's `J e0 M̃ + M e0 J̃`
-/// as written (two sandwiches per column); the canonical one the same derivative as
-/// `-2 X × (J M̃)` from the point `X` itself (one commutator per column).
+/// The derivative of a moved primitive `M X M̃` along the motor velocity `Ṁ = rate`, by
+/// `backend`: the native backend evaluates eq. 13 as written, `Ṁ X M̃ + M X Ṁ~` (two generated
+/// sandwiches); the canonical one the same derivative as `-2 X' × (Ṁ M̃)` from the moved
+/// primitive `X'` (one commutator).
+pub fn moved_derivative<X: Primitive<f64>>(
+    backend: Backend,
+    object: &X,
+    moved: &X,
+    m: &Motor<f64>,
+    rate: &Motor<f64>,
+) -> X {
+    match backend {
+        Backend::Native => {
+            let mut sum = object.between(rate, m);
+            let other = object.between(m, rate);
+            sum.coefficients_mut().iter_mut().zip(other.coefficients()).for_each(|(a, b)| *a += b);
+            sum
+        }
+        Backend::Canonical => X::moved_rate(moved, &m.velocity_bivector(rate)),
+    }
+}
+
+/// `∂(M e0 M̃)/∂q` column by column ([`moved_derivative`]).
 fn point_jacobian<A: ConformalAlgebra<Scalar = f64>>(
     backend: Backend,
     m: &Motor<f64>,
@@ -62,13 +82,7 @@ fn point_jacobian<A: ConformalAlgebra<Scalar = f64>>(
     let origin = Point::<f64>::origin();
     for k in 0..j.ncols() {
         let rate = A::from_coefficients(&j.fixed_view::<8, 1>(0, k).into_owned()).to_cga();
-        let dx = match backend {
-            Backend::Native => {
-                let (a, b) = (origin.between(&rate, m), origin.between(m, &rate));
-                Point { c: core::array::from_fn(|i| a.c[i] + b.c[i]) }
-            }
-            Backend::Canonical => Point::moved_rate(x, &m.velocity_bivector(&rate)),
-        };
+        let dx = moved_derivative(backend, &origin, x, m, &rate);
         out.set_column(k, &nalgebra::Vector5::from(dx.c));
     }
 }

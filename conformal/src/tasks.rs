@@ -6,6 +6,7 @@
 //! columns of the point pair's Jacobian (eq. 18 and 20, the latter with `J_P` where the paper
 //! writes `J_E`).
 
+use crate::cooperative::moved_derivative;
 use crate::state::ConformalView;
 use cdts_algebra::{Coefficients, MotorAlgebra};
 use cdts_cga::kernels::{vector_op_bivector, TRIVECTOR_BLADES};
@@ -74,7 +75,8 @@ impl<X: Primitive<f64>, S: ConformalView> Residual<S> for PrimitiveReach<X> {
         jacobian.fill(0.0);
         for k in 0..j.ncols() {
             let dm = state.cga_rate(self.source, k);
-            let de = self.target.outer(&X::moved_rate(&moved, &m.velocity_bivector(&dm)).to_multivector());
+            let dx = moved_derivative(state.cdts().backend, &self.object, &moved, &m, &dm);
+            let de = self.target.outer(&dx.to_multivector());
             for (r, &b) in self.blades.iter().enumerate() {
                 jacobian[(r, offset + k)] = de.c[b as usize];
             }
@@ -209,13 +211,14 @@ impl<S: ConformalView> Residual<S> for LineAlignment {
         let (m1, m2) = (state.cga_motor(MotorSource::Arm1), state.cga_motor(MotorSource::Arm2));
         let (a, b) = (self.line1.transform(&m1), self.line2.transform(&m2));
         value.copy_from_slice(&a.commutator(&b).c);
+        let backend = state.cdts().backend;
         let n1 = state.cdts().arm1.jacobian.ncols();
         for k in 0..n1 {
-            let da = Line::moved_rate(&a, &m1.velocity_bivector(&state.cga_rate(MotorSource::Arm1, k)));
+            let da = moved_derivative(backend, &self.line1, &a, &m1, &state.cga_rate(MotorSource::Arm1, k));
             jacobian.column_mut(k).copy_from_slice(&da.commutator(&b).c);
         }
         for k in 0..state.cdts().arm2.jacobian.ncols() {
-            let db = Line::moved_rate(&b, &m2.velocity_bivector(&state.cga_rate(MotorSource::Arm2, k)));
+            let db = moved_derivative(backend, &self.line2, &b, &m2, &state.cga_rate(MotorSource::Arm2, k));
             jacobian.column_mut(n1 + k).copy_from_slice(&a.commutator(&db).c);
         }
         Ok(())
@@ -251,8 +254,9 @@ impl<S: ConformalView> Residual<S> for AbsoluteAxis {
             // T(t) is affine in t: its derivative is the pure translation part of ṫ.
             let dt = ma.translation_rate(&dm) * 0.5;
             let dta = Motor::<f64>::from_canonical(&Coefficients::from([0.0, 0.0, 0.0, 0.0, 0.0, dt.x, dt.y, dt.z]));
-            let da = Line::moved_rate(&a, &ta.velocity_bivector(&dta));
-            let db = Line::moved_rate(&b, &ma.velocity_bivector(&dm));
+            let backend = state.cdts().backend;
+            let da = moved_derivative(backend, &self.line, &a, &ta, &dta);
+            let db = moved_derivative(backend, &self.line, &b, &ma, &dm);
             let c1 = da.commutator(&b).c;
             let c2 = a.commutator(&db).c;
             let column: [f64; 10] = core::array::from_fn(|i| c1[i] + c2[i]);
