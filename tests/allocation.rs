@@ -1,6 +1,6 @@
 //! The hot paths allocate nothing on a reused workspace: counted by a global allocator.
 
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::kinematics::{twist_jacobian_into, TwistFrame};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
@@ -37,9 +37,9 @@ fn allocations_during(f: impl FnOnce()) -> usize {
     ALLOCATIONS.with(Cell::get) - before
 }
 
-fn no_allocation<A: MotorAlgebra<Scalar = f64>>() {
+fn no_allocation<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
     for convention in LogConvention::ALL {
-        let arms = two_pandas::<A>(DEFAULT_EE_FRAME, convention).unwrap();
+        let arms = two_pandas::<A>(DEFAULT_EE_FRAME, convention).unwrap().with_backend(backend);
         let mut s = arms.state();
         let mut twist = Matrix6xX::zeros(14);
         let mut arm_twist = Matrix6xX::zeros(7);
@@ -54,14 +54,16 @@ fn no_allocation<A: MotorAlgebra<Scalar = f64>>() {
                 twist_jacobian_into(&s.arm1.ee, &s.arm1.jacobian, TwistFrame::Local, &mut arm_twist);
             }
         });
-        assert_eq!(n, 0, "{} {convention:?}: {n} allocations", A::NAME);
+        assert_eq!(n, 0, "{} {backend} {convention:?}: {n} allocations", A::NAME);
     }
 }
 
 #[test]
 fn cdts_evaluation_allocates_nothing() {
-    no_allocation::<Motor<f64>>();
-    no_allocation::<DualQuaternion<f64>>();
+    for backend in Backend::ALL {
+        no_allocation::<Motor<f64>>(backend);
+        no_allocation::<DualQuaternion<f64>>(backend);
+    }
 }
 
 #[test]
@@ -106,9 +108,16 @@ fn solver_iterations_allocate_nothing() {
 
 #[test]
 fn dynamics_allocate_nothing() {
+    for backend in Backend::ALL {
+        dynamics_allocate_nothing_with(backend);
+    }
+}
+
+fn dynamics_allocate_nothing_with(backend: Backend) {
     use cdts_core::dynamics::Dynamics;
     use cdts_core::robot::{panda, Pose};
-    let dynamics = Dynamics::<Motor<f64>>::new(panda(DEFAULT_EE_FRAME).unwrap(), &Pose::identity());
+    let dynamics =
+        Dynamics::<Motor<f64>>::new(panda(DEFAULT_EE_FRAME).unwrap(), &Pose::identity()).with_backend(backend);
     let mut s = dynamics.state();
     let mut m = nalgebra::DMatrix::zeros(7, 7);
     let (q, v, a) = ([0.1, -0.5, 0.2, -2.0, 0.3, 1.6, 0.4], [0.2; 7], [0.5; 7]);
@@ -129,9 +138,10 @@ fn dynamics_allocate_nothing() {
 /// residuals and Jacobians, the iLQR passes) allocates nothing.
 #[test]
 fn mpc_steps_allocate_nothing() {
-    let (arms, phases) =
-        cdts::experiments::balance::cga_phases(&ready_configuration(), cdts_algebra::Backend::Canonical).unwrap();
-    let mut fixture = cdts::bench::MpcFixture::new(&arms, &phases.hold, phases.rows(14));
-    fixture.step();
-    assert_eq!(allocations_during(|| drop(fixture.step())), 0);
+    for backend in Backend::ALL {
+        let (arms, phases) = cdts::experiments::balance::cga_phases(&ready_configuration(), backend).unwrap();
+        let mut fixture = cdts::bench::MpcFixture::new(&arms, &phases.hold, phases.rows(14));
+        fixture.step();
+        assert_eq!(allocations_during(|| drop(fixture.step())), 0, "{backend}");
+    }
 }

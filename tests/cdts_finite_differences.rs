@@ -5,6 +5,7 @@
 mod common;
 
 use cdts_algebra::finite_difference::relative_error;
+use cdts_algebra::Backend;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::kinematics::{Chain, TwistFrame};
@@ -51,9 +52,10 @@ fn relative_turn(delta: f64) -> Vec<f64> {
 
 fn assert_fd<A: MotorAlgebra<Scalar = f64>>(arms: &DualArm<A>, q: &[f64], tol: f64, what: &str) {
     let errs = cdts_fd_errors(arms, q);
-    assert!(errs.iter().all(|e| *e < tol), "{} {what}: [J1, J2, Jr, Ja] errors {errs:?}", A::NAME);
+    let b = arms.backend();
+    assert!(errs.iter().all(|e| *e < tol), "{} {b} {what}: [J1, J2, Jr, Ja] errors {errs:?}", A::NAME);
     let twist = twist_fd_error(arms, q);
-    assert!(twist < tol, "{} {what}: geometric Jacobians error {twist}", A::NAME);
+    assert!(twist < tol, "{} {b} {what}: geometric Jacobians error {twist}", A::NAME);
 }
 
 /// `[ṫ; ω]` of a motor-valued map by central differences (LOCAL_WORLD_ALIGNED), then World and
@@ -115,9 +117,9 @@ fn jacobians_at_random_configurations() {
     for _ in 0..16 {
         let q = (ranges.clone(), ranges.clone()).new_tree(&mut rng).unwrap().current();
         let q = joined(&q.0, &q.1);
-        for c in LogConvention::ALL {
-            assert_fd(&workcell::<Cga>(c), &q, 1e-6, "random");
-            assert_fd(&workcell::<Dq>(c), &q, 1e-6, "random");
+        for (c, b) in LogConvention::ALL.into_iter().flat_map(|c| Backend::ALL.map(|b| (c, b))) {
+            assert_fd(&workcell::<Cga>(c).with_backend(b), &q, 1e-6, "random");
+            assert_fd(&workcell::<Dq>(c).with_backend(b), &q, 1e-6, "random");
         }
     }
 }
@@ -125,10 +127,10 @@ fn jacobians_at_random_configurations() {
 #[test]
 fn jacobians_at_singular_configurations() {
     let same = Pose::identity();
-    for c in LogConvention::ALL {
+    for (c, b) in LogConvention::ALL.into_iter().flat_map(|c| Backend::ALL.map(|b| (c, b))) {
         // Both arms stretched upright: joints 1, 3, 5 and 7 are aligned.
-        assert_fd(&workcell::<Cga>(c), &joined(&STRETCHED, &STRETCHED), 1e-6, "stretched");
-        assert_fd(&workcell::<Dq>(c), &joined(&STRETCHED, &Q), 1e-6, "stretched arm 1");
+        assert_fd(&workcell::<Cga>(c).with_backend(b), &joined(&STRETCHED, &STRETCHED), 1e-6, "stretched");
+        assert_fd(&workcell::<Dq>(c).with_backend(b), &joined(&STRETCHED, &Q), 1e-6, "stretched arm 1");
         for (delta, what) in [
             (1e-5, "Mr near the identity"),
             (0.0, "Mr = identity"),
@@ -138,8 +140,8 @@ fn jacobians_at_singular_configurations() {
             (2.0 * PI, "a full turn (Mr = identity)"),
         ] {
             let q = relative_turn(delta);
-            assert_fd(&arms::<Cga>(&same, &same, c), &q, 1e-5, what);
-            assert_fd(&arms::<Dq>(&same, &same, c), &q, 1e-5, what);
+            assert_fd(&arms::<Cga>(&same, &same, c).with_backend(b), &q, 1e-5, what);
+            assert_fd(&arms::<Dq>(&same, &same, c).with_backend(b), &q, 1e-5, what);
         }
     }
 }

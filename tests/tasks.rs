@@ -6,6 +6,7 @@ mod common;
 
 use cdts::tasks_report::NormalEquations;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
+use cdts_algebra::Backend;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Line, Motor, Plane, Point, PointPair, Primitive, Sphere};
 use cdts_conformal::tasks::{self as conformal, axis_line};
@@ -140,18 +141,20 @@ fn random_configurations(n: usize) -> Vec<Vec<f64>> {
 #[test]
 fn every_jacobian_matches_finite_differences() {
     let configurations = random_configurations(6);
-    for q in configurations.iter().map(|q| q.as_slice()).chain([Q.as_slice()]) {
-        for task in generic_tasks::<Cga>() {
-            let e = fd_error(&workcell::<Cga>(), task.as_ref(), q);
-            assert!(e < 1e-6, "cga {}: {e}", task.name());
-        }
-        for task in generic_tasks::<Dq>() {
-            let e = fd_error(&workcell::<Dq>(), task.as_ref(), q);
-            assert!(e < 1e-6, "dq {}: {e}", task.name());
-        }
-        for task in conformal_tasks() {
-            let e = fd_error(&ConformalDualArm(workcell::<Cga>()), task.as_ref(), q);
-            assert!(e < 1e-6, "cga {}: {e}", task.name());
+    for b in Backend::ALL {
+        for q in configurations.iter().map(|q| q.as_slice()).chain([Q.as_slice()]) {
+            for task in generic_tasks::<Cga>() {
+                let e = fd_error(&workcell::<Cga>().with_backend(b), task.as_ref(), q);
+                assert!(e < 1e-6, "cga {b} {}: {e}", task.name());
+            }
+            for task in generic_tasks::<Dq>() {
+                let e = fd_error(&workcell::<Dq>().with_backend(b), task.as_ref(), q);
+                assert!(e < 1e-6, "dq {b} {}: {e}", task.name());
+            }
+            for task in conformal_tasks() {
+                let e = fd_error(&ConformalDualArm(workcell::<Cga>().with_backend(b)), task.as_ref(), q);
+                assert!(e < 1e-6, "cga {b} {}: {e}", task.name());
+            }
         }
     }
 }
@@ -167,8 +170,15 @@ fn nearly_coincident(eps: f64) -> (DualArm<Cga>, Vec<f64>) {
 
 #[test]
 fn jacobians_near_singular_cases() {
+    for b in Backend::ALL {
+        jacobians_near_singular_cases_with(b);
+    }
+}
+
+fn jacobians_near_singular_cases_with(backend: Backend) {
     // The point pair nearly vanishes (end effectors ~0.3 mm apart).
     let (arms, q) = nearly_coincident(1e-3);
+    let arms = arms.with_backend(backend);
     let conformal = ConformalDualArm(arms.clone());
     for task in conformal_tasks() {
         let e = fd_error(&conformal, task.as_ref(), &q);
