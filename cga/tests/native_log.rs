@@ -17,13 +17,13 @@ fn chart_log(m: &Cga, c: LogConvention) -> (Generator<f64>, LogJacobian<f64>) {
     (Cga::GENERATOR_CHART.from_canonical(&g), jacobian_to_own(&j, &Cga::GENERATOR_CHART, &Cga::CHART))
 }
 
-/// Generators whose rotation runs from just below a full half turn of the rotor (angle near
-/// 2π excluded: the log's domain ends there) down to zero.
+/// Generators whose rotation angle runs from 5 rad (past the half turn; the log's domain ends at
+/// the full turn, 2π) and from just below π down to zero.
 fn generator() -> impl Strategy<Value = Generator<f64>> {
-    (proptest::collection::vec(-1.0..1.0f64, 3), proptest::collection::vec(-2.0..2.0f64, 3), 0..6usize).prop_map(
+    (proptest::collection::vec(-1.0..1.0f64, 3), proptest::collection::vec(-2.0..2.0f64, 3), 0..7usize).prop_map(
         |(axis, t, kind)| {
             let n = nalgebra::Vector3::new(axis[0], axis[1], axis[2] + 1e-3).normalize();
-            let angle = [2.5, 1.0, 1e-3, 1e-9, 0.0, std::f64::consts::PI - 1e-7][kind];
+            let angle = [2.5, 1.0, 1e-3, 1e-9, 0.0, std::f64::consts::PI - 1e-7, 5.0][kind];
             // ω = (b23, -b13, b12) = angle n.
             let w = n * angle;
             Generator::from([w.z, -w.y, w.x, t[0], t[1], t[2]])
