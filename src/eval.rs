@@ -292,7 +292,7 @@ pub struct PointPairResult {
     pub degenerate: bool,
 }
 
-fn point_pair_result(s: &CdtsState<Motor<f64>>, pair: &mut PointPairState) -> PointPairResult {
+fn point_pair_result(s: &CdtsState<Motor<f64>>, pair: &mut PointPairState<Motor<f64>>) -> PointPairResult {
     pair.evaluate(s);
     PointPairResult {
         basis: PointPair::<f64>::basis().iter().map(|b| b.to_string()).collect(),
@@ -357,7 +357,7 @@ pub fn load_model(robot: &str, ee_frame: Option<&str>) -> Result<ArmModel, EvalE
 }
 
 /// What an algebra adds to a two-arm result (the CGA point pair).
-type Extras<A> = fn(&CdtsState<A>, &mut PointPairState) -> Option<PointPairResult>;
+type Extras<'a, A> = &'a mut dyn FnMut(&CdtsState<A>) -> Option<PointPairResult>;
 
 /// A validated request: the robot, the arms' bases, and how to evaluate.
 struct Batch<'a> {
@@ -371,7 +371,7 @@ struct Batch<'a> {
 /// Evaluates every configuration of `batch` in order and hands each result to `sink`.
 fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
     batch: &Batch<'_>,
-    extras: Extras<A>,
+    extras: Extras<'_, A>,
     sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
 ) -> Result<(), EvalError> {
     let model = &batch.model;
@@ -428,7 +428,6 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
     )
     .with_backend(batch.backend);
     let mut s = arms.state();
-    let mut pair = PointPairState::new(arms.arm1.dof(), arms.arm2.dof());
     for (index, q) in batch.configurations.iter().enumerate() {
         arms.evaluate(q, &mut s).map_err(|error| EvalError::Configuration { index, error })?;
         sink(checked(
@@ -446,7 +445,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
                 T2: Some(homogeneous(&s.arm2.ee)),
                 Tr: Some(homogeneous(&s.relative)),
                 Ta: Some(homogeneous(&s.absolute)),
-                pointpair: extras(&s, &mut pair),
+                pointpair: extras(&s),
                 outside_limits: limits(q),
             },
         )?)?;
@@ -481,8 +480,12 @@ fn dispatch(
     sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
 ) -> Result<(), EvalError> {
     match algebra {
-        AlgebraName::Cga => evaluate_with::<Motor<f64>>(batch, |s, pair| Some(point_pair_result(s, pair)), sink),
-        AlgebraName::Dq => evaluate_with::<DualQuaternion<f64>>(batch, |_, _| None, sink),
+        AlgebraName::Cga => {
+            let n = batch.model.dof();
+            let mut pair = PointPairState::new(n, n);
+            evaluate_with::<Motor<f64>>(batch, &mut |s| Some(point_pair_result(s, &mut pair)), sink)
+        }
+        AlgebraName::Dq => evaluate_with::<DualQuaternion<f64>>(batch, &mut |_| None, sink),
     }
 }
 

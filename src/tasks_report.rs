@@ -89,7 +89,9 @@ fn rows() -> Result<Vec<Row>, String> {
         cga: (
             "Π ∧ (M1 e0 M̃1)",
             plane
-                .and_then(|p| conformal::PrimitiveReach::<Point<f64>>::point(MotorSource::Arm1, &p))
+                .and_then(|p| {
+                    conformal::PrimitiveReach::<cdts_cga::Motor<f64>, Point<f64>>::point(MotorSource::Arm1, &p)
+                })
                 .map(|t| Box::new(t) as CgaTask),
         ),
         dq: ("n·t1 - d", Some((Box::new(generic::PointOnPlane::new(MotorSource::Arm1, &normal, 0.4)?), 1.0))),
@@ -100,7 +102,9 @@ fn rows() -> Result<Vec<Row>, String> {
         cga: (
             "S ∧ (M1 e0 M̃1)",
             sphere
-                .and_then(|s| conformal::PrimitiveReach::<Point<f64>>::point(MotorSource::Arm1, &s))
+                .and_then(|s| {
+                    conformal::PrimitiveReach::<cdts_cga::Motor<f64>, Point<f64>>::point(MotorSource::Arm1, &s)
+                })
                 .map(|t| Box::new(t) as CgaTask),
         ),
         dq: ("— (no sphere or circle primitive)", None),
@@ -130,7 +134,7 @@ fn rows() -> Result<Vec<Row>, String> {
         dq: ("‖t1 - t2‖² - d²", Some((Box::new(generic::Distance { distance: 0.3 }), 1.0))),
     });
     let (p2, u2) = (Vector3::new(0.1, 0.0, -0.03), Vector3::new(0.2, 1.0, -0.1).normalize());
-    let x_axis = axis_line(&Vector3::x())?;
+    let x_axis = axis_line::<cdts_cga::Motor<f64>>(&Vector3::x())?;
     out.push(Row {
         task: "collinear end-effector lines",
         equation: "24",
@@ -154,7 +158,10 @@ fn rows() -> Result<Vec<Row>, String> {
     out.push(Row {
         task: "absolute axis",
         equation: "25",
-        cga: ("(Ta L T̃a) × (Ma L M̃a)", Some(Box::new(conformal::AbsoluteAxis { line: axis_line(&Vector3::z())? }))),
+        cga: (
+            "(Ta L T̃a) × (Ma L M̃a)",
+            Some(Box::new(conformal::AbsoluteAxis { line: axis_line::<cdts_cga::Motor<f64>>(&Vector3::z())? })),
+        ),
         dq: (
             "Plücker (ta l ta*) × (xa l xa*)",
             Some((

@@ -98,7 +98,10 @@ fn stage_cost_jacobians_match_finite_differences() {
     let target = Motor::<f64>::from_translation(&Vector3::new(0.3, 0.0, 0.7));
     let stack = TaskStack::new()
         .with(generic::MotorTarget::new(MotorSource::Absolute, &target, LogConvention::Decoupled), 2.0)
-        .with(conformal::AbsoluteAxis { line: conformal::axis_line(&Vector3::z()).unwrap() }, 3.0)
+        .with(
+            conformal::AbsoluteAxis { line: conformal::axis_line::<cdts_cga::Motor<f64>>(&Vector3::z()).unwrap() },
+            3.0,
+        )
         .with(conformal::ConformalDistance { distance: 0.7 }, 1.0);
     let mut cost = TaskCost::new(&arms, &stack, &stack, 10);
     cost.velocity_weight = 0.4;

@@ -11,7 +11,7 @@ mod common;
 use cdts_algebra::{
     Backend, Chart, Coefficients, ExpJacobian, Generator, LogConvention, LogWithJacobian, MotorAlgebra,
 };
-use cdts_cga::{ConformalAlgebra, Motor};
+use cdts_cga::Motor;
 use cdts_cga::{Line, Plane, Point, Sphere};
 use cdts_conformal::cooperative::PointPairState;
 use cdts_conformal::tasks::{
@@ -197,7 +197,7 @@ fn conformal_snapshot(q: &[f64], b1: &Pose, b2: &Pose, c: LogConvention, backend
     );
     let plane = Plane::from_normal_distance(&Vector3::new(0.1, 0.2, 1.0), 0.4).unwrap();
     for source in [MotorSource::Arm1, MotorSource::Absolute] {
-        let on_plane = PrimitiveReach::<Point<f64>>::point(source, &plane).unwrap();
+        let on_plane = PrimitiveReach::<cdts_cga::Motor<f64>, Point<f64>>::point(source, &plane).unwrap();
         task(&mut snap, &format!("{} on a plane", source.name()), &on_plane, &state, &id(&on_plane));
     }
     let line = |d: Vector3<f64>| Line::from_point_direction(&Vector3::zeros(), &d).unwrap();
@@ -318,5 +318,4 @@ fn conformal_states_hold_the_backend_of_their_kinematics() {
     let model = panda("panda_hand_tcp").unwrap();
     let arms = arms::<Cga>(&model, &Pose::identity(), &Pose::identity(), LogConvention::Decoupled, Backend::Native);
     assert_eq!(arms.state().backend, Backend::Native);
-    assert_eq!(Cga::identity().to_cga(), Cga::identity());
 }

@@ -112,15 +112,21 @@ fn conformal_tasks() -> Vec<Box<dyn Residual<cdts_conformal::ConformalState<Cga>
         Box::new(conformal::Containment { target: line }),
         Box::new(conformal::ConformalDistance { distance: 0.3 }),
         Box::new(conformal::LineAlignment {
-            line1: axis_line(&Vector3::x()).unwrap(),
+            line1: axis_line::<cdts_cga::Motor<f64>>(&Vector3::x()).unwrap(),
             line2: Line::through(&a, &d).unwrap(),
         }),
-        Box::new(conformal::AbsoluteAxis { line: axis_line(&Vector3::z()).unwrap() }),
+        Box::new(conformal::AbsoluteAxis { line: axis_line::<cdts_cga::Motor<f64>>(&Vector3::z()).unwrap() }),
     ];
     for source in [MotorSource::Arm1, MotorSource::Arm2, MotorSource::Relative, MotorSource::Absolute] {
-        out.push(Box::new(conformal::PrimitiveReach::<Point<f64>>::point(source, &plane).unwrap()));
-        out.push(Box::new(conformal::PrimitiveReach::<Point<f64>>::point(source, &circle).unwrap()));
-        out.push(Box::new(conformal::PrimitiveReach::<Point<f64>>::point(source, &Point::new(&a)).unwrap()));
+        out.push(Box::new(
+            conformal::PrimitiveReach::<cdts_cga::Motor<f64>, Point<f64>>::point(source, &plane).unwrap(),
+        ));
+        out.push(Box::new(
+            conformal::PrimitiveReach::<cdts_cga::Motor<f64>, Point<f64>>::point(source, &circle).unwrap(),
+        ));
+        out.push(Box::new(
+            conformal::PrimitiveReach::<cdts_cga::Motor<f64>, Point<f64>>::point(source, &Point::new(&a)).unwrap(),
+        ));
         out.push(Box::new(conformal::PrimitiveReach::new(source, line, &Point::new(&b)).unwrap()));
     }
     out
@@ -185,8 +191,10 @@ fn jacobians_near_singular_cases_with(backend: Backend) {
         assert!(e < 1e-5, "near-coincident {}: {e}", task.name());
     }
     // Nearly collinear lines: the same end-effector x-axis for both arms, nudged.
-    let lines =
-        conformal::LineAlignment { line1: axis_line(&Vector3::x()).unwrap(), line2: axis_line(&Vector3::x()).unwrap() };
+    let lines = conformal::LineAlignment {
+        line1: axis_line::<cdts_cga::Motor<f64>>(&Vector3::x()).unwrap(),
+        line2: axis_line::<cdts_cga::Motor<f64>>(&Vector3::x()).unwrap(),
+    };
     let e = fd_error(&conformal, &lines, &q);
     assert!(e < 1e-5, "nearly collinear CGA lines: {e}");
     let x = line_element::<Cga>(&Vector3::zeros(), &Vector3::x()).unwrap();
@@ -337,7 +345,7 @@ fn line_and_distance_residuals_vanish_exactly_when_they_should() {
         let x_axis = r * Vector3::x();
         let same = conformal::LineAlignment {
             line1: Line::from_point_direction(&t, &x_axis).unwrap(),
-            line2: axis_line(&Vector3::x()).unwrap(),
+            line2: axis_line::<cdts_cga::Motor<f64>>(&Vector3::x()).unwrap(),
         };
         assert!(value_norm(&conformal_arms, &same, &q) < 1e-12);
         // Opposite direction is the same line too; a parallel shift or a tilt is not.
@@ -404,7 +412,7 @@ fn dq_and_cga_formulations_agree() {
             n(
                 normal_equations(
                     &conformal_arms,
-                    &conformal::PrimitiveReach::<Point<f64>>::point(source, &plane).unwrap(),
+                    &conformal::PrimitiveReach::<cdts_cga::Motor<f64>, Point<f64>>::point(source, &plane).unwrap(),
                     &q,
                 ),
                 normal_equations(&dq, &generic::PointOnPlane::new(source, &normal, 0.4).unwrap(), &q),
@@ -491,7 +499,7 @@ fn stacks_weight_and_compose() {
     // A stack of stacks is a residual too.
     let nested = TaskStack::new()
         .with(stack, 1.0)
-        .with(conformal::AbsoluteAxis { line: axis_line(&Vector3::z()).unwrap() }, 1.0);
+        .with(conformal::AbsoluteAxis { line: axis_line::<cdts_cga::Motor<f64>>(&Vector3::z()).unwrap() }, 1.0);
     assert_eq!(nested.dim(), 35);
     assert!(fd_error(&arms, &nested, &Q) < 1e-6);
     // A wrong-length joint target is a typed error, not a panic.

@@ -79,7 +79,7 @@ fn degenerate_directions_are_refused() {
     let nan = Vector3::new(f64::NAN, 0.0, 1.0);
     for direction in [zero, nan, Vector3::new(1e-320, 0.0, 0.0)] {
         assert!(matches!(line_element::<Cga>(&zero, &direction), Err(TaskError::Degenerate { .. })));
-        assert!(matches!(axis_line(&direction), Err(TaskError::Degenerate { .. })));
+        assert!(matches!(axis_line::<cdts_cga::Motor<f64>>(&direction), Err(TaskError::Degenerate { .. })));
         assert!(matches!(
             generic::PointOnPlane::new(MotorSource::Arm1, &direction, 0.1),
             Err(TaskError::Degenerate { .. })
@@ -88,7 +88,10 @@ fn degenerate_directions_are_refused() {
     assert!(matches!(line_element::<Cga>(&nan, &Vector3::x()), Err(TaskError::Degenerate { .. })));
     assert!(generic::PointOnPlane::new(MotorSource::Arm1, &Vector3::z(), f64::INFINITY).is_err());
     // A valid axis is the same line whatever its length.
-    assert_eq!(axis_line(&(Vector3::z() * 3.0)).unwrap().c, axis_line(&Vector3::z()).unwrap().c);
+    assert_eq!(
+        axis_line::<cdts_cga::Motor<f64>>(&(Vector3::z() * 3.0)).unwrap().c,
+        axis_line::<cdts_cga::Motor<f64>>(&Vector3::z()).unwrap().c
+    );
 }
 
 #[test]

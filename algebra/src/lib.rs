@@ -16,6 +16,7 @@
 pub mod backend;
 pub mod canonical;
 pub mod chart;
+pub mod conformal;
 pub mod conformance;
 pub mod error;
 pub mod finite_difference;
@@ -29,6 +30,7 @@ pub mod trig;
 pub use backend::Backend;
 pub use canonical::{LogConvention, UNIT_TOLERANCE};
 pub use chart::Chart;
+pub use conformal::{ConformalAlgebra, ConformalPrimitive};
 pub use error::AlgebraError;
 pub use isomorphism::{check_isomorphism, Isomorphism, IsomorphismReport};
 pub use motor::{inverse_of, Coefficients, ExpJacobian, Generator, LogJacobian, LogWithJacobian, MotorAlgebra};

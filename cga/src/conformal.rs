@@ -1,38 +1,70 @@
-//! The richer trait of algebras that carry the conformal model.
+//! CGA motors as a [`ConformalAlgebra`]: the primitives of [`crate::primitives`] as its associated
+//! types, with the generated kernels for every product the conformal tasks take.
 
+use crate::generated::{vector_op_bivector, BLADE_NAMES};
 use crate::motor::Motor;
-use crate::primitives::{Point, Primitive};
-use cdts_algebra::MotorAlgebra;
+use crate::multivector::Multivector;
+use crate::primitives::{Circle, Line, Plane, Point, PointPair, Sphere};
+use cdts_algebra::{AlgebraError, ConformalAlgebra, Scalar};
+use nalgebra::Vector3;
 
-/// A [`MotorAlgebra`] whose motors also move the round and flat primitives of CGA (points,
-/// point pairs, lines, circles, planes, spheres). Tasks that need the primitives (the
-/// cooperative point pair, containment) are written `impl<A: ConformalAlgebra>`, so a dual
-/// quaternion instantiation cannot reach them:
-///
-/// ```compile_fail,E0277
-/// fn needs_conformal<A: cdts_cga::ConformalAlgebra>() {}
-/// needs_conformal::<cdts_dq::DualQuaternion<f64>>();
-/// ```
-pub trait ConformalAlgebra: MotorAlgebra {
-    /// This motor as a CGA motor.
-    fn to_cga(&self) -> Motor<Self::Scalar>;
-
-    /// `M X M̃` for any primitive.
-    #[inline]
-    fn sandwich<X: Primitive<Self::Scalar>>(&self, x: &X) -> X {
-        x.transform(&self.to_cga())
-    }
-
-    /// `M e0 M̃`, the point at the motor's position.
-    #[inline]
-    fn point(&self) -> Point<Self::Scalar> {
-        Point::new(&self.translation())
-    }
+/// The blades of one grade, in ascending bitmask order.
+fn blades_of_grade(grade: u32) -> impl Iterator<Item = usize> {
+    (0..32usize).filter(move |b| b.count_ones() == grade)
 }
 
-impl<T: cdts_algebra::Scalar> ConformalAlgebra for Motor<T> {
-    #[inline(always)]
-    fn to_cga(&self) -> Motor<T> {
-        *self
+impl<T: Scalar> ConformalAlgebra for Motor<T> {
+    type Point = Point<T>;
+    type PointPair = PointPair<T>;
+    type Line = Line<T>;
+    type Circle = Circle<T>;
+    type Plane = Plane<T>;
+    type Sphere = Sphere<T>;
+    type Multivector = Multivector<T>;
+
+    #[inline]
+    fn point(x: &Vector3<T>) -> Point<T> {
+        Point::new(x)
+    }
+
+    fn line(point: &Vector3<T>, direction: &Vector3<T>) -> Result<Line<T>, AlgebraError> {
+        Line::from_point_direction(point, direction)
+    }
+
+    #[inline]
+    fn inner(a: &Point<T>, b: &Point<T>) -> T {
+        a.inner(b)
+    }
+
+    #[inline]
+    fn wedge(a: &Point<T>, b: &Point<T>) -> PointPair<T> {
+        a.wedge(b)
+    }
+
+    #[inline]
+    fn wedge_point_pair(x: &Point<T>, pair: &PointPair<T>) -> Circle<T> {
+        Circle { c: vector_op_bivector(&x.c, &pair.c) }
+    }
+
+    #[inline]
+    fn line_commutator(a: &Line<T>, b: &Line<T>) -> PointPair<T> {
+        a.commutator(b)
+    }
+
+    /// [`Motor::velocity_bivector`].
+    #[inline]
+    fn velocity_bivector(m: &Self, rate: &Self) -> PointPair<T> {
+        m.velocity_bivector(rate)
+    }
+
+    fn outer_grade(a: &Multivector<T>, b: &Multivector<T>, grade: u32, out: &mut [T]) {
+        let e = a.outer(b);
+        for (o, blade) in out.iter_mut().zip(blades_of_grade(grade)) {
+            *o = e.c[blade];
+        }
+    }
+
+    fn grade_basis(grade: u32) -> Vec<String> {
+        blades_of_grade(grade).map(|b| BLADE_NAMES[b].to_string()).collect()
     }
 }

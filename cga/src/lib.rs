@@ -19,7 +19,8 @@ mod motor;
 mod multivector;
 mod primitives;
 
-pub use conformal::ConformalAlgebra;
+/// The conformal trait the motors implement (defined with the other traits, in `cdts-algebra`).
+pub use cdts_algebra::{ConformalAlgebra, ConformalPrimitive};
 pub use generated::{BLADE_NAMES, MOTOR_GP_MOTOR_TERMS};
 pub use motor::{Motor, Rotor, Translator};
 pub use multivector::Multivector;

@@ -4,22 +4,15 @@
 use crate::generated::*;
 use crate::motor::Motor;
 use crate::multivector::Multivector;
-use cdts_algebra::{lit, AlgebraError, MotorAlgebra, Scalar};
+use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, MotorAlgebra, Scalar};
 use nalgebra::Vector3;
 
-/// What every primitive offers: conversion to and from the general multivector and the rigid
-/// motion `M X M̃` by a motor.
-pub trait Primitive<T: Scalar>: Copy + Sized {
-    /// Grade of the blade.
-    const GRADE: u32;
-    /// As a general multivector.
-    fn to_multivector(&self) -> Multivector<T>;
+/// What CGA's primitives offer beyond [`ConformalPrimitive`] (coefficients, the motion
+/// `M X M̃` by a motor, the commutator with a point pair, the multivector): conversion from the
+/// general multivector, their blades, and incidence tests.
+pub trait Primitive<T: Scalar>: ConformalPrimitive<Motor<T>> {
     /// The part of `m` on this primitive's blades.
     fn from_multivector(m: &Multivector<T>) -> Self;
-    /// `M X M̃`.
-    fn transform(&self, motor: &Motor<T>) -> Self;
-    /// `A X B̃` for two motor-shaped elements (the terms of eq. 13's `J X M̃ + M X J̃`).
-    fn between(&self, left: &Motor<T>, right: &Motor<T>) -> Self;
     /// The derivative of `X' = M X M̃` along a motor velocity `Ṁ` (paper eq. 13's
     /// `Ṁ X M̃ + M X Ṁ~`), from `X'` itself and the velocity bivector `Ξ = Ṁ M̃`
     /// ([`Motor::velocity_bivector`]): `Ξ X' - X' Ξ = -2 X' × Ξ`, one commutator instead of four
@@ -30,13 +23,6 @@ pub trait Primitive<T: Scalar>: Copy + Sized {
         out.coefficients_mut().iter_mut().for_each(|x| *x *= lit::<T>(-2.0));
         out
     }
-    /// The coefficients, mutable.
-    fn coefficients_mut(&mut self) -> &mut [T];
-    /// The commutator `self × P = ½(self P - P self)` with a point pair (grade-preserving): zero
-    /// when both points of `P` lie on `self` (paper eq. 19).
-    fn commutator_with_point_pair(&self, pair: &PointPair<T>) -> Self;
-    /// The coefficients, in the order of [`Primitive::blades`].
-    fn coefficients(&self) -> &[T];
     /// The blade bitmasks of the coefficients.
     fn blades() -> &'static [u8];
     /// The outer product `X ∧ self` with a point: zero iff the point lies on the primitive.
@@ -73,32 +59,63 @@ macro_rules! primitive {
             }
         }
 
-        impl<T: Scalar> Primitive<T> for $name<T> {
-            const GRADE: u32 = $grade;
-            fn to_multivector(&self) -> Multivector<T> {
+        impl<T: Scalar> $name<T> {
+            /// As a general multivector.
+            pub fn to_multivector(&self) -> Multivector<T> {
                 Multivector::from_blades(&$blades, &self.c)
             }
-            fn from_multivector(m: &Multivector<T>) -> Self {
-                $name { c: m.to_blades(&$blades) }
-            }
+
+            /// `M X M̃`.
             #[inline]
-            fn transform(&self, motor: &Motor<T>) -> Self {
+            pub fn transform(&self, motor: &Motor<T>) -> Self {
                 self.between(motor, motor)
             }
+
+            /// `A X B̃` for two motor-shaped elements (the terms of eq. 13's `J X M̃ + M X J̃`).
             #[inline]
-            fn between(&self, left: &Motor<T>, right: &Motor<T>) -> Self {
+            pub fn between(&self, left: &Motor<T>, right: &Motor<T>) -> Self {
                 let mx = $left(&left.c, &self.c);
                 $name { c: $right(&mx, &right.reverse().c) }
             }
+
+            /// The commutator `self × P = ½(self P - P self)` with a point pair
+            /// (grade-preserving): zero when both points of `P` lie on `self` (paper eq. 19).
             #[inline]
-            fn commutator_with_point_pair(&self, pair: &PointPair<T>) -> Self {
+            pub fn commutator_with_point_pair(&self, pair: &PointPair<T>) -> Self {
                 $name { c: $cp(&self.c, &pair.c) }
+            }
+        }
+
+        impl<T: Scalar> ConformalPrimitive<Motor<T>> for $name<T> {
+            const GRADE: u32 = $grade;
+            fn zero() -> Self {
+                $name { c: [T::zero(); $n] }
+            }
+            fn basis() -> Vec<String> {
+                $name::<T>::basis().iter().map(|s| s.to_string()).collect()
             }
             fn coefficients(&self) -> &[T] {
                 &self.c
             }
             fn coefficients_mut(&mut self) -> &mut [T] {
                 &mut self.c
+            }
+            #[inline]
+            fn between(&self, left: &Motor<T>, right: &Motor<T>) -> Self {
+                $name::between(self, left, right)
+            }
+            #[inline]
+            fn commutator_with_point_pair(&self, pair: &PointPair<T>) -> Self {
+                $name::commutator_with_point_pair(self, pair)
+            }
+            fn to_multivector(&self) -> Multivector<T> {
+                $name::to_multivector(self)
+            }
+        }
+
+        impl<T: Scalar> Primitive<T> for $name<T> {
+            fn from_multivector(m: &Multivector<T>) -> Self {
+                $name { c: m.to_blades(&$blades) }
             }
             fn blades() -> &'static [u8] {
                 &$blades

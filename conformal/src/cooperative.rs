@@ -1,10 +1,23 @@
 //! The cooperative point pair `P_cdts = X1 ∧ X2` (paper eq. 11) and its Jacobian (eq. 12-14),
-//! for algebras with conformal primitives only.
+//! for any [`ConformalAlgebra`], in its own primitive types.
 //!
-//! A dual-quaternion instantiation cannot ask for it: [`PointPairState::evaluate`] requires
-//! [`ConformalAlgebra`].
+//! ```
+//! use cdts_algebra::LogConvention;
+//! use cdts_cga::Motor;
+//! use cdts_conformal::cooperative::PointPairState;
+//! use cdts_core::workcell::{ready_configuration, two_pandas};
 //!
-//! ```compile_fail,E0277
+//! let arms = two_pandas::<Motor<f64>>("panda_hand_tcp", LogConvention::Decoupled).unwrap();
+//! let mut s = arms.state();
+//! arms.evaluate(&ready_configuration(), &mut s).unwrap();
+//! let mut pair = PointPairState::new(7, 7);
+//! pair.evaluate(&s);
+//! assert!(pair.check().is_ok() && pair.jacobian.shape() == (10, 14));
+//! ```
+//!
+//! The same with dual quaternions does not compile: they are not a [`ConformalAlgebra`].
+//!
+//! ```compile_fail
 //! use cdts_algebra::LogConvention;
 //! use cdts_conformal::cooperative::PointPairState;
 //! use cdts_core::workcell::{ready_configuration, two_pandas};
@@ -14,35 +27,34 @@
 //! let mut s = arms.state();
 //! arms.evaluate(&ready_configuration(), &mut s).unwrap();
 //! let mut pair = PointPairState::new(7, 7);
-//! pair.evaluate(&s); // DualQuaternion is not a ConformalAlgebra
+//! pair.evaluate(&s);
 //! ```
 
-use cdts_algebra::Backend;
-use cdts_cga::{ConformalAlgebra, Motor, Point, PointPair, Primitive};
+use cdts_algebra::{Backend, ConformalAlgebra, ConformalPrimitive};
 use cdts_core::kinematics::AnalyticJacobian;
 use cdts_core::space::CdtsState;
 pub use cdts_core::tasks::{CoincidentEndEffectors, COINCIDENCE_DISTANCE};
-use nalgebra::{Dyn, OMatrix, U10, U5};
+use nalgebra::{DMatrix, Vector3};
 
-/// A 5 x n Jacobian of a conformal point (rows `[e0, e1, e2, e3, ei]`).
-pub type PointJacobian = OMatrix<f64, U5, Dyn>;
-/// A 10 x n Jacobian of a point pair (rows in [`PointPair::basis`] order).
-pub type PointPairJacobian = OMatrix<f64, U10, Dyn>;
+/// A Jacobian of a conformal point: one row per point coefficient, one column per joint.
+pub type PointJacobian = DMatrix<f64>;
+/// A Jacobian of a point pair: one row per point-pair coefficient, one column per joint.
+pub type PointPairJacobian = DMatrix<f64>;
 
 /// The two end-effector points, the cooperative point pair and their Jacobians, derived from an
 /// evaluated [`CdtsState`] without another kinematics pass. Reuse it across calls.
 #[derive(Clone, Debug)]
-pub struct PointPairState {
+pub struct PointPairState<A: ConformalAlgebra<Scalar = f64>> {
     /// `X1 = M1 e0 M̃1`.
-    pub x1: Point<f64>,
+    pub x1: A::Point,
     /// `X2 = M2 e0 M̃2`.
-    pub x2: Point<f64>,
+    pub x2: A::Point,
     /// `∂X1/∂q1` (5 x n1, eq. 13's `J1 e0 M̃1 + M1 e0 J̃1`).
     pub x1_jacobian: PointJacobian,
     /// `∂X2/∂q2` (5 x n2).
     pub x2_jacobian: PointJacobian,
     /// `P_cdts = X1 ∧ X2`.
-    pub value: PointPair<f64>,
+    pub value: A::PointPair,
     /// `∂P_cdts/∂q` (10 x (n1 + n2), eq. 12-14).
     pub jacobian: PointPairJacobian,
     /// `|x1 - x2|` (`= sqrt(-2 X1·X2)`).
@@ -50,78 +62,96 @@ pub struct PointPairState {
 }
 
 /// The derivative of a moved primitive `M X M̃` along the motor velocity `Ṁ = rate`, by
-/// `backend`: the native backend evaluates eq. 13 as written, `Ṁ X M̃ + M X Ṁ~` (two generated
+/// `backend`: the native backend evaluates eq. 13 as written, `Ṁ X M̃ + M X Ṁ~` (two
 /// sandwiches); the canonical one the same derivative as `-2 X' × (Ṁ M̃)` from the moved
-/// primitive `X'` (one commutator).
-pub fn moved_derivative<X: Primitive<f64>>(
+/// primitive `X'` (one commutator, [`ConformalAlgebra::moved_rate`]).
+pub fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(
     backend: Backend,
     object: &X,
     moved: &X,
-    m: &Motor<f64>,
-    rate: &Motor<f64>,
+    m: &A,
+    rate: &A,
 ) -> X {
     match backend {
         Backend::Native => {
             let mut sum = object.between(rate, m);
             let other = object.between(m, rate);
-            sum.coefficients_mut().iter_mut().zip(other.coefficients()).for_each(|(a, b)| *a += b);
+            sum.coefficients_mut().iter_mut().zip(other.coefficients()).for_each(|(a, b)| *a += *b);
             sum
         }
-        Backend::Canonical => X::moved_rate(moved, &m.velocity_bivector(rate)),
+        Backend::Canonical => A::moved_rate(moved, m, rate),
     }
 }
 
 /// `∂(M e0 M̃)/∂q` column by column ([`moved_derivative`]).
 fn point_jacobian<A: ConformalAlgebra<Scalar = f64>>(
     backend: Backend,
-    m: &Motor<f64>,
-    x: &Point<f64>,
+    m: &A,
+    x: &A::Point,
     j: &AnalyticJacobian<f64>,
     out: &mut PointJacobian,
 ) {
-    let origin = Point::<f64>::origin();
+    let origin = A::point(&Vector3::zeros());
     for k in 0..j.ncols() {
-        let rate = A::from_coefficients(&j.fixed_view::<8, 1>(0, k).into_owned()).to_cga();
+        let rate = cdts_core::tasks::rate::<A>(j, k);
         let dx = moved_derivative(backend, &origin, x, m, &rate);
-        out.set_column(k, &nalgebra::Vector5::from(dx.c));
+        out.column_mut(k).copy_from_slice(dx.coefficients());
     }
 }
 
-impl PointPairState {
+/// Column `k` of a primitive's Jacobian as a primitive.
+fn column<A: ConformalAlgebra<Scalar = f64>, X: ConformalPrimitive<A>>(j: &DMatrix<f64>, k: usize) -> X {
+    let mut x = X::zero();
+    x.coefficients_mut().copy_from_slice(j.column(k).as_slice());
+    x
+}
+
+impl<A: ConformalAlgebra<Scalar = f64>> PointPairState<A> {
     /// A state for arms with `n1` and `n2` joints.
     pub fn new(n1: usize, n2: usize) -> Self {
+        let origin = A::point(&Vector3::zeros());
+        let (point_rows, pair_rows) = (origin.coefficients().len(), A::PointPair::zero().coefficients().len());
         PointPairState {
-            x1: Point::origin(),
-            x2: Point::origin(),
-            x1_jacobian: PointJacobian::zeros(n1),
-            x2_jacobian: PointJacobian::zeros(n2),
-            value: PointPair { c: [0.0; 10] },
-            jacobian: PointPairJacobian::zeros(n1 + n2),
+            x1: origin,
+            x2: origin,
+            x1_jacobian: PointJacobian::zeros(point_rows, n1),
+            x2_jacobian: PointJacobian::zeros(point_rows, n2),
+            value: A::PointPair::zero(),
+            jacobian: PointPairJacobian::zeros(pair_rows, n1 + n2),
             distance: 0.0,
         }
     }
 
     /// Fills the point pair and its Jacobian from an evaluated CDTS state.
-    pub fn evaluate<A: ConformalAlgebra<Scalar = f64>>(&mut self, cdts: &CdtsState<A>) {
-        let (m1, m2) = (cdts.arm1.ee.to_cga(), cdts.arm2.ee.to_cga());
-        let origin = Point::<f64>::origin();
-        self.x1 = origin.transform(&m1);
-        self.x2 = origin.transform(&m2);
-        point_jacobian::<A>(cdts.backend, &m1, &self.x1, &cdts.arm1.jacobian, &mut self.x1_jacobian);
-        point_jacobian::<A>(cdts.backend, &m2, &self.x2, &cdts.arm2.jacobian, &mut self.x2_jacobian);
-        self.value = self.x1.wedge(&self.x2);
+    pub fn evaluate(&mut self, cdts: &CdtsState<A>) {
+        let (m1, m2) = (&cdts.arm1.ee, &cdts.arm2.ee);
+        let origin = A::point(&Vector3::zeros());
+        self.x1 = origin.transform(m1);
+        self.x2 = origin.transform(m2);
+        point_jacobian::<A>(cdts.backend, m1, &self.x1, &cdts.arm1.jacobian, &mut self.x1_jacobian);
+        point_jacobian::<A>(cdts.backend, m2, &self.x2, &cdts.arm2.jacobian, &mut self.x2_jacobian);
+        self.value = A::wedge(&self.x1, &self.x2);
         let n1 = self.x1_jacobian.ncols();
-        let column = |j: &PointJacobian, k: usize| Point { c: j.fixed_view::<5, 1>(0, k).into_owned().into() };
         for k in 0..n1 {
-            let c = column(&self.x1_jacobian, k).wedge(&self.x2).c;
-            self.jacobian.set_column(k, &nalgebra::SVector::<f64, 10>::from(c));
+            let c = A::wedge(&column::<A, A::Point>(&self.x1_jacobian, k), &self.x2);
+            self.jacobian.column_mut(k).copy_from_slice(c.coefficients());
         }
         for k in 0..self.x2_jacobian.ncols() {
-            let c = self.x1.wedge(&column(&self.x2_jacobian, k)).c;
-            self.jacobian.set_column(n1 + k, &nalgebra::SVector::<f64, 10>::from(c));
+            let c = A::wedge(&self.x1, &column::<A, A::Point>(&self.x2_jacobian, k));
+            self.jacobian.column_mut(n1 + k).copy_from_slice(c.coefficients());
         }
         // From the positions: sqrt(-2 X1·X2) would lose half the digits near coincidence.
         self.distance = (cdts.arm1.ee.translation() - cdts.arm2.ee.translation()).norm();
+    }
+
+    /// Column `k` of the point pair's Jacobian, as a point pair.
+    pub fn jacobian_column(&self, k: usize) -> A::PointPair {
+        column::<A, A::PointPair>(&self.jacobian, k)
+    }
+
+    /// Column `k` of `∂X1/∂q1` (arm 1) or `∂X2/∂q2` (arm 2), as a point.
+    pub fn point_rate(&self, arm2: bool, k: usize) -> A::Point {
+        column::<A, A::Point>(if arm2 { &self.x2_jacobian } else { &self.x1_jacobian }, k)
     }
 
     /// An error if the end effectors are closer than [`COINCIDENCE_DISTANCE`] (or the state is

@@ -9,8 +9,9 @@
 //!   point pair reaching a point or contained in a circle / sphere / plane / line, the conformal
 //!   distance, collinear end-effector lines, the absolute axis.
 //!
-//! Everything here is written against [`cdts_cga::ConformalAlgebra`], so a dual-quaternion
-//! instantiation cannot reach it.
+//! Everything here is written against [`cdts_algebra::ConformalAlgebra`] and its associated
+//! primitive types, not against a particular algebra (this crate does not depend on `cdts-cga`,
+//! which implements the trait for its motors); a dual-quaternion instantiation cannot reach it.
 
 pub mod cooperative;
 pub mod state;

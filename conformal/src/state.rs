@@ -2,19 +2,15 @@
 //! that fills both from one kinematics pass per arm.
 
 use crate::cooperative::PointPairState;
-use cdts_cga::{ConformalAlgebra, Motor};
+use cdts_algebra::ConformalAlgebra;
 use cdts_core::space::{CdtsState, DualArm};
-use cdts_core::tasks::{rate, CdtsView, Evaluator, MotorSource, TaskError};
+use cdts_core::tasks::{CdtsView, Evaluator, TaskError};
 
-/// What conformal tasks read in addition: the cooperative point pair and the motors as CGA
-/// motors. Only states of a [`ConformalAlgebra`] provide it.
-pub trait ConformalView: CdtsView {
+/// What conformal tasks read in addition to the CDTS: the cooperative point pair. Only states of a
+/// [`ConformalAlgebra`] provide it.
+pub trait ConformalView: CdtsView<Algebra: ConformalAlgebra<Scalar = f64>> {
     /// The cooperative point pair, its points and Jacobians.
-    fn point_pair(&self) -> &PointPairState;
-    /// A CDTS motor as a CGA motor.
-    fn cga_motor(&self, source: MotorSource) -> Motor<f64>;
-    /// Column `k` (of the motor's own Jacobian block) of `∂M/∂q` as a CGA motor.
-    fn cga_rate(&self, source: MotorSource, k: usize) -> Motor<f64>;
+    fn point_pair(&self) -> &PointPairState<Self::Algebra>;
 }
 
 /// The CDTS state with the cooperative point pair (for conformal tasks).
@@ -23,7 +19,7 @@ pub struct ConformalState<A: ConformalAlgebra<Scalar = f64>> {
     /// The CDTS quantities.
     pub cdts: CdtsState<A>,
     /// The point pair.
-    pub point_pair: PointPairState,
+    pub point_pair: PointPairState<A>,
 }
 
 impl<A: ConformalAlgebra<Scalar = f64>> CdtsView for ConformalState<A> {
@@ -34,14 +30,8 @@ impl<A: ConformalAlgebra<Scalar = f64>> CdtsView for ConformalState<A> {
 }
 
 impl<A: ConformalAlgebra<Scalar = f64>> ConformalView for ConformalState<A> {
-    fn point_pair(&self) -> &PointPairState {
+    fn point_pair(&self) -> &PointPairState<A> {
         &self.point_pair
-    }
-    fn cga_motor(&self, source: MotorSource) -> Motor<f64> {
-        source.of(&self.cdts).0.to_cga()
-    }
-    fn cga_rate(&self, source: MotorSource, k: usize) -> Motor<f64> {
-        rate::<A>(source.of(&self.cdts).1, k).to_cga()
     }
 }
 

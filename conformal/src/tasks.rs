@@ -1,5 +1,6 @@
-//! Tasks on conformal primitives (paper eq. 16-25). They read a [`ConformalView`], which only a
-//! [`cdts_cga::ConformalAlgebra`] state provides: a dual-quaternion stack cannot hold them.
+//! Tasks on conformal primitives (paper eq. 16-25), for any [`ConformalAlgebra`] in its own
+//! primitive types. They read a [`ConformalView`], which only a conformal algebra's state provides:
+//! a dual-quaternion stack cannot hold them.
 //!
 //! Every residual here is linear (or bilinear) in the moving primitives, so its Jacobian is the
 //! same product applied to the primitives' derivatives `Ṁ X M̃ + M X Ṁ~` (eq. 13) or to the
@@ -8,78 +9,71 @@
 
 use crate::cooperative::moved_derivative;
 use crate::state::ConformalView;
-use cdts_algebra::{Coefficients, MotorAlgebra};
-use cdts_cga::kernels::{vector_op_bivector, TRIVECTOR_BLADES};
-use cdts_cga::{Line, Motor, Multivector, Point, PointPair, Primitive, BLADE_NAMES};
-use cdts_core::tasks::{unit_direction, JacobianBlock, MotorSource, Residual, TaskError};
+use cdts_algebra::{Coefficients, ConformalAlgebra, ConformalPrimitive};
+use cdts_core::tasks::{rate, unit_direction, JacobianBlock, MotorSource, Residual, TaskError};
 use nalgebra::Vector3;
 
-fn names(blades: &[u8]) -> Vec<String> {
-    blades.iter().map(|&b| BLADE_NAMES[b as usize].to_string()).collect()
-}
-
-fn blades_of_grade(grade: u32) -> Vec<u8> {
-    (0u8..32).filter(|b| b.count_ones() == grade).collect()
+/// The number of blades of grade `k` in a 5-dimensional algebra, `C(5, k)`.
+fn blades_of_grade(k: u32) -> usize {
+    [1, 5, 10, 10, 5, 1].get(k as usize).copied().unwrap_or(0)
 }
 
 /// A primitive `X` carried by one of the CDTS motors reaches a target primitive `X_d`:
 /// `E = X_d ∧ (M X M̃)` (eq. 16), zero iff `M X M̃` lies in `X_d` (for a point `X = e0`: the end
 /// effector lies on the plane, sphere, line, circle or point `X_d`).
 #[derive(Clone, Debug)]
-pub struct PrimitiveReach<X: Primitive<f64>> {
+pub struct PrimitiveReach<A: ConformalAlgebra, X: ConformalPrimitive<A>> {
     /// The motor that carries `object`.
     pub source: MotorSource,
     /// `X`, in the motor's frame.
     pub object: X,
-    target: Multivector<f64>,
-    blades: Vec<u8>,
+    target: A::Multivector,
+    grade: u32,
 }
 
-impl<X: Primitive<f64>> PrimitiveReach<X> {
+impl<A: ConformalAlgebra, X: ConformalPrimitive<A>> PrimitiveReach<A, X> {
     /// `object` (in the frame of `source`) to lie in `target`. `None` when the grades add up
     /// beyond 5 (the outer product would vanish identically).
-    pub fn new<Y: Primitive<f64>>(source: MotorSource, object: X, target: &Y) -> Option<Self> {
+    pub fn new<Y: ConformalPrimitive<A>>(source: MotorSource, object: X, target: &Y) -> Option<Self> {
         let grade = X::GRADE + Y::GRADE;
-        (grade <= 5).then(|| PrimitiveReach {
-            source,
-            object,
-            target: target.to_multivector(),
-            blades: blades_of_grade(grade),
-        })
-    }
-
-    /// The end-effector point `e0` of `source` to lie in `target`.
-    pub fn point<Y: Primitive<f64>>(source: MotorSource, target: &Y) -> Option<PrimitiveReach<Point<f64>>> {
-        PrimitiveReach::new(source, Point::origin(), target)
+        (grade <= 5).then(|| PrimitiveReach { source, object, target: target.to_multivector(), grade })
     }
 }
 
-impl<X: Primitive<f64>, S: ConformalView> Residual<S> for PrimitiveReach<X> {
+impl<A: ConformalAlgebra> PrimitiveReach<A, A::Point> {
+    /// The end-effector point `e0` of `source` to lie in `target`.
+    pub fn point<Y: ConformalPrimitive<A>>(source: MotorSource, target: &Y) -> Option<Self> {
+        PrimitiveReach::new(source, A::point(&Vector3::zeros()), target)
+    }
+}
+
+impl<A, X, S> Residual<S> for PrimitiveReach<A, X>
+where
+    A: ConformalAlgebra<Scalar = f64>,
+    X: ConformalPrimitive<A>,
+    S: ConformalView<Algebra = A>,
+{
     fn name(&self) -> String {
         format!("Xd ∧ ({0} X {0}~)", self.source.name())
     }
     fn dim(&self) -> usize {
-        self.blades.len()
+        blades_of_grade(self.grade)
     }
     fn basis(&self) -> Vec<String> {
-        names(&self.blades)
+        A::grade_basis(self.grade)
     }
     fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
-        let m = state.cga_motor(self.source);
-        let (_, j, offset) = self.source.of(state.cdts());
-        let moved = self.object.transform(&m);
-        let e = self.target.outer(&moved.to_multivector());
-        for (v, &b) in value.iter_mut().zip(&self.blades) {
-            *v = e.c[b as usize];
-        }
+        let (m, j, offset) = self.source.of(state.cdts());
+        let moved = self.object.transform(m);
+        A::outer_grade(&self.target, &moved.to_multivector(), self.grade, value);
         jacobian.fill(0.0);
+        // At most C(5, 2) = 10 blades of one grade: a buffer on the stack.
+        let mut buffer = [0.0; 10];
+        let column = &mut buffer[..value.len()];
         for k in 0..j.ncols() {
-            let dm = state.cga_rate(self.source, k);
-            let dx = moved_derivative(state.cdts().backend, &self.object, &moved, &m, &dm);
-            let de = self.target.outer(&dx.to_multivector());
-            for (r, &b) in self.blades.iter().enumerate() {
-                jacobian[(r, offset + k)] = de.c[b as usize];
-            }
+            let dx = moved_derivative(state.cdts().backend, &self.object, &moved, m, &rate::<A>(j, k));
+            A::outer_grade(&self.target, &dx.to_multivector(), self.grade, column);
+            jacobian.column_mut(offset + k).copy_from_slice(column);
         }
         Ok(())
     }
@@ -88,35 +82,35 @@ impl<X: Primitive<f64>, S: ConformalView> Residual<S> for PrimitiveReach<X> {
 /// The two end effectors cooperatively reach a point: `E = P_target ∧ P_cdts` (eq. 17-18), a
 /// trivector, zero iff the target is one of the two end-effector points.
 #[derive(Clone, Copy, Debug)]
-pub struct CooperativePointReach {
+pub struct CooperativePointReach<A: ConformalAlgebra> {
     /// The target point.
-    pub target: Point<f64>,
+    pub target: A::Point,
 }
 
-impl CooperativePointReach {
+impl<A: ConformalAlgebra> CooperativePointReach<A> {
     /// Reach the point at `x`.
-    pub fn new(x: &Vector3<f64>) -> Self {
-        CooperativePointReach { target: Point::new(x) }
+    pub fn new(x: &Vector3<A::Scalar>) -> Self {
+        CooperativePointReach { target: A::point(x) }
     }
 }
 
-impl<S: ConformalView> Residual<S> for CooperativePointReach {
+impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<S> for CooperativePointReach<A> {
     fn name(&self) -> String {
         "P_target ∧ P_cdts".into()
     }
     fn dim(&self) -> usize {
-        10
+        A::Circle::zero().coefficients().len()
     }
     fn basis(&self) -> Vec<String> {
-        names(&TRIVECTOR_BLADES)
+        A::Circle::basis()
     }
     fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let pp = state.point_pair();
         pp.check()?;
-        value.copy_from_slice(&vector_op_bivector(&self.target.c, &pp.value.c));
+        value.copy_from_slice(A::wedge_point_pair(&self.target, &pp.value).coefficients());
         for k in 0..pp.jacobian.ncols() {
-            let column: [f64; 10] = pp.jacobian.fixed_view::<10, 1>(0, k).into_owned().into();
-            jacobian.column_mut(k).copy_from_slice(&vector_op_bivector(&self.target.c, &column));
+            let column = A::wedge_point_pair(&self.target, &pp.jacobian_column(k));
+            jacobian.column_mut(k).copy_from_slice(column.coefficients());
         }
         Ok(())
     }
@@ -125,28 +119,33 @@ impl<S: ConformalView> Residual<S> for CooperativePointReach {
 /// The cooperative point pair contained in a primitive: `E = X_d × P_cdts` (eq. 19-20), zero
 /// when both end effectors lie on the circle, sphere, plane or line `X_d`.
 #[derive(Clone, Copy, Debug)]
-pub struct Containment<X: Primitive<f64>> {
+pub struct Containment<X> {
     /// The primitive.
     pub target: X,
 }
 
-impl<X: Primitive<f64> + Send + Sync, S: ConformalView> Residual<S> for Containment<X> {
+impl<A, X, S> Residual<S> for Containment<X>
+where
+    A: ConformalAlgebra<Scalar = f64>,
+    X: ConformalPrimitive<A>,
+    S: ConformalView<Algebra = A>,
+{
     fn name(&self) -> String {
         "Xd × P_cdts".into()
     }
     fn dim(&self) -> usize {
-        X::blades().len()
+        self.target.coefficients().len()
     }
     fn basis(&self) -> Vec<String> {
-        names(X::blades())
+        X::basis()
     }
     fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let pp = state.point_pair();
         pp.check()?;
         value.copy_from_slice(self.target.commutator_with_point_pair(&pp.value).coefficients());
         for k in 0..pp.jacobian.ncols() {
-            let column = PointPair { c: pp.jacobian.fixed_view::<10, 1>(0, k).into_owned().into() };
-            jacobian.column_mut(k).copy_from_slice(self.target.commutator_with_point_pair(&column).coefficients());
+            let column = self.target.commutator_with_point_pair(&pp.jacobian_column(k));
+            jacobian.column_mut(k).copy_from_slice(column.coefficients());
         }
         Ok(())
     }
@@ -171,17 +170,15 @@ impl<S: ConformalView> Residual<S> for ConformalDistance {
     }
     fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
         let pp = state.point_pair();
+        let inner = <S::Algebra as ConformalAlgebra>::inner;
         let (x1, x2) = (&pp.x1, &pp.x2);
-        value[0] = -2.0 * x1.inner(x2) - self.distance * self.distance;
+        value[0] = -2.0 * inner(x1, x2) - self.distance * self.distance;
         let n1 = pp.x1_jacobian.ncols();
-        let point = |j: &crate::cooperative::PointJacobian, k: usize| Point {
-            c: j.fixed_view::<5, 1>(0, k).into_owned().into(),
-        };
         for k in 0..n1 {
-            jacobian[(0, k)] = -2.0 * point(&pp.x1_jacobian, k).inner(x2);
+            jacobian[(0, k)] = -2.0 * inner(&pp.point_rate(false, k), x2);
         }
         for k in 0..pp.x2_jacobian.ncols() {
-            jacobian[(0, n1 + k)] = -2.0 * x1.inner(&point(&pp.x2_jacobian, k));
+            jacobian[(0, n1 + k)] = -2.0 * inner(x1, &pp.point_rate(true, k));
         }
         Ok(())
     }
@@ -190,36 +187,36 @@ impl<S: ConformalView> Residual<S> for ConformalDistance {
 /// Collinear end-effector lines: `E = (M1 L1 M̃1) × (M2 L2 M̃2)` (eq. 24), a bivector, zero iff
 /// the two lines coincide; `L1`, `L2` in the end-effector frames.
 #[derive(Clone, Copy, Debug)]
-pub struct LineAlignment {
+pub struct LineAlignment<A: ConformalAlgebra> {
     /// `L1`, in arm 1's end-effector frame.
-    pub line1: Line<f64>,
+    pub line1: A::Line,
     /// `L2`, in arm 2's end-effector frame.
-    pub line2: Line<f64>,
+    pub line2: A::Line,
 }
 
-impl<S: ConformalView> Residual<S> for LineAlignment {
+impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<S> for LineAlignment<A> {
     fn name(&self) -> String {
         "(M1 L1 M̃1) × (M2 L2 M̃2)".into()
     }
     fn dim(&self) -> usize {
-        10
+        A::PointPair::zero().coefficients().len()
     }
     fn basis(&self) -> Vec<String> {
-        names(PointPair::<f64>::blades())
+        A::PointPair::basis()
     }
     fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
-        let (m1, m2) = (state.cga_motor(MotorSource::Arm1), state.cga_motor(MotorSource::Arm2));
-        let (a, b) = (self.line1.transform(&m1), self.line2.transform(&m2));
-        value.copy_from_slice(&a.commutator(&b).c);
-        let backend = state.cdts().backend;
-        let n1 = state.cdts().arm1.jacobian.ncols();
+        let cdts = state.cdts();
+        let (m1, m2) = (&cdts.arm1.ee, &cdts.arm2.ee);
+        let (a, b) = (self.line1.transform(m1), self.line2.transform(m2));
+        value.copy_from_slice(A::line_commutator(&a, &b).coefficients());
+        let n1 = cdts.arm1.jacobian.ncols();
         for k in 0..n1 {
-            let da = moved_derivative(backend, &self.line1, &a, &m1, &state.cga_rate(MotorSource::Arm1, k));
-            jacobian.column_mut(k).copy_from_slice(&da.commutator(&b).c);
+            let da = moved_derivative(cdts.backend, &self.line1, &a, m1, &rate::<A>(&cdts.arm1.jacobian, k));
+            jacobian.column_mut(k).copy_from_slice(A::line_commutator(&da, &b).coefficients());
         }
-        for k in 0..state.cdts().arm2.jacobian.ncols() {
-            let db = moved_derivative(backend, &self.line2, &b, &m2, &state.cga_rate(MotorSource::Arm2, k));
-            jacobian.column_mut(n1 + k).copy_from_slice(&a.commutator(&db).c);
+        for k in 0..cdts.arm2.jacobian.ncols() {
+            let db = moved_derivative(cdts.backend, &self.line2, &b, m2, &rate::<A>(&cdts.arm2.jacobian, k));
+            jacobian.column_mut(n1 + k).copy_from_slice(A::line_commutator(&a, &db).coefficients());
         }
         Ok(())
     }
@@ -229,38 +226,38 @@ impl<S: ConformalView> Residual<S> for LineAlignment {
 /// iff the line `L` moved by the absolute motor keeps its direction (e.g. the plate's normal
 /// stays vertical for `L` the z-axis).
 #[derive(Clone, Copy, Debug)]
-pub struct AbsoluteAxis {
+pub struct AbsoluteAxis<A: ConformalAlgebra> {
     /// `L`, through the origin of the absolute frame.
-    pub line: Line<f64>,
+    pub line: A::Line,
 }
 
-impl<S: ConformalView> Residual<S> for AbsoluteAxis {
+impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<S> for AbsoluteAxis<A> {
     fn name(&self) -> String {
         "(Ta L T̃a) × (Ma L M̃a)".into()
     }
     fn dim(&self) -> usize {
-        10
+        A::PointPair::zero().coefficients().len()
     }
     fn basis(&self) -> Vec<String> {
-        names(PointPair::<f64>::blades())
+        A::PointPair::basis()
     }
     fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
-        let ma = state.cga_motor(MotorSource::Absolute);
-        let ta = Motor::<f64>::from_translation(&ma.translation());
-        let (a, b) = (self.line.transform(&ta), self.line.transform(&ma));
-        value.copy_from_slice(&a.commutator(&b).c);
-        for k in 0..state.cdts().absolute_jacobian.ncols() {
-            let dm = state.cga_rate(MotorSource::Absolute, k);
+        let cdts = state.cdts();
+        let ma = &cdts.absolute;
+        let ta = A::from_translation(&ma.translation());
+        let (a, b) = (self.line.transform(&ta), self.line.transform(ma));
+        value.copy_from_slice(A::line_commutator(&a, &b).coefficients());
+        for k in 0..cdts.absolute_jacobian.ncols() {
+            let dm = rate::<A>(&cdts.absolute_jacobian, k);
             // T(t) is affine in t: its derivative is the pure translation part of ṫ.
             let dt = ma.translation_rate(&dm) * 0.5;
-            let dta = Motor::<f64>::from_canonical(&Coefficients::from([0.0, 0.0, 0.0, 0.0, 0.0, dt.x, dt.y, dt.z]));
-            let backend = state.cdts().backend;
-            let da = moved_derivative(backend, &self.line, &a, &ta, &dta);
-            let db = moved_derivative(backend, &self.line, &b, &ma, &dm);
-            let c1 = da.commutator(&b).c;
-            let c2 = a.commutator(&db).c;
-            let column: [f64; 10] = core::array::from_fn(|i| c1[i] + c2[i]);
-            jacobian.column_mut(k).copy_from_slice(&column);
+            let dta = A::from_canonical(&Coefficients::from([0.0, 0.0, 0.0, 0.0, 0.0, dt.x, dt.y, dt.z]));
+            let da = moved_derivative(cdts.backend, &self.line, &a, &ta, &dta);
+            let db = moved_derivative(cdts.backend, &self.line, &b, ma, &dm);
+            let (c1, c2) = (A::line_commutator(&da, &b), A::line_commutator(&a, &db));
+            for (r, (x, y)) in c1.coefficients().iter().zip(c2.coefficients()).enumerate() {
+                jacobian[(r, k)] = x + y;
+            }
         }
         Ok(())
     }
@@ -268,8 +265,8 @@ impl<S: ConformalView> Residual<S> for AbsoluteAxis {
 
 /// The line through the origin along a frame axis (`e0 ∧ (e0 + a + ½ ei) ∧ ei` for the paper's
 /// x-axis `a = e1`). A zero or non-finite axis is [`TaskError::Degenerate`].
-pub fn axis_line(axis: &Vector3<f64>) -> Result<Line<f64>, TaskError> {
+pub fn axis_line<A: ConformalAlgebra<Scalar = f64>>(axis: &Vector3<f64>) -> Result<A::Line, TaskError> {
     let u = unit_direction(axis, "axis_line")?;
-    Line::from_point_direction(&Vector3::zeros(), &u)
+    A::line(&Vector3::zeros(), &u)
         .map_err(|_| TaskError::Degenerate { task: "axis_line".into(), what: "zero or non-finite direction" })
 }

@@ -448,7 +448,7 @@ pub fn cga_phases(
     let target = lift_target(&arms, q0)?;
     let line = |u: &Vector3<f64>| Line::from_point_direction(&Vector3::zeros(), u).map_err(|e| e.to_string());
     let lines = conformal::LineAlignment { line1: line(&grasp.direction1)?, line2: line(&grasp.direction2)? };
-    let axis = conformal::AbsoluteAxis { line: conformal::axis_line(&Vector3::z())? };
+    let axis = conformal::AbsoluteAxis { line: conformal::axis_line::<cdts_cga::Motor<f64>>(&Vector3::z())? };
     let distance = conformal::ConformalDistance { distance: grasp.distance };
     Ok((ConformalDualArm(arms), phases(&target, lines, axis, distance)))
 }

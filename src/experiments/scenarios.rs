@@ -271,8 +271,13 @@ fn x_axes(solve: &Solve) -> [(Vector3<f64>, Vector3<f64>); 2] {
 fn align_axes(backend: Backend) -> Result<Experiment, String> {
     let q0 = ready_configuration();
     let cga = ConformalDualArm(arms::<Cga>(backend)?);
-    let conformal_stack = TaskStack::new()
-        .with(conformal::LineAlignment { line1: axis_line(&Vector3::x())?, line2: axis_line(&Vector3::x())? }, 1.0);
+    let conformal_stack = TaskStack::new().with(
+        conformal::LineAlignment {
+            line1: axis_line::<cdts_cga::Motor<f64>>(&Vector3::x())?,
+            line2: axis_line::<cdts_cga::Motor<f64>>(&Vector3::x())?,
+        },
+        1.0,
+    );
     let dq = arms::<Dq>(backend)?;
     let x = line_element::<Dq>(&Vector3::zeros(), &Vector3::x())?;
     let dq_stack = TaskStack::new().with(generic::LineAlignment { line1: x, line2: x }, 1.0);
@@ -338,7 +343,8 @@ fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
         "raise Ma s.t. (Ta L T̃a) × (Ma L M̃a) = 0, CGA",
         &cga,
         &TaskStack::new().with(raise, 1.0),
-        &TaskStack::new().with(conformal::AbsoluteAxis { line: axis_line(&Vector3::z())? }, 1.0),
+        &TaskStack::new()
+            .with(conformal::AbsoluteAxis { line: axis_line::<cdts_cga::Motor<f64>>(&Vector3::z())? }, 1.0),
         &q0,
         &options,
     )?;
@@ -426,7 +432,8 @@ fn reach_plane(backend: Backend) -> Result<Experiment, String> {
         &q0,
         &options,
     )?;
-    let point_on = |source| conformal::PrimitiveReach::<cdts_cga::Point<f64>>::point(source, &plane);
+    let point_on =
+        |source| conformal::PrimitiveReach::<cdts_cga::Motor<f64>, cdts_cga::Point<f64>>::point(source, &plane);
     let (Some(p1), Some(p2)) = (point_on(MotorSource::Arm1), point_on(MotorSource::Arm2)) else {
         return Err("plane reaching: invalid grades".into());
     };

@@ -1,0 +1,99 @@
+//! The richer trait of motor algebras that carry a conformal model: points, point pairs, lines,
+//! circles, planes and spheres as associated types, moved by the algebra's own motors.
+//!
+//! The cooperative point pair and the tasks on conformal primitives (`cdts-conformal`) are written
+//! against [`ConformalAlgebra`] alone; `cdts-cga` implements it for its motors. Another conformal
+//! model (a different basis, a different representation of G(4,1)) plugs in by implementing these
+//! two traits. Dual quaternions and PGA motors do not: they have no spheres, circles or point
+//! pairs (dilations and round primitives are not rigid-motion geometry).
+
+use crate::error::AlgebraError;
+use crate::motor::MotorAlgebra;
+use crate::scalar::lit;
+use nalgebra::Vector3;
+use std::fmt::Debug;
+
+/// A primitive of a conformal algebra `A` (a blade of one grade): its coefficients and its
+/// motion by `A`'s motors.
+pub trait ConformalPrimitive<A: ConformalAlgebra>: Copy + Debug + Send + Sync + 'static {
+    /// Grade of the blade.
+    const GRADE: u32;
+    /// The primitive with every coefficient zero (a buffer to fill).
+    fn zero() -> Self;
+    /// Names of the coefficients' blades, in order.
+    fn basis() -> Vec<String>;
+    /// The coefficients, in the order of [`ConformalPrimitive::basis`].
+    fn coefficients(&self) -> &[A::Scalar];
+    /// The coefficients, mutable.
+    fn coefficients_mut(&mut self) -> &mut [A::Scalar];
+    /// `L X R̃` for two motor-shaped elements (the terms of eq. 13's `J X M̃ + M X J̃`).
+    fn between(&self, left: &A, right: &A) -> Self;
+    /// `M X M̃`.
+    #[inline]
+    fn transform(&self, motor: &A) -> Self {
+        self.between(motor, motor)
+    }
+    /// The commutator `X × P = ½(X P - P X)` with a point pair (grade-preserving): zero when both
+    /// points of `P` lie on `X` (paper eq. 19).
+    fn commutator_with_point_pair(&self, pair: &A::PointPair) -> Self;
+    /// As a general multivector of `A`.
+    fn to_multivector(&self) -> A::Multivector;
+
+    /// The primitive with these coefficients, `None` for the wrong number of them.
+    fn from_coefficients(c: &[A::Scalar]) -> Option<Self> {
+        let mut x = Self::zero();
+        (x.coefficients().len() == c.len()).then(|| {
+            x.coefficients_mut().copy_from_slice(c);
+            x
+        })
+    }
+}
+
+/// A [`MotorAlgebra`] with a conformal model. Tasks that need primitives (the cooperative point
+/// pair, containment, primitive reaching) are written against it, so that a dual-quaternion
+/// instantiation cannot reach them.
+pub trait ConformalAlgebra: MotorAlgebra {
+    /// A point `X = e0 + x + ½|x|² e∞`.
+    type Point: ConformalPrimitive<Self>;
+    /// A point pair `X1 ∧ X2` (a bivector; also the velocity bivector `Ṁ M̃`).
+    type PointPair: ConformalPrimitive<Self>;
+    /// A line `X1 ∧ X2 ∧ e∞`.
+    type Line: ConformalPrimitive<Self>;
+    /// A circle `X1 ∧ X2 ∧ X3` (a trivector; also `X ∧ P` for a point and a point pair).
+    type Circle: ConformalPrimitive<Self>;
+    /// A plane `X1 ∧ X2 ∧ X3 ∧ e∞`.
+    type Plane: ConformalPrimitive<Self>;
+    /// A sphere `X1 ∧ X2 ∧ X3 ∧ X4`.
+    type Sphere: ConformalPrimitive<Self>;
+    /// A general multivector (for the outer product of primitives of any grades).
+    type Multivector: Clone + Debug + Send + Sync + 'static;
+
+    /// The conformal point at `x`.
+    fn point(x: &Vector3<Self::Scalar>) -> Self::Point;
+    /// The line through `point` along `direction` (a typed error for a zero or non-finite one).
+    fn line(point: &Vector3<Self::Scalar>, direction: &Vector3<Self::Scalar>) -> Result<Self::Line, AlgebraError>;
+    /// The inner product `X1 · X2 = -½ |x1 - x2|²` of two points.
+    fn inner(a: &Self::Point, b: &Self::Point) -> Self::Scalar;
+    /// `X1 ∧ X2`.
+    fn wedge(a: &Self::Point, b: &Self::Point) -> Self::PointPair;
+    /// `X ∧ P` for a point and a point pair (zero iff `X` is one of `P`'s points).
+    fn wedge_point_pair(x: &Self::Point, pair: &Self::PointPair) -> Self::Circle;
+    /// The commutator `L1 × L2` of two lines (zero iff they coincide).
+    fn line_commutator(a: &Self::Line, b: &Self::Line) -> Self::PointPair;
+    /// The velocity bivector `Ξ = Ṁ M̃` of a motor `m` moving at `rate`.
+    fn velocity_bivector(m: &Self, rate: &Self) -> Self::PointPair;
+    /// The coefficients of grade `grade` of `a ∧ b`, in the order of
+    /// [`ConformalAlgebra::grade_basis`], into `out`.
+    fn outer_grade(a: &Self::Multivector, b: &Self::Multivector, grade: u32, out: &mut [Self::Scalar]);
+    /// Names of the blades of grade `grade`, in order.
+    fn grade_basis(grade: u32) -> Vec<String>;
+
+    /// The derivative of `X' = M X M̃` along `Ṁ = rate` from `X'` itself: `Ξ X' - X' Ξ =
+    /// -2 X' × Ξ` with `Ξ = Ṁ M̃` (eq. 13's `Ṁ X M̃ + M X Ṁ~` as one commutator).
+    #[inline]
+    fn moved_rate<X: ConformalPrimitive<Self>>(moved: &X, m: &Self, rate: &Self) -> X {
+        let mut out = moved.commutator_with_point_pair(&Self::velocity_bivector(m, rate));
+        out.coefficients_mut().iter_mut().for_each(|x| *x *= lit::<Self::Scalar>(-2.0));
+        out
+    }
+}
