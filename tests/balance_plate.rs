@@ -43,7 +43,10 @@ fn the_plate_stays_level_and_the_grasp_holds_on_the_double_integrator() {
 
 fn check_outcome(e: &cdts::experiments::Experiment) {
     assert_eq!(e.series.len(), 2);
-    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap();
+    // The native DQ pass: another algebra and another computation than the run's canonical one.
+    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled)
+        .unwrap()
+        .with_backend(cdts_algebra::Backend::Native);
     let mut s = arms.state();
     arms.evaluate(&ready_configuration(), &mut s).unwrap();
     let (p1, p2) = (s.arm1.ee.translation(), s.arm2.ee.translation());

@@ -1,8 +1,9 @@
 //! Each experiment's outcome, checked from its result (the final configurations, re-evaluated
-//! here with dual-quaternion kinematics), not from the checks the experiment reports itself.
+//! here with the native dual-quaternion kinematics: another algebra and another computation than
+//! the canonical pass the experiments ran on), not from the checks the experiment reports itself.
 
 use cdts::experiments::{run_experiment, Experiment, Solve};
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_core::space::CdtsState;
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
@@ -11,7 +12,7 @@ use nalgebra::Vector3;
 type Dq = DualQuaternion<f64>;
 
 fn fk(q: &[f64]) -> CdtsState<Dq> {
-    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap();
+    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap().with_backend(Backend::Native);
     let mut s = arms.state();
     arms.evaluate(q, &mut s).unwrap();
     s
