@@ -19,6 +19,7 @@ const SANDWICHES: &[(&str, &str, &str, &str)] = &[
 /// The other products.
 const KERNELS: &[Kernel] = &[
     Kernel::new("motor_gp_motor", Kind::Geometric, "motor", "motor", "motor", false),
+    Kernel::new("translator_gp_rotor", Kind::Geometric, "translator", "rotor", "motor", false),
     // Incidence: a point (trivector) on a plane (vector) is their outer product's vanishing.
     Kernel::new("vector_op_trivector", Kind::Outer, "vector", "trivector", "pseudoscalar", false),
     Kernel::new("bivector_cp_bivector", Kind::Commutator, "bivector", "bivector", "bivector", false),
@@ -37,6 +38,8 @@ fn main() -> GenResult<()> {
         ("odd", g(&[1, 3])),
         // The rotor part, the translation part, the pseudoscalar (the layout of CGA's motor).
         ("motor", vec![0, E1 | E2, E1 | E3, E2 | E3, E0 | E1, E0 | E2, E0 | E3, E0 | E1 | E2 | E3]),
+        ("rotor", vec![0, E1 | E2, E1 | E3, E2 | E3]),
+        ("translator", vec![0, E0 | E1, E0 | E2, E0 | E3]),
     ];
     let generator = Generator { metric: metric.clone(), sets };
     let kernels: Vec<Kernel> = KERNELS.iter().copied().chain(sandwich(SANDWICHES)).collect();

@@ -1,0 +1,50 @@
+//! PGA's own exp and log (`cdts_pga::exp_log`: the closed forms at the dual angle of `B² = -u² + w I`)
+//! against the canonical chart's formulas and central differences, at ordinary, small and
+//! near-limit rotations; independent computations that agree to rounding, not bit for bit.
+
+use cdts_algebra::conformance::exp_log_report;
+use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
+use cdts_pga::Motor;
+use proptest::prelude::*;
+
+type Pga = Motor<f64>;
+
+/// Rotation angles from 5 rad (past the half turn) and just below π down to zero.
+fn generator() -> impl Strategy<Value = Generator<f64>> {
+    (proptest::collection::vec(-1.0..1.0f64, 3), proptest::collection::vec(-2.0..2.0f64, 3), 0..7usize).prop_map(
+        |(axis, t, kind)| {
+            let n = nalgebra::Vector3::new(axis[0], axis[1], axis[2] + 1e-3).normalize();
+            let angle = [5.0, 1.0, 1e-3, 1e-9, 0.0, std::f64::consts::PI - 1e-7, 2.5][kind];
+            // The canonical a = ½θn is (-b23, b13, -b12).
+            let a = n * (0.5 * angle);
+            Generator::from([-a.z, a.y, -a.x, t[0], t[1], t[2]])
+        },
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+    #[test]
+    fn native_exp_and_log_agree_with_the_chart_and_with_central_differences(g in generator()) {
+        for c in LogConvention::ALL {
+            let r = exp_log_report::<Pga>(&g, c);
+            prop_assert!(r.round_trip < 1e-12 * (1.0 + g.amax()), "{c:?} {r:?}");
+            prop_assert!(r.exp_vs_chart < 1e-14 && r.log_vs_chart < 1e-11, "{c:?} {r:?}");
+            prop_assert!(r.inverse < 1e-10 && r.exp_fd < 1e-8 && r.log_fd < 1e-6, "{c:?} {r:?}");
+            let m = Pga::exp(&g, c);
+            prop_assert_eq!(m.log(c).unwrap(), m.log_with_jacobian(c).unwrap().0);
+        }
+    }
+}
+
+#[test]
+fn the_native_maps_are_independent_computations() {
+    let differing: usize = (0..64)
+        .map(|k| {
+            let x = k as f64 * 0.37;
+            let g = Generator::from([x.sin(), (2.0 * x).cos(), 0.3 * x.sin(), x.cos(), 0.5, -x.sin()]);
+            LogConvention::ALL.iter().map(|&c| exp_log_report::<Pga>(&g, c).differing_bits).sum::<usize>()
+        })
+        .sum();
+    assert!(differing > 0);
+}
