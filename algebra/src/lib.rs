@@ -23,6 +23,7 @@ pub mod finite_difference;
 pub mod isomorphism;
 pub mod motor;
 pub mod quaternion;
+pub mod rotor;
 pub mod scalar;
 pub mod series;
 pub mod trig;

@@ -22,33 +22,24 @@
 
 use crate::generated::motor_gp_motor;
 use crate::motor::Motor;
-use cdts_algebra::series::{atan_terms, secant_term, secant_term_d1, sinc, sinc_d1};
+use cdts_algebra::rotor::{rotor_reverse, times_rotor_reverse, RotorLog};
+use cdts_algebra::series::{secant_term, secant_term_d1, sinc, sinc_d1};
 use cdts_algebra::{lit, Generator, LogConvention, LogJacobian, Scalar};
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
-/// The rotation part of the logarithm and the scalars both conventions reuse.
+/// The rotation part of the logarithm: `(b12, b13, b23) = -2 p β` from the rotor log `p β`.
 struct RotationLog<T: Scalar> {
-    /// `s`, the scalar coefficient.
-    s: T,
-    /// `β = (m12, m13, m23)`.
-    beta: Vector3<T>,
-    /// `(b12, b13, b23) = -2 p β`.
+    rotor: RotorLog<T>,
+    /// `(b12, b13, b23)`.
     b: Vector3<T>,
-    /// `p = h/|β|` and `q = (∂p/∂|β|)/|β|` ([`atan_terms`]).
-    p: T,
-    q: T,
-    /// `s² + |β|²` (1 on unit motors).
-    norm2: T,
     /// Half the rotation angle.
     h: T,
 }
 
 impl<T: Scalar> RotationLog<T> {
     fn of(c: &[T; 8]) -> Self {
-        let beta = Vector3::new(c[1], c[2], c[3]);
-        let n = beta.norm();
-        let (p, q) = atan_terms(c[0], n);
-        RotationLog { s: c[0], beta, b: beta * (lit::<T>(-2.0) * p), p, q, norm2: c[0] * c[0] + n * n, h: p * n }
+        let rotor = RotorLog::of(c[0], Vector3::new(c[1], c[2], c[3]));
+        RotationLog { b: rotor.value() * lit::<T>(-2.0), h: rotor.half_angle, rotor }
     }
 
     /// `ω = (b23, -b13, b12)`, the rotation axis scaled by the angle.
@@ -58,19 +49,8 @@ impl<T: Scalar> RotationLog<T> {
 
     /// `∂(b12, b13, b23)/∂(s, β)` as a 3 x 4 matrix.
     fn jacobian(&self) -> SMatrix<T, 3, 4> {
-        let mut j = SMatrix::<T, 3, 4>::zeros();
-        let db_ds = self.beta * (lit::<T>(2.0) / self.norm2);
-        let db_dbeta = (Matrix3::identity() * self.p + self.beta * self.beta.transpose() * self.q) * lit::<T>(-2.0);
-        j.fixed_view_mut::<3, 1>(0, 0).copy_from(&db_ds);
-        j.fixed_view_mut::<3, 3>(0, 1).copy_from(&db_dbeta);
-        j
+        self.rotor.jacobian() * lit::<T>(-2.0)
     }
-}
-
-/// The reverse of the rotor part `s - β`, as a motor.
-fn rotor_reverse<T: Scalar>(c: &[T; 8]) -> [T; 8] {
-    let z = T::zero();
-    [c[0], -c[1], -c[2], -c[3], z, z, z, z]
 }
 
 /// The `e1∞, e2∞, e3∞` coefficients.
@@ -110,18 +90,9 @@ pub fn log_with_jacobian<T: Scalar>(m: &Motor<T>, convention: LogConvention) -> 
     jac.fixed_view_mut::<3, 4>(0, 0).copy_from(&db);
     let t = match convention {
         LogConvention::Decoupled => {
-            // ∂⟨M R̃⟩/∂M_j = ⟨E_j R̃⟩ + ⟨M Ẽ_j⟩ for the rotor coefficients (j < 4), ⟨E_j R̃⟩ else.
-            let rev = rotor_reverse(c);
-            for j in 0..8 {
-                let mut e = [T::zero(); 8];
-                e[j] = T::one();
-                let mut column = infinity_part(&motor_gp_motor(&e, &rev));
-                if j < 4 {
-                    column += infinity_part(&motor_gp_motor(c, &rotor_reverse(&e)));
-                }
-                jac.fixed_view_mut::<3, 1>(3, j).copy_from(&(column * lit::<T>(-2.0)));
-            }
-            decoupled_translation(c)
+            let (t, dt) = times_rotor_reverse(c, motor_gp_motor);
+            jac.fixed_view_mut::<3, 8>(3, 0).copy_from(&(dt.fixed_view::<3, 8>(4, 0) * lit::<T>(-2.0)));
+            infinity_part(&t) * lit::<T>(-2.0)
         }
         LogConvention::Screw => {
             let (mv, w) = (infinity_part(c), r.omega());
@@ -151,9 +122,7 @@ pub fn log_with_jacobian<T: Scalar>(m: &Motor<T>, convention: LogConvention) -> 
             // Through h: ∂t/∂h = h K with K from sinc' = h sinc_d1 and G' = h G₁, and
             // h ∂h/∂s = -p|β|²/(s²+|β|²), h ∂h/∂β = p s β/(s²+|β|²).
             let k = (-mv * (s1 / (s * s)) + w * (quarter * g1 * wm) - w * (half * s1 * c[7])) * m2;
-            let n2 = r.beta.norm_squared();
-            let hdh_ds = -r.p * n2 / r.norm2;
-            let hdh_dbeta = r.beta * (r.p * r.s / r.norm2);
+            let (hdh_ds, hdh_dbeta) = r.rotor.half_angle_rates();
             for i in 0..3 {
                 d_rotor[(i, 0)] += k[i] * hdh_ds;
                 for j in 0..3 {

@@ -20,9 +20,10 @@
 
 use crate::generated::{motor_gp_motor, translator_gp_rotor};
 use crate::motor::Motor;
-use cdts_algebra::series::{atan_terms, sinc, sinc_d1, sinc_d2};
+use cdts_algebra::rotor::{rotor_reverse, times_rotor_reverse, RotorLog};
+use cdts_algebra::series::{sinc, sinc_d1, sinc_d2};
 use cdts_algebra::{lit, ExpJacobian, Generator, LogConvention, LogJacobian, Scalar};
-use nalgebra::{Matrix3, SMatrix, Vector3};
+use nalgebra::{Matrix3, Vector3};
 
 /// `w = 2(b23 b01 - b13 b02 + b12 b03)`: `B² = -u² + w I`.
 fn dual_part<T: Scalar>(e: &Vector3<T>, i: &Vector3<T>) -> T {
@@ -124,90 +125,53 @@ pub fn exp_with_jacobian<T: Scalar>(g: &Generator<T>, convention: LogConvention)
     }
 }
 
-/// The rotor part's logarithm: `Bᴱ = p r`, with `p = atan2(|r|, s)/|r|`, its derivative's `q`,
-/// `s² + |r|²` and the half angle `u`.
-struct RotorLog<T: Scalar> {
-    s: T,
-    r: Vector3<T>,
-    e: Vector3<T>,
-    p: T,
-    q: T,
-    norm2: T,
-    u: T,
-}
-
-impl<T: Scalar> RotorLog<T> {
-    fn of(c: &[T; 8]) -> Self {
-        let r = Vector3::new(c[1], c[2], c[3]);
-        let n = r.norm();
-        let (p, q) = atan_terms(c[0], n);
-        RotorLog { s: c[0], r, e: r * p, p, q, norm2: c[0] * c[0] + n * n, u: p * n }
-    }
-
-    /// `∂Bᴱ/∂(s, r)` (3 x 4).
-    fn jacobian(&self) -> SMatrix<T, 3, 4> {
-        let mut j = SMatrix::<T, 3, 4>::zeros();
-        j.fixed_view_mut::<3, 1>(0, 0).copy_from(&(-self.r / self.norm2));
-        j.fixed_view_mut::<3, 3>(0, 1)
-            .copy_from(&(Matrix3::identity() * self.p + self.r * self.r.transpose() * self.q));
-        j
-    }
-}
-
-fn rotor_reverse<T: Scalar>(c: &[T; 8]) -> [T; 8] {
-    let z = T::zero();
-    [c[0], -c[1], -c[2], -c[3], z, z, z, z]
-}
-
 fn ideal<T: Scalar>(c: &[T; 8]) -> Vector3<T> {
     Vector3::new(c[4], c[5], c[6])
 }
 
 /// The screw log's ideal part `Bᴵ = Q f + P g I Bᴱ` with `f = 1/sinc u`, `g = sinc_d1 u / sinc² u`.
-fn screw_ideal<T: Scalar>(c: &[T; 8], r: &RotorLog<T>, f: T, g: T) -> Vector3<T> {
-    ideal(c) * f + ideal_dual(&r.e) * (c[7] * g)
+fn screw_ideal<T: Scalar>(c: &[T; 8], e: &Vector3<T>, f: T, g: T) -> Vector3<T> {
+    ideal(c) * f + ideal_dual(e) * (c[7] * g)
+}
+
+/// The rotor part's log: `Bᴱ`, from the first four coefficients.
+fn rotor_log<T: Scalar>(c: &[T; 8]) -> RotorLog<T> {
+    RotorLog::of(c[0], Vector3::new(c[1], c[2], c[3]))
 }
 
 /// `log M` as `[b12, b13, b23, b01, b02, b03]`, without checks (a finite motor that is not a full
 /// turn; off the unit manifold, the formulas' extension).
 pub fn log<T: Scalar>(m: &Motor<T>, convention: LogConvention) -> Generator<T> {
-    let r = RotorLog::of(&m.c);
+    let r = rotor_log(&m.c);
+    let e = r.value();
     let i = match convention {
         LogConvention::Decoupled => ideal(&motor_gp_motor(&m.c, &rotor_reverse(&m.c))),
         LogConvention::Screw => {
-            let (s, s1) = (sinc(r.u), sinc_d1(r.u));
-            screw_ideal(&m.c, &r, T::one() / s, s1 / (s * s))
+            let (s, s1) = (sinc(r.half_angle), sinc_d1(r.half_angle));
+            screw_ideal(&m.c, &e, T::one() / s, s1 / (s * s))
         }
     };
-    Generator::from([r.e.x, r.e.y, r.e.z, i.x, i.y, i.z])
+    Generator::from([e.x, e.y, e.z, i.x, i.y, i.z])
 }
 
 /// `log M` and its 6 x 8 Jacobian, without checks (see [`log`]).
 pub fn log_with_jacobian<T: Scalar>(m: &Motor<T>, convention: LogConvention) -> (Generator<T>, LogJacobian<T>) {
     let c = &m.c;
-    let r = RotorLog::of(c);
-    let de = r.jacobian();
+    let r = rotor_log(c);
+    let (e, de) = (r.value(), r.jacobian());
     let mut jac = LogJacobian::<T>::zeros();
     jac.fixed_view_mut::<3, 4>(0, 0).copy_from(&de);
     let i = match convention {
         LogConvention::Decoupled => {
-            // ∂⟨M R̃⟩/∂M_j = ⟨E_j R̃⟩ + ⟨M Ẽ_j⟩ for the rotor coefficients (j < 4), ⟨E_j R̃⟩ else.
-            let rev = rotor_reverse(c);
-            for j in 0..8 {
-                let mut e = [T::zero(); 8];
-                e[j] = T::one();
-                let mut column = ideal(&motor_gp_motor(&e, &rev));
-                if j < 4 {
-                    column += ideal(&motor_gp_motor(c, &rotor_reverse(&e)));
-                }
-                jac.fixed_view_mut::<3, 1>(3, j).copy_from(&column);
-            }
-            ideal(&motor_gp_motor(c, &rev))
+            let (t, dt) = times_rotor_reverse(c, motor_gp_motor);
+            jac.fixed_view_mut::<3, 8>(3, 0).copy_from(&dt.fixed_view::<3, 8>(4, 0));
+            ideal(&t)
         }
         LogConvention::Screw => {
-            let (s, s1, s2) = (sinc(r.u), sinc_d1(r.u), sinc_d2(r.u));
+            let u = r.half_angle;
+            let (s, s1, s2) = (sinc(u), sinc_d1(u), sinc_d2(u));
             let (q, p) = (ideal(c), c[7]);
-            let id = ideal_dual(&r.e);
+            let id = ideal_dual(&e);
             // Bᴵ = Q f + P g I Bᴱ with f = 1/sinc u, g = sinc_d1 u / sinc² u; f' = u F, g' = u G.
             let (f, g) = (T::one() / s, s1 / (s * s));
             let big_f = -s1 / (s * s);
@@ -217,16 +181,15 @@ pub fn log_with_jacobian<T: Scalar>(m: &Motor<T>, convention: LogConvention) -> 
             // Through Bᴱ (in I Bᴱ) and through u: u ∂u/∂s = -p|r|²/(s²+|r|²), u ∂u/∂r = p s r/(s²+|r|²).
             let through_e = ideal_dual_jacobian::<T>() * de * (p * g);
             let k = q * big_f + id * (p * big_g);
-            let n2 = r.r.norm_squared();
-            let (udu_ds, udu_dr) = (-r.p * n2 / r.norm2, r.r * (r.p * r.s / r.norm2));
+            let (udu_ds, udu_dr) = r.half_angle_rates();
             for row in 0..3 {
                 jac[(3 + row, 0)] = through_e[(row, 0)] + k[row] * udu_ds;
                 for col in 0..3 {
                     jac[(3 + row, 1 + col)] = through_e[(row, 1 + col)] + k[row] * udu_dr[col];
                 }
             }
-            screw_ideal(c, &r, f, g)
+            screw_ideal(c, &e, f, g)
         }
     };
-    (Generator::from([r.e.x, r.e.y, r.e.z, i.x, i.y, i.z]), jac)
+    (Generator::from([e.x, e.y, e.z, i.x, i.y, i.z]), jac)
 }
