@@ -1,5 +1,6 @@
 //! `cdts bench`: the quick benchmark a user runs (criterion, `cargo bench`, is the detailed one).
-//! Every kernel for both algebras, with warm-up and repetitions, medians in nanoseconds.
+//! Every kernel for every algebra that has it (CGA, DQ, PGA), with warm-up and repetitions,
+//! medians in nanoseconds.
 
 use crate::experiments::balance::{cga_phases, controller, dq_phases, perturbed_state, stage_cost};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
@@ -163,6 +164,7 @@ pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
     let mut out = BenchReport::default();
     kinematics::<Dq>(budget, backend, &mut out)?;
     kinematics::<Cga>(budget, backend, &mut out)?;
+    kinematics::<cdts_pga::Motor<f64>>(budget, backend, &mut out)?;
     let q = configuration();
     let cga = ConformalDualArm(
         two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend),
@@ -187,6 +189,8 @@ pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
         let e = out.kernels.entry(k.to_string()).or_default();
         e.insert("cga".into(), c);
         e.insert("dq".into(), d);
+        // Not yet instantiated for PGA (the conformal kernels never will be).
+        e.insert("pga".into(), None);
     };
     put("pointpair", Some(pointpair), None);
     put("ik_reach_point", Some(ik), None);
@@ -194,18 +198,20 @@ pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
     Ok(out)
 }
 
-/// The report as a markdown table.
+/// The report as a markdown table: one column per algebra, and CGA and PGA relative to DQ.
 pub fn table(report: &BenchReport) -> String {
     use std::fmt::Write as _;
-    let mut out = String::from("| kernel | cga (ns) | dq (ns) | cga / dq |\n|---|---|---|---|\n");
+    const ALGEBRAS: [&str; 3] = ["cga", "dq", "pga"];
+    let mut out =
+        String::from("| kernel | cga (ns) | dq (ns) | pga (ns) | cga / dq | pga / dq |\n|---|---|---|---|---|---|\n");
     let show = |v: Option<f64>| v.map_or("—".to_string(), |x| format!("{x:.0}"));
     for (k, v) in &report.kernels {
-        let (c, d) = (v.get("cga").copied().flatten(), v.get("dq").copied().flatten());
-        let ratio = match (c, d) {
-            (Some(c), Some(d)) => format!("{:.2}", c / d),
+        let [c, d, p] = ALGEBRAS.map(|a| v.get(a).copied().flatten());
+        let ratio = |x: Option<f64>| match (x, d) {
+            (Some(x), Some(d)) => format!("{:.2}", x / d),
             _ => "—".into(),
         };
-        let _ = writeln!(out, "| {k} | {} | {} | {ratio} |", show(c), show(d));
+        let _ = writeln!(out, "| {k} | {} | {} | {} | {} | {} |", show(c), show(d), show(p), ratio(c), ratio(p));
     }
     out
 }

@@ -1,7 +1,7 @@
 //! `cdts eval`: the batch interface. One JSON request in, one JSON response out.
 //!
 //! ```text
-//! request:  {"algebra": "cga"|"dq", "log": "decoupled"|"screw",          (defaults: cga, decoupled)
+//! request:  {"algebra": "cga"|"dq"|"pga", "log": "decoupled"|"screw",    (defaults: cga, decoupled)
 //!            "backend": "native"|"canonical",                           (default: canonical)
 //!            "robot": "panda" | "<path to a URDF>", "ee_frame": "...",  (defaults: panda, panda_hand_tcp)
 //!            "bases": [{"translation": [x,y,z], "quaternion": [w,x,y,z]}, ...],  (1 or 2 arms;
@@ -44,15 +44,20 @@ pub enum AlgebraName {
     Cga,
     /// Dual quaternions.
     Dq,
+    /// Projective geometric algebra motors.
+    Pga,
 }
 
 impl AlgebraName {
-    /// Parses `"cga"` or `"dq"`.
+    /// Parses `"cga"`, `"dq"` or `"pga"`.
     pub fn parse(s: &str) -> Result<Self, EvalError> {
         match s {
             "cga" => Ok(AlgebraName::Cga),
             "dq" => Ok(AlgebraName::Dq),
-            other => Err(EvalError::Request(format!("unknown algebra '{other}' (expected \"cga\" or \"dq\")"))),
+            "pga" => Ok(AlgebraName::Pga),
+            other => {
+                Err(EvalError::Request(format!("unknown algebra '{other}' (expected \"cga\", \"dq\" or \"pga\")")))
+            }
         }
     }
 
@@ -61,6 +66,7 @@ impl AlgebraName {
         match self {
             AlgebraName::Cga => "cga",
             AlgebraName::Dq => "dq",
+            AlgebraName::Pga => "pga",
         }
     }
 }
@@ -486,6 +492,7 @@ fn dispatch(
             evaluate_with::<Motor<f64>>(batch, &mut |s| Some(point_pair_result(s, &mut pair)), sink)
         }
         AlgebraName::Dq => evaluate_with::<DualQuaternion<f64>>(batch, &mut |_| None, sink),
+        AlgebraName::Pga => evaluate_with::<cdts_pga::Motor<f64>>(batch, &mut |_| None, sink),
     }
 }
 
@@ -494,6 +501,7 @@ fn header(algebra: AlgebraName, batch: &Batch<'_>) -> Response {
     let basis = match algebra {
         AlgebraName::Cga => Motor::<f64>::BASIS,
         AlgebraName::Dq => DualQuaternion::<f64>::BASIS,
+        AlgebraName::Pga => cdts_pga::Motor::<f64>::BASIS,
     };
     Response {
         algebra: algebra.name().to_string(),

@@ -39,11 +39,11 @@ enum Command {
         /// absolute-axis, reach-plane, balance-plate.
         names: Vec<String>,
     },
-    /// Quick benchmark of every kernel for both algebras (medians in ns): fk, jacobian,
+    /// Quick benchmark of every kernel for each algebra (cga, dq, pga; medians in ns): fk, jacobian,
     /// geometric_jacobian, cdts, cdts_screw, pointpair, ik_reach_point, mpc_step, rnea,
     /// forward_dynamics. The criterion benches (`cargo bench`) are the detailed tool.
     Bench {
-        /// Print one JSON object (`{"fk": {"cga": ns, "dq": ns}, ...}`) instead of a table.
+        /// Print one JSON object (`{"fk": {"cga": ns, "dq": ns, "pga": ns}, ...}`) instead of a table.
         #[arg(long)]
         json: bool,
         /// Measurement time per kernel and algebra, in milliseconds (1 to 60000).
@@ -114,6 +114,7 @@ enum PlantArg {
 enum AlgebraArg {
     Cga,
     Dq,
+    Pga,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -127,6 +128,7 @@ fn overrides(algebra: Option<AlgebraArg>, log: Option<LogArg>, backend: Option<B
         algebra: algebra.map(|a| match a {
             AlgebraArg::Cga => AlgebraName::Cga,
             AlgebraArg::Dq => AlgebraName::Dq,
+            AlgebraArg::Pga => AlgebraName::Pga,
         }),
         log: log.map(|l| match l {
             LogArg::Decoupled => cdts_algebra::LogConvention::Decoupled,

@@ -63,6 +63,7 @@ fn cdts_evaluation_allocates_nothing() {
     for backend in Backend::ALL {
         no_allocation::<Motor<f64>>(backend);
         no_allocation::<DualQuaternion<f64>>(backend);
+        no_allocation::<cdts_pga::Motor<f64>>(backend);
     }
 }
 

@@ -20,6 +20,7 @@ use std::f64::consts::PI;
 
 type Dq = DualQuaternion<f64>;
 type Cga = Motor<f64>;
+type Pga = cdts_pga::Motor<f64>;
 
 const Q: [f64; 7] = [0.2, -0.4, 0.3, -2.0, 0.5, 1.9, -0.6];
 const STRETCHED: [f64; 7] = [0.0; 7];
@@ -120,6 +121,7 @@ fn jacobians_at_random_configurations() {
         for (c, b) in LogConvention::ALL.into_iter().flat_map(|c| Backend::ALL.map(|b| (c, b))) {
             assert_fd(&workcell::<Cga>(c).with_backend(b), &q, 1e-6, "random");
             assert_fd(&workcell::<Dq>(c).with_backend(b), &q, 1e-6, "random");
+            assert_fd(&workcell::<Pga>(c).with_backend(b), &q, 1e-6, "random");
         }
     }
 }
@@ -142,6 +144,7 @@ fn jacobians_at_singular_configurations() {
             let q = relative_turn(delta);
             assert_fd(&arms::<Cga>(&same, &same, c).with_backend(b), &q, 1e-5, what);
             assert_fd(&arms::<Dq>(&same, &same, c).with_backend(b), &q, 1e-5, what);
+            assert_fd(&arms::<Pga>(&same, &same, c).with_backend(b), &q, 1e-5, what);
         }
     }
 }

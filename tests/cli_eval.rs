@@ -186,7 +186,7 @@ fn bad_input_is_refused_with_a_message() {
     refused(&[], "", "invalid request JSON");
     refused(&[], "{}", "configurations");
     refused(&[], &json!({"configurations": [good], "typo": 1}).to_string(), "typo");
-    refused(&[], &with("algebra", json!("pga")), "unknown algebra 'pga'");
+    refused(&[], &with("algebra", json!("sta")), "unknown algebra 'sta'");
     refused(&[], &with("log", json!("cayley")), "unknown log convention");
     // Wrong lengths.
     refused(
@@ -222,7 +222,7 @@ fn bad_input_is_refused_with_a_message() {
     refused(&["--algebra", "dq"], &with("algebra", json!("nonsense")), "unknown algebra 'nonsense'");
     refused(&["--log", "screw"], &with("log", json!("nonsense")), "unknown log convention 'nonsense'");
     // A bad flag.
-    let out = cdts_eval(&["--algebra", "pga"], &request("cga", "decoupled").to_string());
+    let out = cdts_eval(&["--algebra", "sta"], &request("cga", "decoupled").to_string());
     assert_ne!(out.code, 0);
     assert!(out.stdout.is_empty());
 }
@@ -280,7 +280,14 @@ fn numbers_of(v: &Value, out: &mut Vec<f64>) {
 
 #[test]
 fn the_native_backend_answers_and_agrees_with_the_canonical_one() {
-    for (algebra, log) in [("cga", "decoupled"), ("cga", "screw"), ("dq", "decoupled"), ("dq", "screw")] {
+    for (algebra, log) in [
+        ("cga", "decoupled"),
+        ("cga", "screw"),
+        ("dq", "decoupled"),
+        ("dq", "screw"),
+        ("pga", "decoupled"),
+        ("pga", "screw"),
+    ] {
         let canonical = ok(&[], &request(algebra, log));
         let mut native_request = request(algebra, log);
         native_request["backend"] = json!("native");
@@ -300,4 +307,23 @@ fn the_native_backend_answers_and_agrees_with_the_canonical_one() {
     let mut bad = request("cga", "decoupled");
     bad["backend"] = json!("fast");
     refused(&[], &bad.to_string(), "unknown backend \"fast\"");
+}
+
+#[test]
+fn pga_answers_the_same_poses_as_dq() {
+    // The homogeneous matrices (no basis, no sign) of PGA, by its own products, exp and log, are
+    // DQ's.
+    for log in ["decoupled", "screw"] {
+        let mut pga = request("pga", log);
+        pga["backend"] = json!("native");
+        let (pga, dq) = (ok(&[], &pga), ok(&[], &request("dq", log)));
+        assert_eq!(pga["motor_basis"], json!(cdts_pga::Motor::<f64>::BASIS));
+        for (a, b) in pga["results"].as_array().unwrap().iter().zip(dq["results"].as_array().unwrap()) {
+            for key in ["T1", "T2", "Tr", "Ta"] {
+                let (x, y) = (common::matrix(&a[key]), common::matrix(&b[key]));
+                assert!((x - y).amax() < 1e-12, "{log} {key}");
+            }
+            assert!(a.get("pointpair").is_none(), "PGA has no point pair");
+        }
+    }
 }

@@ -1,4 +1,4 @@
-//! The equivalence suite: native CGA, native DQ and the canonical backend (for either algebra)
+//! The equivalence suite: native CGA, native DQ, native PGA and the canonical backend (for each algebra)
 //! are independent computations of the same quantities, and agree on every one of them — joint
 //! frames, M1, M2, Mr, Ma and their analytic and geometric Jacobians, the point pair and its
 //! Jacobian, task residuals and their Jacobians — at 256 random configurations and base poses,
@@ -30,6 +30,7 @@ use proptest::prelude::*;
 
 type Dq = DualQuaternion<f64>;
 type Cga = Motor<f64>;
+type Pga = cdts_pga::Motor<f64>;
 
 const TOLERANCE: f64 = 1e-12;
 
@@ -218,7 +219,9 @@ proptest! {
             for (name, snap) in [
                 ("native CGA", snapshot::<Cga>(&q, &b1, &b2, c, Backend::Native)),
                 ("native DQ", snapshot::<Dq>(&q, &b1, &b2, c, Backend::Native)),
+                ("native PGA", snapshot::<Pga>(&q, &b1, &b2, c, Backend::Native)),
                 ("canonical CGA", snapshot::<Cga>(&q, &b1, &b2, c, Backend::Canonical)),
+                ("canonical PGA", snapshot::<Pga>(&q, &b1, &b2, c, Backend::Canonical)),
             ] {
                 let (err, what) = snap.difference(&reference);
                 prop_assert!(err < TOLERANCE, "{name} {c:?}: {what} differs by {err:e}");

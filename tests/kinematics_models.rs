@@ -166,6 +166,7 @@ proptest! {
         for backend in Backend::ALL {
             check::<DualQuaternion<f64>>(&model, &base, q, backend)?;
             check::<Motor<f64>>(&model, &base, q, backend)?;
+            check::<cdts_pga::Motor<f64>>(&model, &base, q, backend)?;
         }
     }
 }
@@ -196,5 +197,6 @@ fn chains_longer_than_one_batch_of_half_angles() {
     for backend in Backend::ALL {
         check::<DualQuaternion<f64>>(&model, &Pose::identity(), &q, backend).unwrap();
         check::<Motor<f64>>(&model, &Pose::identity(), &q, backend).unwrap();
+        check::<cdts_pga::Motor<f64>>(&model, &Pose::identity(), &q, backend).unwrap();
     }
 }

@@ -81,7 +81,9 @@ fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>>(backend: Backend) -> f64 {
 
 #[test]
 fn cdts_matches_dq_robotics() {
-    let errors = Backend::ALL.map(|b| [against_dq_robotics::<Cga>(b), against_dq_robotics::<Dq>(b)]);
+    let errors = Backend::ALL.map(|b| {
+        [against_dq_robotics::<Cga>(b), against_dq_robotics::<Dq>(b), against_dq_robotics::<cdts_pga::Motor<f64>>(b)]
+    });
     for err in errors.into_iter().flatten() {
         // DQ Robotics' own absolute_pose_jacobian is not the derivative of its absolute_pose.
         println!("max |Ja - DQ Robotics absolute_pose_jacobian| = {err:.3}");

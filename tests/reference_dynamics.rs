@@ -47,6 +47,7 @@ fn dynamics_match_pinocchio() {
     for backend in Backend::ALL {
         against_pinocchio::<Motor<f64>>(backend);
         against_pinocchio::<DualQuaternion<f64>>(backend);
+        against_pinocchio::<cdts_pga::Motor<f64>>(backend);
     }
 }
 

@@ -1,5 +1,5 @@
 //! Panda kinematics against pygafro, DQ Robotics and Pinocchio (tests/data/panda_three_libraries.json),
-//! for both algebras and both backends, at 1e-12.
+//! for every algebra (CGA, DQ, PGA) and both backends, at 1e-12.
 
 mod common;
 
@@ -90,6 +90,7 @@ fn panda_matches_pygafro_and_pinocchio() {
     for backend in Backend::ALL {
         gafro_and_pinocchio::<Cga>(backend);
         gafro_and_pinocchio::<Dq>(backend);
+        gafro_and_pinocchio::<cdts_pga::Motor<f64>>(backend);
     }
 }
 
@@ -98,6 +99,7 @@ fn panda_matches_dq_robotics() {
     for backend in Backend::ALL {
         dq_robotics::<Cga>(backend);
         dq_robotics::<Dq>(backend);
+        dq_robotics::<cdts_pga::Motor<f64>>(backend);
     }
 }
 

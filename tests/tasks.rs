@@ -157,6 +157,10 @@ fn every_jacobian_matches_finite_differences() {
                 let e = fd_error(&workcell::<Dq>().with_backend(b), task.as_ref(), q);
                 assert!(e < 1e-6, "dq {b} {}: {e}", task.name());
             }
+            for task in generic_tasks::<cdts_pga::Motor<f64>>() {
+                let e = fd_error(&workcell::<cdts_pga::Motor<f64>>().with_backend(b), task.as_ref(), q);
+                assert!(e < 1e-6, "pga {b} {}: {e}", task.name());
+            }
             for task in conformal_tasks() {
                 let e = fd_error(&ConformalDualArm(workcell::<Cga>().with_backend(b)), task.as_ref(), q);
                 assert!(e < 1e-6, "cga {b} {}: {e}", task.name());
