@@ -35,6 +35,10 @@ enum Command {
         /// The backend of the kinematics, the CDTS and the tasks.
         #[arg(long, value_enum, default_value_t = BackendArg::Canonical)]
         backend: BackendArg,
+        /// Only the experiments this algebra expresses (each still solved in every algebra that
+        /// expresses it, and checked against them).
+        #[arg(long, value_enum)]
+        algebra: Option<AlgebraArg>,
         /// Experiments to run (default: all): reach-point, reach-circle, align-axes,
         /// absolute-axis, reach-plane, balance-plate.
         names: Vec<String>,
@@ -117,6 +121,16 @@ enum AlgebraArg {
     Pga,
 }
 
+impl AlgebraArg {
+    fn name(self) -> &'static str {
+        match self {
+            AlgebraArg::Cga => "cga",
+            AlgebraArg::Dq => "dq",
+            AlgebraArg::Pga => "pga",
+        }
+    }
+}
+
 #[derive(Clone, Copy, ValueEnum)]
 enum LogArg {
     Decoupled,
@@ -191,15 +205,20 @@ fn main() -> ExitCode {
         Command::Algebra { samples } => {
             report("algebra", |out| emit(out, &cdts::algebra_report::run(samples).map_err(|e| e.to_string())?))
         }
-        Command::Experiments { out, plant, backend, names } => {
+        Command::Experiments { out, plant, backend, algebra, names } => {
             let plant = match plant {
                 PlantArg::RigidBody => cdts::experiments::balance::PlantKind::RigidBody,
                 PlantArg::DoubleIntegrator => cdts::experiments::balance::PlantKind::DoubleIntegrator,
             };
             report("experiments", |stdout| {
-                let results = cdts::experiments::run(&names, &out, plant, backend.into(), |line| {
-                    eprintln!("cdts experiments: {line}")
-                })
+                let results = cdts::experiments::run(
+                    &names,
+                    &out,
+                    plant,
+                    backend.into(),
+                    algebra.map(AlgebraArg::name),
+                    |line| eprintln!("cdts experiments: {line}"),
+                )
                 .map_err(|e| e.to_string())?;
                 emit(stdout, &cdts::experiments::summary(&results))?;
                 match results.iter().all(|e| e.passed()) {

@@ -131,10 +131,10 @@ fn the_cli_writes_json_and_figures() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8(out.stdout).unwrap();
     assert!(stdout.contains("| align-axes |") && stdout.contains("pass"));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("align-axes: 2 solves"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("align-axes: 3 solves"));
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("align-axes.json")).unwrap()).unwrap();
-    assert_eq!(json["solves"].as_array().unwrap().len(), 2);
+    assert_eq!(json["solves"].as_array().unwrap().len(), 3);
     assert!(json["solves"][0]["residual_history"].as_array().unwrap().len() >= 2);
     assert!(std::fs::read_to_string(dir.join("align-axes.svg")).unwrap().starts_with("<svg"));
     // An unknown experiment is refused.
@@ -143,5 +143,34 @@ fn the_cli_writes_json_and_figures() {
         .output()
         .unwrap();
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("unknown experiment"));
+    // --algebra keeps the experiments the algebra expresses, and refuses the others.
+    let pga = std::process::Command::new(env!("CARGO_BIN_EXE_cdts"))
+        .args(["experiments", "--algebra", "pga", "--out", dir.to_str().unwrap(), "reach-point"])
+        .output()
+        .unwrap();
+    assert!(
+        !pga.status.success() && String::from_utf8_lossy(&pga.stderr).contains("pga does not express 'reach-point'")
+    );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_experiments_pga_expresses_are_solved_in_pga_and_agree_with_dq() {
+    for name in ["align-axes", "absolute-axis", "reach-plane"] {
+        let e = experiment(name);
+        let pga: Vec<&Solve> = e.solves.iter().filter(|s| s.algebra == "pga").collect();
+        assert!(!pga.is_empty(), "{name}: no PGA solve");
+        for s in pga {
+            let dq = e
+                .solves
+                .iter()
+                .find(|d| d.algebra == "dq" && d.variant.replace("DQ", "") == s.variant.replace("PGA", ""));
+            if let Some(dq) = dq {
+                assert!(max_diff(&s.q_final, &dq.q_final) < 1e-9, "{name}: {}", s.variant);
+            }
+            // The outcome from the native DQ pass: the motion that the PGA solve found.
+            let st = fk(&s.q_final);
+            assert!(st.relative.to_homogeneous().iter().all(|x| x.is_finite()));
+        }
+    }
 }

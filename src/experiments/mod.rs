@@ -384,19 +384,38 @@ pub fn summary(experiments: &[Experiment]) -> String {
     out
 }
 
-/// Runs the named experiments (all when `names` is empty), writes `<dir>/<name>.json` and
+/// The algebras in which an experiment is solved (the ones that express its tasks).
+pub fn algebras_of(name: &str) -> &'static [&'static str] {
+    match name {
+        "align-axes" | "absolute-axis" | "reach-plane" => &["cga", "dq", "pga"],
+        "balance-plate" => &["cga", "dq"],
+        _ => &["cga"],
+    }
+}
+
+/// Runs the named experiments (all when `names` is empty; with `algebra`, those it expresses), writes `<dir>/<name>.json` and
 /// `<dir>/<name>.svg`, reports progress through `progress`, and returns the results.
 pub fn run(
     names: &[String],
     dir: &std::path::Path,
     plant: balance::PlantKind,
     backend: cdts_algebra::Backend,
+    algebra: Option<&str>,
     mut progress: impl FnMut(&str),
 ) -> Result<Vec<Experiment>, String> {
-    let names: Vec<&str> = if names.is_empty() { NAMES.to_vec() } else { names.iter().map(|s| s.as_str()).collect() };
+    let expresses = |n: &str| algebra.is_none_or(|a| algebras_of(n).contains(&a));
+    let names: Vec<&str> = if names.is_empty() {
+        NAMES.iter().copied().filter(|n| expresses(n)).collect()
+    } else {
+        names.iter().map(|s| s.as_str()).collect()
+    };
     for n in &names {
         if !NAMES.contains(n) {
             return Err(format!("unknown experiment '{n}' (available: {})", NAMES.join(", ")));
+        }
+        if !expresses(n) {
+            let a = algebra.unwrap_or_default();
+            return Err(format!("{a} does not express '{n}' (it is solved in {})", algebras_of(n).join(", ")));
         }
     }
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

@@ -20,6 +20,7 @@ use nalgebra::Vector3;
 
 type Cga = Motor<f64>;
 type Dq = DualQuaternion<f64>;
+type Pga = cdts_pga::Motor<f64>;
 
 /// The experiments, in order.
 pub const NAMES: [&str; 6] =
@@ -267,6 +268,18 @@ fn x_axes(solve: &Solve) -> [(Vector3<f64>, Vector3<f64>); 2] {
     })
 }
 
+/// eq. 24 with lines as motor-shaped elements of `A` (DQ's Plücker lines, PGA's bivectors).
+fn motor_lines<A: MotorAlgebra<Scalar = f64>>(
+    variant: &str,
+    backend: Backend,
+    q0: &[f64],
+    options: &Options,
+) -> Result<Solve, String> {
+    let x = line_element::<A>(&Vector3::zeros(), &Vector3::x())?;
+    let stack = TaskStack::new().with(generic::LineAlignment { line1: x, line2: x }, 1.0);
+    solve_least_squares(variant, &arms::<A>(backend)?, &stack, q0, options)
+}
+
 /// Paper Section IV-C: `min |(M1 L1 M̃1) × (M2 L2 M̃2)|²` (eq. 24), L1 = L2 = the x-axis.
 fn align_axes(backend: Backend) -> Result<Experiment, String> {
     let q0 = ready_configuration();
@@ -278,16 +291,15 @@ fn align_axes(backend: Backend) -> Result<Experiment, String> {
         },
         1.0,
     );
-    let dq = arms::<Dq>(backend)?;
-    let x = line_element::<Dq>(&Vector3::zeros(), &Vector3::x())?;
-    let dq_stack = TaskStack::new().with(generic::LineAlignment { line1: x, line2: x }, 1.0);
-    let options = bounded(&dq, gauss_newton());
+    let options = bounded(&arms::<Dq>(backend)?, gauss_newton());
     let s_cga = solve_least_squares("(M1 L1 M̃1) × (M2 L2 M̃2), CGA lines", &cga, &conformal_stack, &q0, &options)?;
-    let s_dq = solve_least_squares("Plücker (x1 l1 x1*) × (x2 l2 x2*), DQ lines", &dq, &dq_stack, &q0, &options)?;
-    require(&s_cga)?;
-    require(&s_dq)?;
+    let s_dq = motor_lines::<Dq>("Plücker (x1 l1 x1*) × (x2 l2 x2*), DQ lines", backend, &q0, &options)?;
+    let s_pga = motor_lines::<Pga>("(M1 l1 M̃1) × (M2 l2 M̃2), PGA lines (bivectors)", backend, &q0, &options)?;
+    for s in [&s_cga, &s_dq, &s_pga] {
+        require(s)?;
+    }
     let mut checks = Vec::new();
-    for s in [&s_cga, &s_dq] {
+    for s in [&s_cga, &s_dq, &s_pga] {
         let [(p1, u1), (p2, u2)] = x_axes(s);
         checks.push(Check::at_most(format!("{}: x-axes parallel, ‖u1 × u2‖", s.algebra), u1.cross(&u2).norm(), 1e-9));
         checks.push(Check::at_most(
@@ -301,6 +313,11 @@ fn align_axes(backend: Backend) -> Result<Experiment, String> {
         max_difference(&s_cga.q_final, &s_dq.q_final),
         1e-9,
     ));
+    checks.push(Check::at_most(
+        "DQ and PGA solutions agree (rad)",
+        max_difference(&s_pga.q_final, &s_dq.q_final),
+        1e-9,
+    ));
     let mut scene = Scene::new("the end effectors' x-axes made collinear");
     draw_solve(&mut scene, &s_cga, "#3a6fd8", false, true);
     for (p, u) in x_axes(&s_cga) {
@@ -312,10 +329,11 @@ fn align_axes(backend: Backend) -> Result<Experiment, String> {
     Ok(Experiment {
         backend: backend.name().into(),
         name: "align-axes".into(),
-        description: "Paper IV-C: collinear end-effector x-axes (eq. 24), CGA lines and DQ Plücker lines".into(),
+        description: "Paper IV-C: collinear end-effector x-axes (eq. 24), CGA lines, DQ Plücker lines and PGA lines"
+            .into(),
         figure: render("align-axes: collinear end-effector lines (eq. 24)", &[scene]),
         series: Vec::new(),
-        solves: vec![s_cga, s_dq],
+        solves: vec![s_cga, s_dq, s_pga],
         checks,
     })
 }
@@ -327,6 +345,19 @@ fn tilted_start() -> [f64; 14] {
     q[3] += 0.2;
     q[12] -= 0.25;
     q
+}
+
+/// eq. 25 with the axis as a motor-shaped element of `A`: raise the absolute frame subject to it.
+fn motor_axis<A: MotorAlgebra<Scalar = f64>>(
+    variant: &str,
+    backend: Backend,
+    raise: generic::Position,
+    q0: &[f64],
+    options: &ConstrainedSolver,
+) -> Result<Solve, String> {
+    let axis = generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), &Vector3::z())? };
+    let (objective, constraint) = (TaskStack::new().with(raise, 1.0), TaskStack::new().with(axis, 1.0));
+    solve_constrained_ls(variant, &arms::<A>(backend)?, &objective, &constraint, q0, options)
 }
 
 /// Paper eq. 25: the absolute frame raised by 15 cm while its z-axis stays vertical.
@@ -348,20 +379,14 @@ fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
         &q0,
         &options,
     )?;
-    let s_dq = solve_constrained_ls(
-        "raise xa s.t. (ta l ta*) × (xa l xa*) = 0, DQ",
-        &dq,
-        &TaskStack::new().with(raise, 1.0),
-        &TaskStack::new()
-            .with(generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z())? }, 1.0),
-        &q0,
-        &options,
-    )?;
-    require(&s_cga)?;
-    require(&s_dq)?;
+    let s_dq = motor_axis::<Dq>("raise xa s.t. (ta l ta*) × (xa l xa*) = 0, DQ", backend, raise, &q0, &options)?;
+    let s_pga = motor_axis::<Pga>("raise Ma s.t. (Ta l T̃a) × (Ma l M̃a) = 0, PGA", backend, raise, &q0, &options)?;
+    for s in [&s_cga, &s_dq, &s_pga] {
+        require(s)?;
+    }
     let mut checks = Vec::new();
     let mut axes = Vec::new();
-    for solve in [&s_cga, &s_dq] {
+    for solve in [&s_cga, &s_dq, &s_pga] {
         let mut st = dq.state();
         dq.evaluate(&solve.q_final, &mut st).map_err(|e| e.to_string())?;
         let (r, t) = st.absolute.to_rotation_translation();
@@ -391,6 +416,11 @@ fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
         max_difference(&s_cga.q_final, &s_dq.q_final),
         1e-9,
     ));
+    checks.push(Check::at_most(
+        "DQ and PGA solutions agree (rad)",
+        max_difference(&s_pga.q_final, &s_dq.q_final),
+        1e-9,
+    ));
     let mut scene = Scene::new("absolute frame raised 15 cm, its z-axis made vertical");
     draw_solve(&mut scene, &s_cga, "#3a6fd8", false, true);
     scene.shapes.push(Shape::Segment { from: t0, to: t0 + r0 * Vector3::z() * 0.2, color: "#888".into() });
@@ -404,11 +434,11 @@ fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
         backend: backend.name().into(),
         name: "absolute-axis".into(),
         description: "Paper eq. 25: reach a position with the absolute motor subject to its z-axis staying vertical, \
-                      CGA lines and DQ Plücker lines"
+                      CGA lines, DQ Plücker lines and PGA lines"
             .into(),
         figure: render("absolute-axis: the absolute motor's z-axis kept vertical (eq. 25)", &[scene]),
         series: Vec::new(),
-        solves: vec![s_cga, s_dq],
+        solves: vec![s_cga, s_dq, s_pga],
         checks,
     })
 }
@@ -425,13 +455,11 @@ fn reach_plane(backend: Backend) -> Result<Experiment, String> {
     let dq = arms::<Dq>(backend)?;
     let options = bounded(&dq, gauss_newton());
     let individual = |source| generic::PointOnPlane::new(source, &normal, offset);
-    let s_dq = solve_least_squares(
-        "individually: [n·t1 - d; n·t2 - d], DQ",
-        &dq,
-        &TaskStack::new().with(individual(MotorSource::Arm1)?, 1.0).with(individual(MotorSource::Arm2)?, 1.0),
-        &q0,
-        &options,
-    )?;
+    let stack = TaskStack::new().with(individual(MotorSource::Arm1)?, 1.0).with(individual(MotorSource::Arm2)?, 1.0);
+    let s_dq = solve_least_squares("individually: [n·t1 - d; n·t2 - d], DQ", &dq, &stack, &q0, &options)?;
+    let pga = arms::<Pga>(backend)?;
+    let stack = TaskStack::new().with(individual(MotorSource::Arm1)?, 1.0).with(individual(MotorSource::Arm2)?, 1.0);
+    let s_pga = solve_least_squares("individually: [n·t1 - d; n·t2 - d], PGA", &pga, &stack, &q0, &options)?;
     let point_on =
         |source| conformal::PrimitiveReach::<cdts_cga::Motor<f64>, cdts_cga::Point<f64>>::point(source, &plane);
     let (Some(p1), Some(p2)) = (point_on(MotorSource::Arm1), point_on(MotorSource::Arm2)) else {
@@ -451,11 +479,11 @@ fn reach_plane(backend: Backend) -> Result<Experiment, String> {
         &q0,
         &options,
     )?;
-    for s in [&s_dq, &s_cga, &s_coop] {
+    for s in [&s_dq, &s_pga, &s_cga, &s_coop] {
         require(s)?;
     }
     let mut checks = Vec::new();
-    for s in [&s_dq, &s_cga, &s_coop] {
+    for s in [&s_dq, &s_pga, &s_cga, &s_coop] {
         for arm in 0..2 {
             checks.push(Check::at_most(
                 format!(
@@ -472,6 +500,11 @@ fn reach_plane(backend: Backend) -> Result<Experiment, String> {
     checks.push(Check::at_most(
         "individual DQ and CGA solutions agree (rad)",
         max_difference(&s_dq.q_final, &s_cga.q_final),
+        1e-9,
+    ));
+    checks.push(Check::at_most(
+        "individual DQ and PGA solutions agree (rad)",
+        max_difference(&s_dq.q_final, &s_pga.q_final),
         1e-9,
     ));
     checks.push(Check::at_least(
@@ -499,7 +532,7 @@ fn reach_plane(backend: Backend) -> Result<Experiment, String> {
             .into(),
         figure: render("reach-plane: individually vs cooperatively (Section III-B)", &[scene]),
         series: Vec::new(),
-        solves: vec![s_dq, s_cga, s_coop],
+        solves: vec![s_dq, s_pga, s_cga, s_coop],
         checks,
     })
 }
