@@ -26,7 +26,7 @@ load = lambda name: [json.load(open(f"{out}/{name}.{r}")) for r in range(1, roun
 kin, dyn, ours, native = load("pin_kin"), load("pin_dyn"), load("cdts"), load("native")
 best = min
 def mine(kernel, algebra, runs=None):
-    values = [r[kernel][algebra] for r in (runs or ours) if r[kernel][algebra] is not None]
+    values = [r[kernel].get(algebra) for r in (runs or ours) if r[kernel].get(algebra) is not None]
     return best(values) if values else None
 def pin(runs, key):
     return best(r[key] for r in runs)
@@ -45,13 +45,13 @@ for label, kernel, pname, p in rows:
     d, c = mine(kernel, "dq"), mine(kernel, "cga")
     nd, nc = mine(kernel, "dq", native), mine(kernel, "cga", native)
     print(f"| {label} | {d:.0f} / {c:.0f} | {nd:.0f} / {nc:.0f} | {pname} {p:.0f} | {d / p:.2f}x / {c / p:.2f}x | {nd / p:.2f}x / {nc / p:.2f}x |")
-print("\n| kernel | canonical dq (ns) | canonical cga (ns) | native dq (ns) | native cga (ns) | native cga / native dq |")
-print("|---|---|---|---|---|---|")
+print("\n| kernel | canonical dq / cga / pga (ns) | native dq / cga / pga (ns) | native cga / dq | native pga / dq |")
+print("|---|---|---|---|---|")
 fmt = lambda v: "—" if v is None else f"{v:.0f}"
 for kernel in sorted(ours[0]):
-    d, c = mine(kernel, "dq"), mine(kernel, "cga")
-    nd, nc = mine(kernel, "dq", native), mine(kernel, "cga", native)
-    ratio = f"{nc / nd:.2f}" if nd and nc else "—"
-    print(f"| {kernel} | {fmt(d)} | {fmt(c)} | {fmt(nd)} | {fmt(nc)} | {ratio} |")
+    d, c, g = (mine(kernel, a) for a in ("dq", "cga", "pga"))
+    nd, nc, ng = (mine(kernel, a, native) for a in ("dq", "cga", "pga"))
+    ratio = lambda x: f"{x / nd:.2f}" if nd and x else "—"
+    print(f"| {kernel} | {fmt(d)} / {fmt(c)} / {fmt(g)} | {fmt(nd)} / {fmt(nc)} / {fmt(ng)} | {ratio(nc)} | {ratio(ng)} |")
 EOF
 rm -r "$OUT"
