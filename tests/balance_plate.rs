@@ -42,7 +42,7 @@ fn the_plate_stays_level_and_the_grasp_holds_on_the_double_integrator() {
 }
 
 fn check_outcome(e: &cdts::experiments::Experiment) {
-    assert_eq!(e.series.len(), 2);
+    assert_eq!(e.series.len(), 3);
     // The native DQ pass: another algebra and another computation than the run's canonical one.
     let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled)
         .unwrap()

@@ -455,15 +455,24 @@ pub fn cga_phases(
 
 /// The DQ-CDTS formulation (Plücker lines and axis) on the built-in workcell, from `q0`.
 pub fn dq_phases(q0: &[f64], backend: Backend) -> Result<(DualArm<Dq>, Phases<CdtsState<Dq>>), String> {
+    motor_phases::<Dq>(q0, backend)
+}
+
+/// The motor-algebra formulation (lines and axis as motor-shaped elements: DQ's Plücker lines,
+/// PGA's bivectors) for any algebra, on the built-in workcell, from `q0`.
+pub fn motor_phases<A: MotorAlgebra<Scalar = f64>>(
+    q0: &[f64],
+    backend: Backend,
+) -> Result<(DualArm<A>, Phases<CdtsState<A>>), String> {
     let grasp = grasp_of_workcell(q0)?;
     let arms =
-        two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
     let target = lift_target(&arms, q0)?;
     let lines = generic::LineAlignment {
-        line1: line_element::<Dq>(&Vector3::zeros(), &grasp.direction1)?,
-        line2: line_element::<Dq>(&Vector3::zeros(), &grasp.direction2)?,
+        line1: line_element::<A>(&Vector3::zeros(), &grasp.direction1)?,
+        line2: line_element::<A>(&Vector3::zeros(), &grasp.direction2)?,
     };
-    let axis = generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z())? };
+    let axis = generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), &Vector3::z())? };
     let distance = generic::Distance { distance: grasp.distance };
     Ok((arms, phases(&target, lines, axis, distance)))
 }
@@ -483,9 +492,11 @@ pub fn balance_plate(kind: PlantKind, backend: Backend) -> Result<Experiment, St
     let q0 = ready_configuration();
     let (cga_arms, cga) = cga_phases(&q0, backend)?;
     let (dq_arms, dq) = dq_phases(&q0, backend)?;
+    let (pga_arms, pga) = motor_phases::<cdts_pga::Motor<f64>>(&q0, backend)?;
     let cga = run(&cga_arms, &cga, &q0, kind)?;
     let dq = run(&dq_arms, &dq, &q0, kind)?;
-    let checks = outcome_checks(&cga, &dq, kind);
+    let pga = run(&pga_arms, &pga, &q0, kind)?;
+    let checks = outcome_checks(&[&cga, &dq, &pga], kind);
     let figure = plate_figure(&cga, &dq, kind);
     Ok(Experiment {
         backend: backend.name().into(),
@@ -493,11 +504,11 @@ pub fn balance_plate(kind: PlantKind, backend: Backend) -> Result<Experiment, St
         description: format!(
             "Paper IV-D, eq. 26: MPC (iLQR, horizon {HORIZON}, dt {DT} s, 2 iterations per step, warm-started) lifts the \
              plate {LIFT} m, then holds it level (collinear grasp lines + absolute z-axis + end-effector distance) \
-             through pushes; plant: {} at 1 kHz; CGA and DQ from the same code",
+             through pushes; plant: {} at 1 kHz; CGA, DQ and PGA from the same code",
             kind.name()
         ),
         solves: Vec::new(),
-        series: vec![cga, dq],
+        series: vec![cga, dq, pga],
         checks,
         figure,
     })
@@ -526,9 +537,9 @@ fn window_max(series: &[f64], time: &[f64], from: f64, to: f64) -> f64 {
     })
 }
 
-fn outcome_checks(cga: &TimeSeries, dq: &TimeSeries, kind: PlantKind) -> Vec<Check> {
+fn outcome_checks(series: &[&TimeSeries], kind: PlantKind) -> Vec<Check> {
     let mut checks = Vec::new();
-    for s in [cga, dq] {
+    for &s in series {
         let a = &s.algebra;
         let lift_index = s.time.iter().position(|t| *t >= LIFT_END).unwrap_or(0);
         checks.push(Check::at_most(
@@ -561,9 +572,21 @@ fn outcome_checks(cga: &TimeSeries, dq: &TimeSeries, kind: PlantKind) -> Vec<Che
             checks.push(Check::at_most(format!("{a}: commanded torque / effort limit (87, 12 N·m)"), worst, 1.0));
         }
     }
-    let diff =
-        cga.q.iter().zip(&dq.q).flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs())).fold(0.0_f64, f64::max);
-    checks.push(Check::at_most("DQ and CGA trajectories agree (rad)", diff, 1e-6));
+    // Every algebra's trajectory against the first's (CGA's).
+    for other in &series[1..] {
+        let diff = series[0]
+            .q
+            .iter()
+            .zip(&other.q)
+            .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
+            .fold(0.0_f64, f64::max);
+        let name = format!(
+            "{} and {} trajectories agree (rad)",
+            other.algebra.to_uppercase(),
+            series[0].algebra.to_uppercase()
+        );
+        checks.push(Check::at_most(name, diff, 1e-6));
+    }
     checks
 }
 

@@ -388,7 +388,7 @@ pub fn summary(experiments: &[Experiment]) -> String {
 pub fn algebras_of(name: &str) -> &'static [&'static str] {
     match name {
         "align-axes" | "absolute-axis" | "reach-plane" => &["cga", "dq", "pga"],
-        "balance-plate" => &["cga", "dq"],
+        "balance-plate" => &["cga", "dq", "pga"],
         _ => &["cga"],
     }
 }
