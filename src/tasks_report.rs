@@ -1,4 +1,4 @@
-//! `cdts tasks`: which task each algebra expresses, and whether the CGA and the DQ formulations
+//! `cdts tasks`: which task each algebra expresses, and whether the CGA, DQ and PGA formulations
 //! have the same solutions — measured, on the built-in workcell, at random configurations.
 //!
 //! Gauss-Newton and Levenberg-Marquardt see a residual only through `|E|²`, `Jᵀ E` and `Jᵀ J`;
@@ -20,6 +20,7 @@ use std::fmt::Write as _;
 
 type Dq = DualQuaternion<f64>;
 type Cga = Motor<f64>;
+type Pga = cdts_pga::Motor<f64>;
 
 /// `(|E|², Jᵀ E, Jᵀ J)` of a task at `q`.
 pub type NormalEquations = (f64, DVector<f64>, DMatrix<f64>);
@@ -51,12 +52,43 @@ pub fn deviation(a: &NormalEquations, b: &NormalEquations, factor: f64) -> f64 {
 type CgaTask = Box<dyn Residual<ConformalState<Cga>>>;
 type DqTask = Box<dyn Residual<CdtsState<Dq>>>;
 
-/// One row: a task, its CGA residual, and its DQ counterpart with the factor between them.
+type PgaTask = Box<dyn Residual<CdtsState<Pga>>>;
+
+/// One row: a task, its CGA residual, its DQ counterpart with the factor between them, and the
+/// same motor-algebra formulation in PGA (its lines are its own bivectors).
 struct Row {
     task: &'static str,
     equation: &'static str,
     cga: (&'static str, Option<CgaTask>),
     dq: (&'static str, Option<(DqTask, f64)>),
+    pga: Option<PgaTask>,
+}
+
+/// The motor-algebra formulations (DQ-CDTS, written against `MotorAlgebra` alone) of the rows
+/// that have one, for any algebra.
+fn motor_formulation<A: MotorAlgebra<Scalar = f64>>(
+    task: &str,
+) -> Result<Option<Box<dyn Residual<CdtsState<A>>>>, String> {
+    let (r, t) = (UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -1.2, 0.4)), Vector3::new(0.4, 0.1, 0.5));
+    let (p2, u2) = (Vector3::new(0.1, 0.0, -0.03), Vector3::new(0.2, 1.0, -0.1).normalize());
+    let target =
+        |source| generic::MotorTarget::new(source, &A::from_rotation_translation(&r, &t), LogConvention::Decoupled);
+    Ok(Some(match task {
+        "reach a relative motor" => Box::new(target(MotorSource::Relative)),
+        "reach an absolute motor" => Box::new(target(MotorSource::Absolute)),
+        "end effector on a plane (per arm)" => {
+            Box::new(generic::PointOnPlane::new(MotorSource::Arm1, &Vector3::new(0.2, -0.3, 1.0), 0.4)?)
+        }
+        "end-effector distance" => Box::new(generic::Distance { distance: 0.3 }),
+        "collinear end-effector lines" => Box::new(generic::LineAlignment {
+            line1: line_element::<A>(&Vector3::zeros(), &Vector3::x())?,
+            line2: line_element::<A>(&p2, &u2)?,
+        }),
+        "absolute axis" => {
+            Box::new(generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), &Vector3::z())? })
+        }
+        _ => return Ok(None),
+    }))
 }
 
 fn rows() -> Result<Vec<Row>, String> {
@@ -79,6 +111,7 @@ fn rows() -> Result<Vec<Row>, String> {
             equation: "15",
             cga: ("log(M̃t M) in CGA", None),
             dq: ("log(M̃t M) in DQ", None),
+            pga: None,
         }
         .with_motor(source, &r, &t)
     };
@@ -94,7 +127,8 @@ fn rows() -> Result<Vec<Row>, String> {
                 })
                 .map(|t| Box::new(t) as CgaTask),
         ),
-        dq: ("n·t1 - d", Some((Box::new(generic::PointOnPlane::new(MotorSource::Arm1, &normal, 0.4)?), 1.0))),
+        dq: ("n·t1 - d", None),
+        pga: None,
     });
     out.push(Row {
         task: "end effector on a sphere / circle (per arm)",
@@ -108,30 +142,35 @@ fn rows() -> Result<Vec<Row>, String> {
                 .map(|t| Box::new(t) as CgaTask),
         ),
         dq: ("— (no sphere or circle primitive)", None),
+        pga: None,
     });
     out.push(Row {
         task: "cooperatively reach a point",
         equation: "17",
         cga: ("P_t ∧ P_cdts", Some(Box::new(conformal::CooperativePointReach::new(&a)))),
         dq: ("— (no point pair)", None),
+        pga: None,
     });
     out.push(Row {
         task: "point pair in a circle",
         equation: "19",
         cga: ("C × P_cdts", circle.map(|c| Box::new(conformal::Containment { target: c }) as CgaTask)),
         dq: ("— (no circle)", None),
+        pga: None,
     });
     out.push(Row {
         task: "point pair in a sphere / plane / line",
         equation: "19",
         cga: ("X × P_cdts", plane.map(|p| Box::new(conformal::Containment { target: p }) as CgaTask)),
         dq: ("per arm only, stacked (different solutions)", None),
+        pga: None,
     });
     out.push(Row {
         task: "end-effector distance",
         equation: "21",
         cga: ("-2 X1·X2 - d²", Some(Box::new(conformal::ConformalDistance { distance: 0.3 }))),
-        dq: ("‖t1 - t2‖² - d²", Some((Box::new(generic::Distance { distance: 0.3 }), 1.0))),
+        dq: ("‖t1 - t2‖² - d²", None),
+        pga: None,
     });
     let (p2, u2) = (Vector3::new(0.1, 0.0, -0.03), Vector3::new(0.2, 1.0, -0.1).normalize());
     let x_axis = axis_line::<cdts_cga::Motor<f64>>(&Vector3::x())?;
@@ -144,16 +183,8 @@ fn rows() -> Result<Vec<Row>, String> {
                 .ok()
                 .map(|l2| Box::new(conformal::LineAlignment { line1: x_axis, line2: l2 }) as CgaTask),
         ),
-        dq: (
-            "Plücker (x1 l1 x1*) × (x2 l2 x2*)",
-            Some((
-                Box::new(generic::LineAlignment {
-                    line1: line_element::<Dq>(&Vector3::zeros(), &Vector3::x())?,
-                    line2: line_element::<Dq>(&p2, &u2)?,
-                }),
-                1.0,
-            )),
-        ),
+        dq: ("Plücker (x1 l1 x1*) × (x2 l2 x2*)", None),
+        pga: None,
     });
     out.push(Row {
         task: "absolute axis",
@@ -162,25 +193,24 @@ fn rows() -> Result<Vec<Row>, String> {
             "(Ta L T̃a) × (Ma L M̃a)",
             Some(Box::new(conformal::AbsoluteAxis { line: axis_line::<cdts_cga::Motor<f64>>(&Vector3::z())? })),
         ),
-        dq: (
-            "Plücker (ta l ta*) × (xa l xa*)",
-            Some((
-                Box::new(generic::AbsoluteAxis { line: line_element::<Dq>(&Vector3::zeros(), &Vector3::z())? }),
-                1.0,
-            )),
-        ),
+        dq: ("Plücker (ta l ta*) × (xa l xa*)", None),
+        pga: None,
     });
+    for row in &mut out {
+        // gafro's generator B (M = exp(-½B)) is twice DQ Robotics' log: the motor targets' factor.
+        let factor = if row.task.starts_with("reach a") { 2.0 } else { 1.0 };
+        row.dq.1 = motor_formulation::<Dq>(row.task)?.map(|t| (t, factor));
+        row.pga = motor_formulation::<Pga>(row.task)?;
+    }
     Ok(out)
 }
 
 impl Row {
-    /// The motor-target row: the same generic task in both algebras.
+    /// The motor-target row's CGA task (the DQ and PGA ones come from [`motor_formulation`]).
     fn with_motor(mut self, source: MotorSource, r: &UnitQuaternion<f64>, t: &Vector3<f64>) -> Row {
         let c = LogConvention::Decoupled;
         // A generic task runs on the conformal state too (it reads only the CDTS part).
         self.cga.1 = Some(Box::new(generic::MotorTarget::new(source, &Cga::from_rotation_translation(r, t), c)));
-        // gafro's generator B (M = exp(-½B)) is twice DQ Robotics' log.
-        self.dq.1 = Some((Box::new(generic::MotorTarget::new(source, &Dq::from_rotation_translation(r, t), c)), 2.0));
         self
     }
 }
@@ -192,14 +222,15 @@ pub fn run(samples: usize) -> Result<String, String> {
     }
     let cga = two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
     let dq = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+    let pga = two_pandas::<Pga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
     let (lower, upper) = (cga.lower_limits(), cga.upper_limits());
     let conformal_arms = ConformalDualArm(cga);
     let mut rng = SplitMix(7);
     let configurations: Vec<Vec<f64>> = (0..samples).map(|_| rng.configuration(&lower, &upper)).collect();
     let mut out = String::new();
     let w = &mut out;
-    writeln!(w, "| task | eq. | CGA-CDTS | DQ-CDTS | same solutions? (max deviation of \\|E\\|², JᵀE, JᵀJ over {samples} configurations) |").ok();
-    writeln!(w, "|---|---|---|---|---|").ok();
+    writeln!(w, "| task | eq. | CGA-CDTS | DQ-CDTS | same solutions? (max deviation of \\|E\\|², JᵀE, JᵀJ over {samples} configurations) | PGA-CDTS (DQ's formulation, PGA's products): against DQ |").ok();
+    writeln!(w, "|---|---|---|---|---|---|").ok();
     for row in rows()? {
         let verdict = match (&row.cga.1, &row.dq.1) {
             (Some(c), Some((d, factor))) => {
@@ -216,7 +247,20 @@ pub fn run(samples: usize) -> Result<String, String> {
             (Some(_), None) => "CGA only".to_string(),
             _ => "—".to_string(),
         };
-        writeln!(w, "| {} | {} | {} | {} | {verdict} |", row.task, row.equation, row.cga.0, row.dq.0).ok();
+        let pga_verdict = match (&row.pga, &row.dq.1) {
+            (Some(p), Some((d, _))) => {
+                let mut worst = 0.0_f64;
+                for q in &configurations {
+                    let a = normal_equations(&pga, p.as_ref(), q).map_err(|e| e.to_string())?;
+                    let b = normal_equations(&dq, d.as_ref(), q).map_err(|e| e.to_string())?;
+                    worst = worst.max(deviation(&a, &b, 1.0));
+                }
+                format!("{}, {worst:.1e}", if worst < 1e-9 { "identical" } else { "DIFFERENT" })
+            }
+            _ => "—".to_string(),
+        };
+        writeln!(w, "| {} | {} | {} | {} | {verdict} | {pga_verdict} |", row.task, row.equation, row.cga.0, row.dq.0)
+            .ok();
     }
     Ok(out)
 }

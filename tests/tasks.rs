@@ -392,6 +392,9 @@ fn the_tasks_table_finds_every_counterpart_equivalent() {
     let table = cdts::tasks_report::run(50).unwrap();
     assert_eq!(table.matches("| yes: ").count(), 6, "{table}");
     assert!(!table.contains("NO"), "{table}");
+    // PGA, with DQ's formulations in its own products, has the same normal equations as DQ.
+    assert_eq!(table.matches("| identical, ").count(), 6, "{table}");
+    assert!(!table.contains("DIFFERENT"), "{table}");
 }
 
 #[test]
