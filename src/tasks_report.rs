@@ -12,6 +12,7 @@ use cdts_conformal::tasks::{self as conformal, axis_line};
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::space::CdtsState;
 use cdts_core::tasks::generic::{self, line_element};
+use cdts_core::tasks::projective::PlaneIncidence;
 use cdts_core::tasks::{Evaluator, MotorSource, Residual, TaskError};
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
@@ -61,7 +62,7 @@ struct Row {
     equation: &'static str,
     cga: (&'static str, Option<CgaTask>),
     dq: (&'static str, Option<(DqTask, f64)>),
-    pga: Option<PgaTask>,
+    pga: (&'static str, Option<PgaTask>),
 }
 
 /// The motor-algebra formulations (DQ-CDTS, written against `MotorAlgebra` alone) of the rows
@@ -111,7 +112,7 @@ fn rows() -> Result<Vec<Row>, String> {
             equation: "15",
             cga: ("log(M̃t M) in CGA", None),
             dq: ("log(M̃t M) in DQ", None),
-            pga: None,
+            pga: ("", None),
         }
         .with_motor(source, &r, &t)
     };
@@ -128,7 +129,7 @@ fn rows() -> Result<Vec<Row>, String> {
                 .map(|t| Box::new(t) as CgaTask),
         ),
         dq: ("n·t1 - d", None),
-        pga: None,
+        pga: ("", None),
     });
     out.push(Row {
         task: "end effector on a sphere / circle (per arm)",
@@ -142,35 +143,35 @@ fn rows() -> Result<Vec<Row>, String> {
                 .map(|t| Box::new(t) as CgaTask),
         ),
         dq: ("— (no sphere or circle primitive)", None),
-        pga: None,
+        pga: ("", None),
     });
     out.push(Row {
         task: "cooperatively reach a point",
         equation: "17",
         cga: ("P_t ∧ P_cdts", Some(Box::new(conformal::CooperativePointReach::new(&a)))),
         dq: ("— (no point pair)", None),
-        pga: None,
+        pga: ("", None),
     });
     out.push(Row {
         task: "point pair in a circle",
         equation: "19",
         cga: ("C × P_cdts", circle.map(|c| Box::new(conformal::Containment { target: c }) as CgaTask)),
         dq: ("— (no circle)", None),
-        pga: None,
+        pga: ("", None),
     });
     out.push(Row {
         task: "point pair in a sphere / plane / line",
         equation: "19",
         cga: ("X × P_cdts", plane.map(|p| Box::new(conformal::Containment { target: p }) as CgaTask)),
         dq: ("per arm only, stacked (different solutions)", None),
-        pga: None,
+        pga: ("", None),
     });
     out.push(Row {
         task: "end-effector distance",
         equation: "21",
         cga: ("-2 X1·X2 - d²", Some(Box::new(conformal::ConformalDistance { distance: 0.3 }))),
         dq: ("‖t1 - t2‖² - d²", None),
-        pga: None,
+        pga: ("", None),
     });
     let (p2, u2) = (Vector3::new(0.1, 0.0, -0.03), Vector3::new(0.2, 1.0, -0.1).normalize());
     let x_axis = axis_line::<cdts_cga::Motor<f64>>(&Vector3::x())?;
@@ -184,7 +185,7 @@ fn rows() -> Result<Vec<Row>, String> {
                 .map(|l2| Box::new(conformal::LineAlignment { line1: x_axis, line2: l2 }) as CgaTask),
         ),
         dq: ("Plücker (x1 l1 x1*) × (x2 l2 x2*)", None),
-        pga: None,
+        pga: ("", None),
     });
     out.push(Row {
         task: "absolute axis",
@@ -194,13 +195,20 @@ fn rows() -> Result<Vec<Row>, String> {
             Some(Box::new(conformal::AbsoluteAxis { line: axis_line::<cdts_cga::Motor<f64>>(&Vector3::z())? })),
         ),
         dq: ("Plücker (ta l ta*) × (xa l xa*)", None),
-        pga: None,
+        pga: ("", None),
     });
     for row in &mut out {
         // gafro's generator B (M = exp(-½B)) is twice DQ Robotics' log: the motor targets' factor.
         let factor = if row.task.starts_with("reach a") { 2.0 } else { 1.0 };
         row.dq.1 = motor_formulation::<Dq>(row.task)?.map(|t| (t, factor));
-        row.pga = motor_formulation::<Pga>(row.task)?;
+        row.pga = if row.task == "end effector on a plane (per arm)" {
+            // PGA's own formulation: incidence of the moved origin with the plane.
+            let incidence = PlaneIncidence::<Pga>::new(MotorSource::Arm1, &Vector3::new(0.2, -0.3, 1.0), 0.4)?;
+            ("p ∧ (M1 e123 M̃1)", Some(Box::new(incidence) as PgaTask))
+        } else {
+            let task = motor_formulation::<Pga>(row.task)?;
+            (if task.is_some() { "DQ's, in PGA's products" } else { "—" }, task)
+        };
     }
     Ok(out)
 }
@@ -229,8 +237,8 @@ pub fn run(samples: usize) -> Result<String, String> {
     let configurations: Vec<Vec<f64>> = (0..samples).map(|_| rng.configuration(&lower, &upper)).collect();
     let mut out = String::new();
     let w = &mut out;
-    writeln!(w, "| task | eq. | CGA-CDTS | DQ-CDTS | same solutions? (max deviation of \\|E\\|², JᵀE, JᵀJ over {samples} configurations) | PGA-CDTS (DQ's formulation, PGA's products): against DQ |").ok();
-    writeln!(w, "|---|---|---|---|---|---|").ok();
+    writeln!(w, "| task | eq. | CGA-CDTS | DQ-CDTS | same solutions? (max deviation of \\|E\\|², JᵀE, JᵀJ over {samples} configurations) | PGA-CDTS | PGA against DQ |").ok();
+    writeln!(w, "|---|---|---|---|---|---|---|").ok();
     for row in rows()? {
         let verdict = match (&row.cga.1, &row.dq.1) {
             (Some(c), Some((d, factor))) => {
@@ -247,7 +255,7 @@ pub fn run(samples: usize) -> Result<String, String> {
             (Some(_), None) => "CGA only".to_string(),
             _ => "—".to_string(),
         };
-        let pga_verdict = match (&row.pga, &row.dq.1) {
+        let pga_verdict = match (&row.pga.1, &row.dq.1) {
             (Some(p), Some((d, _))) => {
                 let mut worst = 0.0_f64;
                 for q in &configurations {
@@ -259,8 +267,8 @@ pub fn run(samples: usize) -> Result<String, String> {
             }
             _ => "—".to_string(),
         };
-        writeln!(w, "| {} | {} | {} | {} | {verdict} | {pga_verdict} |", row.task, row.equation, row.cga.0, row.dq.0)
-            .ok();
+        let (task, eq, cga, dq, pga) = (row.task, row.equation, row.cga.0, row.dq.0, row.pga.0);
+        writeln!(w, "| {task} | {eq} | {cga} | {dq} | {verdict} | {pga} | {pga_verdict} |").ok();
     }
     Ok(out)
 }

@@ -161,6 +161,15 @@ fn every_jacobian_matches_finite_differences() {
                 let e = fd_error(&workcell::<cdts_pga::Motor<f64>>().with_backend(b), task.as_ref(), q);
                 assert!(e < 1e-6, "pga {b} {}: {e}", task.name());
             }
+            // PGA's own formulation of a point on a plane (incidence with its trivector point).
+            for source in [MotorSource::Arm1, MotorSource::Absolute] {
+                let normal = Vector3::new(0.2, -0.3, 1.0);
+                let task =
+                    cdts_core::tasks::projective::PlaneIncidence::<cdts_pga::Motor<f64>>::new(source, &normal, 0.4)
+                        .unwrap();
+                let e = fd_error(&workcell::<cdts_pga::Motor<f64>>().with_backend(b), &task, q);
+                assert!(e < 1e-6, "pga {b} plane incidence: {e}");
+            }
             for task in conformal_tasks() {
                 let e = fd_error(&ConformalDualArm(workcell::<Cga>().with_backend(b)), task.as_ref(), q);
                 assert!(e < 1e-6, "cga {b} {}: {e}", task.name());

@@ -13,7 +13,7 @@ use crate::generated::{
     odd_gp_motor_to_vector, vector_op_trivector,
 };
 use crate::motor::Motor;
-use cdts_algebra::{lit, AlgebraError, MotorAlgebra, Scalar};
+use cdts_algebra::{lit, AlgebraError, MotorAlgebra, ProjectiveAlgebra, Scalar};
 use nalgebra::Vector3;
 
 /// A plane, coefficients `[e0, e1, e2, e3]`.
@@ -81,7 +81,33 @@ impl<T: Scalar> Point<T> {
 
     /// `M X M̃`.
     pub fn transform(&self, m: &Motor<T>) -> Self {
-        Point { c: odd_gp_motor_to_trivector(&motor_gp_trivector(&m.c, &self.c), &m.reverse().c) }
+        self.between(m, m)
+    }
+
+    /// `L X R̃` for two motor-shaped elements.
+    pub fn between(&self, left: &Motor<T>, right: &Motor<T>) -> Self {
+        Point { c: odd_gp_motor_to_trivector(&motor_gp_trivector(&left.c, &self.c), &right.reverse().c) }
+    }
+}
+
+impl<T: Scalar> ProjectiveAlgebra for Motor<T> {
+    type Point = Point<T>;
+    type Plane = Plane<T>;
+
+    fn point(x: &Vector3<T>) -> Point<T> {
+        Point::new(x)
+    }
+
+    fn plane(normal: &Vector3<T>, d: T) -> Result<Plane<T>, AlgebraError> {
+        Plane::from_normal_distance(normal, d)
+    }
+
+    fn point_between(x: &Point<T>, left: &Self, right: &Self) -> Point<T> {
+        x.between(left, right)
+    }
+
+    fn incidence(plane: &Plane<T>, x: &Point<T>) -> T {
+        plane.incidence(x)
     }
 }
 

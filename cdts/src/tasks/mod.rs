@@ -9,6 +9,7 @@
 //!   alignment and the absolute axis with lines as pure motor-algebra elements).
 //! - the tasks on conformal primitives (eq. 16-25) are in `cdts-conformal`, over states that carry
 //!   the cooperative point pair; they use this module's [`Residual`] and [`TaskStack`].
+//! - [`projective`]: tasks in an algebra's own points and planes (PGA's incidence).
 //! - [`joint`]: joint-space residuals (stay near `q0`, joint limits).
 //! - [`control`]: task stacks as the state costs of iLQR / MPC over the double integrator.
 //! - [`problem`]: task stacks as solver problems (`cdts-solvers` sees only vectors and matrices).
@@ -17,6 +18,7 @@ pub mod control;
 pub mod generic;
 pub mod joint;
 pub mod problem;
+pub mod projective;
 
 use crate::kinematics::AnalyticJacobian;
 use crate::space::{CdtsError, CdtsState, DualArm};

@@ -1,0 +1,52 @@
+//! Tasks in an algebra's own points and planes ([`ProjectiveAlgebra`]: PGA's): the projective
+//! formulations of what [`super::generic`] states with translations.
+
+use super::{rate, CdtsView, JacobianBlock, MotorSource, Residual, TaskError};
+use cdts_algebra::ProjectiveAlgebra;
+use nalgebra::Vector3;
+
+/// The origin of a CDTS motor on a plane, by incidence: `E = p ∧ (M X0 M̃)` with `X0` the point at
+/// the origin of the motor's frame (PGA's `e123`); its Jacobian `p ∧ (J X0 M̃ + M X0 J̃)` (the
+/// incidence is linear in the point). The same solutions as the translation form `n·t - d`
+/// ([`super::generic::PointOnPlane`]): `cdts tasks` measures it.
+#[derive(Clone, Copy, Debug)]
+pub struct PlaneIncidence<A: ProjectiveAlgebra> {
+    /// The motor whose origin must lie on the plane.
+    pub source: MotorSource,
+    /// The plane.
+    pub plane: A::Plane,
+}
+
+impl<A: ProjectiveAlgebra> PlaneIncidence<A> {
+    /// The plane `n·x = d` for `source` (a zero or non-finite normal is [`TaskError::Degenerate`]).
+    pub fn new(source: MotorSource, normal: &Vector3<A::Scalar>, offset: A::Scalar) -> Result<Self, TaskError> {
+        let plane = A::plane(normal, offset)
+            .map_err(|_| TaskError::Degenerate { task: "PlaneIncidence".into(), what: "zero or non-finite normal" })?;
+        Ok(PlaneIncidence { source, plane })
+    }
+}
+
+impl<A: ProjectiveAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for PlaneIncidence<A> {
+    fn name(&self) -> String {
+        format!("p ∧ ({0} X0 {0}~)", self.source.name())
+    }
+    fn dim(&self) -> usize {
+        1
+    }
+    fn basis(&self) -> Vec<String> {
+        vec!["I".into()]
+    }
+    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+        let (m, j, offset) = self.source.of(state.cdts());
+        let origin = A::point(&Vector3::zeros());
+        value[0] = A::incidence(&self.plane, &A::point_between(&origin, m, m));
+        jacobian.fill(0.0);
+        for k in 0..j.ncols() {
+            let dm = rate::<A>(j, k);
+            let d = A::incidence(&self.plane, &A::point_between(&origin, &dm, m))
+                + A::incidence(&self.plane, &A::point_between(&origin, m, &dm));
+            jacobian[(0, offset + k)] = d;
+        }
+        Ok(())
+    }
+}
