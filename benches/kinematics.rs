@@ -1,8 +1,8 @@
-//! Forward kinematics, the analytic Jacobian and the full CDTS evaluation of two Pandas, both
-//! algebras (and both exp/log conventions for the CDTS). Compare with native Pinocchio in the same
-//! run (`benches/compare.sh`): quote ratios.
+//! Forward kinematics, the analytic Jacobian and the full CDTS evaluation of two Pandas, for every
+//! algebra (DQ, CGA, PGA) and backend (canonical, native), and both exp/log conventions for the
+//! CDTS. Compare with native Pinocchio in the same run (`benches/compare.sh`): quote ratios.
 
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::kinematics::TwistFrame;
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
@@ -20,11 +20,12 @@ fn configuration() -> [f64; 14] {
     q
 }
 
-fn bench_kinematics<A: MotorAlgebra<Scalar = f64>>(c: &mut Criterion) {
-    let name = A::NAME;
+fn bench_kinematics<A: MotorAlgebra<Scalar = f64>>(c: &mut Criterion, backend: Backend) {
+    let name = format!("{}-{backend}", A::NAME);
     let q = configuration();
     for convention in LogConvention::ALL {
         let Ok(arms) = two_pandas::<A>(DEFAULT_EE_FRAME, convention) else { return };
+        let arms = arms.with_backend(backend);
         let mut s = arms.state();
         if convention == LogConvention::Decoupled {
             c.bench_function(&format!("{name}/fk"), |b| b.iter(|| arms.arm1.forward(black_box(&q[..7]))));
@@ -52,8 +53,11 @@ fn bench_kinematics<A: MotorAlgebra<Scalar = f64>>(c: &mut Criterion) {
 }
 
 fn kinematics(c: &mut Criterion) {
-    bench_kinematics::<DualQuaternion<f64>>(c);
-    bench_kinematics::<Motor<f64>>(c);
+    for backend in Backend::ALL {
+        bench_kinematics::<DualQuaternion<f64>>(c, backend);
+        bench_kinematics::<Motor<f64>>(c, backend);
+        bench_kinematics::<cdts_pga::Motor<f64>>(c, backend);
+    }
 }
 
 criterion_group! {
