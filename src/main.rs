@@ -4,8 +4,8 @@ use cdts::eval::{self, AlgebraName, Overrides};
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
 
-/// Dual-arm control in the cooperative dual-task space, in dual quaternions and conformal
-/// geometric algebra.
+/// Dual-arm control in the cooperative dual-task space, in dual quaternions, conformal geometric
+/// algebra and projective geometric algebra.
 #[derive(Parser)]
 #[command(name = "cdts", version, about)]
 struct Cli {
@@ -15,8 +15,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Self-check of the motor algebras: bases, the CGA ↔ DQ isomorphism and exp/log round
-    /// trips on random motors, as a table.
+    /// Self-check of the motor algebras: bases, the CGA ↔ DQ and PGA ↔ DQ isomorphisms and each
+    /// algebra's exp/log round trips on random motors, as a table.
     Algebra {
         /// Number of random motor pairs to check.
         #[arg(long, default_value_t = 10_000)]
@@ -65,7 +65,7 @@ enum Command {
         #[arg(long, value_enum)]
         backend: Option<BackendArg>,
     },
-    /// Which task each algebra expresses, and whether the CGA and DQ formulations have the
+    /// Which task each algebra expresses, and whether the CGA, DQ and PGA formulations have the
     /// same solutions (measured at random configurations of the built-in workcell), as a table.
     Tasks {
         /// Number of random configurations.
@@ -116,8 +116,11 @@ enum PlantArg {
 
 #[derive(Clone, Copy, ValueEnum)]
 enum AlgebraArg {
+    /// Conformal geometric algebra G(4,1) motors.
     Cga,
+    /// Dual quaternions.
     Dq,
+    /// Projective geometric algebra G(3,0,1) motors.
     Pga,
 }
 
