@@ -268,6 +268,17 @@ fn x_axes(solve: &Solve) -> [(Vector3<f64>, Vector3<f64>); 2] {
     })
 }
 
+/// `"{prefix}DQ and X solutions agree"` for each other algebra's solve, to 1e-9 rad.
+fn agreement_checks(prefix: &str, reference: &Solve, others: &[&Solve]) -> Vec<Check> {
+    others
+        .iter()
+        .map(|s| {
+            let name = format!("{prefix}DQ and {} solutions agree (rad)", s.algebra.to_uppercase());
+            Check::at_most(name, max_difference(&reference.q_final, &s.q_final), 1e-9)
+        })
+        .collect()
+}
+
 /// eq. 24 with lines as motor-shaped elements of `A` (DQ's Plücker lines, PGA's bivectors).
 fn motor_lines<A: MotorAlgebra<Scalar = f64>>(
     variant: &str,
@@ -308,16 +319,7 @@ fn align_axes(backend: Backend) -> Result<Experiment, String> {
             1e-9,
         ));
     }
-    checks.push(Check::at_most(
-        "DQ and CGA solutions agree (rad)",
-        max_difference(&s_cga.q_final, &s_dq.q_final),
-        1e-9,
-    ));
-    checks.push(Check::at_most(
-        "DQ and PGA solutions agree (rad)",
-        max_difference(&s_pga.q_final, &s_dq.q_final),
-        1e-9,
-    ));
+    checks.extend(agreement_checks("", &s_dq, &[&s_cga, &s_pga]));
     let mut scene = Scene::new("the end effectors' x-axes made collinear");
     draw_solve(&mut scene, &s_cga, "#3a6fd8", false, true);
     for (p, u) in x_axes(&s_cga) {
@@ -411,16 +413,7 @@ fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
         (r0 * Vector3::z()).cross(&Vector3::z()).norm(),
         0.05,
     ));
-    checks.push(Check::at_most(
-        "DQ and CGA solutions agree (rad)",
-        max_difference(&s_cga.q_final, &s_dq.q_final),
-        1e-9,
-    ));
-    checks.push(Check::at_most(
-        "DQ and PGA solutions agree (rad)",
-        max_difference(&s_pga.q_final, &s_dq.q_final),
-        1e-9,
-    ));
+    checks.extend(agreement_checks("", &s_dq, &[&s_cga, &s_pga]));
     let mut scene = Scene::new("absolute frame raised 15 cm, its z-axis made vertical");
     draw_solve(&mut scene, &s_cga, "#3a6fd8", false, true);
     scene.shapes.push(Shape::Segment { from: t0, to: t0 + r0 * Vector3::z() * 0.2, color: "#888".into() });
@@ -497,16 +490,7 @@ fn reach_plane(backend: Backend) -> Result<Experiment, String> {
             ));
         }
     }
-    checks.push(Check::at_most(
-        "individual DQ and CGA solutions agree (rad)",
-        max_difference(&s_dq.q_final, &s_cga.q_final),
-        1e-9,
-    ));
-    checks.push(Check::at_most(
-        "individual DQ and PGA solutions agree (rad)",
-        max_difference(&s_dq.q_final, &s_pga.q_final),
-        1e-9,
-    ));
+    checks.extend(agreement_checks("individual ", &s_dq, &[&s_cga, &s_pga]));
     checks.push(Check::at_least(
         "individual and cooperative solutions differ (rad)",
         max_difference(&s_cga.q_final, &s_coop.q_final),
