@@ -311,3 +311,40 @@ pub const fn inverse_of<const N: usize>(chart: &Chart<N>) -> Chart<N> {
     }
     Chart { index, factor }
 }
+
+/// The four [`MotorAlgebra`] overrides of an algebra that brings its own exp and log, as functions
+/// `exp(g, c) -> Self`, `exp_with_jacobian(g, c) -> (Self, ExpJacobian)`, `log(&m, c) -> Generator`
+/// (unchecked) and `log_with_jacobian(&m, c) -> LogWithJacobian`; `log` adds the unit check. Used
+/// inside `impl MotorAlgebra for ...` (see `cdts-cga`, `cdts-dq`, `cdts-pga`).
+#[macro_export]
+macro_rules! own_exp_log {
+    ($scalar:ty, $exp:path, $exp_with_jacobian:path, $log:path, $log_with_jacobian:path) => {
+        /// The algebra's own exponential, not through the chart.
+        #[inline]
+        fn exp(g: &$crate::Generator<$scalar>, convention: $crate::LogConvention) -> Self {
+            $exp(g, convention)
+        }
+
+        /// The algebra's own exponential and its Jacobian, not through the chart.
+        #[inline]
+        fn exp_with_jacobian(
+            g: &$crate::Generator<$scalar>,
+            convention: $crate::LogConvention,
+        ) -> (Self, $crate::ExpJacobian<$scalar>) {
+            $exp_with_jacobian(g, convention)
+        }
+
+        /// The algebra's own logarithm, not through the chart: finite unit motors only.
+        #[inline]
+        fn log(&self, convention: $crate::LogConvention) -> Result<$crate::Generator<$scalar>, $crate::AlgebraError> {
+            $crate::canonical::check_loggable(&$crate::MotorAlgebra::to_canonical(self), "log")?;
+            Ok($log(self, convention))
+        }
+
+        /// The algebra's own logarithm and its Jacobian, without the unit check.
+        #[inline]
+        fn log_with_jacobian_unchecked(&self, convention: $crate::LogConvention) -> $crate::LogWithJacobian<$scalar> {
+            $log_with_jacobian(self, convention)
+        }
+    };
+}

@@ -2,10 +2,7 @@
 
 use crate::generated::{motor_gp_motor, rotor_gp_rotor, translator_gp_rotor, MOTOR_BLADES};
 use crate::multivector::Multivector;
-use cdts_algebra::{
-    canonical, lit, AlgebraError, Chart, Coefficients, ExpJacobian, Generator, LogConvention, LogWithJacobian,
-    MotorAlgebra, Scalar,
-};
+use cdts_algebra::{lit, Chart, Coefficients, MotorAlgebra, Scalar};
 use nalgebra::Vector3;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -158,30 +155,13 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
         Motor { c: [c[0], -c[1], -c[2], -c[3], -c[4], -c[5], -c[6], c[7]] }
     }
 
-    /// `exp(-½ B)` in blades ([`crate::exp`]), not through the chart.
-    #[inline]
-    fn exp(g: &Generator<T>, convention: LogConvention) -> Self {
-        crate::exp::exp(g, convention)
-    }
-
-    /// `exp(-½ B)` and its Jacobian in blades ([`crate::exp`]), not through the chart.
-    #[inline]
-    fn exp_with_jacobian(g: &Generator<T>, convention: LogConvention) -> (Self, ExpJacobian<T>) {
-        crate::exp::exp_with_jacobian(g, convention)
-    }
-
-    /// `B` with `M = exp(-½ B)`, read off the blades ([`crate::log`]), not through the chart.
-    #[inline]
-    fn log(&self, convention: LogConvention) -> Result<Generator<T>, AlgebraError> {
-        canonical::check_loggable(&self.to_canonical(), "log")?;
-        Ok(crate::log::log(self, convention))
-    }
-
-    /// `log M` and its Jacobian in blades ([`crate::log`]), without the unit check.
-    #[inline]
-    fn log_with_jacobian_unchecked(&self, convention: LogConvention) -> LogWithJacobian<T> {
-        crate::log::log_with_jacobian(self, convention)
-    }
+    cdts_algebra::own_exp_log!(
+        T,
+        crate::exp::exp,
+        crate::exp::exp_with_jacobian,
+        crate::log::log,
+        crate::log::log_with_jacobian
+    );
 }
 
 impl<T: Scalar> Mul for Motor<T> {

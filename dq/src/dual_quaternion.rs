@@ -1,9 +1,6 @@
 //! The dual quaternion `x = r + ε d`, with DQ Robotics' conventions.
 
-use cdts_algebra::{
-    lit, AlgebraError, Chart, Coefficients, ExpJacobian, Generator, LogConvention, LogWithJacobian, MotorAlgebra,
-    Scalar,
-};
+use cdts_algebra::{lit, AlgebraError, Chart, Coefficients, LogConvention, MotorAlgebra, Scalar};
 use nalgebra::{SMatrix, Vector3, Vector4};
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -198,31 +195,13 @@ impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
         self.conj()
     }
 
-    /// DQ Robotics' `exp` (decoupled) or the dual extension of the quaternion exp (screw),
-    /// [`crate::exp_log`].
-    #[inline]
-    fn exp(g: &Generator<T>, convention: LogConvention) -> Self {
-        crate::exp_log::exp(g, convention)
-    }
-
-    /// [`MotorAlgebra::exp`] with its Jacobian ([`crate::exp_log`]).
-    #[inline]
-    fn exp_with_jacobian(g: &Generator<T>, convention: LogConvention) -> (Self, ExpJacobian<T>) {
-        crate::exp_log::exp_with_jacobian(g, convention)
-    }
-
-    /// DQ Robotics' `log` (decoupled) or the dual extension of the quaternion log (screw).
-    #[inline]
-    fn log(&self, convention: LogConvention) -> Result<Generator<T>, AlgebraError> {
-        cdts_algebra::canonical::check_loggable(&self.vec8(), "log")?;
-        Ok(crate::exp_log::log(self, convention))
-    }
-
-    /// [`MotorAlgebra::log`] with its Jacobian, without the unit check ([`crate::exp_log`]).
-    #[inline]
-    fn log_with_jacobian_unchecked(&self, convention: LogConvention) -> LogWithJacobian<T> {
-        crate::exp_log::log_with_jacobian(self, convention)
-    }
+    cdts_algebra::own_exp_log!(
+        T,
+        crate::exp_log::exp,
+        crate::exp_log::exp_with_jacobian,
+        crate::exp_log::log,
+        crate::exp_log::log_with_jacobian
+    );
 }
 
 impl<T: Scalar> Mul for DualQuaternion<T> {

@@ -1,10 +1,7 @@
 //! PGA motors: the even elements of G(3,0,1) that move points, lines and planes.
 
 use crate::generated::motor_gp_motor;
-use cdts_algebra::{
-    canonical, AlgebraError, Chart, Coefficients, ExpJacobian, Generator, LogConvention, LogWithJacobian, MotorAlgebra,
-    Scalar,
-};
+use cdts_algebra::{Chart, Coefficients, MotorAlgebra, Scalar};
 
 /// A PGA motor with coefficients `[1, e12, e13, e23, e01, e02, e03, e0123]`: a rotor part
 /// `s + e12, e13, e23` and, through the degenerate `e0`, a translation part and the
@@ -72,28 +69,11 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
         Motor { c: [c[0], -c[1], -c[2], -c[3], -c[4], -c[5], -c[6], c[7]] }
     }
 
-    /// `exp(B)` in PGA's own terms ([`crate::exp_log`]), not through the chart.
-    #[inline]
-    fn exp(g: &Generator<T>, convention: LogConvention) -> Self {
-        crate::exp_log::exp(g, convention)
-    }
-
-    /// [`MotorAlgebra::exp`] with its Jacobian ([`crate::exp_log`]).
-    #[inline]
-    fn exp_with_jacobian(g: &Generator<T>, convention: LogConvention) -> (Self, ExpJacobian<T>) {
-        crate::exp_log::exp_with_jacobian(g, convention)
-    }
-
-    /// `log M` in PGA's own terms ([`crate::exp_log`]).
-    #[inline]
-    fn log(&self, convention: LogConvention) -> Result<Generator<T>, AlgebraError> {
-        canonical::check_loggable(&self.to_canonical(), "log")?;
-        Ok(crate::exp_log::log(self, convention))
-    }
-
-    /// [`MotorAlgebra::log`] with its Jacobian, without the unit check ([`crate::exp_log`]).
-    #[inline]
-    fn log_with_jacobian_unchecked(&self, convention: LogConvention) -> LogWithJacobian<T> {
-        crate::exp_log::log_with_jacobian(self, convention)
-    }
+    cdts_algebra::own_exp_log!(
+        T,
+        crate::exp_log::exp,
+        crate::exp_log::exp_with_jacobian,
+        crate::exp_log::log,
+        crate::exp_log::log_with_jacobian
+    );
 }
