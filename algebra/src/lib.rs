@@ -18,6 +18,7 @@ pub mod canonical;
 pub mod chart;
 pub mod conformal;
 pub mod conformance;
+pub mod counted;
 pub mod error;
 pub mod finite_difference;
 pub mod isomorphism;

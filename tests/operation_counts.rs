@@ -1,0 +1,58 @@
+//! Operation counts measured by running the code with the instrumented scalar
+//! (`cdts_algebra::counted::Counted`): the motor product of each algebra agrees with what its
+//! generated kernel says it costs, and the counts of each algebra's own exp and log are reported.
+
+use cdts_algebra::counted::{count, Counted, Ops};
+use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
+
+type Cga = cdts_cga::Motor<Counted>;
+type Dq = cdts_dq::DualQuaternion<Counted>;
+type Pga = cdts_pga::Motor<Counted>;
+
+fn generator() -> Generator<Counted> {
+    Generator::from([0.3, -0.2, 0.5, 1.0, -2.0, 0.5].map(Counted))
+}
+
+fn product_ops<A: MotorAlgebra<Scalar = Counted>>() -> Ops {
+    let a = A::exp(&generator(), LogConvention::Decoupled);
+    let b = A::exp(&(generator() * Counted(0.5)), LogConvention::Screw);
+    count(|| a.compose(&b)).1
+}
+
+#[test]
+fn the_counted_product_costs_what_the_generated_kernel_says() {
+    // Each generated term is one multiplication; the sums over terms are the additions.
+    assert_eq!(product_ops::<Cga>().mul, cdts_cga::MOTOR_GP_MOTOR_TERMS as u64);
+    assert_eq!(product_ops::<Pga>().mul, cdts_pga::MOTOR_GP_MOTOR_TERMS as u64);
+    // The Hamilton product of dual quaternions: three quaternion products of 16.
+    assert_eq!(product_ops::<Dq>().mul, 48);
+}
+
+#[test]
+fn counted_results_are_the_f64_results_bit_for_bit() {
+    let g = Generator::from([0.3, -0.2, 0.5, 1.0, -2.0, 0.5]);
+    for c in LogConvention::ALL {
+        let exact = cdts_cga::Motor::<f64>::exp(&g, c).log(c).unwrap();
+        let counted = Cga::exp(&generator(), c).log(c).unwrap();
+        assert!(exact.iter().zip(counted.iter()).all(|(a, b)| a.to_bits() == b.0.to_bits()));
+    }
+}
+
+#[test]
+fn exp_and_log_counts_per_algebra() {
+    // Printed for the record (`cargo test --test operation_counts -- --nocapture`); the assertion is
+    // that every count is measured and non-zero where the formula has the operation.
+    for c in LogConvention::ALL {
+        let report = |name: &str, exp: Ops, log: Ops| {
+            println!("{name} {c:?}: exp {exp:?}; log with Jacobian {log:?}");
+            assert!(exp.mul > 0 && log.mul > 0 && exp.trig > 0 && log.trig > 0);
+        };
+        let g = generator();
+        let (m, e) = count(|| Cga::exp_with_jacobian(&g, c));
+        report("cga", e, count(|| m.0.log_with_jacobian_unchecked(c)).1);
+        let (m, e) = count(|| Dq::exp_with_jacobian(&g, c));
+        report("dq", e, count(|| m.0.log_with_jacobian_unchecked(c)).1);
+        let (m, e) = count(|| Pga::exp_with_jacobian(&g, c));
+        report("pga", e, count(|| m.0.log_with_jacobian_unchecked(c)).1);
+    }
+}
