@@ -5,7 +5,8 @@ use cdts_algebra::{Chart, Coefficients, MotorAlgebra, Scalar};
 
 /// A PGA motor with coefficients `[1, e12, e13, e23, e01, e02, e03, e0123]`: a rotor part
 /// `s + e12, e13, e23` and, through the degenerate `e0`, a translation part and the
-/// pseudoscalar. The product is the generated 64-term kernel of the even subalgebra.
+/// pseudoscalar. The product is the generated kernel of the even subalgebra: 48 multiplications,
+/// as many as the dual quaternions' Hamilton product (the terms with `e0²` vanish).
 ///
 /// The generator of [`MotorAlgebra::exp`] is the bivector
 /// `B = b12 e12 + b13 e13 + b23 e23 + b01 e01 + b02 e02 + b03 e03` with `M = exp(B)`: a rotation
