@@ -26,6 +26,19 @@ fn the_counted_product_costs_what_the_generated_kernel_says() {
     assert_eq!(product_ops::<Pga>().mul, cdts_pga::MOTOR_GP_MOTOR_TERMS as u64);
     // The Hamilton product of dual quaternions: three quaternion products of 16.
     assert_eq!(product_ops::<Dq>().mul, 48);
+    // The three products cost the same: 48 multiplications and 40 additions.
+    for ops in [product_ops::<Cga>(), product_ops::<Dq>(), product_ops::<Pga>()] {
+        assert_eq!((ops.mul, ops.add, ops.div, ops.sqrt, ops.trig), (48, 40, 0, 0, 0));
+    }
+}
+
+#[test]
+fn a_joint_exp_costs_cga_fewer_multiplications_than_dq() {
+    // A revolute joint's motion exp(q G) as the native FK computes it, 0.7 rad about z.
+    let joint = |a: f64| Generator::from([0.0, 0.0, a, 0.0, 0.0, 0.0].map(Counted));
+    let cga = count(|| Cga::exp(&joint(0.35), LogConvention::Decoupled)).1;
+    let dq = count(|| Dq::exp(&joint(0.35), LogConvention::Decoupled)).1;
+    assert!(cga.mul < dq.mul, "cga {cga:?}, dq {dq:?}");
 }
 
 #[test]
