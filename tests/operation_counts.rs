@@ -34,7 +34,7 @@ fn the_counted_product_costs_what_the_generated_kernel_says() {
 
 #[test]
 fn a_joint_exp_costs_cga_fewer_multiplications_than_dq() {
-    // A revolute joint's motion exp(q G) as the native FK computes it, 0.7 rad about z.
+    // A revolute joint's motion exp(q G) as the native FK computes it: one generator coordinate set.
     let joint = |a: f64| Generator::from([0.0, 0.0, a, 0.0, 0.0, 0.0].map(Counted));
     let cga = count(|| Cga::exp(&joint(0.35), LogConvention::Decoupled)).1;
     let dq = count(|| Dq::exp(&joint(0.35), LogConvention::Decoupled)).1;
