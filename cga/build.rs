@@ -19,6 +19,8 @@ const KERNELS: &[Kernel] = &[
     Kernel::new("motor_gp_motor", Kind::Geometric, "motor", "motor", "motor", false),
     Kernel::new("rotor_gp_rotor", Kind::Geometric, "rotor", "rotor", "rotor", false),
     Kernel::new("translator_gp_rotor", Kind::Geometric, "translator", "rotor", "motor", false),
+    // The translation part of M R̃ (the decoupled log's translator), and nothing else.
+    Kernel::new("motor_gp_rotor_to_translation", Kind::Geometric, "motor", "rotor", "translation", true),
     // Constructions and incidence.
     Kernel::new("vector_op_vector", Kind::Outer, "vector", "vector", "bivector", false),
     Kernel::new("vector_op_bivector", Kind::Outer, "vector", "bivector", "trivector", false),
@@ -57,6 +59,7 @@ fn main() -> GenResult<()> {
         ("motor", vec![0, E1 | E2, E1 | E3, E2 | E3, E1 | EI, E2 | EI, E3 | EI, E1 | E2 | E3 | EI]),
         ("rotor", vec![0, E1 | E2, E1 | E3, E2 | E3]),
         ("translator", vec![0, E1 | EI, E2 | EI, E3 | EI]),
+        ("translation", vec![E1 | EI, E2 | EI, E3 | EI]),
         ("line", vec![E0 | E1 | EI, E0 | E2 | EI, E1 | E2 | EI, E0 | E3 | EI, E1 | E3 | EI, E2 | E3 | EI]),
         ("plane", vec![E0 | E1 | E2 | EI, E0 | E1 | E3 | EI, E0 | E2 | E3 | EI, E1 | E2 | E3 | EI]),
     ];

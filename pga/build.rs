@@ -20,6 +20,8 @@ const SANDWICHES: &[(&str, &str, &str, &str)] = &[
 const KERNELS: &[Kernel] = &[
     Kernel::new("motor_gp_motor", Kind::Geometric, "motor", "motor", "motor", false),
     Kernel::new("translator_gp_rotor", Kind::Geometric, "translator", "rotor", "motor", false),
+    // The ideal (translation) part of M R̃ (the decoupled log's translator), and nothing else.
+    Kernel::new("motor_gp_rotor_to_translation", Kind::Geometric, "motor", "rotor", "translation", true),
     // Incidence: a point (trivector) on a plane (vector) is their outer product's vanishing.
     Kernel::new("vector_op_trivector", Kind::Outer, "vector", "trivector", "pseudoscalar", false),
     Kernel::new("bivector_cp_bivector", Kind::Commutator, "bivector", "bivector", "bivector", false),
@@ -40,6 +42,7 @@ fn main() -> GenResult<()> {
         ("motor", vec![0, E1 | E2, E1 | E3, E2 | E3, E0 | E1, E0 | E2, E0 | E3, E0 | E1 | E2 | E3]),
         ("rotor", vec![0, E1 | E2, E1 | E3, E2 | E3]),
         ("translator", vec![0, E0 | E1, E0 | E2, E0 | E3]),
+        ("translation", vec![E0 | E1, E0 | E2, E0 | E3]),
     ];
     let generator = Generator { metric: metric.clone(), sets };
     let kernels: Vec<Kernel> = KERNELS.iter().copied().chain(sandwich(SANDWICHES)).collect();

@@ -42,6 +42,17 @@ fn a_joint_exp_costs_cga_fewer_multiplications_than_dq() {
 }
 
 #[test]
+fn the_decoupled_logs_read_only_the_translation_part() {
+    // CGA's and PGA's decoupled log Jacobians take the translation part of M R̃ from a generated
+    // kernel that computes nothing else: under 300 multiplications (the full products took 700).
+    let (d, g) = (LogConvention::Decoupled, generator());
+    let (cga, pga) = (Cga::exp(&g, d), Pga::exp(&g, d));
+    for ops in [count(|| cga.log_with_jacobian_unchecked(d)).1, count(|| pga.log_with_jacobian_unchecked(d)).1] {
+        assert!(ops.mul < 300, "{ops:?}");
+    }
+}
+
+#[test]
 fn counted_results_are_the_f64_results_bit_for_bit() {
     let g = Generator::from([0.3, -0.2, 0.5, 1.0, -2.0, 0.5]);
     for c in LogConvention::ALL {

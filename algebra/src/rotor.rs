@@ -1,7 +1,7 @@
 //! The pieces of an exp/log that every motor algebra with a rotor part shares, in that part's own
 //! coefficients: the logarithm of the rotor part `s + r` (a unit quaternion in disguise: CGA's and
-//! PGA's `1, e12, e13, e23`, DQ's `1, i, j, k`), and the product `M R̃` by the reverse of the rotor
-//! part with its Jacobian (the decoupled logs' translator).
+//! PGA's `1, e12, e13, e23`, DQ's `1, i, j, k`), and the translation part of the product `M R̃` by
+//! the reverse of the rotor part, with its Jacobian (the decoupled logs' translator).
 
 use crate::scalar::Scalar;
 use crate::series::atan_terms;
@@ -56,31 +56,31 @@ impl<T: Scalar> RotorLog<T> {
     }
 }
 
-/// The reverse of the rotor part `s - r` of a motor laid out as `[s, r; the rest]`, as a motor.
+/// The reverse `s - r` of the rotor part alone, `[s, -r]`.
 #[inline]
-pub fn rotor_reverse<T: Scalar>(c: &[T; 8]) -> [T; 8] {
-    let z = T::zero();
-    [c[0], -c[1], -c[2], -c[3], z, z, z, z]
+pub fn rotor_part_reverse<T: Scalar>(c: &[T; 8]) -> [T; 4] {
+    [c[0], -c[1], -c[2], -c[3]]
 }
 
-/// `M R̃` (for a unit motor `M = T R`, the translator `T`) by the algebra's `product`, and its
-/// 8 x 8 Jacobian with respect to `M`: `∂(M R̃)/∂M_j = E_j R̃ + M Ẽ_j` for the rotor part's
-/// coefficients (`j < 4`), `E_j R̃` for the others.
-pub fn times_rotor_reverse<T: Scalar>(
+/// The translation part of `M R̃` by a kernel `part(M, R̃)` that computes only those three
+/// coefficients (the decoupled logs' translator), and its 3 x 8 Jacobian with respect to `M`:
+/// `∂⟨M R̃⟩/∂M_j = ⟨E_j R̃⟩ + ⟨M Ẽ_j⟩` for the rotor part's coefficients (`j < 4`), `⟨E_j R̃⟩` for the
+/// others.
+pub fn translation_times_rotor_reverse<T: Scalar>(
     c: &[T; 8],
-    product: impl Fn(&[T; 8], &[T; 8]) -> [T; 8],
-) -> ([T; 8], SMatrix<T, 8, 8>) {
-    let rev = rotor_reverse(c);
-    let mut jac = SMatrix::<T, 8, 8>::zeros();
+    part: impl Fn(&[T; 8], &[T; 4]) -> [T; 3],
+) -> ([T; 3], SMatrix<T, 3, 8>) {
+    let rev = rotor_part_reverse(c);
+    let mut jac = SMatrix::<T, 3, 8>::zeros();
     for j in 0..8 {
         let mut e = [T::zero(); 8];
         e[j] = T::one();
-        let mut column = product(&e, &rev);
+        let mut column = part(&e, &rev);
         if j < 4 {
-            let other = product(c, &rotor_reverse(&e));
+            let other = part(c, &rotor_part_reverse(&e));
             column.iter_mut().zip(other).for_each(|(a, b)| *a += b);
         }
-        jac.fixed_view_mut::<8, 1>(0, j).copy_from_slice(&column);
+        jac.fixed_view_mut::<3, 1>(0, j).copy_from_slice(&column);
     }
-    (product(c, &rev), jac)
+    (part(c, &rev), jac)
 }

@@ -20,9 +20,9 @@
 //! The Jacobians are the derivatives of these closed forms (checked against central differences
 //! and against the canonical chart's formulas in `cga/tests/native_log.rs`).
 
-use crate::generated::motor_gp_motor;
+use crate::generated::motor_gp_rotor_to_translation;
 use crate::motor::Motor;
-use cdts_algebra::rotor::{rotor_reverse, times_rotor_reverse, RotorLog};
+use cdts_algebra::rotor::{rotor_part_reverse, translation_times_rotor_reverse, RotorLog};
 use cdts_algebra::series::{secant_term, secant_term_d1, sinc, sinc_d1};
 use cdts_algebra::{lit, Generator, LogConvention, LogJacobian, Scalar};
 use nalgebra::{Matrix3, SMatrix, Vector3};
@@ -60,7 +60,7 @@ fn infinity_part<T: Scalar>(c: &[T; 8]) -> Vector3<T> {
 
 /// The decoupled translation `t = -2 ⟨M R̃⟩_{e∞}`.
 fn decoupled_translation<T: Scalar>(c: &[T; 8]) -> Vector3<T> {
-    infinity_part(&motor_gp_motor(c, &rotor_reverse(c))) * lit::<T>(-2.0)
+    Vector3::from(motor_gp_rotor_to_translation(c, &rotor_part_reverse(c))) * lit::<T>(-2.0)
 }
 
 /// The screw translation `-2 [m / sinc h + ¼ G(h) ω (ω·m) - ½ sinc(h) m₁₂₃ ω]`.
@@ -90,9 +90,9 @@ pub fn log_with_jacobian<T: Scalar>(m: &Motor<T>, convention: LogConvention) -> 
     jac.fixed_view_mut::<3, 4>(0, 0).copy_from(&db);
     let t = match convention {
         LogConvention::Decoupled => {
-            let (t, dt) = times_rotor_reverse(c, motor_gp_motor);
-            jac.fixed_view_mut::<3, 8>(3, 0).copy_from(&(dt.fixed_view::<3, 8>(4, 0) * lit::<T>(-2.0)));
-            infinity_part(&t) * lit::<T>(-2.0)
+            let (t, dt) = translation_times_rotor_reverse(c, motor_gp_rotor_to_translation);
+            jac.fixed_view_mut::<3, 8>(3, 0).copy_from(&(dt * lit::<T>(-2.0)));
+            Vector3::from(t) * lit::<T>(-2.0)
         }
         LogConvention::Screw => {
             let (mv, w) = (infinity_part(c), r.omega());

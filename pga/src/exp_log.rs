@@ -18,9 +18,9 @@
 //! The Jacobians are the derivatives of these closed forms, checked against central differences
 //! and the canonical chart (`pga/tests/native_exp_log.rs`).
 
-use crate::generated::{motor_gp_motor, translator_gp_rotor};
+use crate::generated::{motor_gp_rotor_to_translation, translator_gp_rotor};
 use crate::motor::Motor;
-use cdts_algebra::rotor::{rotor_reverse, times_rotor_reverse, RotorLog};
+use cdts_algebra::rotor::{rotor_part_reverse, translation_times_rotor_reverse, RotorLog};
 use cdts_algebra::series::{sinc, sinc_d1, sinc_d2};
 use cdts_algebra::{lit, ExpJacobian, Generator, LogConvention, LogJacobian, Scalar};
 use nalgebra::{Matrix3, Vector3};
@@ -145,7 +145,7 @@ pub fn log<T: Scalar>(m: &Motor<T>, convention: LogConvention) -> Generator<T> {
     let r = rotor_log(&m.c);
     let e = r.value();
     let i = match convention {
-        LogConvention::Decoupled => ideal(&motor_gp_motor(&m.c, &rotor_reverse(&m.c))),
+        LogConvention::Decoupled => Vector3::from(motor_gp_rotor_to_translation(&m.c, &rotor_part_reverse(&m.c))),
         LogConvention::Screw => {
             let (s, s1) = (sinc(r.half_angle), sinc_d1(r.half_angle));
             screw_ideal(&m.c, &e, T::one() / s, s1 / (s * s))
@@ -163,9 +163,9 @@ pub fn log_with_jacobian<T: Scalar>(m: &Motor<T>, convention: LogConvention) -> 
     jac.fixed_view_mut::<3, 4>(0, 0).copy_from(&de);
     let i = match convention {
         LogConvention::Decoupled => {
-            let (t, dt) = times_rotor_reverse(c, motor_gp_motor);
-            jac.fixed_view_mut::<3, 8>(3, 0).copy_from(&dt.fixed_view::<3, 8>(4, 0));
-            ideal(&t)
+            let (t, dt) = translation_times_rotor_reverse(c, motor_gp_rotor_to_translation);
+            jac.fixed_view_mut::<3, 8>(3, 0).copy_from(&dt);
+            Vector3::from(t)
         }
         LogConvention::Screw => {
             let u = r.half_angle;
