@@ -36,6 +36,7 @@ fn main() -> Result<(), String> {
     match algebra {
         "cga" => run::<Motor<f64>>(kernel, iterations, backend),
         "dq" => run::<DualQuaternion<f64>>(kernel, iterations, backend),
+        "pga" => run::<cdts_pga::Motor<f64>>(kernel, iterations, backend),
         "mpc" => {
             // One warm-started MPC step of balance-plate's hold phase (the `mpc_step` kernel).
             let (arms, phases) = cdts::experiments::balance::cga_phases(&ready_configuration(), backend)?;
