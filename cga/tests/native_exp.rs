@@ -2,9 +2,8 @@
 //! formulas and against central differences: two independent computations that agree to
 //! rounding, not bit for bit; and a deliberately wrong exp that the comparison catches.
 
-use cdts_algebra::chart::jacobian_to_own;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::{canonical, ExpJacobian, Generator, LogConvention, MotorAlgebra};
+use cdts_algebra::{ExpJacobian, Generator, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
@@ -14,8 +13,7 @@ type Cga = Motor<f64>;
 /// The chart's route: map the generator to the canonical pure dual quaternion, exponentiate
 /// there, map back.
 fn chart_exp(g: &Generator<f64>, c: LogConvention) -> (Cga, ExpJacobian<f64>) {
-    let (m, j) = canonical::exp_with_jacobian(&Cga::GENERATOR_CHART.to_canonical(g), c);
-    (Cga::from_canonical(&m), jacobian_to_own(&j, &Cga::CHART, &Cga::GENERATOR_CHART))
+    cdts_algebra::backend::chart_exp_with_jacobian(g, c)
 }
 
 /// `max |native - chart|` over the motor and its Jacobian, for an exp under test.

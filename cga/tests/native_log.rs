@@ -2,9 +2,8 @@
 //! canonical chart's dual-quaternion formulas and central differences, at ordinary, small and
 //! near-half-turn rotations; and a deliberately wrong log that the comparison catches.
 
-use cdts_algebra::chart::jacobian_to_own;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::{canonical, Generator, LogConvention, LogJacobian, MotorAlgebra};
+use cdts_algebra::{Generator, LogConvention, LogJacobian, MotorAlgebra};
 use cdts_cga::Motor;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
@@ -13,8 +12,7 @@ type Cga = Motor<f64>;
 
 /// The chart's route: map the motor to the canonical dual quaternion, take the log there, map back.
 fn chart_log(m: &Cga, c: LogConvention) -> (Generator<f64>, LogJacobian<f64>) {
-    let (g, j) = canonical::log_with_jacobian_unchecked(&m.to_canonical(), c);
-    (Cga::GENERATOR_CHART.from_canonical(&g), jacobian_to_own(&j, &Cga::GENERATOR_CHART, &Cga::CHART))
+    cdts_algebra::backend::chart_log_with_jacobian_unchecked(m, c)
 }
 
 /// Generators whose rotation angle runs from 5 rad (past the half turn; the log's domain ends at

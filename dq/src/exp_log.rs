@@ -18,7 +18,8 @@
 //! Jacobian of SE(3) instead; the equivalence suite compares the two.
 
 use crate::dual_quaternion::DualQuaternion;
-use cdts_algebra::series::{atan_terms, atan_terms_d1, sinc, sinc_d1, sinc_d2};
+use cdts_algebra::rotor::RotorLog;
+use cdts_algebra::series::{atan_terms_d1, sinc, sinc_d1, sinc_d2};
 use cdts_algebra::{lit, ExpJacobian, Generator, LogConvention, LogJacobian, Scalar};
 use nalgebra::{Matrix3, Matrix4, Matrix4x3, SMatrix, Vector3, Vector4};
 
@@ -88,44 +89,38 @@ impl<T: Scalar> QuaternionExp<T> {
     }
 }
 
-/// The quaternion logarithm `a = P v` of `r = (w, v)` and its derivative `Dlog(r)` (3 x 4).
+/// The quaternion logarithm `a = P v` of `r = (w, v)` ([`RotorLog`], shared with CGA and PGA),
+/// its derivative `Dlog(r)` (3 x 4) and second derivative.
 struct QuaternionLog<T: Scalar> {
+    rotor: RotorLog<T>,
     value: Vector3<T>,
-    p: T,
-    q: T,
-    norm2: T,
 }
 
 impl<T: Scalar> QuaternionLog<T> {
     fn of(r: &Vector4<T>) -> Self {
-        let v = vector(r);
-        let (p, q) = atan_terms(r[0], v.norm());
-        QuaternionLog { value: v * p, p, q, norm2: r.norm_squared() }
+        let rotor = RotorLog::of(r[0], vector(r));
+        QuaternionLog { value: rotor.value(), rotor }
     }
 
     /// `Dlog(r) = [-v/|r|², P I + Q v vᵀ]`.
-    fn derivative(&self, r: &Vector4<T>) -> SMatrix<T, 3, 4> {
-        let v = vector(r);
-        let mut m = SMatrix::<T, 3, 4>::zeros();
-        m.fixed_view_mut::<3, 1>(0, 0).copy_from(&(-v / self.norm2));
-        m.fixed_view_mut::<3, 3>(0, 1).copy_from(&(Matrix3::identity() * self.p + v * v.transpose() * self.q));
-        m
+    fn derivative(&self) -> SMatrix<T, 3, 4> {
+        self.rotor.jacobian()
     }
 
     /// `D²log(r)[d]` (3 x 4): the derivative of `Dlog(r) d` with respect to `r`, from
     /// `∂P/∂w = -1/|r|²`, `∂P/∂v = Q v`, `∂Q/∂w = 2/|r|⁴`, `∂Q/∂v = R v`.
     fn second_derivative(&self, r: &Vector4<T>, d: &Vector4<T>) -> SMatrix<T, 3, 4> {
         let (w, v, dw, dv) = (r[0], vector(r), d[0], vector(d));
-        let (s, two) = (self.norm2, lit::<T>(2.0));
+        let (s, two, q) = (self.rotor.norm2, lit::<T>(2.0), self.rotor.q);
         let vdv = v.dot(&dv);
         let r3 = atan_terms_d1(w, v.norm());
         let mut m = SMatrix::<T, 3, 4>::zeros();
         let d_w = v * (two * w * dw / (s * s)) - dv / s + v * (two * vdv / (s * s));
         let d_v = (Matrix3::identity() / s - v * v.transpose() * (two / (s * s))) * -dw
-            + dv * v.transpose() * self.q
+            + dv * v.transpose() * q
             + v * v.transpose() * (r3 * vdv)
-            + Matrix3::identity() * (self.q * vdv)
-            + v * dv.transpose() * self.q;
+            + Matrix3::identity() * (q * vdv)
+            + v * dv.transpose() * q;
         m.fixed_view_mut::<3, 1>(0, 0).copy_from(&d_w);
         m.fixed_view_mut::<3, 3>(0, 1).copy_from(&d_v);
         m
@@ -181,7 +176,7 @@ pub fn log<T: Scalar>(x: &DualQuaternion<T>, convention: LogConvention) -> Gener
     let l = QuaternionLog::of(&r);
     let b = match convention {
         LogConvention::Decoupled => vector(&(hamiplus4(&d) * conj(&r))),
-        LogConvention::Screw => l.derivative(&r) * d,
+        LogConvention::Screw => l.derivative() * d,
     };
     Generator::from([l.value.x, l.value.y, l.value.z, b.x, b.y, b.z])
 }
@@ -193,7 +188,7 @@ pub fn log_with_jacobian<T: Scalar>(
 ) -> (Generator<T>, LogJacobian<T>) {
     let (r, d) = (x.primary(), x.dual());
     let l = QuaternionLog::of(&r);
-    let dl = l.derivative(&r);
+    let dl = l.derivative();
     let mut jac = LogJacobian::<T>::zeros();
     jac.fixed_view_mut::<3, 4>(0, 0).copy_from(&dl);
     let b = match convention {

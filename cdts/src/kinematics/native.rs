@@ -48,18 +48,15 @@ fn motor<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
 
 impl<A: MotorAlgebra<Scalar = f64>> NativeChain<A> {
     pub(crate) fn new(model: &ArmModel, base: &Pose) -> Self {
+        // Ġ = J_exp(0) G: the algebra's own exp Jacobian at the identity, the same for every joint.
+        let (_, at_identity) = A::exp_with_jacobian(&Generator::zeros(), LogConvention::Decoupled);
         let joints = model
             .joints
             .iter()
             .map(|j| {
                 let generator = joint_generator::<A>(j.kind, &j.axis);
-                // Ġ = J_exp(0) G: the algebra's own exp Jacobian at the identity.
-                let (_, jacobian) = A::exp_with_jacobian(&Generator::zeros(), LogConvention::Decoupled);
-                NativeJoint {
-                    placement: motor::<A>(&j.placement),
-                    generator,
-                    rate: A::from_coefficients(&(jacobian * generator)),
-                }
+                let rate = A::from_coefficients(&(at_identity * generator));
+                NativeJoint { placement: motor::<A>(&j.placement), generator, rate }
             })
             .collect();
         NativeChain { base: motor::<A>(base), joints, tip: motor::<A>(&model.tip) }
