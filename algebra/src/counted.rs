@@ -443,3 +443,6 @@ impl RealField for Counted {
         Counted(std::f64::consts::LN_10)
     }
 }
+
+/// Counted lane by lane: one trigonometric call per `sin_cos`, as the `f64` kernel computes it.
+impl crate::Scalar for Counted {}

@@ -2,14 +2,41 @@
 
 use nalgebra::RealField;
 
-/// A real scalar: `f64` first, `f32` works, and any other `RealField + Copy` type
-/// (dual numbers for forward-mode differentiation, for instance) can be plugged in.
-pub trait Scalar: RealField + Copy {}
+/// A real scalar: `f64` first; `f32`, the instrumented [`crate::counted::Counted`] and the
+/// double-double [`crate::double_double::DoubleDouble`] work too, and any other `RealField + Copy`
+/// type (dual numbers for forward-mode differentiation, for instance) plugs in with one line,
+/// `impl Scalar for MyType {}`.
+pub trait Scalar: RealField + Copy {
+    /// `(sin x, cos x)` of every lane: the kinematics pass takes all its joints' half angles in
+    /// one call. The default is the type's own `sin_cos`, lane by lane; `f64` overrides it with
+    /// the vectorised kernel of [`crate::trig`].
+    #[inline(always)]
+    fn sin_cos_lanes<const N: usize>(x: &[Self; N]) -> ([Self; N], [Self; N]) {
+        let (mut sin, mut cos) = ([Self::zero(); N], [Self::zero(); N]);
+        for k in 0..N {
+            (sin[k], cos[k]) = x[k].sin_cos();
+        }
+        (sin, cos)
+    }
+}
 
-impl<T: RealField + Copy> Scalar for T {}
+impl Scalar for f64 {
+    #[inline(always)]
+    fn sin_cos_lanes<const N: usize>(x: &[f64; N]) -> ([f64; N], [f64; N]) {
+        crate::trig::sin_cos_lanes(x)
+    }
+}
+
+impl Scalar for f32 {}
 
 /// A literal converted into the scalar type, e.g. `lit::<T>(0.5)`.
 #[inline(always)]
 pub fn lit<T: Scalar>(x: f64) -> T {
     nalgebra::convert(x)
+}
+
+/// The scalar's value as an `f64` (rounded if it carries more precision).
+#[inline(always)]
+pub fn to_f64<T: Scalar>(x: T) -> f64 {
+    simba::scalar::SupersetOf::<f64>::to_subset(&x).unwrap_or(f64::NAN)
 }

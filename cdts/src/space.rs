@@ -13,7 +13,7 @@
 
 use crate::kinematics::frame::{dq_mul, dq_reverse, qmul, Canonical};
 use crate::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsError, TwistFrame};
-use cdts_algebra::{AlgebraError, Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::{lit, AlgebraError, Backend, LogConvention, MotorAlgebra, Scalar};
 use nalgebra::{Matrix6xX, SMatrix};
 use std::fmt;
 
@@ -46,17 +46,21 @@ impl From<KinematicsError> for CdtsError {
 
 /// Column k of an analytic Jacobian in the canonical chart.
 #[inline(always)]
-fn canonical_column<A: MotorAlgebra<Scalar = f64>>(j: &AnalyticJacobian<f64>, k: usize) -> Canonical {
+fn canonical_column<A: MotorAlgebra>(j: &AnalyticJacobian<A::Scalar>, k: usize) -> Canonical<A::Scalar> {
     let own = &j.as_slice()[8 * k..8 * k + 8];
-    core::array::from_fn(|i| own[A::CHART.index[i]] * A::CHART.factor[i])
+    let mut out = [nalgebra::zero::<A::Scalar>(); 8];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = own[A::CHART.index[i]] * lit::<A::Scalar>(A::CHART.factor[i]);
+    }
+    out
 }
 
 /// Writes a canonical column into column k of an analytic Jacobian in the algebra's chart.
 #[inline(always)]
-fn set_canonical_column<A: MotorAlgebra<Scalar = f64>>(j: &mut AnalyticJacobian<f64>, k: usize, c: &Canonical) {
+fn set_canonical_column<A: MotorAlgebra>(j: &mut AnalyticJacobian<A::Scalar>, k: usize, c: &Canonical<A::Scalar>) {
     let own = &mut j.as_mut_slice()[8 * k..8 * k + 8];
     for i in 0..8 {
-        own[A::CHART.index[i]] = c[i] / A::CHART.factor[i];
+        own[A::CHART.index[i]] = c[i] / lit::<A::Scalar>(A::CHART.factor[i]);
     }
 }
 
@@ -68,36 +72,45 @@ fn set_canonical_column<A: MotorAlgebra<Scalar = f64>>(j: &mut AnalyticJacobian<
 /// `[C_rr 0; C_dr C_dd]` (192 multiplications instead of 384), and so is its product with
 /// `M2`'s left-multiplication matrix `[L(r) 0; L(d) L(r)]`; each column then costs 48
 /// multiplications instead of 64.
-struct AbsoluteChain {
+struct AbsoluteChain<T> {
     /// `L(r) C_rr`, `L(d) C_rr + L(r) C_dr`, `L(r) C_dd`, as 4 columns of 4.
-    rr: [[f64; 4]; 4],
-    dr: [[f64; 4]; 4],
-    dd: [[f64; 4]; 4],
+    rr: [[T; 4]; 4],
+    dr: [[T; 4]; 4],
+    dd: [[T; 4]; 4],
 }
 
-impl AbsoluteChain {
+impl<T: Scalar> AbsoluteChain<T> {
     #[inline(always)]
-    fn new(m2: &Canonical, exp_jacobian: &SMatrix<f64, 8, 6>, log_jacobian: &SMatrix<f64, 6, 8>) -> Self {
+    fn new(m2: &Canonical<T>, exp_jacobian: &SMatrix<T, 8, 6>, log_jacobian: &SMatrix<T, 6, 8>) -> Self {
         let (e, l) = (exp_jacobian, log_jacobian);
         let (m2r, m2d) = ([m2[0], m2[1], m2[2], m2[3]], [m2[4], m2[5], m2[6], m2[7]]);
-        let half_sum =
-            |i: usize, j: usize, p: core::ops::Range<usize>| 0.5 * p.map(|p| e[(i, p)] * l[(p, j)]).sum::<f64>();
-        let (mut rr, mut dr, mut dd) = ([[0.0; 4]; 4], [[0.0; 4]; 4], [[0.0; 4]; 4]);
+        let (zero, half) = (T::zero(), lit::<T>(0.5));
+        // Σ_p e_ip l_pj from its first term.
+        let half_sum = |i: usize, j: usize, mut p: core::ops::Range<usize>| {
+            let first = p.next().map_or(zero, |p| e[(i, p)] * l[(p, j)]);
+            half * p.fold(first, |acc, p| acc + e[(i, p)] * l[(p, j)])
+        };
+        let (mut rr, mut dr, mut dd) = ([[zero; 4]; 4], [[zero; 4]; 4], [[zero; 4]; 4]);
         for j in 0..4 {
-            let c_rr: [f64; 4] = core::array::from_fn(|i| half_sum(i, j, 0..3));
-            let c_dr: [f64; 4] = core::array::from_fn(|i| half_sum(4 + i, j, 0..6));
-            let c_dd: [f64; 4] = core::array::from_fn(|i| half_sum(4 + i, 4 + j, 3..6));
+            let (mut c_rr, mut c_dr, mut c_dd) = ([zero; 4], [zero; 4], [zero; 4]);
+            for i in 0..4 {
+                c_rr[i] = half_sum(i, j, 0..3);
+                c_dr[i] = half_sum(4 + i, j, 0..6);
+                c_dd[i] = half_sum(4 + i, 4 + j, 3..6);
+            }
             let (a, b) = (qmul(&m2d, &c_rr), qmul(&m2r, &c_dr));
             rr[j] = qmul(&m2r, &c_rr);
-            dr[j] = core::array::from_fn(|i| a[i] + b[i]);
+            for i in 0..4 {
+                dr[j][i] = a[i] + b[i];
+            }
             dd[j] = qmul(&m2r, &c_dd);
         }
         AbsoluteChain { rr, dr, dd }
     }
 
     #[inline(always)]
-    fn apply(&self, x: &Canonical) -> Canonical {
-        let mut out = [0.0; 8];
+    fn apply(&self, x: &Canonical<T>) -> Canonical<T> {
+        let mut out = [T::zero(); 8];
         for j in 0..4 {
             for i in 0..4 {
                 out[i] += self.rr[j][i] * x[j];
@@ -110,7 +123,7 @@ impl AbsoluteChain {
 
 /// Two arms and the exp/log convention of the absolute motor.
 #[derive(Clone, Debug)]
-pub struct DualArm<A: MotorAlgebra<Scalar = f64>> {
+pub struct DualArm<A: MotorAlgebra> {
     /// Arm 1 (its joints come first in the configuration).
     pub arm1: Chain<A>,
     /// Arm 2.
@@ -121,9 +134,9 @@ pub struct DualArm<A: MotorAlgebra<Scalar = f64>> {
 
 /// Everything the CDTS computes for one configuration.
 #[derive(Clone, Debug)]
-pub struct CdtsState<A: MotorAlgebra<Scalar = f64>> {
+pub struct CdtsState<A: MotorAlgebra> {
     /// The configuration `[q1; q2]` this state was evaluated at.
-    pub configuration: Vec<f64>,
+    pub configuration: Vec<A::Scalar>,
     /// Arm 1's kinematics (M1, J1).
     pub arm1: ChainState<A>,
     /// Arm 2's kinematics (M2, J2).
@@ -131,13 +144,13 @@ pub struct CdtsState<A: MotorAlgebra<Scalar = f64>> {
     /// `Mr = M̃2 M1`.
     pub relative: A,
     /// `Jr` (8 x (n1 + n2)).
-    pub relative_jacobian: AnalyticJacobian<f64>,
+    pub relative_jacobian: AnalyticJacobian<A::Scalar>,
     /// `Mr^½ = exp(½ log Mr)`.
     pub half_relative: A,
     /// `Ma = M2 Mr^½`.
     pub absolute: A,
     /// `Ja` (8 x (n1 + n2)).
-    pub absolute_jacobian: AnalyticJacobian<f64>,
+    pub absolute_jacobian: AnalyticJacobian<A::Scalar>,
     /// The backend that computed this state (tasks take their logarithms from the same one).
     pub backend: Backend,
 }
@@ -170,7 +183,7 @@ impl<A: MotorAlgebra<Scalar = f64>> CdtsState<A> {
     }
 }
 
-impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
+impl<A: MotorAlgebra> DualArm<A> {
     /// Two arms with the given convention.
     pub fn new(arm1: Chain<A>, arm2: Chain<A>, convention: LogConvention) -> Self {
         DualArm { arm1, arm2, convention }
@@ -185,7 +198,7 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
     pub fn state(&self) -> CdtsState<A> {
         let n = self.dof();
         CdtsState {
-            configuration: vec![0.0; n],
+            configuration: vec![nalgebra::zero::<A::Scalar>(); n],
             arm1: self.arm1.state(),
             arm2: self.arm2.state(),
             relative: A::identity(),
@@ -209,7 +222,7 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
     }
 
     /// Evaluates the CDTS at `q = [q1; q2]`.
-    pub fn evaluate(&self, q: &[f64], state: &mut CdtsState<A>) -> Result<(), CdtsError> {
+    pub fn evaluate(&self, q: &[A::Scalar], state: &mut CdtsState<A>) -> Result<(), CdtsError> {
         let n1 = self.arm1.dof();
         if q.len() != self.dof() {
             return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() }.into());
@@ -227,7 +240,7 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
         // Everything below runs in the canonical chart, where the algebra's products are three
         // quaternion products and the exp/log Jacobians have their zero blocks in known places;
         // the chart is a signed permutation, so the results are the algebra's own numbers.
-        let (m1, m2): (Canonical, Canonical) =
+        let (m1, m2): (Canonical<A::Scalar>, Canonical<A::Scalar>) =
             (state.arm1.ee.to_canonical().into(), state.arm2.ee.to_canonical().into());
         // The double cover: M̃2 M1 and -M̃2 M1 are one relative pose but their halves are two
         // poses half a turn apart. Mr = ±M̃2 M1 is taken in the identity's hemisphere (relative rotation
@@ -237,15 +250,16 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
         let m2_rev = dq_reverse(&m2);
         let relative = dq_mul(&m2_rev, &m1);
         let sign = cdts_algebra::canonical::hemisphere(&relative.into());
-        let relative: Canonical = core::array::from_fn(|i| relative[i] * sign);
-        let m2_rev: Canonical = core::array::from_fn(|i| m2_rev[i] * sign);
-        let m1: Canonical = core::array::from_fn(|i| m1[i] * sign);
+        let relative: Canonical<A::Scalar> = core::array::from_fn(|i| relative[i] * sign);
+        let m2_rev: Canonical<A::Scalar> = core::array::from_fn(|i| m2_rev[i] * sign);
+        let m1: Canonical<A::Scalar> = core::array::from_fn(|i| m1[i] * sign);
         state.relative = A::from_canonical(&relative.into());
         cdts_algebra::canonical::check_loggable(&relative.into(), "log").map_err(CdtsError::Algebra)?;
         let (log, log_jacobian) =
             cdts_algebra::canonical::log_with_jacobian_unchecked(&relative.into(), self.convention);
-        let (half, exp_jacobian) = cdts_algebra::canonical::exp_with_jacobian(&(log * 0.5), self.convention);
-        let half: Canonical = half.into();
+        let (half, exp_jacobian) =
+            cdts_algebra::canonical::exp_with_jacobian(&(log * lit::<A::Scalar>(0.5)), self.convention);
+        let half: Canonical<A::Scalar> = half.into();
         state.half_relative = A::from_canonical(&half.into());
         state.absolute = A::from_canonical(&dq_mul(&m2, &half).into());
         let absolute = AbsoluteChain::new(&m2, &exp_jacobian, &log_jacobian);
@@ -280,11 +294,12 @@ impl<A: MotorAlgebra<Scalar = f64>> DualArm<A> {
         state.relative = relative;
         cdts_algebra::canonical::check_loggable(&relative.to_canonical(), "log").map_err(CdtsError::Algebra)?;
         let (log, log_jacobian) = relative.log_with_jacobian_unchecked(self.convention);
-        let (half, exp_jacobian) = A::exp_with_jacobian(&(log * 0.5), self.convention);
+        let one_half = lit::<A::Scalar>(0.5);
+        let (half, exp_jacobian) = A::exp_with_jacobian(&(log * one_half), self.convention);
         state.half_relative = half;
         state.absolute = m2.compose(&half);
         // δMa = M2 · ½ J_exp J_log · δMr for arm 1's motion and arm 2's through Mr.
-        let chain = m2.left_matrix() * (exp_jacobian * log_jacobian * 0.5);
+        let chain = m2.left_matrix() * (exp_jacobian * log_jacobian * one_half);
         for k in 0..self.dof() {
             let (jr, tail) = if k < n1 {
                 let j1 = A::from_coefficients(&state.arm1.jacobian.fixed_view::<8, 1>(0, k).into_owned());

@@ -30,35 +30,35 @@
 //! pair.evaluate(&s);
 //! ```
 
-use cdts_algebra::{Backend, ConformalAlgebra, ConformalPrimitive};
+use cdts_algebra::{lit, Backend, ConformalAlgebra, ConformalPrimitive};
 use cdts_core::kinematics::AnalyticJacobian;
 use cdts_core::space::CdtsState;
 pub use cdts_core::tasks::{CoincidentEndEffectors, COINCIDENCE_DISTANCE};
 use nalgebra::{DMatrix, Vector3};
 
 /// A Jacobian of a conformal point: one row per point coefficient, one column per joint.
-pub type PointJacobian = DMatrix<f64>;
+pub type PointJacobian<T = f64> = DMatrix<T>;
 /// A Jacobian of a point pair: one row per point-pair coefficient, one column per joint.
-pub type PointPairJacobian = DMatrix<f64>;
+pub type PointPairJacobian<T = f64> = DMatrix<T>;
 
 /// The two end-effector points, the cooperative point pair and their Jacobians, derived from an
 /// evaluated [`CdtsState`] without another kinematics pass. Reuse it across calls.
 #[derive(Clone, Debug)]
-pub struct PointPairState<A: ConformalAlgebra<Scalar = f64>> {
+pub struct PointPairState<A: ConformalAlgebra> {
     /// `X1 = M1 e0 M̃1`.
     pub x1: A::Point,
     /// `X2 = M2 e0 M̃2`.
     pub x2: A::Point,
     /// `∂X1/∂q1` (5 x n1, eq. 13's `J1 e0 M̃1 + M1 e0 J̃1`).
-    pub x1_jacobian: PointJacobian,
+    pub x1_jacobian: PointJacobian<A::Scalar>,
     /// `∂X2/∂q2` (5 x n2).
-    pub x2_jacobian: PointJacobian,
+    pub x2_jacobian: PointJacobian<A::Scalar>,
     /// `P_cdts = X1 ∧ X2`.
     pub value: A::PointPair,
     /// `∂P_cdts/∂q` (10 x (n1 + n2), eq. 12-14).
-    pub jacobian: PointPairJacobian,
+    pub jacobian: PointPairJacobian<A::Scalar>,
     /// `|x1 - x2|` (`= sqrt(-2 X1·X2)`).
-    pub distance: f64,
+    pub distance: A::Scalar,
 }
 
 /// The derivative of a moved primitive `M X M̃` along the motor velocity `Ṁ = rate`, by
@@ -84,12 +84,12 @@ pub fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(
 }
 
 /// `∂(M e0 M̃)/∂q` column by column ([`moved_derivative`]).
-fn point_jacobian<A: ConformalAlgebra<Scalar = f64>>(
+fn point_jacobian<A: ConformalAlgebra>(
     backend: Backend,
     m: &A,
     x: &A::Point,
-    j: &AnalyticJacobian<f64>,
-    out: &mut PointJacobian,
+    j: &AnalyticJacobian<A::Scalar>,
+    out: &mut PointJacobian<A::Scalar>,
 ) {
     let origin = A::point(&Vector3::zeros());
     for k in 0..j.ncols() {
@@ -100,13 +100,13 @@ fn point_jacobian<A: ConformalAlgebra<Scalar = f64>>(
 }
 
 /// Column `k` of a primitive's Jacobian as a primitive.
-fn column<A: ConformalAlgebra<Scalar = f64>, X: ConformalPrimitive<A>>(j: &DMatrix<f64>, k: usize) -> X {
+fn column<A: ConformalAlgebra, X: ConformalPrimitive<A>>(j: &DMatrix<A::Scalar>, k: usize) -> X {
     let mut x = X::zero();
     x.coefficients_mut().copy_from_slice(j.column(k).as_slice());
     x
 }
 
-impl<A: ConformalAlgebra<Scalar = f64>> PointPairState<A> {
+impl<A: ConformalAlgebra> PointPairState<A> {
     /// A state for arms with `n1` and `n2` joints.
     pub fn new(n1: usize, n2: usize) -> Self {
         let origin = A::point(&Vector3::zeros());
@@ -118,7 +118,7 @@ impl<A: ConformalAlgebra<Scalar = f64>> PointPairState<A> {
             x2_jacobian: PointJacobian::zeros(point_rows, n2),
             value: A::PointPair::zero(),
             jacobian: PointPairJacobian::zeros(pair_rows, n1 + n2),
-            distance: 0.0,
+            distance: nalgebra::zero(),
         }
     }
 
@@ -157,10 +157,10 @@ impl<A: ConformalAlgebra<Scalar = f64>> PointPairState<A> {
     /// An error if the end effectors are closer than [`COINCIDENCE_DISTANCE`] (or the state is
     /// not finite).
     pub fn check(&self) -> Result<(), CoincidentEndEffectors> {
-        if self.distance >= COINCIDENCE_DISTANCE {
+        if self.distance >= lit(COINCIDENCE_DISTANCE) {
             Ok(())
         } else {
-            Err(CoincidentEndEffectors { distance: self.distance })
+            Err(CoincidentEndEffectors { distance: cdts_algebra::to_f64(self.distance) })
         }
     }
 }

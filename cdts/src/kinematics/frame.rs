@@ -10,18 +10,18 @@
 //! one it replaces (the dropped terms are exact zeros).
 
 use crate::robot::Pose;
-use cdts_algebra::Coefficients;
+use cdts_algebra::{lit, Coefficients, Scalar};
 
 /// A rigid transform in the canonical chart.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Frame {
-    pub r: [f64; 4],
-    pub t: [f64; 3],
+pub(crate) struct Frame<T> {
+    pub r: [T; 4],
+    pub t: [T; 3],
 }
 
 /// A unit dual quaternion `[r; d]` in the canonical chart (any motor algebra's coefficients map
 /// onto it by a signed permutation, [`cdts_algebra::Chart`]).
-pub(crate) type Canonical = [f64; 8];
+pub(crate) type Canonical<T> = [T; 8];
 
 // One Hamilton product for the workspace (cdts_algebra::quaternion), under the names this
 // module's arithmetic reads best with.
@@ -32,13 +32,13 @@ pub(crate) use cdts_algebra::quaternion::{
 
 /// The reverse (quaternion conjugate of both parts).
 #[inline(always)]
-pub(crate) fn dq_reverse(a: &Canonical) -> Canonical {
+pub(crate) fn dq_reverse<T: Scalar>(a: &Canonical<T>) -> Canonical<T> {
     [a[0], -a[1], -a[2], -a[3], a[4], -a[5], -a[6], -a[7]]
 }
 
 /// `q e_a` for the unit quaternion `e_a` (`a` = 1, 2, 3 for i, j, k): a signed permutation.
 #[inline(always)]
-fn times_unit(q: &[f64; 4], a: Principal) -> [f64; 4] {
+fn times_unit<T: Scalar>(q: &[T; 4], a: Principal) -> [T; 4] {
     let [w, x, y, z] = *q;
     match a {
         Principal::X => [-x, w, z, -y],
@@ -49,33 +49,35 @@ fn times_unit(q: &[f64; 4], a: Principal) -> [f64; 4] {
 
 /// `½ R(r) e_a`: half a column of the rotation matrix of a unit quaternion.
 #[inline(always)]
-pub(crate) fn half_column(r: &[f64; 4], a: Principal) -> [f64; 3] {
+pub(crate) fn half_column<T: Scalar>(r: &[T; 4], a: Principal) -> [T; 3] {
     let [w, x, y, z] = *r;
+    let half = lit::<T>(0.5);
     match a {
-        Principal::X => [0.5 - (y * y + z * z), x * y + w * z, x * z - w * y],
-        Principal::Y => [x * y - w * z, 0.5 - (x * x + z * z), y * z + w * x],
-        Principal::Z => [x * z + w * y, y * z - w * x, 0.5 - (x * x + y * y)],
+        Principal::X => [half - (y * y + z * z), x * y + w * z, x * z - w * y],
+        Principal::Y => [x * y - w * z, half - (x * x + z * z), y * z + w * x],
+        Principal::Z => [x * z + w * y, y * z - w * x, half - (x * x + y * y)],
     }
 }
 
-impl Frame {
+impl<T: Scalar> Frame<T> {
     pub fn of(pose: &Pose) -> Self {
         let q = pose.rotation.quaternion();
-        Frame { r: [q.w, q.i, q.j, q.k], t: [pose.translation.x, pose.translation.y, pose.translation.z] }
+        let t = &pose.translation;
+        Frame { r: [q.w, q.i, q.j, q.k].map(lit), t: [t.x, t.y, t.z].map(lit) }
     }
 
     #[inline(always)]
-    pub fn compose(&self, other: &Frame) -> Frame {
+    pub fn compose(&self, other: &Frame<T>) -> Frame<T> {
         let rt = rotate(&self.r, &other.t);
         Frame { r: qmul(&self.r, &other.r), t: [self.t[0] + rt[0], self.t[1] + rt[1], self.t[2] + rt[2]] }
     }
 
     /// The canonical unit dual quaternion `r + ε ½ t r`.
     #[inline(always)]
-    pub fn canonical(&self) -> Coefficients<f64> {
+    pub fn canonical(&self) -> Coefficients<T> {
         let d = pure_mul(&self.t, &self.r);
-        let r = &self.r;
-        Coefficients::from([r[0], r[1], r[2], r[3], 0.5 * d[0], 0.5 * d[1], 0.5 * d[2], 0.5 * d[3]])
+        let (r, h) = (&self.r, lit::<T>(0.5));
+        Coefficients::from([r[0], r[1], r[2], r[3], h * d[0], h * d[1], h * d[2], h * d[3]])
     }
 }
 
@@ -97,25 +99,25 @@ impl Principal {
 
 /// A constant rotation quaternion `r_P`, by its zeros.
 #[derive(Clone, Copy, Debug)]
-enum Rotation {
+enum Rotation<T> {
     Identity,
     /// `α + β e_a`: about a principal axis.
     Principal {
         axis: Principal,
-        alpha: f64,
-        beta: f64,
+        alpha: T,
+        beta: T,
     },
-    General([f64; 4]),
+    General([T; 4]),
 }
 
-impl Rotation {
-    fn classify(r: &[f64; 4]) -> Self {
-        if r[1..] == [0.0; 3] && r[0] == 1.0 {
+impl<T: Scalar> Rotation<T> {
+    fn classify(r: &[T; 4]) -> Self {
+        if r[1..] == [T::zero(); 3] && r[0] == T::one() {
             return Rotation::Identity;
         }
         for axis in Principal::ALL {
             let a = axis.index() + 1;
-            if (1..4).all(|k| k == a || r[k] == 0.0) {
+            if (1..4).all(|k| k == a || r[k] == T::zero()) {
                 return Rotation::Principal { axis, alpha: r[0], beta: r[a] };
             }
         }
@@ -124,7 +126,7 @@ impl Rotation {
 
     /// `q r_P`.
     #[inline(always)]
-    fn right_of(&self, q: &[f64; 4]) -> [f64; 4] {
+    fn right_of(&self, q: &[T; 4]) -> [T; 4] {
         match *self {
             Rotation::Identity => *q,
             Rotation::Principal { axis, alpha, beta } => {
@@ -138,25 +140,25 @@ impl Rotation {
 
 /// A constant translation `t_P`, by its zeros.
 #[derive(Clone, Copy, Debug)]
-enum Translation {
+enum Translation<T> {
     Zero,
     /// `t_a e_a`, stored as `2 t_a` (the rotation-matrix column is computed halved).
     Principal {
         axis: Principal,
-        twice: f64,
+        twice: T,
     },
-    General([f64; 3]),
+    General([T; 3]),
 }
 
-impl Translation {
-    fn classify(t: &[f64; 3]) -> Self {
-        if *t == [0.0; 3] {
+impl<T: Scalar> Translation<T> {
+    fn classify(t: &[T; 3]) -> Self {
+        if *t == [T::zero(); 3] {
             return Translation::Zero;
         }
         for axis in Principal::ALL {
             let a = axis.index();
-            if (0..3).all(|k| k == a || t[k] == 0.0) {
-                return Translation::Principal { axis, twice: 2.0 * t[a] };
+            if (0..3).all(|k| k == a || t[k] == T::zero()) {
+                return Translation::Principal { axis, twice: t[a] + t[a] };
             }
         }
         Translation::General(*t)
@@ -164,7 +166,7 @@ impl Translation {
 
     /// `t + R(r) t_P`.
     #[inline(always)]
-    fn moved(&self, r: &[f64; 4], t: &[f64; 3]) -> [f64; 3] {
+    fn moved(&self, r: &[T; 4], t: &[T; 3]) -> [T; 3] {
         match *self {
             Translation::Zero => *t,
             Translation::Principal { axis, twice } => {
@@ -181,39 +183,39 @@ impl Translation {
 
 /// A constant transform `P` (a joint's placement, a chain's tip), classified.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Placement {
-    rotation: Rotation,
-    translation: Translation,
+pub(crate) struct Placement<T> {
+    rotation: Rotation<T>,
+    translation: Translation<T>,
 }
 
-impl Placement {
-    pub fn new(frame: &Frame) -> Self {
+impl<T: Scalar> Placement<T> {
+    pub fn new(frame: &Frame<T>) -> Self {
         Placement { rotation: Rotation::classify(&frame.r), translation: Translation::classify(&frame.t) }
     }
 
     /// `F P`.
     #[inline(always)]
-    pub fn after(&self, f: &Frame) -> Frame {
+    pub fn after(&self, f: &Frame<T>) -> Frame<T> {
         Frame { r: self.rotation.right_of(&f.r), t: self.translation.moved(&f.r, &f.t) }
     }
 }
 
 /// A joint axis `a` (unit, in the joint frame), by its zeros.
 #[derive(Clone, Copy, Debug)]
-pub(crate) enum Axis {
+pub(crate) enum Axis<T> {
     /// `σ e_b`, `σ = ±1`.
     Principal {
         axis: Principal,
-        sign: f64,
+        sign: T,
     },
-    General([f64; 3]),
+    General([T; 3]),
 }
 
-impl Axis {
-    pub fn classify(a: &[f64; 3]) -> Self {
+impl<T: Scalar> Axis<T> {
+    pub fn classify(a: &[T; 3]) -> Self {
         for axis in Principal::ALL {
             let b = axis.index();
-            if (0..3).all(|k| k == b || a[k] == 0.0) && a[b].abs() == 1.0 {
+            if (0..3).all(|k| k == b || a[k] == T::zero()) && a[b].abs() == T::one() {
                 return Axis::Principal { axis, sign: a[b] };
             }
         }
@@ -222,7 +224,7 @@ impl Axis {
 
     /// `q (c + s â)`: a frame's rotation turned about this axis by the half angle `(c, s)`.
     #[inline(always)]
-    pub fn turned(&self, q: &[f64; 4], c: f64, s: f64) -> [f64; 4] {
+    pub fn turned(&self, q: &[T; 4], c: T, s: T) -> [T; 4] {
         match *self {
             Axis::Principal { axis, sign } => {
                 let e = times_unit(q, axis);
@@ -230,7 +232,7 @@ impl Axis {
                 core::array::from_fn(|k| c * q[k] + s * e[k])
             }
             Axis::General(a) => {
-                let e = qmul(q, &[0.0, a[0], a[1], a[2]]);
+                let e = qmul(q, &[T::zero(), a[0], a[1], a[2]]);
                 core::array::from_fn(|k| c * q[k] + s * e[k])
             }
         }
@@ -238,15 +240,15 @@ impl Axis {
 
     /// `½ R(r) a`: half the axis in the frame with rotation `r`.
     #[inline(always)]
-    pub fn half_moved(&self, r: &[f64; 4]) -> [f64; 3] {
+    pub fn half_moved(&self, r: &[T; 4]) -> [T; 3] {
         match *self {
             Axis::Principal { axis, sign } => {
                 let c = half_column(r, axis);
                 [sign * c[0], sign * c[1], sign * c[2]]
             }
             Axis::General(a) => {
-                let u = rotate(r, &a);
-                [0.5 * u[0], 0.5 * u[1], 0.5 * u[2]]
+                let (u, h) = (rotate(r, &a), lit::<T>(0.5));
+                [h * u[0], h * u[1], h * u[2]]
             }
         }
     }

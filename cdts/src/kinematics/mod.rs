@@ -11,8 +11,9 @@
 //! line in the world, which is how it is computed (no products of the rest of the chain).
 
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::{Backend, MotorAlgebra};
-use nalgebra::{Dyn, Matrix6xX, OMatrix, Vector3, U8};
+use cdts_algebra::{lit, Backend, MotorAlgebra, Scalar};
+use nalgebra::ComplexField;
+use nalgebra::{Dyn, Matrix3, Matrix6xX, OMatrix, Quaternion, UnitQuaternion, Vector3, U8};
 use std::fmt;
 
 pub(crate) mod frame;
@@ -82,7 +83,7 @@ pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
     }
     // In the canonical chart, as MotorAlgebra::spatial_twist / body_twist (`2 Ṁ M̃`, `2 M̃ Ṁ`),
     // keeping only the six vector parts of the product.
-    let m: frame::Canonical = motor.to_canonical().into();
+    let m: frame::Canonical<f64> = motor.to_canonical().into();
     let m_rev = frame::dq_reverse(&m);
     // The shift to the moving origin uses one translation for all columns.
     let t = match frame {
@@ -90,7 +91,7 @@ pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
         _ => [0.0; 3],
     };
     for (k, own) in jacobian.as_slice().chunks_exact(8).enumerate() {
-        let rate: frame::Canonical = core::array::from_fn(|i| own[A::CHART.index[i]] * A::CHART.factor[i]);
+        let rate: frame::Canonical<f64> = core::array::from_fn(|i| own[A::CHART.index[i]] * A::CHART.factor[i]);
         let (a, b) = match frame {
             TwistFrame::World | TwistFrame::LocalWorldAligned => (&rate, &m_rev),
             TwistFrame::Local => (&m_rev, &rate),
@@ -117,9 +118,11 @@ pub fn twist_jacobian<A: MotorAlgebra<Scalar = f64>>(
     out
 }
 
-/// A motor of the algebra from an `f64` pose.
-pub fn motor_of<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
-    A::from_rotation_translation(&pose.rotation, &pose.translation)
+/// A motor of the algebra from an `f64` pose (converted into the algebra's scalar).
+pub fn motor_of<A: MotorAlgebra>(pose: &Pose) -> A {
+    let q = pose.rotation.quaternion();
+    let rotation = UnitQuaternion::new_unchecked(Quaternion::new(lit(q.w), lit(q.i), lit(q.j), lit(q.k)));
+    A::from_rotation_translation(&rotation, &pose.translation.map(lit))
 }
 
 /// Joints processed together: the half angles' sines and cosines, and the Jacobian columns.
@@ -130,7 +133,7 @@ const LANES: usize = 8;
 /// `M_d = ½ t_e M_r`, the column is `[u M_r; n M_r]` with `n = ½ u t_e + t_i × u
 /// = (-u·½t_e, u × (½t_e - t_i))`: two quaternion products with `M_r`.
 #[inline(always)]
-fn joint_column(u: &[f64; 3], t: &[f64; 3], half_ee: &[f64; 3], mr: &[f64; 4]) -> [f64; 8] {
+fn joint_column<T: Scalar>(u: &[T; 3], t: &[T; 3], half_ee: &[T; 3], mr: &[T; 4]) -> [T; 8] {
     let h = [half_ee[0] - t[0], half_ee[1] - t[1], half_ee[2] - t[2]];
     let n0 = -(u[0] * half_ee[0] + u[1] * half_ee[1] + u[2] * half_ee[2]);
     let [n1, n2, n3] = frame::cross(u, &h);
@@ -140,22 +143,22 @@ fn joint_column(u: &[f64; 3], t: &[f64; 3], half_ee: &[f64; 3], mr: &[f64; 4]) -
 
 /// A joint's constant data in the canonical chart.
 #[derive(Clone, Copy, Debug)]
-struct JointFrame {
+struct JointFrame<T> {
     kind: JointKind,
     /// The placement `P`, classified by its zeros.
-    placement: Placement,
+    placement: Placement<T>,
     /// The axis in the joint frame, classified.
-    axis: Axis,
+    axis: Axis<T>,
     /// Prismatic motion: the placement, and the axis in the parent frame `R_P a`.
-    dense: Frame,
-    moved_axis: [f64; 3],
+    dense: Frame<T>,
+    moved_axis: [T; 3],
 }
 
-impl JointFrame {
+impl<T: Scalar> JointFrame<T> {
     /// `F P exp(q G)`: the joint's frame after its motion, from its parent's frame `F`, with
     /// `(c, s)` the cosine and sine of `q / 2` (unused by a prismatic joint).
     #[inline(always)]
-    fn advance(&self, parent: &Frame, q: f64, c: f64, s: f64) -> Frame {
+    fn advance(&self, parent: &Frame<T>, q: T, c: T, s: T) -> Frame<T> {
         match self.kind {
             JointKind::Revolute => {
                 let placed = self.placement.after(parent);
@@ -198,33 +201,33 @@ impl JointFrame {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Clone, Debug)]
-pub struct Chain<A: MotorAlgebra<Scalar = f64>> {
+pub struct Chain<A: MotorAlgebra> {
     model: ArmModel,
     base: A,
-    base_frame: Frame,
-    joints: Vec<JointFrame>,
-    tip: Placement,
+    base_frame: Frame<A::Scalar>,
+    joints: Vec<JointFrame<A::Scalar>>,
+    tip: Placement<A::Scalar>,
     backend: Backend,
     native: NativeChain<A>,
 }
 
 /// Everything one kinematics pass computes; reuse it across calls (no allocation).
 #[derive(Clone, Debug)]
-pub struct ChainState<A: MotorAlgebra<Scalar = f64>> {
+pub struct ChainState<A: MotorAlgebra> {
     /// The end-effector motor `M`.
     pub ee: A,
     /// The analytic Jacobian `∂M/∂q` (8 x n).
-    pub jacobian: AnalyticJacobian<f64>,
+    pub jacobian: AnalyticJacobian<A::Scalar>,
     /// The joint frames `F_i` in the canonical chart (canonical backend; mapped into the
     /// algebra on request).
-    canonical: Vec<Frame>,
+    canonical: Vec<Frame<A::Scalar>>,
     /// The joint frames `F_i` as motors of the algebra (native backend).
     frames: Vec<A>,
     /// The backend that filled this state.
     backend: Backend,
 }
 
-impl<A: MotorAlgebra<Scalar = f64>> ChainState<A> {
+impl<A: MotorAlgebra> ChainState<A> {
     /// `F_i`: the world frame of joint i after its motion, as a motor of the algebra.
     pub fn frame(&self, i: usize) -> A {
         match self.backend {
@@ -244,12 +247,12 @@ impl<A: MotorAlgebra<Scalar = f64>> ChainState<A> {
     }
 
     /// Rotation matrix and position of joint frame i.
-    pub fn frame_rotation_translation(&self, i: usize) -> (nalgebra::Matrix3<f64>, Vector3<f64>) {
+    pub fn frame_rotation_translation(&self, i: usize) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>) {
         if self.backend == Backend::Native {
             return self.frames[i].to_rotation_translation();
         }
         let f = &self.canonical[i];
-        let q = nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(f.r[0], f.r[1], f.r[2], f.r[3]));
+        let q = UnitQuaternion::new_unchecked(Quaternion::new(f.r[0], f.r[1], f.r[2], f.r[3]));
         (q.to_rotation_matrix().into_inner(), Vector3::new(f.t[0], f.t[1], f.t[2]))
     }
 
@@ -259,7 +262,7 @@ impl<A: MotorAlgebra<Scalar = f64>> ChainState<A> {
     }
 }
 
-impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
+impl<A: MotorAlgebra> Chain<A> {
     /// Instantiates `model` for the algebra, with its root link at `base` in the world.
     pub fn new(model: ArmModel, base: &Pose) -> Self {
         let joints = model
@@ -267,7 +270,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
             .iter()
             .map(|j| {
                 let dense = Frame::of(&j.placement);
-                let a = [j.axis.x, j.axis.y, j.axis.z];
+                let a = [j.axis.x, j.axis.y, j.axis.z].map(lit);
                 JointFrame {
                     kind: j.kind,
                     placement: Placement::new(&dense),
@@ -329,12 +332,13 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     }
 
     /// Checks the configuration's length and values.
-    pub fn check(&self, q: &[f64]) -> Result<(), KinematicsError> {
+    pub fn check(&self, q: &[A::Scalar]) -> Result<(), KinematicsError> {
         if q.len() != self.dof() {
             return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() });
         }
         // 0 x is NaN exactly for NaN and ±∞: one branch for the whole configuration.
-        if q.iter().fold(0.0, |acc, x| acc + 0.0 * x) == 0.0 {
+        let zero = nalgebra::zero::<A::Scalar>();
+        if q.iter().fold(zero, |acc, &x| acc + zero * x) == zero {
             return Ok(());
         }
         // The sum is NaN only if some value is not finite, so the search always finds one.
@@ -343,7 +347,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     }
 
     /// Forward kinematics only: the end-effector motor.
-    pub fn forward(&self, q: &[f64]) -> Result<A, KinematicsError> {
+    pub fn forward(&self, q: &[A::Scalar]) -> Result<A, KinematicsError> {
         self.check(q)?;
         if self.backend == Backend::Native {
             return Ok(self.native.forward(q));
@@ -356,14 +360,15 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     /// returns the last. The half angles' sines and cosines are taken eight joints at a time
     /// (independent of the chain of products, and vectorised).
     #[inline(always)]
-    fn pass(&self, q: &[f64], mut visit: impl FnMut(usize, &Frame)) -> Frame {
+    fn pass(&self, q: &[A::Scalar], mut visit: impl FnMut(usize, &Frame<A::Scalar>)) -> Frame<A::Scalar> {
         let mut frame = self.base_frame;
+        let one_half = lit::<A::Scalar>(0.5);
         for (chunk, (joints, q)) in self.joints.chunks(LANES).zip(q.chunks(LANES)).enumerate() {
-            let mut half = [0.0; LANES];
+            let mut half = [nalgebra::zero::<A::Scalar>(); LANES];
             for (h, &qi) in half.iter_mut().zip(q) {
-                *h = 0.5 * qi;
+                *h = one_half * qi;
             }
-            let (sin, cos) = cdts_algebra::trig::sin_cos_lanes(&half);
+            let (sin, cos) = A::Scalar::sin_cos_lanes(&half);
             for (k, (joint, &qk)) in joints.iter().zip(q).enumerate() {
                 frame = joint.advance(&frame, qk, cos[k], sin[k]);
                 visit(chunk * LANES + k, &frame);
@@ -373,7 +378,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
     }
 
     /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian.
-    pub fn evaluate(&self, q: &[f64], state: &mut ChainState<A>) -> Result<(), KinematicsError> {
+    pub fn evaluate(&self, q: &[A::Scalar], state: &mut ChainState<A>) -> Result<(), KinematicsError> {
         self.check(q)?;
         state.backend = self.backend;
         if self.backend == Backend::Native {
@@ -383,9 +388,10 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
         let last = self.pass(q, |i, frame| state.canonical[i] = *frame);
         let tip = self.tip.after(&last);
         let ee = tip.canonical();
+        let (zero, one_half) = (nalgebra::zero::<A::Scalar>(), lit::<A::Scalar>(0.5));
         state.ee = A::from_canonical(&ee);
         let mr = [ee[0], ee[1], ee[2], ee[3]];
-        let half_ee = tip.t.map(|v| 0.5 * v);
+        let half_ee = tip.t.map(|v| one_half * v);
         let columns = state.jacobian.as_mut_slice();
         for (i, joint) in self.joints.iter().enumerate() {
             let f = &state.canonical[i];
@@ -393,13 +399,13 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
             let c = match joint.kind {
                 JointKind::Revolute => c,
                 // ½ ε u M: the revolute column's real part moves to the dual part.
-                JointKind::Prismatic => [0.0, 0.0, 0.0, 0.0, c[0], c[1], c[2], c[3]],
+                JointKind::Prismatic => [zero, zero, zero, zero, c[0], c[1], c[2], c[3]],
             };
             // The chart map (as in space.rs) written in place: moved into a shared helper, the
             // compiler schedules this loop worse (CGA FK + Jacobian 151 -> 164 ns, measured).
             let out = &mut columns[8 * i..8 * (i + 1)];
             for r in 0..8 {
-                out[A::CHART.index[r]] = c[r] / A::CHART.factor[r];
+                out[A::CHART.index[r]] = c[r] / lit::<A::Scalar>(A::CHART.factor[r]);
             }
         }
         Ok(())
@@ -407,11 +413,11 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
 
     /// The spatial geometric Jacobian (Pinocchio's WORLD frame), rows `[v; w]`: the twist of
     /// the end effector expressed at the world origin, from an evaluated state.
-    pub fn geometric_jacobian_world(&self, state: &ChainState<A>) -> Matrix6xX<f64> {
+    pub fn geometric_jacobian_world(&self, state: &ChainState<A>) -> Matrix6xX<A::Scalar> {
         let mut j = Matrix6xX::zeros(self.dof());
         for (i, joint) in self.model.joints.iter().enumerate() {
             let (rot, p) = state.frame_rotation_translation(i);
-            let axis = rot * joint.axis.into_inner();
+            let axis = rot * joint.axis.into_inner().map(lit::<A::Scalar>);
             let (v, w) = match joint.kind {
                 JointKind::Revolute => (p.cross(&axis), axis),
                 JointKind::Prismatic => (axis, Vector3::zeros()),
@@ -424,7 +430,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Chain<A> {
 
     /// The geometric Jacobian in Pinocchio's LOCAL_WORLD_ALIGNED frame, rows `[v; w]`: the
     /// linear velocity of the end-effector point and the angular velocity, in world axes.
-    pub fn geometric_jacobian_local_world_aligned(&self, state: &ChainState<A>) -> Matrix6xX<f64> {
+    pub fn geometric_jacobian_local_world_aligned(&self, state: &ChainState<A>) -> Matrix6xX<A::Scalar> {
         let mut j = self.geometric_jacobian_world(state);
         let p = state.ee.translation();
         for i in 0..self.dof() {

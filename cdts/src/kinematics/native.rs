@@ -10,20 +10,20 @@
 
 use super::{AnalyticJacobian, ChainState};
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
+use cdts_algebra::{lit, Generator, LogConvention, MotorAlgebra};
 use nalgebra::Vector3;
 
 /// A joint in the algebra: its placement, its generator and the generator as an element.
 #[derive(Clone, Debug)]
-struct NativeJoint<A: MotorAlgebra<Scalar = f64>> {
+struct NativeJoint<A: MotorAlgebra> {
     placement: A,
-    generator: Generator<f64>,
+    generator: Generator<A::Scalar>,
     rate: A,
 }
 
 /// An arm's constant motors and generators in the algebra `A`.
 #[derive(Clone, Debug)]
-pub(crate) struct NativeChain<A: MotorAlgebra<Scalar = f64>> {
+pub(crate) struct NativeChain<A: MotorAlgebra> {
     base: A,
     joints: Vec<NativeJoint<A>>,
     tip: A,
@@ -32,9 +32,9 @@ pub(crate) struct NativeChain<A: MotorAlgebra<Scalar = f64>> {
 /// The unit joint generator in the algebra's coordinates: a rotation about the joint axis
 /// through the joint frame's origin (`a = ½ axis` in the canonical chart) or a translation
 /// along it (`b = ½ axis`).
-fn joint_generator<A: MotorAlgebra<Scalar = f64>>(kind: JointKind, axis: &Vector3<f64>) -> Generator<f64> {
-    let h = axis * 0.5;
-    let z = 0.0;
+fn joint_generator<A: MotorAlgebra>(kind: JointKind, axis: &Vector3<f64>) -> Generator<A::Scalar> {
+    let h = (axis * 0.5).map(lit::<A::Scalar>);
+    let z = lit(0.0);
     let canonical = match kind {
         JointKind::Revolute => Generator::from([h.x, h.y, h.z, z, z, z]),
         JointKind::Prismatic => Generator::from([z, z, z, h.x, h.y, h.z]),
@@ -42,11 +42,9 @@ fn joint_generator<A: MotorAlgebra<Scalar = f64>>(kind: JointKind, axis: &Vector
     A::GENERATOR_CHART.from_canonical(&canonical)
 }
 
-fn motor<A: MotorAlgebra<Scalar = f64>>(pose: &Pose) -> A {
-    A::from_rotation_translation(&pose.rotation, &pose.translation)
-}
+use super::motor_of as motor;
 
-impl<A: MotorAlgebra<Scalar = f64>> NativeChain<A> {
+impl<A: MotorAlgebra> NativeChain<A> {
     pub(crate) fn new(model: &ArmModel, base: &Pose) -> Self {
         // Ġ = J_exp(0) G: the algebra's own exp Jacobian at the identity, the same for every joint.
         let (_, at_identity) = A::exp_with_jacobian(&Generator::zeros(), LogConvention::Decoupled);
@@ -64,7 +62,7 @@ impl<A: MotorAlgebra<Scalar = f64>> NativeChain<A> {
 
     /// `F_i = F_{i-1} P_i exp(q_i G_i)` for every joint (into `frames`), and the end effector.
     #[inline]
-    fn pass(&self, q: &[f64], mut visit: impl FnMut(usize, &A)) -> A {
+    fn pass(&self, q: &[A::Scalar], mut visit: impl FnMut(usize, &A)) -> A {
         let mut frame = self.base;
         for (i, (joint, &qi)) in self.joints.iter().zip(q).enumerate() {
             // A rotation about a line through the origin or a translation: both conventions agree.
@@ -76,16 +74,16 @@ impl<A: MotorAlgebra<Scalar = f64>> NativeChain<A> {
     }
 
     /// The end-effector motor of a checked configuration.
-    pub(crate) fn forward(&self, q: &[f64]) -> A {
+    pub(crate) fn forward(&self, q: &[A::Scalar]) -> A {
         self.pass(q, |_, _| ())
     }
 
     /// Frames, end effector and analytic Jacobian of a checked configuration.
-    pub(crate) fn evaluate(&self, q: &[f64], state: &mut ChainState<A>) {
+    pub(crate) fn evaluate(&self, q: &[A::Scalar], state: &mut ChainState<A>) {
         let frames = &mut state.frames;
         let ee = self.pass(q, |i, f| frames[i] = *f);
         state.ee = ee;
-        let columns: &mut AnalyticJacobian<f64> = &mut state.jacobian;
+        let columns: &mut AnalyticJacobian<A::Scalar> = &mut state.jacobian;
         for (i, joint) in self.joints.iter().enumerate() {
             // eq. 5: ∂M/∂q_i = F_i Ġ_i F̃_i M.
             let f = &state.frames[i];

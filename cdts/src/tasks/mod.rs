@@ -172,7 +172,7 @@ impl MotorSource {
 
 /// Column `k` of an analytic Jacobian as a (non-unit) motor-shaped element.
 #[inline]
-pub fn rate<A: MotorAlgebra<Scalar = f64>>(j: &AnalyticJacobian<f64>, k: usize) -> A {
+pub fn rate<A: MotorAlgebra>(j: &AnalyticJacobian<A::Scalar>, k: usize) -> A {
     A::from_coefficients(&j.fixed_view::<8, 1>(0, k).into_owned())
 }
 
