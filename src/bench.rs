@@ -12,7 +12,7 @@ use cdts_core::dynamics::Dynamics;
 use cdts_core::kinematics::{twist_jacobian_into, TwistFrame};
 use cdts_core::robot::{panda, Pose};
 use cdts_core::tasks::problem::TaskProblem;
-use cdts_core::tasks::{Evaluator, TaskStack};
+use cdts_core::tasks::{Evaluator, F64Evaluator, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use cdts_solvers::{least_squares, DoubleIntegrator, Method, Options};
@@ -115,7 +115,7 @@ fn kinematics<A: MotorAlgebra<Scalar = f64>>(
 
 /// One warm-started step of the plate-balancing MPC from a fixed state near the ready pose:
 /// the `mpc_step` kernel (also run by the criterion bench `control`).
-pub struct MpcFixture<'a, E: Evaluator> {
+pub struct MpcFixture<'a, E: F64Evaluator> {
     cost: cdts_core::tasks::control::TaskCost<'a, E>,
     mpc: cdts_solvers::Mpc,
     model: DoubleIntegrator,
@@ -123,7 +123,7 @@ pub struct MpcFixture<'a, E: Evaluator> {
     u: DVector<f64>,
 }
 
-impl<'a, E: Evaluator> MpcFixture<'a, E> {
+impl<'a, E: F64Evaluator> MpcFixture<'a, E> {
     /// The fixture over `stack` with `rows` residual rows.
     pub fn new(evaluator: &'a E, stack: &'a TaskStack<E::State>, rows: usize) -> Self {
         let n = evaluator.dof();
@@ -154,7 +154,7 @@ pub fn reach_point_problem() -> (TaskStack<ConformalState<Cga>>, Options) {
     (stack, options)
 }
 
-fn mpc_step<E: Evaluator>(budget: Duration, evaluator: &E, stack: &TaskStack<E::State>, rows: usize) -> f64 {
+fn mpc_step<E: F64Evaluator>(budget: Duration, evaluator: &E, stack: &TaskStack<E::State>, rows: usize) -> f64 {
     let mut fixture = MpcFixture::new(evaluator, stack, rows);
     median_ns(budget, || drop(black_box(fixture.step())))
 }

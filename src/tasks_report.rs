@@ -13,7 +13,7 @@ use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::space::CdtsState;
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::projective::PlaneIncidence;
-use cdts_core::tasks::{Evaluator, MotorSource, Residual, TaskError};
+use cdts_core::tasks::{Evaluator, F64Evaluator, MotorSource, Residual, TaskError};
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
@@ -27,7 +27,7 @@ type Pga = cdts_pga::Motor<f64>;
 pub type NormalEquations = (f64, DVector<f64>, DMatrix<f64>);
 
 /// Evaluates a task's normal equations.
-pub fn normal_equations<E: Evaluator>(
+pub fn normal_equations<E: F64Evaluator>(
     arms: &E,
     task: &dyn Residual<E::State>,
     q: &[f64],

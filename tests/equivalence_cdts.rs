@@ -97,7 +97,7 @@ fn arms<A: MotorAlgebra<Scalar = f64>>(
     DualArm::new(Chain::new(m.clone(), b1), Chain::new(m.clone(), b2), c).with_backend(be)
 }
 
-fn task<S: cdts_core::tasks::CdtsView>(
+fn task<S: cdts_core::tasks::CdtsView<Algebra: MotorAlgebra<Scalar = f64>>>(
     snap: &mut Snapshot,
     name: &str,
     r: &dyn Residual<S>,

@@ -16,7 +16,7 @@ use cdts_core::robot::{panda, Pose};
 use cdts_core::space::DualArm;
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::joint::{JointLimits, JointTarget};
-use cdts_core::tasks::{Evaluator, MotorSource, Residual, TaskError, TaskStack};
+use cdts_core::tasks::{Evaluator, F64Evaluator, MotorSource, Residual, TaskError, TaskStack};
 use cdts_dq::DualQuaternion;
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -41,7 +41,7 @@ fn workcell<A: MotorAlgebra<Scalar = f64>>() -> DualArm<A> {
     pair(&b1, &b2)
 }
 
-fn value_and_jacobian<E: Evaluator>(
+fn value_and_jacobian<E: F64Evaluator>(
     arms: &E,
     task: &dyn Residual<E::State>,
     q: &[f64],
@@ -55,7 +55,7 @@ fn value_and_jacobian<E: Evaluator>(
 }
 
 /// Relative error of a task's Jacobian against central differences at `q`.
-fn fd_error<E: Evaluator>(arms: &E, task: &dyn Residual<E::State>, q: &[f64]) -> f64 {
+fn fd_error<E: F64Evaluator>(arms: &E, task: &dyn Residual<E::State>, q: &[f64]) -> f64 {
     let (_, j) = value_and_jacobian(arms, task, q).expect("evaluates");
     assert!(j.iter().all(|x| x.is_finite()), "{}: every Jacobian entry written", task.name());
     let f = |x: &DVector<f64>| value_and_jacobian(arms, task, x.as_slice()).expect("evaluates").0;
@@ -249,7 +249,7 @@ fn end_effector_positions<E: Evaluator<State = cdts_conformal::ConformalState<Cg
     (s.cdts.arm1.ee.translation(), s.cdts.arm2.ee.translation())
 }
 
-fn value_norm<E: Evaluator>(arms: &E, task: &dyn Residual<E::State>, q: &[f64]) -> f64 {
+fn value_norm<E: F64Evaluator>(arms: &E, task: &dyn Residual<E::State>, q: &[f64]) -> f64 {
     value_and_jacobian(arms, task, q).unwrap().0.norm()
 }
 
@@ -387,7 +387,7 @@ fn line_and_distance_residuals_vanish_exactly_when_they_should() {
     }
 }
 
-fn normal_equations<E: Evaluator>(arms: &E, task: &dyn Residual<E::State>, q: &[f64]) -> NormalEquations {
+fn normal_equations<E: F64Evaluator>(arms: &E, task: &dyn Residual<E::State>, q: &[f64]) -> NormalEquations {
     cdts::tasks_report::normal_equations(arms, task, q).unwrap()
 }
 

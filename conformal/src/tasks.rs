@@ -9,8 +9,8 @@
 
 use crate::cooperative::moved_derivative;
 use crate::state::ConformalView;
-use cdts_algebra::{Coefficients, ConformalAlgebra, ConformalPrimitive};
-use cdts_core::tasks::{rate, unit_direction, JacobianBlock, MotorSource, Residual, TaskError};
+use cdts_algebra::{lit, Coefficients, ConformalAlgebra, ConformalPrimitive};
+use cdts_core::tasks::{rate, unit_direction, JacobianBlock, MotorSource, Residual, ScalarOf, TaskError};
 use nalgebra::Vector3;
 
 /// The number of blades of grade `k` in a 5-dimensional algebra, `C(5, k)`.
@@ -49,7 +49,7 @@ impl<A: ConformalAlgebra> PrimitiveReach<A, A::Point> {
 
 impl<A, X, S> Residual<S> for PrimitiveReach<A, X>
 where
-    A: ConformalAlgebra<Scalar = f64>,
+    A: ConformalAlgebra,
     X: ConformalPrimitive<A>,
     S: ConformalView<Algebra = A>,
 {
@@ -62,13 +62,18 @@ where
     fn basis(&self) -> Vec<String> {
         A::grade_basis(self.grade)
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         let moved = self.object.transform(m);
         A::outer_grade(&self.target, &moved.to_multivector(), self.grade, value);
-        jacobian.fill(0.0);
+        jacobian.fill(nalgebra::zero());
         // At most C(5, 2) = 10 blades of one grade: a buffer on the stack.
-        let mut buffer = [0.0; 10];
+        let mut buffer = [nalgebra::zero::<A::Scalar>(); 10];
         let column = &mut buffer[..value.len()];
         for k in 0..j.ncols() {
             let dx = moved_derivative(state.cdts().backend, &self.object, &moved, m, &rate::<A>(j, k));
@@ -94,7 +99,7 @@ impl<A: ConformalAlgebra> CooperativePointReach<A> {
     }
 }
 
-impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<S> for CooperativePointReach<A> {
+impl<A: ConformalAlgebra, S: ConformalView<Algebra = A>> Residual<S> for CooperativePointReach<A> {
     fn name(&self) -> String {
         "P_target ∧ P_cdts".into()
     }
@@ -104,7 +109,12 @@ impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<
     fn basis(&self) -> Vec<String> {
         A::Circle::basis()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let pp = state.point_pair();
         pp.check()?;
         value.copy_from_slice(A::wedge_point_pair(&self.target, &pp.value).coefficients());
@@ -126,7 +136,7 @@ pub struct Containment<X> {
 
 impl<A, X, S> Residual<S> for Containment<X>
 where
-    A: ConformalAlgebra<Scalar = f64>,
+    A: ConformalAlgebra,
     X: ConformalPrimitive<A>,
     S: ConformalView<Algebra = A>,
 {
@@ -139,7 +149,12 @@ where
     fn basis(&self) -> Vec<String> {
         X::basis()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let pp = state.point_pair();
         pp.check()?;
         value.copy_from_slice(self.target.commutator_with_point_pair(&pp.value).coefficients());
@@ -168,17 +183,23 @@ impl<S: ConformalView> Residual<S> for ConformalDistance {
     fn basis(&self) -> Vec<String> {
         vec!["1".into()]
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let pp = state.point_pair();
         let inner = <S::Algebra as ConformalAlgebra>::inner;
         let (x1, x2) = (&pp.x1, &pp.x2);
-        value[0] = -2.0 * inner(x1, x2) - self.distance * self.distance;
+        let (minus_two, d) = (lit::<ScalarOf<S>>(-2.0), lit::<ScalarOf<S>>(self.distance));
+        value[0] = minus_two * inner(x1, x2) - d * d;
         let n1 = pp.x1_jacobian.ncols();
         for k in 0..n1 {
-            jacobian[(0, k)] = -2.0 * inner(&pp.point_rate(false, k), x2);
+            jacobian[(0, k)] = minus_two * inner(&pp.point_rate(false, k), x2);
         }
         for k in 0..pp.x2_jacobian.ncols() {
-            jacobian[(0, n1 + k)] = -2.0 * inner(x1, &pp.point_rate(true, k));
+            jacobian[(0, n1 + k)] = minus_two * inner(x1, &pp.point_rate(true, k));
         }
         Ok(())
     }
@@ -194,7 +215,7 @@ pub struct LineAlignment<A: ConformalAlgebra> {
     pub line2: A::Line,
 }
 
-impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<S> for LineAlignment<A> {
+impl<A: ConformalAlgebra, S: ConformalView<Algebra = A>> Residual<S> for LineAlignment<A> {
     fn name(&self) -> String {
         "(M1 L1 M̃1) × (M2 L2 M̃2)".into()
     }
@@ -204,7 +225,12 @@ impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<
     fn basis(&self) -> Vec<String> {
         A::PointPair::basis()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let cdts = state.cdts();
         let (m1, m2) = (&cdts.arm1.ee, &cdts.arm2.ee);
         let (a, b) = (self.line1.transform(m1), self.line2.transform(m2));
@@ -231,7 +257,7 @@ pub struct AbsoluteAxis<A: ConformalAlgebra> {
     pub line: A::Line,
 }
 
-impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<S> for AbsoluteAxis<A> {
+impl<A: ConformalAlgebra, S: ConformalView<Algebra = A>> Residual<S> for AbsoluteAxis<A> {
     fn name(&self) -> String {
         "(Ta L T̃a) × (Ma L M̃a)".into()
     }
@@ -241,7 +267,12 @@ impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<
     fn basis(&self) -> Vec<String> {
         A::PointPair::basis()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let cdts = state.cdts();
         let ma = &cdts.absolute;
         let ta = A::from_translation(&ma.translation());
@@ -250,13 +281,13 @@ impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<
         for k in 0..cdts.absolute_jacobian.ncols() {
             let dm = rate::<A>(&cdts.absolute_jacobian, k);
             // T(t) is affine in t: its derivative is the pure translation part of ṫ.
-            let dt = ma.translation_rate(&dm) * 0.5;
-            let dta = A::from_canonical(&Coefficients::from([0.0, 0.0, 0.0, 0.0, 0.0, dt.x, dt.y, dt.z]));
+            let (zero, dt) = (nalgebra::zero::<A::Scalar>(), ma.translation_rate(&dm) * lit::<A::Scalar>(0.5));
+            let dta = A::from_canonical(&Coefficients::from([zero, zero, zero, zero, zero, dt.x, dt.y, dt.z]));
             let da = moved_derivative(cdts.backend, &self.line, &a, &ta, &dta);
             let db = moved_derivative(cdts.backend, &self.line, &b, ma, &dm);
             let (c1, c2) = (A::line_commutator(&da, &b), A::line_commutator(&a, &db));
             for (r, (x, y)) in c1.coefficients().iter().zip(c2.coefficients()).enumerate() {
-                jacobian[(r, k)] = x + y;
+                jacobian[(r, k)] = *x + *y;
             }
         }
         Ok(())
@@ -265,8 +296,8 @@ impl<A: ConformalAlgebra<Scalar = f64>, S: ConformalView<Algebra = A>> Residual<
 
 /// The line through the origin along a frame axis (`e0 ∧ (e0 + a + ½ ei) ∧ ei` for the paper's
 /// x-axis `a = e1`). A zero or non-finite axis is [`TaskError::Degenerate`].
-pub fn axis_line<A: ConformalAlgebra<Scalar = f64>>(axis: &Vector3<f64>) -> Result<A::Line, TaskError> {
+pub fn axis_line<A: ConformalAlgebra>(axis: &Vector3<f64>) -> Result<A::Line, TaskError> {
     let u = unit_direction(axis, "axis_line")?;
-    A::line(&Vector3::zeros(), &u)
+    A::line(&Vector3::zeros(), &u.map(lit))
         .map_err(|_| TaskError::Degenerate { task: "axis_line".into(), what: "zero or non-finite direction" })
 }

@@ -20,7 +20,7 @@ use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::space::{CdtsState, DualArm};
 use cdts_core::tasks::control::TaskCost;
 use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::{CdtsView, Evaluator, MotorSource, Residual, TaskStack};
+use cdts_core::tasks::{CdtsView, F64Evaluator, MotorSource, Residual, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use cdts_solvers::{DoubleIntegrator, Dynamics, IlqrOptions, Mpc};
@@ -256,7 +256,7 @@ const WEIGHTS: Weights =
     Weights { lift: 60.0, grasp: 30.0, axis: 30.0, distance: 30.0, velocity: 0.1, terminal_velocity: 0.3, hold: 2.0 };
 
 /// The two phases' task stacks for one algebra.
-pub struct Phases<S> {
+pub struct Phases<S: CdtsView> {
     /// Lift: the absolute motor to its target, with the grasp kept.
     pub lift: TaskStack<S>,
     /// Hold: grasp lines, absolute z-axis, end-effector distance (eq. 26).
@@ -284,14 +284,14 @@ pub fn controller(dof: usize, rows: usize) -> Mpc {
 }
 
 /// The stage cost of the experiment over `stack` (velocity damping included).
-pub fn stage_cost<'a, E: Evaluator>(evaluator: &'a E, stack: &'a TaskStack<E::State>) -> TaskCost<'a, E> {
+pub fn stage_cost<'a, E: F64Evaluator>(evaluator: &'a E, stack: &'a TaskStack<E::State>) -> TaskCost<'a, E> {
     let mut cost = TaskCost::new(evaluator, stack, stack, HORIZON);
     cost.velocity_weight = WEIGHTS.velocity;
     cost.terminal_velocity_weight = WEIGHTS.terminal_velocity;
     cost
 }
 
-fn run<E: Evaluator>(
+fn run<E: F64Evaluator>(
     evaluator: &E,
     phases: &Phases<E::State>,
     q0: &[f64],

@@ -13,7 +13,7 @@ mod scenarios;
 use cdts_algebra::MotorAlgebra;
 use cdts_core::space::CdtsState;
 use cdts_core::tasks::problem::TaskProblem;
-use cdts_core::tasks::{CdtsView, Evaluator, TaskStack};
+use cdts_core::tasks::{CdtsView, F64Evaluator, TaskStack};
 use cdts_solvers::{least_squares, solve_constrained, solve_sqp, ConstrainedOptions, Options, SqpOptions};
 use figure::Scene;
 use nalgebra::Vector3;
@@ -170,7 +170,7 @@ fn algebra_of<S: CdtsView>() -> &'static str {
 /// Initial and final end-effector poses, and both arms' chains at both ends.
 type Recorded = ([PoseRecord; 2], [PoseRecord; 2], [[Vec<Vector3<f64>>; 2]; 2]);
 
-fn record<E: Evaluator>(evaluator: &E, q0: &[f64], q: &[f64]) -> Result<Recorded, String>
+fn record<E: F64Evaluator>(evaluator: &E, q0: &[f64], q: &[f64]) -> Result<Recorded, String>
 where
     E::State: CdtsView,
 {
@@ -186,12 +186,12 @@ where
 }
 
 /// Joint limits of the evaluator as solver bounds.
-pub fn bounded<E: Evaluator>(evaluator: &E, options: Options) -> Options {
+pub fn bounded<E: F64Evaluator>(evaluator: &E, options: Options) -> Options {
     Options { lower: Some(evaluator.lower_limits()), upper: Some(evaluator.upper_limits()), ..options }
 }
 
 /// Minimises `½|objective|²` from `q0`.
-pub fn solve_least_squares<E: Evaluator>(
+pub fn solve_least_squares<E: F64Evaluator>(
     variant: &str,
     evaluator: &E,
     objective: &TaskStack<E::State>,
@@ -258,7 +258,7 @@ fn run_constrained<P: cdts_solvers::Constrained>(
 }
 
 /// Minimises `½|objective|²` subject to `constraint = 0` from `q0`.
-pub fn solve_constrained_ls<E: Evaluator>(
+pub fn solve_constrained_ls<E: F64Evaluator>(
     variant: &str,
     evaluator: &E,
     objective: &TaskStack<E::State>,

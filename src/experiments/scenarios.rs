@@ -12,7 +12,7 @@ use cdts_conformal::tasks::{self as conformal, axis_line};
 use cdts_conformal::ConformalDualArm;
 use cdts_core::space::DualArm;
 use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::{Evaluator, MotorSource, TaskStack};
+use cdts_core::tasks::{Evaluator, F64Evaluator, MotorSource, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use cdts_solvers::{ConstrainedOptions, Method, NullSpacePull, Options, SqpOptions};
@@ -63,7 +63,7 @@ fn gauss_newton() -> Options {
 
 /// Gauss-Newton SQP with the joint limits as bounds (damped like [`gauss_newton`], for the same
 /// reason).
-fn constrained<E: Evaluator>(evaluator: &E) -> ConstrainedSolver {
+fn constrained<E: F64Evaluator>(evaluator: &E) -> ConstrainedSolver {
     ConstrainedSolver::Sqp(SqpOptions {
         max_iterations: 200,
         relative_damping: 1e-6,
@@ -77,7 +77,7 @@ fn constrained<E: Evaluator>(evaluator: &E) -> ConstrainedSolver {
 /// The augmented Lagrangian, for `reach-circle`: there the objective (keep the relative motor)
 /// fights the rank-deficient circle constraint, and SQP's merit line search stalls (measured: it
 /// ends 0.1 m off the circle after 200 iterations) where the penalty method converges.
-fn augmented_lagrangian<E: Evaluator>(evaluator: &E) -> ConstrainedSolver {
+fn augmented_lagrangian<E: F64Evaluator>(evaluator: &E) -> ConstrainedSolver {
     // The objective keeps a non-zero residual: stationarity, not a zero residual, ends each inner
     // solve. Levenberg-Marquardt inside: its adaptive damping copes with the penalty's growing
     // scale (Gauss-Newton with a damping relative to it took 1100 iterations, measured).

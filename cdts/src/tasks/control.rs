@@ -2,7 +2,7 @@
 //! integrator `x = [q; v]` (paper eq. 26): `r_k(x) = [tasks(q); w_v v]`, evaluated with one
 //! kinematics pass per stage.
 
-use super::{Evaluator, Residual, TaskStack};
+use super::{Evaluator, F64Evaluator, Residual, TaskStack};
 use cdts_solvers::{ProblemError, StageResiduals};
 use nalgebra::{DMatrix, DVector};
 
@@ -61,7 +61,7 @@ impl<'a, E: Evaluator> TaskCost<'a, E> {
     }
 }
 
-impl<E: Evaluator> StageResiduals for TaskCost<'_, E> {
+impl<E: F64Evaluator> StageResiduals for TaskCost<'_, E> {
     fn dim(&self, k: usize) -> usize {
         self.stack(k).dim() + self.evaluator.dof()
     }

@@ -5,8 +5,8 @@
 //! quaternion, the dual line bivector of CGA), moved by the sandwich `M l M̃` and compared by
 //! the commutator `a × b = ½(ab - ba)`, which vanishes iff the lines are collinear.
 
-use super::{rate, unit_direction, CdtsView, JacobianBlock, MotorSource, Residual, TaskError};
-use cdts_algebra::{Coefficients, LogConvention, MotorAlgebra};
+use super::{rate, unit_direction, CdtsView, JacobianBlock, MotorSource, Residual, ScalarOf, TaskError};
+use cdts_algebra::{lit, Coefficients, LogConvention, MotorAlgebra};
 use nalgebra::{SMatrix, Vector3};
 
 /// The positions, in an algebra's own coefficient order, of the six pure (bivector)
@@ -24,33 +24,30 @@ fn pure_basis<A: MotorAlgebra>() -> Vec<String> {
 /// The line through `point` along the unit `direction` as a pure element of the algebra:
 /// canonical `u + ε (p × u)` (DQ Robotics' Plücker line). A zero or non-finite direction, or a
 /// non-finite point, is [`TaskError::Degenerate`].
-pub fn line_element<A: MotorAlgebra<Scalar = f64>>(
-    point: &Vector3<f64>,
-    direction: &Vector3<f64>,
-) -> Result<A, TaskError> {
+pub fn line_element<A: MotorAlgebra>(point: &Vector3<f64>, direction: &Vector3<f64>) -> Result<A, TaskError> {
     let u = unit_direction(direction, "line_element")?;
     if !point.iter().all(|x| x.is_finite()) {
         return Err(TaskError::Degenerate { task: "line_element".into(), what: "non-finite point" });
     }
     let m = point.cross(&u);
-    Ok(A::from_canonical(&Coefficients::from([0.0, u.x, u.y, u.z, 0.0, m.x, m.y, m.z])))
+    Ok(A::from_canonical(&Coefficients::from([0.0, u.x, u.y, u.z, 0.0, m.x, m.y, m.z].map(lit))))
 }
 
 /// The commutator `½(ab - ba)`.
 #[inline]
-pub fn commutator<A: MotorAlgebra<Scalar = f64>>(a: &A, b: &A) -> A {
-    A::from_coefficients(&((a.compose(b).coefficients() - b.compose(a).coefficients()) * 0.5))
+pub fn commutator<A: MotorAlgebra>(a: &A, b: &A) -> A {
+    A::from_coefficients(&((a.compose(b).coefficients() - b.compose(a).coefficients()) * lit::<A::Scalar>(0.5)))
 }
 
 /// `M X M̃` and its derivative `Ṁ X M̃ + M X Ṁ~` for a (non-unit) velocity `Ṁ`.
 #[inline]
-fn sandwich_rate<A: MotorAlgebra<Scalar = f64>>(m: &A, x: &A, rate: &A) -> A {
+fn sandwich_rate<A: MotorAlgebra>(m: &A, x: &A, rate: &A) -> A {
     let a = rate.compose(x).compose(&m.reverse());
     let b = m.compose(x).compose(&rate.reverse());
     A::from_coefficients(&(a.coefficients() + b.coefficients()))
 }
 
-fn write_pure<A: MotorAlgebra<Scalar = f64>>(x: &A, out: &mut [f64]) {
+fn write_pure<A: MotorAlgebra>(x: &A, out: &mut [A::Scalar]) {
     let c = x.coefficients();
     for (o, &j) in out.iter_mut().zip(pure_positions::<A>().iter()) {
         *o = c[j];
@@ -68,21 +65,21 @@ pub(crate) fn check_dim(task: &str, expected: usize, found: usize) -> Result<(),
 /// Reach a target motor (paper eq. 15): `E = log(M̃_target M)`, 6 generator coefficients, for
 /// `M` any of the CDTS motors.
 #[derive(Clone, Debug)]
-pub struct MotorTarget<A: MotorAlgebra<Scalar = f64>> {
+pub struct MotorTarget<A: MotorAlgebra> {
     /// The motor driven to the target.
     pub source: MotorSource,
     target_reverse: A,
     convention: LogConvention,
 }
 
-impl<A: MotorAlgebra<Scalar = f64>> MotorTarget<A> {
+impl<A: MotorAlgebra> MotorTarget<A> {
     /// `source` to reach `target`, with the logarithm of `convention`.
     pub fn new(source: MotorSource, target: &A, convention: LogConvention) -> Self {
         MotorTarget { source, target_reverse: target.reverse(), convention }
     }
 }
 
-impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for MotorTarget<A> {
+impl<A: MotorAlgebra, S: CdtsView<Algebra = A>> Residual<S> for MotorTarget<A> {
     fn name(&self) -> String {
         format!("log(M̃t {})", self.source.name())
     }
@@ -92,7 +89,12 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Mo
     fn basis(&self) -> Vec<String> {
         A::GENERATOR_BASIS.iter().map(|s| s.to_string()).collect()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         // The error motor in the identity's hemisphere (±M̃t M, one pose): the residual is the
         // shorter way to the target, the same whichever sign M and the target carry.
@@ -104,8 +106,8 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Mo
         let (log, log_jacobian) = state.cdts().backend.log_with_jacobian_unchecked(&error, self.convention);
         value.copy_from_slice(log.as_slice());
         // ∂/∂q log(s M̃t M) = s J_log · H⁺(M̃t) · ∂M/∂q.
-        let chain: SMatrix<f64, 6, 8> = log_jacobian * self.target_reverse.left_matrix() * sign;
-        jacobian.fill(0.0);
+        let chain: SMatrix<A::Scalar, 6, 8> = log_jacobian * self.target_reverse.left_matrix() * sign;
+        jacobian.fill(nalgebra::zero::<A::Scalar>());
         for k in 0..j.ncols() {
             jacobian.column_mut(offset + k).copy_from(&(chain * j.fixed_view::<8, 1>(0, k)));
         }
@@ -131,17 +133,23 @@ impl<S: CdtsView> Residual<S> for Distance {
     fn basis(&self) -> Vec<String> {
         vec!["m²".into()]
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let s = state.cdts();
         let (m1, m2) = (&s.arm1.ee, &s.arm2.ee);
         let delta = m1.translation() - m2.translation();
-        value[0] = delta.norm_squared() - self.distance * self.distance;
-        let n1 = s.arm1.jacobian.ncols();
+        let d = lit::<ScalarOf<S>>(self.distance);
+        value[0] = delta.norm_squared() - d * d;
+        let (n1, two) = (s.arm1.jacobian.ncols(), lit::<ScalarOf<S>>(2.0));
         for k in 0..n1 {
-            jacobian[(0, k)] = 2.0 * delta.dot(&m1.translation_rate(&rate(&s.arm1.jacobian, k)));
+            jacobian[(0, k)] = two * delta.dot(&m1.translation_rate(&rate(&s.arm1.jacobian, k)));
         }
         for k in 0..s.arm2.jacobian.ncols() {
-            jacobian[(0, n1 + k)] = -2.0 * delta.dot(&m2.translation_rate(&rate(&s.arm2.jacobian, k)));
+            jacobian[(0, n1 + k)] = -two * delta.dot(&m2.translation_rate(&rate(&s.arm2.jacobian, k)));
         }
         Ok(())
     }
@@ -166,11 +174,16 @@ impl<S: CdtsView> Residual<S> for Position {
     fn basis(&self) -> Vec<String> {
         vec!["x".into(), "y".into(), "z".into()]
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
-        let t = m.translation() - self.target;
+        let t = m.translation() - self.target.map(lit);
         value.copy_from_slice(t.as_slice());
-        jacobian.fill(0.0);
+        jacobian.fill(nalgebra::zero::<ScalarOf<S>>());
         for k in 0..j.ncols() {
             jacobian.fixed_view_mut::<3, 1>(0, offset + k).copy_from(&m.translation_rate(&rate(j, k)));
         }
@@ -212,12 +225,18 @@ impl<S: CdtsView> Residual<S> for PointOnPlane {
     fn basis(&self) -> Vec<String> {
         vec!["m".into()]
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
-        value[0] = self.normal.dot(&m.translation()) - self.offset;
-        jacobian.fill(0.0);
+        let normal = self.normal.map(lit::<ScalarOf<S>>);
+        value[0] = normal.dot(&m.translation()) - lit(self.offset);
+        jacobian.fill(nalgebra::zero::<ScalarOf<S>>());
         for k in 0..j.ncols() {
-            jacobian[(0, offset + k)] = self.normal.dot(&m.translation_rate(&rate(j, k)));
+            jacobian[(0, offset + k)] = normal.dot(&m.translation_rate(&rate(j, k)));
         }
         Ok(())
     }
@@ -226,14 +245,14 @@ impl<S: CdtsView> Residual<S> for PointOnPlane {
 /// Collinear end-effector lines with Plücker lines (the DQ counterpart of eq. 24):
 /// `E = (M1 l1 M̃1) × (M2 l2 M̃2)`, the six pure coefficients; `l1`, `l2` in the end-effector frames.
 #[derive(Clone, Copy, Debug)]
-pub struct LineAlignment<A: MotorAlgebra<Scalar = f64>> {
+pub struct LineAlignment<A: MotorAlgebra> {
     /// Line of arm 1, in its end-effector frame ([`line_element`]).
     pub line1: A,
     /// Line of arm 2, in its end-effector frame.
     pub line2: A,
 }
 
-impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for LineAlignment<A> {
+impl<A: MotorAlgebra, S: CdtsView<Algebra = A>> Residual<S> for LineAlignment<A> {
     fn name(&self) -> String {
         "(M1 l1 M̃1) × (M2 l2 M̃2)".into()
     }
@@ -243,14 +262,19 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Li
     fn basis(&self) -> Vec<String> {
         pure_basis::<A>()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let s = state.cdts();
         let (m1, m2) = (&s.arm1.ee, &s.arm2.ee);
         let a = m1.compose(&self.line1).compose(&m1.reverse());
         let b = m2.compose(&self.line2).compose(&m2.reverse());
         write_pure(&commutator(&a, &b), value);
         let n1 = s.arm1.jacobian.ncols();
-        let mut column = [0.0; 6];
+        let mut column = [nalgebra::zero::<A::Scalar>(); 6];
         for k in 0..n1 {
             let da = sandwich_rate(m1, &self.line1, &rate(&s.arm1.jacobian, k));
             write_pure(&commutator(&da, &b), &mut column);
@@ -269,12 +293,12 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Li
 /// `E = (Ta l T̃a) × (Ma l M̃a)`, `Ta` the translation of `Ma`: zero iff the line moved by the
 /// absolute motor is parallel to `l` (its orientation about that axis is free).
 #[derive(Clone, Copy, Debug)]
-pub struct AbsoluteAxis<A: MotorAlgebra<Scalar = f64>> {
+pub struct AbsoluteAxis<A: MotorAlgebra> {
     /// The line `l` (through the origin along the axis: [`line_element`]).
     pub line: A,
 }
 
-impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for AbsoluteAxis<A> {
+impl<A: MotorAlgebra, S: CdtsView<Algebra = A>> Residual<S> for AbsoluteAxis<A> {
     fn name(&self) -> String {
         "(Ta l T̃a) × (Ma l M̃a)".into()
     }
@@ -284,19 +308,25 @@ impl<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for Ab
     fn basis(&self) -> Vec<String> {
         pure_basis::<A>()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let s = state.cdts();
         let ma = &s.absolute;
         let ta = A::from_translation(&ma.translation());
         let a = ta.compose(&self.line).compose(&ta.reverse());
         let b = ma.compose(&self.line).compose(&ma.reverse());
         write_pure(&commutator(&a, &b), value);
-        let mut column = [0.0; 6];
+        let zero = nalgebra::zero::<A::Scalar>();
+        let mut column = [zero; 6];
         for k in 0..s.absolute_jacobian.ncols() {
             let dm = rate(&s.absolute_jacobian, k);
             // T(t) = 1 + ½ ε t in the canonical chart, linear in t.
-            let dt = ma.translation_rate(&dm) * 0.5;
-            let dta = A::from_canonical(&Coefficients::from([0.0, 0.0, 0.0, 0.0, 0.0, dt.x, dt.y, dt.z]));
+            let dt = ma.translation_rate(&dm) * lit::<A::Scalar>(0.5);
+            let dta = A::from_canonical(&Coefficients::from([zero, zero, zero, zero, zero, dt.x, dt.y, dt.z]));
             let da = sandwich_rate(&ta, &self.line, &dta);
             let db = sandwich_rate(ma, &self.line, &dm);
             let c = commutator(&da, &b).coefficients() + commutator(&a, &db).coefficients();

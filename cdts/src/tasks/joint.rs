@@ -1,7 +1,8 @@
 //! Joint-space residuals: stay near a configuration, stay inside the joint limits.
 
 use super::generic::check_dim;
-use super::{CdtsView, JacobianBlock, Residual, TaskError};
+use super::{CdtsView, JacobianBlock, Residual, ScalarOf, TaskError};
+use cdts_algebra::lit;
 
 /// `E = q - q0`: a pull toward a reference configuration (regularisation, or the paper's "stay
 /// close to the initial configuration").
@@ -21,13 +22,19 @@ impl<S: CdtsView> Residual<S> for JointTarget {
     fn basis(&self) -> Vec<String> {
         (0..self.reference.len()).map(|i| format!("q{i}")).collect()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let q = &state.cdts().configuration;
         check_dim("q - q0", q.len(), self.reference.len())?;
-        for (i, (v, (qi, ri))) in value.iter_mut().zip(q.iter().zip(&self.reference)).enumerate() {
-            *v = qi - ri;
-            jacobian.row_mut(i).fill(0.0);
-            jacobian[(i, i)] = 1.0;
+        let (zero, one) = (lit::<ScalarOf<S>>(0.0), lit::<ScalarOf<S>>(1.0));
+        for (i, (v, (&qi, &ri))) in value.iter_mut().zip(q.iter().zip(&self.reference)).enumerate() {
+            *v = qi - lit(ri);
+            jacobian.row_mut(i).fill(zero);
+            jacobian[(i, i)] = one;
         }
         Ok(())
     }
@@ -53,15 +60,22 @@ impl<S: CdtsView> Residual<S> for JointLimits {
     fn basis(&self) -> Vec<String> {
         (0..self.lower.len()).map(|i| format!("q{i}")).collect()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let q = &state.cdts().configuration;
         check_dim("joint limits", q.len(), self.lower.len())?;
         check_dim("joint limits", q.len(), self.upper.len())?;
+        let (zero, one) = (lit::<ScalarOf<S>>(0.0), lit::<ScalarOf<S>>(1.0));
         for i in 0..q.len() {
-            let clamped = q[i].clamp(self.lower[i], self.upper[i].max(self.lower[i]));
+            let (lower, upper) = (lit(self.lower[i]), lit(self.upper[i].max(self.lower[i])));
+            let clamped = nalgebra::RealField::clamp(q[i], lower, upper);
             value[i] = q[i] - clamped;
-            jacobian.row_mut(i).fill(0.0);
-            jacobian[(i, i)] = if value[i] != 0.0 { 1.0 } else { 0.0 };
+            jacobian.row_mut(i).fill(zero);
+            jacobian[(i, i)] = if value[i] != zero { one } else { zero };
         }
         Ok(())
     }

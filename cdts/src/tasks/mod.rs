@@ -22,7 +22,7 @@ pub mod projective;
 
 use crate::kinematics::AnalyticJacobian;
 use crate::space::{CdtsError, CdtsState, DualArm};
-use cdts_algebra::{AlgebraError, MotorAlgebra};
+use cdts_algebra::{lit, AlgebraError, MotorAlgebra};
 use nalgebra::{DMatrix, DMatrixViewMut, DVector, Vector3};
 use std::fmt;
 
@@ -132,7 +132,11 @@ impl From<CdtsError> for TaskError {
 }
 
 /// A block of Jacobian rows (dim x 2n) a residual writes into.
-pub type JacobianBlock<'a> = DMatrixViewMut<'a, f64>;
+pub type JacobianBlock<'a, T = f64> = DMatrixViewMut<'a, T>;
+
+/// The scalar of a state's algebra: what its residuals and Jacobians are made of (`f64` for the
+/// solvers; the instrumented or double-double scalar for `cdts compare`).
+pub type ScalarOf<S> = <<S as CdtsView>::Algebra as MotorAlgebra>::Scalar;
 
 /// Which motor of the CDTS a task acts on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -160,7 +164,7 @@ impl MotorSource {
 
     /// The motor, its analytic Jacobian and the first configuration column the Jacobian's
     /// columns belong to.
-    pub fn of<A: MotorAlgebra<Scalar = f64>>(self, s: &CdtsState<A>) -> (&A, &AnalyticJacobian<f64>, usize) {
+    pub fn of<A: MotorAlgebra>(self, s: &CdtsState<A>) -> (&A, &AnalyticJacobian<A::Scalar>, usize) {
         match self {
             MotorSource::Arm1 => (&s.arm1.ee, &s.arm1.jacobian, 0),
             MotorSource::Arm2 => (&s.arm2.ee, &s.arm2.jacobian, s.arm1.jacobian.ncols()),
@@ -179,12 +183,12 @@ pub fn rate<A: MotorAlgebra>(j: &AnalyticJacobian<A::Scalar>, k: usize) -> A {
 /// What every task can read: the CDTS quantities of one configuration.
 pub trait CdtsView {
     /// The motor algebra.
-    type Algebra: MotorAlgebra<Scalar = f64>;
+    type Algebra: MotorAlgebra;
     /// The CDTS state.
     fn cdts(&self) -> &CdtsState<Self::Algebra>;
 }
 
-impl<A: MotorAlgebra<Scalar = f64>> CdtsView for CdtsState<A> {
+impl<A: MotorAlgebra> CdtsView for CdtsState<A> {
     type Algebra = A;
     fn cdts(&self) -> &CdtsState<A> {
         self
@@ -203,7 +207,7 @@ pub fn unit_direction(v: &Vector3<f64>, task: &str) -> Result<Vector3<f64>, Task
 }
 
 /// A residual `E(q)` with its Jacobian `∂E/∂q` (dim x 2n).
-pub trait Residual<S> {
+pub trait Residual<S: CdtsView> {
     /// A name for reports.
     fn name(&self) -> String;
     /// Number of components.
@@ -213,15 +217,22 @@ pub trait Residual<S> {
     /// Writes the value (length [`Residual::dim`]) and the Jacobian (dim x the configuration's
     /// length; every entry, zeros included) into buffers of those sizes: what a task
     /// implements. Callers use [`Residual::evaluate`], which checks the sizes first.
-    fn write(&self, state: &S, value: &mut [f64], jacobian: JacobianBlock<'_>) -> Result<(), TaskError>;
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError>;
 
     /// [`Residual::write`] after checking the buffers: a value of length [`Residual::dim`], a
     /// Jacobian of `dim` rows and one column per joint of the state's configuration; otherwise
     /// [`TaskError::Buffer`].
-    fn evaluate(&self, state: &S, value: &mut [f64], jacobian: JacobianBlock<'_>) -> Result<(), TaskError>
-    where
-        S: CdtsView,
-    {
+    fn evaluate(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let (dim, dof) = (self.dim(), state.cdts().configuration.len());
         for (what, expected, found) in [
             ("value", dim, value.len()),
@@ -245,19 +256,25 @@ pub trait Evaluator {
     /// A reusable state buffer.
     fn new_state(&self) -> Self::State;
     /// One kinematics pass per arm, and what derives from it.
-    fn evaluate(&self, q: &[f64], state: &mut Self::State) -> Result<(), TaskError>;
+    fn evaluate(&self, q: &[ScalarOf<Self::State>], state: &mut Self::State) -> Result<(), TaskError>;
     /// Lower joint limits, both arms.
     fn lower_limits(&self) -> Vec<f64>;
     /// Upper joint limits, both arms.
     fn upper_limits(&self) -> Vec<f64>;
 }
 
-fn limits<A: MotorAlgebra<Scalar = f64>>(arms: &DualArm<A>, upper: bool) -> Vec<f64> {
+/// An [`Evaluator`] whose states are made of `f64`: what the solvers, the optimal control and the
+/// experiments take (the generic [`Evaluator`] also runs on the counted and double-double scalars).
+pub trait F64Evaluator: Evaluator<State: CdtsView<Algebra: MotorAlgebra<Scalar = f64>>> {}
+
+impl<E: Evaluator<State: CdtsView<Algebra: MotorAlgebra<Scalar = f64>>>> F64Evaluator for E {}
+
+fn limits<A: MotorAlgebra>(arms: &DualArm<A>, upper: bool) -> Vec<f64> {
     let pick = |m: &crate::robot::ArmModel| if upper { m.upper_limits() } else { m.lower_limits() };
     pick(arms.arm1.model()).into_iter().chain(pick(arms.arm2.model())).collect()
 }
 
-impl<A: MotorAlgebra<Scalar = f64>> Evaluator for DualArm<A> {
+impl<A: MotorAlgebra> Evaluator for DualArm<A> {
     type State = CdtsState<A>;
     fn dof(&self) -> usize {
         DualArm::dof(self)
@@ -265,7 +282,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Evaluator for DualArm<A> {
     fn new_state(&self) -> CdtsState<A> {
         self.state()
     }
-    fn evaluate(&self, q: &[f64], state: &mut CdtsState<A>) -> Result<(), TaskError> {
+    fn evaluate(&self, q: &[A::Scalar], state: &mut CdtsState<A>) -> Result<(), TaskError> {
         DualArm::evaluate(self, q, state).map_err(TaskError::Kinematics)
     }
     fn lower_limits(&self) -> Vec<f64> {
@@ -281,17 +298,17 @@ pub type BoxedResidual<S> = Box<dyn Residual<S> + Send + Sync>;
 
 /// Weighted residuals stacked into one vector `[w1 E1; w2 E2; ...]` with one Jacobian; itself a
 /// [`Residual`], so stacks compose.
-pub struct TaskStack<S> {
+pub struct TaskStack<S: CdtsView> {
     tasks: Vec<(BoxedResidual<S>, f64)>,
 }
 
-impl<S> Default for TaskStack<S> {
+impl<S: CdtsView> Default for TaskStack<S> {
     fn default() -> Self {
         TaskStack { tasks: Vec::new() }
     }
 }
 
-impl<S> TaskStack<S> {
+impl<S: CdtsView> TaskStack<S> {
     /// An empty stack.
     pub fn new() -> Self {
         Self::default()
@@ -340,13 +357,10 @@ impl<S> TaskStack<S> {
     pub fn evaluate_into(
         &self,
         state: &S,
-        value: &mut DVector<f64>,
-        jacobian: &mut DMatrix<f64>,
+        value: &mut DVector<ScalarOf<S>>,
+        jacobian: &mut DMatrix<ScalarOf<S>>,
         dof: usize,
-    ) -> Result<(), TaskError>
-    where
-        S: CdtsView,
-    {
+    ) -> Result<(), TaskError> {
         let m = Residual::<S>::dim(self);
         if value.len() != m {
             *value = DVector::zeros(m);
@@ -369,15 +383,21 @@ impl<S: CdtsView> Residual<S> for TaskStack<S> {
     fn basis(&self) -> Vec<String> {
         self.tasks.iter().flat_map(|(t, _)| t.basis().into_iter().map(move |b| format!("{}:{b}", t.name()))).collect()
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let mut start = 0;
         for (task, weight) in &self.tasks {
             let d = task.dim();
             let (v, mut j) = (&mut value[start..start + d], jacobian.rows_mut(start, d));
             task.evaluate(state, v, j.rows_mut(0, d))?;
             if *weight != 1.0 {
+                let weight = lit::<ScalarOf<S>>(*weight);
                 v.iter_mut().for_each(|x| *x *= weight);
-                j *= *weight;
+                j *= weight;
             }
             start += d;
         }

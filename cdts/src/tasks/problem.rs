@@ -1,7 +1,8 @@
 //! Task stacks as solver problems: one kinematics pass per evaluation feeds the objective and
 //! the constraint stacks alike.
 
-use super::{CdtsView, Evaluator, Residual, TaskStack};
+use super::{CdtsView, Evaluator, F64Evaluator, Residual, TaskStack};
+use cdts_algebra::MotorAlgebra;
 use cdts_solvers::{Constrained, LeastSquares, ProblemError};
 use nalgebra::{DMatrix, DVector};
 
@@ -16,7 +17,7 @@ pub struct TaskProblem<'a, E: Evaluator> {
     pub evaluations: usize,
 }
 
-impl<'a, E: Evaluator> TaskProblem<'a, E> {
+impl<'a, E: F64Evaluator> TaskProblem<'a, E> {
     /// An unconstrained problem.
     pub fn new(evaluator: &'a E, objective: &'a TaskStack<E::State>) -> Self {
         TaskProblem { evaluator, objective, constraint: None, state: evaluator.new_state(), evaluations: 0 }
@@ -42,7 +43,7 @@ impl<'a, E: Evaluator> TaskProblem<'a, E> {
     }
 }
 
-fn stack_into<S: CdtsView>(
+fn stack_into<S: CdtsView<Algebra: MotorAlgebra<Scalar = f64>>>(
     stack: &TaskStack<S>,
     state: &S,
     r: &mut DVector<f64>,
@@ -52,7 +53,7 @@ fn stack_into<S: CdtsView>(
     stack.evaluate(state, &mut r.as_mut_slice()[..m], j.rows_mut(0, m)).map_err(ProblemError::from_source)
 }
 
-impl<E: Evaluator> LeastSquares for TaskProblem<'_, E> {
+impl<E: F64Evaluator> LeastSquares for TaskProblem<'_, E> {
     fn dimensions(&self) -> (usize, usize) {
         (self.evaluator.dof(), self.objective.dim())
     }
@@ -62,7 +63,7 @@ impl<E: Evaluator> LeastSquares for TaskProblem<'_, E> {
     }
 }
 
-impl<E: Evaluator> Constrained for TaskProblem<'_, E> {
+impl<E: F64Evaluator> Constrained for TaskProblem<'_, E> {
     fn dimensions(&self) -> (usize, usize, usize) {
         (self.evaluator.dof(), self.objective.dim(), self.constraint.map_or(0, |c| c.dim()))
     }

@@ -1,7 +1,7 @@
 //! Tasks in an algebra's own points and planes ([`ProjectiveAlgebra`]: PGA's): the projective
 //! formulations of what [`super::generic`] states with translations.
 
-use super::{rate, CdtsView, JacobianBlock, MotorSource, Residual, TaskError};
+use super::{rate, CdtsView, JacobianBlock, MotorSource, Residual, ScalarOf, TaskError};
 use cdts_algebra::ProjectiveAlgebra;
 use nalgebra::Vector3;
 
@@ -26,7 +26,7 @@ impl<A: ProjectiveAlgebra> PlaneIncidence<A> {
     }
 }
 
-impl<A: ProjectiveAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> for PlaneIncidence<A> {
+impl<A: ProjectiveAlgebra, S: CdtsView<Algebra = A>> Residual<S> for PlaneIncidence<A> {
     fn name(&self) -> String {
         format!("p ∧ ({0} X0 {0}~)", self.source.name())
     }
@@ -36,11 +36,16 @@ impl<A: ProjectiveAlgebra<Scalar = f64>, S: CdtsView<Algebra = A>> Residual<S> f
     fn basis(&self) -> Vec<String> {
         vec!["I".into()]
     }
-    fn write(&self, state: &S, value: &mut [f64], mut jacobian: JacobianBlock<'_>) -> Result<(), TaskError> {
+    fn write(
+        &self,
+        state: &S,
+        value: &mut [ScalarOf<S>],
+        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
+    ) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         let origin = A::point(&Vector3::zeros());
         value[0] = A::incidence(&self.plane, &A::point_between(&origin, m, m));
-        jacobian.fill(0.0);
+        jacobian.fill(nalgebra::zero::<A::Scalar>());
         for k in 0..j.ncols() {
             let dm = rate::<A>(j, k);
             let d = A::incidence(&self.plane, &A::point_between(&origin, &dm, m))
