@@ -17,8 +17,7 @@
 
 use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 use num_traits::{FromPrimitive, Num, One, Signed, Zero};
-use simba::scalar::{ComplexField, Field, RealField, SubsetOf};
-use simba::simd::SimdValue;
+use simba::scalar::{ComplexField, RealField, SubsetOf};
 use std::cell::Cell;
 use std::fmt;
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign};
@@ -191,47 +190,7 @@ impl UlpsEq for Counted {
     }
 }
 
-impl SimdValue for Counted {
-    const LANES: usize = 1;
-    type Element = Counted;
-    type SimdBool = bool;
-    fn splat(val: Self::Element) -> Self {
-        val
-    }
-    fn extract(&self, _: usize) -> Self::Element {
-        *self
-    }
-    unsafe fn extract_unchecked(&self, _: usize) -> Self::Element {
-        *self
-    }
-    fn replace(&mut self, _: usize, val: Self::Element) {
-        *self = val;
-    }
-    unsafe fn replace_unchecked(&mut self, _: usize, val: Self::Element) {
-        *self = val;
-    }
-    fn select(self, cond: Self::SimdBool, other: Self) -> Self {
-        if cond {
-            self
-        } else {
-            other
-        }
-    }
-}
-
-impl Field for Counted {}
-
-impl SubsetOf<Counted> for Counted {
-    fn to_superset(&self) -> Counted {
-        *self
-    }
-    fn from_superset_unchecked(element: &Counted) -> Self {
-        *element
-    }
-    fn is_in_subset(_: &Counted) -> bool {
-        true
-    }
-}
+crate::scalar::single_lane_scalar!(Counted);
 
 impl SubsetOf<Counted> for f64 {
     fn to_superset(&self) -> Counted {

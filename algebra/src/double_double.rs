@@ -24,8 +24,7 @@
 
 use approx::{AbsDiffEq, RelativeEq, UlpsEq};
 use num_traits::{FromPrimitive, Num, One, Signed, Zero};
-use simba::scalar::{ComplexField, Field, RealField, SubsetOf};
-use simba::simd::SimdValue;
+use simba::scalar::{ComplexField, RealField, SubsetOf};
 use std::cmp::Ordering;
 use std::fmt;
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign};
@@ -305,47 +304,7 @@ impl UlpsEq for DoubleDouble {
     }
 }
 
-impl SimdValue for DoubleDouble {
-    const LANES: usize = 1;
-    type Element = DoubleDouble;
-    type SimdBool = bool;
-    fn splat(val: Self::Element) -> Self {
-        val
-    }
-    fn extract(&self, _: usize) -> Self::Element {
-        *self
-    }
-    unsafe fn extract_unchecked(&self, _: usize) -> Self::Element {
-        *self
-    }
-    fn replace(&mut self, _: usize, val: Self::Element) {
-        *self = val;
-    }
-    unsafe fn replace_unchecked(&mut self, _: usize, val: Self::Element) {
-        *self = val;
-    }
-    fn select(self, cond: Self::SimdBool, other: Self) -> Self {
-        if cond {
-            self
-        } else {
-            other
-        }
-    }
-}
-
-impl Field for DoubleDouble {}
-
-impl SubsetOf<DoubleDouble> for DoubleDouble {
-    fn to_superset(&self) -> DoubleDouble {
-        *self
-    }
-    fn from_superset_unchecked(element: &DoubleDouble) -> Self {
-        *element
-    }
-    fn is_in_subset(_: &DoubleDouble) -> bool {
-        true
-    }
-}
+crate::scalar::single_lane_scalar!(DoubleDouble);
 
 impl SubsetOf<DoubleDouble> for f64 {
     fn to_superset(&self) -> DoubleDouble {

@@ -40,3 +40,52 @@ pub fn lit<T: Scalar>(x: f64) -> T {
 pub fn to_f64<T: Scalar>(x: T) -> f64 {
     simba::scalar::SupersetOf::<f64>::to_subset(&x).unwrap_or(f64::NAN)
 }
+
+/// The single-lane `SimdValue`, the `Field` marker and the identity `SubsetOf` that nalgebra asks
+/// of a scalar type wrapping `f64` (the counted and the double-double scalars).
+macro_rules! single_lane_scalar {
+    ($t:ty) => {
+        impl simba::simd::SimdValue for $t {
+            const LANES: usize = 1;
+            type Element = $t;
+            type SimdBool = bool;
+            fn splat(val: Self::Element) -> Self {
+                val
+            }
+            fn extract(&self, _: usize) -> Self::Element {
+                *self
+            }
+            unsafe fn extract_unchecked(&self, _: usize) -> Self::Element {
+                *self
+            }
+            fn replace(&mut self, _: usize, val: Self::Element) {
+                *self = val;
+            }
+            unsafe fn replace_unchecked(&mut self, _: usize, val: Self::Element) {
+                *self = val;
+            }
+            fn select(self, cond: Self::SimdBool, other: Self) -> Self {
+                if cond {
+                    self
+                } else {
+                    other
+                }
+            }
+        }
+
+        impl simba::scalar::Field for $t {}
+
+        impl simba::scalar::SubsetOf<$t> for $t {
+            fn to_superset(&self) -> $t {
+                *self
+            }
+            fn from_superset_unchecked(element: &$t) -> Self {
+                *element
+            }
+            fn is_in_subset(_: &$t) -> bool {
+                true
+            }
+        }
+    };
+}
+pub(crate) use single_lane_scalar;

@@ -10,7 +10,7 @@
 use crate::cooperative::moved_derivative;
 use crate::state::ConformalView;
 use cdts_algebra::{lit, Coefficients, ConformalAlgebra, ConformalPrimitive};
-use cdts_core::tasks::{rate, unit_direction, JacobianBlock, MotorSource, Residual, ScalarOf, TaskError};
+use cdts_core::tasks::{rate, unit_direction, MotorSource, Residual, Rows, ScalarOf, TaskError};
 use nalgebra::Vector3;
 
 /// The number of blades of grade `k` in a 5-dimensional algebra, `C(5, k)`.
@@ -62,12 +62,7 @@ where
     fn basis(&self) -> Vec<String> {
         A::grade_basis(self.grade)
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         let moved = self.object.transform(m);
         A::outer_grade(&self.target, &moved.to_multivector(), self.grade, value);
@@ -109,12 +104,7 @@ impl<A: ConformalAlgebra, S: ConformalView<Algebra = A>> Residual<S> for Coopera
     fn basis(&self) -> Vec<String> {
         A::Circle::basis()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let pp = state.point_pair();
         pp.check()?;
         value.copy_from_slice(A::wedge_point_pair(&self.target, &pp.value).coefficients());
@@ -149,12 +139,7 @@ where
     fn basis(&self) -> Vec<String> {
         X::basis()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let pp = state.point_pair();
         pp.check()?;
         value.copy_from_slice(self.target.commutator_with_point_pair(&pp.value).coefficients());
@@ -183,12 +168,7 @@ impl<S: ConformalView> Residual<S> for ConformalDistance {
     fn basis(&self) -> Vec<String> {
         vec!["1".into()]
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let pp = state.point_pair();
         let inner = <S::Algebra as ConformalAlgebra>::inner;
         let (x1, x2) = (&pp.x1, &pp.x2);
@@ -225,12 +205,7 @@ impl<A: ConformalAlgebra, S: ConformalView<Algebra = A>> Residual<S> for LineAli
     fn basis(&self) -> Vec<String> {
         A::PointPair::basis()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let cdts = state.cdts();
         let (m1, m2) = (&cdts.arm1.ee, &cdts.arm2.ee);
         let (a, b) = (self.line1.transform(m1), self.line2.transform(m2));
@@ -267,12 +242,7 @@ impl<A: ConformalAlgebra, S: ConformalView<Algebra = A>> Residual<S> for Absolut
     fn basis(&self) -> Vec<String> {
         A::PointPair::basis()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let cdts = state.cdts();
         let ma = &cdts.absolute;
         let ta = A::from_translation(&ma.translation());

@@ -5,7 +5,7 @@
 //! quaternion, the dual line bivector of CGA), moved by the sandwich `M l M̃` and compared by
 //! the commutator `a × b = ½(ab - ba)`, which vanishes iff the lines are collinear.
 
-use super::{rate, unit_direction, CdtsView, JacobianBlock, MotorSource, Residual, ScalarOf, TaskError};
+use super::{rate, unit_direction, CdtsView, MotorSource, Residual, Rows, ScalarOf, TaskError};
 use cdts_algebra::{lit, Coefficients, LogConvention, MotorAlgebra};
 use nalgebra::{SMatrix, Vector3};
 
@@ -89,12 +89,7 @@ impl<A: MotorAlgebra, S: CdtsView<Algebra = A>> Residual<S> for MotorTarget<A> {
     fn basis(&self) -> Vec<String> {
         A::GENERATOR_BASIS.iter().map(|s| s.to_string()).collect()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         // The error motor in the identity's hemisphere (±M̃t M, one pose): the residual is the
         // shorter way to the target, the same whichever sign M and the target carry.
@@ -133,12 +128,7 @@ impl<S: CdtsView> Residual<S> for Distance {
     fn basis(&self) -> Vec<String> {
         vec!["m²".into()]
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let s = state.cdts();
         let (m1, m2) = (&s.arm1.ee, &s.arm2.ee);
         let delta = m1.translation() - m2.translation();
@@ -174,12 +164,7 @@ impl<S: CdtsView> Residual<S> for Position {
     fn basis(&self) -> Vec<String> {
         vec!["x".into(), "y".into(), "z".into()]
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         let t = m.translation() - self.target.map(lit);
         value.copy_from_slice(t.as_slice());
@@ -225,12 +210,7 @@ impl<S: CdtsView> Residual<S> for PointOnPlane {
     fn basis(&self) -> Vec<String> {
         vec!["m".into()]
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         let normal = self.normal.map(lit::<ScalarOf<S>>);
         value[0] = normal.dot(&m.translation()) - lit(self.offset);
@@ -262,12 +242,7 @@ impl<A: MotorAlgebra, S: CdtsView<Algebra = A>> Residual<S> for LineAlignment<A>
     fn basis(&self) -> Vec<String> {
         pure_basis::<A>()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let s = state.cdts();
         let (m1, m2) = (&s.arm1.ee, &s.arm2.ee);
         let a = m1.compose(&self.line1).compose(&m1.reverse());
@@ -308,12 +283,7 @@ impl<A: MotorAlgebra, S: CdtsView<Algebra = A>> Residual<S> for AbsoluteAxis<A> 
     fn basis(&self) -> Vec<String> {
         pure_basis::<A>()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let s = state.cdts();
         let ma = &s.absolute;
         let ta = A::from_translation(&ma.translation());

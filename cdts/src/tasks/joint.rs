@@ -1,7 +1,7 @@
 //! Joint-space residuals: stay near a configuration, stay inside the joint limits.
 
 use super::generic::check_dim;
-use super::{CdtsView, JacobianBlock, Residual, ScalarOf, TaskError};
+use super::{CdtsView, Residual, Rows, ScalarOf, TaskError};
 use cdts_algebra::lit;
 
 /// `E = q - q0`: a pull toward a reference configuration (regularisation, or the paper's "stay
@@ -22,12 +22,7 @@ impl<S: CdtsView> Residual<S> for JointTarget {
     fn basis(&self) -> Vec<String> {
         (0..self.reference.len()).map(|i| format!("q{i}")).collect()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let q = &state.cdts().configuration;
         check_dim("q - q0", q.len(), self.reference.len())?;
         let (zero, one) = (lit::<ScalarOf<S>>(0.0), lit::<ScalarOf<S>>(1.0));
@@ -60,12 +55,7 @@ impl<S: CdtsView> Residual<S> for JointLimits {
     fn basis(&self) -> Vec<String> {
         (0..self.lower.len()).map(|i| format!("q{i}")).collect()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let q = &state.cdts().configuration;
         check_dim("joint limits", q.len(), self.lower.len())?;
         check_dim("joint limits", q.len(), self.upper.len())?;

@@ -138,6 +138,9 @@ pub type JacobianBlock<'a, T = f64> = DMatrixViewMut<'a, T>;
 /// solvers; the instrumented or double-double scalar for `cdts compare`).
 pub type ScalarOf<S> = <<S as CdtsView>::Algebra as MotorAlgebra>::Scalar;
 
+/// The Jacobian block a residual over states `S` writes: rows of `∂E/∂q` in the state's scalar.
+pub type Rows<'a, S> = JacobianBlock<'a, ScalarOf<S>>;
+
 /// Which motor of the CDTS a task acts on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum MotorSource {
@@ -383,12 +386,7 @@ impl<S: CdtsView> Residual<S> for TaskStack<S> {
     fn basis(&self) -> Vec<String> {
         self.tasks.iter().flat_map(|(t, _)| t.basis().into_iter().map(move |b| format!("{}:{b}", t.name()))).collect()
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let mut start = 0;
         for (task, weight) in &self.tasks {
             let d = task.dim();

@@ -1,7 +1,7 @@
 //! Tasks in an algebra's own points and planes ([`ProjectiveAlgebra`]: PGA's): the projective
 //! formulations of what [`super::generic`] states with translations.
 
-use super::{rate, CdtsView, JacobianBlock, MotorSource, Residual, ScalarOf, TaskError};
+use super::{rate, CdtsView, MotorSource, Residual, Rows, ScalarOf, TaskError};
 use cdts_algebra::ProjectiveAlgebra;
 use nalgebra::Vector3;
 
@@ -36,12 +36,7 @@ impl<A: ProjectiveAlgebra, S: CdtsView<Algebra = A>> Residual<S> for PlaneIncide
     fn basis(&self) -> Vec<String> {
         vec!["I".into()]
     }
-    fn write(
-        &self,
-        state: &S,
-        value: &mut [ScalarOf<S>],
-        mut jacobian: JacobianBlock<'_, ScalarOf<S>>,
-    ) -> Result<(), TaskError> {
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         let origin = A::point(&Vector3::zeros());
         value[0] = A::incidence(&self.plane, &A::point_between(&origin, m, m));
