@@ -5,6 +5,7 @@
 pub mod algebra_report;
 pub mod batch;
 pub mod bench;
+pub mod compare;
 pub mod dynamics_cli;
 pub mod eval;
 pub mod experiments;

@@ -57,6 +57,27 @@ enum Command {
         #[arg(long, value_enum, default_value_t = BackendArg::Canonical)]
         backend: BackendArg,
     },
+    /// The cost, precision and expressiveness of DQ-, CGA- and PGA-CDTS side by side: per kernel
+    /// (fk, jacobian, cdts, cdts_screw, pointpair, every task, ik_reach_pose, ik_reach_point,
+    /// mpc_step), algebra and backend, the operations counted by running the code, the median
+    /// time, the largest relative error against double-double (random and hard configurations)
+    /// and of f32 against f64; then the expressiveness table of `cdts tasks`.
+    Compare {
+        /// Print one JSON object `{kernel: {algebra: {backend: {"mul", "add", "div", "sqrt",
+        /// "trig", "ns", "max_rel_error", ...}}}}` (`null` where an algebra lacks the kernel).
+        #[arg(long)]
+        json: bool,
+        /// Measurement time per kernel, algebra and backend, in milliseconds (1 to 60000).
+        #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..=60_000))]
+        millis: u64,
+        /// Random configurations for the precision (and the expressiveness table), besides the
+        /// hard cases.
+        #[arg(long, default_value_t = 32)]
+        samples: usize,
+        /// Also write the chart of the operation counts to this SVG file.
+        #[arg(long)]
+        svg: Option<std::path::PathBuf>,
+    },
     /// Rigid-body dynamics as a batch: reads {"robot", "gravity", "samples": [{"q", "v", "a",
     /// "tau"}]} on stdin and writes RNEA torques, mass matrices, gravity torques and forward
     /// dynamics accelerations as JSON on stdout.
@@ -236,6 +257,19 @@ fn main() -> ExitCode {
             let text = match json {
                 true => serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n",
                 false => cdts::bench::table(&report),
+            };
+            emit(out, &text)
+        }),
+        Command::Compare { json, millis, samples, svg } => report("compare", |out| {
+            let options = cdts::compare::Options { budget: std::time::Duration::from_millis(millis), samples };
+            let report = cdts::compare::run(options, |k| eprintln!("cdts compare: {k}"))?;
+            if let Some(path) = svg {
+                std::fs::write(&path, cdts::compare::chart::svg(&report))
+                    .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            }
+            let text = match json {
+                true => serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n",
+                false => cdts::compare::text(&report, samples)?,
             };
             emit(out, &text)
         }),

@@ -37,6 +37,25 @@ pub struct Ops {
     pub trig: u64,
 }
 
+impl std::ops::Add for Ops {
+    type Output = Ops;
+    fn add(self, o: Ops) -> Ops {
+        Ops {
+            mul: self.mul + o.mul,
+            add: self.add + o.add,
+            div: self.div + o.div,
+            sqrt: self.sqrt + o.sqrt,
+            trig: self.trig + o.trig,
+        }
+    }
+}
+
+impl std::ops::AddAssign for Ops {
+    fn add_assign(&mut self, o: Ops) {
+        *self = *self + o;
+    }
+}
+
 thread_local! {
     static OPS: Cell<Ops> = const { Cell::new(Ops { mul: 0, add: 0, div: 0, sqrt: 0, trig: 0 }) };
 }

@@ -42,10 +42,7 @@ pub fn ready_configuration() -> [f64; 14] {
 }
 
 /// Two Pandas on [`default_bases`] with the end-effector frame `ee_frame`.
-pub fn two_pandas<A: MotorAlgebra<Scalar = f64>>(
-    ee_frame: &str,
-    convention: LogConvention,
-) -> Result<DualArm<A>, ModelError> {
+pub fn two_pandas<A: MotorAlgebra>(ee_frame: &str, convention: LogConvention) -> Result<DualArm<A>, ModelError> {
     let model = panda(ee_frame)?;
     let [left, right] = default_bases();
     Ok(DualArm::new(Chain::new(model.clone(), &left), Chain::new(model, &right), convention))

@@ -1,11 +1,11 @@
 //! CGA motors as a [`ConformalAlgebra`]: the primitives of [`crate::primitives`] as its associated
 //! types, with the generated kernels for every product the conformal tasks take.
 
-use crate::generated::{vector_op_bivector, BLADE_NAMES};
+use crate::generated::{vector_op_bivector, BLADE_NAMES, OUTER_TERMS_BY_GRADE};
 use crate::motor::Motor;
 use crate::multivector::Multivector;
 use crate::primitives::{Circle, Line, Plane, Point, PointPair, Sphere};
-use cdts_algebra::{AlgebraError, ConformalAlgebra, Scalar};
+use cdts_algebra::{lit, AlgebraError, ConformalAlgebra, Scalar};
 use nalgebra::Vector3;
 
 /// The blades of one grade, in ascending bitmask order.
@@ -58,7 +58,14 @@ impl<T: Scalar> ConformalAlgebra for Motor<T> {
     }
 
     fn outer_grade(a: &Multivector<T>, b: &Multivector<T>, grade: u32, out: &mut [T]) {
-        let e = a.outer(b);
+        // Only the terms landing in `grade` (the full wedge would walk all 243).
+        let mut e = Multivector::<T>::zero();
+        for &(i, j, k, coef) in OUTER_TERMS_BY_GRADE.get(grade as usize).copied().unwrap_or(&[]) {
+            let (x, y) = (a.c[i as usize], b.c[j as usize]);
+            if x != T::zero() && y != T::zero() {
+                e.c[k as usize] += x * y * lit::<T>(coef);
+            }
+        }
         for (o, blade) in out.iter_mut().zip(blades_of_grade(grade)) {
             *o = e.c[blade];
         }

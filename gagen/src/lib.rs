@@ -303,10 +303,22 @@ impl Generator {
                 name.to_lowercase().replace('_', " ")
             )?;
             writeln!(out, "pub const {name}_TERMS: [(u8, u8, u8, f64); {}] = [", terms.len())?;
-            for (a, b, k, c) in terms {
+            for &(a, b, k, c) in &terms {
                 writeln!(out, "    ({a}, {b}, {k}, {c:?}),")?;
             }
             writeln!(out, "];\n")?;
+            if kind == Kind::Outer {
+                // One grade of a wedge costs only its own terms (the pseudoscalar of a point and a
+                // sphere: 32 of G(4,1)'s 243).
+                writeln!(out, "/// [`OUTER_TERMS`] grouped by the grade of the result blade.")?;
+                writeln!(out, "pub const OUTER_TERMS_BY_GRADE: [&[(u8, u8, u8, f64)]; {}] = [", m.dim() + 1)?;
+                for grade in 0..=m.dim() as u32 {
+                    let of_grade = terms.iter().filter(|t| t.2.count_ones() == grade);
+                    let listed: Vec<String> = of_grade.map(|(a, b, k, c)| format!("({a}, {b}, {k}, {c:?})")).collect();
+                    writeln!(out, "    &[{}],", listed.join(", "))?;
+                }
+                writeln!(out, "];\n")?;
+            }
         }
         let names: Vec<String> = (0..n).map(|b| m.blade_name(b)).collect();
         writeln!(out, "/// Blade names by bitmask (indices joined in the order {}).", m.names.join(" "))?;

@@ -12,9 +12,8 @@
 
 use super::figure::{plot, Curve, Panel};
 use super::{Check, Experiment};
-use cdts_algebra::Backend;
-use cdts_algebra::{LogConvention, MotorAlgebra};
-use cdts_cga::{Line, Motor};
+use cdts_algebra::{lit, to_f64, Backend, ConformalAlgebra, LogConvention, MotorAlgebra};
+use cdts_cga::Motor;
 use cdts_conformal::tasks as conformal;
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::space::{CdtsState, DualArm};
@@ -396,10 +395,11 @@ where
     Ok(series)
 }
 
-fn lift_target<A: MotorAlgebra<Scalar = f64>>(arms: &DualArm<A>, q0: &[f64]) -> Result<A, String> {
+fn lift_target<A: MotorAlgebra>(arms: &DualArm<A>, q0: &[f64]) -> Result<A, String> {
     let mut s = arms.state();
-    arms.evaluate(q0, &mut s).map_err(|e| e.to_string())?;
-    Ok(A::from_translation(&Vector3::new(0.0, 0.0, LIFT)).compose(&s.absolute))
+    let q0: Vec<A::Scalar> = q0.iter().map(|&q| lit(q)).collect();
+    arms.evaluate(&q0, &mut s).map_err(|e| e.to_string())?;
+    Ok(A::from_translation(&Vector3::new(0.0, 0.0, LIFT).map(lit)).compose(&s.absolute))
 }
 
 /// The weight that makes an algebra's motor-target residual the canonical (DQ Robotics) log:
@@ -419,7 +419,7 @@ fn grasp_of_workcell(q0: &[f64]) -> Result<Grasp, String> {
 /// written once for both formulations.
 fn phases<A, S, L, X, D>(target: &A, lines: L, axis: X, distance: D) -> Phases<S>
 where
-    A: MotorAlgebra<Scalar = f64>,
+    A: MotorAlgebra,
     S: CdtsView<Algebra = A> + 'static,
     L: Residual<S> + Copy + Send + Sync + 'static,
     X: Residual<S> + Send + Sync + 'static,
@@ -427,7 +427,7 @@ where
 {
     let w = &WEIGHTS;
     let lift = generic::MotorTarget::new(MotorSource::Absolute, target, LogConvention::Decoupled);
-    let hold_at = generic::Position { source: MotorSource::Absolute, target: target.translation() };
+    let hold_at = generic::Position { source: MotorSource::Absolute, target: target.translation().map(to_f64) };
     Phases {
         lift: TaskStack::new()
             .with(lift, w.lift * generator_scale::<A>())
@@ -442,13 +442,21 @@ pub fn cga_phases(
     q0: &[f64],
     backend: Backend,
 ) -> Result<(ConformalDualArm<Cga>, Phases<ConformalState<Cga>>), String> {
+    conformal_phases::<Cga>(q0, backend)
+}
+
+/// [`cga_phases`] for any conformal algebra (and scalar: `cdts compare` counts its operations).
+pub fn conformal_phases<A: ConformalAlgebra>(
+    q0: &[f64],
+    backend: Backend,
+) -> Result<(ConformalDualArm<A>, Phases<ConformalState<A>>), String> {
     let grasp = grasp_of_workcell(q0)?;
     let arms =
-        two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
     let target = lift_target(&arms, q0)?;
-    let line = |u: &Vector3<f64>| Line::from_point_direction(&Vector3::zeros(), u).map_err(|e| e.to_string());
+    let line = |u: &Vector3<f64>| A::line(&Vector3::zeros(), &u.map(lit)).map_err(|e| e.to_string());
     let lines = conformal::LineAlignment { line1: line(&grasp.direction1)?, line2: line(&grasp.direction2)? };
-    let axis = conformal::AbsoluteAxis { line: conformal::axis_line::<cdts_cga::Motor<f64>>(&Vector3::z())? };
+    let axis = conformal::AbsoluteAxis { line: conformal::axis_line::<A>(&Vector3::z())? };
     let distance = conformal::ConformalDistance { distance: grasp.distance };
     Ok((ConformalDualArm(arms), phases(&target, lines, axis, distance)))
 }
@@ -460,7 +468,7 @@ pub fn dq_phases(q0: &[f64], backend: Backend) -> Result<(DualArm<Dq>, Phases<Cd
 
 /// The motor-algebra formulation (lines and axis as motor-shaped elements: DQ's Plücker lines,
 /// PGA's bivectors) for any algebra, on the built-in workcell, from `q0`.
-pub fn motor_phases<A: MotorAlgebra<Scalar = f64>>(
+pub fn motor_phases<A: MotorAlgebra>(
     q0: &[f64],
     backend: Backend,
 ) -> Result<(DualArm<A>, Phases<CdtsState<A>>), String> {

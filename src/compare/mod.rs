@@ -1,0 +1,341 @@
+//! `cdts compare`: the cost, precision and expressiveness of DQ-, CGA- and PGA-CDTS side by side,
+//! per kernel, algebra and backend.
+//!
+//! - **Operations** are counted by running the kernel in the instrumented scalar
+//!   ([`cdts_algebra::counted::Counted`], bit-identical to `f64`) at the configuration
+//!   `cdts bench` times; the solves by replay ([`solves`]).
+//! - **Time** is the median of the same run, in `f64`.
+//! - **Precision** is `‖y − y_ref‖∞ / ‖y_ref‖∞` over every number the kernel outputs, `y` in
+//!   `f64` and `y_ref` the same code in double-double
+//!   ([`cdts_algebra::double_double::DoubleDouble`], about 106 bits), largest over random
+//!   configurations and the hard cases of [`cases`]; the `f32` error is the same measure of `f32`
+//!   against `f64`. The solvers are `f64` code: they have no precision entry.
+//! - **Expressiveness** is the table of `cdts tasks`.
+
+pub mod cases;
+pub mod chart;
+pub mod kernels;
+pub mod solves;
+
+use crate::bench::median_ns;
+use cases::{Case, CASE_NAMES};
+use cdts_algebra::counted::{count, Counted, Ops};
+use cdts_algebra::double_double::DoubleDouble;
+use cdts_algebra::{lit, to_f64, Backend, Scalar};
+use cdts_core::robot::panda;
+use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
+use kernels::{Instance, Workcell, KINEMATIC_KERNELS};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::time::Duration;
+
+/// The algebras, in report order.
+pub const ALGEBRAS: [&str; 3] = ["dq", "cga", "pga"];
+/// The solve kernels (after [`KINEMATIC_KERNELS`]).
+pub const SOLVE_KERNELS: [&str; 3] = ["ik_reach_pose", "ik_reach_point", "mpc_step"];
+
+/// One kernel, algebra and backend.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Entry {
+    /// Multiplications.
+    pub mul: u64,
+    /// Additions and subtractions.
+    pub add: u64,
+    /// Divisions.
+    pub div: u64,
+    /// Square roots.
+    pub sqrt: u64,
+    /// Trigonometric, inverse trigonometric, exp and log calls.
+    pub trig: u64,
+    /// Median time per call (ns).
+    pub ns: f64,
+    /// Largest relative error of the `f64` result against double-double, over all cases.
+    pub max_rel_error: Option<f64>,
+    /// The case where it occurs.
+    pub worst_case: Option<String>,
+    /// The largest relative error per case.
+    pub errors: BTreeMap<String, f64>,
+    /// Largest relative error of the `f32` result against `f64` (`None`: not computed, or refused
+    /// in `f32`, see `f32_refused`).
+    pub f32_rel_error: Option<f64>,
+    /// Why the `f32` evaluation was refused, where it was.
+    pub f32_refused: Option<String>,
+    /// Kinematics evaluations (the solves).
+    pub evaluations: Option<usize>,
+}
+
+impl Entry {
+    fn with_ops(ops: Ops, ns: f64) -> Self {
+        Entry { mul: ops.mul, add: ops.add, div: ops.div, sqrt: ops.sqrt, trig: ops.trig, ns, ..Entry::default() }
+    }
+}
+
+/// `{kernel: {algebra: {backend: entry}}}`, `null` where an algebra does not express a kernel.
+pub type Report = BTreeMap<String, BTreeMap<String, Option<BTreeMap<String, Entry>>>>;
+
+/// What `cdts compare` measures with.
+#[derive(Clone, Copy, Debug)]
+pub struct Options {
+    /// Measurement time per kernel, algebra and backend.
+    pub budget: Duration,
+    /// Random configurations for the precision (besides the hard cases).
+    pub samples: usize,
+}
+
+/// A kernel for one algebra, in the scalar `T`.
+fn instance<T: Scalar>(algebra: &str, kernel: &str, cell: &Workcell, backend: Backend) -> Option<Box<dyn Instance<T>>> {
+    match algebra {
+        "cga" => kernels::conformal_kernel::<T>(kernel, cell, backend),
+        "dq" => kernels::dual_quaternion_kernel::<cdts_dq::DualQuaternion<T>>(kernel, cell, backend),
+        "pga" => kernels::projective_kernel::<cdts_pga::Motor<T>>(kernel, cell, backend),
+        _ => None,
+    }
+}
+
+/// Runs `kernel` at `q` in the scalar `T` and returns its outputs.
+fn outputs<T: Scalar>(algebra: &str, kernel: &str, case: &Case, backend: Backend) -> Result<Vec<T>, String> {
+    let mut k = instance::<T>(algebra, kernel, &case.cell, backend).ok_or("not expressed")?;
+    let q: Vec<T> = case.q.iter().map(|&x| lit(x)).collect();
+    k.prepare(&q)?;
+    k.run(&q)?;
+    Ok(k.outputs())
+}
+
+/// `‖y − r‖∞ / ‖r‖∞` (absolute where the reference is zero).
+fn relative_error<T: Scalar, R: Scalar>(y: &[T], reference: &[R]) -> f64 {
+    let (mut diff, mut scale) = (0.0_f64, 0.0_f64);
+    for (a, r) in y.iter().zip(reference) {
+        // The difference in the reference's precision, then rounded.
+        let d = to_f64(*r - lit::<R>(to_f64(*a)));
+        diff = diff.max(d.abs());
+        scale = scale.max(to_f64(*r).abs());
+    }
+    if scale > 0.0 {
+        diff / scale
+    } else {
+        diff
+    }
+}
+
+/// Precision of one kernel for one algebra and backend over all cases.
+fn precision(entry: &mut Entry, algebra: &str, kernel: &str, backend: Backend, cases: &[Case]) -> Result<(), String> {
+    let mut f32_error = Some(0.0_f64);
+    for case in cases {
+        let y = outputs::<f64>(algebra, kernel, case, backend)
+            .map_err(|e| format!("{kernel} {algebra} {}: {e}", case.name))?;
+        let reference = outputs::<DoubleDouble>(algebra, kernel, case, backend)
+            .map_err(|e| format!("{kernel} {algebra} {} in double-double: {e}", case.name))?;
+        let e = relative_error(&y, &reference);
+        let slot = entry.errors.entry(case.name.to_string()).or_insert(0.0);
+        *slot = slot.max(e);
+        match outputs::<f32>(algebra, kernel, case, backend) {
+            Ok(y32) => f32_error = f32_error.map(|f| f.max(relative_error(&y32, &y))),
+            Err(why) => {
+                f32_error = None;
+                entry.f32_refused.get_or_insert(format!("{}: {why}", case.name));
+            }
+        }
+    }
+    let worst = entry.errors.iter().max_by(|a, b| a.1.total_cmp(b.1));
+    entry.max_rel_error = worst.map(|(_, e)| *e);
+    entry.worst_case = worst.map(|(c, _)| c.clone());
+    entry.f32_rel_error = f32_error;
+    Ok(())
+}
+
+/// The configuration `cdts bench` times (near the ready pose), on the default workcell.
+fn bench_case() -> Result<Case, String> {
+    let model = panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
+    let mut q = cdts_core::workcell::ready_configuration().to_vec();
+    for (k, qk) in q.iter_mut().enumerate() {
+        *qk += 0.05 * (k as f64 + 1.0).sin();
+    }
+    Ok(Case { name: "bench", cell: Workcell { model, bases: default_bases() }, q })
+}
+
+/// Counts and times one kinematic kernel.
+fn cost(algebra: &str, kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
+    let case = bench_case()?;
+    let Some(mut counted) = instance::<Counted>(algebra, kernel, &case.cell, backend) else {
+        return Ok(None);
+    };
+    let qc: Vec<Counted> = case.q.iter().map(|&x| Counted(x)).collect();
+    counted.prepare(&qc)?;
+    let (result, ops) = count(|| counted.run(&qc));
+    result?;
+    let mut timed = instance::<f64>(algebra, kernel, &case.cell, backend).ok_or("no f64 instance")?;
+    timed.prepare(&case.q)?;
+    let q = case.q.clone();
+    let ns = median_ns(budget, || {
+        let _ = std::hint::black_box(timed.run(std::hint::black_box(&q)));
+    });
+    Ok(Some(Entry::with_ops(ops, ns)))
+}
+
+fn solve(algebra: &str, kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
+    use cdts_dq::DualQuaternion;
+    type Pga<T> = cdts_pga::Motor<T>;
+    type Cga<T> = cdts_cga::Motor<T>;
+    let measure = match (kernel, algebra) {
+        ("ik_reach_pose", "dq") => {
+            solves::ik_reach_pose::<DualQuaternion<f64>, DualQuaternion<Counted>>(budget, backend)?
+        }
+        ("ik_reach_pose", "cga") => solves::ik_reach_pose::<Cga<f64>, Cga<Counted>>(budget, backend)?,
+        ("ik_reach_pose", "pga") => solves::ik_reach_pose::<Pga<f64>, Pga<Counted>>(budget, backend)?,
+        ("ik_reach_point", "cga") => solves::ik_reach_point(budget, backend)?,
+        ("mpc_step", "dq") => solves::mpc_step_motor::<DualQuaternion<f64>, DualQuaternion<Counted>>(budget, backend)?,
+        ("mpc_step", "cga") => solves::mpc_step_conformal(budget, backend)?,
+        ("mpc_step", "pga") => solves::mpc_step_motor::<Pga<f64>, Pga<Counted>>(budget, backend)?,
+        _ => return Ok(None),
+    };
+    let mut entry = Entry::with_ops(measure.ops, measure.ns);
+    entry.evaluations = Some(measure.evaluations);
+    Ok(Some(entry))
+}
+
+/// Measures every kernel × algebra × backend; `progress` hears one line per kernel.
+pub fn run(options: Options, mut progress: impl FnMut(&str)) -> Result<Report, String> {
+    if options.samples == 0 {
+        return Err("--samples must be at least 1".into());
+    }
+    let cases = cases::cases(options.samples)?;
+    let mut report = Report::new();
+    for kernel in KINEMATIC_KERNELS.iter().chain(&SOLVE_KERNELS) {
+        progress(kernel);
+        let row = report.entry(kernel.to_string()).or_default();
+        for algebra in ALGEBRAS {
+            let mut by_backend = BTreeMap::new();
+            for backend in Backend::ALL {
+                let entry = if SOLVE_KERNELS.contains(kernel) {
+                    solve(algebra, kernel, backend, options.budget)?
+                } else {
+                    let mut e = cost(algebra, kernel, backend, options.budget)?;
+                    if let Some(e) = &mut e {
+                        precision(e, algebra, kernel, backend, &cases)?;
+                    }
+                    e
+                };
+                if let Some(entry) = entry {
+                    by_backend.insert(backend.name().to_string(), entry);
+                }
+            }
+            row.insert(algebra.to_string(), (!by_backend.is_empty()).then_some(by_backend));
+        }
+    }
+    Ok(report)
+}
+
+fn cells(report: &Report, kernel: &str, backend: &str, f: impl Fn(&Entry) -> String) -> Vec<String> {
+    ALGEBRAS
+        .iter()
+        .map(|a| {
+            report
+                .get(kernel)
+                .and_then(|r| r.get(*a))
+                .and_then(|b| b.as_ref())
+                .and_then(|b| b.get(backend))
+                .map_or("—".to_string(), &f)
+        })
+        .collect()
+}
+
+/// The cost table: operations `mul / add / sqrt / trig` and median ns per algebra.
+pub fn cost_table(report: &Report) -> String {
+    let mut out = String::from(
+        "| kernel | backend | DQ mul / add / sqrt / trig | CGA | PGA | DQ ns | CGA ns | PGA ns |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for kernel in report.keys() {
+        for backend in Backend::ALL.map(Backend::name) {
+            let ops = cells(report, kernel, backend, |e| format!("{} / {} / {} / {}", e.mul, e.add, e.sqrt, e.trig));
+            let ns = cells(report, kernel, backend, |e| format!("{:.0}", e.ns));
+            let _ = writeln!(out, "| {kernel} | {backend} | {} | {} |", ops.join(" | "), ns.join(" | "));
+        }
+    }
+    out
+}
+
+/// The precision table: the largest relative error against double-double (and its case), and
+/// `f32` against `f64`.
+pub fn precision_table(report: &Report) -> String {
+    let mut out = String::from(
+        "| kernel | backend | DQ f64 error (worst case) | CGA | PGA | DQ f32 error | CGA f32 | PGA f32 |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for kernel in KINEMATIC_KERNELS {
+        for backend in Backend::ALL.map(Backend::name) {
+            let f64_error = cells(report, kernel, backend, |e| match (&e.max_rel_error, &e.worst_case) {
+                (Some(x), Some(c)) => format!("{x:.1e} ({c})"),
+                _ => "—".into(),
+            });
+            let f32_error = cells(report, kernel, backend, |e| match e.f32_rel_error {
+                Some(x) => format!("{x:.1e}"),
+                None => "refused".into(),
+            });
+            let _ = writeln!(out, "| {kernel} | {backend} | {} | {} |", f64_error.join(" | "), f32_error.join(" | "));
+        }
+    }
+    out
+}
+
+/// The per-case error of the CDTS kernel, each algebra and backend: where precision differs.
+pub fn case_table(report: &Report, kernel: &str) -> String {
+    let mut out = format!("| {kernel}: case | backend | DQ | CGA | PGA |\n|---|---|---|---|---|\n");
+    for case in CASE_NAMES {
+        for backend in Backend::ALL.map(Backend::name) {
+            let e = cells(report, kernel, backend, |e| e.errors.get(case).map_or("—".into(), |x| format!("{x:.1e}")));
+            let _ = writeln!(out, "| {case} | {backend} | {} |", e.join(" | "));
+        }
+    }
+    out
+}
+
+/// The whole text report: cost, precision, the CDTS's hard cases, and the expressiveness table.
+pub fn text(report: &Report, samples: usize) -> Result<String, String> {
+    let mut out = String::from("Cost (operations counted by running the code; medians of this run)\n\n");
+    out += &cost_table(report);
+    out += "\nPrecision (largest ‖y − y_ref‖∞ / ‖y_ref‖∞ against double-double; f32 against f64)\n\n";
+    out += &precision_table(report);
+    out += "\nThe CDTS at each case\n\n";
+    out += &case_table(report, "cdts");
+    out += "\nExpressiveness (which task each algebra expresses, and whether the formulations agree)\n\n";
+    out += &crate::tasks_report::run(samples)?;
+    Ok(out)
+}
+
+/// Checks used by tests and the README: the count of one entry.
+pub fn entry<'a>(report: &'a Report, kernel: &str, algebra: &str, backend: Backend) -> Option<&'a Entry> {
+    report.get(kernel)?.get(algebra)?.as_ref()?.get(backend.name())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_reference_sees_a_cancellation() {
+        // (1 + 1e-10) - 1 in f64 keeps 6 digits: double-double shows the loss.
+        let f = |one: f64| (one + 1e-10) - one;
+        let y = [f(1.0)];
+        let dd = DoubleDouble::from(1.0);
+        let reference = [(dd + DoubleDouble::from(1e-10)) - dd];
+        let e = relative_error(&y, &reference);
+        assert!(e > 1e-8 && e < 1e-5, "{e:e}");
+        assert_eq!(relative_error(&[0.5_f64], &[DoubleDouble::from(0.5)]), 0.0);
+    }
+
+    #[test]
+    fn counted_kernels_compute_the_f64_numbers_bit_for_bit() {
+        // So that the counts are the counts of the very computation that is timed.
+        let case = bench_case().unwrap();
+        for kernel in KINEMATIC_KERNELS {
+            for algebra in ALGEBRAS {
+                for backend in Backend::ALL {
+                    let Ok(y) = outputs::<f64>(algebra, kernel, &case, backend) else { continue };
+                    let c = outputs::<Counted>(algebra, kernel, &case, backend).unwrap();
+                    assert!(y.iter().zip(&c).all(|(a, b)| a.to_bits() == b.0.to_bits()), "{kernel} {algebra}");
+                    assert_eq!(y.len(), c.len());
+                }
+            }
+        }
+    }
+}

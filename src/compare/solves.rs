@@ -1,0 +1,189 @@
+//! The solve kernels of `cdts compare`: one inverse-kinematics solve and one MPC step.
+//!
+//! The solvers are `f64` code that knows no algebra, so a solve is timed in `f64`, and its
+//! operations are counted by replay: every configuration the solver evaluated is recorded, and
+//! the algebra's share of the solve — the kinematics, the CDTS and the task stack at each of those
+//! configurations — is run again in the counted scalar. The solver's own linear algebra (the same
+//! for every algebra) is not in the counts.
+
+use crate::bench::{median_ns, MpcFixture};
+use crate::experiments::balance::{conformal_phases, motor_phases};
+use cdts_algebra::counted::{count, Counted, Ops};
+use cdts_algebra::{lit, Backend, LogConvention, MotorAlgebra};
+use cdts_conformal::tasks::CooperativePointReach;
+use cdts_conformal::ConformalDualArm;
+use cdts_core::space::DualArm;
+use cdts_core::tasks::generic::MotorTarget;
+use cdts_core::tasks::problem::TaskProblem;
+use cdts_core::tasks::{Evaluator, F64Evaluator, MotorSource, Residual, ScalarOf, TaskError, TaskStack};
+use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
+use cdts_solvers::{least_squares, Method, Options};
+use nalgebra::{DMatrix, DVector, Vector3};
+use std::hint::black_box;
+use std::sync::Mutex;
+use std::time::Duration;
+
+/// A solve's time, its counted operations and how many evaluations it made.
+#[derive(Clone, Copy, Debug)]
+pub struct SolveMeasure {
+    /// Median nanoseconds per solve (or step).
+    pub ns: f64,
+    /// The algebra's share of the operations (see the module documentation).
+    pub ops: Ops,
+    /// Kinematics evaluations the solver asked for.
+    pub evaluations: usize,
+}
+
+/// An evaluator that records every configuration it is asked for.
+struct Recording<'a, E> {
+    inner: &'a E,
+    visited: Mutex<Vec<Vec<f64>>>,
+}
+
+impl<E: F64Evaluator> Evaluator for Recording<'_, E> {
+    type State = E::State;
+    fn dof(&self) -> usize {
+        self.inner.dof()
+    }
+    fn new_state(&self) -> E::State {
+        self.inner.new_state()
+    }
+    fn evaluate(&self, q: &[f64], state: &mut E::State) -> Result<(), TaskError> {
+        if let Ok(mut v) = self.visited.lock() {
+            v.push(q.to_vec());
+        }
+        self.inner.evaluate(q, state)
+    }
+    fn lower_limits(&self) -> Vec<f64> {
+        self.inner.lower_limits()
+    }
+    fn upper_limits(&self) -> Vec<f64> {
+        self.inner.upper_limits()
+    }
+}
+
+/// The counted operations of the kinematics and the task stack at every recorded configuration.
+fn replay<E: Evaluator>(evaluator: &E, stack: &TaskStack<E::State>, visited: &[Vec<f64>]) -> Result<Ops, String> {
+    let (m, mut state) = (stack.dim(), evaluator.new_state());
+    let (mut value, mut jacobian) = (DVector::zeros(m), DMatrix::zeros(m, evaluator.dof()));
+    let mut total = Ops::default();
+    for q in visited {
+        let q: Vec<ScalarOf<E::State>> = q.iter().map(|&x| lit(x)).collect();
+        let (result, ops) = count(|| -> Result<(), TaskError> {
+            evaluator.evaluate(&q, &mut state)?;
+            stack.evaluate(&state, value.as_mut_slice(), jacobian.rows_mut(0, m))
+        });
+        result.map_err(|e| e.to_string())?;
+        total += ops;
+    }
+    Ok(total)
+}
+
+fn ik_options() -> Options {
+    Options { method: Method::GaussNewton { relative_damping: 1e-6 }, residual_tolerance: 1e-12, ..Options::default() }
+}
+
+/// The absolute motor at a configuration away from the ready pose: the IK target.
+fn reach_pose_problem<A: MotorAlgebra>(
+    backend: Backend,
+) -> Result<(DualArm<A>, TaskStack<cdts_core::space::CdtsState<A>>), String> {
+    let arms =
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
+    let mut q = ready_configuration();
+    for (k, qk) in q.iter_mut().enumerate() {
+        *qk += 0.15 * (k as f64 + 0.5).sin();
+    }
+    let q: Vec<A::Scalar> = q.iter().map(|&x| lit(x)).collect();
+    let mut s = arms.state();
+    arms.evaluate(&q, &mut s).map_err(|e| e.to_string())?;
+    let stack =
+        TaskStack::new().with(MotorTarget::new(MotorSource::Absolute, &s.absolute, LogConvention::Decoupled), 1.0);
+    Ok((arms, stack))
+}
+
+/// Times a Gauss-Newton solve from the ready pose and counts its evaluations by replay.
+fn ik<E: F64Evaluator, C: Evaluator>(
+    budget: Duration,
+    (arms, stack): (&E, &TaskStack<E::State>),
+    (counted_arms, counted_stack): (&C, &TaskStack<C::State>),
+) -> Result<SolveMeasure, String> {
+    let (q0, options) = (ready_configuration(), ik_options());
+    let ns = median_ns(budget, || {
+        let mut p = TaskProblem::new(arms, stack);
+        black_box(least_squares::solve(&mut p, black_box(&q0), &options));
+    });
+    let recording = Recording { inner: arms, visited: Mutex::new(Vec::new()) };
+    let report = least_squares::solve(&mut TaskProblem::new(&recording, stack), &q0, &options);
+    if !report.status.is_success() {
+        return Err(format!("the IK solve did not converge: {:?}", report.status));
+    }
+    let visited = recording.visited.into_inner().map_err(|e| e.to_string())?;
+    let ops = replay(counted_arms, counted_stack, &visited)?;
+    Ok(SolveMeasure { ns, ops, evaluations: visited.len() })
+}
+
+/// `ik_reach_pose`: the absolute motor to a target motor (every algebra).
+pub fn ik_reach_pose<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Counted>>(
+    budget: Duration,
+    backend: Backend,
+) -> Result<SolveMeasure, String> {
+    let (arms, stack) = reach_pose_problem::<A>(backend)?;
+    let (counted_arms, counted_stack) = reach_pose_problem::<C>(backend)?;
+    ik(budget, (&arms, &stack), (&counted_arms, &counted_stack))
+}
+
+/// `ik_reach_point`: the cooperative point pair through a point (CGA; as `cdts bench`).
+pub fn ik_reach_point(budget: Duration, backend: Backend) -> Result<SolveMeasure, String> {
+    fn problem<A: cdts_algebra::ConformalAlgebra>(
+        backend: Backend,
+    ) -> Result<(ConformalDualArm<A>, TaskStack<cdts_conformal::ConformalState<A>>), String> {
+        let arms = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+        let target = Vector3::new(0.45, 0.32, 0.32).map(lit);
+        Ok((
+            ConformalDualArm(arms.with_backend(backend)),
+            TaskStack::new().with(CooperativePointReach::new(&target), 1.0),
+        ))
+    }
+    let (arms, stack) = problem::<cdts_cga::Motor<f64>>(backend)?;
+    let (counted_arms, counted_stack) = problem::<cdts_cga::Motor<Counted>>(backend)?;
+    ik(budget, (&arms, &stack), (&counted_arms, &counted_stack))
+}
+
+/// One warm-started step of balance-plate's hold phase (as `cdts bench`): timed, and the
+/// evaluations of one step after a first one replayed.
+fn mpc<E: F64Evaluator, C: Evaluator>(
+    budget: Duration,
+    (arms, stack, rows): (&E, &TaskStack<E::State>, usize),
+    (counted_arms, counted_stack): (&C, &TaskStack<C::State>),
+) -> Result<SolveMeasure, String> {
+    let mut fixture = MpcFixture::new(arms, stack, rows);
+    let ns = median_ns(budget, || drop(black_box(fixture.step())));
+    let recording = Recording { inner: arms, visited: Mutex::new(Vec::new()) };
+    let mut fixture = MpcFixture::new(&recording, stack, rows);
+    fixture.step();
+    recording.visited.lock().map_err(|e| e.to_string())?.clear();
+    fixture.step();
+    drop(fixture);
+    let visited = recording.visited.into_inner().map_err(|e| e.to_string())?;
+    let ops = replay(counted_arms, counted_stack, &visited)?;
+    Ok(SolveMeasure { ns, ops, evaluations: visited.len() })
+}
+
+/// `mpc_step` with the motor-algebra formulation (DQ, PGA).
+pub fn mpc_step_motor<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Counted>>(
+    budget: Duration,
+    backend: Backend,
+) -> Result<SolveMeasure, String> {
+    let q0 = ready_configuration();
+    let (arms, phases) = motor_phases::<A>(&q0, backend)?;
+    let (counted_arms, counted) = motor_phases::<C>(&q0, backend)?;
+    mpc(budget, (&arms, &phases.hold, phases.rows(14)), (&counted_arms, &counted.hold))
+}
+
+/// `mpc_step` with CGA's conformal formulation.
+pub fn mpc_step_conformal(budget: Duration, backend: Backend) -> Result<SolveMeasure, String> {
+    let q0 = ready_configuration();
+    let (arms, phases) = conformal_phases::<cdts_cga::Motor<f64>>(&q0, backend)?;
+    let (counted_arms, counted) = conformal_phases::<cdts_cga::Motor<Counted>>(&q0, backend)?;
+    mpc(budget, (&arms, &phases.hold, phases.rows(14)), (&counted_arms, &counted.hold))
+}

@@ -1,0 +1,97 @@
+//! `cdts compare`: the schema of its JSON, operation counts that differ exactly where the
+//! formulas differ, errors against double-double at working precision, and a reference that
+//! would see a loss of precision.
+
+use cdts::compare::kernels::KINEMATIC_KERNELS;
+use cdts::compare::{self, entry, Report, ALGEBRAS, SOLVE_KERNELS};
+use cdts_algebra::Backend;
+use std::process::Command;
+use std::sync::OnceLock;
+use std::time::Duration;
+
+fn report() -> &'static Report {
+    static REPORT: OnceLock<Report> = OnceLock::new();
+    REPORT.get_or_init(|| {
+        let options = compare::Options { budget: Duration::from_millis(1), samples: 2 };
+        compare::run(options, |_| ()).expect("cdts compare runs")
+    })
+}
+
+#[test]
+fn every_kernel_algebra_and_backend_is_in_the_report() {
+    let r = report();
+    for kernel in KINEMATIC_KERNELS.iter().chain(&SOLVE_KERNELS) {
+        for algebra in ALGEBRAS {
+            let conformal_only = ["pointpair", "task_reach_point", "task_reach_sphere", "ik_reach_point"];
+            let expressed = algebra == "cga" || !conformal_only.contains(kernel);
+            for backend in Backend::ALL {
+                let e = entry(r, kernel, algebra, backend);
+                assert_eq!(e.is_some(), expressed, "{kernel} {algebra} {backend:?}");
+                if let Some(e) = e {
+                    assert!(e.mul > 0 && e.add > 0 && e.ns > 0.0, "{kernel} {algebra} {backend:?}: {e:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn counts_differ_between_algebras_where_their_formulas_differ() {
+    let r = report();
+    let mul = |k, a, b| entry(r, k, a, b).map(|e| e.mul);
+    // Native: each algebra's own product and exp; the counts differ.
+    for kernel in ["fk", "jacobian", "cdts", "cdts_screw", "mpc_step"] {
+        let [dq, cga, pga] = ALGEBRAS.map(|a| mul(kernel, a, Backend::Native));
+        assert!(dq != cga && dq != pga && cga != pga, "{kernel}: {dq:?} {cga:?} {pga:?}");
+    }
+    // Canonical: one chart, one formula for all three: the same counts.
+    for kernel in ["fk", "jacobian", "cdts", "cdts_screw", "ik_reach_pose"] {
+        let [dq, cga, pga] = ALGEBRAS.map(|a| mul(kernel, a, Backend::Canonical));
+        assert!(dq == cga && cga == pga, "{kernel}: {dq:?} {cga:?} {pga:?}");
+    }
+    // Each algebra's own task formulations: CGA's point-on-plane wedge and PGA's incidence are
+    // not DQ's dot product.
+    let [dq, cga, pga] = ALGEBRAS.map(|a| mul("task_point_on_plane", a, Backend::Canonical));
+    assert!(dq != cga && dq != pga && cga != pga, "{dq:?} {cga:?} {pga:?}");
+}
+
+#[test]
+fn f64_kernels_agree_with_double_double_to_working_precision_and_f32_is_f32() {
+    let r = report();
+    for kernel in KINEMATIC_KERNELS {
+        for algebra in ALGEBRAS {
+            for backend in Backend::ALL {
+                let Some(e) = entry(r, kernel, algebra, backend) else { continue };
+                let err = e.max_rel_error.expect("measured");
+                assert!(err > 0.0 && err < 1e-13, "{kernel} {algebra} {backend:?}: {err:e}");
+                // Every hard case was measured.
+                assert_eq!(e.errors.len(), compare::cases::CASE_NAMES.len(), "{kernel}");
+                let f32_err = e.f32_rel_error.expect("f32 evaluated");
+                assert!(f32_err > 1e-9 && f32_err < 1e-4, "{kernel} {algebra} {backend:?}: f32 {f32_err:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_cli_prints_the_schema() {
+    let out = Command::new(env!("CARGO_BIN_EXE_cdts"))
+        .args(["compare", "--json", "--millis", "1", "--samples", "1"])
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    for kernel in ["fk", "jacobian", "cdts", "pointpair", "mpc_step"] {
+        let cga = &v[kernel]["cga"];
+        for backend in ["native", "canonical"] {
+            for field in ["mul", "add", "sqrt", "trig", "ns"] {
+                assert!(cga[backend][field].is_number(), "{kernel} cga {backend} {field}: {}", cga[backend]);
+            }
+        }
+    }
+    assert!(v["fk"]["dq"]["native"]["max_rel_error"].is_number());
+    assert!(v["mpc_step"]["dq"]["native"]["max_rel_error"].is_null(), "the solvers are f64 code");
+    assert!(v["pointpair"]["dq"].is_null() && v["pointpair"]["pga"].is_null(), "no point pair outside CGA");
+    let bad = Command::new(env!("CARGO_BIN_EXE_cdts")).args(["compare", "--samples", "0"]).output().expect("runs");
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--samples"));
+}
