@@ -12,7 +12,7 @@ use cdts_conformal::tasks::{self as conformal, axis_line};
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::space::CdtsState;
 use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::projective::PlaneIncidence;
+use cdts_core::tasks::projective::{PlaneIncidence, PointDistance};
 use cdts_core::tasks::{Evaluator, F64Evaluator, MotorSource, Residual, TaskError};
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
@@ -205,6 +205,9 @@ fn rows() -> Result<Vec<Row>, String> {
             // PGA's own formulation: incidence of the moved origin with the plane.
             let incidence = PlaneIncidence::<Pga>::new(MotorSource::Arm1, &Vector3::new(0.2, -0.3, 1.0), 0.4)?;
             ("p ∧ (M1 e123 M̃1)", Some(Box::new(incidence) as PgaTask))
+        } else if row.task == "end-effector distance" {
+            // PGA's own points: the ideal norm of their difference.
+            ("‖X1 - X2‖∞² - d²", Some(Box::new(PointDistance { distance: 0.3 }) as PgaTask))
         } else {
             let task = motor_formulation::<Pga>(row.task)?;
             (if task.is_some() { "DQ's, in PGA's products" } else { "—" }, task)

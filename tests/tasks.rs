@@ -170,6 +170,16 @@ fn every_jacobian_matches_finite_differences() {
                 let e = fd_error(&workcell::<cdts_pga::Motor<f64>>().with_backend(b), &task, q);
                 assert!(e < 1e-6, "pga {b} plane incidence: {e}");
             }
+            let pga = workcell::<cdts_pga::Motor<f64>>().with_backend(b);
+            let distance = cdts_core::tasks::projective::PointDistance { distance: 0.3 };
+            let e = fd_error(&pga, &distance, q);
+            assert!(e < 1e-6, "pga {b} point distance: {e}");
+            // The same residual as the translations' |t1 - t2|² - d² (PGA's points, DQ's numbers).
+            let (a, t) = (
+                value_norm(&pga, &distance, q),
+                value_norm(&pga, &cdts_core::tasks::generic::Distance { distance: 0.3 }, q),
+            );
+            assert!((a - t).abs() < 1e-12 * (1.0 + t), "pga {b}: {a} against {t}");
             for task in conformal_tasks() {
                 let e = fd_error(&ConformalDualArm(workcell::<Cga>().with_backend(b)), task.as_ref(), q);
                 assert!(e < 1e-6, "cga {b} {}: {e}", task.name());

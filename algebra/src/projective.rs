@@ -27,4 +27,10 @@ pub trait ProjectiveAlgebra: MotorAlgebra {
     /// The incidence `p ∧ X` as a number: zero iff the point lies on the plane (the signed distance,
     /// up to a sign fixed by the algebra, for a unit normal and a unit-weight point). Linear in `X`.
     fn incidence(plane: &Self::Plane, x: &Self::Point) -> Self::Scalar;
+    /// `a - b`: for two unit-weight points an ideal point (weight 0), their separation.
+    fn point_difference(a: &Self::Point, b: &Self::Point) -> Self::Point;
+    /// The ideal inner product of two points (the Euclidean inner product of their ideal, weight-free
+    /// parts): for `D = X1 - X2` of unit-weight points, `⟨D, D⟩∞ = |x1 - x2|²` (the squared ideal
+    /// norm). Bilinear.
+    fn ideal_inner(a: &Self::Point, b: &Self::Point) -> Self::Scalar;
 }

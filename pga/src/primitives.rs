@@ -109,6 +109,15 @@ impl<T: Scalar> ProjectiveAlgebra for Motor<T> {
     fn incidence(plane: &Plane<T>, x: &Point<T>) -> T {
         plane.incidence(x)
     }
+
+    fn point_difference(a: &Point<T>, b: &Point<T>) -> Point<T> {
+        Point { c: core::array::from_fn(|i| a.c[i] - b.c[i]) }
+    }
+
+    fn ideal_inner(a: &Point<T>, b: &Point<T>) -> T {
+        // The e012, e013, e023 coefficients: the ideal (Euclidean) part of a trivector.
+        a.c[0] * b.c[0] + a.c[1] * b.c[1] + a.c[2] * b.c[2]
+    }
 }
 
 impl<T: Scalar> Line<T> {

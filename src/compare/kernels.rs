@@ -13,7 +13,7 @@ use cdts_core::kinematics::Chain;
 use cdts_core::robot::{ArmModel, Pose};
 use cdts_core::space::{CdtsState, DualArm};
 use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::projective::PlaneIncidence;
+use cdts_core::tasks::projective::{PlaneIncidence, PointDistance};
 use cdts_core::tasks::{Evaluator, MotorSource, Residual, ScalarOf};
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 
@@ -273,7 +273,8 @@ pub fn conformal_kernel<T: Scalar>(
     })
 }
 
-/// PGA's formulations: its own plane incidence for the point on a plane.
+/// PGA's formulations: its own plane incidence for the point on a plane, its own points for the
+/// distance.
 pub fn projective_kernel<A: ProjectiveAlgebra>(
     name: &str,
     cell: &Workcell,
@@ -284,6 +285,10 @@ pub fn projective_kernel<A: ProjectiveAlgebra>(
             let incidence =
                 PlaneIncidence::<A>::new(MotorSource::Arm1, &vector(PLANE_NORMAL), lit(PLANE_OFFSET)).ok()?;
             let t: Box<dyn Residual<CdtsState<A>>> = Box::new(incidence);
+            Some(Task::boxed(cell.arms::<A>(LogConvention::Decoupled, backend), t))
+        }
+        "task_distance" => {
+            let t: Box<dyn Residual<CdtsState<A>>> = Box::new(PointDistance { distance: DISTANCE });
             Some(Task::boxed(cell.arms::<A>(LogConvention::Decoupled, backend), t))
         }
         _ => motor_kernel::<A>(name, cell, backend),

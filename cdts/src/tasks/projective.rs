@@ -50,3 +50,45 @@ impl<A: ProjectiveAlgebra, S: CdtsView<Algebra = A>> Residual<S> for PlaneIncide
         Ok(())
     }
 }
+
+/// End-effector distance from the algebra's own points (PGA's counterpart of eq. 21 and of
+/// [`super::generic::Distance`]): `E = ⟨D, D⟩∞ - d²` with `D = X1 - X2` and `X_i = M_i e123 M̃_i`
+/// the moved origins; the Jacobian `±2 ⟨D, Ẋ_i⟩∞` with `Ẋ_i = J X0 M̃ + M X0 J̃` (eq. 13).
+#[derive(Clone, Copy, Debug)]
+pub struct PointDistance {
+    /// Desired distance d (metres).
+    pub distance: f64,
+}
+
+impl<A: ProjectiveAlgebra, S: CdtsView<Algebra = A>> Residual<S> for PointDistance {
+    fn name(&self) -> String {
+        format!("‖X1 - X2‖∞² - {}²", self.distance)
+    }
+    fn dim(&self) -> usize {
+        1
+    }
+    fn basis(&self) -> Vec<String> {
+        vec!["m²".into()]
+    }
+    fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
+        let s = state.cdts();
+        let origin = A::point(&Vector3::zeros());
+        let (m1, m2) = (&s.arm1.ee, &s.arm2.ee);
+        let (x1, x2) = (A::point_between(&origin, m1, m1), A::point_between(&origin, m2, m2));
+        let separation = A::point_difference(&x1, &x2);
+        let d = cdts_algebra::lit::<A::Scalar>(self.distance);
+        value[0] = A::ideal_inner(&separation, &separation) - d * d;
+        let rate_of = |m: &A, dm: &A| {
+            let (a, b) = (A::point_between(&origin, dm, m), A::point_between(&origin, m, dm));
+            A::ideal_inner(&separation, &a) + A::ideal_inner(&separation, &b)
+        };
+        let (n1, two) = (s.arm1.jacobian.ncols(), cdts_algebra::lit::<A::Scalar>(2.0));
+        for k in 0..n1 {
+            jacobian[(0, k)] = two * rate_of(m1, &rate::<A>(&s.arm1.jacobian, k));
+        }
+        for k in 0..s.arm2.jacobian.ncols() {
+            jacobian[(0, n1 + k)] = -two * rate_of(m2, &rate::<A>(&s.arm2.jacobian, k));
+        }
+        Ok(())
+    }
+}
