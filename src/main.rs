@@ -74,9 +74,10 @@ enum Command {
         /// hard cases.
         #[arg(long, default_value_t = 32)]
         samples: usize,
-        /// Also write the chart of the operation counts to this SVG file.
+        /// Also write `compare.json` (the report) and `compare.svg` (the chart of the operation
+        /// counts) into this directory, from the same run.
         #[arg(long)]
-        svg: Option<std::path::PathBuf>,
+        out: Option<std::path::PathBuf>,
     },
     /// Rigid-body dynamics as a batch: reads {"robot", "gravity", "samples": [{"q", "v", "a",
     /// "tau"}]} on stdin and writes RNEA torques, mass matrices, gravity torques and forward
@@ -260,17 +261,21 @@ fn main() -> ExitCode {
             };
             emit(out, &text)
         }),
-        Command::Compare { json, millis, samples, svg } => report("compare", |out| {
+        Command::Compare { json, millis, samples, out: dir } => report("compare", |out| {
             let options = cdts::compare::Options { budget: std::time::Duration::from_millis(millis), samples };
             let report = cdts::compare::run(options, |k| eprintln!("cdts compare: {k}"))?;
-            if let Some(path) = svg {
-                std::fs::write(&path, cdts::compare::chart::svg(&report))
-                    .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            let json_text = serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n";
+            if let Some(dir) = dir {
+                let write = |name: &str, text: &str| {
+                    let path = dir.join(name);
+                    std::fs::create_dir_all(&dir)
+                        .and_then(|_| std::fs::write(&path, text))
+                        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+                };
+                write("compare.json", &json_text)?;
+                write("compare.svg", &cdts::compare::chart::svg(&report))?;
             }
-            let text = match json {
-                true => serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n",
-                false => cdts::compare::text(&report, samples)?,
-            };
+            let text = if json { json_text } else { cdts::compare::text(&report, samples)? };
             emit(out, &text)
         }),
         Command::Dynamics { backend } => report("dynamics", |out| {

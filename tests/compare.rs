@@ -45,10 +45,14 @@ fn counts_differ_between_algebras_where_their_formulas_differ() {
         assert!(dq != cga && dq != pga && cga != pga, "{kernel}: {dq:?} {cga:?} {pga:?}");
     }
     // Canonical: one chart, one formula for all three: the same counts.
-    for kernel in ["fk", "jacobian", "cdts", "cdts_screw", "ik_reach_pose"] {
+    for kernel in ["fk", "jacobian", "cdts", "cdts_screw"] {
         let [dq, cga, pga] = ALGEBRAS.map(|a| mul(kernel, a, Backend::Canonical));
         assert!(dq == cga && cga == pga, "{kernel}: {dq:?} {cga:?} {pga:?}");
     }
+    // A motor-target solve differs by the generator chart only: CGA's generator is twice DQ's
+    // (a multiplication per coefficient where DQ's and PGA's charts are signs).
+    let [dq, cga, pga] = ALGEBRAS.map(|a| mul("ik_reach_pose", a, Backend::Canonical).unwrap());
+    assert!(dq == pga && cga > dq && cga - dq < dq / 100, "{dq} {cga} {pga}");
     // Each algebra's own task formulations: CGA's point-on-plane wedge and PGA's incidence are
     // not DQ's dot product.
     let [dq, cga, pga] = ALGEBRAS.map(|a| mul("task_point_on_plane", a, Backend::Canonical));

@@ -74,8 +74,16 @@ pub fn hemisphere<T: Scalar>(x: &SVector<T, 8>) -> T {
     }
 }
 
-/// Tolerance of the unit check of [`check_loggable`]: `| |r|² - 1 |` and `|r·d|` must not exceed it.
+/// Tolerance of the unit check of [`check_loggable`] in `f64` (and any scalar at least as
+/// precise): `| |r|² - 1 |` and `|r·d|` must not exceed it.
 pub const UNIT_TOLERANCE: f64 = 1e-6;
+
+/// The unit check's tolerance in the scalar `T`: [`UNIT_TOLERANCE`], or a thousand units of
+/// `T`'s rounding where that is coarser (`f32`: 1.2e-4), so that a motor composed to working
+/// precision passes in every scalar (a 7-joint `f32` chain drifts past 1e-6).
+pub fn unit_tolerance<T: Scalar>() -> f64 {
+    UNIT_TOLERANCE.max(1e3 * crate::to_f64(T::default_epsilon()))
+}
 
 #[inline(always)]
 fn quat_split<T: Scalar>(x: &SVector<T, 8>) -> (Vector4<T>, Vector4<T>) {
@@ -207,7 +215,7 @@ pub fn exp_with_jacobian<T: Scalar>(g: &SVector<T, 6>, convention: LogConvention
     (join(&e.r, &d), jac)
 }
 
-/// Checks that `x` is finite and a unit motor within [`UNIT_TOLERANCE`], and that its rotation
+/// Checks that `x` is finite and a unit motor within [`unit_tolerance`], and that its rotation
 /// is not a full turn (where the logarithm is not unique).
 pub fn check_loggable<T: Scalar>(x: &SVector<T, 8>, operation: &'static str) -> Result<(), AlgebraError> {
     if x.iter().any(|xi| !xi.is_finite()) {
@@ -215,9 +223,10 @@ pub fn check_loggable<T: Scalar>(x: &SVector<T, 8>, operation: &'static str) -> 
     }
     let (r, d) = quat_split(x);
     let deviation = (r.norm_squared() - T::one()).abs().max(r.dot(&d).abs());
-    if deviation > lit::<T>(UNIT_TOLERANCE) {
+    let tolerance = unit_tolerance::<T>();
+    if deviation > lit::<T>(tolerance) {
         let deviation = deviation.to_subset().unwrap_or(f64::NAN);
-        return Err(AlgebraError::NotUnit { operation, deviation });
+        return Err(AlgebraError::NotUnit { operation, deviation, tolerance });
     }
     let n = Vector3::new(r[1], r[2], r[3]).norm();
     if r[0] < T::zero() && n <= lit::<T>(1e-12) * (-r[0]) {

@@ -15,6 +15,19 @@ pub struct Chart<const N: usize> {
     pub factor: [f64; N],
 }
 
+/// `factor · x`: a sign change for the ±1 factors of motor charts (no arithmetic, as the
+/// compiler makes of a multiplication by a constant ±1), a multiplication otherwise.
+#[inline(always)]
+pub fn scale<T: Scalar>(factor: f64, x: T) -> T {
+    if factor == 1.0 {
+        x
+    } else if factor == -1.0 {
+        -x
+    } else {
+        x * lit::<T>(factor)
+    }
+}
+
 impl<const N: usize> Chart<N> {
     /// The identity chart (the algebra *is* canonical).
     pub const fn identity() -> Self {
@@ -30,7 +43,7 @@ impl<const N: usize> Chart<N> {
     /// Own coefficients to canonical ones.
     #[inline(always)]
     pub fn to_canonical<T: Scalar>(&self, own: &SVector<T, N>) -> SVector<T, N> {
-        SVector::from_fn(|i, _| own[self.index[i]] * lit::<T>(self.factor[i]))
+        SVector::from_fn(|i, _| scale(self.factor[i], own[self.index[i]]))
     }
 
     /// Canonical coefficients to own ones.
@@ -39,7 +52,7 @@ impl<const N: usize> Chart<N> {
         // Factors are powers of two (±1, ±½, ±2), so the reciprocal is exact.
         let mut own = SVector::<T, N>::zeros();
         for i in 0..N {
-            own[self.index[i]] = canonical[i] * lit::<T>(1.0 / self.factor[i]);
+            own[self.index[i]] = scale(1.0 / self.factor[i], canonical[i]);
         }
         own
     }

@@ -668,3 +668,17 @@ mod tests {
         }
     }
 }
+
+#[cfg(test)]
+mod tolerance {
+    use crate::canonical::unit_tolerance;
+    use crate::double_double::DoubleDouble;
+
+    #[test]
+    fn the_unit_check_scales_with_the_scalar_only_where_it_is_coarser() {
+        assert_eq!(unit_tolerance::<f64>(), 1e-6);
+        assert_eq!(unit_tolerance::<DoubleDouble>(), 1e-6);
+        let f32_tolerance = unit_tolerance::<f32>();
+        assert!(f32_tolerance > 1e-4 && f32_tolerance < 2e-4, "{f32_tolerance}");
+    }
+}

@@ -11,12 +11,14 @@ pub enum AlgebraError {
         operation: &'static str,
     },
     /// The element is not a unit motor: `|r|² - 1` or `r·d` (the two conditions of a unit dual
-    /// quaternion, in canonical coordinates) exceeds [`crate::UNIT_TOLERANCE`].
+    /// quaternion, in canonical coordinates) exceeds [`crate::canonical::unit_tolerance`].
     NotUnit {
         /// What was being computed.
         operation: &'static str,
         /// `max(| |r|² - 1 |, |r·d|)`.
         deviation: f64,
+        /// The tolerance it exceeds ([`crate::canonical::unit_tolerance`] of the scalar).
+        tolerance: f64,
     },
     /// The logarithm of a rotation by a full turn (the motor `-1` times a translation) is not
     /// unique: every axis is a solution. DQ Robotics returns 0 here, which `exp` does not invert.
@@ -46,10 +48,9 @@ impl fmt::Display for AlgebraError {
             AlgebraError::NonFinite { operation } => {
                 write!(f, "{operation}: input has a NaN or infinite coefficient")
             }
-            AlgebraError::NotUnit { operation, deviation } => write!(
+            AlgebraError::NotUnit { operation, deviation, tolerance } => write!(
                 f,
-                "{operation}: input is not a unit motor (deviation {deviation:.3e} > tolerance {:.0e}); normalize it first",
-                crate::UNIT_TOLERANCE
+                "{operation}: input is not a unit motor (deviation {deviation:.3e} > tolerance {tolerance:.1e}); normalize it first"
             ),
             AlgebraError::FullTurn { operation } => write!(
                 f,

@@ -50,7 +50,7 @@ fn canonical_column<A: MotorAlgebra>(j: &AnalyticJacobian<A::Scalar>, k: usize) 
     let own = &j.as_slice()[8 * k..8 * k + 8];
     let mut out = [nalgebra::zero::<A::Scalar>(); 8];
     for (i, o) in out.iter_mut().enumerate() {
-        *o = own[A::CHART.index[i]] * lit::<A::Scalar>(A::CHART.factor[i]);
+        *o = cdts_algebra::chart::scale(A::CHART.factor[i], own[A::CHART.index[i]]);
     }
     out
 }
@@ -60,7 +60,7 @@ fn canonical_column<A: MotorAlgebra>(j: &AnalyticJacobian<A::Scalar>, k: usize) 
 fn set_canonical_column<A: MotorAlgebra>(j: &mut AnalyticJacobian<A::Scalar>, k: usize, c: &Canonical<A::Scalar>) {
     let own = &mut j.as_mut_slice()[8 * k..8 * k + 8];
     for i in 0..8 {
-        own[A::CHART.index[i]] = c[i] / lit::<A::Scalar>(A::CHART.factor[i]);
+        own[A::CHART.index[i]] = cdts_algebra::chart::scale(1.0 / A::CHART.factor[i], c[i]);
     }
 }
 

@@ -405,7 +405,7 @@ impl<A: MotorAlgebra> Chain<A> {
             // compiler schedules this loop worse (CGA FK + Jacobian 151 -> 164 ns, measured).
             let out = &mut columns[8 * i..8 * (i + 1)];
             for r in 0..8 {
-                out[A::CHART.index[r]] = c[r] / lit::<A::Scalar>(A::CHART.factor[r]);
+                out[A::CHART.index[r]] = cdts_algebra::chart::scale(1.0 / A::CHART.factor[r], c[r]);
             }
         }
         Ok(())
