@@ -43,7 +43,7 @@ impl<const N: usize> Chart<N> {
     /// Own coefficients to canonical ones.
     #[inline(always)]
     pub fn to_canonical<T: Scalar>(&self, own: &SVector<T, N>) -> SVector<T, N> {
-        SVector::from_fn(|i, _| scale(self.factor[i], own[self.index[i]]))
+        SVector::from_fn(|i, _| own[self.index[i]] * lit::<T>(self.factor[i]))
     }
 
     /// Canonical coefficients to own ones.
@@ -52,7 +52,7 @@ impl<const N: usize> Chart<N> {
         // Factors are powers of two (±1, ±½, ±2), so the reciprocal is exact.
         let mut own = SVector::<T, N>::zeros();
         for i in 0..N {
-            own[self.index[i]] = scale(1.0 / self.factor[i], canonical[i]);
+            own[self.index[i]] = canonical[i] * lit::<T>(1.0 / self.factor[i]);
         }
         own
     }
