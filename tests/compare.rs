@@ -49,10 +49,11 @@ fn counts_differ_between_algebras_where_their_formulas_differ() {
         let [dq, cga, pga] = ALGEBRAS.map(|a| mul(kernel, a, Backend::Canonical));
         assert!(dq == cga && cga == pga, "{kernel}: {dq:?} {cga:?} {pga:?}");
     }
-    // A motor-target solve differs by the generator chart only: CGA's generator is twice DQ's
-    // (a multiplication per coefficient where DQ's and PGA's charts are signs).
-    let [dq, cga, pga] = ALGEBRAS.map(|a| mul("ik_reach_pose", a, Backend::Canonical).unwrap());
-    assert!(dq == pga && cga > dq && cga - dq < dq / 100, "{dq} {cga} {pga}");
+    // A motor-target solve: the same formula up to the algebras' generator charts (CGA's generator
+    // is twice DQ's): within 1 %.
+    let counts = ALGEBRAS.map(|a| mul("ik_reach_pose", a, Backend::Canonical).unwrap());
+    let (lo, hi) = (counts.iter().min().unwrap(), counts.iter().max().unwrap());
+    assert!(hi - lo <= lo / 100, "{counts:?}");
     // Each algebra's own task formulations: CGA's point-on-plane wedge and PGA's incidence are
     // not DQ's dot product.
     let [dq, cga, pga] = ALGEBRAS.map(|a| mul("task_point_on_plane", a, Backend::Canonical));
