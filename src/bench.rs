@@ -2,7 +2,7 @@
 //! Every kernel for every algebra that has it (CGA, DQ, PGA), with warm-up and repetitions,
 //! medians in nanoseconds.
 
-use crate::experiments::balance::{cga_phases, controller, dq_phases, perturbed_state, stage_cost};
+use crate::experiments::balance::{cga_phases, controller, dq_phases, motor_phases, perturbed_state, stage_cost};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_conformal::cooperative::PointPairState;
@@ -183,18 +183,20 @@ pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
     });
     let (dq_arms, dq_ph) = dq_phases(&q0, backend)?;
     let (cga_arms, cga_ph) = cga_phases(&q0, backend)?;
+    let (pga_arms, pga_ph) = motor_phases::<cdts_pga::Motor<f64>>(&q0, backend)?;
     let mpc_dq = mpc_step(budget, &dq_arms, &dq_ph.hold, dq_ph.rows(14));
     let mpc_cga = mpc_step(budget, &cga_arms, &cga_ph.hold, cga_ph.rows(14));
-    let mut put = |k: &str, c: Option<f64>, d: Option<f64>| {
+    let mpc_pga = mpc_step(budget, &pga_arms, &pga_ph.hold, pga_ph.rows(14));
+    let mut put = |k: &str, c: Option<f64>, d: Option<f64>, p: Option<f64>| {
         let e = out.kernels.entry(k.to_string()).or_default();
         e.insert("cga".into(), c);
         e.insert("dq".into(), d);
-        // Not yet instantiated for PGA (the conformal kernels never will be).
-        e.insert("pga".into(), None);
+        e.insert("pga".into(), p);
     };
-    put("pointpair", Some(pointpair), None);
-    put("ik_reach_point", Some(ik), None);
-    put("mpc_step", Some(mpc_cga), Some(mpc_dq));
+    // The point pair and the cooperative point are CGA's alone.
+    put("pointpair", Some(pointpair), None, None);
+    put("ik_reach_point", Some(ik), None, None);
+    put("mpc_step", Some(mpc_cga), Some(mpc_dq), Some(mpc_pga));
     Ok(out)
 }
 
