@@ -1,0 +1,206 @@
+//! `cdts.DualArm`: two arms in the cooperative dual-task space, in CGA, DQ or PGA.
+
+use crate::convert::{rows, value_error, vector, Evaluation};
+use crate::kernel::{batch, single, Kernel};
+use crate::kernels::{CdtsKernel, ConformalKernel};
+use crate::options::{parse_backend, parse_bases, parse_convention, Algebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_conformal::{ConformalDualArm, ConformalState};
+use cdts_core::kinematics::Chain;
+use cdts_core::robot::{panda, ArmModel, Pose};
+use cdts_core::space::{CdtsState, DualArm as Arms};
+use cdts_core::workcell::DEFAULT_EE_FRAME;
+use pyo3::prelude::*;
+use std::sync::Mutex;
+
+type Cga = cdts_cga::Motor<f64>;
+type Dq = cdts_dq::DualQuaternion<f64>;
+type Pga = cdts_pga::Motor<f64>;
+
+/// The arms in their algebra.
+pub enum AnyArms {
+    Cga(ConformalKernel<Cga>),
+    Dq(CdtsKernel<Dq>),
+    Pga(CdtsKernel<Pga>),
+}
+
+// One per arm object, never moved: the variants' sizes do not matter.
+#[allow(clippy::large_enum_variant)]
+enum AnyState {
+    Cga(ConformalState<Cga>),
+    Dq(CdtsState<Dq>),
+    Pga(CdtsState<Pga>),
+}
+
+fn arms_of<A: MotorAlgebra<Scalar = f64>>(
+    model: &ArmModel,
+    bases: &[Pose; 2],
+    c: LogConvention,
+    b: Backend,
+) -> Arms<A> {
+    Arms::new(Chain::new(model.clone(), &bases[0]), Chain::new(model.clone(), &bases[1]), c).with_backend(b)
+}
+
+/// Two arms of one model, their bases, the exp/log convention of the absolute motor and the
+/// backend, in one algebra: `evaluate(q)` gives the CDTS of `q = [q1; q2]` as numpy arrays.
+///
+/// ```python
+/// import cdts, numpy as np
+/// arm = cdts.DualArm.panda(algebra="cga")
+/// s = arm.evaluate(np.zeros(14))
+/// s.Mr.shape, s.Jr.shape, s.pointpair.shape   # (8,), (8, 14), (10,)
+/// ```
+#[pyclass(module = "cdts", frozen)]
+pub struct DualArm {
+    pub arms: AnyArms,
+    state: Mutex<AnyState>,
+    algebra: Algebra,
+    convention: LogConvention,
+    backend: Backend,
+}
+
+impl DualArm {
+    pub fn build(model: ArmModel, bases: [Pose; 2], algebra: Algebra, c: LogConvention, b: Backend) -> Self {
+        let (arms, state) = match algebra {
+            Algebra::Cga => {
+                let k = ConformalKernel(ConformalDualArm(arms_of::<Cga>(&model, &bases, c, b)));
+                let s = AnyState::Cga(k.new_state());
+                (AnyArms::Cga(k), s)
+            }
+            Algebra::Dq => {
+                let k = CdtsKernel(arms_of::<Dq>(&model, &bases, c, b));
+                let s = AnyState::Dq(k.new_state());
+                (AnyArms::Dq(k), s)
+            }
+            Algebra::Pga => {
+                let k = CdtsKernel(arms_of::<Pga>(&model, &bases, c, b));
+                let s = AnyState::Pga(k.new_state());
+                (AnyArms::Pga(k), s)
+            }
+        };
+        DualArm { arms, state: Mutex::new(state), algebra, convention: c, backend: b }
+    }
+
+    fn input_len(&self) -> usize {
+        match &self.arms {
+            AnyArms::Cga(k) => k.input_len(),
+            AnyArms::Dq(k) => k.input_len(),
+            AnyArms::Pga(k) => k.input_len(),
+        }
+    }
+}
+
+fn new_arm(
+    model: ArmModel,
+    bases: Option<&Bound<'_, PyAny>>,
+    algebra: &str,
+    log: &str,
+    backend: &str,
+) -> PyResult<DualArm> {
+    let algebra = Algebra::parse(algebra)?;
+    let (c, b) = (parse_convention(log)?, parse_backend(backend)?);
+    Ok(DualArm::build(model, parse_bases(bases)?, algebra, c, b))
+}
+
+#[pymethods]
+impl DualArm {
+    /// Two built-in Pandas (the default workcell: bases at y = ±0.4 m, facing +x) or at `bases`,
+    /// a list of two `(translation (3,), quaternion wxyz (4,))`.
+    #[staticmethod]
+    #[pyo3(signature = (algebra = "cga", log = "decoupled", backend = "canonical", ee_frame = DEFAULT_EE_FRAME, bases = None))]
+    fn panda(
+        algebra: &str,
+        log: &str,
+        backend: &str,
+        ee_frame: &str,
+        bases: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
+        new_arm(model, bases, algebra, log, backend)
+    }
+
+    /// Two copies of the arm of a URDF file, from its root to `ee_frame`, at `bases`.
+    #[staticmethod]
+    #[pyo3(signature = (path, ee_frame, bases, algebra = "cga", log = "decoupled", backend = "canonical"))]
+    fn from_urdf(
+        path: &str,
+        ee_frame: &str,
+        bases: &Bound<'_, PyAny>,
+        algebra: &str,
+        log: &str,
+        backend: &str,
+    ) -> PyResult<Self> {
+        let model =
+            ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
+        new_arm(model, Some(bases), algebra, log, backend)
+    }
+
+    /// `"cga"`, `"dq"` or `"pga"`.
+    #[getter]
+    fn algebra(&self) -> &'static str {
+        self.algebra.name()
+    }
+
+    /// `"decoupled"` or `"screw"`.
+    #[getter]
+    fn log(&self) -> &'static str {
+        self.convention.name()
+    }
+
+    /// `"canonical"` or `"native"`.
+    #[getter]
+    fn backend(&self) -> &'static str {
+        self.backend.name()
+    }
+
+    /// Joints of both arms (the length of `q`).
+    #[getter]
+    fn dof(&self) -> usize {
+        self.input_len()
+    }
+
+    /// The names of the 8 motor coefficients, in order.
+    #[getter]
+    fn motor_basis(&self) -> Vec<&'static str> {
+        self.algebra.motor_basis()
+    }
+
+    /// The CDTS at `q = [q1; q2]`: `M1 M2 Mr Ma` (8,), `J1 J2` (8, n), `Jr Ja` (8, 2n),
+    /// `T1 T2 Tr Ta` (4, 4), and for CGA `pointpair` (10,) and `pointpair_jacobian` (10, 2n).
+    fn evaluate(&self, q: &Bound<'_, PyAny>) -> PyResult<Evaluation> {
+        let q = vector(q, "q")?;
+        let mut guard = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
+        let outputs = match (&self.arms, &mut *guard) {
+            (AnyArms::Cga(k), AnyState::Cga(s)) => single(k, s, &q),
+            (AnyArms::Dq(k), AnyState::Dq(s)) => single(k, s, &q),
+            (AnyArms::Pga(k), AnyState::Pga(s)) => single(k, s, &q),
+            _ => Err("internal: state of another algebra".into()),
+        }
+        .map_err(value_error)?;
+        Ok(Evaluation::new(outputs, None))
+    }
+
+    /// [`evaluate`] of every row of `Q` (N, 2n) on all cores, with the GIL released: the same
+    /// names with a leading N axis, bit for bit the single evaluations.
+    fn evaluate_batch(&self, py: Python<'_>, configurations: &Bound<'_, PyAny>) -> PyResult<Evaluation> {
+        let (q, count) = rows(configurations, self.input_len(), "Q")?;
+        let outputs = py
+            .detach(|| match &self.arms {
+                AnyArms::Cga(k) => batch(k, &q, count),
+                AnyArms::Dq(k) => batch(k, &q, count),
+                AnyArms::Pga(k) => batch(k, &q, count),
+            })
+            .map_err(value_error)?;
+        Ok(Evaluation::new(outputs, Some(count)))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "cdts.DualArm(algebra={:?}, log={:?}, backend={:?}, dof={})",
+            self.algebra.name(),
+            self.convention.name(),
+            self.backend.name(),
+            self.input_len()
+        )
+    }
+}

@@ -1,0 +1,205 @@
+//! `cdts.Chain`: one serial chain's forward kinematics and Jacobians, in CGA, DQ or PGA.
+
+use crate::convert::{array, rows, value_error, vector};
+use crate::kernel::{batch, single, Kernel, Outputs};
+use crate::kernels::{ChainKernel, ChainOutput};
+use crate::options::{parse_backend, parse_base, Algebra};
+use cdts_algebra::{Backend, MotorAlgebra};
+use cdts_core::kinematics::{Chain as RustChain, TwistFrame};
+use cdts_core::robot::{panda, ArmModel, Pose};
+use cdts_core::workcell::DEFAULT_EE_FRAME;
+use pyo3::prelude::*;
+
+enum AnyChain {
+    Cga(RustChain<cdts_cga::Motor<f64>>),
+    Dq(RustChain<cdts_dq::DualQuaternion<f64>>),
+    Pga(RustChain<cdts_pga::Motor<f64>>),
+}
+
+/// An arm from its root (at `base`) to an end-effector frame: `fk(q)` the end-effector motor,
+/// `jacobian(q)` its analytic Jacobian, `geometric_jacobian(q, frame)` Pinocchio's frame
+/// Jacobian, and their batch forms over the rows of an (N, n) array.
+///
+/// ```python
+/// chain = cdts.Chain.panda(algebra="dq")
+/// chain.fk(np.zeros(7)).shape, chain.geometric_jacobian(np.zeros(7)).shape   # (8,), (6, 7)
+/// ```
+#[pyclass(module = "cdts", frozen)]
+pub struct Chain {
+    chain: AnyChain,
+    algebra: Algebra,
+    dof: usize,
+}
+
+fn frame_of(name: &str) -> PyResult<TwistFrame> {
+    match name {
+        "world" => Ok(TwistFrame::World),
+        "local_world_aligned" => Ok(TwistFrame::LocalWorldAligned),
+        "local" => Ok(TwistFrame::Local),
+        other => Err(value_error(format!(
+            "unknown frame {other:?}: expected \"world\", \"local_world_aligned\" or \"local\""
+        ))),
+    }
+}
+
+impl Chain {
+    fn build(model: ArmModel, base: &Pose, algebra: Algebra, backend: Backend) -> Self {
+        let dof = model.dof();
+        let chain = match algebra {
+            Algebra::Cga => AnyChain::Cga(RustChain::new(model, base).with_backend(backend)),
+            Algebra::Dq => AnyChain::Dq(RustChain::new(model, base).with_backend(backend)),
+            Algebra::Pga => AnyChain::Pga(RustChain::new(model, base).with_backend(backend)),
+        };
+        Chain { chain, algebra, dof }
+    }
+
+    /// Runs `output` on one configuration, or on a batch with the GIL released.
+    fn run(&self, py: Python<'_>, q: &Bound<'_, PyAny>, output: ChainOutput, many: bool) -> PyResult<Outputs> {
+        fn go<A: MotorAlgebra<Scalar = f64>>(
+            chain: &RustChain<A>,
+            output: ChainOutput,
+            q: &[f64],
+            count: Option<usize>,
+        ) -> Result<Outputs, String> {
+            let kernel = ChainKernel { chain, output };
+            match count {
+                None => single(&kernel, &mut kernel.new_state(), q),
+                Some(n) => batch(&kernel, q, n),
+            }
+        }
+        let dispatch = |values: &[f64], count: Option<usize>| match &self.chain {
+            AnyChain::Cga(c) => go(c, output, values, count),
+            AnyChain::Dq(c) => go(c, output, values, count),
+            AnyChain::Pga(c) => go(c, output, values, count),
+        };
+        let result = if many {
+            let (values, count) = rows(q, self.dof, "Q")?;
+            py.detach(|| dispatch(&values, Some(count)))
+        } else {
+            dispatch(&vector(q, "q")?, None)
+        };
+        result.map_err(value_error)
+    }
+
+    /// The one field of `output`, as a numpy array (with a leading N axis for a batch).
+    fn one<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'_, PyAny>,
+        output: ChainOutput,
+        many: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let mut outputs = self.run(py, q, output, many)?;
+        let field = &outputs.fields[0];
+        let mut shape: Vec<usize> = Vec::new();
+        if many {
+            shape.push(outputs.buffers[0].len() / field.len().max(1));
+        }
+        shape.extend(field.shape());
+        array(py, &outputs.buffers.remove(0), &shape)
+    }
+}
+
+#[pymethods]
+impl Chain {
+    /// The built-in Panda from its root at `base` (`(translation, quaternion wxyz)`, default the
+    /// world origin) to `ee_frame`.
+    #[staticmethod]
+    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, algebra = "cga", backend = "canonical", base = None))]
+    fn panda(ee_frame: &str, algebra: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
+        let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
+        Ok(Chain::build(model, &base, Algebra::parse(algebra)?, parse_backend(backend)?))
+    }
+
+    /// The arm of a URDF file from its root to `ee_frame`.
+    #[staticmethod]
+    #[pyo3(signature = (path, ee_frame, algebra = "cga", backend = "canonical", base = None))]
+    fn from_urdf(
+        path: &str,
+        ee_frame: &str,
+        algebra: &str,
+        backend: &str,
+        base: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let model =
+            ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
+        let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
+        Ok(Chain::build(model, &base, Algebra::parse(algebra)?, parse_backend(backend)?))
+    }
+
+    /// Number of joints.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.dof
+    }
+
+    /// `"cga"`, `"dq"` or `"pga"`.
+    #[getter]
+    fn algebra(&self) -> &'static str {
+        self.algebra.name()
+    }
+
+    /// The names of the 8 motor coefficients, in order.
+    #[getter]
+    fn motor_basis(&self) -> Vec<&'static str> {
+        self.algebra.motor_basis()
+    }
+
+    /// The end-effector motor (8,).
+    fn fk<'py>(&self, py: Python<'py>, q: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.one(py, q, ChainOutput::Motor, false)
+    }
+
+    /// The end-effector pose as a homogeneous matrix (4, 4).
+    fn fk_matrix<'py>(&self, py: Python<'py>, q: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.one(py, q, ChainOutput::Homogeneous, false)
+    }
+
+    /// The analytic Jacobian `∂M/∂q` (8, n).
+    fn jacobian<'py>(&self, py: Python<'py>, q: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.one(py, q, ChainOutput::Jacobian, false)
+    }
+
+    /// The geometric Jacobian (6, n), rows `[v; ω]`, in Pinocchio's `frame`: `"world"`,
+    /// `"local_world_aligned"` or `"local"`.
+    #[pyo3(signature = (q, frame = "local_world_aligned"))]
+    fn geometric_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'_, PyAny>,
+        frame: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.one(py, q, ChainOutput::Geometric(frame_of(frame)?), false)
+    }
+
+    /// [`fk`] of every row of `Q` (N, n): (N, 8).
+    fn fk_batch<'py>(&self, py: Python<'py>, configurations: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.one(py, configurations, ChainOutput::Motor, true)
+    }
+
+    /// [`fk_matrix`] of every row: (N, 4, 4).
+    fn fk_matrix_batch<'py>(&self, py: Python<'py>, configurations: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.one(py, configurations, ChainOutput::Homogeneous, true)
+    }
+
+    /// [`jacobian`] of every row: (N, 8, n).
+    fn jacobian_batch<'py>(&self, py: Python<'py>, configurations: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        self.one(py, configurations, ChainOutput::Jacobian, true)
+    }
+
+    /// [`geometric_jacobian`] of every row: (N, 6, n).
+    #[pyo3(signature = (configurations, frame = "local_world_aligned"))]
+    fn geometric_jacobian_batch<'py>(
+        &self,
+        py: Python<'py>,
+        configurations: &Bound<'_, PyAny>,
+        frame: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.one(py, configurations, ChainOutput::Geometric(frame_of(frame)?), true)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("cdts.Chain(algebra={:?}, dof={})", self.algebra.name(), self.dof)
+    }
+}

@@ -1,0 +1,159 @@
+//! numpy in and out: float64 vectors and matrices from any array-like, results as read-only
+//! attributes holding numpy arrays, errors as `ValueError` with the CLI's message.
+
+use crate::kernel::{Field, Outputs};
+use numpy::{PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyAttributeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::sync::{Mutex, OnceLock};
+
+pub fn value_error(message: impl Into<String>) -> PyErr {
+    PyValueError::new_err(message.into())
+}
+
+/// A float64 vector from a numpy array or any sequence of numbers.
+pub fn vector(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
+    if let Ok(a) = obj.extract::<PyReadonlyArray1<'_, f64>>() {
+        return Ok(a.as_array().iter().copied().collect());
+    }
+    obj.extract::<Vec<f64>>().map_err(|_| value_error(format!("{what}: expected a one-dimensional array of numbers")))
+}
+
+/// `(rows, count)`: a float64 matrix of `cols` columns, rows stored one after the other.
+pub fn rows(obj: &Bound<'_, PyAny>, cols: usize, what: &str) -> PyResult<(Vec<f64>, usize)> {
+    let a = match obj.extract::<PyReadonlyArray2<'_, f64>>() {
+        Ok(a) => a,
+        Err(_) => {
+            let list: Vec<Vec<f64>> = obj
+                .extract()
+                .map_err(|_| value_error(format!("{what}: expected a two-dimensional array of numbers")))?;
+            let count = list.len();
+            if let Some((i, r)) = list.iter().enumerate().find(|(_, r)| r.len() != cols) {
+                return Err(value_error(format!("{what}: row {i} has {} values, expected {cols}", r.len())));
+            }
+            return Ok((list.concat(), count));
+        }
+    };
+    let shape = a.shape();
+    if shape[1] != cols {
+        return Err(value_error(format!("{what}: expected shape (N, {cols}), found ({}, {})", shape[0], shape[1])));
+    }
+    let data = match a.as_slice() {
+        Ok(s) => s.to_vec(),
+        Err(_) => a.as_array().iter().copied().collect(),
+    };
+    Ok((data, shape[0]))
+}
+
+/// One buffer as a numpy array of `shape`, numpy-owned (allocated by numpy and filled by a copy:
+/// cheaper than handing numpy the Rust buffer behind a capsule, measured 0.25 against 0.7 µs).
+pub fn array<'py>(py: Python<'py>, buffer: &[f64], shape: &[usize]) -> PyResult<Bound<'py, PyAny>> {
+    // SAFETY: the array is created uninitialised and every element is written before it is
+    // handed to Python.
+    let a = unsafe { numpy::PyArray::<f64, numpy::ndarray::IxDyn>::new(py, shape, false) };
+    unsafe { a.as_slice_mut() }.map_err(|e| value_error(format!("internal: {e}")))?.copy_from_slice(buffer);
+    Ok(a.into_any())
+}
+
+/// A buffer moved into numpy as an array of `shape` (no copy; numpy frees it through Rust).
+pub fn owned_array<'py>(py: Python<'py>, buffer: Vec<f64>, shape: Vec<usize>) -> PyResult<Bound<'py, PyAny>> {
+    let a = numpy::ndarray::ArrayD::from_shape_vec(numpy::ndarray::IxDyn(&shape), buffer)
+        .map_err(|e| value_error(format!("internal: {e}")))?;
+    Ok(numpy::IntoPyArray::into_pyarray(a, py).into_any())
+}
+
+/// A result: its fields are attributes holding numpy arrays (`s.M1`, `s.Jr`, ...), each made
+/// from the Rust buffer on first access (so an evaluation costs the kinematics, not fourteen
+/// array allocations) and the same array object afterwards.
+#[pyclass(module = "cdts", name = "Result", frozen)]
+pub struct Evaluation {
+    fields: Vec<Field>,
+    count: Option<usize>,
+    buffers: Mutex<Vec<Option<Vec<f64>>>>,
+    arrays: Vec<OnceLock<Py<PyAny>>>,
+}
+
+impl Evaluation {
+    /// The outputs of one configuration, or of `count` (a leading axis).
+    pub fn new(outputs: Outputs, count: Option<usize>) -> Self {
+        let arrays = outputs.fields.iter().map(|_| OnceLock::new()).collect();
+        let buffers = Mutex::new(outputs.buffers.into_iter().map(Some).collect());
+        Evaluation { fields: outputs.fields, count, buffers, arrays }
+    }
+
+    fn names(&self) -> Vec<&'static str> {
+        self.fields.iter().map(|f| f.name).collect()
+    }
+
+    fn get<'py>(&self, py: Python<'py>, index: usize) -> PyResult<Bound<'py, PyAny>> {
+        if let Some(a) = self.arrays[index].get() {
+            return Ok(a.bind(py).clone());
+        }
+        let buffer = self.buffers.lock().ok().and_then(|mut b| b[index].take());
+        if let Some(buffer) = buffer {
+            let mut shape: Vec<usize> = self.count.into_iter().collect();
+            shape.extend(self.fields[index].shape());
+            let made = match self.count {
+                // A batch's buffer is large: it moves into numpy (copying it would touch fresh pages).
+                Some(_) => owned_array(py, buffer, shape)?.unbind(),
+                None => array(py, &buffer, &shape)?.unbind(),
+            };
+            let _ = self.arrays[index].set(made);
+        }
+        self.arrays[index]
+            .get()
+            .map(|a| a.bind(py).clone())
+            .ok_or_else(|| value_error("internal: a field was taken twice"))
+    }
+}
+
+impl Evaluation {
+    fn field<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        match self.fields.iter().position(|f| f.name == name) {
+            Some(i) => self.get(py, i),
+            None => Err(PyAttributeError::new_err(format!("no field {name:?} (fields: {})", self.names().join(", ")))),
+        }
+    }
+}
+
+/// One getter per field name (a getter is a slot lookup; `__getattr__` would run only after a
+/// failed lookup, which costs more than the array), with the mapping methods, in one block.
+macro_rules! evaluation_methods {
+    ($($name:ident),*) => {
+        #[pymethods]
+        impl Evaluation {
+            $(
+                #[getter]
+                #[allow(non_snake_case)]
+                fn $name<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                    self.field(py, stringify!($name))
+                }
+            )*
+
+            /// A field by name (`s["Mr"]`).
+            fn __getitem__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+                self.field(py, name).map_err(|e| pyo3::exceptions::PyKeyError::new_err(e.to_string()))
+            }
+
+            /// The field names.
+            fn keys(&self) -> Vec<&'static str> {
+                self.names()
+            }
+
+            /// The fields as a dict of numpy arrays.
+            fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+                let dict = PyDict::new(py);
+                for (i, f) in self.fields.iter().enumerate() {
+                    dict.set_item(f.name, self.get(py, i)?)?;
+                }
+                Ok(dict)
+            }
+
+            fn __repr__(&self) -> String {
+                format!("cdts.Result({})", self.names().join(", "))
+            }
+        }
+    };
+}
+evaluation_methods!(M1, M2, Mr, Ma, J1, J2, Jr, Ja, T1, T2, Tr, Ta, pointpair, pointpair_jacobian);

@@ -1,0 +1,123 @@
+//! `cdts.Dynamics`: rigid-body dynamics of one arm (RNEA, CRBA, gravity, ABA), named as
+//! Pinocchio's `rnea`, `crba`, `computeGeneralizedGravity` and `aba`.
+
+use crate::convert::{value_error, vector};
+use crate::kernels::copy_rows;
+use crate::options::{parse_backend, parse_base};
+use cdts_core::dynamics::{Dynamics as RustDynamics, DynamicsState};
+use cdts_core::robot::{panda, ArmModel, Pose};
+use cdts_core::workcell::DEFAULT_EE_FRAME;
+use nalgebra::DMatrix;
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use pyo3::prelude::*;
+use std::sync::Mutex;
+
+type Algebra = cdts_dq::DualQuaternion<f64>;
+
+/// An arm's rigid-body dynamics (gravity along -z, 9.81 m/s²).
+///
+/// ```python
+/// dyn = cdts.Dynamics.panda()
+/// tau = dyn.rnea(q, v, a); M = dyn.mass_matrix(q); g = dyn.gravity(q); ddq = dyn.aba(q, v, tau)
+/// ```
+#[pyclass(module = "cdts", frozen)]
+pub struct Dynamics {
+    dynamics: RustDynamics<Algebra>,
+    state: Mutex<DynamicsState<Algebra>>,
+}
+
+impl Dynamics {
+    fn build(model: ArmModel, base: &Pose, backend: &str) -> PyResult<Self> {
+        let dynamics = RustDynamics::new(model, base).with_backend(parse_backend(backend)?);
+        let state = Mutex::new(dynamics.state());
+        Ok(Dynamics { dynamics, state })
+    }
+
+    fn with_state<R>(
+        &self,
+        f: impl FnOnce(&RustDynamics<Algebra>, &mut DynamicsState<Algebra>) -> Result<R, String>,
+    ) -> PyResult<R> {
+        let mut s = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
+        f(&self.dynamics, &mut s).map_err(value_error)
+    }
+
+    fn torques<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl FnOnce(&RustDynamics<Algebra>, &mut DynamicsState<Algebra>, &mut [f64]) -> Result<(), String>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let mut out = vec![0.0; self.dynamics.dof()];
+        self.with_state(|d, s| f(d, s, &mut out))?;
+        Ok(PyArray1::from_vec(py, out))
+    }
+}
+
+#[pymethods]
+impl Dynamics {
+    /// The built-in Panda (its root at `base`, default the world origin).
+    #[staticmethod]
+    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, backend = "canonical", base = None))]
+    fn panda(ee_frame: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
+        let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
+        Dynamics::build(model, &base, backend)
+    }
+
+    /// The arm of a URDF file from its root to `ee_frame`, with the file's inertias.
+    #[staticmethod]
+    #[pyo3(signature = (path, ee_frame, backend = "canonical", base = None))]
+    fn from_urdf(path: &str, ee_frame: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let model =
+            ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
+        let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
+        Dynamics::build(model, &base, backend)
+    }
+
+    /// Number of joints.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.dynamics.dof()
+    }
+
+    /// Inverse dynamics: the torques `τ = M(q) a + C(q, v) v + g(q)` (n,).
+    fn rnea<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'_, PyAny>,
+        v: &Bound<'_, PyAny>,
+        a: &Bound<'_, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (q, v, a) = (vector(q, "q")?, vector(v, "v")?, vector(a, "a")?);
+        self.torques(py, |d, s, out| d.rnea(&q, &v, &a, s, out).map_err(|e| e.to_string()))
+    }
+
+    /// The joint-space mass matrix `M(q)` (n, n), by the composite rigid-body algorithm.
+    fn mass_matrix<'py>(&self, py: Python<'py>, q: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let q = vector(q, "q")?;
+        let n = self.dynamics.dof();
+        let mut m = DMatrix::zeros(n, n);
+        self.with_state(|d, s| d.mass_matrix(&q, s, &mut m).map_err(|e| e.to_string()))?;
+        let mut out = vec![0.0; n * n];
+        copy_rows(&m, &mut out);
+        PyArray1::from_vec(py, out).reshape([n, n])
+    }
+
+    /// The gravity torques `g(q)` (n,).
+    fn gravity<'py>(&self, py: Python<'py>, q: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let q = vector(q, "q")?;
+        self.torques(py, |d, s, out| d.gravity_torque(&q, s, out).map_err(|e| e.to_string()))
+    }
+
+    /// Forward dynamics: the accelerations under the torques `tau` (n,), by the articulated-body
+    /// algorithm.
+    fn aba<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'_, PyAny>,
+        v: &Bound<'_, PyAny>,
+        tau: &Bound<'_, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (q, v, tau) = (vector(q, "q")?, vector(v, "v")?, vector(tau, "tau")?);
+        self.torques(py, |d, s, out| d.forward(&q, &v, &tau, s, out).map_err(|e| e.to_string()))
+    }
+}

@@ -1,0 +1,127 @@
+//! What every Python evaluation shares: a kernel writes named, fixed-shape fields of one
+//! configuration into flat row-major slices; one configuration or a batch (on all cores, the
+//! configurations split into chunks, each with its own state) fill them alike, so a batch is
+//! the single evaluation repeated, bit for bit.
+
+use rayon::prelude::*;
+
+/// A named output of one configuration, with its shape (row-major).
+#[derive(Clone, Copy, Debug)]
+pub struct Field {
+    pub name: &'static str,
+    dims: [usize; 2],
+    ndim: usize,
+}
+
+impl Field {
+    /// A field of one or two dimensions.
+    pub fn new(name: &'static str, shape: &[usize]) -> Self {
+        let mut dims = [1; 2];
+        dims[..shape.len()].copy_from_slice(shape);
+        Field { name, dims, ndim: shape.len() }
+    }
+
+    pub fn shape(&self) -> &[usize] {
+        &self.dims[..self.ndim]
+    }
+
+    pub fn len(&self) -> usize {
+        self.shape().iter().product()
+    }
+}
+
+/// A computation over configurations of a fixed length.
+pub trait Kernel: Sync {
+    /// A reusable workspace.
+    type State: Send;
+    fn new_state(&self) -> Self::State;
+    /// The configuration's length.
+    fn input_len(&self) -> usize;
+    /// The outputs, in the order [`Kernel::write`] fills them.
+    fn fields(&self) -> Vec<Field>;
+    /// Evaluates `q` into one slice per field.
+    fn write(&self, state: &mut Self::State, q: &[f64], out: &mut [&mut [f64]]) -> Result<(), String>;
+}
+
+/// The outputs of `count` configurations, one flat buffer per field.
+pub struct Outputs {
+    pub fields: Vec<Field>,
+    pub buffers: Vec<Vec<f64>>,
+}
+
+fn check_len(k: &impl Kernel, q: &[f64], index: Option<usize>) -> Result<(), String> {
+    let n = k.input_len();
+    if q.len() == n {
+        return Ok(());
+    }
+    let at = index.map_or(String::new(), |i| format!("configuration {i}: "));
+    Err(format!("{at}expected {n} joint values, found {}", q.len()))
+}
+
+/// One configuration.
+pub fn single<K: Kernel>(kernel: &K, state: &mut K::State, q: &[f64]) -> Result<Outputs, String> {
+    check_len(kernel, q, None)?;
+    let fields = kernel.fields();
+    let mut buffers: Vec<Vec<f64>> = fields.iter().map(|f| vec![0.0; f.len()]).collect();
+    let mut slices: Vec<&mut [f64]> = buffers.iter_mut().map(|b| b.as_mut_slice()).collect();
+    kernel.write(state, q, &mut slices)?;
+    Ok(Outputs { fields, buffers })
+}
+
+/// Configurations per parallel task: large enough to amortise a task, small enough to balance.
+const CHUNK: usize = 256;
+
+/// `count` configurations stored row after row in `q` (each `input_len` long), on all cores.
+/// The first failing configuration's error is returned, with its index.
+pub fn batch<K: Kernel>(kernel: &K, q: &[f64], count: usize) -> Result<Outputs, String> {
+    let n = kernel.input_len();
+    if q.len() != n * count {
+        return Err(format!("expected {count} configurations of {n} joint values, found {} values", q.len()));
+    }
+    let fields = kernel.fields();
+    let mut buffers: Vec<Vec<f64>> = fields.iter().map(|f| large_buffer(f.len() * count)).collect();
+    let chunks = count.div_ceil(CHUNK);
+    // The chunk c of every field's buffer, gathered per chunk.
+    let mut per_chunk: Vec<Vec<&mut [f64]>> = (0..chunks).map(|_| Vec::with_capacity(fields.len())).collect();
+    for (buffer, field) in buffers.iter_mut().zip(&fields) {
+        for (c, slice) in buffer.chunks_mut(CHUNK * field.len().max(1)).enumerate() {
+            per_chunk[c].push(slice);
+        }
+    }
+    let lens: Vec<usize> = fields.iter().map(Field::len).collect();
+    per_chunk.into_par_iter().enumerate().try_for_each(|(c, mut slices)| {
+        let mut state = kernel.new_state();
+        let first = c * CHUNK;
+        for k in 0..CHUNK.min(count - first) {
+            let index = first + k;
+            let qk = &q[index * n..(index + 1) * n];
+            let mut views: Vec<&mut [f64]> =
+                slices.iter_mut().zip(&lens).map(|(s, &len)| &mut s[k * len..(k + 1) * len]).collect();
+            kernel.write(&mut state, qk, &mut views).map_err(|e| format!("configuration {index}: {e}"))?;
+        }
+        Ok::<(), String>(())
+    })?;
+    Ok(Outputs { fields, buffers })
+}
+
+/// A zeroed buffer of `len` values; beyond a few megabytes its pages are asked to be huge pages
+/// (`madvise(MADV_HUGEPAGE)`, where the kernel grants them only on request): on this machine kind
+/// a first touch costs about 1 µs per 4 KiB page, more than the kinematics of a configuration.
+fn large_buffer(len: usize) -> Vec<f64> {
+    let buffer = vec![0.0; len];
+    #[cfg(target_os = "linux")]
+    {
+        const HUGE: usize = 2 << 20;
+        let (start, bytes) = (buffer.as_ptr() as usize, len * std::mem::size_of::<f64>());
+        let first = start.div_ceil(HUGE) * HUGE;
+        let end = (start + bytes) / HUGE * HUGE;
+        if end > first {
+            // SAFETY: the range lies inside `buffer`'s allocation; MADV_HUGEPAGE changes how its
+            // pages are backed, never their contents (zero, as calloc left them).
+            unsafe {
+                libc::madvise(first as *mut libc::c_void, end - first, libc::MADV_HUGEPAGE);
+            }
+        }
+    }
+    buffer
+}

@@ -1,0 +1,23 @@
+//! `import cdts`: the cooperative dual-task space in DQ, CGA and PGA from Python, with numpy
+//! arrays (see python/README.md). The classes are thin: each call parses its arguments as
+//! `cdts eval` does, runs the Rust kernel, and hands its buffers to numpy without a copy.
+
+mod arm;
+mod chain;
+mod convert;
+mod dynamics;
+mod kernel;
+mod kernels;
+mod options;
+
+use pyo3::prelude::*;
+
+#[pymodule]
+fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<arm::DualArm>()?;
+    m.add_class::<chain::Chain>()?;
+    m.add_class::<dynamics::Dynamics>()?;
+    m.add_class::<convert::Evaluation>()?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

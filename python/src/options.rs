@@ -1,0 +1,72 @@
+//! The options every constructor takes, parsed as `cdts eval` parses them (same messages).
+
+use crate::convert::{value_error, vector};
+use cdts::eval::{self, AlgebraName, BaseSpec};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_core::robot::Pose;
+use cdts_core::workcell::default_bases;
+use pyo3::prelude::*;
+
+/// The algebra of a Python object.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Algebra {
+    Cga,
+    Dq,
+    Pga,
+}
+
+impl Algebra {
+    pub fn parse(s: &str) -> PyResult<Self> {
+        Ok(match AlgebraName::parse(s).map_err(|e| value_error(e.to_string()))? {
+            AlgebraName::Cga => Algebra::Cga,
+            AlgebraName::Dq => Algebra::Dq,
+            AlgebraName::Pga => Algebra::Pga,
+        })
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Algebra::Cga => "cga",
+            Algebra::Dq => "dq",
+            Algebra::Pga => "pga",
+        }
+    }
+
+    pub fn motor_basis(self) -> Vec<&'static str> {
+        match self {
+            Algebra::Cga => cdts_cga::Motor::<f64>::BASIS.to_vec(),
+            Algebra::Dq => cdts_dq::DualQuaternion::<f64>::BASIS.to_vec(),
+            Algebra::Pga => cdts_pga::Motor::<f64>::BASIS.to_vec(),
+        }
+    }
+}
+
+pub fn parse_convention(s: &str) -> PyResult<LogConvention> {
+    eval::parse_convention(s).map_err(|e| value_error(e.to_string()))
+}
+
+pub fn parse_backend(s: &str) -> PyResult<Backend> {
+    eval::parse_backend(s).map_err(|e| value_error(e.to_string()))
+}
+
+/// One base `(translation (3,), quaternion wxyz (4,))`, checked as `cdts eval` checks a base.
+pub fn parse_base(obj: &Bound<'_, PyAny>, arm: usize) -> PyResult<Pose> {
+    let (t, q): (Bound<'_, PyAny>, Bound<'_, PyAny>) = obj
+        .extract()
+        .map_err(|_| value_error(format!("bases[{arm}]: expected a pair (translation (3,), quaternion wxyz (4,))")))?;
+    let spec = BaseSpec { translation: vector(&t, "translation")?, quaternion: vector(&q, "quaternion")? };
+    spec.pose(arm).map_err(|e| value_error(e.to_string()))
+}
+
+/// Two bases, or the default workcell's.
+pub fn parse_bases(bases: Option<&Bound<'_, PyAny>>) -> PyResult<[Pose; 2]> {
+    let Some(bases) = bases.filter(|b| !b.is_none()) else {
+        return Ok(default_bases());
+    };
+    let list: Vec<Bound<'_, PyAny>> =
+        bases.extract().map_err(|_| value_error("bases: expected a list of two (translation, quaternion) pairs"))?;
+    if list.len() != 2 {
+        return Err(value_error(format!("bases: expected 2 bases, found {}", list.len())));
+    }
+    Ok([parse_base(&list[0], 0)?, parse_base(&list[1], 1)?])
+}
