@@ -1,6 +1,6 @@
 //! `cdts.DualArm`: two arms in the cooperative dual-task space, in CGA, DQ or PGA.
 
-use crate::convert::{rows, value_error, vector, Evaluation};
+use crate::convert::{rows, value_error, with_vector, Evaluation};
 use crate::kernel::{batch, single, Kernel};
 use crate::kernels::{CdtsKernel, ConformalKernel};
 use crate::options::{parse_backend, parse_bases, parse_convention, Algebra};
@@ -168,14 +168,13 @@ impl DualArm {
     /// The CDTS at `q = [q1; q2]`: `M1 M2 Mr Ma` (8,), `J1 J2` (8, n), `Jr Ja` (8, 2n),
     /// `T1 T2 Tr Ta` (4, 4), and for CGA `pointpair` (10,) and `pointpair_jacobian` (10, 2n).
     fn evaluate(&self, q: &Bound<'_, PyAny>) -> PyResult<Evaluation> {
-        let q = vector(q, "q")?;
         let mut guard = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
-        let outputs = match (&self.arms, &mut *guard) {
-            (AnyArms::Cga(k), AnyState::Cga(s)) => single(k, s, &q),
-            (AnyArms::Dq(k), AnyState::Dq(s)) => single(k, s, &q),
-            (AnyArms::Pga(k), AnyState::Pga(s)) => single(k, s, &q),
+        let outputs = with_vector(q, "q", |q| match (&self.arms, &mut *guard) {
+            (AnyArms::Cga(k), AnyState::Cga(s)) => single(k, s, q),
+            (AnyArms::Dq(k), AnyState::Dq(s)) => single(k, s, q),
+            (AnyArms::Pga(k), AnyState::Pga(s)) => single(k, s, q),
             _ => Err("internal: state of another algebra".into()),
-        }
+        })?
         .map_err(value_error)?;
         Ok(Evaluation::new(outputs, None))
     }

@@ -1,14 +1,17 @@
 //! `cdts.Chain`: one serial chain's forward kinematics and Jacobians, in CGA, DQ or PGA.
 
-use crate::convert::{array, rows, value_error, vector};
+use crate::convert::{array, rows, value_error, vector, with_vector};
 use crate::kernel::{batch, single, Kernel, Outputs};
 use crate::kernels::{ChainKernel, ChainOutput};
 use crate::options::{parse_backend, parse_base, Algebra};
 use cdts_algebra::{Backend, MotorAlgebra};
+use cdts_core::kinematics::ChainState;
 use cdts_core::kinematics::{Chain as RustChain, TwistFrame};
 use cdts_core::robot::{panda, ArmModel, Pose};
 use cdts_core::workcell::DEFAULT_EE_FRAME;
+use nalgebra::Matrix6xX;
 use pyo3::prelude::*;
+use std::sync::Mutex;
 
 enum AnyChain {
     Cga(RustChain<cdts_cga::Motor<f64>>),
@@ -29,6 +32,14 @@ pub struct Chain {
     chain: AnyChain,
     algebra: Algebra,
     dof: usize,
+    /// The workspace of single calls (batches make one per parallel task).
+    state: Mutex<AnyChainState>,
+}
+
+enum AnyChainState {
+    Cga(<ChainKernel<'static, cdts_cga::Motor<f64>> as Kernel>::State),
+    Dq(<ChainKernel<'static, cdts_dq::DualQuaternion<f64>> as Kernel>::State),
+    Pga(<ChainKernel<'static, cdts_pga::Motor<f64>> as Kernel>::State),
 }
 
 fn frame_of(name: &str) -> PyResult<TwistFrame> {
@@ -45,12 +56,62 @@ fn frame_of(name: &str) -> PyResult<TwistFrame> {
 impl Chain {
     fn build(model: ArmModel, base: &Pose, algebra: Algebra, backend: Backend) -> Self {
         let dof = model.dof();
-        let chain = match algebra {
-            Algebra::Cga => AnyChain::Cga(RustChain::new(model, base).with_backend(backend)),
-            Algebra::Dq => AnyChain::Dq(RustChain::new(model, base).with_backend(backend)),
-            Algebra::Pga => AnyChain::Pga(RustChain::new(model, base).with_backend(backend)),
+        fn state<A: MotorAlgebra<Scalar = f64>>(c: &RustChain<A>) -> (ChainState<A>, Matrix6xX<f64>) {
+            (c.state(), Matrix6xX::zeros(c.dof()))
+        }
+        let (chain, s) = match algebra {
+            Algebra::Cga => {
+                let c = RustChain::new(model, base).with_backend(backend);
+                let s = AnyChainState::Cga(state(&c));
+                (AnyChain::Cga(c), s)
+            }
+            Algebra::Dq => {
+                let c = RustChain::new(model, base).with_backend(backend);
+                let s = AnyChainState::Dq(state(&c));
+                (AnyChain::Dq(c), s)
+            }
+            Algebra::Pga => {
+                let c = RustChain::new(model, base).with_backend(backend);
+                let s = AnyChainState::Pga(state(&c));
+                (AnyChain::Pga(c), s)
+            }
         };
-        Chain { chain, algebra, dof }
+        Chain { chain, algebra, dof, state: Mutex::new(s) }
+    }
+
+    /// `output` of one configuration, into a numpy array made once (the workspace is reused).
+    fn single<'py>(&self, py: Python<'py>, q: &Bound<'_, PyAny>, output: ChainOutput) -> PyResult<Bound<'py, PyAny>> {
+        fn go<A: MotorAlgebra<Scalar = f64>>(
+            chain: &RustChain<A>,
+            state: &mut (ChainState<A>, Matrix6xX<f64>),
+            output: ChainOutput,
+            q: &[f64],
+            out: &mut [f64],
+        ) -> Result<(), String> {
+            let kernel = ChainKernel { chain, output };
+            if q.len() != kernel.input_len() {
+                return Err(format!("expected {} joint values, found {}", kernel.input_len(), q.len()));
+            }
+            kernel.write(state, q, &mut [out])
+        }
+        let field = ChainKernel::<cdts_dq::DualQuaternion<f64>>::field(output, self.dof);
+        let mut buffer = [0.0; 6 * 64];
+        let len = field.len();
+        if len > buffer.len() {
+            // More than 64 joints: the general path.
+            let mut outputs = self.run(py, q, output, false)?;
+            return array(py, &outputs.buffers.remove(0), field.shape());
+        }
+        let out = &mut buffer[..len];
+        let mut guard = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
+        with_vector(q, "q", |q| match (&self.chain, &mut *guard) {
+            (AnyChain::Cga(c), AnyChainState::Cga(s)) => go(c, s, output, q, out),
+            (AnyChain::Dq(c), AnyChainState::Dq(s)) => go(c, s, output, q, out),
+            (AnyChain::Pga(c), AnyChainState::Pga(s)) => go(c, s, output, q, out),
+            _ => Err("internal: state of another algebra".into()),
+        })?
+        .map_err(value_error)?;
+        array(py, out, field.shape())
     }
 
     /// Runs `output` on one configuration, or on a batch with the GIL released.
@@ -89,14 +150,14 @@ impl Chain {
         output: ChainOutput,
         many: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
+        if !many {
+            return self.single(py, q, output);
+        }
         let mut outputs = self.run(py, q, output, many)?;
         let field = &outputs.fields[0];
-        let mut shape: Vec<usize> = Vec::new();
-        if many {
-            shape.push(outputs.buffers[0].len() / field.len().max(1));
-        }
+        let mut shape = vec![outputs.buffers[0].len() / field.len().max(1)];
         shape.extend(field.shape());
-        array(py, &outputs.buffers.remove(0), &shape)
+        Ok(crate::convert::owned_array(py, outputs.buffers.remove(0), shape)?)
     }
 }
 

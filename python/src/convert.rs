@@ -12,6 +12,19 @@ pub fn value_error(message: impl Into<String>) -> PyErr {
     PyValueError::new_err(message.into())
 }
 
+/// Runs `f` on the values of a float64 vector (a numpy array read in place, or any sequence of
+/// numbers), with the GIL held.
+pub fn with_vector<R>(obj: &Bound<'_, PyAny>, what: &str, f: impl FnOnce(&[f64]) -> R) -> PyResult<R> {
+    if let Ok(a) = obj.cast::<numpy::PyArray1<f64>>() {
+        // SAFETY: the GIL is held for the whole of `f`, and `f` is Rust code that never calls
+        // back into Python: nothing can write to the array meanwhile.
+        if let Ok(slice) = unsafe { a.as_slice() } {
+            return Ok(f(slice));
+        }
+    }
+    Ok(f(&vector(obj, what)?))
+}
+
 /// A float64 vector from a numpy array or any sequence of numbers.
 pub fn vector(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
     if let Ok(a) = obj.extract::<PyReadonlyArray1<'_, f64>>() {

@@ -131,6 +131,18 @@ pub struct ChainKernel<'a, A: MotorAlgebra<Scalar = f64>> {
     pub output: ChainOutput,
 }
 
+impl<A: MotorAlgebra<Scalar = f64>> ChainKernel<'_, A> {
+    /// The field of `output` for a chain of `n` joints.
+    pub fn field(output: ChainOutput, n: usize) -> Field {
+        match output {
+            ChainOutput::Motor => Field::new("M", &[8]),
+            ChainOutput::Jacobian => Field::new("J", &[8, n]),
+            ChainOutput::Homogeneous => Field::new("T", &[4, 4]),
+            ChainOutput::Geometric(_) => Field::new("J", &[6, n]),
+        }
+    }
+}
+
 impl<A: MotorAlgebra<Scalar = f64>> Kernel for ChainKernel<'_, A> {
     type State = (ChainState<A>, Matrix6xX<f64>);
     fn new_state(&self) -> Self::State {
@@ -140,13 +152,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Kernel for ChainKernel<'_, A> {
         self.chain.dof()
     }
     fn fields(&self) -> Vec<Field> {
-        let n = self.chain.dof();
-        vec![match self.output {
-            ChainOutput::Motor => Field::new("M", &[8]),
-            ChainOutput::Jacobian => Field::new("J", &[8, n]),
-            ChainOutput::Homogeneous => Field::new("T", &[4, 4]),
-            ChainOutput::Geometric(_) => Field::new("J", &[6, n]),
-        }]
+        vec![Self::field(self.output, self.chain.dof())]
     }
     fn write(&self, (s, twist): &mut Self::State, q: &[f64], out: &mut [&mut [f64]]) -> Result<(), String> {
         let err = |e: cdts_core::kinematics::KinematicsError| e.to_string();
