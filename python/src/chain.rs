@@ -157,7 +157,7 @@ impl Chain {
         let field = &outputs.fields[0];
         let mut shape = vec![outputs.buffers[0].len() / field.len().max(1)];
         shape.extend(field.shape());
-        Ok(crate::convert::owned_array(py, outputs.buffers.remove(0), shape)?)
+        crate::convert::owned_array(py, outputs.buffers.remove(0), shape)
     }
 }
 
