@@ -97,7 +97,11 @@ def main():
         arm.evaluate_batch(Q[:1000])
         batch = min(_timed(lambda: arm.evaluate_batch(Q)) for _ in range(3)) / n * 1e6
         loop = min(_timed(lambda: [arm.evaluate(q) for q in Q[:20000]]) for _ in range(3)) / 20000 * 1e6
+        out = arm.evaluate_batch(Q)
+        out.Mr  # the arrays exist: later batches write into them
+        reused = min(_timed(lambda: arm.evaluate_batch(Q, out=out)) for _ in range(3)) / n * 1e6
         print(f"| evaluate_batch ({algebra}) | {batch:.3f} |")
+        print(f"| evaluate_batch into its previous arrays (out=, {algebra}) | {reused:.3f} |")
         print(f"| loop of evaluate ({algebra}, one thread) | {loop:.3f} |")
         print(f"| batch speed-up over the loop ({algebra}) | {loop / batch:.2f}x |")
     if args.rust:

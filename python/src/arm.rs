@@ -1,7 +1,7 @@
 //! `cdts.DualArm`: two arms in the cooperative dual-task space, in CGA, DQ or PGA.
 
 use crate::convert::{rows, value_error, with_vector, Evaluation};
-use crate::kernel::{batch, single, Kernel};
+use crate::kernel::{batch, batch_into, single, Kernel};
 use crate::kernels::{CdtsKernel, ConformalKernel};
 use crate::options::{parse_backend, parse_bases, parse_convention, Algebra};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
@@ -10,6 +10,7 @@ use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, ArmModel, Pose};
 use cdts_core::space::{CdtsState, DualArm as Arms};
 use cdts_core::workcell::DEFAULT_EE_FRAME;
+use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use std::sync::Mutex;
 
@@ -180,17 +181,67 @@ impl DualArm {
     }
 
     /// [`evaluate`] of every row of `Q` (N, 2n) on all cores, with the GIL released: the same
-    /// names with a leading N axis, bit for bit the single evaluations.
-    fn evaluate_batch(&self, py: Python<'_>, configurations: &Bound<'_, PyAny>) -> PyResult<Evaluation> {
+    /// names with a leading N axis, bit for bit the single evaluations. With `out`, a result of
+    /// an earlier batch of the same arm and size, its arrays are overwritten and it is returned
+    /// (a loop of batches then touches no fresh memory).
+    #[pyo3(signature = (configurations, out = None))]
+    fn evaluate_batch<'py>(
+        &self,
+        py: Python<'py>,
+        configurations: &Bound<'py, PyAny>,
+        out: Option<Bound<'py, Evaluation>>,
+    ) -> PyResult<Bound<'py, Evaluation>> {
         let (q, count) = rows(configurations, self.input_len(), "Q")?;
-        let outputs = py
-            .detach(|| match &self.arms {
-                AnyArms::Cga(k) => batch(k, &q, count),
-                AnyArms::Dq(k) => batch(k, &q, count),
-                AnyArms::Pga(k) => batch(k, &q, count),
+        let Some(out) = out else {
+            let outputs = py
+                .detach(|| match &self.arms {
+                    AnyArms::Cga(k) => batch(k, &q, count),
+                    AnyArms::Dq(k) => batch(k, &q, count),
+                    AnyArms::Pga(k) => batch(k, &q, count),
+                })
+                .map_err(value_error)?;
+            return Bound::new(py, Evaluation::new(outputs, Some(count)));
+        };
+        let fields = match &self.arms {
+            AnyArms::Cga(k) => k.fields(),
+            AnyArms::Dq(k) => k.fields(),
+            AnyArms::Pga(k) => k.fields(),
+        };
+        {
+            let result = out.get();
+            let (size, existing) = result.layout();
+            let same = size == Some(count)
+                && existing.len() == fields.len()
+                && existing.iter().zip(&fields).all(|(a, b)| a.name == b.name && a.shape() == b.shape());
+            if !same {
+                return Err(value_error(format!(
+                    "out: expected the result of a batch of {count} configurations of this arm"
+                )));
+            }
+            let arrays = result.all(py)?;
+            let mut views = Vec::with_capacity(arrays.len());
+            for a in &arrays {
+                let a = a.cast::<numpy::PyArrayDyn<f64>>()?;
+                let writeable: bool = a.getattr("flags")?.getattr("writeable")?.extract()?;
+                if !a.is_c_contiguous() || !writeable {
+                    return Err(value_error("out: its arrays must be C-contiguous and writeable"));
+                }
+                views.push(a.clone());
+            }
+            // SAFETY: the arrays are distinct numpy arrays of this result, of the checked sizes;
+            // while the GIL is released only this call writes them (as numpy's own functions do).
+            let mut slices: Vec<&mut [f64]> = Vec::with_capacity(views.len());
+            for a in &views {
+                slices.push(unsafe { a.as_slice_mut() }.map_err(|e| value_error(format!("out: {e}")))?);
+            }
+            py.detach(|| match &self.arms {
+                AnyArms::Cga(k) => batch_into(k, &q, count, &fields, &mut slices),
+                AnyArms::Dq(k) => batch_into(k, &q, count, &fields, &mut slices),
+                AnyArms::Pga(k) => batch_into(k, &q, count, &fields, &mut slices),
             })
             .map_err(value_error)?;
-        Ok(Evaluation::new(outputs, Some(count)))
+        }
+        Ok(out)
     }
 
     fn __repr__(&self) -> String {

@@ -99,6 +99,16 @@ impl Evaluation {
         self.fields.iter().map(|f| f.name).collect()
     }
 
+    /// The batch size (`None` for one configuration) and the fields.
+    pub fn layout(&self) -> (Option<usize>, &[Field]) {
+        (self.count, &self.fields)
+    }
+
+    /// Every field as a numpy array (made now where not yet).
+    pub fn all<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
+        (0..self.fields.len()).map(|i| self.get(py, i)).collect()
+    }
+
     fn get<'py>(&self, py: Python<'py>, index: usize) -> PyResult<Bound<'py, PyAny>> {
         if let Some(a) = self.arrays[index].get() {
             return Ok(a.bind(py).clone());

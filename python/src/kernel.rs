@@ -80,10 +80,36 @@ pub fn batch<K: Kernel>(kernel: &K, q: &[f64], count: usize) -> Result<Outputs, 
     }
     let fields = kernel.fields();
     let mut buffers: Vec<Vec<f64>> = fields.iter().map(|f| large_buffer(f.len() * count)).collect();
+    let mut slices: Vec<&mut [f64]> = buffers.iter_mut().map(|b| b.as_mut_slice()).collect();
+    batch_into(kernel, q, count, &fields, &mut slices)?;
+    Ok(Outputs { fields, buffers })
+}
+
+/// [`batch`] into given buffers, one per field of `count` x the field's length (`out=`: a
+/// batch loop that reuses its arrays touches no fresh memory).
+pub fn batch_into<K: Kernel>(
+    kernel: &K,
+    q: &[f64],
+    count: usize,
+    fields: &[Field],
+    buffers: &mut [&mut [f64]],
+) -> Result<(), String> {
+    let n = kernel.input_len();
+    if q.len() != n * count || buffers.len() != fields.len() {
+        return Err(format!("expected {count} configurations of {n} joint values, found {} values", q.len()));
+    }
     let chunks = count.div_ceil(CHUNK);
     // The chunk c of every field's buffer, gathered per chunk.
     let mut per_chunk: Vec<Vec<&mut [f64]>> = (0..chunks).map(|_| Vec::with_capacity(fields.len())).collect();
-    for (buffer, field) in buffers.iter_mut().zip(&fields) {
+    for (buffer, field) in buffers.iter_mut().zip(fields) {
+        if buffer.len() != field.len() * count {
+            return Err(format!(
+                "out: field {} holds {} values, expected {}",
+                field.name,
+                buffer.len(),
+                field.len() * count
+            ));
+        }
         for (c, slice) in buffer.chunks_mut(CHUNK * field.len().max(1)).enumerate() {
             per_chunk[c].push(slice);
         }
@@ -100,8 +126,7 @@ pub fn batch<K: Kernel>(kernel: &K, q: &[f64], count: usize) -> Result<Outputs, 
             kernel.write(&mut state, qk, &mut views).map_err(|e| format!("configuration {index}: {e}"))?;
         }
         Ok::<(), String>(())
-    })?;
-    Ok(Outputs { fields, buffers })
+    })
 }
 
 /// A zeroed buffer of `len` values; beyond a few megabytes its pages are asked to be huge pages

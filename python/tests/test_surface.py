@@ -65,6 +65,12 @@ def test_a_batch_is_the_single_evaluations_bit_for_bit(algebra, rng):
         s = arm.evaluate(Q[k])
         for name in s.keys():
             assert np.array_equal(b[name][k], s[name]), (name, k)
+    # out=: the same numbers written into the earlier result's arrays.
+    other = rng.uniform(-2.0, 2.0, (600, 14))
+    again = arm.evaluate_batch(other, out=b)
+    assert again is b and np.array_equal(b.Jr[11], arm.evaluate(other[11]).Jr)
+    with pytest.raises(ValueError, match="out"):
+        arm.evaluate_batch(other[:10], out=b)
     chain = cdts.Chain.panda(algebra=algebra)
     J = chain.geometric_jacobian_batch(Q[:, :7], frame="world")
     assert np.array_equal(J[3], chain.geometric_jacobian(Q[3, :7], frame="world"))
