@@ -82,7 +82,7 @@ impl DualArm {
         DualArm { arms, state: Mutex::new(state), algebra, convention: c, backend: b }
     }
 
-    fn input_len(&self) -> usize {
+    pub(crate) fn input_len(&self) -> usize {
         match &self.arms {
             AnyArms::Cga(k) => k.input_len(),
             AnyArms::Dq(k) => k.input_len(),
@@ -164,6 +164,17 @@ impl DualArm {
     #[getter]
     fn motor_basis(&self) -> Vec<&'static str> {
         self.algebra.motor_basis()
+    }
+
+    /// The algebra's generator over DQ Robotics' log (CGA's `B` of `exp(-½B)` is twice it: 0.5;
+    /// DQ and PGA: 1): a motor-target weight times this is the same residual in every algebra.
+    #[getter]
+    fn generator_scale(&self) -> f64 {
+        match self.algebra {
+            Algebra::Cga => Cga::GENERATOR_CHART.factor[0].abs(),
+            Algebra::Dq => Dq::GENERATOR_CHART.factor[0].abs(),
+            Algebra::Pga => Pga::GENERATOR_CHART.factor[0].abs(),
+        }
     }
 
     /// The CDTS at `q = [q1; q2]`: `M1 M2 Mr Ma` (8,), `J1 J2` (8, n), `Jr Ja` (8, 2n),

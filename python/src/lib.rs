@@ -9,6 +9,8 @@ mod dynamics;
 mod kernel;
 mod kernels;
 mod options;
+mod solve;
+mod tasks;
 
 use pyo3::prelude::*;
 
@@ -18,6 +20,10 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<chain::Chain>()?;
     m.add_class::<dynamics::Dynamics>()?;
     m.add_class::<convert::Evaluation>()?;
+    m.add_class::<tasks::Task>()?;
+    m.add_class::<solve::Mpc>()?;
+    m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
+    m.add_function(wrap_pyfunction!(solve::residual, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

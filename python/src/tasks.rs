@@ -1,0 +1,307 @@
+//! `cdts.Task`: a residual described once and built for the arm's algebra when it is used — its
+//! own formulation where it has one (CGA's primitives and point pair, PGA's points), DQ-CDTS's
+//! otherwise; a task an algebra cannot express is a `ValueError` saying so.
+
+use crate::convert::{value_error, vector};
+use crate::options::Algebra;
+use cdts_algebra::{lit, LogConvention, MotorAlgebra};
+use cdts_conformal::tasks::{self as conformal, axis_line, Containment, CooperativePointReach, PrimitiveReach};
+use cdts_conformal::ConformalState;
+use cdts_core::space::CdtsState;
+use cdts_core::tasks::generic::{self, line_element};
+use cdts_core::tasks::joint::{JointLimits, JointTarget};
+use cdts_core::tasks::projective::{PlaneIncidence, PointDistance};
+use cdts_core::tasks::{BoxedResidual, CdtsView, MotorSource, TaskStack};
+use nalgebra::Vector3;
+use pyo3::prelude::*;
+
+type Cga = cdts_cga::Motor<f64>;
+type Dq = cdts_dq::DualQuaternion<f64>;
+type Pga = cdts_pga::Motor<f64>;
+
+/// What a task is, in plain data (built into a residual per algebra).
+#[derive(Clone, Debug)]
+pub enum Spec {
+    ReachMotor { source: MotorSource, motor: Vec<f64> },
+    ReachPose { source: MotorSource, rotation: nalgebra::UnitQuaternion<f64>, translation: Vector3<f64> },
+    Position { source: MotorSource, target: Vector3<f64> },
+    Distance(f64),
+    PointOnPlane { source: MotorSource, normal: Vector3<f64>, offset: f64 },
+    LineAlignment { lines: [(Vector3<f64>, Vector3<f64>); 2] },
+    AbsoluteAxis(Vector3<f64>),
+    CooperativePoint(Vector3<f64>),
+    PointPairInCircle { center: Vector3<f64>, normal: Vector3<f64>, radius: f64 },
+    PointPairInSphere { center: Vector3<f64>, radius: f64 },
+    PointOnSphere { source: MotorSource, center: Vector3<f64>, radius: f64 },
+    JointTarget(Vec<f64>),
+    JointLimits { lower: Vec<f64>, upper: Vec<f64> },
+}
+
+/// A task (residual and Jacobian), built for an arm's algebra when a solver, `Mpc` or
+/// `residual` uses it. Construct with the static methods, e.g. `Task.point_pair_in_circle(c, n, r)`.
+#[pyclass(module = "cdts", frozen)]
+#[derive(Clone, Debug)]
+pub struct Task {
+    spec: Spec,
+}
+
+fn source(name: &str) -> PyResult<MotorSource> {
+    match name {
+        "M1" => Ok(MotorSource::Arm1),
+        "M2" => Ok(MotorSource::Arm2),
+        "Mr" => Ok(MotorSource::Relative),
+        "Ma" => Ok(MotorSource::Absolute),
+        other => Err(value_error(format!("unknown motor {other:?}: expected \"M1\", \"M2\", \"Mr\" or \"Ma\""))),
+    }
+}
+
+fn point(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vector3<f64>> {
+    let v = vector(obj, what)?;
+    match v[..] {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Vector3::new(x, y, z)),
+        _ => Err(value_error(format!("{what}: expected 3 finite numbers, found {v:?}"))),
+    }
+}
+
+fn positive(x: f64, what: &str) -> PyResult<f64> {
+    if x.is_finite() && x > 0.0 {
+        Ok(x)
+    } else {
+        Err(value_error(format!("{what}: expected a positive finite number, found {x}")))
+    }
+}
+
+#[pymethods]
+impl Task {
+    /// `log(M̃_target M)` (eq. 15) for `source` one of `"M1" "M2" "Mr" "Ma"`, the target given as
+    /// the 8 coefficients of a motor of the arm's algebra (e.g. `arm.evaluate(q0).Mr`).
+    #[staticmethod]
+    fn reach_motor(source_name: &str, motor: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let motor = vector(motor, "motor")?;
+        if motor.len() != 8 || !motor.iter().all(|c| c.is_finite()) {
+            return Err(value_error("motor: expected 8 finite coefficients"));
+        }
+        Ok(Task { spec: Spec::ReachMotor { source: source(source_name)?, motor } })
+    }
+
+    /// `log(M̃_target M)` (eq. 15) with the target a pose: a 4 x 4 homogeneous matrix.
+    #[staticmethod]
+    fn reach_pose(source_name: &str, pose: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let (values, rows) = crate::convert::rows(pose, 4, "pose")?;
+        if rows != 4 || !values.iter().all(|v| v.is_finite()) {
+            return Err(value_error("pose: expected a finite 4 x 4 homogeneous matrix"));
+        }
+        let r = nalgebra::Matrix3::from_fn(|i, j| values[4 * i + j]);
+        if (r.transpose() * r - nalgebra::Matrix3::identity()).amax() > 1e-9 || r.determinant() < 0.0 {
+            return Err(value_error("pose: its upper-left 3 x 3 block is not a rotation"));
+        }
+        let rotation = nalgebra::UnitQuaternion::from_matrix(&r);
+        let translation = Vector3::new(values[3], values[7], values[11]);
+        Ok(Task { spec: Spec::ReachPose { source: source(source_name)?, rotation, translation } })
+    }
+
+    /// The origin of `source` at `target` (3 coordinates).
+    #[staticmethod]
+    fn position(source_name: &str, target: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Ok(Task { spec: Spec::Position { source: source(source_name)?, target: point(target, "target")? } })
+    }
+
+    /// The end effectors `distance` apart (eq. 21: CGA `-2 X1·X2 - d²`, PGA's points, DQ's
+    /// translations).
+    #[staticmethod]
+    fn distance(distance: f64) -> PyResult<Self> {
+        Ok(Task { spec: Spec::Distance(positive(distance, "distance")?) })
+    }
+
+    /// The origin of `source` on the plane `normal · x = offset` (eq. 16 in CGA, PGA's incidence).
+    #[staticmethod]
+    fn point_on_plane(source_name: &str, normal: &Bound<'_, PyAny>, offset: f64) -> PyResult<Self> {
+        let normal = point(normal, "normal")?;
+        Ok(Task { spec: Spec::PointOnPlane { source: source(source_name)?, normal, offset } })
+    }
+
+    /// The two end-effector lines (each `(point, direction)` in its end-effector frame) collinear
+    /// (eq. 24).
+    #[staticmethod]
+    fn line_alignment(line1: &Bound<'_, PyAny>, line2: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let line = |l: &Bound<'_, PyAny>, what: &str| -> PyResult<(Vector3<f64>, Vector3<f64>)> {
+            let (p, d): (Bound<'_, PyAny>, Bound<'_, PyAny>) =
+                l.extract().map_err(|_| value_error(format!("{what}: expected (point, direction)")))?;
+            Ok((point(&p, what)?, point(&d, what)?))
+        };
+        Ok(Task { spec: Spec::LineAlignment { lines: [line(line1, "line1")?, line(line2, "line2")?] } })
+    }
+
+    /// The absolute motor's `axis` parallel to itself in the world (eq. 25): e.g. z kept vertical.
+    #[staticmethod]
+    fn absolute_axis(axis: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Ok(Task { spec: Spec::AbsoluteAxis(point(axis, "axis")?) })
+    }
+
+    /// CGA: the cooperative point pair through `point` (eq. 17, 22).
+    #[staticmethod]
+    fn cooperative_point(point_xyz: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Ok(Task { spec: Spec::CooperativePoint(point(point_xyz, "point")?) })
+    }
+
+    /// CGA: both end effectors on the circle (eq. 19, 23: `C × P_cdts`).
+    #[staticmethod]
+    fn point_pair_in_circle(center: &Bound<'_, PyAny>, normal: &Bound<'_, PyAny>, radius: f64) -> PyResult<Self> {
+        let (center, normal, radius) =
+            (point(center, "center")?, point(normal, "normal")?, positive(radius, "radius")?);
+        Ok(Task { spec: Spec::PointPairInCircle { center, normal, radius } })
+    }
+
+    /// CGA: both end effectors on the sphere (eq. 19).
+    #[staticmethod]
+    fn point_pair_in_sphere(center: &Bound<'_, PyAny>, radius: f64) -> PyResult<Self> {
+        Ok(Task {
+            spec: Spec::PointPairInSphere { center: point(center, "center")?, radius: positive(radius, "radius")? },
+        })
+    }
+
+    /// CGA: the origin of `source` on the sphere (eq. 16).
+    #[staticmethod]
+    fn point_on_sphere(source_name: &str, center: &Bound<'_, PyAny>, radius: f64) -> PyResult<Self> {
+        let (center, radius) = (point(center, "center")?, positive(radius, "radius")?);
+        Ok(Task { spec: Spec::PointOnSphere { source: source(source_name)?, center, radius } })
+    }
+
+    /// `q - q0` for both arms.
+    #[staticmethod]
+    fn joint_target(q0: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Ok(Task { spec: Spec::JointTarget(vector(q0, "q0")?) })
+    }
+
+    /// `q - clamp(q, lower, upper)`: zero inside the limits.
+    #[staticmethod]
+    fn joint_limits(lower: &Bound<'_, PyAny>, upper: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Ok(Task { spec: Spec::JointLimits { lower: vector(lower, "lower")?, upper: vector(upper, "upper")? } })
+    }
+
+    fn __repr__(&self) -> String {
+        format!("cdts.Task({:?})", self.spec)
+    }
+}
+
+fn not_expressed(spec: &Spec, algebra: Algebra) -> PyErr {
+    value_error(format!(
+        "{spec:?} is not expressible in {}: it needs CGA's point pair, circles or spheres",
+        algebra.name()
+    ))
+}
+
+fn err(e: impl std::fmt::Display) -> PyErr {
+    value_error(e.to_string())
+}
+
+/// The formulations every motor algebra has (DQ-CDTS's); `None` for the conformal-only tasks.
+fn motor_task<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A> + 'static>(
+    spec: &Spec,
+) -> PyResult<Option<BoxedResidual<S>>> {
+    let d = LogConvention::Decoupled;
+    Ok(Some(match spec {
+        Spec::ReachMotor { source, motor } => {
+            let target = A::from_coefficients(&nalgebra::SVector::<f64, 8>::from_column_slice(motor));
+            Box::new(generic::MotorTarget::new(*source, &target, d))
+        }
+        Spec::ReachPose { source, rotation, translation } => {
+            Box::new(generic::MotorTarget::new(*source, &A::from_rotation_translation(rotation, translation), d))
+        }
+        Spec::Position { source, target } => Box::new(generic::Position { source: *source, target: *target }),
+        Spec::Distance(distance) => Box::new(generic::Distance { distance: *distance }),
+        Spec::PointOnPlane { source, normal, offset } => {
+            Box::new(generic::PointOnPlane::new(*source, normal, *offset).map_err(err)?)
+        }
+        Spec::LineAlignment { lines: [(p1, u1), (p2, u2)] } => Box::new(generic::LineAlignment {
+            line1: line_element::<A>(p1, u1).map_err(err)?,
+            line2: line_element::<A>(p2, u2).map_err(err)?,
+        }),
+        Spec::AbsoluteAxis(axis) => {
+            Box::new(generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), axis).map_err(err)? })
+        }
+        Spec::JointTarget(q0) => Box::new(JointTarget { reference: q0.clone() }),
+        Spec::JointLimits { lower, upper } => Box::new(JointLimits { lower: lower.clone(), upper: upper.clone() }),
+        _ => return Ok(None),
+    }))
+}
+
+/// A task in CGA: its conformal formulations.
+pub fn cga_task(spec: &Spec) -> PyResult<BoxedResidual<ConformalState<Cga>>> {
+    use cdts_cga::{Circle, Line, Plane, Sphere};
+    Ok(match spec {
+        Spec::Distance(distance) => Box::new(conformal::ConformalDistance { distance: *distance }),
+        Spec::PointOnPlane { source, normal, offset } => {
+            let plane = Plane::from_normal_distance(normal, *offset).map_err(err)?;
+            Box::new(PrimitiveReach::<Cga, cdts_cga::Point<f64>>::point(*source, &plane).ok_or_else(|| err("grade"))?)
+        }
+        Spec::LineAlignment { lines: [(p1, u1), (p2, u2)] } => Box::new(conformal::LineAlignment::<Cga> {
+            line1: Line::from_point_direction(p1, u1).map_err(err)?,
+            line2: Line::from_point_direction(p2, u2).map_err(err)?,
+        }),
+        Spec::AbsoluteAxis(axis) => {
+            Box::new(conformal::AbsoluteAxis::<Cga> { line: axis_line::<Cga>(axis).map_err(err)? })
+        }
+        Spec::CooperativePoint(p) => Box::new(CooperativePointReach::<Cga>::new(p)),
+        Spec::PointPairInCircle { center, normal, radius } => {
+            Box::new(Containment { target: Circle::from_center_radius_normal(center, *radius, normal).map_err(err)? })
+        }
+        Spec::PointPairInSphere { center, radius } => {
+            Box::new(Containment { target: Sphere::from_center_radius(center, *radius).map_err(err)? })
+        }
+        Spec::PointOnSphere { source, center, radius } => {
+            let sphere = Sphere::from_center_radius(center, *radius).map_err(err)?;
+            Box::new(PrimitiveReach::<Cga, cdts_cga::Point<f64>>::point(*source, &sphere).ok_or_else(|| err("grade"))?)
+        }
+        other => motor_task::<Cga, ConformalState<Cga>>(other)?.ok_or_else(|| not_expressed(other, Algebra::Cga))?,
+    })
+}
+
+/// A task in DQ: DQ-CDTS's formulations.
+pub fn dq_task(spec: &Spec) -> PyResult<BoxedResidual<CdtsState<Dq>>> {
+    motor_task::<Dq, CdtsState<Dq>>(spec)?.ok_or_else(|| not_expressed(spec, Algebra::Dq))
+}
+
+/// A task in PGA: its own points and planes where it has them, DQ-CDTS's otherwise.
+pub fn pga_task(spec: &Spec) -> PyResult<BoxedResidual<CdtsState<Pga>>> {
+    Ok(match spec {
+        Spec::Distance(distance) => Box::new(PointDistance { distance: *distance }),
+        Spec::PointOnPlane { source, normal, offset } => {
+            Box::new(PlaneIncidence::<Pga>::new(*source, normal, lit(*offset)).map_err(err)?)
+        }
+        other => motor_task::<Pga, CdtsState<Pga>>(other)?.ok_or_else(|| not_expressed(other, Algebra::Pga))?,
+    })
+}
+
+/// `(task, weight)` pairs from Python, a list of tasks or of `(task, weight)`.
+pub fn weighted(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<(Task, f64)>> {
+    let items: Vec<Bound<'_, PyAny>> =
+        obj.extract().map_err(|_| value_error(format!("{what}: expected a list of tasks")))?;
+    items
+        .iter()
+        .map(|item| {
+            if let Ok(t) = item.cast::<Task>() {
+                return Ok((t.get().clone(), 1.0));
+            }
+            let bad = || value_error(format!("{what}: expected a Task or a (Task, weight) pair"));
+            let (t, w): (Bound<'_, PyAny>, f64) = item.extract().map_err(|_| bad())?;
+            let t = t.cast::<Task>().map_err(|_| bad())?.get().clone();
+            if !w.is_finite() {
+                return Err(value_error(format!("{what}: weight {w} is not finite")));
+            }
+            Ok((t, w))
+        })
+        .collect()
+}
+
+/// A stack from weighted tasks, each built by `build`.
+pub fn stack<S: CdtsView>(
+    tasks: &[(Task, f64)],
+    build: impl Fn(&Spec) -> PyResult<BoxedResidual<S>>,
+) -> PyResult<TaskStack<S>> {
+    let mut out = TaskStack::new();
+    for (task, w) in tasks {
+        out.push(build(&task.spec)?, *w);
+    }
+    Ok(out)
+}
