@@ -83,16 +83,26 @@ pub fn owned_array<'py>(py: Python<'py>, buffer: Vec<f64>, shape: Vec<usize>) ->
 pub struct Evaluation {
     fields: Vec<Field>,
     count: Option<usize>,
-    buffers: Mutex<Vec<Option<Vec<f64>>>>,
+    storage: Storage,
     arrays: Vec<OnceLock<Py<PyAny>>>,
+}
+
+/// One configuration's fields in one buffer (copied into small numpy arrays on access), or a
+/// batch's, one buffer per field (moved into numpy without a copy).
+enum Storage {
+    Packed(Vec<f64>),
+    Fields(Mutex<Vec<Option<Vec<f64>>>>),
 }
 
 impl Evaluation {
     /// The outputs of one configuration, or of `count` (a leading axis).
     pub fn new(outputs: Outputs, count: Option<usize>) -> Self {
         let arrays = outputs.fields.iter().map(|_| OnceLock::new()).collect();
-        let buffers = Mutex::new(outputs.buffers.into_iter().map(Some).collect());
-        Evaluation { fields: outputs.fields, count, buffers, arrays }
+        let storage = match outputs.packed {
+            true => Storage::Packed(outputs.buffers.into_iter().next().unwrap_or_default()),
+            false => Storage::Fields(Mutex::new(outputs.buffers.into_iter().map(Some).collect())),
+        };
+        Evaluation { fields: outputs.fields, count, storage, arrays }
     }
 
     fn names(&self) -> Vec<&'static str> {
@@ -113,16 +123,21 @@ impl Evaluation {
         if let Some(a) = self.arrays[index].get() {
             return Ok(a.bind(py).clone());
         }
-        let buffer = self.buffers.lock().ok().and_then(|mut b| b[index].take());
-        if let Some(buffer) = buffer {
-            let mut shape: Vec<usize> = self.count.into_iter().collect();
-            shape.extend(self.fields[index].shape());
-            let made = match self.count {
-                // A batch's buffer is large: it moves into numpy (copying it would touch fresh pages).
-                Some(_) => owned_array(py, buffer, shape)?.unbind(),
-                None => array(py, &buffer, &shape)?.unbind(),
-            };
-            let _ = self.arrays[index].set(made);
+        let mut shape: Vec<usize> = self.count.into_iter().collect();
+        shape.extend(self.fields[index].shape());
+        let made = match &self.storage {
+            Storage::Packed(data) => {
+                let start: usize = self.fields[..index].iter().map(Field::len).sum();
+                Some(array(py, &data[start..start + self.fields[index].len()], &shape)?)
+            }
+            // A batch's buffer is large: it moves into numpy (copying it would touch fresh pages).
+            Storage::Fields(buffers) => match buffers.lock().ok().and_then(|mut b| b[index].take()) {
+                Some(buffer) => Some(owned_array(py, buffer, shape)?),
+                None => None,
+            },
+        };
+        if let Some(made) = made {
+            let _ = self.arrays[index].set(made.unbind());
         }
         self.arrays[index]
             .get()

@@ -43,10 +43,12 @@ pub trait Kernel: Sync {
     fn write(&self, state: &mut Self::State, q: &[f64], out: &mut [&mut [f64]]) -> Result<(), String>;
 }
 
-/// The outputs of `count` configurations, one flat buffer per field.
+/// The outputs of `count` configurations: one flat buffer per field, or (`packed`, one
+/// configuration) every field one after the other in a single buffer.
 pub struct Outputs {
     pub fields: Vec<Field>,
     pub buffers: Vec<Vec<f64>>,
+    pub packed: bool,
 }
 
 fn check_len(k: &impl Kernel, q: &[f64], index: Option<usize>) -> Result<(), String> {
@@ -62,10 +64,17 @@ fn check_len(k: &impl Kernel, q: &[f64], index: Option<usize>) -> Result<(), Str
 pub fn single<K: Kernel>(kernel: &K, state: &mut K::State, q: &[f64]) -> Result<Outputs, String> {
     check_len(kernel, q, None)?;
     let fields = kernel.fields();
-    let mut buffers: Vec<Vec<f64>> = fields.iter().map(|f| vec![0.0; f.len()]).collect();
-    let mut slices: Vec<&mut [f64]> = buffers.iter_mut().map(|b| b.as_mut_slice()).collect();
+    // One allocation for all fields (an evaluation is a microsecond; fourteen allocations show).
+    let mut data = vec![0.0; fields.iter().map(Field::len).sum()];
+    let mut slices: Vec<&mut [f64]> = Vec::with_capacity(fields.len());
+    let mut rest = data.as_mut_slice();
+    for f in &fields {
+        let (head, tail) = rest.split_at_mut(f.len());
+        slices.push(head);
+        rest = tail;
+    }
     kernel.write(state, q, &mut slices)?;
-    Ok(Outputs { fields, buffers })
+    Ok(Outputs { fields, buffers: vec![data], packed: true })
 }
 
 /// Configurations per parallel task: large enough to amortise a task, small enough to balance.
@@ -82,7 +91,7 @@ pub fn batch<K: Kernel>(kernel: &K, q: &[f64], count: usize) -> Result<Outputs, 
     let mut buffers: Vec<Vec<f64>> = fields.iter().map(|f| large_buffer(f.len() * count)).collect();
     let mut slices: Vec<&mut [f64]> = buffers.iter_mut().map(|b| b.as_mut_slice()).collect();
     batch_into(kernel, q, count, &fields, &mut slices)?;
-    Ok(Outputs { fields, buffers })
+    Ok(Outputs { fields, buffers, packed: false })
 }
 
 /// [`batch`] into given buffers, one per field of `count` x the field's length (`out=`: a
