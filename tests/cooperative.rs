@@ -49,7 +49,10 @@ fn mean_fd_error<A: MotorAlgebra<Scalar = f64>>(space: &CooperativeTaskSpace<A>,
     (fd - &s.mean_jacobian).amax() / scale
 }
 
-fn each_algebra(check: &dyn Fn(&str, &dyn Fn(usize, LogConvention, Backend, &[f64]) -> f64)) {
+/// The mean motor's finite-difference error for N chains, a convention, a backend and `q`.
+type MeanError<'a> = &'a dyn Fn(usize, LogConvention, Backend, &[f64]) -> f64;
+
+fn each_algebra(check: &dyn Fn(&str, MeanError<'_>)) {
     check("cga", &|n, c, b, q| mean_fd_error(&ring::<cdts_cga::Motor<f64>>(n, c, b), q));
     check("dq", &|n, c, b, q| mean_fd_error(&ring::<cdts_dq::DualQuaternion<f64>>(n, c, b), q));
     check("pga", &|n, c, b, q| mean_fd_error(&ring::<cdts_pga::Motor<f64>>(n, c, b), q));
@@ -114,4 +117,112 @@ fn bad_input_is_a_typed_error() {
     q[15] = f64::NAN;
     let e = space.evaluate(&q, &mut s).unwrap_err();
     assert!(e.to_string().contains("joint 15"), "{e}");
+}
+
+mod primitive {
+    use super::*;
+    use cdts_algebra::{ConformalAlgebra, ConformalPrimitive};
+    use cdts_conformal::cooperative::PointPairState;
+    use cdts_conformal::primitive::CooperativePrimitiveState;
+    use cdts_core::space::DualArm;
+
+    type Cga = cdts_cga::Motor<f64>;
+
+    fn primitive(space: &CooperativeTaskSpace<Cga>, q: &[f64]) -> CooperativePrimitiveState<Cga> {
+        let mut s = space.state();
+        space.evaluate(q, &mut s).unwrap();
+        let dofs: Vec<usize> = space.chains().iter().map(|c| c.dof()).collect();
+        let mut p = CooperativePrimitiveState::new(&dofs).unwrap();
+        p.evaluate(&s).unwrap();
+        p
+    }
+
+    fn fd_error(space: &CooperativeTaskSpace<Cga>, q: &[f64]) -> f64 {
+        let p = primitive(space, q);
+        let f = |x: &DVector<f64>| DVector::from_vec(primitive(space, x.as_slice()).value);
+        let fd = central_jacobian(f, &DVector::from_column_slice(q), 1e-6);
+        (fd - &p.jacobian).amax() / (1.0 + p.jacobian.amax())
+    }
+
+    #[test]
+    fn the_cooperative_primitive_jacobian_is_its_derivative() {
+        for n in 2..=4 {
+            for b in Backend::ALL {
+                let space = ring::<Cga>(n, LogConvention::Decoupled, b);
+                for seed in [0.37, 1.3, 2.9] {
+                    let e = fd_error(&space, &configuration(n, seed));
+                    assert!(e < 1e-6, "N={n} {b:?} seed {seed}: {e:e}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn near_degenerate_end_effectors_stay_finite_and_differentiable() {
+        // Three arms in a row along y, same configuration: three collinear end effectors, the
+        // circle a line; then nudged off the line by 1e-4 rad on one joint.
+        let model = panda("panda_hand_tcp").unwrap();
+        let row = |n: usize| {
+            let chains = (0..n)
+                .map(|k| {
+                    Chain::<Cga>::new(
+                        model.clone(),
+                        &Pose { translation: Vector3::new(0.0, 0.4 * k as f64, 0.0), ..Pose::identity() },
+                    )
+                })
+                .collect();
+            CooperativeTaskSpace::new(chains, LogConvention::Decoupled).unwrap()
+        };
+        for n in [3, 4] {
+            let mut q: Vec<f64> = (0..n).flat_map(|_| configuration(1, 0.5)).collect();
+            let p = primitive(&row(n), &q);
+            assert!(p.value.iter().chain(p.jacobian.iter()).all(|x| x.is_finite()), "N={n}");
+            q[3] += 1e-4;
+            let e = fd_error(&row(n), &q);
+            assert!(e < 1e-6, "N={n} nudged: {e:e}");
+        }
+    }
+
+    #[test]
+    fn every_end_effector_lies_on_the_cooperative_primitive() {
+        for n in [3, 4] {
+            let p = primitive(&ring::<Cga>(n, LogConvention::Decoupled, Backend::Canonical), &configuration(n, 1.1));
+            let scale = p.value.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            for x in &p.points {
+                // X ∧ X_c = 0 for a point on X_c (grade N + 1).
+                let on: Vec<f64> = if n == 3 {
+                    let circle = cdts_cga::Circle::from_coefficients(&p.value).unwrap();
+                    Cga::wedge_point_circle(x, &circle).coefficients().to_vec()
+                } else {
+                    let sphere = cdts_cga::Sphere::from_coefficients(&p.value).unwrap();
+                    let mut out = vec![0.0; 1];
+                    Cga::outer_grade(&x.to_multivector(), &sphere.to_multivector(), 5, &mut out);
+                    out
+                };
+                assert!(on.iter().all(|v| v.abs() < 1e-12 * (1.0 + scale)), "N={n}: {on:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn two_end_effectors_give_the_cdts_point_pair() {
+        let space = ring::<Cga>(2, LogConvention::Decoupled, Backend::Canonical);
+        let q = configuration(2, 0.9);
+        let p = primitive(&space, &q);
+        let arms = DualArm::new(space.chains()[0].clone(), space.chains()[1].clone(), LogConvention::Decoupled);
+        let mut s = arms.state();
+        arms.evaluate(&q, &mut s).unwrap();
+        let mut pair = PointPairState::<Cga>::new(7, 7);
+        pair.evaluate(&s);
+        let value_error = p.value.iter().zip(pair.value.coefficients()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        assert!(value_error < 1e-15 && (&p.jacobian - &pair.jacobian).amax() < 1e-15);
+    }
+
+    #[test]
+    fn counts_other_than_two_to_four_are_refused() {
+        for dofs in [vec![7], vec![7; 5]] {
+            let e = CooperativePrimitiveState::<Cga>::new(&dofs).unwrap_err();
+            assert!(e.to_string().contains("2, 3 or 4"));
+        }
+    }
 }

@@ -78,6 +78,9 @@ pub trait ConformalAlgebra: MotorAlgebra {
     fn wedge(a: &Self::Point, b: &Self::Point) -> Self::PointPair;
     /// `X ∧ P` for a point and a point pair (zero iff `X` is one of `P`'s points).
     fn wedge_point_pair(x: &Self::Point, pair: &Self::PointPair) -> Self::Circle;
+    /// `X ∧ C` for a point and a circle: the sphere through the circle and the point (zero iff
+    /// `X` lies on `C`).
+    fn wedge_point_circle(x: &Self::Point, circle: &Self::Circle) -> Self::Sphere;
     /// The commutator `L1 × L2` of two lines (zero iff they coincide).
     fn line_commutator(a: &Self::Line, b: &Self::Line) -> Self::PointPair;
     /// The velocity bivector `Ξ = Ṁ M̃` of a motor `m` moving at `rate`.

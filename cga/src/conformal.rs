@@ -1,7 +1,7 @@
 //! CGA motors as a [`ConformalAlgebra`]: the primitives of [`crate::primitives`] as its associated
 //! types, with the generated kernels for every product the conformal tasks take.
 
-use crate::generated::{vector_op_bivector, BLADE_NAMES, OUTER_TERMS_BY_GRADE};
+use crate::generated::{vector_op_bivector, vector_op_trivector, BLADE_NAMES, OUTER_TERMS_BY_GRADE};
 use crate::motor::Motor;
 use crate::multivector::Multivector;
 use crate::primitives::{Circle, Line, Plane, Point, PointPair, Sphere};
@@ -44,6 +44,11 @@ impl<T: Scalar> ConformalAlgebra for Motor<T> {
     #[inline]
     fn wedge_point_pair(x: &Point<T>, pair: &PointPair<T>) -> Circle<T> {
         Circle { c: vector_op_bivector(&x.c, &pair.c) }
+    }
+
+    #[inline]
+    fn wedge_point_circle(x: &Point<T>, circle: &Circle<T>) -> Sphere<T> {
+        Sphere { c: vector_op_trivector(&x.c, &circle.c) }
     }
 
     #[inline]

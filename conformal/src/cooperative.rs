@@ -84,7 +84,7 @@ pub fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(
 }
 
 /// `∂(M e0 M̃)/∂q` column by column ([`moved_derivative`]).
-fn point_jacobian<A: ConformalAlgebra>(
+pub(crate) fn point_jacobian<A: ConformalAlgebra>(
     backend: Backend,
     m: &A,
     x: &A::Point,

@@ -3,6 +3,8 @@
 //! What needs CGA's primitives, on top of the algebra-generic `cdts-core`:
 //!
 //! - [`cooperative`]: the cooperative point pair `X1 ∧ X2` (paper eq. 11-14) and its Jacobian;
+//! - [`primitive`]: the cooperative primitive of N = 2, 3, 4 end effectors (point pair, circle,
+//!   sphere) and its Jacobian;
 //! - [`state`]: [`ConformalState`] (the CDTS and the point pair) and [`ConformalDualArm`], the
 //!   evaluator that fills it; [`ConformalView`], what conformal tasks read;
 //! - [`tasks`]: tasks on conformal primitives (eq. 16-25): primitive reaching, the cooperative
@@ -14,6 +16,7 @@
 //! which implements the trait for its motors); a dual-quaternion instantiation cannot reach it.
 
 pub mod cooperative;
+pub mod primitive;
 pub mod state;
 pub mod tasks;
 

@@ -1,0 +1,170 @@
+//! The cooperative primitive of N = 2, 3 or 4 end effectors, `X_c = X_1 ∧ … ∧ X_N` — the point
+//! pair, the circle through three, the sphere through four (Löw, Bilaloglu, Calinon, "Cooperative
+//! Task Spaces for Multi-Arm Manipulation Control based on Similarity Transformations"; the paper's
+//! outlook: "for a 3-finger hand the cooperative point pair could become a cooperative circle") —
+//! and its exact Jacobian by the product rule over the wedge: moving `Ẋ_i` to the front past `i`
+//! vectors, `∂X_c/∂q_i = (-1)^i Ẋ_i ∧ W_i` with `W_i` the wedge of the other points in order
+//! (each column one generated sparse product). N = 2 is the point pair of eq. 11-14.
+//!
+//! Near-degenerate input stays finite: three nearly collinear end effectors give a circle of
+//! growing radius that tends to a line (a finite trivector), four nearly coplanar a sphere that
+//! tends to a plane; two coincident end effectors make `X_c` vanish, which [`check`] reports as
+//! [`CoincidentEndEffectors`] (as the point pair's tasks do).
+//!
+//! [`check`]: CooperativePrimitiveState::check
+
+use crate::cooperative::point_jacobian;
+use cdts_algebra::{lit, ConformalAlgebra, ConformalPrimitive};
+use cdts_core::cooperative::CooperativeState;
+pub use cdts_core::tasks::{CoincidentEndEffectors, COINCIDENCE_DISTANCE};
+use nalgebra::{DMatrix, Vector3};
+use std::fmt;
+
+/// More end effectors than a conformal primitive of G(4,1) can pass through (a 5-fold wedge of
+/// points is the pseudoscalar: no primitive).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct UnsupportedCount {
+    /// End effectors given.
+    pub found: usize,
+}
+
+impl fmt::Display for UnsupportedCount {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "the cooperative primitive takes 2, 3 or 4 end effectors (point pair, circle, sphere), found {}",
+            self.found
+        )
+    }
+}
+
+impl std::error::Error for UnsupportedCount {}
+
+/// `X_c`, its Jacobian and the end-effector points, from a [`CooperativeState`].
+#[derive(Clone, Debug)]
+pub struct CooperativePrimitiveState<A: ConformalAlgebra> {
+    /// `X_i = M_i e0 M̃_i`.
+    pub points: Vec<A::Point>,
+    /// `∂X_i/∂q_i` (5 x n_i).
+    pub point_jacobians: Vec<DMatrix<A::Scalar>>,
+    /// The grade of `X_c`: the number of end effectors.
+    pub grade: u32,
+    /// `X_c`'s coefficients (the algebra's basis of grade N: [`ConformalAlgebra::grade_basis`]).
+    pub value: Vec<A::Scalar>,
+    /// `∂X_c/∂q` (blades x Σ n_i).
+    pub jacobian: DMatrix<A::Scalar>,
+    /// The smallest distance between two end effectors (metres).
+    pub min_distance: A::Scalar,
+}
+
+fn copy_column<T: cdts_algebra::Scalar>(out: &mut DMatrix<T>, k: usize, c: &[T], sign: T) {
+    for (r, &x) in c.iter().enumerate() {
+        out[(r, k)] = sign * x;
+    }
+}
+
+impl<A: ConformalAlgebra> CooperativePrimitiveState<A> {
+    /// A buffer for chains of `dofs` joints each (2, 3 or 4 of them).
+    pub fn new(dofs: &[usize]) -> Result<Self, UnsupportedCount> {
+        let n = dofs.len();
+        let rows = match n {
+            2 => A::PointPair::zero().coefficients().len(),
+            3 => A::Circle::zero().coefficients().len(),
+            4 => A::Sphere::zero().coefficients().len(),
+            _ => return Err(UnsupportedCount { found: n }),
+        };
+        let origin = A::point(&Vector3::zeros());
+        let points_rows = origin.coefficients().len();
+        Ok(CooperativePrimitiveState {
+            points: vec![origin; n],
+            point_jacobians: dofs.iter().map(|&d| DMatrix::zeros(points_rows, d)).collect(),
+            grade: n as u32,
+            value: vec![nalgebra::zero(); rows],
+            jacobian: DMatrix::zeros(rows, dofs.iter().sum()),
+            min_distance: nalgebra::zero(),
+        })
+    }
+
+    /// The names of `X_c`'s coefficients.
+    pub fn basis(&self) -> Vec<String> {
+        A::grade_basis(self.grade)
+    }
+
+    /// Evaluates `X_c` and its Jacobian from the chains' kinematics in `s` (as many chains as
+    /// this buffer was made for).
+    pub fn evaluate(&mut self, s: &CooperativeState<A>) -> Result<(), UnsupportedCount> {
+        let n = s.chains.len();
+        if n != self.points.len() {
+            return Err(UnsupportedCount { found: n });
+        }
+        let origin = A::point(&Vector3::zeros());
+        for (i, c) in s.chains.iter().enumerate() {
+            self.points[i] = origin.transform(&c.ee);
+            point_jacobian::<A>(s.backend, &c.ee, &self.points[i], &c.jacobian, &mut self.point_jacobians[i]);
+        }
+        self.min_distance = min_distance(s);
+        let x = &self.points;
+        let (one, minus) = (lit::<A::Scalar>(1.0), lit::<A::Scalar>(-1.0));
+        let sign = |i: usize| if i % 2 == 0 { one } else { minus };
+        // The wedge of every point but i, in order.
+        let others = |i: usize| (0..n).filter(move |&j| j != i);
+        let mut column = 0;
+        for i in 0..n {
+            let rest: Vec<usize> = others(i).collect();
+            for k in 0..self.point_jacobians[i].ncols() {
+                let dx = column_point::<A>(&self.point_jacobians[i], k);
+                let c: Vec<A::Scalar> = match n {
+                    2 => A::wedge(&dx, &x[rest[0]]).coefficients().to_vec(),
+                    3 => A::wedge_point_pair(&dx, &A::wedge(&x[rest[0]], &x[rest[1]])).coefficients().to_vec(),
+                    _ => {
+                        let w = A::wedge_point_pair(&x[rest[2]], &A::wedge(&x[rest[0]], &x[rest[1]]));
+                        A::wedge_point_circle(&dx, &w).coefficients().to_vec()
+                    }
+                };
+                copy_column(&mut self.jacobian, column, &c, sign(i));
+                column += 1;
+            }
+        }
+        // X_c = (-1)^(N-1) X_last ∧ W_last.
+        let last = n - 1;
+        let value: Vec<A::Scalar> = match n {
+            2 => A::wedge(&x[0], &x[1]).coefficients().to_vec(),
+            3 => A::wedge_point_pair(&x[2], &A::wedge(&x[0], &x[1])).coefficients().to_vec(),
+            _ => {
+                let w = A::wedge_point_pair(&x[2], &A::wedge(&x[0], &x[1]));
+                A::wedge_point_circle(&x[last], &w).coefficients().iter().map(|&v| minus * v).collect()
+            }
+        };
+        self.value.copy_from_slice(&value);
+        Ok(())
+    }
+
+    /// `Ok` unless two end effectors (nearly) coincide, where `X_c` vanishes.
+    pub fn check(&self) -> Result<(), CoincidentEndEffectors> {
+        if self.min_distance >= lit(COINCIDENCE_DISTANCE) {
+            Ok(())
+        } else {
+            Err(CoincidentEndEffectors { distance: cdts_algebra::to_f64(self.min_distance) })
+        }
+    }
+}
+
+/// Column `k` of a point Jacobian as a point-shaped element.
+fn column_point<A: ConformalAlgebra>(j: &DMatrix<A::Scalar>, k: usize) -> A::Point {
+    let mut x = A::Point::zero();
+    x.coefficients_mut().copy_from_slice(j.column(k).as_slice());
+    x
+}
+
+/// The smallest distance between two end effectors, from the motors' translations.
+fn min_distance<A: ConformalAlgebra>(s: &CooperativeState<A>) -> A::Scalar {
+    let t: Vec<Vector3<A::Scalar>> = s.chains.iter().map(|c| c.ee.translation()).collect();
+    let mut best: Option<A::Scalar> = None;
+    for i in 0..t.len() {
+        for j in i + 1..t.len() {
+            let d = (t[i] - t[j]).norm();
+            best = Some(best.map_or(d, |b| if d < b { d } else { b }));
+        }
+    }
+    best.unwrap_or_else(nalgebra::zero)
+}
