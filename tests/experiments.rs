@@ -174,3 +174,49 @@ fn the_experiments_pga_expresses_are_solved_in_pga_and_agree_with_dq() {
         }
     }
 }
+
+/// The end effectors of the multi-arm experiments' solutions, by native dual-quaternion chains at
+/// the ring's bases (not the canonical CGA pass the experiment ran on).
+fn ring_positions(e: &Experiment, n: usize) -> Vec<Vector3<f64>> {
+    let model = cdts_core::robot::panda(DEFAULT_EE_FRAME).unwrap();
+    let q: Vec<f64> =
+        e.extra["multi_solves"][0]["q_final"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    assert_eq!(q.len(), 7 * n);
+    let bases = &e.extra["workcell"]["bases"];
+    (0..n)
+        .map(|k| {
+            let t: Vec<f64> = bases[k]["translation"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            let r: Vec<f64> = bases[k]["quaternion"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            let base = cdts_core::robot::Pose {
+                rotation: nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(r[0], r[1], r[2], r[3])),
+                translation: Vector3::new(t[0], t[1], t[2]),
+            };
+            let chain = cdts_core::kinematics::Chain::<Dq>::new(model.clone(), &base).with_backend(Backend::Native);
+            chain.forward(&q[7 * k..7 * k + 7]).unwrap().translation()
+        })
+        .collect()
+}
+
+#[test]
+fn three_arm_circle() {
+    let e = experiment("three-arm-circle");
+    assert_eq!(e.extra["target"]["kind"], "circle");
+    // The target: centre (0, 0, 0.45), normal z, radius 0.3 — each end effector in its plane at
+    // its radius.
+    for p in ring_positions(&e, 3) {
+        assert!((p.z - 0.45).abs() < 1e-6 && (p.xy().norm() - 0.3).abs() < 1e-6, "{p}");
+    }
+}
+
+#[test]
+fn four_arm_sphere() {
+    let e = experiment("four-arm-sphere");
+    assert_eq!(e.extra["target"]["kind"], "sphere");
+    let points = ring_positions(&e, 4);
+    for p in &points {
+        assert!(((p - Vector3::new(0.0, 0.0, 0.4)).norm() - 0.35).abs() < 1e-6, "{p}");
+    }
+    // Not four points of one circle: the sphere is determined.
+    let heights: Vec<f64> = points.iter().map(|p| p.z).collect();
+    assert!(heights.iter().fold(0.0_f64, |m, z| m.max((z - heights[0]).abs())) > 1e-3, "{heights:?}");
+}

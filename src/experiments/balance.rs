@@ -507,6 +507,7 @@ pub fn balance_plate(kind: PlantKind, backend: Backend) -> Result<Experiment, St
     let checks = outcome_checks(&[&cga, &dq, &pga], kind);
     let figure = plate_figure(&cga, &dq, kind);
     Ok(Experiment {
+        extra: Default::default(),
         backend: backend.name().into(),
         name: "balance-plate".into(),
         description: format!(

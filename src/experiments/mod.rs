@@ -8,6 +8,7 @@
 
 pub mod balance;
 pub mod figure;
+pub mod multi;
 mod scenarios;
 
 use cdts_algebra::MotorAlgebra;
@@ -123,6 +124,10 @@ pub struct Experiment {
     /// The figure (SVG), written next to the JSON.
     #[serde(skip)]
     pub figure: String,
+    /// Further fields of an experiment's JSON (the multi-arm experiments' `workcell`, `target`
+    /// and solves).
+    #[serde(flatten)]
+    pub extra: serde_json::Map<String, serde_json::Value>,
 }
 
 impl Experiment {

@@ -23,8 +23,16 @@ type Dq = DualQuaternion<f64>;
 type Pga = cdts_pga::Motor<f64>;
 
 /// The experiments, in order.
-pub const NAMES: [&str; 6] =
-    ["reach-point", "reach-circle", "align-axes", "absolute-axis", "reach-plane", "balance-plate"];
+pub const NAMES: [&str; 8] = [
+    "reach-point",
+    "reach-circle",
+    "align-axes",
+    "absolute-axis",
+    "reach-plane",
+    "balance-plate",
+    "three-arm-circle",
+    "four-arm-sphere",
+];
 
 /// Runs one experiment by name (balance-plate on the rigid-body plant).
 pub fn run_experiment(name: &str) -> Result<Experiment, String> {
@@ -41,6 +49,8 @@ pub fn run_experiment_on(name: &str, plant: super::balance::PlantKind, backend: 
         "absolute-axis" => absolute_axis(backend),
         "reach-plane" => reach_plane(backend),
         "balance-plate" => super::balance::balance_plate(plant, backend),
+        "three-arm-circle" => super::multi::three_arm_circle(backend),
+        "four-arm-sphere" => super::multi::four_arm_sphere(backend),
         other => Err(format!("unknown experiment '{other}'")),
     }
 }
@@ -183,6 +193,7 @@ fn reach_point(backend: Backend) -> Result<Experiment, String> {
         solves.push(pulled);
     }
     Ok(Experiment {
+        extra: Default::default(),
         backend: backend.name().into(),
         name: "reach-point".into(),
         description: "Paper IV-A: min |P_target ∧ P_cdts|² (eq. 22), CGA only; plain minimum-norm Gauss-Newton vs \
@@ -249,6 +260,7 @@ fn reach_circle(backend: Backend) -> Result<Experiment, String> {
     scene.label("#3a6fd8", "solution");
     scene.label("#d62728", "target circle");
     Ok(Experiment {
+        extra: Default::default(),
         backend: backend.name().into(),
         name: "reach-circle".into(),
         description:
@@ -329,6 +341,7 @@ fn align_axes(backend: Backend) -> Result<Experiment, String> {
     scene.label("#3a6fd8", "solution (CGA; DQ identical)");
     scene.label("#d62728", "end-effector x-axes");
     Ok(Experiment {
+        extra: Default::default(),
         backend: backend.name().into(),
         name: "align-axes".into(),
         description: "Paper IV-C: collinear end-effector x-axes (eq. 24), CGA lines, DQ Plücker lines and PGA lines"
@@ -424,6 +437,7 @@ fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
     scene.label("#3a6fd8", "solution (CGA; DQ identical)");
     scene.label("#d62728", "target and final absolute z-axis");
     Ok(Experiment {
+        extra: Default::default(),
         backend: backend.name().into(),
         name: "absolute-axis".into(),
         description: "Paper eq. 25: reach a position with the absolute motor subject to its z-axis staying vertical, \
@@ -510,6 +524,7 @@ fn reach_plane(backend: Backend) -> Result<Experiment, String> {
     scene.label("#3a6fd8", "cooperatively (point pair in the plane)");
     scene.label("#d62728", "target plane");
     Ok(Experiment {
+        extra: Default::default(),
         backend: backend.name().into(),
         name: "reach-plane".into(),
         description: "Paper III-B: a plane reached individually (per-arm, DQ and CGA) and cooperatively (Π × P_cdts)"

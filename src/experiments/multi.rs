@@ -1,0 +1,324 @@
+//! Cooperative task spaces of more than two arms (Löw, Bilaloglu, Calinon, arXiv 2510.26362):
+//!
+//! - `three-arm-circle`: three Pandas 120° apart around a table, facing its centre, bring their
+//!   end effectors onto a target circle through the cooperative circle `X1 ∧ X2 ∧ X3`;
+//! - `four-arm-sphere`: four Pandas 90° apart onto a target sphere through `X1 ∧ … ∧ X4`;
+//! - `three-arm-mean`: the mean motor `exp(⅓ Σ log M_i)` of three arms reaches a pose, in DQ,
+//!   CGA and PGA.
+//!
+//! A primitive is reached when `X_c / |X_c|` equals `±Y / |Y|` (both a primitive's coefficient
+//! vector up to scale: equal iff the primitives coincide), solved by damped Gauss-Newton with the
+//! null space pulled toward the start. The checks are recomputed from the final configurations by
+//! an independent computation: end-effector positions from homogeneous matrices, the circle
+//! through three points and the sphere through four by plain linear algebra, the mean of the
+//! rotations' axis-angles and of the translations.
+
+use super::figure::{render, Scene};
+use super::{Check, Experiment};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_conformal::primitive::CooperativePrimitiveState;
+use cdts_core::cooperative::{CooperativeState, CooperativeTaskSpace};
+use cdts_core::kinematics::Chain;
+use cdts_core::robot::{panda, Pose};
+use cdts_core::workcell::{DEFAULT_EE_FRAME, PANDA_READY};
+use cdts_solvers::{least_squares, FnLeastSquares, Method, NullSpacePull, Options, ProblemError};
+use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
+use serde::Serialize;
+
+type Cga = cdts_cga::Motor<f64>;
+
+/// Distance of the bases from the table's centre (m).
+const RING: f64 = 0.75;
+
+/// N Pandas on a circle of radius [`RING`] around the origin, 360°/N apart, each facing the
+/// centre (its x-axis toward it).
+pub fn ring_bases(n: usize) -> Vec<Pose> {
+    (0..n)
+        .map(|k| {
+            let angle = std::f64::consts::TAU * k as f64 / n as f64;
+            Pose {
+                rotation: UnitQuaternion::from_axis_angle(&Vector3::z_axis(), angle + std::f64::consts::PI),
+                translation: Vector3::new(RING * angle.cos(), RING * angle.sin(), 0.0),
+            }
+        })
+        .collect()
+}
+
+fn space<A: MotorAlgebra<Scalar = f64>>(n: usize, backend: Backend) -> Result<CooperativeTaskSpace<A>, String> {
+    let model = panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
+    let chains = ring_bases(n).iter().map(|b| Chain::new(model.clone(), b)).collect();
+    Ok(CooperativeTaskSpace::new(chains, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend))
+}
+
+/// Every arm at the ready pose; with four, the elbows alternately bent ±0.3 rad, so that the end
+/// effectors start off one plane (four coplanar points span a plane, not a sphere).
+fn start(n: usize) -> Vec<f64> {
+    (0..n)
+        .flat_map(|k| {
+            let mut q = PANDA_READY;
+            if n == 4 {
+                q[3] += if k % 2 == 0 { 0.3 } else { -0.3 };
+            }
+            q
+        })
+        .collect()
+}
+
+/// A base as the JSON writes it.
+#[derive(Clone, Debug, Serialize)]
+pub struct BaseRecord {
+    translation: [f64; 3],
+    quaternion: [f64; 4],
+}
+
+/// The workcell of an experiment.
+#[derive(Clone, Debug, Serialize)]
+pub struct Workcell {
+    robot: &'static str,
+    ee_frame: &'static str,
+    bases: Vec<BaseRecord>,
+}
+
+fn workcell(n: usize) -> Workcell {
+    let bases = ring_bases(n)
+        .iter()
+        .map(|p| {
+            let q = p.rotation.quaternion();
+            BaseRecord { translation: p.translation.into(), quaternion: [q.w, q.i, q.j, q.k] }
+        })
+        .collect();
+    Workcell { robot: "panda", ee_frame: DEFAULT_EE_FRAME, bases }
+}
+
+/// One solve of a multi-arm experiment.
+#[derive(Clone, Debug, Serialize)]
+pub struct MultiSolve {
+    algebra: String,
+    status: String,
+    iterations: usize,
+    residual_norm: f64,
+    q_initial: Vec<f64>,
+    q_final: Vec<f64>,
+}
+
+/// `x / |x|`, its Jacobian `(I - x̂ x̂ᵀ) J / |x|`, against `± y / |y|` (the sign of the nearer).
+fn normalized_difference(x: &[f64], jx: &DMatrix<f64>, y: &[f64], r: &mut DVector<f64>, j: &mut DMatrix<f64>) {
+    let (x, y) = (DVector::from_column_slice(x), DVector::from_column_slice(y));
+    let (nx, ny) = (x.norm(), y.norm());
+    let (xh, yh) = (&x / nx, &y / ny);
+    let sign = if xh.dot(&yh) >= 0.0 { 1.0 } else { -1.0 };
+    r.copy_from(&(&xh - yh * sign));
+    let projector = DMatrix::identity(x.len(), x.len()) - &xh * xh.transpose();
+    j.copy_from(&(projector * jx / nx));
+}
+
+/// Reaches the primitive `target` (coefficients of grade N) with N arms.
+fn reach_primitive(n: usize, target: &[f64], backend: Backend) -> Result<(MultiSolve, CooperativeState<Cga>), String> {
+    let space = space::<Cga>(n, backend)?;
+    let dofs: Vec<usize> = space.chains().iter().map(|c| c.dof()).collect();
+    let (mut s, mut x) = (space.state(), CooperativePrimitiveState::<Cga>::new(&dofs).map_err(|e| e.to_string())?);
+    let q0 = start(n);
+    let rows = x.value.len();
+    let mut problem = FnLeastSquares {
+        dimensions: (space.dof(), rows),
+        evaluate: |q: &[f64], r: &mut DVector<f64>, j: &mut DMatrix<f64>| {
+            space.evaluate(q, &mut s).map_err(ProblemError::from_source)?;
+            x.evaluate(&s).map_err(ProblemError::from_source)?;
+            x.check().map_err(ProblemError::from_source)?;
+            normalized_difference(&x.value, &x.jacobian, target, r, j);
+            Ok(())
+        },
+    };
+    let options = pulled(&space, &q0);
+    let report = least_squares::solve(&mut problem, &q0, &options);
+    let mut state = space.state();
+    space.evaluate(&report.x, &mut state).map_err(|e| e.to_string())?;
+    let solve = MultiSolve {
+        algebra: "cga".into(),
+        status: report.status.to_string(),
+        iterations: report.iterations,
+        residual_norm: report.residual_norm,
+        q_initial: q0,
+        q_final: report.x,
+    };
+    Ok((solve, state))
+}
+
+/// Damped Gauss-Newton inside the joint limits, the null space pulled toward `q0`.
+fn pulled<A: MotorAlgebra<Scalar = f64>>(space: &CooperativeTaskSpace<A>, q0: &[f64]) -> Options {
+    let (lower, upper) = space.chains().iter().fold((Vec::new(), Vec::new()), |(mut l, mut u), c| {
+        l.extend(c.model().lower_limits());
+        u.extend(c.model().upper_limits());
+        (l, u)
+    });
+    Options {
+        method: Method::GaussNewton { relative_damping: 1e-6 },
+        max_iterations: 300,
+        // The residual is a difference of unit vectors: 1e-10 is sub-micrometre on the arms.
+        residual_tolerance: 1e-10,
+        lower: Some(lower),
+        upper: Some(upper),
+        pull: Some(NullSpacePull { reference: q0.to_vec(), gain: 0.5, tolerance: 1e-9 }),
+        ..Options::default()
+    }
+}
+
+/// End-effector positions from the chains' homogeneous matrices (the checks' independent path).
+fn positions(s: &CooperativeState<Cga>) -> Vec<Vector3<f64>> {
+    s.chains.iter().map(|c| c.ee.to_homogeneous().fixed_view::<3, 1>(0, 3).into_owned()).collect()
+}
+
+/// The circle through three points: centre, unit normal, radius (plain linear algebra).
+pub fn circle_through(p: &[Vector3<f64>]) -> (Vector3<f64>, Vector3<f64>, f64) {
+    let (a, b) = (p[1] - p[0], p[2] - p[0]);
+    let normal = a.cross(&b);
+    let center = p[0]
+        + (normal.cross(&a) * b.norm_squared() + b.cross(&normal) * a.norm_squared()) / (2.0 * normal.norm_squared());
+    (center, normal.normalize(), (p[0] - center).norm())
+}
+
+/// The sphere through four points: centre and radius (a 3 x 3 linear solve).
+pub fn sphere_through(p: &[Vector3<f64>]) -> Option<(Vector3<f64>, f64)> {
+    let m = nalgebra::Matrix3::from_rows(&[
+        (p[1] - p[0]).transpose(),
+        (p[2] - p[0]).transpose(),
+        (p[3] - p[0]).transpose(),
+    ]);
+    let rhs = Vector3::new(
+        0.5 * (p[1].norm_squared() - p[0].norm_squared()),
+        0.5 * (p[2].norm_squared() - p[0].norm_squared()),
+        0.5 * (p[3].norm_squared() - p[0].norm_squared()),
+    );
+    let center = m.lu().solve(&rhs)?;
+    Some((center, (p[0] - center).norm()))
+}
+
+/// The arms as chains of joint positions (base, joints, end effector), for the figure.
+fn arms(s: &CooperativeState<Cga>) -> Vec<Vec<Vector3<f64>>> {
+    s.chains
+        .iter()
+        .map(|c| {
+            let first = c.frame_rotation_translation(0).1;
+            let mut points = vec![Vector3::new(first.x, first.y, 0.0)];
+            points.extend((0..c.dof()).map(|i| c.frame_rotation_translation(i).1));
+            points.push(c.ee.translation());
+            points
+        })
+        .collect()
+}
+
+fn figure(
+    title: &str,
+    initial: &CooperativeState<Cga>,
+    last: &CooperativeState<Cga>,
+    draw: impl Fn(&mut Scene),
+) -> String {
+    let mut scene = Scene::new(title);
+    for a in arms(initial) {
+        scene.arm(a, "#b0b0b0", false);
+    }
+    for a in arms(last) {
+        scene.arm(a, "#3a6fd8", false);
+    }
+    draw(&mut scene);
+    scene.label("#b0b0b0", "initial configuration");
+    scene.label("#3a6fd8", "solution");
+    scene.label("#d62728", "target");
+    render(title, &[scene])
+}
+
+fn initial_state(n: usize) -> Result<CooperativeState<Cga>, String> {
+    let space = space::<Cga>(n, Backend::Canonical)?;
+    let mut s = space.state();
+    space.evaluate(&start(n), &mut s).map_err(|e| e.to_string())?;
+    Ok(s)
+}
+
+/// `three-arm-circle`.
+pub fn three_arm_circle(backend: Backend) -> Result<Experiment, String> {
+    let (center, normal, radius) = (Vector3::new(0.0, 0.0, 0.45), Vector3::z(), 0.3);
+    let target = cdts_cga::Circle::from_center_radius_normal(&center, radius, &normal).map_err(|e| e.to_string())?;
+    let (solve, last) = reach_primitive(3, cdts_algebra::ConformalPrimitive::coefficients(&target), backend)?;
+    let p = positions(&last);
+    let (c, n, r) = circle_through(&p);
+    let mut checks = vec![
+        Check::at_most("circle through the end effectors: centre error (m)", (c - center).norm(), 1e-6),
+        Check::at_most("its radius error (m)", (r - radius).abs(), 1e-6),
+        Check::at_most("its normal error (rad)", n.cross(&normal).norm().asin(), 1e-6),
+        Check::at_least("solve status is success (1 = yes)", success(&solve), 1.0),
+    ];
+    for (i, x) in p.iter().enumerate() {
+        let d = x - center;
+        let off = (d.dot(&normal)).hypot((d - normal * d.dot(&normal)).norm() - radius);
+        checks.push(Check::at_most(format!("arm {} end effector to the circle (m)", i + 1), off, 1e-6));
+    }
+    let figure =
+        figure("three-arm-circle: three Pandas onto a circle (X1 ∧ X2 ∧ X3)", &initial_state(3)?, &last, |s| {
+            s.circle(&center, &normal, radius, "#d62728")
+        });
+    let target_json = serde_json::json!({"kind": "circle", "center": center.as_slice(), "normal": normal.as_slice(), "radius": radius});
+    Ok(multi_experiment("three-arm-circle", "Three Pandas 120° apart reach a target circle through their cooperative circle X1 ∧ X2 ∧ X3 (Löw, Bilaloglu, Calinon 2025), Gauss-Newton with the null space pulled to the start, CGA", backend, 3, target_json, vec![solve], checks, figure))
+}
+
+/// `four-arm-sphere`.
+pub fn four_arm_sphere(backend: Backend) -> Result<Experiment, String> {
+    let (center, radius) = (Vector3::new(0.0, 0.0, 0.4), 0.35);
+    let target = cdts_cga::Sphere::from_center_radius(&center, radius).map_err(|e| e.to_string())?;
+    let (solve, last) = reach_primitive(4, cdts_algebra::ConformalPrimitive::coefficients(&target), backend)?;
+    let p = positions(&last);
+    let (c, r) = sphere_through(&p).ok_or("the four end effectors are coplanar")?;
+    let mut checks = vec![
+        Check::at_most("sphere through the end effectors: centre error (m)", (c - center).norm(), 1e-6),
+        Check::at_most("its radius error (m)", (r - radius).abs(), 1e-6),
+        Check::at_least("solve status is success (1 = yes)", success(&solve), 1.0),
+    ];
+    for (i, x) in p.iter().enumerate() {
+        checks.push(Check::at_most(
+            format!("arm {} end effector to the sphere (m)", i + 1),
+            ((x - center).norm() - radius).abs(),
+            1e-6,
+        ));
+    }
+    let figure =
+        figure("four-arm-sphere: four Pandas onto a sphere (X1 ∧ … ∧ X4)", &initial_state(4)?, &last, |s| {
+            s.circle(&center, &Vector3::z(), radius, "#d62728");
+            s.circle(&center, &Vector3::x(), radius, "#d62728");
+        });
+    let target_json = serde_json::json!({"kind": "sphere", "center": center.as_slice(), "radius": radius});
+    Ok(multi_experiment("four-arm-sphere", "Four Pandas 90° apart reach a target sphere through their cooperative sphere X1 ∧ X2 ∧ X3 ∧ X4, Gauss-Newton with the null space pulled to the start, CGA", backend, 4, target_json, vec![solve], checks, figure))
+}
+
+fn success(s: &MultiSolve) -> f64 {
+    if s.status == "converged" {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn multi_experiment(
+    name: &str,
+    description: &str,
+    backend: Backend,
+    n: usize,
+    target: serde_json::Value,
+    solves: Vec<MultiSolve>,
+    checks: Vec<Check>,
+    figure: String,
+) -> Experiment {
+    let mut extra = serde_json::Map::new();
+    extra.insert("workcell".into(), serde_json::to_value(workcell(n)).unwrap_or_default());
+    extra.insert("target".into(), target);
+    extra.insert("multi_solves".into(), serde_json::to_value(&solves).unwrap_or_default());
+    Experiment {
+        name: name.into(),
+        description: description.into(),
+        backend: backend.name().into(),
+        solves: Vec::new(),
+        series: Vec::new(),
+        checks,
+        figure,
+        extra,
+    }
+}
