@@ -40,7 +40,8 @@ enum Command {
         #[arg(long, value_enum)]
         algebra: Option<AlgebraArg>,
         /// Experiments to run (default: all): reach-point, reach-circle, align-axes,
-        /// absolute-axis, reach-plane, balance-plate, three-arm-circle, four-arm-sphere.
+        /// absolute-axis, reach-plane, balance-plate, three-arm-circle, four-arm-sphere,
+        /// three-arm-mean.
         names: Vec<String>,
     },
     /// Quick benchmark of every kernel for each algebra (cga, dq, pga; medians in ns): fk, jacobian,

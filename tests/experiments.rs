@@ -220,3 +220,17 @@ fn four_arm_sphere() {
     let heights: Vec<f64> = points.iter().map(|p| p.z).collect();
     assert!(heights.iter().fold(0.0_f64, |m, z| m.max((z - heights[0]).abs())) > 1e-3, "{heights:?}");
 }
+
+#[test]
+fn three_arm_mean() {
+    let e = experiment("three-arm-mean");
+    let solves = e.extra["multi_solves"].as_array().unwrap();
+    let algebras: Vec<&str> = solves.iter().map(|s| s["algebra"].as_str().unwrap()).collect();
+    assert_eq!(algebras, ["dq", "cga", "pga"]);
+    // The mean of the end effectors' positions (the decoupled mean's translation), from native
+    // DQ chains at the ceiling bases, is the target's.
+    let target: Vec<f64> =
+        e.extra["target"]["translation"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    let mean = ring_positions(&e, 3).iter().sum::<Vector3<f64>>() / 3.0;
+    assert!((mean - Vector3::new(target[0], target[1], target[2])).norm() < 1e-6, "{mean}");
+}

@@ -8,6 +8,9 @@
 //! The logarithms of the algebras differ by their generator charts (linear maps), so the mean is
 //! the same pose in every algebra. For N = 2 it is not the absolute motor `Ma = M2 (M̃2 M1)^½`
 //! unless `M1` and `M2` commute: the mean of two logarithms is not the geodesic midpoint.
+//! Near a half turn the logarithm of a rotation jumps between opposite axes, and the mean with it:
+//! a limit of the definition, not of the code (the `three-arm-mean` experiment hangs its arms from
+//! the ceiling, hands up, to stay away from it; hands pointing down are half turns).
 //!
 //! ```
 //! use cdts_algebra::LogConvention;

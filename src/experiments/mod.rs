@@ -393,7 +393,7 @@ pub fn summary(experiments: &[Experiment]) -> String {
 pub fn algebras_of(name: &str) -> &'static [&'static str] {
     match name {
         "align-axes" | "absolute-axis" | "reach-plane" => &["cga", "dq", "pga"],
-        "balance-plate" => &["cga", "dq", "pga"],
+        "balance-plate" | "three-arm-mean" => &["cga", "dq", "pga"],
         _ => &["cga"],
     }
 }

@@ -13,7 +13,7 @@
 //! through three points and the sphere through four by plain linear algebra, the mean of the
 //! rotations' axis-angles and of the translations.
 
-use super::figure::{render, Scene};
+use super::figure::{render, Scene, Shape};
 use super::{Check, Experiment};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_conformal::primitive::CooperativePrimitiveState;
@@ -44,9 +44,29 @@ pub fn ring_bases(n: usize) -> Vec<Pose> {
         .collect()
 }
 
+/// Three Pandas hanging from a ring 1.2 m above the table, 120° apart, facing its centre: their
+/// hands point up, so that every end-effector rotation is far from a half turn (where the
+/// logarithm, and with it the mean of logarithms, jumps between `±` axes).
+pub fn ceiling_bases(n: usize) -> Vec<Pose> {
+    ring_bases(n)
+        .into_iter()
+        .map(|b| Pose {
+            rotation: b.rotation * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI),
+            translation: b.translation + Vector3::new(0.0, 0.0, 1.2),
+        })
+        .collect()
+}
+
 fn space<A: MotorAlgebra<Scalar = f64>>(n: usize, backend: Backend) -> Result<CooperativeTaskSpace<A>, String> {
+    space_at::<A>(&ring_bases(n), backend)
+}
+
+fn space_at<A: MotorAlgebra<Scalar = f64>>(
+    bases: &[Pose],
+    backend: Backend,
+) -> Result<CooperativeTaskSpace<A>, String> {
     let model = panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
-    let chains = ring_bases(n).iter().map(|b| Chain::new(model.clone(), b)).collect();
+    let chains = bases.iter().map(|b| Chain::new(model.clone(), b)).collect();
     Ok(CooperativeTaskSpace::new(chains, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend))
 }
 
@@ -79,8 +99,8 @@ pub struct Workcell {
     bases: Vec<BaseRecord>,
 }
 
-fn workcell(n: usize) -> Workcell {
-    let bases = ring_bases(n)
+fn workcell(bases: &[Pose]) -> Workcell {
+    let bases = bases
         .iter()
         .map(|p| {
             let q = p.rotation.quaternion();
@@ -129,12 +149,21 @@ fn reach_primitive(n: usize, target: &[f64], backend: Backend) -> Result<(MultiS
             Ok(())
         },
     };
-    let options = pulled(&space, &q0);
-    let report = least_squares::solve(&mut problem, &q0, &options);
+    solve_pulled(&space, &mut problem, q0, "cga")
+}
+
+/// Solves `problem` from `q0` with [`pulled`]'s options, and the state at the solution.
+fn solve_pulled<A: MotorAlgebra<Scalar = f64>>(
+    space: &CooperativeTaskSpace<A>,
+    problem: &mut impl cdts_solvers::LeastSquares,
+    q0: Vec<f64>,
+    algebra: &str,
+) -> Result<(MultiSolve, CooperativeState<A>), String> {
+    let report = least_squares::solve(problem, &q0, &pulled(space, &q0));
     let mut state = space.state();
     space.evaluate(&report.x, &mut state).map_err(|e| e.to_string())?;
     let solve = MultiSolve {
-        algebra: "cga".into(),
+        algebra: algebra.into(),
         status: report.status.to_string(),
         iterations: report.iterations,
         residual_norm: report.residual_norm,
@@ -308,7 +337,8 @@ fn multi_experiment(
     figure: String,
 ) -> Experiment {
     let mut extra = serde_json::Map::new();
-    extra.insert("workcell".into(), serde_json::to_value(workcell(n)).unwrap_or_default());
+    let bases = if name == "three-arm-mean" { ceiling_bases(n) } else { ring_bases(n) };
+    extra.insert("workcell".into(), serde_json::to_value(workcell(&bases)).unwrap_or_default());
     extra.insert("target".into(), target);
     extra.insert("multi_solves".into(), serde_json::to_value(&solves).unwrap_or_default());
     Experiment {
@@ -321,4 +351,94 @@ fn multi_experiment(
         figure,
         extra,
     }
+}
+
+/// `log(M̃_t M̄)` of the mean motor and its Jacobian `J_log · L(M̃_t) · ∂M̄/∂q`, by the backend.
+fn reach_mean<A: MotorAlgebra<Scalar = f64>>(
+    target: &UnitQuaternion<f64>,
+    translation: &Vector3<f64>,
+    backend: Backend,
+) -> Result<(MultiSolve, CooperativeState<A>), String> {
+    let space = space_at::<A>(&ceiling_bases(3), backend)?;
+    let target_reverse = A::from_rotation_translation(target, translation).reverse();
+    let left = target_reverse.left_matrix();
+    let mut s = space.state();
+    let q0 = start(3);
+    let mut problem = FnLeastSquares {
+        dimensions: (space.dof(), 6),
+        evaluate: |q: &[f64], r: &mut DVector<f64>, j: &mut DMatrix<f64>| {
+            space.evaluate(q, &mut s).map_err(ProblemError::from_source)?;
+            let error = target_reverse.compose(&s.mean);
+            let sign = error.hemisphere();
+            let error = error.with_positive_scalar();
+            cdts_algebra::canonical::check_loggable(&error.to_canonical(), "log").map_err(ProblemError::from_source)?;
+            let (log, jacobian) = s.backend.log_with_jacobian_unchecked(&error, LogConvention::Decoupled);
+            // The canonical generator (DQ Robotics' log), whatever the algebra's own scale.
+            let to_canonical = A::GENERATOR_CHART.matrix::<f64>();
+            r.copy_from(&(to_canonical * log));
+            j.copy_from(&(to_canonical * jacobian * left * sign * &s.mean_jacobian));
+            Ok(())
+        },
+    };
+    solve_pulled(&space, &mut problem, q0, A::NAME)
+}
+
+/// The mean pose of the end effectors computed apart from the algebras: the rotation
+/// `exp(mean of the axis-angles)` (each quaternion in the identity's hemisphere) and the mean
+/// translation — the decoupled mean of logarithms, by nalgebra.
+fn independent_mean<A: MotorAlgebra<Scalar = f64>>(s: &CooperativeState<A>) -> (UnitQuaternion<f64>, Vector3<f64>) {
+    let n = s.chains.len() as f64;
+    let (mut axis_angle, mut translation) = (Vector3::zeros(), Vector3::zeros());
+    for c in &s.chains {
+        let t = c.ee.to_homogeneous();
+        let r = nalgebra::Rotation3::from_matrix_unchecked(t.fixed_view::<3, 3>(0, 0).into_owned());
+        axis_angle += UnitQuaternion::from_rotation_matrix(&r).scaled_axis();
+        translation += t.fixed_view::<3, 1>(0, 3).into_owned();
+    }
+    (UnitQuaternion::from_scaled_axis(axis_angle / n), translation / n)
+}
+
+/// `three-arm-mean`.
+pub fn three_arm_mean(backend: Backend) -> Result<Experiment, String> {
+    // The target: the start's mean pose raised 0.1 m and turned 0.2 rad about the vertical.
+    let initial = {
+        let space = space_at::<Cga>(&ceiling_bases(3), Backend::Canonical)?;
+        let mut s = space.state();
+        space.evaluate(&start(3), &mut s).map_err(|e| e.to_string())?;
+        s
+    };
+    let (r0, t0) = independent_mean(&initial);
+    let rotation = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.2) * r0;
+    let translation = t0 + Vector3::new(0.0, 0.0, 0.1);
+    let (dq, dq_state) = reach_mean::<cdts_dq::DualQuaternion<f64>>(&rotation, &translation, backend)?;
+    let (cga, cga_state) = reach_mean::<Cga>(&rotation, &translation, backend)?;
+    let (pga, _) = reach_mean::<cdts_pga::Motor<f64>>(&rotation, &translation, backend)?;
+    let mut checks = Vec::new();
+    for (solve, (r, t)) in [(&dq, independent_mean(&dq_state)), (&cga, independent_mean(&cga_state))] {
+        let a = solve.algebra.to_uppercase();
+        checks.push(Check::at_most(format!("{a}: mean position error (m)"), (t - translation).norm(), 1e-6));
+        checks.push(Check::at_most(format!("{a}: mean rotation error (rad)"), r.angle_to(&rotation), 1e-6));
+        checks.push(Check::at_least(format!("{a}: solve status is success (1 = yes)"), success(solve), 1.0));
+    }
+    checks.push(Check::at_least("PGA: solve status is success (1 = yes)", success(&pga), 1.0));
+    let difference = |a: &MultiSolve, b: &MultiSolve| {
+        a.q_final.iter().zip(&b.q_final).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+    };
+    checks.push(Check::at_most("DQ and CGA solutions agree (rad)", difference(&dq, &cga), 1e-9));
+    checks.push(Check::at_most("DQ and PGA solutions agree (rad)", difference(&dq, &pga), 1e-9));
+    let last = {
+        let space = space_at::<Cga>(&ceiling_bases(3), Backend::Canonical)?;
+        let mut s = space.state();
+        space.evaluate(&cga.q_final, &mut s).map_err(|e| e.to_string())?;
+        s
+    };
+    let figure = figure("three-arm-mean: the mean motor of three Pandas reaches a pose", &initial, &last, |s| {
+        let axis = rotation * Vector3::z();
+        s.shapes.push(Shape::Segment { from: translation, to: translation + axis * 0.15, color: "#d62728".into() });
+        s.shapes.push(Shape::Point { at: translation, color: "#d62728".into() });
+    });
+    let q = rotation.quaternion();
+    let target_json =
+        serde_json::json!({"kind": "pose", "translation": translation.as_slice(), "quaternion": [q.w, q.i, q.j, q.k]});
+    Ok(multi_experiment("three-arm-mean", "The mean motor exp(⅓ Σ log M_i) of three Pandas reaches a pose, Gauss-Newton with the null space pulled to the start, in DQ, CGA and PGA", backend, 3, target_json, vec![dq, cga, pga], checks, figure))
 }

@@ -23,7 +23,7 @@ type Dq = DualQuaternion<f64>;
 type Pga = cdts_pga::Motor<f64>;
 
 /// The experiments, in order.
-pub const NAMES: [&str; 8] = [
+pub const NAMES: [&str; 9] = [
     "reach-point",
     "reach-circle",
     "align-axes",
@@ -32,6 +32,7 @@ pub const NAMES: [&str; 8] = [
     "balance-plate",
     "three-arm-circle",
     "four-arm-sphere",
+    "three-arm-mean",
 ];
 
 /// Runs one experiment by name (balance-plate on the rigid-body plant).
@@ -51,6 +52,7 @@ pub fn run_experiment_on(name: &str, plant: super::balance::PlantKind, backend: 
         "balance-plate" => super::balance::balance_plate(plant, backend),
         "three-arm-circle" => super::multi::three_arm_circle(backend),
         "four-arm-sphere" => super::multi::four_arm_sphere(backend),
+        "three-arm-mean" => super::multi::three_arm_mean(backend),
         other => Err(format!("unknown experiment '{other}'")),
     }
 }
