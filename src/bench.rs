@@ -159,6 +159,40 @@ fn mpc_step<E: F64Evaluator>(budget: Duration, evaluator: &E, stack: &TaskStack<
     median_ns(budget, || drop(black_box(fixture.step())))
 }
 
+/// N arms on the ring of the multi-arm experiments, and a configuration for them.
+fn ring<A: MotorAlgebra<Scalar = f64>>(
+    n: usize,
+    backend: Backend,
+) -> Result<(cdts_core::cooperative::CooperativeTaskSpace<A>, Vec<f64>), String> {
+    let model = panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
+    let bases = crate::experiments::multi::ring_bases(n);
+    let chains = bases.iter().map(|b| cdts_core::kinematics::Chain::<A>::new(model.clone(), b)).collect();
+    let space = cdts_core::cooperative::CooperativeTaskSpace::new(chains, LogConvention::Decoupled)
+        .map_err(|e| e.to_string())?
+        .with_backend(backend);
+    Ok((space, (0..n).flat_map(|_| configuration()[..7].to_vec()).collect()))
+}
+
+/// `cooperative_mean`: three arms' kinematics and their mean motor with its Jacobian.
+fn cooperative_mean<A: MotorAlgebra<Scalar = f64>>(budget: Duration, backend: Backend) -> Result<f64, String> {
+    let (space, q) = ring::<A>(3, backend)?;
+    let mut s = space.state();
+    Ok(median_ns(budget, || drop(black_box(space.evaluate(black_box(&q), &mut s)))))
+}
+
+/// `cooperative_circle` (N = 3) and `cooperative_sphere` (N = 4): the arms' kinematics (and mean
+/// motor) and the cooperative primitive with its Jacobian.
+fn cooperative_primitive(budget: Duration, n: usize, backend: Backend) -> Result<f64, String> {
+    let (space, q) = ring::<Cga>(n, backend)?;
+    let mut s = space.state();
+    let mut x =
+        cdts_conformal::primitive::CooperativePrimitiveState::<Cga>::new(&vec![7; n]).map_err(|e| e.to_string())?;
+    Ok(median_ns(budget, || {
+        let _ = space.evaluate(black_box(&q), &mut s);
+        let _ = black_box(x.evaluate(&s));
+    }))
+}
+
 /// Runs every kernel by `backend` with about `budget` of measurement each.
 pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
     let mut out = BenchReport::default();
@@ -193,10 +227,19 @@ pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
         e.insert("dq".into(), d);
         e.insert("pga".into(), p);
     };
+    let (circle, sphere) = (cooperative_primitive(budget, 3, backend)?, cooperative_primitive(budget, 4, backend)?);
+    let mean = [
+        cooperative_mean::<Cga>(budget, backend)?,
+        cooperative_mean::<Dq>(budget, backend)?,
+        cooperative_mean::<cdts_pga::Motor<f64>>(budget, backend)?,
+    ];
     // The point pair and the cooperative point are CGA's alone.
     put("pointpair", Some(pointpair), None, None);
     put("ik_reach_point", Some(ik), None, None);
     put("mpc_step", Some(mpc_cga), Some(mpc_dq), Some(mpc_pga));
+    put("cooperative_circle", Some(circle), None, None);
+    put("cooperative_sphere", Some(sphere), None, None);
+    put("cooperative_mean", Some(mean[0]), Some(mean[1]), Some(mean[2]));
     Ok(out)
 }
 

@@ -55,12 +55,9 @@ pub struct CooperativePrimitiveState<A: ConformalAlgebra> {
     pub jacobian: DMatrix<A::Scalar>,
     /// The smallest distance between two end effectors (metres).
     pub min_distance: A::Scalar,
-}
-
-fn copy_column<T: cdts_algebra::Scalar>(out: &mut DMatrix<T>, k: usize, c: &[T], sign: T) {
-    for (r, &x) in c.iter().enumerate() {
-        out[(r, k)] = sign * x;
-    }
+    /// `W_i` for N = 3 (point pairs) and N = 4 (circles): each column's one wedge partner.
+    pairs: Vec<A::PointPair>,
+    circles: Vec<A::Circle>,
 }
 
 impl<A: ConformalAlgebra> CooperativePrimitiveState<A> {
@@ -82,6 +79,8 @@ impl<A: ConformalAlgebra> CooperativePrimitiveState<A> {
             value: vec![nalgebra::zero(); rows],
             jacobian: DMatrix::zeros(rows, dofs.iter().sum()),
             min_distance: nalgebra::zero(),
+            pairs: vec![A::PointPair::zero(); n],
+            circles: vec![A::Circle::zero(); n],
         })
     }
 
@@ -105,37 +104,47 @@ impl<A: ConformalAlgebra> CooperativePrimitiveState<A> {
         self.min_distance = min_distance(s);
         let x = &self.points;
         let (one, minus) = (lit::<A::Scalar>(1.0), lit::<A::Scalar>(-1.0));
-        let sign = |i: usize| if i % 2 == 0 { one } else { minus };
-        // The wedge of every point but i, in order.
-        let others = |i: usize| (0..n).filter(move |&j| j != i);
+        // W_i, the wedge of every point but i in order (a point for N = 2, a point pair for 3, a
+        // circle for 4), and X_c = (-1)^(N-1) X_last ∧ W_last.
+        let others = |i: usize| -> [usize; 3] {
+            let mut o = [0; 3];
+            for (slot, j) in o.iter_mut().zip((0..n).filter(|&j| j != i)) {
+                *slot = j;
+            }
+            o
+        };
+        for i in 0..n {
+            let o = others(i);
+            match n {
+                3 => self.pairs[i] = A::wedge(&x[o[0]], &x[o[1]]),
+                4 => self.circles[i] = A::wedge_point_pair(&x[o[2]], &A::wedge(&x[o[0]], &x[o[1]])),
+                _ => {}
+            }
+        }
         let mut column = 0;
         for i in 0..n {
-            let rest: Vec<usize> = others(i).collect();
+            let sign = if i % 2 == 0 { one } else { minus };
+            let other = others(i)[0];
             for k in 0..self.point_jacobians[i].ncols() {
                 let dx = column_point::<A>(&self.point_jacobians[i], k);
-                let c: Vec<A::Scalar> = match n {
-                    2 => A::wedge(&dx, &x[rest[0]]).coefficients().to_vec(),
-                    3 => A::wedge_point_pair(&dx, &A::wedge(&x[rest[0]], &x[rest[1]])).coefficients().to_vec(),
-                    _ => {
-                        let w = A::wedge_point_pair(&x[rest[2]], &A::wedge(&x[rest[0]], &x[rest[1]]));
-                        A::wedge_point_circle(&dx, &w).coefficients().to_vec()
-                    }
-                };
-                copy_column(&mut self.jacobian, column, &c, sign(i));
+                let mut out = self.jacobian.column_mut(column);
+                let mut put = |c: &[A::Scalar]| c.iter().zip(out.iter_mut()).for_each(|(v, o)| *o = sign * *v);
+                match n {
+                    2 => put(A::wedge(&dx, &x[other]).coefficients()),
+                    3 => put(A::wedge_point_pair(&dx, &self.pairs[i]).coefficients()),
+                    _ => put(A::wedge_point_circle(&dx, &self.circles[i]).coefficients()),
+                }
                 column += 1;
             }
         }
-        // X_c = (-1)^(N-1) X_last ∧ W_last.
         let last = n - 1;
-        let value: Vec<A::Scalar> = match n {
-            2 => A::wedge(&x[0], &x[1]).coefficients().to_vec(),
-            3 => A::wedge_point_pair(&x[2], &A::wedge(&x[0], &x[1])).coefficients().to_vec(),
-            _ => {
-                let w = A::wedge_point_pair(&x[2], &A::wedge(&x[0], &x[1]));
-                A::wedge_point_circle(&x[last], &w).coefficients().iter().map(|&v| minus * v).collect()
-            }
-        };
-        self.value.copy_from_slice(&value);
+        let sign = if last % 2 == 0 { one } else { minus };
+        let mut put = |c: &[A::Scalar]| c.iter().zip(self.value.iter_mut()).for_each(|(v, o)| *o = sign * *v);
+        match n {
+            2 => put(A::wedge(&x[1], &x[0]).coefficients()),
+            3 => put(A::wedge_point_pair(&x[2], &self.pairs[2]).coefficients()),
+            _ => put(A::wedge_point_circle(&x[3], &self.circles[3]).coefficients()),
+        }
         Ok(())
     }
 
@@ -158,12 +167,12 @@ fn column_point<A: ConformalAlgebra>(j: &DMatrix<A::Scalar>, k: usize) -> A::Poi
 
 /// The smallest distance between two end effectors, from the motors' translations.
 fn min_distance<A: ConformalAlgebra>(s: &CooperativeState<A>) -> A::Scalar {
-    let t: Vec<Vector3<A::Scalar>> = s.chains.iter().map(|c| c.ee.translation()).collect();
     let mut best: Option<A::Scalar> = None;
-    for i in 0..t.len() {
-        for j in i + 1..t.len() {
-            let d = (t[i] - t[j]).norm();
-            best = Some(best.map_or(d, |b| if d < b { d } else { b }));
+    for (i, a) in s.chains.iter().enumerate() {
+        let ta = a.ee.translation();
+        for b in &s.chains[i + 1..] {
+            let d = (ta - b.ee.translation()).norm();
+            best = Some(best.map_or(d, |m| if d < m { d } else { m }));
         }
     }
     best.unwrap_or_else(nalgebra::zero)
