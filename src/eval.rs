@@ -24,6 +24,8 @@ use crate::batch::{self, finite, fixed, show, BatchError, ResultsWriter, LENGTH_
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::{Motor, PointPair};
 use cdts_conformal::cooperative::PointPairState;
+use cdts_conformal::primitive::CooperativePrimitiveState;
+use cdts_core::cooperative::{CooperativeState, CooperativeTaskSpace};
 use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
 use cdts_core::robot::{panda, ArmModel, ModelError, Pose};
 use cdts_core::space::{CdtsError, CdtsState, DualArm};
@@ -185,6 +187,10 @@ impl BaseSpec {
     }
 }
 
+/// The most bases a request may hold (N arms: N kinematics passes and an 8 x N n mean Jacobian
+/// per configuration).
+pub const MAX_BASES: usize = 16;
+
 /// A `cdts eval` request.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -214,7 +220,7 @@ pub struct Request {
 
 /// The results of one configuration; arm 2 and the cooperative quantities are absent for a
 /// one-arm request.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
 #[allow(non_snake_case)]
 pub struct EvalResult {
     /// Arm 1's end-effector motor.
@@ -253,6 +259,17 @@ pub struct EvalResult {
     /// The cooperative point pair `X1 ∧ X2` (CGA only, two arms).
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub pointpair: Option<PointPairResult>,
+    /// With three or more bases: every arm's motor, Jacobian and homogeneous matrix (`M1`, `J1`,
+    /// `T1` repeat the first).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub arms: Option<Vec<MotorResult>>,
+    /// With three or more bases: the mean motor `exp((1/N) Σ log M_i)`, its Jacobian (8 x N n)
+    /// and homogeneous matrix.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub mean: Option<MotorResult>,
+    /// With three or four bases in CGA: the cooperative circle or sphere `X1 ∧ … ∧ XN`.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub primitive: Option<PrimitiveResult>,
     /// Indices (in the configuration) of the joints outside their URDF position limits: they
     /// are evaluated all the same, and this says so. Absent when every joint is inside.
     #[serde(skip_serializing_if = "Option::is_none", default)]
@@ -296,6 +313,84 @@ pub struct PointPairResult {
     /// Whether the end effectors coincide (distance below
     /// [`cdts_conformal::cooperative::COINCIDENCE_DISTANCE`]): the point pair then vanishes.
     pub degenerate: bool,
+}
+
+/// A motor with its Jacobian and homogeneous matrix.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[allow(non_snake_case)]
+pub struct MotorResult {
+    /// The motor's 8 coefficients.
+    pub M: Vec<f64>,
+    /// Its analytic Jacobian (8 rows).
+    pub J: Vec<Vec<f64>>,
+    /// Its homogeneous matrix.
+    pub T: Vec<Vec<f64>>,
+}
+
+/// The cooperative primitive of three or four end effectors.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct PrimitiveResult {
+    /// The blade names of its grade.
+    pub basis: Vec<String>,
+    /// Its coefficients.
+    pub value: Vec<f64>,
+    /// Its Jacobian (blades x N n).
+    pub jacobian: Vec<Vec<f64>>,
+    /// Whether two end effectors coincide (the primitive then vanishes).
+    pub degenerate: bool,
+}
+
+fn motor_result<A: MotorAlgebra<Scalar = f64>>(m: &A, j: &AnalyticJacobian<f64>) -> MotorResult {
+    MotorResult { M: motor_row(m), J: rows(j), T: homogeneous(m) }
+}
+
+/// What an algebra adds to an N-arm result (CGA's cooperative primitive).
+type MultiExtras<'a, A> = &'a mut dyn FnMut(&CooperativeState<A>) -> Option<PrimitiveResult>;
+
+fn primitive_result(s: &CooperativeState<Motor<f64>>) -> Option<PrimitiveResult> {
+    let dofs: Vec<usize> = s.chains.iter().map(|c| c.dof()).collect();
+    let mut x = CooperativePrimitiveState::<Motor<f64>>::new(&dofs).ok()?;
+    x.evaluate(s).ok()?;
+    Some(PrimitiveResult {
+        basis: x.basis(),
+        value: x.value.clone(),
+        jacobian: x.jacobian.row_iter().map(|r| r.iter().copied().collect()).collect(),
+        degenerate: x.check().is_err(),
+    })
+}
+
+/// Three or more bases: every arm, the mean motor, and what the algebra adds.
+fn evaluate_many<A: MotorAlgebra<Scalar = f64>>(
+    batch: &Batch<'_>,
+    extras: MultiExtras<'_, A>,
+    sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
+    checked: &dyn Fn(usize, EvalResult) -> Result<EvalResult, EvalError>,
+    limits: &dyn Fn(&[f64]) -> Option<Vec<usize>>,
+) -> Result<(), EvalError> {
+    let chains = batch.bases.iter().map(|b| Chain::<A>::new(batch.model.clone(), b)).collect();
+    let space = CooperativeTaskSpace::new(chains, batch.convention)
+        .map_err(|e| EvalError::Request(e.to_string()))?
+        .with_backend(batch.backend);
+    let mut s = space.state();
+    for (index, q) in batch.configurations.iter().enumerate() {
+        space.evaluate(q, &mut s).map_err(|error| EvalError::Configuration { index, error })?;
+        let arms: Vec<MotorResult> = s.chains.iter().map(|c| motor_result(&c.ee, &c.jacobian)).collect();
+        let first = &s.chains[0];
+        sink(checked(
+            index,
+            EvalResult {
+                M1: motor_row(&first.ee),
+                J1: rows(&first.jacobian),
+                T1: homogeneous(&first.ee),
+                arms: Some(arms),
+                mean: Some(motor_result(&s.mean, &s.mean_jacobian)),
+                primitive: extras(&s),
+                outside_limits: limits(q),
+                ..EvalResult::default()
+            },
+        )?)?;
+    }
+    Ok(())
 }
 
 fn point_pair_result(s: &CdtsState<Motor<f64>>, pair: &mut PointPairState<Motor<f64>>) -> PointPairResult {
@@ -378,6 +473,7 @@ struct Batch<'a> {
 fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
     batch: &Batch<'_>,
     extras: Extras<'_, A>,
+    multi_extras: MultiExtras<'_, A>,
     sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
 ) -> Result<(), EvalError> {
     let model = &batch.model;
@@ -398,6 +494,9 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
     let checked = |index: usize, r: EvalResult| {
         r.check_finite().map(|()| r).map_err(|message| EvalError::Unanswerable { index, message })
     };
+    if batch.bases.len() >= 3 {
+        return evaluate_many(batch, multi_extras, sink, &checked, &limits);
+    }
     if let [base] = batch.bases[..] {
         let chain = Chain::<A>::new(model.clone(), &base).with_backend(batch.backend);
         let mut s = chain.state();
@@ -422,6 +521,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
                     Ta: None,
                     pointpair: None,
                     outside_limits: limits(q),
+                    ..EvalResult::default()
                 },
             )?)?;
         }
@@ -453,6 +553,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
                 Ta: Some(homogeneous(&s.absolute)),
                 pointpair: extras(&s),
                 outside_limits: limits(q),
+                ..EvalResult::default()
             },
         )?)?;
     }
@@ -470,8 +571,11 @@ fn prepare<'a>(request: &'a Request, overrides: Overrides) -> Result<(AlgebraNam
     let backend = overrides.backend.unwrap_or(requested_backend);
     let bases: Vec<Pose> = match &request.bases {
         None => default_bases().to_vec(),
-        Some(specs) if specs.is_empty() || specs.len() > 2 => {
-            return Err(EvalError::Request(format!("\"bases\" must hold 1 or 2 poses, found {}", specs.len())));
+        Some(specs) if specs.is_empty() || specs.len() > MAX_BASES => {
+            return Err(EvalError::Request(format!(
+                "\"bases\" must hold 1 to {MAX_BASES} poses, found {}",
+                specs.len()
+            )));
         }
         Some(specs) => specs.iter().enumerate().map(|(i, b)| b.pose(i)).collect::<Result<_, _>>()?,
     };
@@ -489,10 +593,15 @@ fn dispatch(
         AlgebraName::Cga => {
             let n = batch.model.dof();
             let mut pair = PointPairState::new(n, n);
-            evaluate_with::<Motor<f64>>(batch, &mut |s| Some(point_pair_result(s, &mut pair)), sink)
+            evaluate_with::<Motor<f64>>(
+                batch,
+                &mut |s| Some(point_pair_result(s, &mut pair)),
+                &mut primitive_result,
+                sink,
+            )
         }
-        AlgebraName::Dq => evaluate_with::<DualQuaternion<f64>>(batch, &mut |_| None, sink),
-        AlgebraName::Pga => evaluate_with::<cdts_pga::Motor<f64>>(batch, &mut |_| None, sink),
+        AlgebraName::Dq => evaluate_with::<DualQuaternion<f64>>(batch, &mut |_| None, &mut |_| None, sink),
+        AlgebraName::Pga => evaluate_with::<cdts_pga::Motor<f64>>(batch, &mut |_| None, &mut |_| None, sink),
     }
 }
 

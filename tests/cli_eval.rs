@@ -194,8 +194,8 @@ fn bad_input_is_refused_with_a_message() {
         &with("configurations", json!([good, good[..13]])),
         "configuration 1: expected 14 joint values, found 13",
     );
-    refused(&[], &with("bases", json!([])), "1 or 2 poses");
-    refused(&[], &with("bases", json!([bases()[0], bases()[0], bases()[0]])), "1 or 2 poses");
+    refused(&[], &with("bases", json!([])), "1 to 16 poses");
+    refused(&[], &with("bases", json!(vec![bases()[0].clone(); 17])), "1 to 16 poses");
     refused(
         &[],
         &with("bases", json!([{"translation": [0, 0], "quaternion": [1, 0, 0, 0]}])),
@@ -326,4 +326,36 @@ fn pga_answers_the_same_poses_as_dq() {
             assert!(a.get("pointpair").is_none(), "PGA has no point pair");
         }
     }
+}
+
+#[test]
+fn three_or_more_bases_give_every_arm_the_mean_and_the_cooperative_primitive() {
+    let ring = json!([
+        {"translation": [0.75, 0.0, 0.0], "quaternion": [0.0, 0.0, 0.0, 1.0]},
+        {"translation": [-0.375, 0.65, 0.0], "quaternion": [0.5, 0.0, 0.0, -0.8660254037844386]},
+        {"translation": [-0.375, -0.65, 0.0], "quaternion": [0.5, 0.0, 0.0, 0.8660254037844386]},
+    ]);
+    let q: Vec<f64> = (0..3).flat_map(|k| configuration(0.1 * k as f64)[..7].to_vec()).collect();
+    for algebra in ["cga", "dq", "pga"] {
+        let r = ok(&[], &json!({"algebra": algebra, "bases": ring, "configurations": [q]}));
+        let result = &r["results"][0];
+        let arms = result["arms"].as_array().unwrap();
+        assert_eq!(arms.len(), 3);
+        assert_eq!(result["mean"]["J"][0].as_array().unwrap().len(), 21);
+        assert_eq!(result["M1"], arms[0]["M"]);
+        // Each arm as a one-arm request at its base gives the same motor.
+        for (k, arm) in arms.iter().enumerate() {
+            let one =
+                ok(&[], &json!({"algebra": algebra, "bases": [ring[k]], "configurations": [q[7 * k..7 * k + 7]]}));
+            assert_eq!(one["results"][0]["M1"], arm["M"], "{algebra} arm {k}");
+        }
+        // The cooperative circle in CGA only; two bases keep the two-arm schema.
+        assert_eq!(result["primitive"].is_object(), algebra == "cga", "{algebra}");
+        if algebra == "cga" {
+            assert_eq!(result["primitive"]["value"].as_array().unwrap().len(), 10);
+            assert_eq!(result["primitive"]["degenerate"], false);
+        }
+    }
+    let two = ok(&[], &request("cga", "decoupled"));
+    assert!(two["results"][0].get("arms").is_none() && two["results"][0]["Mr"].is_array());
 }
