@@ -218,6 +218,70 @@ mod primitive {
         assert!(value_error < 1e-15 && (&p.jacobian - &pair.jacobian).amax() < 1e-15);
     }
 
+    fn ee_positions(space: &CooperativeTaskSpace<Cga>, q: &[f64]) -> Vec<Vector3<f64>> {
+        let mut s = space.state();
+        space.evaluate(q, &mut s).unwrap();
+        s.chains.iter().map(|c| c.ee.to_homogeneous().fixed_view::<3, 1>(0, 3).into_owned()).collect()
+    }
+
+    /// The radius of the round through the points, by elementary geometry.
+    fn radius_through(p: &[Vector3<f64>]) -> f64 {
+        match p.len() {
+            2 => 0.5 * (p[1] - p[0]).norm(),
+            3 => {
+                let (a, b) = (p[1] - p[0], p[2] - p[0]);
+                a.norm() * b.norm() * (a - b).norm() / (2.0 * a.cross(&b).norm())
+            }
+            _ => {
+                let m = nalgebra::Matrix3::from_rows(&[
+                    (p[1] - p[0]).transpose(),
+                    (p[2] - p[0]).transpose(),
+                    (p[3] - p[0]).transpose(),
+                ]);
+                let rhs = Vector3::new(
+                    0.5 * (p[1].norm_squared() - p[0].norm_squared()),
+                    0.5 * (p[2].norm_squared() - p[0].norm_squared()),
+                    0.5 * (p[3].norm_squared() - p[0].norm_squared()),
+                );
+                (p[0] - m.lu().solve(&rhs).unwrap()).norm()
+            }
+        }
+    }
+
+    #[test]
+    fn the_squared_radius_is_the_geometric_one_and_its_gradient_its_derivative() {
+        for n in 2..=4 {
+            let space = ring::<Cga>(n, LogConvention::Decoupled, Backend::Canonical);
+            for seed in [0.37, 1.3] {
+                let q = configuration(n, seed);
+                let (r2, gradient) = primitive(&space, &q).squared_radius().unwrap();
+                let r = radius_through(&ee_positions(&space, &q));
+                assert!((r2.sqrt() - r).abs() < 1e-12 * (1.0 + r), "N={n}: {} against {r}", r2.sqrt());
+                let f = |x: &DVector<f64>| {
+                    DVector::from_element(1, primitive(&space, x.as_slice()).squared_radius().unwrap().0)
+                };
+                let fd = central_jacobian(f, &DVector::from_column_slice(&q), 1e-6);
+                let g = DVector::from_vec(gradient);
+                let e = (fd.row(0).transpose() - &g).amax() / (1.0 + g.amax());
+                assert!(e < 1e-6, "N={n} seed {seed}: {e:e}");
+            }
+        }
+        // Three collinear end effectors: a line, no radius.
+        let model = panda("panda_hand_tcp").unwrap();
+        let chains = (0..3)
+            .map(|k| {
+                Chain::<Cga>::new(
+                    model.clone(),
+                    &Pose { translation: Vector3::new(0.0, 0.4 * k as f64, 0.0), ..Pose::identity() },
+                )
+            })
+            .collect();
+        let row = CooperativeTaskSpace::new(chains, LogConvention::Decoupled).unwrap();
+        let q: Vec<f64> = (0..3).flat_map(|_| configuration(1, 0.5)).collect();
+        let flat = primitive(&row, &q).squared_radius().map(|(r2, _)| r2);
+        assert!(flat.is_none_or(|r2| r2.abs() > 1e6), "{flat:?}");
+    }
+
     #[test]
     fn counts_other_than_two_to_four_are_refused() {
         for dofs in [vec![7], vec![7; 5]] {

@@ -81,6 +81,10 @@ pub trait ConformalAlgebra: MotorAlgebra {
     /// `X ∧ C` for a point and a circle: the sphere through the circle and the point (zero iff
     /// `X` lies on `C`).
     fn wedge_point_circle(x: &Self::Point, circle: &Self::Circle) -> Self::Sphere;
+    /// The squared radius of a round (point pair, circle, sphere) `X`, and its rate along `dX`:
+    /// `ρ² = -⟨X X̃⟩ / ⟨(e∞⌋X)(e∞⌋X)~⟩` (checked against the circle through three points and the
+    /// sphere through four). The denominator vanishes for a flat (a line, a plane): `None`.
+    fn squared_radius_rate(x: &Self::Multivector, dx: &Self::Multivector) -> Option<(Self::Scalar, Self::Scalar)>;
     /// The commutator `L1 × L2` of two lines (zero iff they coincide).
     fn line_commutator(a: &Self::Line, b: &Self::Line) -> Self::PointPair;
     /// The velocity bivector `Ξ = Ṁ M̃` of a motor `m` moving at `rate`.

@@ -51,6 +51,19 @@ impl<T: Scalar> ConformalAlgebra for Motor<T> {
         Sphere { c: vector_op_trivector(&x.c, &circle.c) }
     }
 
+    fn squared_radius_rate(x: &Multivector<T>, dx: &Multivector<T>) -> Option<(T, T)> {
+        let infinity = Point { c: [T::zero(), T::zero(), T::zero(), T::zero(), T::one()] }.to_multivector();
+        let (e, de) = (infinity.left_contraction(x), infinity.left_contraction(dx));
+        let (n, d) = (x.geometric(&x.reverse()).scalar(), e.geometric(&e.reverse()).scalar());
+        // ⟨A B̃⟩ is symmetric: d⟨X X̃⟩ = 2⟨dX X̃⟩.
+        let two = lit::<T>(2.0);
+        let (dn, dd) = (two * dx.geometric(&x.reverse()).scalar(), two * de.geometric(&e.reverse()).scalar());
+        if !(d.abs() > lit::<T>(1e-300) * n.abs().max(T::one())) {
+            return None;
+        }
+        Some((-n / d, -(dn * d - n * dd) / (d * d)))
+    }
+
     #[inline]
     fn line_commutator(a: &Line<T>, b: &Line<T>) -> PointPair<T> {
         a.commutator(b)

@@ -148,6 +148,30 @@ impl<A: ConformalAlgebra> CooperativePrimitiveState<A> {
         Ok(())
     }
 
+    /// The squared radius `ρ²` of `X_c` (half the end effectors' distance for N = 2, the circle's
+    /// or sphere's radius for 3 and 4) and its gradient with respect to all joints; `None` where
+    /// `X_c` is flat (collinear or coplanar end effectors: the radius is infinite).
+    pub fn squared_radius(&self) -> Option<(A::Scalar, Vec<A::Scalar>)> {
+        fn of<A: ConformalAlgebra, X: ConformalPrimitive<A>>(c: &[A::Scalar]) -> Option<A::Multivector> {
+            X::from_coefficients(c).map(|x| x.to_multivector())
+        }
+        let round = |c: &[A::Scalar]| match self.grade {
+            2 => of::<A, A::PointPair>(c),
+            3 => of::<A, A::Circle>(c),
+            _ => of::<A, A::Sphere>(c),
+        };
+        let x = round(&self.value)?;
+        let mut value = None;
+        let mut gradient = Vec::with_capacity(self.jacobian.ncols());
+        for k in 0..self.jacobian.ncols() {
+            let dx = round(self.jacobian.column(k).as_slice())?;
+            let (r2, rate) = A::squared_radius_rate(&x, &dx)?;
+            value = Some(r2);
+            gradient.push(rate);
+        }
+        value.map(|v| (v, gradient))
+    }
+
     /// `Ok` unless two end effectors (nearly) coincide, where `X_c` vanishes.
     pub fn check(&self) -> Result<(), CoincidentEndEffectors> {
         if self.min_distance >= lit(COINCIDENCE_DISTANCE) {
