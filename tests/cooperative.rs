@@ -224,27 +224,13 @@ mod primitive {
         s.chains.iter().map(|c| c.ee.to_homogeneous().fixed_view::<3, 1>(0, 3).into_owned()).collect()
     }
 
-    /// The radius of the round through the points, by elementary geometry.
+    /// The radius of the round through the points, by elementary geometry (the experiments'
+    /// independent checks, not the conformal code under test).
     fn radius_through(p: &[Vector3<f64>]) -> f64 {
         match p.len() {
             2 => 0.5 * (p[1] - p[0]).norm(),
-            3 => {
-                let (a, b) = (p[1] - p[0], p[2] - p[0]);
-                a.norm() * b.norm() * (a - b).norm() / (2.0 * a.cross(&b).norm())
-            }
-            _ => {
-                let m = nalgebra::Matrix3::from_rows(&[
-                    (p[1] - p[0]).transpose(),
-                    (p[2] - p[0]).transpose(),
-                    (p[3] - p[0]).transpose(),
-                ]);
-                let rhs = Vector3::new(
-                    0.5 * (p[1].norm_squared() - p[0].norm_squared()),
-                    0.5 * (p[2].norm_squared() - p[0].norm_squared()),
-                    0.5 * (p[3].norm_squared() - p[0].norm_squared()),
-                );
-                (p[0] - m.lu().solve(&rhs).unwrap()).norm()
-            }
+            3 => cdts::experiments::multi::circle_through(p).2,
+            _ => cdts::experiments::multi::sphere_through(p).unwrap().1,
         }
     }
 

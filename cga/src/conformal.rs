@@ -58,7 +58,8 @@ impl<T: Scalar> ConformalAlgebra for Motor<T> {
         // ⟨A B̃⟩ is symmetric: d⟨X X̃⟩ = 2⟨dX X̃⟩.
         let two = lit::<T>(2.0);
         let (dn, dd) = (two * dx.geometric(&x.reverse()).scalar(), two * de.geometric(&e.reverse()).scalar());
-        if !(d.abs() > lit::<T>(1e-300) * n.abs().max(T::one())) {
+        // A flat (or NaN): no radius.
+        if d.abs() <= lit::<T>(1e-300) * n.abs().max(T::one()) || !d.is_finite() {
             return None;
         }
         Some((-n / d, -(dn * d - n * dd) / (d * d)))
