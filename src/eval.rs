@@ -347,9 +347,16 @@ fn motor_result<A: MotorAlgebra<Scalar = f64>>(m: &A, j: &AnalyticJacobian<f64>)
 /// What an algebra adds to an N-arm result (CGA's cooperative primitive).
 type MultiExtras<'a, A> = &'a mut dyn FnMut(&CooperativeState<A>) -> Option<PrimitiveResult>;
 
-fn primitive_result(s: &CooperativeState<Motor<f64>>) -> Option<PrimitiveResult> {
-    let dofs: Vec<usize> = s.chains.iter().map(|c| c.dof()).collect();
-    let mut x = CooperativePrimitiveState::<Motor<f64>>::new(&dofs).ok()?;
+/// The cooperative primitive into `workspace` (made at the first configuration, reused after).
+fn primitive_result(
+    s: &CooperativeState<Motor<f64>>,
+    workspace: &mut Option<CooperativePrimitiveState<Motor<f64>>>,
+) -> Option<PrimitiveResult> {
+    if workspace.is_none() {
+        let dofs: Vec<usize> = s.chains.iter().map(|c| c.dof()).collect();
+        *workspace = CooperativePrimitiveState::new(&dofs).ok();
+    }
+    let x = workspace.as_mut()?;
     x.evaluate(s).ok()?;
     Some(PrimitiveResult {
         basis: x.basis(),
@@ -592,11 +599,11 @@ fn dispatch(
     match algebra {
         AlgebraName::Cga => {
             let n = batch.model.dof();
-            let mut pair = PointPairState::new(n, n);
+            let (mut pair, mut primitive) = (PointPairState::new(n, n), None);
             evaluate_with::<Motor<f64>>(
                 batch,
                 &mut |s| Some(point_pair_result(s, &mut pair)),
-                &mut primitive_result,
+                &mut |s| primitive_result(s, &mut primitive),
                 sink,
             )
         }

@@ -32,7 +32,7 @@
 
 use crate::kinematics::{AnalyticJacobian, Chain, ChainState, KinematicsError};
 use crate::space::CdtsError;
-use cdts_algebra::{lit, Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::{lit, Backend, LogConvention, LogJacobian, MotorAlgebra};
 use std::fmt;
 
 /// Why a cooperative task space could not be built.
@@ -73,6 +73,8 @@ pub struct CooperativeState<A: MotorAlgebra> {
     pub mean_jacobian: AnalyticJacobian<A::Scalar>,
     /// The backend that computed this state.
     pub backend: Backend,
+    /// Each chain's `s_i J_log(s_i M_i) / N` (a workspace: the mean's Jacobian is formed from it).
+    log_jacobians: Vec<LogJacobian<A::Scalar>>,
 }
 
 impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
@@ -125,6 +127,7 @@ impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
             chains: self.chains.iter().map(Chain::state).collect(),
             mean: A::identity(),
             mean_jacobian: AnalyticJacobian::zeros(self.dof()),
+            log_jacobians: vec![LogJacobian::zeros(); self.chains.len()],
             backend: self.backend(),
         }
     }
@@ -152,18 +155,17 @@ impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
         let weight = lit::<A::Scalar>(1.0 / self.chains.len() as f64);
         let mut sum = cdts_algebra::Generator::<A::Scalar>::zeros();
         // Each chain's `s_i J_log(s_i M_i) / N`, applied to its columns below.
-        let mut chains = Vec::with_capacity(self.chains.len());
-        for s in &state.chains {
+        for (s, chain_log) in state.chains.iter().zip(&mut state.log_jacobians) {
             let sign = s.ee.hemisphere();
             let m = s.ee.with_positive_scalar();
             cdts_algebra::canonical::check_loggable(&m.to_canonical(), "log").map_err(CdtsError::Algebra)?;
             let (log, jacobian) = backend.log_with_jacobian_unchecked(&m, self.convention);
             sum += log * weight;
-            chains.push(jacobian * (weight * sign));
+            *chain_log = jacobian * (weight * sign);
         }
         let (mean, exp_jacobian) = backend.exp_with_jacobian::<A>(&sum, self.convention);
         state.mean = mean;
-        for ((s, log_jacobian), &first) in state.chains.iter().zip(&chains).zip(&self.offsets) {
+        for ((s, log_jacobian), &first) in state.chains.iter().zip(&state.log_jacobians).zip(&self.offsets) {
             let chain = exp_jacobian * log_jacobian;
             for k in 0..s.jacobian.ncols() {
                 let column = chain * s.jacobian.fixed_view::<8, 1>(0, k);
