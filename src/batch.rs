@@ -25,23 +25,22 @@ pub fn length_in_range(x: f64) -> bool {
 }
 
 /// The first prismatic joint of `q` outside the validity range, as a message; `q` holds one or
-/// more arms of `model` one after another.
+/// more arms of `model` one after another. The rule and the words are the kinematics' own
+/// ([`cdts_core::kinematics::KinematicsError::OutOfRange`]), which every surface applies.
 pub fn prismatic_out_of_range(model: &cdts_core::robot::ArmModel, q: &[f64]) -> Option<String> {
     let n = model.dof().max(1);
     let k = (0..q.len())
         .find(|&k| model.joints[k % n].kind == cdts_core::robot::JointKind::Prismatic && !length_in_range(q[k]))?;
-    Some(format!(
-        "joint {k} (prismatic) at {} m is outside the validity range of ±{} m",
-        show(q[k]),
-        show(LENGTH_LIMIT)
-    ))
+    Some(cdts_core::kinematics::KinematicsError::OutOfRange { joint: k, value: q[k] }.to_string())
 }
 
 /// Why a batch could not be read or written.
 #[derive(Debug, Clone, PartialEq)]
 pub enum BatchError {
-    /// Not JSON, not a request, or larger than [`REQUEST_LIMIT`].
+    /// Not JSON, or larger than [`REQUEST_LIMIT`].
     Json(String),
+    /// JSON, but not of the expected shape (a field of the wrong type, a missing field).
+    Shape(String),
     /// The response could not be written (a full disk, a closed pipe).
     Output(String),
 }
@@ -49,7 +48,7 @@ pub enum BatchError {
 impl fmt::Display for BatchError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            BatchError::Json(e) => write!(f, "invalid request JSON: {e}"),
+            BatchError::Json(e) | BatchError::Shape(e) => write!(f, "invalid request JSON: {e}"),
             BatchError::Output(e) => write!(f, "cannot write the response: {e}"),
         }
     }
@@ -73,12 +72,59 @@ impl<R: Read> Read for Counting<R> {
 /// refused as soon as the limit is passed, whatever it holds (`/dev/zero` is refused at its
 /// first byte, an endless array at the limit).
 pub fn read_json<T: DeserializeOwned>(reader: impl Read, limit: u64) -> Result<T, BatchError> {
+    read(reader, limit, false)
+}
+
+/// [`read_json`] of a document that must be a JSON object `{...}`, as every request and result
+/// file is: an array (`[]`, or a request's fields by position) is refused as such.
+pub fn read_object<T: DeserializeOwned>(reader: impl Read, limit: u64) -> Result<T, BatchError> {
+    read(reader, limit, true)
+}
+
+fn read<T: DeserializeOwned>(reader: impl Read, limit: u64, object: bool) -> Result<T, BatchError> {
     let mut counting = Counting { inner: BufReader::with_capacity(1 << 16, reader.take(limit + 1)), count: 0 };
+    if object {
+        let (skipped, next) = skip_white_space(&mut counting.inner).map_err(|e| BatchError::Json(e.to_string()))?;
+        counting.count += skipped;
+        expect_object(next)?;
+    }
     let parsed = serde_json::from_reader(&mut counting);
     if counting.count > limit {
         return Err(BatchError::Json(format!("the request is larger than the limit of {limit} bytes")));
     }
-    parsed.map_err(|e| BatchError::Json(e.to_string()))
+    parsed.map_err(|e| match e.is_data() {
+        true => BatchError::Shape(e.to_string()),
+        false => BatchError::Json(e.to_string()),
+    })
+}
+
+/// Consumes white space; returns how much, and the next byte, left unread (None at the end).
+pub fn skip_white_space(reader: &mut impl std::io::BufRead) -> std::io::Result<(u64, Option<u8>)> {
+    let mut skipped = 0;
+    loop {
+        let buf = reader.fill_buf()?;
+        if buf.is_empty() {
+            return Ok((skipped, None));
+        }
+        let (consumed, next) = match buf.iter().position(|b| !b.is_ascii_whitespace()) {
+            Some(k) => (k, Some(buf[k])),
+            None => (buf.len(), None),
+        };
+        reader.consume(consumed);
+        skipped += consumed as u64;
+        if next.is_some() {
+            return Ok((skipped, next));
+        }
+    }
+}
+
+/// `Ok` when a document starting with `first` may be a JSON object (an empty input is left to
+/// the parser, which says so).
+pub fn expect_object(first: Option<u8>) -> Result<(), BatchError> {
+    match first {
+        Some(b'{') | None => Ok(()),
+        Some(_) => Err(BatchError::Json("expected a JSON object {...}".into())),
+    }
 }
 
 /// Writes `{header fields..., "results": [r0, r1, ...]}` one result at a time.
@@ -140,13 +186,7 @@ pub fn fixed<const N: usize>(name: &str, values: &[f64]) -> Result<[f64; N], Str
 }
 
 /// A number for a message: plain where it reads well, in exponent notation otherwise.
-pub fn show(x: f64) -> String {
-    if x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
+pub use cdts_core::robot::show_number as show;
 
 /// The Euclidean norm without overflow or underflow on the way (`[1e155, 0, 0, 0]` has norm
 /// 1e155, not infinity).

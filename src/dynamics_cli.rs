@@ -14,7 +14,8 @@
 //! ```
 //!
 //! The same bad-input rules as `cdts eval`: one message on stderr, nothing on stdout, a non-zero
-//! exit, all or nothing, the results streamed ([`crate::batch`]). One exception keeps a batch
+//! exit, all or nothing, the results streamed ([`crate::batch`]), and the samples read one at a
+//! time, so that memory stays flat in their number ([`run`]). One exception keeps a batch
 //! whole: forward dynamics can fail at a sample where the rest is well defined (a mass matrix
 //! singular to working precision, as where a chain ends in massless fingers); that sample then
 //! carries `aba_error` with the reason instead of `aba_ddq`, and the batch goes on.
@@ -23,10 +24,13 @@ use crate::batch::{self, fixed, ResultsWriter, REQUEST_LIMIT};
 use crate::eval::{load_model, parse_backend, EvalError};
 use cdts_algebra::Backend;
 use cdts_cga::Motor;
+use cdts_core::dynamics::DynamicsState;
 use cdts_core::dynamics::{Dynamics, DynamicsError, GRAVITY};
 use cdts_core::robot::Pose;
 use nalgebra::{DMatrix, Vector3};
+use serde::de::IgnoredAny;
 use serde::{Deserialize, Serialize};
+use std::fmt;
 use std::io::{Read, Write};
 
 /// One sample of a request.
@@ -106,26 +110,48 @@ pub struct Response {
     pub warnings: Vec<String>,
 }
 
-/// A validated request.
-struct Batch<'a> {
+/// A request's fields but its samples, which are read one at a time ([`run`]).
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+struct Settings {
+    #[serde(default)]
+    robot: Option<String>,
+    #[serde(default)]
+    ee_frame: Option<String>,
+    #[serde(default)]
+    gravity: Option<Vec<f64>>,
+    #[serde(default)]
+    backend: Option<String>,
+    /// Required, skipped here.
+    #[allow(dead_code)]
+    samples: IgnoredAny,
+}
+
+/// A validated request: the model, its dynamics and gravity.
+struct Batch {
     robot: String,
     dynamics: Dynamics<Motor<f64>>,
     gravity: [f64; 3],
-    samples: &'a [Sample],
 }
 
-fn prepare(request: &Request, backend: Option<Backend>) -> Result<Batch<'_>, EvalError> {
-    let requested = parse_backend(request.backend.as_deref().unwrap_or("canonical"))?;
+fn prepare(
+    robot: Option<&str>,
+    ee_frame: Option<&str>,
+    gravity: Option<&[f64]>,
+    requested: Option<&str>,
+    backend: Option<Backend>,
+) -> Result<Batch, EvalError> {
+    let requested = parse_backend(requested.unwrap_or("canonical"))?;
     let backend = backend.unwrap_or(requested);
-    let robot = request.robot.clone().unwrap_or_else(|| "panda".into());
-    let gravity = match &request.gravity {
+    let robot = robot.unwrap_or("panda").to_string();
+    let gravity = match gravity {
         None => [GRAVITY.x, GRAVITY.y, GRAVITY.z],
         Some(g) => fixed::<3>("\"gravity\"", g).map_err(EvalError::Request)?,
     };
-    let model = load_model(&robot, request.ee_frame.as_deref())?;
+    let model = load_model(&robot, ee_frame)?;
     let mut dynamics = Dynamics::<Motor<f64>>::new(model, &Pose::identity()).with_backend(backend);
     dynamics.gravity = Vector3::from(gravity);
-    Ok(Batch { robot, dynamics, gravity, samples: &request.samples })
+    Ok(Batch { robot, dynamics, gravity })
 }
 
 /// A sample's joint vector (`zeros` where the field is absent), of length `n`.
@@ -143,65 +169,90 @@ fn joint_field<'a>(
     Ok(x)
 }
 
-/// Evaluates every sample in order and hands each result to `sink`.
-fn evaluate_samples(
-    batch: &Batch<'_>,
-    sink: &mut dyn FnMut(SampleResult) -> Result<(), EvalError>,
-) -> Result<(), EvalError> {
-    let dynamics = &batch.dynamics;
-    let model = dynamics.chain().model();
-    let n = dynamics.dof();
-    let (lower, upper) = (model.lower_limits(), model.upper_limits());
-    let mut s = dynamics.state();
-    let zeros = vec![0.0; n];
-    let (mut rnea, mut g, mut ddq) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut m = DMatrix::zeros(n, n);
-    for (index, sample) in batch.samples.iter().enumerate() {
+/// The per-sample evaluation with its reused buffers.
+struct SampleEvaluator<'a> {
+    batch: &'a Batch,
+    state: DynamicsState<Motor<f64>>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    zeros: Vec<f64>,
+    rnea: Vec<f64>,
+    g: Vec<f64>,
+    ddq: Vec<f64>,
+    m: DMatrix<f64>,
+}
+
+impl<'a> SampleEvaluator<'a> {
+    fn new(batch: &'a Batch) -> Self {
+        let dynamics = &batch.dynamics;
+        let model = dynamics.chain().model();
+        let n = dynamics.dof();
+        SampleEvaluator {
+            batch,
+            state: dynamics.state(),
+            lower: model.lower_limits(),
+            upper: model.upper_limits(),
+            zeros: vec![0.0; n],
+            rnea: vec![0.0; n],
+            g: vec![0.0; n],
+            ddq: vec![0.0; n],
+            m: DMatrix::zeros(n, n),
+        }
+    }
+
+    /// The result of sample `index`, or why it has none.
+    fn evaluate(&mut self, index: usize, sample: &Sample) -> Result<SampleResult, EvalError> {
+        let dynamics = &self.batch.dynamics;
         let fail = |message: String| EvalError::Sample { index, message };
-        let q = joint_field(index, "q", Some(&sample.q), &zeros)?;
-        let v = joint_field(index, "v", sample.v.as_ref(), &zeros)?;
-        let a = joint_field(index, "a", sample.a.as_ref(), &zeros)?;
-        let tau = joint_field(index, "tau", sample.tau.as_ref(), &zeros)?;
-        if let Some(message) = batch::prismatic_out_of_range(model, q) {
+        let zeros = &self.zeros;
+        let q = joint_field(index, "q", Some(&sample.q), zeros)?;
+        let v = joint_field(index, "v", sample.v.as_ref(), zeros)?;
+        let a = joint_field(index, "a", sample.a.as_ref(), zeros)?;
+        let tau = joint_field(index, "tau", sample.tau.as_ref(), zeros)?;
+        if let Some(message) = batch::prismatic_out_of_range(dynamics.chain().model(), q) {
             return Err(fail(format!("\"q\": {message}")));
         }
         // Overflow anywhere is a refusal naming the quantity; only a singular mass matrix, a
         // property of the robot at q, leaves the sample's other results standing.
         let named = |quantity: &'static str| move |e: DynamicsError| fail(format!("{quantity}: {e}"));
-        dynamics.rnea(q, v, a, &mut s, &mut rnea).map_err(named("rnea_tau"))?;
-        dynamics.gravity_torque(q, &mut s, &mut g).map_err(named("gravity_tau"))?;
-        dynamics.mass_matrix(q, &mut s, &mut m).map_err(named("mass_matrix"))?;
-        let (aba_ddq, aba_error) = match dynamics.forward(q, v, tau, &mut s, &mut ddq) {
-            Ok(()) => (Some(ddq.clone()), None),
+        let s = &mut self.state;
+        dynamics.rnea(q, v, a, s, &mut self.rnea).map_err(named("rnea_tau"))?;
+        dynamics.gravity_torque(q, s, &mut self.g).map_err(named("gravity_tau"))?;
+        dynamics.mass_matrix(q, s, &mut self.m).map_err(named("mass_matrix"))?;
+        let (aba_ddq, aba_error) = match dynamics.forward(q, v, tau, s, &mut self.ddq) {
+            Ok(()) => (Some(self.ddq.clone()), None),
             Err(e @ DynamicsError::MassMatrix { .. }) => (None, Some(e.to_string())),
             Err(e) => return Err(named("aba_ddq")(e)),
         };
-        sink(SampleResult {
-            rnea_tau: rnea.clone(),
-            mass_matrix: m.row_iter().map(|r| r.iter().copied().collect()).collect(),
-            gravity_tau: g.clone(),
+        Ok(SampleResult {
+            rnea_tau: self.rnea.clone(),
+            mass_matrix: self.m.row_iter().map(|r| r.iter().copied().collect()).collect(),
+            gravity_tau: self.g.clone(),
             aba_ddq,
             aba_error,
-            outside_limits: Some(batch::outside_limits(q, &lower, &upper)).filter(|v| !v.is_empty()),
-        })?;
+            outside_limits: Some(batch::outside_limits(q, &self.lower, &self.upper)).filter(|v| !v.is_empty()),
+        })
     }
-    Ok(())
 }
 
 /// Evaluates a parsed request into memory (a library convenience; the program streams with
 /// [`run`]).
 pub fn evaluate(request: &Request, backend: Option<Backend>) -> Result<Response, EvalError> {
-    let batch = prepare(request, backend)?;
-    let mut results = Vec::with_capacity(batch.samples.len());
-    evaluate_samples(&batch, &mut |r| {
-        results.push(r);
-        Ok(())
-    })?;
+    let batch = prepare(
+        request.robot.as_deref(),
+        request.ee_frame.as_deref(),
+        request.gravity.as_deref(),
+        request.backend.as_deref(),
+        backend,
+    )?;
+    let mut evaluator = SampleEvaluator::new(&batch);
+    let results =
+        request.samples.iter().enumerate().map(|(i, s)| evaluator.evaluate(i, s)).collect::<Result<Vec<_>, _>>()?;
     Ok(Response { results, ..header(&batch) })
 }
 
 /// The response without its results.
-fn header(batch: &Batch<'_>) -> Response {
+fn header(batch: &Batch) -> Response {
     Response {
         robot: batch.robot.clone(),
         dof: batch.dynamics.dof(),
@@ -215,12 +266,150 @@ fn header(batch: &Batch<'_>) -> Response {
 /// Reads a request from `input` (at most [`REQUEST_LIMIT`] bytes), checks every sample, then
 /// writes the response to `output` one result at a time. On an error nothing is written.
 /// `backend` overrides the request's.
+///
+/// Memory does not grow with the number of samples: the request is copied to an unnamed
+/// temporary file ([`Spool`]) and read from there three times, each sample held only while it
+/// is evaluated: once for the other fields (which may stand before or after `"samples"`), once
+/// to check every sample, once to write the results.
 pub fn run(input: impl Read, output: impl Write, backend: Option<Backend>) -> Result<(), EvalError> {
-    let request: Request = batch::read_json(input, REQUEST_LIMIT)?;
-    let batch = prepare(&request, backend)?;
-    evaluate_samples(&batch, &mut |_| Ok(()))?;
+    let mut spool = Spool::copy(input, REQUEST_LIMIT)?;
+    let settings: Settings = batch::read_object(spool.reader()?, REQUEST_LIMIT)?;
+    let batch = prepare(
+        settings.robot.as_deref(),
+        settings.ee_frame.as_deref(),
+        settings.gravity.as_deref(),
+        settings.backend.as_deref(),
+        backend,
+    )?;
+    let mut evaluator = SampleEvaluator::new(&batch);
+    for_each_sample(spool.reader()?, |index, sample| evaluator.evaluate(index, &sample).map(drop))?;
     let mut writer = ResultsWriter::begin(output, &header(&batch))?;
-    evaluate_samples(&batch, &mut |r| writer.push(&r).map_err(EvalError::from))?;
+    for_each_sample(spool.reader()?, |index, sample| {
+        let result = evaluator.evaluate(index, &sample)?;
+        writer.push(&result).map_err(EvalError::from)
+    })?;
     writer.finish()?;
     Ok(())
+}
+
+/// A request copied to a temporary file that has no name (removed as soon as it is open), read
+/// again from its start as often as needed.
+struct Spool {
+    file: std::fs::File,
+}
+
+impl Spool {
+    /// Copies at most `limit` bytes of `input`; a longer input is refused.
+    fn copy(input: impl Read, limit: u64) -> Result<Self, EvalError> {
+        let spool_error =
+            |e: std::io::Error| EvalError::Json(format!("cannot keep the request in a temporary file: {e}"));
+        let dir = std::env::temp_dir();
+        let mut file = None;
+        for attempt in 0..16u32 {
+            let stamp = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos());
+            let path = dir.join(format!(".cdts-request-{}-{stamp}-{attempt}", std::process::id()));
+            match std::fs::OpenOptions::new().read(true).write(true).create_new(true).open(&path) {
+                Ok(f) => {
+                    let _ = std::fs::remove_file(&path);
+                    file = Some(f);
+                    break;
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                Err(e) => return Err(spool_error(e)),
+            }
+        }
+        let mut file = file.ok_or_else(|| spool_error(std::io::ErrorKind::AlreadyExists.into()))?;
+        // Not an object (`/dev/zero`, an array) is refused before anything is copied.
+        let mut input = std::io::BufReader::with_capacity(1 << 16, input.take(limit + 1));
+        let (skipped, first) = batch::skip_white_space(&mut input).map_err(|e| EvalError::Json(e.to_string()))?;
+        batch::expect_object(first)?;
+        let copied = skipped + std::io::copy(&mut input, &mut file).map_err(|e| EvalError::Json(e.to_string()))?;
+        if copied > limit {
+            return Err(EvalError::Json(format!("the request is larger than the limit of {limit} bytes")));
+        }
+        Ok(Spool { file })
+    }
+
+    /// A reader from the start.
+    fn reader(&mut self) -> Result<&std::fs::File, EvalError> {
+        use std::io::Seek;
+        self.file.rewind().map_err(|e| EvalError::Json(format!("cannot read the request back: {e}")))?;
+        Ok(&self.file)
+    }
+}
+
+/// Hands each sample of the request's `"samples"` to `visit`, one at a time, as it is parsed
+/// (every other field skipped); the first error of `visit` ends the reading and is returned.
+fn for_each_sample(
+    input: impl Read,
+    visit: impl FnMut(usize, Sample) -> Result<(), EvalError>,
+) -> Result<(), EvalError> {
+    let mut stop = None;
+    let seed = RequestSamples { visit, stop: &mut stop, index: 0 };
+    let mut de = serde_json::Deserializer::from_reader(std::io::BufReader::with_capacity(1 << 16, input));
+    let parsed = serde::de::DeserializeSeed::deserialize(seed, &mut de).and_then(|()| de.end());
+    match (stop, parsed) {
+        (Some(e), _) => Err(e),
+        (None, Err(e)) => Err(EvalError::Json(e.to_string())),
+        (None, Ok(())) => Ok(()),
+    }
+}
+
+/// The request object, visited for its samples.
+struct RequestSamples<'s, F> {
+    visit: F,
+    stop: &'s mut Option<EvalError>,
+    index: usize,
+}
+
+impl<'de, F: FnMut(usize, Sample) -> Result<(), EvalError>> serde::de::DeserializeSeed<'de> for RequestSamples<'_, F> {
+    type Value = ();
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+        d.deserialize_map(self)
+    }
+}
+
+impl<'de, F: FnMut(usize, Sample) -> Result<(), EvalError>> serde::de::Visitor<'de> for RequestSamples<'_, F> {
+    type Value = ();
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a request object")
+    }
+    fn visit_map<M: serde::de::MapAccess<'de>>(mut self, mut map: M) -> Result<(), M::Error> {
+        while let Some(key) = map.next_key::<std::borrow::Cow<'de, str>>()? {
+            if key == "samples" {
+                map.next_value_seed(SampleSeq(&mut self))?;
+            } else {
+                map.next_value::<IgnoredAny>()?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The `"samples"` array, visited element by element.
+struct SampleSeq<'a, 's, F>(&'a mut RequestSamples<'s, F>);
+
+impl<'de, F: FnMut(usize, Sample) -> Result<(), EvalError>> serde::de::DeserializeSeed<'de> for SampleSeq<'_, '_, F> {
+    type Value = ();
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+impl<'de, F: FnMut(usize, Sample) -> Result<(), EvalError>> serde::de::Visitor<'de> for SampleSeq<'_, '_, F> {
+    type Value = ();
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("an array of samples")
+    }
+    fn visit_seq<S: serde::de::SeqAccess<'de>>(self, mut seq: S) -> Result<(), S::Error> {
+        let r = self.0;
+        while let Some(sample) = seq.next_element::<Sample>()? {
+            if let Err(e) = (r.visit)(r.index, sample) {
+                *r.stop = Some(e);
+                return Err(serde::de::Error::custom("stopped"));
+            }
+            r.index += 1;
+        }
+        Ok(())
+    }
 }

@@ -136,7 +136,7 @@ impl fmt::Display for EvalError {
 impl From<BatchError> for EvalError {
     fn from(e: BatchError) -> Self {
         match e {
-            BatchError::Json(e) => EvalError::Json(e),
+            BatchError::Json(e) | BatchError::Shape(e) => EvalError::Json(e),
             BatchError::Output(e) => EvalError::Output(e),
         }
     }
@@ -707,7 +707,7 @@ pub fn evaluate(request: &Request, overrides: Overrides) -> Result<Response, Eva
 /// Reads a request from `input` (at most [`REQUEST_LIMIT`] bytes), checks every configuration,
 /// then writes the response to `output` one result at a time. On an error nothing is written.
 pub fn run(input: impl Read, output: impl Write, overrides: Overrides) -> Result<(), EvalError> {
-    let request: Request = batch::read_json(input, REQUEST_LIMIT)?;
+    let request: Request = batch::read_object(input, REQUEST_LIMIT)?;
     let (algebra, batch) = prepare(&request, overrides)?;
     // Pass 1: the whole batch is answerable (all or nothing), without keeping any result.
     dispatch(algebra, &batch, &mut |_| Ok(()))?;

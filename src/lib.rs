@@ -9,5 +9,6 @@ pub mod compare;
 pub mod dynamics_cli;
 pub mod eval;
 pub mod experiments;
+pub mod files;
 pub mod rng;
 pub mod tasks_report;

@@ -18,8 +18,8 @@ enum Command {
     /// Self-check of the motor algebras: bases, the CGA ↔ DQ and PGA ↔ DQ isomorphisms and each
     /// algebra's exp/log round trips on random motors, as a table.
     Algebra {
-        /// Number of random motor pairs to check.
-        #[arg(long, default_value_t = 10_000)]
+        /// Number of random motor pairs to check (1 to 100000).
+        #[arg(long, default_value_t = 10_000, value_parser = samples_range())]
         samples: usize,
     },
     /// The paper's experiments (inverse kinematics, and plate balancing by MPC) on two built-in
@@ -72,8 +72,8 @@ enum Command {
         #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..=60_000))]
         millis: u64,
         /// Random configurations for the precision (and the expressiveness table), besides the
-        /// hard cases.
-        #[arg(long, default_value_t = 32)]
+        /// hard cases (1 to 100000).
+        #[arg(long, default_value_t = 32, value_parser = samples_range())]
         samples: usize,
         /// Also write `compare.json` (the report) and `compare.svg` (the chart of the operation
         /// counts) into this directory, from the same run.
@@ -89,19 +89,21 @@ enum Command {
         backend: Option<BackendArg>,
     },
     /// The 3-D page of a result file: reads RESULT.json (its "view", as `cdts experiments`
-    /// writes it) and writes one self-contained HTML page that opens offline.
+    /// writes it; at most 512 MiB) and writes one self-contained HTML page that opens offline,
+    /// each scene thinned to 400 frames.
     View {
-        /// The result file.
+        /// The result file (`-` for standard input).
         result: std::path::PathBuf,
-        /// The page to write (default: RESULT with the extension .html).
+        /// The page to write (default: RESULT with the extension .html; standard output when
+        /// the result comes from standard input). Never the result itself.
         #[arg(long)]
         out: Option<std::path::PathBuf>,
     },
     /// Which task each algebra expresses, and whether the CGA, DQ and PGA formulations have the
     /// same solutions (measured at random configurations of the built-in workcell), as a table.
     Tasks {
-        /// Number of random configurations.
-        #[arg(long, default_value_t = 1000)]
+        /// Number of random configurations (1 to 100000).
+        #[arg(long, default_value_t = 1000, value_parser = samples_range())]
         samples: usize,
     },
     /// Batch evaluation: reads one JSON request on stdin (algebra, log, robot, ee_frame, bases,
@@ -118,6 +120,14 @@ enum Command {
         #[arg(long, value_enum)]
         backend: Option<BackendArg>,
     },
+}
+
+/// The bound of every `--samples`: a report over more random configurations says nothing more,
+/// and the run's time and memory stay bounded.
+const MAX_SAMPLES: u64 = 100_000;
+
+fn samples_range() -> clap::builder::RangedU64ValueParser<usize> {
+    clap::builder::RangedU64ValueParser::<usize>::new().range(1..=MAX_SAMPLES)
 }
 
 /// Which computation answers: each algebra's own operations, or the canonical chart.
@@ -272,6 +282,9 @@ fn main() -> ExitCode {
             emit(out, &text)
         }),
         Command::Compare { json, millis, samples, out: dir } => report("compare", |out| {
+            if let Some(dir) = &dir {
+                cdts::files::check_output_dir(dir)?;
+            }
             let options = cdts::compare::Options { budget: std::time::Duration::from_millis(millis), samples };
             let report = cdts::compare::run(options, |k| eprintln!("cdts compare: {k}"))?;
             let json_text = serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n";
@@ -291,14 +304,30 @@ fn main() -> ExitCode {
         Command::Dynamics { backend } => report("dynamics", |out| {
             cdts::dynamics_cli::run(std::io::stdin().lock(), out, backend.map(Into::into)).map_err(|e| e.to_string())
         }),
-        Command::View { result, out } => report("view", |_| {
-            let text =
-                std::fs::read_to_string(&result).map_err(|e| format!("cannot read {}: {e}", result.display()))?;
-            let page = cdts_view::page_of_result(&text).map_err(|e| format!("{}: {e}", result.display()))?;
-            let path = out.unwrap_or_else(|| result.with_extension("html"));
-            std::fs::write(&path, page).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-            eprintln!("cdts view: {}", path.display());
-            Ok(())
+        Command::View { result, out } => report("view", |stdout| {
+            use cdts::files::{self, Source};
+            let source = Source::of(&result);
+            // Standard input has no name to put `.html` on: its page goes to standard output.
+            let target = out.or_else(|| match &source {
+                Source::Stdin => None,
+                Source::File(p) => Some(p.with_extension("html")),
+            });
+            if let Some(path) = &target {
+                files::check_output_file(path)?;
+                if files::same_file(path, &result) {
+                    return Err(format!("{} is the result itself: name another page with --out", path.display()));
+                }
+            }
+            let result = files::read_result(&source)?;
+            let page = cdts_view::page_of_view(result.view).map_err(|e| format!("{}: {e}", source.name()))?;
+            match target {
+                Some(path) => {
+                    std::fs::write(&path, page).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+                    eprintln!("cdts view: {}", path.display());
+                    Ok(())
+                }
+                None => emit(stdout, &page),
+            }
         }),
         Command::Tasks { samples } => {
             report("tasks", |out| emit(out, &cdts::tasks_report::run(samples).map_err(|e| e.to_string())?))

@@ -194,3 +194,40 @@ fn the_response_is_written_as_it_is_computed_and_equals_the_library() {
     assert_eq!(library.log, LogConvention::Screw.name());
     assert_eq!(library.motor_basis, cdts_dq::DualQuaternion::<f64>::BASIS.map(String::from).to_vec());
 }
+
+#[test]
+fn requests_must_be_json_objects() {
+    for text in ["[]", "  [\"cga\", null, null, null, null, null, [[0.1]]]", "3", "\"panda\""] {
+        for name in ["eval", "dynamics"] {
+            refused_with(&run(&[name], text), "expected a JSON object");
+        }
+    }
+}
+
+#[test]
+fn an_empty_robot_says_it_has_no_links() {
+    let dir = std::env::temp_dir().join(format!("cdts-empty-robot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("empty.urdf");
+    std::fs::write(&path, r#"<robot name="empty"></robot>"#).unwrap();
+    let request = json!({"robot": path.to_str().unwrap(), "ee_frame": "a", "configurations": [[]]});
+    refused_with(&eval(&request), "the robot has no links");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn report_sizes_are_bounded_and_outputs_checked_first() {
+    for args in [["compare", "--samples", "10000000"], ["tasks", "--samples", "100001"], ["algebra", "--samples", "0"]]
+    {
+        let out = run(&args, "");
+        assert_eq!(out.code, 2, "{args:?}: {}", out.stderr);
+        assert!(out.stderr.contains("not in 1..=100000"), "{args:?}: {}", out.stderr);
+    }
+    // --out through a file: refused at once, before any measuring (which takes seconds).
+    let file = std::env::temp_dir().join(format!("cdts-compare-out-{}", std::process::id()));
+    std::fs::write(&file, "").unwrap();
+    let out = run(&["compare", "--out", file.join("sub").to_str().unwrap()], "");
+    // One line: no kernel was measured (each prints its progress line first).
+    refused_with(&out, "cannot create");
+    let _ = std::fs::remove_file(&file);
+}

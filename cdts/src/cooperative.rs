@@ -138,10 +138,7 @@ impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
             return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() }.into());
         }
         for ((chain, s), &first) in self.chains.iter().zip(&mut state.chains).zip(&self.offsets) {
-            chain.evaluate(&q[first..first + chain.dof()], s).map_err(|e| match e {
-                KinematicsError::NonFinite { joint } => KinematicsError::NonFinite { joint: joint + first },
-                other => other,
-            })?;
+            chain.evaluate(&q[first..first + chain.dof()], s).map_err(|e| e.offset(first))?;
         }
         state.configuration.copy_from_slice(q);
         state.backend = self.backend();
@@ -155,10 +152,13 @@ impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
         let weight = lit::<A::Scalar>(1.0 / self.chains.len() as f64);
         let mut sum = cdts_algebra::Generator::<A::Scalar>::zeros();
         // Each chain's `s_i J_log(s_i M_i) / N`, applied to its columns below.
-        for (s, chain_log) in state.chains.iter().zip(&mut state.log_jacobians) {
+        for (arm, (s, chain_log)) in state.chains.iter().zip(&mut state.log_jacobians).enumerate() {
             let sign = s.ee.hemisphere();
             let m = s.ee.with_positive_scalar();
-            cdts_algebra::canonical::check_loggable(&m.to_canonical(), "log").map_err(CdtsError::Algebra)?;
+            cdts_algebra::canonical::check_loggable(&m.to_canonical(), "log").map_err(|error| CdtsError::Algebra {
+                quantity: format!("mean motor (arm {} of {})", arm + 1, self.chains.len()),
+                error,
+            })?;
             let (log, jacobian) = backend.log_with_jacobian_unchecked(&m, self.convention);
             sum += log * weight;
             *chain_log = jacobian * (weight * sign);

@@ -1,7 +1,11 @@
 //! Rigid-body dynamics of a chain, generic over the motor algebra: the link placements are the
 //! joint frames of one kinematics pass ([`Chain::evaluate`], motors), twists and wrenches are
-//! spatial 6-vectors `[ω; v]` / `[n; f]` in world coordinates at the world origin (Featherstone's
-//! Plücker coordinates), so that the base pose and gravity need no special treatment.
+//! spatial 6-vectors `[ω; v]` / `[n; f]` in world axes (Featherstone's Plücker coordinates),
+//! about the origin of the first joint's frame rather than the world origin. Joint torques,
+//! the mass matrix and forward dynamics do not depend on where the arm stands, but spatial
+//! inertias about a far point do (`m |c|²` at 10⁶ m is 10¹² times the link's own inertia, and
+//! the mass matrix loses twelve digits to cancellation); about the first joint every position is
+//! the arm's own size, and the results are the same at 1 km or 1000 km as at the origin.
 //!
 //! - [`Dynamics::rnea`] — inverse dynamics `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (recursive
 //!   Newton-Euler, gravity as a base acceleration);
@@ -169,9 +173,18 @@ fn cholesky_solve_upper(m: &mut DMatrix<f64>, b: &mut [f64]) -> Result<(), Dynam
 }
 
 impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
-    /// The dynamics of `model` with its root at `base`, under [`GRAVITY`].
-    pub fn new(model: ArmModel, base: &Pose) -> Self {
-        Dynamics { chain: Chain::new(model, base), gravity: GRAVITY }
+    /// The dynamics of `model` with its root at `base`, under [`GRAVITY`] (in world axes).
+    ///
+    /// The chain is placed with its first joint's frame at the origin, keeping every rotation:
+    /// the base and the placement before the first joint (a URDF's fixed root joint) contribute
+    /// their orientation, which turns gravity, and not their translation, which changes nothing
+    /// but the digits (module documentation).
+    pub fn new(mut model: ArmModel, base: &Pose) -> Self {
+        if let Some(first) = model.joints.first_mut() {
+            first.placement.translation = Vector3::zeros();
+        }
+        let oriented = Pose { rotation: base.rotation, translation: Vector3::zeros() };
+        Dynamics { chain: Chain::new(model, &oriented), gravity: GRAVITY }
     }
 
     /// The same dynamics with the kinematics pass of `backend`.
@@ -179,7 +192,8 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
         Dynamics { chain: self.chain.with_backend(backend), ..self }
     }
 
-    /// The kinematic chain.
+    /// The kinematic chain the dynamics runs on: the arm's, in world axes, its first joint's
+    /// frame at the origin ([`Dynamics::new`]).
     pub fn chain(&self) -> &Chain<A> {
         &self.chain
     }
@@ -382,7 +396,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
 
     /// The joint torques of an external force `force` (N, world axes) applied at the end
     /// effector of the last evaluated state: `τ = J_vᵀ f` with `J_v` the end-effector point's
-    /// velocity Jacobian.
+    /// velocity Jacobian (independent of the reference point, which is the first joint's).
     pub fn external_torque(
         &self,
         s: &DynamicsState<A>,

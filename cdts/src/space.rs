@@ -22,21 +22,34 @@ use std::fmt;
 pub enum CdtsError {
     /// The configuration was refused.
     Kinematics(KinematicsError),
-    /// The relative motor has no logarithm (it is not a unit motor to working precision: the
-    /// arms' coordinates are too large for the double-precision product `M̃2 M1`).
-    Algebra(AlgebraError),
+    /// A motor whose logarithm is needed has none (it is not a unit motor to working precision:
+    /// the arms' coordinates are too large for double precision). `quantity` names it: the
+    /// relative motor `M̃2 M1` of two arms, or an arm's motor in the N-arm mean.
+    Algebra {
+        /// Which motor: `"relative motor"`, `"mean motor (arm 2)"`, ...
+        quantity: String,
+        /// What the algebra said.
+        error: AlgebraError,
+    },
 }
 
 impl fmt::Display for CdtsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             CdtsError::Kinematics(e) => write!(f, "{e}"),
-            CdtsError::Algebra(e) => write!(f, "relative motor: {e}"),
+            CdtsError::Algebra { quantity, error } => write!(f, "{quantity}: {error}"),
         }
     }
 }
 
 impl std::error::Error for CdtsError {}
+
+impl CdtsError {
+    /// The relative motor has no logarithm.
+    pub fn relative(error: AlgebraError) -> Self {
+        CdtsError::Algebra { quantity: "relative motor".into(), error }
+    }
+}
 
 impl From<KinematicsError> for CdtsError {
     fn from(e: KinematicsError) -> Self {
@@ -228,10 +241,7 @@ impl<A: MotorAlgebra> DualArm<A> {
             return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() }.into());
         }
         self.arm1.evaluate(&q[..n1], &mut state.arm1)?;
-        self.arm2.evaluate(&q[n1..], &mut state.arm2).map_err(|e| match e {
-            KinematicsError::NonFinite { joint } => KinematicsError::NonFinite { joint: joint + n1 },
-            other => other,
-        })?;
+        self.arm2.evaluate(&q[n1..], &mut state.arm2).map_err(|e| e.offset(n1))?;
         state.configuration.copy_from_slice(q);
         state.backend = self.backend();
         if state.backend == Backend::Native {
@@ -254,7 +264,7 @@ impl<A: MotorAlgebra> DualArm<A> {
         let m2_rev: Canonical<A::Scalar> = core::array::from_fn(|i| m2_rev[i] * sign);
         let m1: Canonical<A::Scalar> = core::array::from_fn(|i| m1[i] * sign);
         state.relative = A::from_canonical(&relative.into());
-        cdts_algebra::canonical::check_loggable(&relative.into(), "log").map_err(CdtsError::Algebra)?;
+        cdts_algebra::canonical::check_loggable(&relative.into(), "log").map_err(CdtsError::relative)?;
         let (log, log_jacobian) =
             cdts_algebra::canonical::log_with_jacobian_unchecked(&relative.into(), self.convention);
         let (half, exp_jacobian) =
@@ -292,7 +302,7 @@ impl<A: MotorAlgebra> DualArm<A> {
         let scaled = |m: &A| A::from_coefficients(&(m.coefficients() * sign));
         let (relative, m2_rev, m1) = (scaled(&relative), scaled(&m2_rev), scaled(&m1));
         state.relative = relative;
-        cdts_algebra::canonical::check_loggable(&relative.to_canonical(), "log").map_err(CdtsError::Algebra)?;
+        cdts_algebra::canonical::check_loggable(&relative.to_canonical(), "log").map_err(CdtsError::relative)?;
         let (log, log_jacobian) = relative.log_with_jacobian_unchecked(self.convention);
         let one_half = lit::<A::Scalar>(0.5);
         let (half, exp_jacobian) = A::exp_with_jacobian(&(log * one_half), self.convention);

@@ -34,7 +34,7 @@
 
 use crate::primitive::{CoincidentEndEffectors, CooperativePrimitiveState, UnsupportedCount};
 use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, LogConvention, MotorAlgebra, Similarity, SimilarityAlgebra};
-use cdts_algebra::{RoundReading, Scalar, SimilarityLog};
+use cdts_algebra::{ConformalAlgebra, RoundReading, Scalar, SimilarityLog};
 use cdts_core::cooperative::CooperativeState;
 use nalgebra::{ComplexField, DMatrix, Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3};
 use std::fmt;
@@ -44,9 +44,33 @@ use std::fmt;
 /// apart) the radius is set by rounding, not by the arms.
 pub const FLAT_RATIO: f64 = 1e6;
 
-/// `X_c` below this many times the product of its points' largest coefficients is zero up to
-/// rounding (`10⁻¹²`, a thousand roundings of the product).
+/// The wedge of the end effectors' points, moved to the first and scaled to unit spread, below
+/// this many times the product of those points' largest coefficients is zero up to rounding
+/// (`10⁻¹²`, a thousand roundings of the product): the end effectors are concyclic
+/// (cospherical). Moved and scaled first, the test reads the shape alone, the same from 10 µm
+/// to 100 km.
 pub const VANISHING: f64 = 1e-12;
+
+/// Whether three (four) points lie on one circle (sphere) up to rounding: the wedge of their
+/// conformal points vanishes ([`VANISHING`]), read in coordinates where the first point is the
+/// origin and the largest distance between two points is 1. Coincident points are refused before.
+fn concyclic<A: ConformalAlgebra>(x: &[Vector3<A::Scalar>]) -> bool {
+    let zero = nalgebra::zero::<A::Scalar>();
+    let spread =
+        x.iter().flat_map(|a| x.iter().map(move |b| (a - b).norm())).fold(zero, |m, d| if d > m { d } else { m });
+    if !greater(spread, zero) {
+        return true;
+    }
+    let points: Vec<A::Point> = x.iter().map(|p| A::point(&((p - x[0]) / spread))).collect();
+    let amax = |c: &[A::Scalar]| c.iter().fold(zero, |m, v| if v.abs() > m { v.abs() } else { m });
+    let size = points.iter().fold(nalgebra::one::<A::Scalar>(), |p, y| p * amax(y.coefficients()));
+    let circle = A::wedge_point_pair(&points[2], &A::wedge(&points[0], &points[1]));
+    let wedge = match points.get(3) {
+        Some(p) => amax(A::wedge_point_circle(p, &circle).coefficients()),
+        None => amax(circle.coefficients()),
+    };
+    !greater(wedge, size * lit::<A::Scalar>(VANISHING))
+}
 
 /// Why the cooperative similarity is not defined at a configuration.
 #[derive(Clone, Debug, PartialEq)]
@@ -154,13 +178,8 @@ impl<A: SimilarityAlgebra> CooperativeSimilarityState<A> {
         self.primitive.check().map_err(SimilarityError::Coincident)?;
         let count = s.chains.len();
         let flat = SimilarityError::Flat { count };
-        // X_c is zero up to rounding of the product of the points: concyclic (coincident end
-        // effectors were refused above).
-        let amax = |c: &[A::Scalar]| {
-            c.iter().fold(nalgebra::zero::<A::Scalar>(), |m, x| if x.abs() > m { x.abs() } else { m })
-        };
-        let size = self.primitive.points.iter().fold(nalgebra::one::<A::Scalar>(), |p, x| p * amax(x.coefficients()));
-        if !greater(amax(&self.primitive.value), size * lit::<A::Scalar>(VANISHING)) {
+        let ee: Vec<Vector3<A::Scalar>> = s.chains.iter().map(|c| c.ee.translation()).collect();
+        if concyclic::<A>(&ee) {
             return Err(SimilarityError::Concyclic);
         }
         let x = self.round(self.primitive.value.as_slice()).ok_or(flat.clone())?;
@@ -183,12 +202,11 @@ impl<A: SimilarityAlgebra> CooperativeSimilarityState<A> {
         let reading =
             A::round_rates(&x, count == 3, &directions[..blades], &mut rates[..blades]).ok_or(flat.clone())?;
         let (c, r2, normal) = (reading.center, reading.squared_radius, reading.normal);
-        let ee = |i: usize| s.chains[i].ee.translation();
-        let (x1, x2) = (ee(0), ee(1));
+        let (x1, x2) = (ee[0], ee[1]);
         // A radius beyond FLAT_RATIO times the end effectors' spread is rounding, not geometry.
         let spread =
             (0..count).flat_map(|i| (0..i).map(move |j| (i, j))).fold(nalgebra::zero::<A::Scalar>(), |m, (i, j)| {
-                let d = (ee(i) - ee(j)).norm();
+                let d = (ee[i] - ee[j]).norm();
                 if d > m {
                     d
                 } else {

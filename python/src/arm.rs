@@ -210,7 +210,7 @@ impl DualArm {
                     AnyArms::Dq(k) => batch(k, &q, count),
                     AnyArms::Pga(k) => batch(k, &q, count),
                 })
-                .map_err(value_error)?;
+                .map_err(PyErr::from)?;
             return Bound::new(py, Evaluation::new(outputs, Some(count)));
         };
         let fields = match &self.arms {

@@ -1,7 +1,7 @@
 //! `cdts.Chain`: one serial chain's forward kinematics and Jacobians, in CGA, DQ or PGA.
 
 use crate::convert::{array, rows, value_error, vector, with_vector};
-use crate::kernel::{batch, single, Kernel, Outputs};
+use crate::kernel::{batch, single, Failure, Kernel, Outputs};
 use crate::kernels::{ChainKernel, ChainOutput};
 use crate::options::{parse_backend, parse_base, Algebra};
 use cdts_algebra::{Backend, MotorAlgebra};
@@ -99,7 +99,7 @@ impl Chain {
         let len = field.len();
         if len > buffer.len() {
             // More than 64 joints: the general path.
-            let mut outputs = self.run(py, q, output, false)?;
+            let (mut outputs, _) = self.run(py, q, output, false)?;
             return array(py, &outputs.buffers.remove(0), field.shape());
         }
         let out = &mut buffer[..len];
@@ -115,16 +115,17 @@ impl Chain {
     }
 
     /// Runs `output` on one configuration, or on a batch with the GIL released.
-    fn run(&self, py: Python<'_>, q: &Bound<'_, PyAny>, output: ChainOutput, many: bool) -> PyResult<Outputs> {
+    /// The outputs and the batch size (1 for one configuration).
+    fn run(&self, py: Python<'_>, q: &Bound<'_, PyAny>, output: ChainOutput, many: bool) -> PyResult<(Outputs, usize)> {
         fn go<A: MotorAlgebra<Scalar = f64>>(
             chain: &RustChain<A>,
             output: ChainOutput,
             q: &[f64],
             count: Option<usize>,
-        ) -> Result<Outputs, String> {
+        ) -> Result<Outputs, Failure> {
             let kernel = ChainKernel { chain, output };
             match count {
-                None => single(&kernel, &mut kernel.new_state(), q),
+                None => Ok(single(&kernel, &mut kernel.new_state(), q)?),
                 Some(n) => batch(&kernel, q, n),
             }
         }
@@ -133,13 +134,13 @@ impl Chain {
             AnyChain::Dq(c) => go(c, output, values, count),
             AnyChain::Pga(c) => go(c, output, values, count),
         };
-        let result = if many {
+        let (result, count) = if many {
             let (values, count) = rows(q, self.dof, "Q")?;
-            py.detach(|| dispatch(&values, Some(count)))
+            (py.detach(|| dispatch(&values, Some(count))), count)
         } else {
-            dispatch(&vector(q, "q")?, None)
+            (dispatch(&vector(q, "q")?, None), 1)
         };
-        result.map_err(value_error)
+        Ok((result?, count))
     }
 
     /// The one field of `output`, as a numpy array (with a leading N axis for a batch).
@@ -153,9 +154,9 @@ impl Chain {
         if !many {
             return self.single(py, q, output);
         }
-        let mut outputs = self.run(py, q, output, many)?;
+        let (mut outputs, count) = self.run(py, q, output, many)?;
         let field = &outputs.fields[0];
-        let mut shape = vec![outputs.buffers[0].len() / field.len().max(1)];
+        let mut shape = vec![count];
         shape.extend(field.shape());
         crate::convert::owned_array(py, outputs.buffers.remove(0), shape)
     }

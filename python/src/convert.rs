@@ -2,8 +2,8 @@
 //! attributes holding numpy arrays, errors as `ValueError` with the CLI's message.
 
 use crate::kernel::{Field, Outputs};
-use numpy::{PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyAttributeError, PyValueError};
+use numpy::{PyArrayDescrMethods, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyAttributeError, PyMemoryError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::sync::{Mutex, OnceLock};
@@ -12,8 +12,44 @@ pub fn value_error(message: impl Into<String>) -> PyErr {
     PyValueError::new_err(message.into())
 }
 
-/// Runs `f` on the values of a float64 vector (a numpy array read in place, or any sequence of
-/// numbers), with the GIL held.
+pub fn memory_error(message: impl Into<String>) -> PyErr {
+    PyMemoryError::new_err(message.into())
+}
+
+/// `obj` as a float64 numpy array, under the package's one dtype rule: float64 as it is;
+/// other floats and integers converted; bool, complex, object, strings and anything else
+/// refused with `TypeError` (a bool is not a joint value). Sequences go through
+/// `numpy.asarray` first, so a list obeys the rule its array would.
+pub fn float64_array<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyUntypedArray>> {
+    let py = obj.py();
+    let array = match obj.cast::<PyUntypedArray>() {
+        Ok(a) => a.clone(),
+        Err(_) => {
+            let asarray = py.import("numpy")?.getattr("asarray")?;
+            let a = asarray.call1((obj,)).map_err(|e| {
+                if e.is_instance_of::<PyMemoryError>(py) {
+                    e
+                } else {
+                    value_error(format!("{what}: not an array of numbers ({e})"))
+                }
+            })?;
+            a.cast_into::<PyUntypedArray>().map_err(|_| PyTypeError::new_err(format!("{what}: not an array")))?
+        }
+    };
+    let dtype = array.dtype();
+    if !matches!(dtype.kind(), b'f' | b'i' | b'u') {
+        return Err(PyTypeError::new_err(format!(
+            "{what}: expected real numbers (float or integer), found an array of dtype {dtype}"
+        )));
+    }
+    if dtype.is_equiv_to(&numpy::dtype::<f64>(py)) {
+        return Ok(array);
+    }
+    array.call_method1("astype", ("float64",))?.cast_into::<PyUntypedArray>().map_err(Into::into)
+}
+
+/// Runs `f` on the values of a float64 vector (a numpy array read in place, or anything
+/// [`vector`] takes), with the GIL held.
 pub fn with_vector<R>(obj: &Bound<'_, PyAny>, what: &str, f: impl FnOnce(&[f64]) -> R) -> PyResult<R> {
     if let Ok(a) = obj.cast::<numpy::PyArray1<f64>>() {
         // SAFETY: the GIL is held for the whole of `f`, and `f` is Rust code that never calls
@@ -25,36 +61,39 @@ pub fn with_vector<R>(obj: &Bound<'_, PyAny>, what: &str, f: impl FnOnce(&[f64])
     Ok(f(&vector(obj, what)?))
 }
 
-/// A float64 vector from a numpy array or any sequence of numbers.
+/// A vector of numbers ([`float64_array`]'s rule), one-dimensional.
 pub fn vector(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
-    if let Ok(a) = obj.extract::<PyReadonlyArray1<'_, f64>>() {
-        return Ok(a.as_array().iter().copied().collect());
+    let array = float64_array(obj, what)?;
+    if array.ndim() != 1 {
+        return Err(value_error(format!("{what}: expected a one-dimensional array, found shape {:?}", array.shape())));
     }
-    obj.extract::<Vec<f64>>().map_err(|_| value_error(format!("{what}: expected a one-dimensional array of numbers")))
+    let a = array.cast::<numpy::PyArray1<f64>>().map_err(|e| value_error(format!("{what}: {e}")))?.readonly();
+    copied(a.as_array().iter().copied(), a.len(), what)
 }
 
-/// `(rows, count)`: a float64 matrix of `cols` columns, rows stored one after the other.
+/// `len` values into a new vector, or `MemoryError` when they do not fit in memory.
+fn copied(values: impl Iterator<Item = f64>, len: usize, what: &str) -> PyResult<Vec<f64>> {
+    let mut out = Vec::new();
+    out.try_reserve_exact(len).map_err(|_| {
+        memory_error(format!("{what}: {len} values ({:.1} GB) do not fit in memory", len as f64 * 8e-9))
+    })?;
+    out.extend(values);
+    Ok(out)
+}
+
+/// `(rows, count)`: a matrix of numbers ([`float64_array`]'s rule) of `cols` columns, rows
+/// stored one after the other. `MemoryError` where the copy does not fit in memory.
 pub fn rows(obj: &Bound<'_, PyAny>, cols: usize, what: &str) -> PyResult<(Vec<f64>, usize)> {
-    let a = match obj.extract::<PyReadonlyArray2<'_, f64>>() {
-        Ok(a) => a,
-        Err(_) => {
-            let list: Vec<Vec<f64>> = obj
-                .extract()
-                .map_err(|_| value_error(format!("{what}: expected a two-dimensional array of numbers")))?;
-            let count = list.len();
-            if let Some((i, r)) = list.iter().enumerate().find(|(_, r)| r.len() != cols) {
-                return Err(value_error(format!("{what}: row {i} has {} values, expected {cols}", r.len())));
-            }
-            return Ok((list.concat(), count));
-        }
-    };
-    let shape = a.shape();
-    if shape[1] != cols {
-        return Err(value_error(format!("{what}: expected shape (N, {cols}), found ({}, {})", shape[0], shape[1])));
+    let array = float64_array(obj, what)?;
+    let shape = array.shape().to_vec();
+    if shape.len() != 2 || shape[1] != cols {
+        return Err(value_error(format!("{what}: expected shape (N, {cols}), found {shape:?}")));
     }
+    let a = array.cast::<numpy::PyArray2<f64>>().map_err(|e| value_error(format!("{what}: {e}")))?.readonly();
+    let len = shape[0].checked_mul(cols).ok_or_else(|| memory_error(format!("{what}: too many values")))?;
     let data = match a.as_slice() {
-        Ok(s) => s.to_vec(),
-        Err(_) => a.as_array().iter().copied().collect(),
+        Ok(s) => copied(s.iter().copied(), len, what)?,
+        Err(_) => copied(a.as_array().iter().copied(), len, what)?,
     };
     Ok((data, shape[0]))
 }

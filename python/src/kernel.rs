@@ -30,6 +30,29 @@ impl Field {
     }
 }
 
+/// Why a kernel call failed: its input (`ValueError`), or memory for its results
+/// (`MemoryError`).
+#[derive(Debug)]
+pub enum Failure {
+    Input(String),
+    Memory(String),
+}
+
+impl From<String> for Failure {
+    fn from(message: String) -> Self {
+        Failure::Input(message)
+    }
+}
+
+impl From<Failure> for pyo3::PyErr {
+    fn from(f: Failure) -> Self {
+        match f {
+            Failure::Input(m) => crate::convert::value_error(m),
+            Failure::Memory(m) => crate::convert::memory_error(m),
+        }
+    }
+}
+
 /// A computation over configurations of a fixed length.
 pub trait Kernel: Sync {
     /// A reusable workspace.
@@ -82,13 +105,14 @@ const CHUNK: usize = 256;
 
 /// `count` configurations stored row after row in `q` (each `input_len` long), on all cores.
 /// The first failing configuration's error is returned, with its index.
-pub fn batch<K: Kernel>(kernel: &K, q: &[f64], count: usize) -> Result<Outputs, String> {
+pub fn batch<K: Kernel>(kernel: &K, q: &[f64], count: usize) -> Result<Outputs, Failure> {
     let n = kernel.input_len();
-    if q.len() != n * count {
-        return Err(format!("expected {count} configurations of {n} joint values, found {} values", q.len()));
+    if Some(q.len()) != n.checked_mul(count) {
+        return Err(format!("expected {count} configurations of {n} joint values, found {} values", q.len()).into());
     }
     let fields = kernel.fields();
-    let mut buffers: Vec<Vec<f64>> = fields.iter().map(|f| large_buffer(f.len() * count)).collect();
+    let mut buffers: Vec<Vec<f64>> =
+        fields.iter().map(|f| large_buffer(f.len().checked_mul(count), f.name)).collect::<Result<_, _>>()?;
     let mut slices: Vec<&mut [f64]> = buffers.iter_mut().map(|b| b.as_mut_slice()).collect();
     batch_into(kernel, q, count, &fields, &mut slices)?;
     Ok(Outputs { fields, buffers, packed: false })
@@ -119,7 +143,12 @@ pub fn batch_into<K: Kernel>(
                 field.len() * count
             ));
         }
-        for (c, slice) in buffer.chunks_mut(CHUNK * field.len().max(1)).enumerate() {
+        if field.len() == 0 {
+            // A field of no values (a Jacobian of a chain without joints): an empty slice per chunk.
+            per_chunk.iter_mut().for_each(|c| c.push(&mut []));
+            continue;
+        }
+        for (c, slice) in buffer.chunks_mut(CHUNK * field.len()).enumerate() {
             per_chunk[c].push(slice);
         }
     }
@@ -138,11 +167,31 @@ pub fn batch_into<K: Kernel>(
     })
 }
 
-/// A zeroed buffer of `len` values; beyond a few megabytes its pages are asked to be huge pages
-/// (`madvise(MADV_HUGEPAGE)`, where the kernel grants them only on request): on this machine kind
-/// a first touch costs about 1 µs per 4 KiB page, more than the kinematics of a configuration.
-fn large_buffer(len: usize) -> Vec<f64> {
-    let buffer = vec![0.0; len];
+/// A zeroed buffer of `len` values (lazily zeroed pages, as `vec![0.0; len]`), or `MemoryError`
+/// where it does not fit (instead of the abort of a failed allocation). Beyond a few megabytes
+/// its pages are asked to be huge pages (`madvise(MADV_HUGEPAGE)`, where the kernel grants them
+/// only on request): on this machine kind a first touch costs about 1 µs per 4 KiB page, more
+/// than the kinematics of a configuration.
+fn large_buffer(len: Option<usize>, name: &str) -> Result<Vec<f64>, Failure> {
+    let too_large = || Failure::Memory(format!("the results' {name} do not fit in memory ({len:?} values)"));
+    let len = len.ok_or_else(too_large)?;
+    let buffer = match len {
+        0 => Vec::new(),
+        _ => {
+            let layout = std::alloc::Layout::array::<f64>(len).map_err(|_| too_large())?;
+            // SAFETY: a non-zero layout; a null pointer is a failed allocation, handled. The
+            // memory is zeroed, which is a valid f64 (0.0), and the Vec takes it with the same
+            // layout it frees with.
+            let ptr = unsafe { std::alloc::alloc_zeroed(layout) } as *mut f64;
+            if ptr.is_null() {
+                return Err(Failure::Memory(format!(
+                    "the results' {name} need {:.1} GB, more than there is memory",
+                    len as f64 * 8e-9
+                )));
+            }
+            unsafe { Vec::from_raw_parts(ptr, len, len) }
+        }
+    };
     #[cfg(target_os = "linux")]
     {
         const HUGE: usize = 2 << 20;
@@ -157,5 +206,5 @@ fn large_buffer(len: usize) -> Vec<f64> {
             }
         }
     }
-    buffer
+    Ok(buffer)
 }

@@ -179,6 +179,12 @@ pub fn solve<'py>(
     let objective = weighted(objective, "objective")?;
     let constraints = constraints.map(|c| weighted(c, "constraints")).transpose()?;
     let q0 = vector(q0, "q0")?;
+    if let Some(i) = q0.iter().position(|x| !x.is_finite()) {
+        return Err(value_error(format!("q0: value {i} is {}, not a finite number", q0[i])));
+    }
+    at_most(max_iterations, MAX_ITERATIONS, "max_iterations")?;
+    non_negative(tolerance, "tolerance")?;
+    non_negative(damping, "damping")?;
     let default = if constraints.is_some() { "augmented_lagrangian" } else { "gauss_newton" };
     let o = SolveOptions {
         method: method.unwrap_or(default).to_string(),
@@ -193,6 +199,13 @@ pub fn solve<'py>(
         py.detach(|| run(e, &f, c.as_ref(), &q0, &o))
     })
     .map_err(value_error)?;
+    let norms = [Some(outcome.residual_norm), outcome.constraint_norm];
+    if !outcome.q.iter().chain(norms.iter().flatten()).all(|x| x.is_finite()) {
+        return Err(value_error(format!(
+            "the solve ended with non-finite numbers ({}): the tasks are beyond what double precision can answer",
+            outcome.status
+        )));
+    }
     let d = PyDict::new(py);
     d.set_item("q", PyArray1::from_vec(py, outcome.q))?;
     d.set_item("status", outcome.status)?;
@@ -201,6 +214,33 @@ pub fn solve<'py>(
     d.set_item("residual_norm", outcome.residual_norm)?;
     d.set_item("constraint_norm", outcome.constraint_norm)?;
     Ok(d)
+}
+
+/// The most iterations a solve (and iLQR iterations an MPC step) may be given: beyond, a call
+/// would run for hours with the interpreter waiting.
+const MAX_ITERATIONS: usize = 100_000;
+/// The longest MPC horizon and the most residual rows per stage.
+const MAX_HORIZON: usize = 100_000;
+const MAX_ROWS: usize = 100_000;
+/// The most memory an `Mpc` may ask for its workspace (bytes): 4 GiB.
+const MAX_WORKSPACE: usize = 4 << 30;
+/// The longest MPC time step (s).
+const MAX_DT: f64 = 10.0;
+
+fn at_most(x: usize, bound: usize, what: &str) -> PyResult<usize> {
+    if x <= bound {
+        Ok(x)
+    } else {
+        Err(value_error(format!("{what}: {x} is more than the bound of {bound}")))
+    }
+}
+
+fn non_negative(x: f64, what: &str) -> PyResult<f64> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(value_error(format!("{what}: expected a finite number >= 0, found {x}")))
+    }
 }
 
 fn stacked<E: F64Evaluator>(e: &E, s: &TaskStack<E::State>, q: &[f64]) -> Result<(Vec<f64>, DMatrix<f64>), String> {
@@ -226,6 +266,9 @@ pub fn residual<'py>(
         stacked(e, &s, &q)
     })
     .map_err(value_error)?;
+    if !v.iter().chain(j.iter()).all(|x| x.is_finite()) {
+        return Err(value_error("the residual is not finite: the tasks are beyond what double precision can answer"));
+    }
     let mut rows = vec![0.0; j.len()];
     crate::kernels::copy_rows(&j, &mut rows);
     let jac = crate::convert::array(py, &rows, &[j.nrows(), j.ncols()])?;
@@ -319,15 +362,36 @@ impl Mpc {
         iterations: usize,
         max_rows: Option<usize>,
     ) -> PyResult<Self> {
-        if horizon == 0 || !(dt.is_finite() && dt > 0.0) || !(bound.is_finite() && bound > 0.0) {
-            return Err(value_error("horizon must be at least 1, dt and bound positive and finite"));
+        if horizon == 0 || !(dt.is_finite() && dt > 0.0 && dt <= MAX_DT) || !(bound.is_finite() && bound > 0.0) {
+            return Err(value_error(format!(
+                "horizon must be at least 1, dt in (0, {MAX_DT}] s, bound positive and finite"
+            )));
         }
+        at_most(horizon, MAX_HORIZON, "horizon")?;
+        at_most(iterations, MAX_ITERATIONS, "iterations")?;
+        if let Some(r) = max_rows {
+            at_most(r, MAX_ROWS, "max_rows")?;
+        }
+        non_negative(velocity_weight, "velocity_weight")?;
+        non_negative(terminal_velocity_weight, "terminal_velocity_weight")?;
+        non_negative(control_weight, "control_weight")?;
         let stage = weighted(stage, "stage")?;
         let terminal = terminal.map(|t| weighted(t, "terminal")).transpose()?.unwrap_or_else(|| stage.clone());
         let a = arm.get();
         let (stacks, m) = stacks(a, &stage, &terminal)?;
         let n = a.input_len();
         let rows = max_rows.unwrap_or(m).max(m) + n;
+        let bytes = cdts_solvers::Ilqr::workspace_bytes(2 * n, n, horizon, rows);
+        if bytes.is_none_or(|b| b > MAX_WORKSPACE) {
+            return Err(crate::convert::memory_error(format!(
+                "an Mpc of horizon {horizon} with {rows} rows per stage needs {}, more than the bound of {} GiB",
+                bytes.map_or("more memory than can be counted".into(), |b| format!(
+                    "{:.1} GiB",
+                    b as f64 / 1073741824.0
+                )),
+                MAX_WORKSPACE >> 30
+            )));
+        }
         let options = IlqrOptions {
             max_iterations: iterations.max(1),
             control_weight: vec![control_weight; n],
@@ -374,22 +438,28 @@ impl Mpc {
             return Err(value_error(format!("x: expected {} finite values [q; v]", 2 * n)));
         }
         let settings = (self.horizon, self.dt, self.velocity_weight, self.terminal_velocity_weight);
-        let mut guard = self.control.lock().map_err(|_| value_error("a previous step panicked"))?;
-        let control = &mut *guard;
         let mut u = DVector::zeros(n);
-        let report = py.detach(|| match (&arm.arms, &control.stacks) {
-            (AnyArms::Cga(k), AnyStacks::Cga(s, t)) => {
-                Ok(step_with(&k.0, (s, t), &mut control.mpc, settings, &x, &mut u))
-            }
-            (AnyArms::Dq(k), AnyStacks::Dq(s, t)) => {
-                Ok(step_with(&k.0, (s, t), &mut control.mpc, settings, &x, &mut u))
-            }
-            (AnyArms::Pga(k), AnyStacks::Pga(s, t)) => {
-                Ok(step_with(&k.0, (s, t), &mut control.mpc, settings, &x, &mut u))
-            }
-            _ => Err("internal: tasks of another algebra"),
+        // The lock is taken and released with the interpreter released: a second thread's step
+        // waits for the first here, never while holding the interpreter the first needs back.
+        let report = py.detach(|| {
+            let mut guard = self.control.lock().map_err(|_| "a previous step panicked")?;
+            let control = &mut *guard;
+            let report = match (&arm.arms, &control.stacks) {
+                (AnyArms::Cga(k), AnyStacks::Cga(s, t)) => {
+                    step_with(&k.0, (s, t), &mut control.mpc, settings, &x, &mut u)
+                }
+                (AnyArms::Dq(k), AnyStacks::Dq(s, t)) => {
+                    step_with(&k.0, (s, t), &mut control.mpc, settings, &x, &mut u)
+                }
+                (AnyArms::Pga(k), AnyStacks::Pga(s, t)) => {
+                    step_with(&k.0, (s, t), &mut control.mpc, settings, &x, &mut u)
+                }
+                _ => return Err("internal: tasks of another algebra"),
+            };
+            control.report = Some(report.clone());
+            Ok(report)
         });
-        control.report = Some(report.map_err(value_error)?);
+        report.map_err(value_error)?;
         if !u.iter().all(|v| v.is_finite()) {
             return Err(value_error("the MPC step produced a non-finite control"));
         }

@@ -7,6 +7,7 @@ use crate::options::Algebra;
 use cdts_algebra::{lit, LogConvention, MotorAlgebra};
 use cdts_conformal::tasks::{self as conformal, axis_line, Containment, CooperativePointReach, PrimitiveReach};
 use cdts_conformal::ConformalState;
+use cdts_core::robot::LENGTH_LIMIT;
 use cdts_core::space::CdtsState;
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::joint::{JointLimits, JointTarget};
@@ -55,19 +56,31 @@ fn source(name: &str) -> PyResult<MotorSource> {
     }
 }
 
+/// A point (or direction) of 3 coordinates inside the validity range of lengths (±1e6 m, as
+/// every length the package takes: `cdts_core::robot::LENGTH_LIMIT`).
 fn point(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vector3<f64>> {
     let v = vector(obj, what)?;
     match v[..] {
-        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok(Vector3::new(x, y, z)),
-        _ => Err(value_error(format!("{what}: expected 3 finite numbers, found {v:?}"))),
+        [x, y, z] if v.iter().all(|c| c.abs() <= LENGTH_LIMIT) => Ok(Vector3::new(x, y, z)),
+        _ => Err(value_error(format!("{what}: expected 3 numbers within ±{LENGTH_LIMIT:e} m, found {v:?}"))),
     }
 }
 
+/// A positive length inside the validity range.
 fn positive(x: f64, what: &str) -> PyResult<f64> {
-    if x.is_finite() && x > 0.0 {
+    if x > 0.0 && x <= LENGTH_LIMIT {
         Ok(x)
     } else {
-        Err(value_error(format!("{what}: expected a positive finite number, found {x}")))
+        Err(value_error(format!("{what}: expected a length in (0, {LENGTH_LIMIT:e}] m, found {x}")))
+    }
+}
+
+/// A signed length inside the validity range.
+fn length(x: f64, what: &str) -> PyResult<f64> {
+    if x.abs() <= LENGTH_LIMIT {
+        Ok(x)
+    } else {
+        Err(value_error(format!("{what}: expected a length within ±{LENGTH_LIMIT:e} m, found {x}")))
     }
 }
 
@@ -117,6 +130,7 @@ impl Task {
     #[staticmethod]
     fn point_on_plane(source_name: &str, normal: &Bound<'_, PyAny>, offset: f64) -> PyResult<Self> {
         let normal = point(normal, "normal")?;
+        let offset = length(offset, "offset")?;
         Ok(Task { spec: Spec::PointOnPlane { source: source(source_name)?, normal, offset } })
     }
 

@@ -219,6 +219,17 @@ fn at_bounds(u: &DVector<f64>, options: &IlqrOptions, out: &mut [bool]) {
 }
 
 impl Ilqr {
+    /// The bytes [`Ilqr::new`] allocates for these sizes (its trajectories, gains and stage
+    /// residual Jacobians), or `None` where the count overflows: a caller checks a request
+    /// against its memory before building the solver.
+    pub fn workspace_bytes(nx: usize, nu: usize, n: usize, m: usize) -> Option<usize> {
+        let per_stage = [2 * nx, 3 * nu, nu.checked_mul(nx)?, 2 * m, 2 * m.checked_mul(nx)?]
+            .iter()
+            .try_fold(0usize, |a, &b| a.checked_add(b))?;
+        let fixed = 8 * nx * nx + 4 * nu * nx + 4 * nx + 2 * nu;
+        n.checked_add(1)?.checked_mul(per_stage)?.checked_add(fixed)?.checked_mul(8)
+    }
+
     /// Buffers for `nx` states, `nu` controls, horizon `n` and at most `m` residual rows per stage.
     pub fn new(nx: usize, nu: usize, n: usize, m: usize) -> Self {
         Ilqr {

@@ -258,7 +258,8 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
     if !ws.fits(n, m) {
         *ws = Workspace::new(n, m);
     }
-    let mut history = Vec::with_capacity(options.max_iterations + 1);
+    // Reserved for the usual budgets; a larger one grows (a huge budget is no allocation).
+    let mut history = Vec::with_capacity(options.max_iterations.min(HISTORY_RESERVED) + 1);
     if x0.len() != n || x0.iter().any(|x| !x.is_finite()) {
         let e = ProblemError::new(format!("initial point: expected {n} finite values, found {}", x0.len()));
         return failed(Status::Failed(e), x0, 0, f64::NAN, history);
@@ -461,3 +462,6 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
         iterates,
     }
 }
+
+/// The iterations whose history is reserved up front.
+const HISTORY_RESERVED: usize = 4096;

@@ -123,7 +123,8 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
         x_t: vec![0.0; n],
         active: vec![false; n],
     };
-    let mut history = Vec::with_capacity(options.max_iterations + 1);
+    // Reserved for the usual budgets; a larger one grows (a huge budget is no allocation).
+    let mut history = Vec::with_capacity(options.max_iterations.min(HISTORY_RESERVED) + 1);
     let mut iterates: Vec<Vec<f64>> = Vec::new();
     let report = |status, b: &Buffers, iterations, history, iterates| SqpReport {
         status,
@@ -283,3 +284,6 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
     }
     report(status, &b, iterations, history, iterates)
 }
+
+/// The iterations whose history is reserved up front.
+const HISTORY_RESERVED: usize = 4096;

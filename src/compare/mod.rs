@@ -18,7 +18,7 @@ pub mod kernels;
 pub mod solves;
 
 use crate::bench::median_ns;
-use cases::{Case, CASE_NAMES};
+use cases::{Case, Cases, CASE_NAMES};
 use cdts_algebra::counted::{count, Counted, Ops};
 use cdts_algebra::double_double::DoubleDouble;
 use cdts_algebra::{lit, to_f64, Backend, Scalar};
@@ -119,17 +119,17 @@ fn relative_error<T: Scalar, R: Scalar>(y: &[T], reference: &[R]) -> f64 {
 }
 
 /// Precision of one kernel for one algebra and backend over all cases.
-fn precision(entry: &mut Entry, algebra: &str, kernel: &str, backend: Backend, cases: &[Case]) -> Result<(), String> {
+fn precision(entry: &mut Entry, algebra: &str, kernel: &str, backend: Backend, cases: &Cases) -> Result<(), String> {
     let mut f32_error = Some(0.0_f64);
-    for case in cases {
-        let y = outputs::<f64>(algebra, kernel, case, backend)
+    for case in cases.iter() {
+        let y = outputs::<f64>(algebra, kernel, &case, backend)
             .map_err(|e| format!("{kernel} {algebra} {}: {e}", case.name))?;
-        let reference = outputs::<DoubleDouble>(algebra, kernel, case, backend)
+        let reference = outputs::<DoubleDouble>(algebra, kernel, &case, backend)
             .map_err(|e| format!("{kernel} {algebra} {} in double-double: {e}", case.name))?;
         let e = relative_error(&y, &reference);
         let slot = entry.errors.entry(case.name.to_string()).or_insert(0.0);
         *slot = slot.max(e);
-        match outputs::<f32>(algebra, kernel, case, backend) {
+        match outputs::<f32>(algebra, kernel, &case, backend) {
             Ok(y32) => f32_error = f32_error.map(|f| f.max(relative_error(&y32, &y))),
             Err(why) => {
                 f32_error = None;
@@ -151,7 +151,7 @@ fn bench_case() -> Result<Case, String> {
     for (k, qk) in q.iter_mut().enumerate() {
         *qk += 0.05 * (k as f64 + 1.0).sin();
     }
-    Ok(Case { name: "bench", cell: Workcell { model, bases: default_bases() }, q })
+    Ok(Case { name: "bench", cell: std::rc::Rc::new(Workcell { model, bases: default_bases() }), q })
 }
 
 /// Counts and times one kinematic kernel.

@@ -449,7 +449,7 @@ pub fn run(
             return Err(format!("{a} does not express '{n}' (it is solved in {})", algebras_of(n).join(", ")));
         }
     }
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    crate::files::check_output_dir(dir)?;
     let mut out = Vec::new();
     for name in names {
         let start = Instant::now();

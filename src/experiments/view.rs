@@ -10,7 +10,7 @@ use cdts_view::{rounded, Frame, Marker, Shape, View, ViewScene};
 use nalgebra::Vector3;
 
 /// Frames a page keeps per scene (the pages stay well under 2 MB).
-pub const MAX_FRAMES: usize = 400;
+pub use cdts_view::MAX_FRAMES;
 
 type Dq = cdts_dq::DualQuaternion<f64>;
 

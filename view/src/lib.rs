@@ -192,35 +192,157 @@ pub fn rounded(mut frame: Frame) -> Frame {
     frame
 }
 
+/// Frames a page keeps per scene: any result is thinned to this many (evenly spread, both ends
+/// kept), so that a page stays small whatever the file holds.
+pub const MAX_FRAMES: usize = 400;
+
+impl Shape {
+    /// Why this shape cannot be drawn, if it cannot: an unknown kind, the wrong number of points
+    /// for its kind, a non-finite coordinate, or a negative or non-finite radius.
+    pub fn check(&self) -> Result<(), String> {
+        let n = self.points.len();
+        let counts_ok = match self.kind.as_str() {
+            "point" | "sphere" => n == 1,
+            "segment" | "arrow" => n == 2,
+            "polyline" => n >= 2,
+            "polygon" => n >= 3,
+            other => return Err(format!("unknown shape kind {other:?}")),
+        };
+        if !counts_ok {
+            return Err(format!("a {} with {n} points", self.kind));
+        }
+        if !self.points.iter().flatten().all(|x| x.is_finite()) {
+            return Err(format!("a {} with a non-finite coordinate", self.kind));
+        }
+        if !(self.radius.is_finite() && self.radius >= 0.0) {
+            return Err(format!("a {} of radius {} (must be finite and not negative)", self.kind, self.radius));
+        }
+        Ok(())
+    }
+}
+
+impl View {
+    /// Why this view cannot be drawn, if it cannot: no frames, or a frame, arm point or shape
+    /// that [`Shape::check`] or finiteness refuses. The message names the scene and frame.
+    pub fn check(&self) -> Result<(), String> {
+        if self.scenes.iter().all(|s| s.frames.is_empty()) {
+            return Err("its \"view\" has no frames".into());
+        }
+        for (i, scene) in self.scenes.iter().enumerate() {
+            let at = |what: &str, e: String| format!("scene {i} ({:?}), {what}: {e}", scene.name);
+            for (k, s) in scene.shapes.iter().enumerate() {
+                s.check().map_err(|e| at(&format!("shape {k}"), e))?;
+            }
+            if let Some(m) = scene.markers.iter().position(|m| !m.at.is_finite()) {
+                return Err(at(&format!("marker {m}"), "a non-finite position".into()));
+            }
+            for (f, frame) in scene.frames.iter().enumerate() {
+                if !frame.at.is_finite() || !frame.arms.iter().flatten().flatten().all(|x| x.is_finite()) {
+                    return Err(at(&format!("frame {f}"), "a non-finite number".into()));
+                }
+                for (k, s) in frame.shapes.iter().enumerate() {
+                    s.check().map_err(|e| at(&format!("frame {f}, shape {k}"), e))?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// This view with every scene [thinned](ViewScene::thinned) to [`MAX_FRAMES`].
+    pub fn thinned(mut self) -> Self {
+        self.scenes = self.scenes.into_iter().map(|s| s.thinned(MAX_FRAMES)).collect();
+        self
+    }
+}
+
+/// A result file as far as a page needs it: its `"view"` (every other field is skipped).
+#[derive(Clone, Debug, Default, Deserialize)]
+pub struct ResultFile {
+    /// The view, if the result has one.
+    #[serde(default)]
+    pub view: Option<View>,
+}
+
 /// The page of a result file's text (its `"view"` field), or why there is none: not JSON, no
-/// view, or a view of the wrong shape.
+/// view, or a view of the wrong shape ([`View::check`]). Scenes are thinned to [`MAX_FRAMES`].
 pub fn page_of_result(json: &str) -> Result<String, String> {
-    let value: serde_json::Value = serde_json::from_str(json).map_err(|e| format!("not a JSON result: {e}"))?;
-    let field = value.get("view").ok_or(
+    let result: ResultFile = serde_json::from_str(json).map_err(|e| {
+        if e.is_data() && serde_json::from_str::<serde::de::IgnoredAny>(json).is_ok() {
+            format!("its \"view\" is malformed: {e}")
+        } else {
+            format!("not a JSON result: {e}")
+        }
+    })?;
+    page_of_view(result.view)
+}
+
+/// The page of a result's view ([`page_of_result`] after parsing).
+pub fn page_of_view(view: Option<View>) -> Result<String, String> {
+    let view = view.ok_or(
         "the result has no \"view\" (written by `cdts experiments` and python/examples/balance_plate_mujoco.py)",
     )?;
-    let view: View = serde_json::from_value(field.clone()).map_err(|e| format!("its \"view\" is malformed: {e}"))?;
-    if view.scenes.iter().all(|s| s.frames.is_empty()) {
-        return Err("its \"view\" has no frames".into());
-    }
-    Ok(page(&view))
+    view.check()?;
+    Ok(page(&view.thinned()))
 }
 
-/// The page of `view`: one self-contained HTML file.
+/// The page of `view`: one self-contained HTML file. Every string of the view reaches the page
+/// escaped for where it lands: the title as HTML text, the rest inside the embedded JSON, where
+/// `<`, `>` and `&` are written `\u003c`, `\u003e`, `\u0026` (so no `</script>`, `<!--` or
+/// `<script` can end or hide the data element); the script reads them with `textContent`.
 pub fn page(view: &View) -> String {
-    page_of_json(&serde_json::to_string(view).unwrap_or_else(|_| "{}".into()), &view.title)
+    let json = serde_json::to_string(view).unwrap_or_else(|_| "{}".into());
+    let title = html_text(&view.title);
+    let data = script_json(&json);
+    fill(TEMPLATE, &[("TITLE", &title), ("STYLE", STYLE), ("SCRIPT", SCRIPT), ("DATA", &data)])
 }
 
-/// The page of a view already serialized (`json` must be a [`View`]), as [`page`].
-pub fn page_of_json(json: &str, title: &str) -> String {
-    // `</` cannot close the data element inside a string: JSON allows `<\/`.
-    let data = json.replace("</", "<\\/");
-    let title = title.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
-    TEMPLATE
-        .replace("{{TITLE}}", &title)
-        .replace("{{STYLE}}", STYLE)
-        .replace("{{SCRIPT}}", SCRIPT)
-        .replace("{{DATA}}", &data)
+/// `text` as HTML character data: `&`, `<`, `>`, `"` and `'` as references.
+fn html_text(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// JSON text safe inside a `<script>` element: JSON has `<`, `>` and `&` only inside strings,
+/// where their `\u` escapes mean the same.
+fn script_json(json: &str) -> String {
+    json.replace('<', "\\u003c").replace('>', "\\u003e").replace('&', "\\u0026")
+}
+
+/// `template` with each `{{NAME}}` replaced by its value, in one pass: a value is never scanned
+/// again, so a value holding `{{DATA}}` stays as it is. Unknown names are kept literally.
+fn fill(template: &str, values: &[(&str, &str)]) -> String {
+    let mut out = String::with_capacity(template.len() + values.iter().map(|(_, v)| v.len()).sum::<usize>());
+    let mut rest = template;
+    while let Some(start) = rest.find("{{") {
+        out.push_str(&rest[..start]);
+        let after = &rest[start + 2..];
+        let field = after.find("}}").and_then(|end| {
+            let name = &after[..end];
+            values.iter().find(|(n, _)| *n == name).map(|(_, v)| (*v, end))
+        });
+        match field {
+            Some((value, end)) => {
+                out.push_str(value);
+                rest = &after[end + 2..];
+            }
+            None => {
+                out.push_str("{{");
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
 }
 
 const TEMPLATE: &str = include_str!("page.html");
@@ -241,5 +363,35 @@ mod tests {
         assert_eq!(at, [0.0, 3.0, 6.0, 9.0]);
         assert_eq!(scene.clone().thinned(10).frames.len(), 10);
         assert_eq!(scene.thinned(1).frames.len(), 10);
+    }
+
+    #[test]
+    fn filling_is_one_pass_and_strings_are_escaped() {
+        assert_eq!(fill("a{{X}}b{{Y}}c{{Z}}", &[("X", "{{Y}}"), ("Y", "<")]), "a{{Y}}b<c{{Z}}");
+        let hostile = "</script><!--<script>{{DATA}}<img src=x onerror=alert(1)>&";
+        let view = View { title: hostile.into(), scenes: vec![] };
+        let html = page(&view);
+        let data_start = html.find("id=\"view-data\">").unwrap();
+        let data = &html[data_start + 15..html[data_start..].find("</script>").unwrap() + data_start];
+        assert!(!data.contains('<') && !data.contains('>') && !data.contains('&'), "{data}");
+        assert_eq!(html.matches("<script").count(), 2, "only the page's own two script elements");
+        assert!(html.contains("<title>&lt;/script&gt;&lt;!--&lt;script&gt;{{DATA}}&lt;img"));
+        let parsed: View = serde_json::from_str(data).unwrap();
+        assert_eq!(parsed.title, hostile);
+    }
+
+    #[test]
+    fn shapes_that_cannot_be_drawn_are_refused() {
+        let bad = [
+            Shape::sphere([0.0; 3], -1.0, "red"),
+            Shape::sphere([0.0; 3], f64::INFINITY, "red"),
+            Shape::point([f64::NAN, 0.0, 0.0], "red"),
+            Shape { kind: "segment".into(), points: vec![[0.0; 3]], ..Shape::default() },
+            Shape { kind: "blob".into(), points: vec![[0.0; 3]], ..Shape::default() },
+        ];
+        for s in bad {
+            assert!(s.check().is_err(), "{s:?}");
+        }
+        assert!(Shape::sphere([0.0; 3], 0.5, "red").check().is_ok());
     }
 }

@@ -10,7 +10,7 @@
 //! `S_i = F̃_i M` the rest of the chain; that is `W_i M` with `W_i = F_i G_i F̃_i` the joint's axis
 //! line in the world, which is how it is computed (no products of the rest of the chain).
 
-use crate::robot::{ArmModel, JointKind, Pose};
+use crate::robot::{ArmModel, JointKind, Pose, LENGTH_LIMIT};
 use cdts_algebra::{lit, Backend, MotorAlgebra, Scalar};
 use nalgebra::ComplexField;
 use nalgebra::{Dyn, Matrix3, Matrix6xX, OMatrix, Quaternion, UnitQuaternion, Vector3, U8};
@@ -39,6 +39,27 @@ pub enum KinematicsError {
         /// Index of the joint.
         joint: usize,
     },
+    /// A prismatic joint value lies outside the validity range of lengths, ±[`LENGTH_LIMIT`]
+    /// metres (revolute angles have no range: any finite angle is reduced keeping the double
+    /// cover).
+    OutOfRange {
+        /// Index of the joint.
+        joint: usize,
+        /// Its value (m).
+        value: f64,
+    },
+}
+
+impl KinematicsError {
+    /// The same error with its joint index counted from `first` (the chain's first joint in a
+    /// longer configuration).
+    pub fn offset(self, first: usize) -> Self {
+        match self {
+            KinematicsError::NonFinite { joint } => KinematicsError::NonFinite { joint: joint + first },
+            KinematicsError::OutOfRange { joint, value } => KinematicsError::OutOfRange { joint: joint + first, value },
+            other => other,
+        }
+    }
 }
 
 impl fmt::Display for KinematicsError {
@@ -48,6 +69,11 @@ impl fmt::Display for KinematicsError {
                 write!(f, "expected {expected} joint values, found {found}")
             }
             KinematicsError::NonFinite { joint } => write!(f, "joint {joint} is NaN or infinite"),
+            KinematicsError::OutOfRange { joint, value } => write!(
+                f,
+                "joint {joint} (prismatic) at {} m is outside the validity range of ±{LENGTH_LIMIT:e} m",
+                crate::robot::show_number(*value)
+            ),
         }
     }
 }
@@ -338,12 +364,17 @@ impl<A: MotorAlgebra> Chain<A> {
         }
         // 0 x is NaN exactly for NaN and ±∞: one branch for the whole configuration.
         let zero = nalgebra::zero::<A::Scalar>();
-        if q.iter().fold(zero, |acc, &x| acc + zero * x) == zero {
-            return Ok(());
+        if q.iter().fold(zero, |acc, &x| acc + zero * x) != zero {
+            // The sum is NaN only if some value is not finite, so the search always finds one.
+            let joint = q.iter().position(|x| !x.is_finite()).unwrap_or_default();
+            return Err(KinematicsError::NonFinite { joint });
         }
-        // The sum is NaN only if some value is not finite, so the search always finds one.
-        let joint = q.iter().position(|x| !x.is_finite()).unwrap_or_default();
-        Err(KinematicsError::NonFinite { joint })
+        let limit = lit::<A::Scalar>(LENGTH_LIMIT);
+        let prismatic = |(j, x): &(&crate::robot::Joint, &A::Scalar)| j.kind == JointKind::Prismatic && x.abs() > limit;
+        match self.model.joints.iter().zip(q).enumerate().find(|(_, jx)| prismatic(jx)) {
+            Some((joint, (_, &x))) => Err(KinematicsError::OutOfRange { joint, value: cdts_algebra::to_f64(x) }),
+            None => Ok(()),
+        }
     }
 
     /// Forward kinematics only: the end-effector motor.

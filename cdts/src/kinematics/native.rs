@@ -11,7 +11,7 @@
 use super::{AnalyticJacobian, ChainState};
 use crate::robot::{ArmModel, JointKind, Pose};
 use cdts_algebra::{lit, Generator, LogConvention, MotorAlgebra};
-use nalgebra::Vector3;
+use nalgebra::{ComplexField, RealField, Vector3};
 
 /// A joint in the algebra: its placement, its generator and the generator as an element.
 #[derive(Clone, Debug)]
@@ -19,6 +19,7 @@ struct NativeJoint<A: MotorAlgebra> {
     placement: A,
     generator: Generator<A::Scalar>,
     rate: A,
+    revolute: bool,
 }
 
 /// An arm's constant motors and generators in the algebra `A`.
@@ -44,6 +45,22 @@ fn joint_generator<A: MotorAlgebra>(kind: JointKind, axis: &Vector3<f64>) -> Gen
 
 use super::motor_of as motor;
 
+impl<A: MotorAlgebra> NativeJoint<A> {
+    /// The joint value with the same motor and a bounded generator: a revolute angle beyond
+    /// ±4π is taken to `2 atan2(sin ½q, cos ½q)` in (-2π, 2π], the angle with the same half-angle
+    /// sine and cosine (the canonical pass's), so the double cover is kept and the generator's
+    /// square never overflows (it did from 1.34e154 rad). Prismatic values pass unchanged.
+    #[inline(always)]
+    fn reduced(&self, q: A::Scalar) -> A::Scalar {
+        let bound = lit::<A::Scalar>(4.0 * std::f64::consts::PI);
+        if !self.revolute || q.abs() <= bound {
+            return q;
+        }
+        let (sin, cos) = (q * lit::<A::Scalar>(0.5)).sin_cos();
+        sin.atan2(cos) * lit::<A::Scalar>(2.0)
+    }
+}
+
 impl<A: MotorAlgebra> NativeChain<A> {
     pub(crate) fn new(model: &ArmModel, base: &Pose) -> Self {
         // Ġ = J_exp(0) G: the algebra's own exp Jacobian at the identity, the same for every joint.
@@ -54,7 +71,12 @@ impl<A: MotorAlgebra> NativeChain<A> {
             .map(|j| {
                 let generator = joint_generator::<A>(j.kind, &j.axis);
                 let rate = A::from_coefficients(&(at_identity * generator));
-                NativeJoint { placement: motor::<A>(&j.placement), generator, rate }
+                NativeJoint {
+                    placement: motor::<A>(&j.placement),
+                    generator,
+                    rate,
+                    revolute: j.kind == JointKind::Revolute,
+                }
             })
             .collect();
         NativeChain { base: motor::<A>(base), joints, tip: motor::<A>(&model.tip) }
@@ -66,7 +88,7 @@ impl<A: MotorAlgebra> NativeChain<A> {
         let mut frame = self.base;
         for (i, (joint, &qi)) in self.joints.iter().zip(q).enumerate() {
             // A rotation about a line through the origin or a translation: both conventions agree.
-            let motion = A::exp(&(joint.generator * qi), LogConvention::Decoupled);
+            let motion = A::exp(&(joint.generator * joint.reduced(qi)), LogConvention::Decoupled);
             frame = frame.compose(&joint.placement).compose(&motion);
             visit(i, &frame);
         }

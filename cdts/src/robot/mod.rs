@@ -20,3 +20,13 @@ pub const LENGTH_LIMIT: f64 = 1e6;
 /// under 1 MiB): a larger file, or an endless one such as `/dev/zero`, is refused.
 pub const URDF_SIZE_LIMIT: u64 = 64 << 20;
 pub use urdf::{panda, ModelError, PANDA_URDF};
+
+/// A number for a message: plain where it reads well (`0.3`, `1500`), in exponent notation
+/// otherwise (`1e7`, `2.5e-9`).
+pub fn show_number(x: f64) -> String {
+    if x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}

@@ -127,6 +127,14 @@ fn inertia_matrix(i: &[f64; 6]) -> Matrix3<f64> {
 /// The joint types of URDF.
 const JOINT_TYPES: [&str; 6] = ["revolute", "continuous", "prismatic", "fixed", "floating", "planar"];
 
+/// A joint axis as a unit vector, scaled by its largest coefficient before normalising: the
+/// squares of `1e200` overflow and those of `1e-160` vanish, but `[1e200, 0, 0] / 1e200` does
+/// neither. The axis is finite and not zero ([`check_joint`]).
+fn unit_axis(a: [f64; 3]) -> Unit<Vector3<f64>> {
+    let scale = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    Unit::new_normalize(Vector3::from(a) / scale)
+}
+
 fn check_joint(j: &JointElement) -> Result<(), ModelError> {
     let what = format!("joint '{}'", j.name);
     if !JOINT_TYPES.contains(&j.kind.as_str()) {
@@ -207,6 +215,9 @@ impl<'a> Tree<'a> {
                 ));
             }
             children.entry(j.parent.as_str()).or_default().push(k);
+        }
+        if d.links.is_empty() {
+            return Err(ModelError::Invalid("the robot has no links".into()));
         }
         let roots: Vec<usize> =
             (0..d.links.len()).filter(|&k| !parent.contains_key(d.links[k].name.as_str())).collect();
@@ -361,7 +372,7 @@ impl ArmModel {
             match kind {
                 None => pending = pending.compose(&j.origin),
                 Some(kind) => {
-                    let axis = Unit::new_normalize(Vector3::from(j.axis));
+                    let axis = unit_axis(j.axis);
                     let limit = j.limit.unwrap_or(urdf_xml::LimitElement {
                         lower: 0.0,
                         upper: 0.0,
