@@ -173,3 +173,19 @@ fn the_concyclic_test_reads_the_shape_not_the_size() {
         assert!(e <= precision, "edge {size:e}: radius {radius:e}, expected {expected:e}");
     }
 }
+
+#[test]
+fn a_mean_motor_failure_names_the_mean_motor_and_the_arm() {
+    // In single precision a base a thousand kilometres away leaves the arm's motor far from
+    // unit: the mean motor's logarithm of it is refused, and the message says which.
+    type Cga32 = cdts_cga::Motor<f32>;
+    let model = panda("panda_hand_tcp").unwrap();
+    let far = Pose { rotation: UnitQuaternion::identity(), translation: Vector3::new(1e6, 0.0, 0.0) };
+    let bases = [Pose::identity(), Pose::identity(), far];
+    let chains = bases.iter().map(|b| Chain::<Cga32>::new(model.clone(), b)).collect();
+    let space = CooperativeTaskSpace::new(chains, LogConvention::Decoupled).unwrap();
+    let mut s = space.state();
+    let q = [0.1_f32; 21];
+    let e = space.evaluate(&q, &mut s).unwrap_err().to_string();
+    assert!(e.starts_with("mean motor (arm 3 of 3): "), "{e}");
+}

@@ -220,7 +220,7 @@ pub fn solve<'py>(
 /// would run for hours with the interpreter waiting.
 const MAX_ITERATIONS: usize = 100_000;
 /// The longest MPC horizon and the most residual rows per stage.
-const MAX_HORIZON: usize = 100_000;
+const MAX_HORIZON: usize = 1_000_000;
 const MAX_ROWS: usize = 100_000;
 /// The most memory an `Mpc` may ask for its workspace (bytes): 4 GiB.
 const MAX_WORKSPACE: usize = 4 << 30;

@@ -71,7 +71,7 @@ fn positive(x: f64, what: &str) -> PyResult<f64> {
     if x > 0.0 && x <= LENGTH_LIMIT {
         Ok(x)
     } else {
-        Err(value_error(format!("{what}: expected a length in (0, {LENGTH_LIMIT:e}] m, found {x}")))
+        Err(value_error(format!("{what}: expected a positive length up to {LENGTH_LIMIT:e} m, found {x}")))
     }
 }
 

@@ -101,3 +101,34 @@ def test_view_page_refuses_a_result_without_view():
         cdts.view_page(json.dumps({"name": "x"}))
     with pytest.raises(ValueError, match="JSON"):
         cdts.view_page("not json")
+
+
+HOSTILE = ["</script><script>window.injected = 1</script>", "<!--<script>", "<img src=x onerror=\"window.injected = 2\">",
+           "{{DATA}}{{SCRIPT}}", "&amp; &lt;b&gt;"]
+
+
+def test_hostile_strings_are_shown_as_text(browser, tmp_path):
+    """Titles, scene names and labels that look like markup, script or template fields: the page
+    runs, shows them literally, and runs nothing of theirs."""
+    title = " ".join(HOSTILE)
+    frames = [{"at": k, "arms": [[[0, 0, 0], [0.1 * k, 0, 0.5]]], "shapes": []} for k in range(3)]
+    scenes = [{"name": s, "axis": "time", "frames": frames, "shapes": [], "markers": [{"at": 1, "label": s}]}
+              for s in HOSTILE]
+    html = cdts.view_page(json.dumps({"view": {"title": title, "scenes": scenes}}))
+    path = tmp_path / "hostile.html"
+    path.write_text(html)
+    page = browser.new_page()
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.goto(path.as_uri())
+    page.wait_for_function("window.cdtsView !== undefined")
+    assert page.evaluate("window.cdtsView.frames()") == 3
+    assert page.evaluate("document.getElementById('title').textContent") == title
+    assert page.title() == title
+    options = page.evaluate("Array.from(document.querySelectorAll('#scene option')).map(o => o.textContent)")
+    assert options == HOSTILE
+    assert page.evaluate("window.injected") is None, "a string from the result ran as script"
+    assert page.evaluate("document.querySelectorAll('img').length") == 0
+    assert not errors, errors
+    page.close()

@@ -1,0 +1,205 @@
+"""The property test's child process (run by ``test_bad_input_property.py``): hypothesis drives
+every public function and method of the package with arbitrary shapes, dtypes and values, and
+asserts that each call returns finite numbers or raises ``ValueError``, ``TypeError`` or
+``MemoryError`` (``OverflowError`` too: Python's own error for an integer too large for its
+parameter). A panic (pyo3's ``PanicException``), any other exception, an abort or a hang is a
+failure: the parent sees a non-zero exit or a time-out.
+
+Usage: ``python bad_input_driver.py SECONDS`` (the budget of the whole run)."""
+
+import math
+import sys
+import time
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+import cdts
+
+ALLOWED = (ValueError, TypeError, MemoryError, OverflowError)
+BUDGET = float(sys.argv[1]) if len(sys.argv) > 1 else 60.0
+START = time.monotonic()
+# Examples per target: eight targets at about 40 µs to 5 ms an example fill the budget.
+EXAMPLES = max(20, int(BUDGET * 16))
+
+DTYPES = [np.float64, np.float32, np.float16, np.int64, np.int8, np.uint16, np.bool_, np.complex128, "U3"]
+floats = st.floats(allow_nan=True, allow_infinity=True) | st.sampled_from([0.0, 1e-300, 1e300, -1e7, 1e6, 0.3])
+shapes = hnp.array_shapes(min_dims=0, max_dims=3, min_side=0, max_side=16)
+
+
+@st.composite
+def arrays(draw, sizes=None):
+    dtype = np.dtype(draw(st.sampled_from(DTYPES)))
+    shape = draw(sizes) if sizes is not None else draw(shapes)
+    # float64 with the extreme values; every other dtype with hypothesis' own elements.
+    return draw(hnp.arrays(dtype, shape, elements=floats if dtype == np.float64 else None))
+
+
+def joint_vectors(n):
+    """Arrays of the right length most of the time, with extreme values."""
+    right = hnp.arrays(np.float64, (n,), elements=floats)
+    return right | right.map(list) | arrays()
+
+
+def batches(n):
+    return hnp.arrays(np.float64, st.tuples(st.integers(0, 40), st.just(n)), elements=floats) | arrays()
+
+
+anything = (
+    arrays()
+    | floats
+    | st.integers(-(2**70), 2**70)
+    | st.booleans()
+    | st.none()
+    | st.text(max_size=8)
+    | st.lists(floats, max_size=16)
+    | st.lists(st.lists(floats, max_size=4), max_size=4)
+    | st.dictionaries(st.text(max_size=3), floats, max_size=2)
+)
+
+
+def check(value):
+    """Every number of a result is finite."""
+    if isinstance(value, np.ndarray):
+        assert value.dtype == np.float64 and np.all(np.isfinite(value)), value
+    elif isinstance(value, cdts.Result):
+        for v in value.to_dict().values():
+            check(v)
+    elif isinstance(value, dict):
+        for k, v in value.items():
+            if k in ("q", "residual_norm", "constraint_norm", "cost") and v is not None:
+                check(np.asarray(v, dtype=float))
+    elif isinstance(value, (tuple, list)):
+        for v in value:
+            check(v)
+    elif isinstance(value, float):
+        assert math.isfinite(value), value
+
+
+def call(f, *args, **kwargs):
+    try:
+        check(f(*args, **kwargs))
+    except ALLOWED:
+        pass
+
+
+ARMS = {a: cdts.DualArm.panda(algebra=a, backend=b) for a, b in [("cga", "native"), ("dq", "canonical"), ("pga", "native")]}
+BARE = cdts.DualArm.panda(ee_frame="panda_link0", algebra="dq")
+CHAINS = [cdts.Chain.panda(algebra="cga", backend="native"), cdts.Chain.panda(algebra="dq"), cdts.Chain.panda(ee_frame="panda_link0")]
+DYNAMICS = cdts.Dynamics.panda()
+TASK = cdts.Task.distance(0.3)
+MPC = cdts.Mpc(ARMS["dq"], [TASK], horizon=3)
+
+RUNS = settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,
+                suppress_health_check=list(HealthCheck))
+targets = []
+
+
+def target(f):
+    targets.append(f)
+    return f
+
+
+@target
+@RUNS
+@given(st.sampled_from(sorted(ARMS)), joint_vectors(14), batches(14), batches(0))
+def dual_arm(algebra, q, many, none):
+    call(ARMS[algebra].evaluate, q)
+    call(ARMS[algebra].evaluate_batch, many)
+    call(BARE.evaluate, none)
+    call(BARE.evaluate_batch, none)
+
+
+@target
+@RUNS
+@given(st.integers(0, 2), joint_vectors(7), batches(7), st.sampled_from(["world", "local", "LOCAL_WORLD_ALIGNED", "x"]))
+def chain(k, q, many, frame):
+    c = CHAINS[k]
+    for f in (c.fk, c.fk_matrix, c.jacobian):
+        call(f, q)
+    call(c.geometric_jacobian, q, frame=frame)
+    for f in (c.fk_batch, c.fk_matrix_batch, c.jacobian_batch):
+        call(f, many)
+    call(c.geometric_jacobian_batch, many)
+
+
+@target
+@RUNS
+@given(joint_vectors(7), joint_vectors(7), joint_vectors(7))
+def dynamics(q, v, a):
+    call(DYNAMICS.rnea, q, v, a)
+    call(DYNAMICS.mass_matrix, q)
+    call(DYNAMICS.gravity, q)
+    call(DYNAMICS.aba, q, v, a)
+
+
+SOURCES = st.sampled_from(["M1", "M2", "Mr", "Ma", "x"])
+
+
+@target
+@RUNS
+@given(SOURCES, anything, anything, anything)
+def tasks(source, x, y, s):
+    T = cdts.Task
+    for f, args in [
+        (T.reach_motor, (source, x)), (T.reach_pose, (source, x)), (T.position, (source, x)), (T.distance, (s,)),
+        (T.point_on_plane, (source, x, s)), (T.absolute_axis, (x,)), (T.cooperative_point, (x,)),
+        (T.point_pair_in_circle, (x, y, s)), (T.point_pair_in_sphere, (x, s)), (T.point_on_sphere, (source, x, s)),
+        (T.joint_target, (x,)), (T.joint_limits, (x, y)), (T.line_alignment, ((x, y), (y, x))),
+    ]:
+        try:
+            task = f(*args)
+        except ALLOWED:
+            continue
+        for arm in ARMS.values():
+            call(cdts.residual, arm, [task], np.zeros(14))
+
+
+@target
+@RUNS
+@given(joint_vectors(14), st.integers(-5, 2**64), floats, floats, st.sampled_from([None, "gauss_newton", "sqp", "x"]))
+def solving(q0, iterations, tolerance, weight, method):
+    arm = ARMS["dq"]
+    call(cdts.residual, arm, [(TASK, weight)], q0)
+    call(cdts.solve, arm, [(TASK, weight)], q0, method=method, max_iterations=min(abs(iterations), 30) if iterations % 3 else iterations, tolerance=tolerance)
+
+
+@target
+@RUNS
+@given(st.integers(-5, 2**64), floats, floats, floats, st.integers(-5, 2**64), joint_vectors(28))
+def mpc(horizon, dt, weight, bound, rows, x):
+    call(MPC.step, x)
+    call(cdts.Mpc, ARMS["cga"], [TASK], horizon=horizon if horizon % 4 else 2, dt=dt, velocity_weight=weight, bound=bound,
+         max_rows=rows if rows % 5 else None)
+
+
+@target
+@RUNS
+@given(st.text(max_size=200) | st.just('{"view": {"title": "t", "scenes": [{"name": "s", "axis": "time", "frames": [{"at": 0, "arms": [], "shapes": []}], "shapes": [], "markers": []}]}}'))
+def pages(text):
+    try:
+        page = cdts.view_page(text)
+        assert page.startswith("<!DOCTYPE html>")
+    except ALLOWED:
+        pass
+
+
+@target
+@RUNS
+@given(anything, st.sampled_from(["cga", "dq", "pga", "x"]), st.sampled_from(["native", "canonical", "y"]))
+def constructors(bases, algebra, backend):
+    call(lambda: cdts.DualArm.panda(algebra=algebra, backend=backend, bases=bases).dof)
+    call(lambda: cdts.Chain.panda(algebra=algebra, backend=backend, base=bases).dof)
+    call(lambda: cdts.Dynamics.panda(backend=backend, base=bases).dof)
+
+
+if __name__ == "__main__":
+    for t in targets:
+        if time.monotonic() - START > BUDGET:
+            print(f"budget of {BUDGET} s spent before {t.__name__}", flush=True)
+            sys.exit(3)
+        t()
+        print(f"{t.__name__}: ok ({time.monotonic() - START:.1f} s)", flush=True)
+    print(f"{len(targets)} passed, 0 failed")
