@@ -3,7 +3,8 @@
 //! (`e0·e∞ = -1`) over the orthonormal `e+, e1, e2, e3, e-`.
 //!
 //! Output: `$OUT_DIR/products.rs` with the full term tables and one straight-line function per
-//! typed product listed in `KERNELS`. A kernel term outside its declared output blades fails the
+//! typed product listed in `KERNELS`; the crate compiles the checked-in copy in
+//! `src/generated/products.rs`, which a test holds equal to this output. A kernel term outside its declared output blades fails the
 //! build, so that a wrong table can never be compiled in.
 
 use cdts_gagen::{sandwich, write_out, GenResult, Generator, Kernel, Kind, Metric};

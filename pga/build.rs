@@ -1,6 +1,7 @@
 //! Generates the product tables and sparse kernels of projective GA G(3,0,1) from its metric
 //! (`e0² = 0`, `e1² = e2² = e3² = 1`) with the project's one product engine (`cdts-gagen`), the
-//! same that generates CGA's.
+//! same that generates CGA's. The crate compiles the checked-in copy in
+//! `src/generated/products.rs`, which a test holds equal to this output.
 
 use cdts_gagen::{sandwich, write_out, GenResult, Generator, Kernel, Kind, Metric};
 

@@ -262,6 +262,25 @@ pub fn write_out(file: &str, source: &str) -> GenResult<()> {
     Ok(())
 }
 
+/// Checks that the kernels checked in at `checked_in` (an algebra's `src/generated/products.rs`,
+/// there to be read) are the ones its build script just generated (`generated`, from
+/// `$OUT_DIR`). With `CDTS_REGENERATE=1` in the environment the file is rewritten instead; the
+/// error says so. An algebra's test calls this.
+pub fn check_checked_in(generated: &str, checked_in: &str, path: &str) -> Result<(), String> {
+    if generated == checked_in {
+        return Ok(());
+    }
+    if std::env::var_os("CDTS_REGENERATE").is_some() {
+        return std::fs::write(path, generated).map_err(|e| format!("cannot write {path}: {e}"));
+    }
+    let differ = generated.lines().zip(checked_in.lines()).position(|(a, b)| a != b);
+    let at = differ.map_or("in its length".to_string(), |k| format!("from line {}", k + 1));
+    Err(format!(
+        "{path} is not what the build script generates ({at}): run the tests with CDTS_REGENERATE=1 to rewrite \
+         it, and commit it"
+    ))
+}
+
 /// An algebra's metric and its named blade sets (the typed containers).
 pub struct Generator {
     /// The metric.
