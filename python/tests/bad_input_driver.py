@@ -5,6 +5,9 @@ asserts that each call returns finite numbers or raises ``ValueError``, ``TypeEr
 parameter). A panic (pyo3's ``PanicException``), any other exception, an abort or a hang is a
 failure: the parent sees a non-zero exit or a time-out.
 
+Each target (a group of functions) gets an equal share of the budget and runs batches of fresh
+random examples until it is spent; a failure is reported with hypothesis' shrunk example.
+
 Usage: ``python bad_input_driver.py SECONDS`` (the budget of the whole run)."""
 
 import math
@@ -21,8 +24,9 @@ import cdts
 ALLOWED = (ValueError, TypeError, MemoryError, OverflowError)
 BUDGET = float(sys.argv[1]) if len(sys.argv) > 1 else 60.0
 START = time.monotonic()
-# Examples per target: eight targets at about 40 µs to 5 ms an example fill the budget.
-EXAMPLES = max(20, int(BUDGET * 16))
+# Each target runs batches of this many examples (fresh random ones each batch) until its share
+# of the budget is spent.
+BATCH = 40
 
 DTYPES = [np.float64, np.float32, np.float16, np.int64, np.int8, np.uint16, np.bool_, np.complex128, "U3"]
 floats = st.floats(allow_nan=True, allow_infinity=True) | st.sampled_from([0.0, 1e-300, 1e300, -1e7, 1e6, 0.3])
@@ -92,8 +96,7 @@ DYNAMICS = cdts.Dynamics.panda()
 TASK = cdts.Task.distance(0.3)
 MPC = cdts.Mpc(ARMS["dq"], [TASK], horizon=3)
 
-RUNS = settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,
-                suppress_health_check=list(HealthCheck))
+RUNS = settings(max_examples=BATCH, deadline=None, database=None, suppress_health_check=list(HealthCheck))
 targets = []
 
 
@@ -157,22 +160,27 @@ def tasks(source, x, y, s):
             call(cdts.residual, arm, [task], np.zeros(14))
 
 
+# Iteration counts small, or past the bound (a valid count in between is a long solve, not bad input).
+COUNTS = st.integers(-5, 30) | st.integers(100_001, 2**64)
+# Horizons and rows small, or past what memory or the bounds allow.
+SIZES = st.integers(-5, 40) | st.integers(10**6, 2**64)
+
+
 @target
 @RUNS
-@given(joint_vectors(14), st.integers(-5, 2**64), floats, floats, st.sampled_from([None, "gauss_newton", "sqp", "x"]))
+@given(joint_vectors(14), COUNTS, floats, floats, st.sampled_from([None, "gauss_newton", "sqp", "x"]))
 def solving(q0, iterations, tolerance, weight, method):
     arm = ARMS["dq"]
     call(cdts.residual, arm, [(TASK, weight)], q0)
-    call(cdts.solve, arm, [(TASK, weight)], q0, method=method, max_iterations=min(abs(iterations), 30) if iterations % 3 else iterations, tolerance=tolerance)
+    call(cdts.solve, arm, [(TASK, weight)], q0, method=method, max_iterations=iterations, tolerance=tolerance)
 
 
 @target
 @RUNS
-@given(st.integers(-5, 2**64), floats, floats, floats, st.integers(-5, 2**64), joint_vectors(28))
+@given(SIZES, floats, floats, floats, st.none() | SIZES, joint_vectors(28))
 def mpc(horizon, dt, weight, bound, rows, x):
     call(MPC.step, x)
-    call(cdts.Mpc, ARMS["cga"], [TASK], horizon=horizon if horizon % 4 else 2, dt=dt, velocity_weight=weight, bound=bound,
-         max_rows=rows if rows % 5 else None)
+    call(cdts.Mpc, ARMS["cga"], [TASK], horizon=horizon, dt=dt, velocity_weight=weight, bound=bound, max_rows=rows)
 
 
 @target
@@ -196,10 +204,11 @@ def constructors(bases, algebra, backend):
 
 
 if __name__ == "__main__":
+    share = BUDGET / len(targets)
     for t in targets:
-        if time.monotonic() - START > BUDGET:
-            print(f"budget of {BUDGET} s spent before {t.__name__}", flush=True)
-            sys.exit(3)
-        t()
-        print(f"{t.__name__}: ok ({time.monotonic() - START:.1f} s)", flush=True)
+        deadline, batches = time.monotonic() + share, 0
+        while batches == 0 or time.monotonic() < deadline:
+            t()  # a failure raises, with hypothesis' shrunk example
+            batches += 1
+        print(f"{t.__name__}: {batches * BATCH} examples ({time.monotonic() - START:.1f} s)", flush=True)
     print(f"{len(targets)} passed, 0 failed")
