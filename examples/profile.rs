@@ -5,7 +5,7 @@
 
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
-use cdts_conformal::cooperative::PointPairState;
+use cdts_conformal::point_pair::PointPairState;
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use std::hint::black_box;

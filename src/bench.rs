@@ -5,7 +5,7 @@
 use crate::experiments::balance::{cga_phases, controller, dq_phases, motor_phases, perturbed_state, stage_cost};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
-use cdts_conformal::cooperative::PointPairState;
+use cdts_conformal::point_pair::PointPairState;
 use cdts_conformal::tasks::CooperativePointReach;
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::dynamics::Dynamics;
@@ -163,11 +163,11 @@ fn mpc_step<E: F64Evaluator>(budget: Duration, evaluator: &E, stack: &TaskStack<
 fn ring<A: MotorAlgebra<Scalar = f64>>(
     n: usize,
     backend: Backend,
-) -> Result<(cdts_core::cooperative::CooperativeTaskSpace<A>, Vec<f64>), String> {
+) -> Result<(cdts_core::multi_arm::CooperativeTaskSpace<A>, Vec<f64>), String> {
     let model = panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
     let bases = crate::experiments::multi::ring_bases(n);
     let chains = bases.iter().map(|b| cdts_core::kinematics::Chain::<A>::new(model.clone(), b)).collect();
-    let space = cdts_core::cooperative::CooperativeTaskSpace::new(chains, LogConvention::Decoupled)
+    let space = cdts_core::multi_arm::CooperativeTaskSpace::new(chains, LogConvention::Decoupled)
         .map_err(|e| e.to_string())?
         .with_backend(backend);
     // Elbows bent by 0.1 rad more from arm to arm: the same configuration on a symmetric ring

@@ -23,10 +23,10 @@
 use crate::batch::{self, finite, fixed, show, BatchError, ResultsWriter, LENGTH_LIMIT, REQUEST_LIMIT};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::{Motor, PointPair};
-use cdts_conformal::cooperative::PointPairState;
+use cdts_conformal::point_pair::PointPairState;
 use cdts_conformal::similarity::{log_basis, CooperativeSimilarityState, SimilarityError};
-use cdts_core::cooperative::{CooperativeState, CooperativeTaskSpace};
 use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
+use cdts_core::multi_arm::{CooperativeState, CooperativeTaskSpace};
 use cdts_core::robot::{panda, ArmModel, ModelError, Pose};
 use cdts_core::space::{CdtsError, CdtsState, DualArm};
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
@@ -323,7 +323,7 @@ pub struct PointPairResult {
     /// The end-effector distance (metres).
     pub distance: f64,
     /// Whether the end effectors coincide (distance below
-    /// [`cdts_conformal::cooperative::COINCIDENCE_DISTANCE`]): the point pair then vanishes.
+    /// [`cdts_conformal::point_pair::COINCIDENCE_DISTANCE`]): the point pair then vanishes.
     pub degenerate: bool,
 }
 

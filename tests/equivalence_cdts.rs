@@ -13,7 +13,7 @@ use cdts_algebra::{
 };
 use cdts_cga::Motor;
 use cdts_cga::{Line, Plane, Point, Sphere};
-use cdts_conformal::cooperative::PointPairState;
+use cdts_conformal::point_pair::PointPairState;
 use cdts_conformal::tasks::{
     AbsoluteAxis as ConformalAbsoluteAxis, Containment, CooperativePointReach, LineAlignment as ConformalLineAlignment,
     PrimitiveReach,

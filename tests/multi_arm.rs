@@ -4,8 +4,8 @@
 
 use cdts_algebra::finite_difference::central_jacobian;
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
-use cdts_core::cooperative::CooperativeTaskSpace;
 use cdts_core::kinematics::Chain;
+use cdts_core::multi_arm::CooperativeTaskSpace;
 use cdts_core::robot::{panda, Pose};
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 
@@ -122,7 +122,7 @@ fn bad_input_is_a_typed_error() {
 mod primitive {
     use super::*;
     use cdts_algebra::{ConformalAlgebra, ConformalPrimitive};
-    use cdts_conformal::cooperative::PointPairState;
+    use cdts_conformal::point_pair::PointPairState;
     use cdts_conformal::primitive::CooperativePrimitiveState;
     use cdts_core::space::DualArm;
 

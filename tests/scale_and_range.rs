@@ -5,9 +5,9 @@
 
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_conformal::similarity::{CooperativeSimilarityState, SimilarityError};
-use cdts_core::cooperative::CooperativeTaskSpace;
 use cdts_core::dynamics::Dynamics;
 use cdts_core::kinematics::{Chain, KinematicsError};
+use cdts_core::multi_arm::CooperativeTaskSpace;
 use cdts_core::robot::{panda, ArmModel, Pose, PANDA_URDF};
 use nalgebra::{DMatrix, UnitQuaternion, Vector3};
 

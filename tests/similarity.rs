@@ -8,8 +8,8 @@ use cdts_algebra::finite_difference::central_jacobian;
 use cdts_algebra::{Backend, ConformalPrimitive, LogConvention, MotorAlgebra, Similarity};
 use cdts_conformal::cooperative_tasks::{circle_similarity, Containment, Coordinates, Radius, ReachSimilarity};
 use cdts_conformal::similarity::{CooperativeSimilarityState, SimilarityError};
-use cdts_core::cooperative::CooperativeTaskSpace;
 use cdts_core::kinematics::Chain;
+use cdts_core::multi_arm::CooperativeTaskSpace;
 use cdts_core::robot::{panda, Pose};
 use nalgebra::{DMatrix, DVector, Matrix3, UnitQuaternion, Vector3};
 

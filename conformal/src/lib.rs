@@ -2,7 +2,7 @@
 //!
 //! What needs CGA's primitives, on top of the algebra-generic `cdts-core`:
 //!
-//! - [`cooperative`]: the cooperative point pair `X1 ∧ X2` (paper eq. 11-14) and its Jacobian;
+//! - [`point_pair`]: the cooperative point pair `X1 ∧ X2` (paper eq. 11-14) and its Jacobian;
 //! - [`primitive`]: the cooperative primitive of N = 2, 3, 4 end effectors (point pair, circle,
 //!   sphere) and its Jacobian;
 //! - [`similarity`]: the cooperative similarity `V = T R D` of three or four end effectors, its
@@ -19,8 +19,8 @@
 //! primitive types, not against a particular algebra (this crate does not depend on `cdts-cga`,
 //! which implements the trait for its motors); a dual-quaternion instantiation cannot reach it.
 
-pub mod cooperative;
 pub mod cooperative_tasks;
+pub mod point_pair;
 pub mod primitive;
 pub mod similarity;
 pub mod state;

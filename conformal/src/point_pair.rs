@@ -4,7 +4,7 @@
 //! ```
 //! use cdts_algebra::LogConvention;
 //! use cdts_cga::Motor;
-//! use cdts_conformal::cooperative::PointPairState;
+//! use cdts_conformal::point_pair::PointPairState;
 //! use cdts_core::workcell::{ready_configuration, two_pandas};
 //!
 //! let arms = two_pandas::<Motor<f64>>("panda_hand_tcp", LogConvention::Decoupled).unwrap();
@@ -19,7 +19,7 @@
 //!
 //! ```compile_fail
 //! use cdts_algebra::LogConvention;
-//! use cdts_conformal::cooperative::PointPairState;
+//! use cdts_conformal::point_pair::PointPairState;
 //! use cdts_core::workcell::{ready_configuration, two_pandas};
 //! use cdts_dq::DualQuaternion;
 //!

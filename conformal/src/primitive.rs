@@ -13,9 +13,9 @@
 //!
 //! [`check`]: CooperativePrimitiveState::check
 
-use crate::cooperative::point_jacobian;
+use crate::point_pair::point_jacobian;
 use cdts_algebra::{lit, ConformalAlgebra, ConformalPrimitive};
-use cdts_core::cooperative::CooperativeState;
+use cdts_core::multi_arm::CooperativeState;
 pub use cdts_core::tasks::{CoincidentEndEffectors, COINCIDENCE_DISTANCE};
 use nalgebra::{DMatrix, Vector3};
 use std::fmt;

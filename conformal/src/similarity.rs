@@ -35,7 +35,7 @@
 use crate::primitive::{CoincidentEndEffectors, CooperativePrimitiveState, UnsupportedCount};
 use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, LogConvention, MotorAlgebra, Similarity, SimilarityAlgebra};
 use cdts_algebra::{ConformalAlgebra, RoundReading, Scalar, SimilarityLog};
-use cdts_core::cooperative::CooperativeState;
+use cdts_core::multi_arm::CooperativeState;
 use nalgebra::{ComplexField, DMatrix, Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3};
 use std::fmt;
 

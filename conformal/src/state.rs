@@ -1,7 +1,7 @@
 //! The states conformal tasks read: the CDTS with the cooperative point pair, and the evaluator
 //! that fills both from one kinematics pass per arm.
 
-use crate::cooperative::PointPairState;
+use crate::point_pair::PointPairState;
 use cdts_algebra::ConformalAlgebra;
 use cdts_core::space::{CdtsState, DualArm};
 use cdts_core::tasks::{CdtsView, Evaluator, TaskError};

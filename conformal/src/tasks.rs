@@ -7,7 +7,7 @@
 //! columns of the point pair's Jacobian (eq. 18 and 20, the latter with `J_P` where the paper
 //! writes `J_E`).
 
-use crate::cooperative::moved_derivative;
+use crate::point_pair::moved_derivative;
 use crate::state::ConformalView;
 use cdts_algebra::{lit, Coefficients, ConformalAlgebra, ConformalPrimitive};
 use cdts_core::tasks::{rate, unit_direction, MotorSource, Residual, Rows, ScalarOf, TaskError};

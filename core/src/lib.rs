@@ -4,7 +4,7 @@
 //! algebra (its tests instantiate dual quaternions).
 //!
 //! - [`robot`]: immutable arm models from URDF, the built-in Panda.
-//! - [`cooperative`]: the task space of N ≥ 2 chains and their mean motor.
+//! - [`multi_arm`]: the task space of N ≥ 2 chains and their mean motor.
 //! - [`dynamics`]: inverse dynamics, mass matrix, gravity, forward dynamics of a chain.
 //! - [`kinematics`]: forward kinematics and Jacobians of a chain, generic over the algebra.
 //! - [`space`]: the two-arm cooperative dual-task space (relative and absolute motors).
@@ -12,9 +12,9 @@
 //!   traits alone (the conformal ones, which need CGA's primitives, are in `cdts-conformal`).
 //! - [`workcell`]: the built-in default, two table-top Pandas side by side.
 
-pub mod cooperative;
 pub mod dynamics;
 pub mod kinematics;
+pub mod multi_arm;
 pub mod robot;
 pub mod space;
 pub mod tasks;

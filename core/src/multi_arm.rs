@@ -14,7 +14,7 @@
 //!
 //! ```
 //! use cdts_algebra::LogConvention;
-//! use cdts_core::cooperative::CooperativeTaskSpace;
+//! use cdts_core::multi_arm::CooperativeTaskSpace;
 //! use cdts_core::kinematics::Chain;
 //! use cdts_core::robot::{panda, Pose};
 //! use cdts_dq::DualQuaternion;
