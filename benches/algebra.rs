@@ -1,5 +1,6 @@
 //! Motor product, exp and log (with and without Jacobians) of both backends, both conventions.
 
+use cdts_algebra::MotorChart;
 use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_dq::DualQuaternion;

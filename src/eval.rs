@@ -21,6 +21,7 @@
 //! ([`crate::batch`]), so that memory does not grow with the batch.
 
 use crate::batch::{self, finite, fixed, show, BatchError, ResultsWriter, LENGTH_LIMIT, REQUEST_LIMIT};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::{Motor, PointPair};
 use cdts_conformal::point_pair::PointPairState;

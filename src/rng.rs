@@ -1,6 +1,7 @@
 //! A small deterministic random generator, so that every report is reproducible.
 
 use cdts_algebra::MotorAlgebra;
+use cdts_algebra::MotorChart;
 use nalgebra::{UnitQuaternion, Vector3};
 
 /// A small deterministic generator (SplitMix64), so that the report is reproducible.

@@ -6,6 +6,7 @@
 //! the same iterates.
 
 use crate::rng::SplitMix;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Line, Motor, Plane, Point, Sphere};
 use cdts_conformal::tasks::{self as conformal, axis_line};

@@ -5,7 +5,8 @@
 use cdts::experiments::balance::{self, windows, LIFT, LIFT_END};
 use cdts::experiments::run_experiment;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::LogConvention;
+use cdts_algebra::MotorChart;
 use cdts_cga::Motor;
 use cdts_conformal::tasks as conformal;
 use cdts_conformal::ConformalDualArm;

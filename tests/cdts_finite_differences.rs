@@ -2,6 +2,7 @@
 //! ones: the stretched arm, `Mr` near the identity, relative rotation angles near π and near a
 //! full turn; analytic (8 x n) and geometric (6 x n, every frame) Jacobians, both algebras.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::finite_difference::relative_error;

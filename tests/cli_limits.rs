@@ -1,6 +1,7 @@
 //! `cdts eval` at the edges: the validity range, the sign of a quaternion, exact numbers,
 //! output failures, size limits, joint limits. Each test names the rule it holds.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::{LogConvention, MotorAlgebra};

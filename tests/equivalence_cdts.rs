@@ -6,6 +6,7 @@
 //! broken algebras (a wrong chart sign, an exp that ignores the screw convention) make the suite
 //! fail, and tests below assert that they do.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::{

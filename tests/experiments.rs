@@ -3,7 +3,8 @@
 //! the canonical pass the experiments ran on), not from the checks the experiment reports itself.
 
 use cdts::experiments::{run_experiment, Experiment, Solve};
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::MotorChart;
+use cdts_algebra::{Backend, LogConvention};
 use cdts_core::space::CdtsState;
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;

@@ -2,6 +2,7 @@
 //! under each convention, and both instantiations of the trait layer satisfy the group
 //! identities and have exact exp/log Jacobians.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::{check_isomorphism, Isomorphism, LogConvention, MotorAlgebra};

@@ -7,6 +7,7 @@
 //! effector, every joint frame and the analytic Jacobian are compared with nalgebra isometries
 //! and central finite differences, in both algebras.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::Backend;

@@ -3,6 +3,7 @@
 //! end-effector poses), the mean the same pose in every algebra, and bad input.
 
 use cdts_algebra::finite_difference::central_jacobian;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_core::kinematics::Chain;
 use cdts_core::multi_arm::CooperativeTaskSpace;

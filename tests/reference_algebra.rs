@@ -3,6 +3,7 @@
 //! acos-based log and its log Jacobian off the unit manifold) the test says so and checks our
 //! value against the definition or finite differences instead.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::{AlgebraError, Coefficients, Generator, LogConvention, MotorAlgebra};

@@ -1,6 +1,7 @@
 //! The two-arm CDTS against DQ Robotics' dual samples (tests/data/panda_three_libraries.json),
 //! both algebras, and every CDTS Jacobian against central finite differences.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::{Backend, Isomorphism, LogConvention, MotorAlgebra};

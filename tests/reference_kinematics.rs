@@ -1,6 +1,7 @@
 //! Panda kinematics against pygafro, DQ Robotics and Pinocchio (tests/data/panda_three_libraries.json),
 //! for every algebra (CGA, DQ, PGA) and both backends, at 1e-12.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::{Backend, Isomorphism, MotorAlgebra};

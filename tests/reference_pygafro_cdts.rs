@@ -4,6 +4,7 @@
 //! Mr by 9e-11, ours by 2e-16), so ½ log Mr, Ma and the absolute Jacobian, which derive from it,
 //! agree to 1e-9 and the test says which side is exact.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};

@@ -5,6 +5,7 @@
 //! effectors), and flat or unsupported input is a typed error.
 
 use cdts_algebra::finite_difference::central_jacobian;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{Backend, ConformalPrimitive, LogConvention, MotorAlgebra, Similarity};
 use cdts_conformal::cooperative_tasks::{circle_similarity, Containment, Coordinates, Radius, ReachSimilarity};
 use cdts_conformal::similarity::{CooperativeSimilarityState, SimilarityError};

@@ -2,6 +2,7 @@
 //! configurations, both algebras where the task exists), geometric truth on random primitives,
 //! the point pair against an independent computation, and DQ vs CGA formulations.
 
+use cdts_algebra::MotorChart;
 mod common;
 
 use cdts::tasks_report::NormalEquations;

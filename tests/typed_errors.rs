@@ -2,7 +2,8 @@
 //! degenerate geometry are typed errors (never a panic, never a NaN), non-finite results are
 //! refused.
 
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::LogConvention;
+use cdts_algebra::MotorChart;
 use cdts_cga::Motor;
 use cdts_conformal::tasks::{self as conformal, axis_line};
 use cdts_conformal::ConformalDualArm;

@@ -10,6 +10,7 @@ use crate::canonical::{self, LogConvention};
 use crate::chart::jacobian_to_own;
 use crate::error::AlgebraError;
 use crate::motor::{ExpJacobian, Generator, LogWithJacobian, MotorAlgebra};
+use crate::MotorChart;
 use std::fmt;
 use std::str::FromStr;
 

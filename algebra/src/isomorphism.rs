@@ -2,6 +2,7 @@
 
 use crate::chart::Chart;
 use crate::motor::{inverse_of, Coefficients, Generator, MotorAlgebra};
+use crate::MotorChart;
 use nalgebra::SMatrix;
 use std::marker::PhantomData;
 

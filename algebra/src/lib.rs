@@ -16,6 +16,7 @@
 pub mod backend;
 pub mod canonical;
 pub mod chart;
+pub mod chart_derived;
 pub mod conformal;
 pub mod conformance;
 pub mod counted;
@@ -35,6 +36,7 @@ pub mod trig;
 pub use backend::Backend;
 pub use canonical::{LogConvention, UNIT_TOLERANCE};
 pub use chart::Chart;
+pub use chart_derived::MotorChart;
 pub use conformal::{ConformalAlgebra, ConformalPrimitive, RoundReading};
 pub use error::AlgebraError;
 pub use isomorphism::{check_isomorphism, Isomorphism, IsomorphismReport};

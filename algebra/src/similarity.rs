@@ -22,6 +22,7 @@ use crate::canonical::LogConvention;
 use crate::conformal::{ConformalAlgebra, ConformalPrimitive};
 use crate::error::AlgebraError;
 use crate::motor::Generator;
+use crate::MotorChart;
 use nalgebra::{ComplexField, SVector};
 
 /// The seven logarithm coordinates of a similarity: the motor's generator (six) and `μ = ½ ln s`.

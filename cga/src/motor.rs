@@ -2,6 +2,7 @@
 
 use crate::generated::{motor_gp_motor, rotor_gp_rotor, translator_gp_rotor, MOTOR_BLADES};
 use crate::multivector::Multivector;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, Chart, Coefficients, MotorAlgebra, Scalar};
 use nalgebra::Vector3;
 use std::ops::{Add, Mul, Neg, Sub};
@@ -15,7 +16,7 @@ use std::ops::{Add, Mul, Neg, Sub};
 /// about the unit axis n has `(b23, -b13, b12) = θ n`, a translation has `(t1, t2, t3) = t`.
 ///
 /// ```
-/// use cdts_algebra::{LogConvention, MotorAlgebra};
+/// use cdts_algebra::{LogConvention, MotorAlgebra, MotorChart};
 /// use cdts_cga::{Motor, Point};
 /// use nalgebra::{UnitQuaternion, Vector3};
 ///

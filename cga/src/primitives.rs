@@ -4,6 +4,7 @@
 use crate::generated::*;
 use crate::motor::Motor;
 use crate::multivector::Multivector;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, MotorAlgebra, Scalar};
 use nalgebra::Vector3;
 

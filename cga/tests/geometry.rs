@@ -1,6 +1,7 @@
 //! Property tests of CGA G(4,1): the generated kernels, the algebraic identities, the
 //! primitives' incidence and extraction, and the covariance of the motor sandwich.
 
+use cdts_algebra::MotorChart;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::kernels;
 use cdts_cga::{Circle, Line, Motor, Multivector, Plane, Point, PointPair, Primitive, Sphere, MOTOR_GP_MOTOR_TERMS};

@@ -3,7 +3,8 @@
 //! the round-geometry readings (centre, normal, dual contraction) agree with elementary geometry
 //! and, for rates, with central differences.
 
-use cdts_algebra::{ConformalAlgebra, ConformalPrimitive, LogConvention, MotorAlgebra, Similarity, SimilarityAlgebra};
+use cdts_algebra::MotorChart;
+use cdts_algebra::{ConformalAlgebra, ConformalPrimitive, LogConvention, Similarity, SimilarityAlgebra};
 use cdts_cga::{Circle, Line, Motor, Multivector, Plane, Point, PointPair, Sphere};
 use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;

@@ -12,6 +12,7 @@
 //! the same in every algebra.
 
 use crate::similarity::{CooperativeSimilarityState, SimilarityError};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, ConformalAlgebra, ConformalPrimitive, Similarity};
 use cdts_algebra::{Scalar, SimilarityAlgebra};
 use nalgebra::{ComplexField, DMatrix, UnitQuaternion, Vector3};

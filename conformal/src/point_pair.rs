@@ -30,6 +30,7 @@
 //! pair.evaluate(&s);
 //! ```
 
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, Backend, ConformalAlgebra, ConformalPrimitive};
 use cdts_core::kinematics::AnalyticJacobian;
 use cdts_core::space::CdtsState;

@@ -33,6 +33,7 @@
 //! (tested 1 mm off a line and off a plane).
 
 use crate::primitive::{CoincidentEndEffectors, CooperativePrimitiveState, UnsupportedCount};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, LogConvention, MotorAlgebra, Similarity, SimilarityAlgebra};
 use cdts_algebra::{ConformalAlgebra, RoundReading, Scalar, SimilarityLog};
 use cdts_core::multi_arm::CooperativeState;

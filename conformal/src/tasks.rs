@@ -9,6 +9,7 @@
 
 use crate::point_pair::moved_derivative;
 use crate::state::ConformalView;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, Coefficients, ConformalAlgebra, ConformalPrimitive};
 use cdts_core::tasks::{rate, unit_direction, MotorSource, Residual, Rows, ScalarOf, TaskError};
 use nalgebra::Vector3;

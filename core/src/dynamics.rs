@@ -18,6 +18,7 @@
 use crate::kinematics::{Chain, ChainState, KinematicsError};
 use crate::robot::{ArmModel, JointKind, Pose};
 use cdts_algebra::MotorAlgebra;
+use cdts_algebra::MotorChart;
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::fmt;
 

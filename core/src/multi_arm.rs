@@ -32,6 +32,7 @@
 
 use crate::kinematics::{AnalyticJacobian, Chain, ChainState, KinematicsError};
 use crate::space::CdtsError;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, Backend, LogConvention, LogJacobian, MotorAlgebra};
 use std::fmt;
 

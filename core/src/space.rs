@@ -13,6 +13,7 @@
 
 use crate::kinematics::frame::{dq_mul, dq_reverse, qmul, Canonical};
 use crate::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsError, TwistFrame};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, Backend, LogConvention, MotorAlgebra, Scalar};
 use nalgebra::{Matrix6xX, SMatrix};
 use std::fmt;

@@ -1,5 +1,6 @@
 //! The dual quaternion `x = r + ε d`, with DQ Robotics' conventions.
 
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, Chart, Coefficients, LogConvention, MotorAlgebra, Scalar};
 use nalgebra::{SMatrix, Vector3, Vector4};
 use std::ops::{Add, Mul, Neg, Sub};
@@ -9,7 +10,7 @@ use std::ops::{Add, Mul, Neg, Sub};
 /// the unit quaternion `r` and then translates by `t`.
 ///
 /// ```
-/// use cdts_algebra::{LogConvention, MotorAlgebra};
+/// use cdts_algebra::{LogConvention, MotorAlgebra, MotorChart};
 /// use cdts_dq::DualQuaternion;
 /// use nalgebra::{UnitQuaternion, Vector3};
 ///
@@ -113,7 +114,7 @@ impl<T: Scalar> DualQuaternion<T> {
     /// The translation `t = 2 d r*` of a unit dual quaternion, as a vector.
     #[inline]
     pub fn translation_vector(&self) -> Vector3<T> {
-        MotorAlgebra::translation(self)
+        MotorChart::translation(self)
     }
 
     /// The rotation (primary part) as a dual quaternion with zero dual part.

@@ -1,14 +1,15 @@
 //! Planes `n + ε d` (unit normal n, signed distance d from the origin).
 
 use crate::DualQuaternion;
-use cdts_algebra::{AlgebraError, MotorAlgebra, Scalar};
+use cdts_algebra::MotorChart;
+use cdts_algebra::{AlgebraError, Scalar};
 use nalgebra::Vector3;
 
 /// The plane `{p : n·p = d}` as the dual quaternion `n + ε d` (DQ Robotics' plane).
 ///
 /// ```
 /// use cdts_dq::{DualQuaternion, DqPlane};
-/// use cdts_algebra::MotorAlgebra;
+/// use cdts_algebra::{MotorAlgebra, MotorChart};
 /// use nalgebra::Vector3;
 ///
 /// let floor = DqPlane::<f64>::new(&Vector3::z(), 0.0).unwrap();

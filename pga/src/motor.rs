@@ -14,7 +14,7 @@ use cdts_algebra::{Chart, Coefficients, MotorAlgebra, Scalar};
 /// by t has `(b01, b02, b03) = ½ t`.
 ///
 /// ```
-/// use cdts_algebra::MotorAlgebra;
+/// use cdts_algebra::{MotorAlgebra, MotorChart};
 /// use cdts_pga::Motor;
 /// use nalgebra::{UnitQuaternion, Vector3};
 ///

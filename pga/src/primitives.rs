@@ -13,6 +13,7 @@ use crate::generated::{
     odd_gp_motor_to_vector, vector_op_trivector,
 };
 use crate::motor::Motor;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, MotorAlgebra, ProjectiveAlgebra, Scalar};
 use nalgebra::Vector3;
 

@@ -1,6 +1,6 @@
 //! PGA's primitives move as the homogeneous matrices of their motors say, and meet as they should.
 
-use cdts_algebra::MotorAlgebra;
+use cdts_algebra::MotorChart;
 use cdts_pga::{Line, Motor, Plane, Point};
 use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;

@@ -2,6 +2,7 @@
 //! kinematics, and the dynamics — each writing numpy-ready row-major fields.
 
 use crate::kernel::{Field, Kernel};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{ConformalAlgebra, ConformalPrimitive, MotorAlgebra};
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, TwistFrame};

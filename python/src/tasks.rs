@@ -4,6 +4,7 @@
 
 use crate::convert::{value_error, vector};
 use crate::options::Algebra;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, LogConvention, MotorAlgebra};
 use cdts_conformal::tasks::{self as conformal, axis_line, Containment, CooperativePointReach, PrimitiveReach};
 use cdts_conformal::ConformalState;

@@ -6,6 +6,7 @@
 //! CGA's conformal primitives, PGA's planes, DQ's Plücker lines and translations; a task an
 //! algebra cannot express has no instance for it.
 
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, ConformalAlgebra, ConformalPrimitive, LogConvention, MotorAlgebra, ProjectiveAlgebra, Scalar};
 use cdts_conformal::tasks::{self as conformal, axis_line, CooperativePointReach, PrimitiveReach};
 use cdts_conformal::{ConformalDualArm, ConformalState};

@@ -12,6 +12,7 @@
 
 use super::figure::{plot, Curve, Panel};
 use super::{Check, Experiment};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, to_f64, Backend, ConformalAlgebra, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_conformal::tasks as conformal;

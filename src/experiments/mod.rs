@@ -6,6 +6,7 @@
 //! initial and final configurations and end-effector poses, per-iteration norms), the checks of
 //! its outcome computed from the result, and a figure.
 
+use cdts_algebra::MotorChart;
 pub mod balance;
 pub mod figure;
 pub mod multi;

@@ -18,6 +18,7 @@
 use super::figure::{render, Figure, Scene, Shape};
 use super::view;
 use super::{Check, Experiment};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_conformal::cooperative_tasks::{circle_similarity, sphere_similarity, Coordinates, ReachSimilarity};
 use cdts_conformal::primitive::CooperativePrimitiveState;

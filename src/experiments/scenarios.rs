@@ -6,6 +6,7 @@ use super::{
     Experiment, Solve,
 };
 use cdts_algebra::Backend;
+use cdts_algebra::MotorChart;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Motor, Plane};
 use cdts_conformal::tasks::{self as conformal, axis_line};

@@ -4,7 +4,8 @@
 
 use super::balance::{pushes, PUSH_DURATION};
 use super::{bases, chains, Experiment};
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::LogConvention;
+use cdts_algebra::MotorChart;
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_view::{rounded, Frame, Marker, Shape, View, ViewScene};
 use nalgebra::Vector3;

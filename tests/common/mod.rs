@@ -2,6 +2,7 @@
 //! of the trait layer's maps in an algebra's own coordinates.
 #![allow(dead_code)]
 
+use cdts_algebra::MotorChart;
 pub mod cli;
 pub mod urdf;
 

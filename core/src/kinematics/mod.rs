@@ -11,6 +11,7 @@
 //! line in the world, which is how it is computed (no products of the rest of the chain).
 
 use crate::robot::{ArmModel, JointKind, Pose, LENGTH_LIMIT};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, Backend, MotorAlgebra, Scalar};
 use nalgebra::ComplexField;
 use nalgebra::{Dyn, Matrix3, Matrix6xX, OMatrix, Quaternion, UnitQuaternion, Vector3, U8};
@@ -85,12 +86,12 @@ impl std::error::Error for KinematicsError {}
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TwistFrame {
     /// Spatial twist in the reference frame: `ω`, and the velocity of the point at the
-    /// reference origin (`2 Ṁ M̃`, [`MotorAlgebra::spatial_twist`]).
+    /// reference origin (`2 Ṁ M̃`, [`MotorChart::spatial_twist`]).
     World,
     /// Velocity of the moving frame's origin and `ω`, in the reference frame's axes
-    /// ([`MotorAlgebra::aligned_twist`]).
+    /// ([`MotorChart::aligned_twist`]).
     LocalWorldAligned,
-    /// Body twist in the moving frame's axes (`2 M̃ Ṁ`, [`MotorAlgebra::body_twist`]).
+    /// Body twist in the moving frame's axes (`2 M̃ Ṁ`, [`MotorChart::body_twist`]).
     Local,
 }
 
@@ -107,7 +108,7 @@ pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
     if out.ncols() != jacobian.ncols() {
         *out = Matrix6xX::zeros(jacobian.ncols());
     }
-    // In the canonical chart, as MotorAlgebra::spatial_twist / body_twist (`2 Ṁ M̃`, `2 M̃ Ṁ`),
+    // In the canonical chart, as MotorChart::spatial_twist / body_twist (`2 Ṁ M̃`, `2 M̃ Ṁ`),
     // keeping only the six vector parts of the product.
     let m: frame::Canonical<f64> = motor.to_canonical().into();
     let m_rev = frame::dq_reverse(&m);

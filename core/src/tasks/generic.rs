@@ -6,6 +6,7 @@
 //! the commutator `a × b = ½(ab - ba)`, which vanishes iff the lines are collinear.
 
 use super::{rate, unit_direction, CdtsView, MotorSource, Residual, Rows, ScalarOf, TaskError};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, Coefficients, LogConvention, MotorAlgebra};
 use nalgebra::{SMatrix, Vector3};
 
