@@ -40,38 +40,12 @@ use std::io::{Read, Write};
 /// How far from 1 a base quaternion's norm may be before it is refused.
 pub const QUATERNION_TOLERANCE: f64 = 1e-6;
 
-/// Which algebra evaluates a request.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum AlgebraName {
-    /// Conformal geometric algebra motors.
-    Cga,
-    /// Dual quaternions.
-    Dq,
-    /// Projective geometric algebra motors.
-    Pga,
-}
+/// Which algebra evaluates a request: the program's one list of algebras.
+pub use crate::registry::Algebra as AlgebraName;
 
-impl AlgebraName {
-    /// Parses `"cga"`, `"dq"` or `"pga"`.
-    pub fn parse(s: &str) -> Result<Self, EvalError> {
-        match s {
-            "cga" => Ok(AlgebraName::Cga),
-            "dq" => Ok(AlgebraName::Dq),
-            "pga" => Ok(AlgebraName::Pga),
-            other => {
-                Err(EvalError::Request(format!("unknown algebra '{other}' (expected \"cga\", \"dq\" or \"pga\")")))
-            }
-        }
-    }
-
-    /// The name on the command line and in JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            AlgebraName::Cga => "cga",
-            AlgebraName::Dq => "dq",
-            AlgebraName::Pga => "pga",
-        }
-    }
+/// Parses a request's `"algebra"`.
+fn parse_algebra(s: &str) -> Result<AlgebraName, EvalError> {
+    AlgebraName::parse(s).map_err(EvalError::Request)
 }
 
 /// Parses `"native"` or `"canonical"`.
@@ -630,7 +604,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
 /// The algebra, the convention and the batch of a request; every field is checked, including
 /// those a command-line override replaces.
 fn prepare<'a>(request: &'a Request, overrides: Overrides) -> Result<(AlgebraName, Batch<'a>), EvalError> {
-    let requested_algebra = AlgebraName::parse(request.algebra.as_deref().unwrap_or("cga"))?;
+    let requested_algebra = parse_algebra(request.algebra.as_deref().unwrap_or("cga"))?;
     let requested_convention = parse_convention(request.log.as_deref().unwrap_or("decoupled"))?;
     let requested_backend = parse_backend(request.backend.as_deref().unwrap_or("canonical"))?;
     let algebra = overrides.algebra.unwrap_or(requested_algebra);
@@ -678,11 +652,7 @@ fn dispatch(
 
 /// The response without its results: what answered, and how.
 fn header(algebra: AlgebraName, batch: &Batch<'_>) -> Response {
-    let basis = match algebra {
-        AlgebraName::Cga => Motor::<f64>::BASIS,
-        AlgebraName::Dq => DualQuaternion::<f64>::BASIS,
-        AlgebraName::Pga => cdts_pga::Motor::<f64>::BASIS,
-    };
+    let basis = algebra.motor_basis();
     Response {
         algebra: algebra.name().to_string(),
         log: batch.convention.name().to_string(),

@@ -10,5 +10,6 @@ pub mod dynamics_cli;
 pub mod eval;
 pub mod experiments;
 pub mod files;
+pub mod registry;
 pub mod rng;
 pub mod tasks_report;

@@ -1,6 +1,7 @@
 //! The `cdts` command-line program.
 
-use cdts::eval::{self, AlgebraName, Overrides};
+use cdts::eval::{self, Overrides};
+use cdts::registry::Algebra;
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
 
@@ -38,7 +39,7 @@ enum Command {
         /// Only the experiments this algebra expresses (each still solved in every algebra that
         /// expresses it, and checked against them).
         #[arg(long, value_enum)]
-        algebra: Option<AlgebraArg>,
+        algebra: Option<Algebra>,
         /// Experiments to run (default: all): reach-point, reach-circle, align-axes,
         /// absolute-axis, reach-plane, balance-plate, three-arm-circle, four-arm-sphere,
         /// three-arm-mean.
@@ -112,7 +113,7 @@ enum Command {
     Eval {
         /// Overrides the request's "algebra".
         #[arg(long, value_enum)]
-        algebra: Option<AlgebraArg>,
+        algebra: Option<Algebra>,
         /// Overrides the request's "log" (exp/log convention of the absolute motor).
         #[arg(long, value_enum)]
         log: Option<LogArg>,
@@ -157,38 +158,14 @@ enum PlantArg {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
-enum AlgebraArg {
-    /// Conformal geometric algebra G(4,1) motors.
-    Cga,
-    /// Dual quaternions.
-    Dq,
-    /// Projective geometric algebra G(3,0,1) motors.
-    Pga,
-}
-
-impl AlgebraArg {
-    fn name(self) -> &'static str {
-        match self {
-            AlgebraArg::Cga => "cga",
-            AlgebraArg::Dq => "dq",
-            AlgebraArg::Pga => "pga",
-        }
-    }
-}
-
-#[derive(Clone, Copy, ValueEnum)]
 enum LogArg {
     Decoupled,
     Screw,
 }
 
-fn overrides(algebra: Option<AlgebraArg>, log: Option<LogArg>, backend: Option<BackendArg>) -> Overrides {
+fn overrides(algebra: Option<Algebra>, log: Option<LogArg>, backend: Option<BackendArg>) -> Overrides {
     Overrides {
-        algebra: algebra.map(|a| match a {
-            AlgebraArg::Cga => AlgebraName::Cga,
-            AlgebraArg::Dq => AlgebraName::Dq,
-            AlgebraArg::Pga => AlgebraName::Pga,
-        }),
+        algebra,
         log: log.map(|l| match l {
             LogArg::Decoupled => cdts_algebra::LogConvention::Decoupled,
             LogArg::Screw => cdts_algebra::LogConvention::Screw,
@@ -256,15 +233,11 @@ fn main() -> ExitCode {
                 PlantArg::DoubleIntegrator => cdts::experiments::balance::PlantKind::DoubleIntegrator,
             };
             report("experiments", |stdout| {
-                let results = cdts::experiments::run(
-                    &names,
-                    &out,
-                    plant,
-                    backend.into(),
-                    algebra.map(AlgebraArg::name),
-                    |line| eprintln!("cdts experiments: {line}"),
-                )
-                .map_err(|e| e.to_string())?;
+                let results =
+                    cdts::experiments::run(&names, &out, plant, backend.into(), algebra.map(Algebra::name), |line| {
+                        eprintln!("cdts experiments: {line}")
+                    })
+                    .map_err(|e| e.to_string())?;
                 emit(stdout, &cdts::experiments::summary(&results))?;
                 match results.iter().all(|e| e.passed()) {
                     true => Ok(()),

@@ -3,7 +3,7 @@
 use crate::convert::{rows, value_error, with_vector, Evaluation};
 use crate::kernel::{batch, batch_into, single, Kernel};
 use crate::kernels::{CdtsKernel, ConformalKernel};
-use crate::options::{parse_backend, parse_bases, parse_convention, Algebra};
+use crate::options::{parse_algebra, parse_backend, parse_bases, parse_convention, Algebra};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::kinematics::Chain;
@@ -98,7 +98,7 @@ fn new_arm(
     log: &str,
     backend: &str,
 ) -> PyResult<DualArm> {
-    let algebra = Algebra::parse(algebra)?;
+    let algebra = parse_algebra(algebra)?;
     let (c, b) = (parse_convention(log)?, parse_backend(backend)?);
     Ok(DualArm::build(model, parse_bases(bases)?, algebra, c, b))
 }
@@ -163,7 +163,7 @@ impl DualArm {
     /// The names of the 8 motor coefficients, in order.
     #[getter]
     fn motor_basis(&self) -> Vec<&'static str> {
-        self.algebra.motor_basis()
+        self.algebra.motor_basis().to_vec()
     }
 
     /// The algebra's generator over DQ Robotics' log (CGA's `B` of `exp(-½B)` is twice it: 0.5;

@@ -3,7 +3,7 @@
 use crate::convert::{array, rows, value_error, vector, with_vector};
 use crate::kernel::{batch, single, Failure, Kernel, Outputs};
 use crate::kernels::{ChainKernel, ChainOutput};
-use crate::options::{parse_backend, parse_base, Algebra};
+use crate::options::{parse_algebra, parse_backend, parse_base, Algebra};
 use cdts_algebra::{Backend, MotorAlgebra};
 use cdts_core::kinematics::ChainState;
 use cdts_core::kinematics::{Chain as RustChain, TwistFrame};
@@ -171,7 +171,7 @@ impl Chain {
     fn panda(ee_frame: &str, algebra: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
         let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
-        Ok(Chain::build(model, &base, Algebra::parse(algebra)?, parse_backend(backend)?))
+        Ok(Chain::build(model, &base, parse_algebra(algebra)?, parse_backend(backend)?))
     }
 
     /// The arm of a URDF file from its root to `ee_frame`.
@@ -187,7 +187,7 @@ impl Chain {
         let model =
             ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
         let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
-        Ok(Chain::build(model, &base, Algebra::parse(algebra)?, parse_backend(backend)?))
+        Ok(Chain::build(model, &base, parse_algebra(algebra)?, parse_backend(backend)?))
     }
 
     /// Number of joints.
@@ -205,7 +205,7 @@ impl Chain {
     /// The names of the 8 motor coefficients, in order.
     #[getter]
     fn motor_basis(&self) -> Vec<&'static str> {
-        self.algebra.motor_basis()
+        self.algebra.motor_basis().to_vec()
     }
 
     /// The end-effector motor (8,).

@@ -1,44 +1,18 @@
 //! The options every constructor takes, parsed as `cdts eval` parses them (same messages).
 
 use crate::convert::{value_error, vector};
-use cdts::eval::{self, AlgebraName, BaseSpec};
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts::eval::{self, BaseSpec};
+use cdts_algebra::{Backend, LogConvention};
 use cdts_core::robot::Pose;
 use cdts_core::workcell::default_bases;
 use pyo3::prelude::*;
 
-/// The algebra of a Python object.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Algebra {
-    Cga,
-    Dq,
-    Pga,
-}
+/// The algebra of a Python object: the program's one list of algebras.
+pub use cdts::registry::Algebra;
 
-impl Algebra {
-    pub fn parse(s: &str) -> PyResult<Self> {
-        Ok(match AlgebraName::parse(s).map_err(|e| value_error(e.to_string()))? {
-            AlgebraName::Cga => Algebra::Cga,
-            AlgebraName::Dq => Algebra::Dq,
-            AlgebraName::Pga => Algebra::Pga,
-        })
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Algebra::Cga => "cga",
-            Algebra::Dq => "dq",
-            Algebra::Pga => "pga",
-        }
-    }
-
-    pub fn motor_basis(self) -> Vec<&'static str> {
-        match self {
-            Algebra::Cga => cdts_cga::Motor::<f64>::BASIS.to_vec(),
-            Algebra::Dq => cdts_dq::DualQuaternion::<f64>::BASIS.to_vec(),
-            Algebra::Pga => cdts_pga::Motor::<f64>::BASIS.to_vec(),
-        }
-    }
+/// Parses `algebra=` as `cdts eval` parses a request's `"algebra"` (same message).
+pub fn parse_algebra(s: &str) -> PyResult<Algebra> {
+    Algebra::parse(s).map_err(value_error)
 }
 
 pub fn parse_convention(s: &str) -> PyResult<LogConvention> {
