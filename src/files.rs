@@ -6,8 +6,8 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 
 /// The largest result file `cdts view` reads: the limit of the batch requests
-/// ([`crate::batch::REQUEST_LIMIT`]).
-pub const RESULT_LIMIT: u64 = crate::batch::REQUEST_LIMIT;
+/// ([`cdts_api::batch::REQUEST_LIMIT`]).
+pub const RESULT_LIMIT: u64 = cdts_api::batch::REQUEST_LIMIT;
 
 /// Where a text comes from: a file, or standard input (`-`, `/dev/stdin`).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -55,9 +55,9 @@ pub fn open(source: &Source) -> Result<Box<dyn Read>, String> {
 /// The result file of `cdts view`, read with [`RESULT_LIMIT`]: only its `"view"` is kept (the
 /// other fields are skipped as they are read).
 pub fn read_result(source: &Source) -> Result<cdts_view::ResultFile, String> {
-    crate::batch::read_object(open(source)?, RESULT_LIMIT).map_err(|e| match e {
-        crate::batch::BatchError::Json(e) => format!("{}: not a JSON result: {e}", source.name()),
-        crate::batch::BatchError::Shape(e) => format!("{}: its \"view\" is malformed: {e}", source.name()),
+    cdts_api::batch::read_object(open(source)?, RESULT_LIMIT).map_err(|e| match e {
+        cdts_api::batch::BatchError::Json(e) => format!("{}: not a JSON result: {e}", source.name()),
+        cdts_api::batch::BatchError::Shape(e) => format!("{}: its \"view\" is malformed: {e}", source.name()),
         other => other.to_string(),
     })
 }

@@ -3,13 +3,13 @@
 //! the tests and the benches.
 
 pub mod algebra_report;
-pub mod batch;
 pub mod bench;
 pub mod compare;
-pub mod dynamics_cli;
-pub mod eval;
 pub mod experiments;
 pub mod files;
-pub mod registry;
 pub mod rng;
 pub mod tasks_report;
+
+// The request API lives in `cdts-api`; the program's own paths to it.
+pub use cdts_api::dynamics as dynamics_cli;
+pub use cdts_api::{batch, eval, registry, schema, with_algebra};

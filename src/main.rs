@@ -100,6 +100,13 @@ enum Command {
         #[arg(long)]
         out: Option<std::path::PathBuf>,
     },
+    /// The JSON Schema (draft 2020-12) of a batch interface's request and response, derived from
+    /// their types: `{"request": ..., "response": ...}`.
+    Schema {
+        /// The interface.
+        #[arg(value_parser = clap::builder::PossibleValuesParser::new(cdts::schema::NAMES))]
+        name: String,
+    },
     /// Which task each algebra expresses, and whether the CGA, DQ and PGA formulations have the
     /// same solutions (measured at random configurations of the built-in workcell), as a table.
     Tasks {
@@ -301,6 +308,10 @@ fn main() -> ExitCode {
                 }
                 None => emit(stdout, &page),
             }
+        }),
+        Command::Schema { name } => report("schema", |out| {
+            let schema = cdts::schema::of(&name)?;
+            emit(out, &(serde_json::to_string_pretty(&schema).map_err(|e| e.to_string())? + "\n"))
         }),
         Command::Tasks { samples } => {
             report("tasks", |out| emit(out, &cdts::tasks_report::run(samples).map_err(|e| e.to_string())?))

@@ -8,7 +8,7 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let mut out = Vec::new();
-    if cdts::dynamics_cli::run(data, &mut out, None).is_ok() {
+    if cdts_api::dynamics::run(data, &mut out, None).is_ok() {
         check::response(&out);
     }
 });

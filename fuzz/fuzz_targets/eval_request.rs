@@ -8,7 +8,7 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let mut out = Vec::new();
-    if cdts::eval::run(data, &mut out, cdts::eval::Overrides::default()).is_ok() {
+    if cdts_api::eval::run(data, &mut out, cdts_api::eval::Overrides::default()).is_ok() {
         check::response(&out);
     }
 });

@@ -167,6 +167,10 @@ class Mpc:
     @property
     def report(self) -> Optional[dict]: ...
 
+def schema(name: str) -> str:
+    """The JSON Schema of a batch interface ("eval" or "dynamics") as JSON text {"request", "response"}."""
+    ...
+
 def view_page(result_json: str) -> str:
     """The self-contained 3-D page (HTML) of a result file's JSON text (its ``"view"``)."""
     ...

@@ -23,6 +23,14 @@ fn view_page(result_json: &str) -> PyResult<String> {
     cdts_view::page_of_result(result_json).map_err(PyValueError::new_err)
 }
 
+/// The JSON Schema (draft 2020-12) of a batch interface, ``"eval"`` or ``"dynamics"``, as JSON
+/// text ``{"request": ..., "response": ...}`` (the same as ``cdts schema NAME``).
+#[pyfunction]
+fn schema(name: &str) -> PyResult<String> {
+    let schema = cdts_api::schema::of(name).map_err(PyValueError::new_err)?;
+    serde_json::to_string(&schema).map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
 #[pymodule]
 fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<arm::DualArm>()?;
@@ -34,6 +42,7 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
     m.add_function(wrap_pyfunction!(solve::residual, m)?)?;
     m.add_function(wrap_pyfunction!(view_page, m)?)?;
+    m.add_function(wrap_pyfunction!(schema, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The built-in Panda's URDF, for scenes built around the same model (the MuJoCo example).
     m.add("PANDA_URDF", cdts_core::robot::PANDA_URDF)?;

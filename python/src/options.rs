@@ -1,14 +1,14 @@
 //! The options every constructor takes, parsed as `cdts eval` parses them (same messages).
 
 use crate::convert::{value_error, vector};
-use cdts::eval::{self, BaseSpec};
 use cdts_algebra::{Backend, LogConvention};
+use cdts_api::eval::{self, BaseSpec};
 use cdts_core::robot::Pose;
 use cdts_core::workcell::default_bases;
 use pyo3::prelude::*;
 
 /// The algebra of a Python object: the program's one list of algebras.
-pub use cdts::registry::Algebra;
+pub use cdts_api::registry::Algebra;
 
 /// Parses `algebra=` as `cdts eval` parses a request's `"algebra"` (same message).
 pub fn parse_algebra(s: &str) -> PyResult<Algebra> {

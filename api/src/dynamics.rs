@@ -28,13 +28,14 @@ use cdts_core::dynamics::DynamicsState;
 use cdts_core::dynamics::{Dynamics, DynamicsError, GRAVITY};
 use cdts_core::robot::Pose;
 use nalgebra::{DMatrix, Vector3};
+use schemars::JsonSchema;
 use serde::de::IgnoredAny;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::io::{Read, Write};
 
 /// One sample of a request.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Sample {
     /// Joint positions.
@@ -51,7 +52,7 @@ pub struct Sample {
 }
 
 /// A `cdts dynamics` request.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Request {
     /// `"panda"` (default) or a URDF path.
@@ -72,7 +73,7 @@ pub struct Request {
 }
 
 /// One result.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq, JsonSchema)]
 pub struct SampleResult {
     /// `τ = M a + C v + g`.
     pub rnea_tau: Vec<f64>,
@@ -92,7 +93,7 @@ pub struct SampleResult {
 }
 
 /// A `cdts dynamics` response.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq, JsonSchema)]
 pub struct Response {
     /// The robot.
     pub robot: String,

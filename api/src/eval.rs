@@ -33,6 +33,7 @@ use cdts_core::space::{CdtsError, CdtsState, DualArm};
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use nalgebra::{Matrix4, Quaternion, UnitQuaternion, Vector3};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::io::{Read, Write};
@@ -120,7 +121,7 @@ impl From<BatchError> for EvalError {
 impl std::error::Error for EvalError {}
 
 /// A base pose as written in a request.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BaseSpec {
     /// `[x, y, z]` in metres, each at most [`LENGTH_LIMIT`] in magnitude.
@@ -167,7 +168,7 @@ impl BaseSpec {
 pub const MAX_BASES: usize = 16;
 
 /// A `cdts eval` request.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Request {
     /// `"cga"` (default) or `"dq"`.
@@ -195,7 +196,7 @@ pub struct Request {
 
 /// The results of one configuration; arm 2 and the cooperative quantities are absent for a
 /// one-arm request.
-#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq, JsonSchema)]
 #[allow(non_snake_case)]
 pub struct EvalResult {
     /// Arm 1's end-effector motor.
@@ -287,7 +288,7 @@ impl EvalResult {
 }
 
 /// The cooperative point pair in a response.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, JsonSchema)]
 pub struct PointPairResult {
     /// The 10 bivector blade names.
     pub basis: Vec<String>,
@@ -303,7 +304,7 @@ pub struct PointPairResult {
 }
 
 /// A motor with its Jacobian and homogeneous matrix.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, JsonSchema)]
 #[allow(non_snake_case)]
 pub struct MotorResult {
     /// The motor's 8 coefficients.
@@ -315,7 +316,7 @@ pub struct MotorResult {
 }
 
 /// The cooperative primitive of three or four end effectors.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, JsonSchema)]
 pub struct PrimitiveResult {
     /// The blade names of its grade.
     pub basis: Vec<String>,
@@ -328,7 +329,7 @@ pub struct PrimitiveResult {
 }
 
 /// The cooperative similarity of three or four end effectors.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, JsonSchema)]
 pub struct SimilarityResult {
     /// The names of `log V`'s coordinates: the motor generator's, then `mu = ½ ln ρ`.
     pub basis: Vec<String>,
@@ -446,7 +447,7 @@ fn point_pair_result(s: &CdtsState<Motor<f64>>, pair: &mut PointPairState<Motor<
 }
 
 /// A `cdts eval` response.
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, JsonSchema)]
 pub struct Response {
     /// The algebra used.
     pub algebra: String,

@@ -6,7 +6,8 @@
 use cdts_algebra::MotorAlgebra;
 
 /// A motor algebra of the program (`--algebra`, a request's `"algebra"`, Python's `algebra=`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Algebra {
     /// Conformal geometric algebra G(4,1) motors.
     Cga,
