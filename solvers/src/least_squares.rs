@@ -288,17 +288,7 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
     while iterations < options.max_iterations {
         normal_matrix(&ws.j, &mut ws.normal);
         gradient(&ws.j, &ws.r, &mut ws.g);
-        // Unknowns held at a bound leave the system (projected gradient, reduced normal matrix).
-        active_set(&ws.x, &ws.g, options, &mut ws.active);
-        for i in 0..n {
-            if ws.active[i] {
-                ws.g[i] = 0.0;
-                for k in 0..n {
-                    ws.normal[(i, k)] = 0.0;
-                    ws.normal[(k, i)] = 0.0;
-                }
-            }
-        }
+        hold_active(ws, options);
         let g_norm = inf_norm(&ws.g);
         let r_norm = ws.r.norm();
         let converged_task = r_norm <= options.residual_tolerance;
@@ -321,30 +311,11 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
             (_, Some(mu)) => mu * scale,
             _ => 0.0,
         };
-        ws.factor.copy_from(&ws.normal);
-        for i in 0..n {
-            ws.factor[(i, i)] += if ws.active[i] { 1.0 } else { mu.max(1e-300) };
-        }
-        if !cholesky_in_place(&mut ws.factor) {
+        if !damped_step(ws, mu) {
             status = Status::Singular;
             break;
         }
-        for i in 0..n {
-            ws.step[i] = -ws.g[i];
-        }
-        cholesky_solve(&ws.factor, &mut ws.step);
-        // The null-space pull: z - A⁻¹ JᵀJ z, z = gain (reference - x).
-        ws.pull.fill(0.0);
-        if let Some(pull) = &options.pull {
-            for i in 0..n {
-                ws.pull[i] = if ws.active[i] { 0.0 } else { pull.gain * (pull.reference[i] - ws.x[i]) };
-            }
-            mat_vec(&ws.normal, &ws.pull, &mut ws.tmp);
-            cholesky_solve(&ws.factor, &mut ws.tmp);
-            for i in 0..n {
-                ws.pull[i] -= ws.tmp[i];
-            }
-        }
+        null_space_pull(ws, options);
         if let Some(pull) = &options.pull {
             if converged_task && inf_norm(&ws.pull) <= pull.tolerance {
                 status = Status::Converged;
@@ -358,60 +329,16 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
             break;
         }
         let slope = ws.g.dot(&ws.step);
-        let mut alpha = 1.0;
-        let mut accepted = false;
-        let mut with_pull = options.pull.is_some();
-        let mut new_cost;
-        loop {
-            for i in 0..n {
-                let p = if with_pull { ws.pull[i] } else { 0.0 };
-                ws.x_trial[i] = ws.x[i] + alpha * ws.step[i] + p * alpha;
-            }
-            project(&mut ws.x_trial, options);
-            if let Err(e) = problem.evaluate(&ws.x_trial, &mut ws.r_trial, &mut ws.j_trial) {
-                return failed(Status::Failed(e), &ws.x, iterations, r0, history);
-            }
-            new_cost = 0.5 * ws.r_trial.norm_squared();
-            // With a pull, a step may raise the residual a little (the null space is curved) as
-            // long as it stays within half the tolerance: the next task step takes it back.
-            let within_tolerance = with_pull && new_cost <= 0.125 * options.residual_tolerance.powi(2);
-            let decrease_ok = new_cost.is_finite()
-                && (within_tolerance
-                    || match mu_lm {
-                        // LM: accept any decrease (the damping does the globalisation).
-                        Some(_) => new_cost < cost,
-                        None => new_cost <= cost + 1e-4 * alpha * slope,
-                    });
-            if decrease_ok {
-                accepted = true;
-                break;
-            }
-            if mu_lm.is_some() {
-                break;
-            }
-            alpha *= 0.5;
-            if alpha < 1e-10 {
-                if with_pull {
-                    with_pull = false;
-                    alpha = 1.0;
-                    continue;
-                }
-                break;
-            }
-        }
+        let trial = match line_search(problem, ws, options, mu_lm.is_some(), cost, slope) {
+            Ok(t) => t,
+            Err(e) => return failed(Status::Failed(e), &ws.x, iterations, r0, history),
+        };
+        let Trial { alpha, accepted, with_pull, cost: new_cost } = trial;
         iterations += 1;
         if let (Some(mu_rel), Method::LevenbergMarquardt { .. }) = (mu_lm, options.method) {
-            // Nielsen's update from the gain ratio (predicted decrease of the task step).
-            mat_vec(&ws.normal, &ws.step, &mut ws.tmp);
-            let predicted = -slope - 0.5 * ws.step.dot(&ws.tmp);
-            let rho = if predicted > 0.0 { (cost - new_cost) / predicted } else { -1.0 };
-            if accepted && rho > 0.0 {
-                mu_lm = Some(mu_rel * (1.0_f64 / 3.0).max(1.0 - (2.0 * rho - 1.0).powi(3)));
-                nu = 2.0;
-            } else {
-                mu_lm = Some(mu_rel * nu);
-                nu *= 2.0;
-                if mu_rel * nu > 1e16 {
+            match nielsen_update(ws, mu_rel, &mut nu, accepted, slope, cost, new_cost) {
+                Some(next) => mu_lm = Some(next),
+                None => {
                     status = Status::Stalled;
                     break;
                 }
@@ -461,6 +388,140 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
         history,
         iterates,
     }
+}
+
+/// Unknowns held at a bound leave the system: their gradient entries and their rows and columns
+/// of the normal matrix are zeroed (projected gradient, reduced normal matrix).
+fn hold_active(ws: &mut Workspace, options: &Options) {
+    let n = ws.x.len();
+    active_set(&ws.x, &ws.g, options, &mut ws.active);
+    for i in 0..n {
+        if ws.active[i] {
+            ws.g[i] = 0.0;
+            for k in 0..n {
+                ws.normal[(i, k)] = 0.0;
+                ws.normal[(k, i)] = 0.0;
+            }
+        }
+    }
+}
+
+/// The damped step `(JᵀJ + μ)⁻¹ (-Jᵀr)` into `ws.step`, its factor kept in `ws.factor` (held
+/// unknowns get a unit diagonal); false where the factorisation fails.
+fn damped_step(ws: &mut Workspace, mu: f64) -> bool {
+    let n = ws.x.len();
+    ws.factor.copy_from(&ws.normal);
+    for i in 0..n {
+        ws.factor[(i, i)] += if ws.active[i] { 1.0 } else { mu.max(1e-300) };
+    }
+    if !cholesky_in_place(&mut ws.factor) {
+        return false;
+    }
+    for i in 0..n {
+        ws.step[i] = -ws.g[i];
+    }
+    cholesky_solve(&ws.factor, &mut ws.step);
+    true
+}
+
+/// The null-space pull `z - A⁻¹ JᵀJ z`, `z = gain (reference - x)`, into `ws.pull` (zero
+/// without a pull).
+fn null_space_pull(ws: &mut Workspace, options: &Options) {
+    let n = ws.x.len();
+    ws.pull.fill(0.0);
+    if let Some(pull) = &options.pull {
+        for i in 0..n {
+            ws.pull[i] = if ws.active[i] { 0.0 } else { pull.gain * (pull.reference[i] - ws.x[i]) };
+        }
+        mat_vec(&ws.normal, &ws.pull, &mut ws.tmp);
+        cholesky_solve(&ws.factor, &mut ws.tmp);
+        for i in 0..n {
+            ws.pull[i] -= ws.tmp[i];
+        }
+    }
+}
+
+/// The outcome of a line search: the step length, whether the trial point in `ws.x_trial` was
+/// accepted, whether it kept the pull, and its cost.
+struct Trial {
+    alpha: f64,
+    accepted: bool,
+    with_pull: bool,
+    cost: f64,
+}
+
+/// Backtracking from the full step (Armijo for Gauss-Newton; one trial for Levenberg-Marquardt,
+/// whose damping globalises): the trial point, its residual and Jacobian in `ws.*_trial`. With a
+/// pull the search first keeps it, then drops it.
+fn line_search<P: LeastSquares>(
+    problem: &mut P,
+    ws: &mut Workspace,
+    options: &Options,
+    levenberg_marquardt: bool,
+    cost: f64,
+    slope: f64,
+) -> Result<Trial, ProblemError> {
+    let n = ws.x.len();
+    let mut alpha = 1.0;
+    let mut with_pull = options.pull.is_some();
+    loop {
+        for i in 0..n {
+            let p = if with_pull { ws.pull[i] } else { 0.0 };
+            ws.x_trial[i] = ws.x[i] + alpha * ws.step[i] + p * alpha;
+        }
+        project(&mut ws.x_trial, options);
+        problem.evaluate(&ws.x_trial, &mut ws.r_trial, &mut ws.j_trial)?;
+        let new_cost = 0.5 * ws.r_trial.norm_squared();
+        // With a pull, a step may raise the residual a little (the null space is curved) as
+        // long as it stays within half the tolerance: the next task step takes it back.
+        let within_tolerance = with_pull && new_cost <= 0.125 * options.residual_tolerance.powi(2);
+        let decrease_ok = new_cost.is_finite()
+            && (within_tolerance
+                || match levenberg_marquardt {
+                    // LM: accept any decrease (the damping does the globalisation).
+                    true => new_cost < cost,
+                    false => new_cost <= cost + 1e-4 * alpha * slope,
+                });
+        let trial = move |accepted| Ok(Trial { alpha, accepted, with_pull, cost: new_cost });
+        if decrease_ok {
+            return trial(true);
+        }
+        if levenberg_marquardt {
+            return trial(false);
+        }
+        alpha *= 0.5;
+        if alpha < 1e-10 {
+            if with_pull {
+                with_pull = false;
+                alpha = 1.0;
+                continue;
+            }
+            return trial(false);
+        }
+    }
+}
+
+/// Nielsen's damping update from the gain ratio (predicted decrease of the task step): the next
+/// relative damping, or None where it has grown past 1e16 (stalled).
+fn nielsen_update(
+    ws: &mut Workspace,
+    mu_rel: f64,
+    nu: &mut f64,
+    accepted: bool,
+    slope: f64,
+    cost: f64,
+    new_cost: f64,
+) -> Option<f64> {
+    mat_vec(&ws.normal, &ws.step, &mut ws.tmp);
+    let predicted = -slope - 0.5 * ws.step.dot(&ws.tmp);
+    let rho = if predicted > 0.0 { (cost - new_cost) / predicted } else { -1.0 };
+    if accepted && rho > 0.0 {
+        *nu = 2.0;
+        return Some(mu_rel * (1.0_f64 / 3.0).max(1.0 - (2.0 * rho - 1.0).powi(3)));
+    }
+    let next = mu_rel * *nu;
+    *nu *= 2.0;
+    (mu_rel * *nu <= 1e16).then_some(next)
 }
 
 /// The iterations whose history is reserved up front.

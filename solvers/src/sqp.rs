@@ -102,27 +102,7 @@ struct Buffers {
 /// Solves from `x0`.
 pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptions) -> SqpReport {
     let (n, mf, mc) = problem.dimensions();
-    let mut b = Buffers {
-        f: DVector::zeros(mf),
-        jf: DMatrix::zeros(mf, n),
-        c: DVector::zeros(mc),
-        jc: DMatrix::zeros(mc, n),
-        f_t: DVector::zeros(mf),
-        jf_t: DMatrix::zeros(mf, n),
-        c_t: DVector::zeros(mc),
-        jc_t: DMatrix::zeros(mc, n),
-        h: DMatrix::zeros(n, n),
-        g: DVector::zeros(n),
-        hinv_g: DVector::zeros(n),
-        hinv_jct: DMatrix::zeros(n, mc),
-        s: DMatrix::zeros(mc, mc),
-        lambda: DVector::zeros(mc),
-        step: DVector::zeros(n),
-        column: DVector::zeros(n),
-        x: x0.to_vec(),
-        x_t: vec![0.0; n],
-        active: vec![false; n],
-    };
+    let mut b = Buffers::new(n, mf, mc, x0);
     // Reserved for the usual budgets; a larger one grows (a huge budget is no allocation).
     let mut history = Vec::with_capacity(options.max_iterations.min(HISTORY_RESERVED) + 1);
     let mut iterates: Vec<Vec<f64>> = Vec::new();
@@ -161,76 +141,13 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
     while iterations < options.max_iterations {
         normal_matrix(&b.jf, &mut b.h);
         gradient(&b.jf, &b.f, &mut b.g);
-        // Active bounds: unknowns at a bound whose descent direction points out stay put.
-        for i in 0..n {
-            let at_l = options.lower.as_ref().is_some_and(|l| b.x[i] <= l[i] && b.g[i] > 0.0);
-            let at_u = options.upper.as_ref().is_some_and(|u| b.x[i] >= u[i] && b.g[i] < 0.0);
-            b.active[i] = at_l || at_u;
-        }
-        let scale = (0..n).fold(1e-300_f64, |s, i| s.max(b.h[(i, i)]));
-        for i in 0..n {
-            if b.active[i] {
-                b.g[i] = 0.0;
-                for k in 0..n {
-                    b.h[(i, k)] = 0.0;
-                    b.h[(k, i)] = 0.0;
-                }
-                b.h[(i, i)] = 1.0;
-                for r in 0..mc {
-                    b.jc[(r, i)] = 0.0;
-                }
-            } else {
-                b.h[(i, i)] += options.relative_damping * scale + 1e-300;
-            }
-        }
-        if !cholesky_in_place(&mut b.h) {
+        hold_bounds(&mut b, options);
+        if !kkt_step(&mut b, options) {
             status = Status::Singular;
             break;
         }
-        b.hinv_g.copy_from(&b.g);
-        cholesky_solve(&b.h, &mut b.hinv_g);
-        for r in 0..mc {
-            for k in 0..n {
-                b.column[k] = b.jc[(r, k)];
-            }
-            cholesky_solve(&b.h, &mut b.column);
-            b.hinv_jct.set_column(r, &b.column);
-        }
-        // S = Jc H⁻¹ Jcᵀ + δ I; rhs = c - Jc H⁻¹ g.
-        let mut s_scale = 1e-300_f64;
-        for r in 0..mc {
-            for q in 0..mc {
-                b.s[(r, q)] = (0..n).map(|k| b.jc[(r, k)] * b.hinv_jct[(k, q)]).sum();
-            }
-            s_scale = s_scale.max(b.s[(r, r)]);
-            b.lambda[r] = b.c[r] - (0..n).map(|k| b.jc[(r, k)] * b.hinv_g[k]).sum::<f64>();
-        }
-        for r in 0..mc {
-            b.s[(r, r)] += options.relative_regularisation * s_scale + 1e-300;
-        }
-        if !cholesky_in_place(&mut b.s) {
-            status = Status::Singular;
-            break;
-        }
-        cholesky_solve(&b.s, &mut b.lambda);
-        // Δ = -H⁻¹ (g + Jcᵀ λ).
-        for k in 0..n {
-            let mut v = b.hinv_g[k];
-            for r in 0..mc {
-                v += b.hinv_jct[(k, r)] * b.lambda[r];
-            }
-            b.step[k] = if b.active[k] { 0.0 } else { -v };
-        }
-        // Optimality: |g + Jcᵀ λ| against |g|, and feasibility.
         let c_norm = inf(&b.c);
-        let mut kkt = 0.0_f64;
-        for k in 0..n {
-            let mut v = b.g[k];
-            for r in 0..mc {
-                v += b.jc[(r, k)] * b.lambda[r];
-            }
-            kkt = kkt.max(v.abs());
-        }
+        let kkt = stationarity(&b);
         if !kkt.is_finite() || !c_norm.is_finite() {
             status = Status::Singular;
             break;
@@ -247,26 +164,13 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
         let c1 = b.c.iter().map(|v| v.abs()).sum::<f64>();
         let merit = 0.5 * b.f.norm_squared() + penalty * c1;
         let slope = b.g.dot(&b.step) - penalty * c1;
-        let mut alpha = 1.0;
-        let mut accepted = false;
-        while alpha >= 1e-10 {
-            for k in 0..n {
-                b.x_t[k] = b.x[k] + alpha * b.step[k];
-            }
-            project(&mut b.x_t);
-            if let Err(e) = problem.evaluate(&b.x_t, &mut b.f_t, &mut b.jf_t, &mut b.c_t, &mut b.jc_t) {
-                return report(Status::Failed(e), &b, iterations, history, iterates);
-            }
-            let trial = 0.5 * b.f_t.norm_squared() + penalty * b.c_t.iter().map(|v| v.abs()).sum::<f64>();
-            // Short steps are taken whole: their decrease is below the merit's rounding, and
-            // Gauss-Newton is locally convergent.
-            let local = step_norm <= 1e-6 * x_scale && b.c_t.iter().all(|v| v.is_finite());
-            if trial.is_finite() && (local || trial <= merit + 1e-4 * alpha * slope.min(0.0)) {
-                accepted = true;
-                break;
-            }
-            alpha *= 0.5;
-        }
+        // Short steps are taken whole: their decrease is below the merit's rounding, and
+        // Gauss-Newton is locally convergent.
+        let short = step_norm <= 1e-6 * x_scale;
+        let accepted = match merit_search(problem, &mut b, &project, penalty, (merit, slope), short) {
+            Ok(accepted) => accepted,
+            Err(e) => return report(Status::Failed(e), &b, iterations, history, iterates),
+        };
         iterations += 1;
         if !accepted {
             status = if c_norm <= options.constraint_tolerance { Status::Converged } else { Status::Infeasible };
@@ -283,6 +187,145 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
         }
     }
     report(status, &b, iterations, history, iterates)
+}
+
+impl Buffers {
+    /// The buffers of `n` unknowns, `mf` objective and `mc` constraint rows, from `x0`.
+    fn new(n: usize, mf: usize, mc: usize, x0: &[f64]) -> Self {
+        Buffers {
+            f: DVector::zeros(mf),
+            jf: DMatrix::zeros(mf, n),
+            c: DVector::zeros(mc),
+            jc: DMatrix::zeros(mc, n),
+            f_t: DVector::zeros(mf),
+            jf_t: DMatrix::zeros(mf, n),
+            c_t: DVector::zeros(mc),
+            jc_t: DMatrix::zeros(mc, n),
+            h: DMatrix::zeros(n, n),
+            g: DVector::zeros(n),
+            hinv_g: DVector::zeros(n),
+            hinv_jct: DMatrix::zeros(n, mc),
+            s: DMatrix::zeros(mc, mc),
+            lambda: DVector::zeros(mc),
+            step: DVector::zeros(n),
+            column: DVector::zeros(n),
+            x: x0.to_vec(),
+            x_t: vec![0.0; n],
+            active: vec![false; n],
+        }
+    }
+}
+
+/// Active bounds: unknowns at a bound whose descent direction points out stay put (their
+/// gradient, Hessian rows and columns and constraint columns zeroed, a unit diagonal); the others
+/// get the relative damping on the diagonal of `H = JfᵀJf`.
+fn hold_bounds(b: &mut Buffers, options: &SqpOptions) {
+    let (n, mc) = (b.x.len(), b.c.len());
+    for i in 0..n {
+        let at_l = options.lower.as_ref().is_some_and(|l| b.x[i] <= l[i] && b.g[i] > 0.0);
+        let at_u = options.upper.as_ref().is_some_and(|u| b.x[i] >= u[i] && b.g[i] < 0.0);
+        b.active[i] = at_l || at_u;
+    }
+    let scale = (0..n).fold(1e-300_f64, |s, i| s.max(b.h[(i, i)]));
+    for i in 0..n {
+        if b.active[i] {
+            b.g[i] = 0.0;
+            for k in 0..n {
+                b.h[(i, k)] = 0.0;
+                b.h[(k, i)] = 0.0;
+            }
+            b.h[(i, i)] = 1.0;
+            for r in 0..mc {
+                b.jc[(r, i)] = 0.0;
+            }
+        } else {
+            b.h[(i, i)] += options.relative_damping * scale + 1e-300;
+        }
+    }
+}
+
+/// The KKT step by the Schur complement: `λ = S⁻¹ (c - Jc H⁻¹ g)` with `S = Jc H⁻¹ Jcᵀ + δ I`,
+/// then `Δ = -H⁻¹ (g + Jcᵀ λ)` into `b.step`; false where a factorisation fails.
+fn kkt_step(b: &mut Buffers, options: &SqpOptions) -> bool {
+    let (n, mc) = (b.x.len(), b.c.len());
+    if !cholesky_in_place(&mut b.h) {
+        return false;
+    }
+    b.hinv_g.copy_from(&b.g);
+    cholesky_solve(&b.h, &mut b.hinv_g);
+    for r in 0..mc {
+        for k in 0..n {
+            b.column[k] = b.jc[(r, k)];
+        }
+        cholesky_solve(&b.h, &mut b.column);
+        b.hinv_jct.set_column(r, &b.column);
+    }
+    let mut s_scale = 1e-300_f64;
+    for r in 0..mc {
+        for q in 0..mc {
+            b.s[(r, q)] = (0..n).map(|k| b.jc[(r, k)] * b.hinv_jct[(k, q)]).sum();
+        }
+        s_scale = s_scale.max(b.s[(r, r)]);
+        b.lambda[r] = b.c[r] - (0..n).map(|k| b.jc[(r, k)] * b.hinv_g[k]).sum::<f64>();
+    }
+    for r in 0..mc {
+        b.s[(r, r)] += options.relative_regularisation * s_scale + 1e-300;
+    }
+    if !cholesky_in_place(&mut b.s) {
+        return false;
+    }
+    cholesky_solve(&b.s, &mut b.lambda);
+    for k in 0..n {
+        let mut v = b.hinv_g[k];
+        for r in 0..mc {
+            v += b.hinv_jct[(k, r)] * b.lambda[r];
+        }
+        b.step[k] = if b.active[k] { 0.0 } else { -v };
+    }
+    true
+}
+
+/// Optimality: `|g + Jcᵀ λ|∞`.
+fn stationarity(b: &Buffers) -> f64 {
+    let (n, mc) = (b.x.len(), b.c.len());
+    let mut kkt = 0.0_f64;
+    for k in 0..n {
+        let mut v = b.g[k];
+        for r in 0..mc {
+            v += b.jc[(r, k)] * b.lambda[r];
+        }
+        kkt = kkt.max(v.abs());
+    }
+    kkt
+}
+
+/// Backtracking on the ℓ1 merit `½|f|² + penalty |c|₁` from the full step (`merit` its value
+/// and `slope` its directional derivative at `b.x`); a `short` step is taken whole when its
+/// constraints are finite. The trial point and its residuals are left in `b.*_t`.
+fn merit_search<P: Constrained>(
+    problem: &mut P,
+    b: &mut Buffers,
+    project: &impl Fn(&mut [f64]),
+    penalty: f64,
+    (merit, slope): (f64, f64),
+    short: bool,
+) -> Result<bool, ProblemError> {
+    let n = b.x.len();
+    let mut alpha = 1.0;
+    while alpha >= 1e-10 {
+        for k in 0..n {
+            b.x_t[k] = b.x[k] + alpha * b.step[k];
+        }
+        project(&mut b.x_t);
+        problem.evaluate(&b.x_t, &mut b.f_t, &mut b.jf_t, &mut b.c_t, &mut b.jc_t)?;
+        let trial = 0.5 * b.f_t.norm_squared() + penalty * b.c_t.iter().map(|v| v.abs()).sum::<f64>();
+        let local = short && b.c_t.iter().all(|v| v.is_finite());
+        if trial.is_finite() && (local || trial <= merit + 1e-4 * alpha * slope.min(0.0)) {
+            return Ok(true);
+        }
+        alpha *= 0.5;
+    }
+    Ok(false)
 }
 
 /// The iterations whose history is reserved up front.
