@@ -269,7 +269,7 @@ fn header(batch: &Batch) -> Response {
 /// `backend` overrides the request's.
 ///
 /// Memory does not grow with the number of samples: the request is copied to an unnamed
-/// temporary file ([`Spool`]) and read from there three times, each sample held only while it
+/// temporary file and read from there three times, each sample held only while it
 /// is evaluated: once for the other fields (which may stand before or after `"samples"`), once
 /// to check every sample, once to write the results.
 pub fn run(input: impl Read, output: impl Write, backend: Option<Backend>) -> Result<(), EvalError> {

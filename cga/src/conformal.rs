@@ -64,7 +64,7 @@ impl<T: Scalar> ConformalAlgebra for Motor<T> {
         (carrier_normal(x), carrier_normal(dx))
     }
 
-    /// The parts that depend on `X` alone ([`CenterParts`], [`RadiusParts`]) once; per direction
+    /// The parts that depend on `X` alone (`CenterParts`, `RadiusParts`) once; per direction
     /// a few products whose left operand is a single blade or a sparse one.
     fn round_rates(
         x: &Multivector<T>,

@@ -37,7 +37,7 @@ type Cga = cdts_cga::Motor<f64>;
 /// Distance of the bases from the table's centre (m).
 const RING: f64 = 0.75;
 
-/// N Pandas on a circle of radius [`RING`] around the origin, 360°/N apart, each facing the
+/// N Pandas on a circle of radius `RING` (0.75 m) around the origin, 360°/N apart, each facing the
 /// centre (its x-axis toward it).
 pub fn ring_bases(n: usize) -> Vec<Pose> {
     (0..n)

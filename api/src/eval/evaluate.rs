@@ -1,0 +1,335 @@
+//! The evaluation of a `cdts eval` request: validation of the batch, the kinematics of every
+//! configuration in its algebra, and the streamed response.
+
+use super::*;
+use crate::batch::{self, ResultsWriter, REQUEST_LIMIT};
+use cdts_algebra::MotorChart;
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_cga::{Motor, PointPair};
+use cdts_conformal::point_pair::PointPairState;
+use cdts_conformal::similarity::{log_basis, CooperativeSimilarityState, SimilarityError};
+use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
+use cdts_core::multi_arm::{CooperativeState, CooperativeTaskSpace};
+use cdts_core::robot::{panda, ArmModel, Pose};
+use cdts_core::space::{CdtsError, CdtsState, DualArm};
+use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
+use cdts_dq::DualQuaternion;
+use nalgebra::Matrix4;
+use std::io::{Read, Write};
+
+fn motor_result<A: MotorAlgebra<Scalar = f64>>(m: &A, j: &AnalyticJacobian<f64>) -> MotorResult {
+    MotorResult { M: motor_row(m), J: rows(j), T: homogeneous(m) }
+}
+
+/// What an algebra adds to an N-arm result (CGA's cooperative primitive and similarity).
+#[derive(Default)]
+struct MultiExtra {
+    primitive: Option<PrimitiveResult>,
+    similarity: Option<SimilarityResult>,
+    similarity_error: Option<String>,
+}
+
+type MultiExtras<'a, A> = &'a mut dyn FnMut(&CooperativeState<A>) -> MultiExtra;
+
+/// The cooperative primitive and similarity into `workspace` (made at the first configuration,
+/// reused after).
+fn conformal_result(
+    s: &CooperativeState<Motor<f64>>,
+    convention: LogConvention,
+    workspace: &mut Option<CooperativeSimilarityState<Motor<f64>>>,
+) -> MultiExtra {
+    if workspace.is_none() {
+        let dofs: Vec<usize> = s.chains.iter().map(|c| c.dof()).collect();
+        *workspace = CooperativeSimilarityState::new(&dofs, convention).ok();
+    }
+    let Some(v) = workspace.as_mut() else { return MultiExtra::default() };
+    // Every error but the count comes after the primitive is evaluated: it stands as it is.
+    let similarity = v.evaluate(s);
+    if let Err(SimilarityError::Count(_)) = similarity {
+        return MultiExtra::default();
+    }
+    let x = &v.primitive;
+    let table = |j: &nalgebra::DMatrix<f64>| j.row_iter().map(|r| r.iter().copied().collect()).collect();
+    let primitive = Some(PrimitiveResult {
+        basis: x.basis(),
+        value: x.value.clone(),
+        jacobian: table(&x.jacobian),
+        degenerate: x.check().is_err(),
+    });
+    match similarity {
+        Ok(()) => MultiExtra {
+            primitive,
+            similarity: Some(SimilarityResult {
+                basis: log_basis::<Motor<f64>>(),
+                value: v.value.iter().copied().collect(),
+                jacobian: table(&v.jacobian),
+                center: v.center.iter().copied().collect(),
+                radius: v.radius,
+            }),
+            similarity_error: None,
+        },
+        Err(e) => MultiExtra { primitive, similarity: None, similarity_error: Some(e.to_string()) },
+    }
+}
+
+/// Three or more bases: every arm, the mean motor, and what the algebra adds.
+fn evaluate_many<A: MotorAlgebra<Scalar = f64>>(
+    batch: &Batch<'_>,
+    extras: MultiExtras<'_, A>,
+    sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
+    checked: &dyn Fn(usize, EvalResult) -> Result<EvalResult, EvalError>,
+    limits: &dyn Fn(&[f64]) -> Option<Vec<usize>>,
+) -> Result<(), EvalError> {
+    let chains = batch.bases.iter().map(|b| Chain::<A>::new(batch.model.clone(), b)).collect();
+    let space = CooperativeTaskSpace::new(chains, batch.convention)
+        .map_err(|e| EvalError::Request(e.to_string()))?
+        .with_backend(batch.backend);
+    let mut s = space.state();
+    for (index, q) in batch.configurations.iter().enumerate() {
+        space.evaluate(q, &mut s).map_err(|error| EvalError::Configuration { index, error })?;
+        let arms: Vec<MotorResult> = s.chains.iter().map(|c| motor_result(&c.ee, &c.jacobian)).collect();
+        let extra = extras(&s);
+        let first = &s.chains[0];
+        sink(checked(
+            index,
+            EvalResult {
+                M1: motor_row(&first.ee),
+                J1: rows(&first.jacobian),
+                T1: homogeneous(&first.ee),
+                arms: Some(arms),
+                mean: Some(motor_result(&s.mean, &s.mean_jacobian)),
+                primitive: extra.primitive,
+                similarity: extra.similarity,
+                similarity_error: extra.similarity_error,
+                outside_limits: limits(q),
+                ..EvalResult::default()
+            },
+        )?)?;
+    }
+    Ok(())
+}
+
+fn point_pair_result(s: &CdtsState<Motor<f64>>, pair: &mut PointPairState<Motor<f64>>) -> PointPairResult {
+    pair.evaluate(s);
+    PointPairResult {
+        basis: PointPair::<f64>::basis().iter().map(|b| b.to_string()).collect(),
+        value: pair.value.c.to_vec(),
+        jacobian: pair.jacobian.row_iter().map(|r| r.iter().copied().collect()).collect(),
+        distance: pair.distance,
+        degenerate: pair.check().is_err(),
+    }
+}
+
+fn motor_row<A: MotorAlgebra<Scalar = f64>>(m: &A) -> Vec<f64> {
+    m.coefficients().iter().copied().collect()
+}
+
+fn rows(j: &AnalyticJacobian<f64>) -> Vec<Vec<f64>> {
+    j.row_iter().map(|r| r.iter().copied().collect()).collect()
+}
+
+fn homogeneous<A: MotorAlgebra<Scalar = f64>>(m: &A) -> Vec<Vec<f64>> {
+    let t: Matrix4<f64> = m.to_homogeneous();
+    t.row_iter().map(|r| r.iter().copied().collect()).collect()
+}
+
+/// The built-in Panda or a URDF file's chain to `ee_frame`.
+pub fn load_model(robot: &str, ee_frame: Option<&str>) -> Result<ArmModel, EvalError> {
+    if robot == "panda" {
+        return panda(ee_frame.unwrap_or(DEFAULT_EE_FRAME)).map_err(EvalError::Model);
+    }
+    let frame = ee_frame
+        .ok_or_else(|| EvalError::Request(format!("\"ee_frame\" is required with a URDF file (robot \"{robot}\")")))?;
+    ArmModel::from_urdf_file(std::path::Path::new(robot), frame).map_err(EvalError::Model)
+}
+
+/// What an algebra adds to a two-arm result (the CGA point pair).
+type Extras<'a, A> = &'a mut dyn FnMut(&CdtsState<A>) -> Option<PointPairResult>;
+
+/// A validated request: the robot, the arms' bases, and how to evaluate.
+struct Batch<'a> {
+    model: ArmModel,
+    bases: Vec<Pose>,
+    convention: LogConvention,
+    backend: Backend,
+    configurations: &'a [Vec<f64>],
+}
+
+/// Evaluates every configuration of `batch` in order and hands each result to `sink`.
+fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
+    batch: &Batch<'_>,
+    extras: Extras<'_, A>,
+    multi_extras: MultiExtras<'_, A>,
+    sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
+) -> Result<(), EvalError> {
+    let model = &batch.model;
+    let n = model.dof();
+    let (lower, upper) =
+        (model.lower_limits().repeat(batch.bases.len()), model.upper_limits().repeat(batch.bases.len()));
+    let expected = n * batch.bases.len();
+    for (index, q) in batch.configurations.iter().enumerate() {
+        if q.len() != expected {
+            let error = CdtsError::Kinematics(KinematicsError::Dimension { expected, found: q.len() });
+            return Err(EvalError::Configuration { index, error });
+        }
+        if let Some(message) = batch::prismatic_out_of_range(model, q) {
+            return Err(EvalError::Unanswerable { index, message });
+        }
+    }
+    let limits = |q: &[f64]| Some(batch::outside_limits(q, &lower, &upper)).filter(|v| !v.is_empty());
+    let checked = |index: usize, r: EvalResult| {
+        r.check_finite().map(|()| r).map_err(|message| EvalError::Unanswerable { index, message })
+    };
+    if batch.bases.len() >= 3 {
+        return evaluate_many(batch, multi_extras, sink, &checked, &limits);
+    }
+    if let [base] = batch.bases[..] {
+        let chain = Chain::<A>::new(model.clone(), &base).with_backend(batch.backend);
+        let mut s = chain.state();
+        for (index, q) in batch.configurations.iter().enumerate() {
+            chain
+                .evaluate(q, &mut s)
+                .map_err(|e| EvalError::Configuration { index, error: CdtsError::Kinematics(e) })?;
+            sink(checked(
+                index,
+                EvalResult {
+                    M1: motor_row(&s.ee),
+                    M2: None,
+                    Mr: None,
+                    Ma: None,
+                    J1: rows(&s.jacobian),
+                    J2: None,
+                    Jr: None,
+                    Ja: None,
+                    T1: homogeneous(&s.ee),
+                    T2: None,
+                    Tr: None,
+                    Ta: None,
+                    pointpair: None,
+                    outside_limits: limits(q),
+                    ..EvalResult::default()
+                },
+            )?)?;
+        }
+        return Ok(());
+    }
+    let arms = DualArm::<A>::new(
+        Chain::new(model.clone(), &batch.bases[0]),
+        Chain::new(model.clone(), &batch.bases[1]),
+        batch.convention,
+    )
+    .with_backend(batch.backend);
+    let mut s = arms.state();
+    for (index, q) in batch.configurations.iter().enumerate() {
+        arms.evaluate(q, &mut s).map_err(|error| EvalError::Configuration { index, error })?;
+        sink(checked(
+            index,
+            EvalResult {
+                M1: motor_row(&s.arm1.ee),
+                M2: Some(motor_row(&s.arm2.ee)),
+                Mr: Some(motor_row(&s.relative)),
+                Ma: Some(motor_row(&s.absolute)),
+                J1: rows(&s.arm1.jacobian),
+                J2: Some(rows(&s.arm2.jacobian)),
+                Jr: Some(rows(&s.relative_jacobian)),
+                Ja: Some(rows(&s.absolute_jacobian)),
+                T1: homogeneous(&s.arm1.ee),
+                T2: Some(homogeneous(&s.arm2.ee)),
+                Tr: Some(homogeneous(&s.relative)),
+                Ta: Some(homogeneous(&s.absolute)),
+                pointpair: extras(&s),
+                outside_limits: limits(q),
+                ..EvalResult::default()
+            },
+        )?)?;
+    }
+    Ok(())
+}
+
+/// The algebra, the convention and the batch of a request; every field is checked, including
+/// those a command-line override replaces.
+fn prepare<'a>(request: &'a Request, overrides: Overrides) -> Result<(AlgebraName, Batch<'a>), EvalError> {
+    let requested_algebra = parse_algebra(request.algebra.as_deref().unwrap_or("cga"))?;
+    let requested_convention = parse_convention(request.log.as_deref().unwrap_or("decoupled"))?;
+    let requested_backend = parse_backend(request.backend.as_deref().unwrap_or("canonical"))?;
+    let algebra = overrides.algebra.unwrap_or(requested_algebra);
+    let convention = overrides.log.unwrap_or(requested_convention);
+    let backend = overrides.backend.unwrap_or(requested_backend);
+    let bases: Vec<Pose> = match &request.bases {
+        None => default_bases().to_vec(),
+        Some(specs) if specs.is_empty() || specs.len() > MAX_BASES => {
+            return Err(EvalError::Request(format!(
+                "\"bases\" must hold 1 to {MAX_BASES} poses, found {}",
+                specs.len()
+            )));
+        }
+        Some(specs) => specs.iter().enumerate().map(|(i, b)| b.pose(i)).collect::<Result<_, _>>()?,
+    };
+    let model = load_model(request.robot.as_deref().unwrap_or("panda"), request.ee_frame.as_deref())?;
+    Ok((algebra, Batch { model, bases, convention, backend, configurations: &request.configurations }))
+}
+
+/// Runs `batch` in `algebra`, handing each result to `sink`.
+fn dispatch(
+    algebra: AlgebraName,
+    batch: &Batch<'_>,
+    sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
+) -> Result<(), EvalError> {
+    match algebra {
+        AlgebraName::Cga => {
+            let n = batch.model.dof();
+            let (mut pair, mut primitive) = (PointPairState::new(n, n), None);
+            evaluate_with::<Motor<f64>>(
+                batch,
+                &mut |s| Some(point_pair_result(s, &mut pair)),
+                &mut |s| conformal_result(s, batch.convention, &mut primitive),
+                sink,
+            )
+        }
+        AlgebraName::Dq => {
+            evaluate_with::<DualQuaternion<f64>>(batch, &mut |_| None, &mut |_| MultiExtra::default(), sink)
+        }
+        AlgebraName::Pga => {
+            evaluate_with::<cdts_pga::Motor<f64>>(batch, &mut |_| None, &mut |_| MultiExtra::default(), sink)
+        }
+    }
+}
+
+/// The response without its results: what answered, and how.
+fn header(algebra: AlgebraName, batch: &Batch<'_>) -> Response {
+    let basis = algebra.motor_basis();
+    Response {
+        algebra: algebra.name().to_string(),
+        log: batch.convention.name().to_string(),
+        backend: batch.backend.name().to_string(),
+        motor_basis: basis.iter().map(|s| s.to_string()).collect(),
+        results: vec![],
+        warnings: batch.model.warnings.clone(),
+    }
+}
+
+/// Evaluates a parsed request into memory (a library convenience; the program streams with
+/// [`run`]).
+pub fn evaluate(request: &Request, overrides: Overrides) -> Result<Response, EvalError> {
+    let (algebra, batch) = prepare(request, overrides)?;
+    let mut results = Vec::with_capacity(batch.configurations.len());
+    dispatch(algebra, &batch, &mut |r| {
+        results.push(r);
+        Ok(())
+    })?;
+    Ok(Response { results, ..header(algebra, &batch) })
+}
+
+/// Reads a request from `input` (at most [`REQUEST_LIMIT`] bytes), checks every configuration,
+/// then writes the response to `output` one result at a time. On an error nothing is written.
+pub fn run(input: impl Read, output: impl Write, overrides: Overrides) -> Result<(), EvalError> {
+    let request: Request = batch::read_object(input, REQUEST_LIMIT)?;
+    let (algebra, batch) = prepare(&request, overrides)?;
+    // Pass 1: the whole batch is answerable (all or nothing), without keeping any result.
+    dispatch(algebra, &batch, &mut |_| Ok(()))?;
+    // Pass 2: write as we go.
+    let mut writer = ResultsWriter::begin(output, &header(algebra, &batch))?;
+    dispatch(algebra, &batch, &mut |r| writer.push(&r).map_err(EvalError::from))?;
+    writer.finish()?;
+    Ok(())
+}
