@@ -4,7 +4,7 @@
 
 use cdts::bench::{reach_point_problem, MpcFixture};
 use cdts::experiments::balance::{cga_phases, dq_phases};
-use cdts_algebra::Backend;
+use cdts_algebra::Canonical;
 use cdts_cga::Motor;
 use cdts_conformal::ConformalDualArm;
 use cdts_core::tasks::problem::TaskProblem;
@@ -15,8 +15,7 @@ use std::hint::black_box;
 
 fn control(c: &mut Criterion) {
     let q0 = ready_configuration();
-    let (Ok((dq, dq_phases)), Ok((cga, cga_phases))) =
-        (dq_phases(&q0, Backend::Canonical), cga_phases(&q0, Backend::Canonical))
+    let (Ok((dq, dq_phases)), Ok((cga, cga_phases))) = (dq_phases::<Canonical>(&q0), cga_phases::<Canonical>(&q0))
     else {
         return;
     };

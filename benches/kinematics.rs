@@ -2,9 +2,11 @@
 //! algebra (DQ, CGA, PGA) and backend (canonical, native), and both exp/log conventions for the
 //! CDTS. Compare with native Pinocchio in the same run (`benches/compare.sh`): quote ratios.
 
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_api::each_backend;
 use cdts_cga::Motor;
 use cdts_core::kinematics::TwistFrame;
+use cdts_core::space::CdtsBackend;
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -20,12 +22,13 @@ fn configuration() -> [f64; 14] {
     q
 }
 
-fn bench_kinematics<A: MotorAlgebra<Scalar = f64>>(c: &mut Criterion, backend: Backend) {
+fn bench_kinematics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(c: &mut Criterion) {
+    let backend = B::NAME;
     let name = format!("{}-{backend}", A::NAME);
     let q = configuration();
     for convention in LogConvention::ALL {
         let Ok(arms) = two_pandas::<A>(DEFAULT_EE_FRAME, convention) else { return };
-        let arms = arms.with_backend(backend);
+        let arms = arms.with_backend::<B>();
         let mut s = arms.state();
         if convention == LogConvention::Decoupled {
             c.bench_function(&format!("{name}/fk"), |b| b.iter(|| arms.arm1.forward(black_box(&q[..7]))));
@@ -53,11 +56,11 @@ fn bench_kinematics<A: MotorAlgebra<Scalar = f64>>(c: &mut Criterion, backend: B
 }
 
 fn kinematics(c: &mut Criterion) {
-    for backend in Backend::ALL {
-        bench_kinematics::<DualQuaternion<f64>>(c, backend);
-        bench_kinematics::<Motor<f64>>(c, backend);
-        bench_kinematics::<cdts_pga::Motor<f64>>(c, backend);
-    }
+    each_backend!(B => {
+        bench_kinematics::<DualQuaternion<f64>, B>(c);
+        bench_kinematics::<Motor<f64>, B>(c);
+        bench_kinematics::<cdts_pga::Motor<f64>, B>(c);
+    });
 }
 
 criterion_group! {

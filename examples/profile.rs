@@ -6,13 +6,14 @@
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_conformal::point_pair::PointPairState;
+use cdts_core::space::CdtsBackend;
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use std::hint::black_box;
 
-fn run<A: MotorAlgebra<Scalar = f64>>(kernel: &str, iterations: usize, backend: Backend) -> Result<(), String> {
+fn run<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(kernel: &str, iterations: usize) -> Result<(), String> {
     let arms =
-        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
     let mut s = arms.state();
     let mut q = ready_configuration();
     for k in 0..iterations {
@@ -33,13 +34,13 @@ fn main() -> Result<(), String> {
     let algebra = args.get(2).map_or("cga", |s| s.as_str());
     let iterations = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1000);
     let backend: Backend = args.get(4).map_or(Ok(Backend::Canonical), |s| s.parse())?;
-    match algebra {
-        "cga" => run::<Motor<f64>>(kernel, iterations, backend),
-        "dq" => run::<DualQuaternion<f64>>(kernel, iterations, backend),
-        "pga" => run::<cdts_pga::Motor<f64>>(kernel, iterations, backend),
+    cdts_api::with_backend!(backend, B => match algebra {
+        "cga" => run::<Motor<f64>, B>(kernel, iterations),
+        "dq" => run::<DualQuaternion<f64>, B>(kernel, iterations),
+        "pga" => run::<cdts_pga::Motor<f64>, B>(kernel, iterations),
         "mpc" => {
             // One warm-started MPC step of balance-plate's hold phase (the `mpc_step` kernel).
-            let (arms, phases) = cdts::experiments::balance::cga_phases(&ready_configuration(), backend)?;
+            let (arms, phases) = cdts::experiments::balance::cga_phases::<B>(&ready_configuration())?;
             let mut fixture = cdts::bench::MpcFixture::new(&arms, &phases.hold, phases.rows(14));
             for _ in 0..iterations {
                 black_box(fixture.step());
@@ -49,7 +50,7 @@ fn main() -> Result<(), String> {
         "pointpair" => {
             let arms = two_pandas::<Motor<f64>>(DEFAULT_EE_FRAME, LogConvention::Decoupled)
                 .map_err(|e| e.to_string())?
-                .with_backend(backend);
+                .with_backend::<B>();
             let mut s = arms.state();
             let mut pair = PointPairState::new(7, 7);
             let q = ready_configuration();
@@ -60,5 +61,5 @@ fn main() -> Result<(), String> {
             Ok(())
         }
         other => Err(format!("unknown algebra {other}")),
-    }
+    })
 }

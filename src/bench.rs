@@ -7,10 +7,12 @@ use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_conformal::point_pair::PointPairState;
 use cdts_conformal::tasks::CooperativePointReach;
+use cdts_conformal::ConformalBackend;
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::dynamics::Dynamics;
 use cdts_core::kinematics::{twist_jacobian_into, TwistFrame};
 use cdts_core::robot::{panda, Pose};
+use cdts_core::space::CdtsBackend;
 use cdts_core::tasks::problem::TaskProblem;
 use cdts_core::tasks::{Evaluator, F64Evaluator, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
@@ -68,9 +70,8 @@ fn configuration() -> [f64; 14] {
     q
 }
 
-fn kinematics<A: MotorAlgebra<Scalar = f64>>(
+fn kinematics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     budget: Duration,
-    backend: Backend,
     out: &mut BenchReport,
 ) -> Result<(), String> {
     let put = |out: &mut BenchReport, k: &str, v: f64| {
@@ -78,7 +79,7 @@ fn kinematics<A: MotorAlgebra<Scalar = f64>>(
     };
     let q = configuration();
     let arms =
-        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
     let mut s = arms.state();
     put(out, "fk", median_ns(budget, || drop(black_box(arms.arm1.forward(black_box(&q[..7]))))));
     put(out, "jacobian", median_ns(budget, || drop(black_box(arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1)))));
@@ -92,11 +93,10 @@ fn kinematics<A: MotorAlgebra<Scalar = f64>>(
         }),
     );
     put(out, "cdts", median_ns(budget, || drop(black_box(arms.evaluate(black_box(&q), &mut s)))));
-    let screw =
-        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Screw).map_err(|e| e.to_string())?.with_backend(backend);
+    let screw = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Screw).map_err(|e| e.to_string())?.with_backend::<B>();
     put(out, "cdts_screw", median_ns(budget, || drop(black_box(screw.evaluate(black_box(&q), &mut s)))));
-    let dynamics = Dynamics::<A>::new(panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?, &Pose::identity())
-        .with_backend(backend);
+    let dynamics =
+        Dynamics::<A>::new(panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?, &Pose::identity()).with_backend::<B>();
     let mut ds = dynamics.state();
     let (v, a) = ([0.4, -0.3, 0.2, 0.5, -0.6, 0.3, 0.7], [1.0, -0.5, 0.8, 0.2, -1.1, 0.4, 0.9]);
     let mut tau = [0.0; 7];
@@ -144,7 +144,7 @@ impl<'a, E: F64Evaluator> MpcFixture<'a, E> {
 
 /// The `ik_reach_point` kernel: the point-reaching task and the solver options of a full solve
 /// from the ready pose (also run by the criterion bench `control`).
-pub fn reach_point_problem() -> (TaskStack<ConformalState<Cga>>, Options) {
+pub fn reach_point_problem<B: ConformalBackend>() -> (TaskStack<ConformalState<Cga, B>>, Options) {
     let stack = TaskStack::new().with(CooperativePointReach::new(&Vector3::new(0.45, 0.32, 0.32)), 1.0);
     let options = Options {
         method: Method::GaussNewton { relative_damping: 1e-6 },
@@ -160,16 +160,14 @@ fn mpc_step<E: F64Evaluator>(budget: Duration, evaluator: &E, stack: &TaskStack<
 }
 
 /// N arms on the ring of the multi-arm experiments, and a configuration for them.
-fn ring<A: MotorAlgebra<Scalar = f64>>(
+fn ring<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     n: usize,
-    backend: Backend,
-) -> Result<(cdts_core::multi_arm::CooperativeTaskSpace<A>, Vec<f64>), String> {
+) -> Result<(cdts_core::multi_arm::CooperativeTaskSpace<A, B>, Vec<f64>), String> {
     let model = panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
     let bases = crate::experiments::multi::ring_bases(n);
-    let chains = bases.iter().map(|b| cdts_core::kinematics::Chain::<A>::new(model.clone(), b)).collect();
-    let space = cdts_core::multi_arm::CooperativeTaskSpace::new(chains, LogConvention::Decoupled)
-        .map_err(|e| e.to_string())?
-        .with_backend(backend);
+    let chains = bases.iter().map(|b| cdts_core::kinematics::Chain::<A, B>::new(model.clone(), b)).collect();
+    let space =
+        cdts_core::multi_arm::CooperativeTaskSpace::new(chains, LogConvention::Decoupled).map_err(|e| e.to_string())?;
     // Elbows bent by 0.1 rad more from arm to arm: the same configuration on a symmetric ring
     // puts four end effectors on one circle, where the sphere through them is undetermined.
     let q = (0..n)
@@ -183,16 +181,16 @@ fn ring<A: MotorAlgebra<Scalar = f64>>(
 }
 
 /// `cooperative_mean`: three arms' kinematics and their mean motor with its Jacobian.
-fn cooperative_mean<A: MotorAlgebra<Scalar = f64>>(budget: Duration, backend: Backend) -> Result<f64, String> {
-    let (space, q) = ring::<A>(3, backend)?;
+fn cooperative_mean<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(budget: Duration) -> Result<f64, String> {
+    let (space, q) = ring::<A, B>(3)?;
     let mut s = space.state();
     Ok(median_ns(budget, || drop(black_box(space.evaluate(black_box(&q), &mut s)))))
 }
 
 /// `cooperative_circle` (N = 3) and `cooperative_sphere` (N = 4): the arms' kinematics (and mean
 /// motor) and the cooperative primitive with its Jacobian.
-fn cooperative_primitive(budget: Duration, n: usize, backend: Backend) -> Result<f64, String> {
-    let (space, q) = ring::<Cga>(n, backend)?;
+fn cooperative_primitive<B: ConformalBackend>(budget: Duration, n: usize) -> Result<f64, String> {
+    let (space, q) = ring::<Cga, B>(n)?;
     let mut s = space.state();
     let mut x =
         cdts_conformal::primitive::CooperativePrimitiveState::<Cga>::new(&vec![7; n]).map_err(|e| e.to_string())?;
@@ -204,8 +202,8 @@ fn cooperative_primitive(budget: Duration, n: usize, backend: Backend) -> Result
 
 /// `similarity_circle` (N = 3) and `similarity_sphere` (N = 4): the arms' kinematics, the
 /// cooperative primitive and the similarity `V = T R D` with `log V` and its Jacobian.
-fn cooperative_similarity(budget: Duration, n: usize, backend: Backend) -> Result<f64, String> {
-    let (space, q) = ring::<Cga>(n, backend)?;
+fn cooperative_similarity<B: ConformalBackend>(budget: Duration, n: usize) -> Result<f64, String> {
+    let (space, q) = ring::<Cga, B>(n)?;
     let mut s = space.state();
     let mut v =
         cdts_conformal::similarity::CooperativeSimilarityState::<Cga>::new(&vec![7; n], LogConvention::Decoupled)
@@ -220,13 +218,18 @@ fn cooperative_similarity(budget: Duration, n: usize, backend: Backend) -> Resul
 
 /// Runs every kernel by `backend` with about `budget` of measurement each.
 pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
+    cdts_api::with_backend!(backend, B => run_with::<B>(budget))
+}
+
+/// [`run`] by the backend `B`.
+fn run_with<B: ConformalBackend>(budget: Duration) -> Result<BenchReport, String> {
     let mut out = BenchReport::default();
-    kinematics::<Dq>(budget, backend, &mut out)?;
-    kinematics::<Cga>(budget, backend, &mut out)?;
-    kinematics::<cdts_pga::Motor<f64>>(budget, backend, &mut out)?;
+    kinematics::<Dq, B>(budget, &mut out)?;
+    kinematics::<Cga, B>(budget, &mut out)?;
+    kinematics::<cdts_pga::Motor<f64>, B>(budget, &mut out)?;
     let q = configuration();
     let cga = ConformalDualArm(
-        two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend),
+        two_pandas::<Cga>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>(),
     );
     let mut s = cga.new_state();
     let mut pair = PointPairState::new(7, 7);
@@ -234,15 +237,15 @@ pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
         let _ = cga.0.evaluate(black_box(&q), &mut s.cdts);
         pair.evaluate(&s.cdts);
     });
-    let (ik_stack, options) = reach_point_problem();
+    let (ik_stack, options) = reach_point_problem::<B>();
     let q0 = ready_configuration();
     let ik = median_ns(budget, || {
         let mut p = TaskProblem::new(&cga, &ik_stack);
         black_box(least_squares::solve(&mut p, black_box(&q0), &options));
     });
-    let (dq_arms, dq_ph) = dq_phases(&q0, backend)?;
-    let (cga_arms, cga_ph) = cga_phases(&q0, backend)?;
-    let (pga_arms, pga_ph) = motor_phases::<cdts_pga::Motor<f64>>(&q0, backend)?;
+    let (dq_arms, dq_ph) = dq_phases::<B>(&q0)?;
+    let (cga_arms, cga_ph) = cga_phases::<B>(&q0)?;
+    let (pga_arms, pga_ph) = motor_phases::<cdts_pga::Motor<f64>, B>(&q0)?;
     let mpc_dq = mpc_step(budget, &dq_arms, &dq_ph.hold, dq_ph.rows(14));
     let mpc_cga = mpc_step(budget, &cga_arms, &cga_ph.hold, cga_ph.rows(14));
     let mpc_pga = mpc_step(budget, &pga_arms, &pga_ph.hold, pga_ph.rows(14));
@@ -252,12 +255,12 @@ pub fn run(budget: Duration, backend: Backend) -> Result<BenchReport, String> {
         e.insert("dq".into(), d);
         e.insert("pga".into(), p);
     };
-    let (circle, sphere) = (cooperative_primitive(budget, 3, backend)?, cooperative_primitive(budget, 4, backend)?);
-    let similarity = (cooperative_similarity(budget, 3, backend)?, cooperative_similarity(budget, 4, backend)?);
+    let (circle, sphere) = (cooperative_primitive::<B>(budget, 3)?, cooperative_primitive::<B>(budget, 4)?);
+    let similarity = (cooperative_similarity::<B>(budget, 3)?, cooperative_similarity::<B>(budget, 4)?);
     let mean = [
-        cooperative_mean::<Cga>(budget, backend)?,
-        cooperative_mean::<Dq>(budget, backend)?,
-        cooperative_mean::<cdts_pga::Motor<f64>>(budget, backend)?,
+        cooperative_mean::<Cga, B>(budget)?,
+        cooperative_mean::<Dq, B>(budget)?,
+        cooperative_mean::<cdts_pga::Motor<f64>, B>(budget)?,
     ];
     // The point pair and the cooperative point are CGA's alone.
     put("pointpair", Some(pointpair), None, None);

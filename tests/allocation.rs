@@ -1,8 +1,12 @@
 //! The hot paths allocate nothing on a reused workspace: counted by a global allocator.
 
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::MotorBackend;
+use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_api::each_backend;
 use cdts_cga::Motor;
+use cdts_conformal::ConformalBackend;
 use cdts_core::kinematics::{twist_jacobian_into, TwistFrame};
+use cdts_core::space::CdtsBackend;
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use nalgebra::Matrix6xX;
@@ -37,9 +41,10 @@ fn allocations_during(f: impl FnOnce()) -> usize {
     ALLOCATIONS.with(Cell::get) - before
 }
 
-fn no_allocation<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
+fn no_allocation<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() {
+    let backend = B::NAME;
     for convention in LogConvention::ALL {
-        let arms = two_pandas::<A>(DEFAULT_EE_FRAME, convention).unwrap().with_backend(backend);
+        let arms = two_pandas::<A>(DEFAULT_EE_FRAME, convention).unwrap().with_backend::<B>();
         let mut s = arms.state();
         let mut twist = Matrix6xX::zeros(14);
         let mut arm_twist = Matrix6xX::zeros(7);
@@ -60,11 +65,11 @@ fn no_allocation<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
 
 #[test]
 fn cdts_evaluation_allocates_nothing() {
-    for backend in Backend::ALL {
-        no_allocation::<Motor<f64>>(backend);
-        no_allocation::<DualQuaternion<f64>>(backend);
-        no_allocation::<cdts_pga::Motor<f64>>(backend);
-    }
+    each_backend!(B => {
+        no_allocation::<Motor<f64>, B>();
+        no_allocation::<DualQuaternion<f64>, B>();
+        no_allocation::<cdts_pga::Motor<f64>, B>();
+    });
 }
 
 #[test]
@@ -109,16 +114,16 @@ fn solver_iterations_allocate_nothing() {
 
 #[test]
 fn dynamics_allocate_nothing() {
-    for backend in Backend::ALL {
-        dynamics_allocate_nothing_with(backend);
-    }
+    each_backend!(B => {
+        let _backend = B::NAME;
+        dynamics_allocate_nothing_with::<B>();
+    });
 }
 
-fn dynamics_allocate_nothing_with(backend: Backend) {
+fn dynamics_allocate_nothing_with<B: ConformalBackend>() {
     use cdts_core::dynamics::Dynamics;
     use cdts_core::robot::{panda, Pose};
-    let dynamics =
-        Dynamics::<Motor<f64>>::new(panda(DEFAULT_EE_FRAME).unwrap(), &Pose::identity()).with_backend(backend);
+    let dynamics = Dynamics::<Motor<f64>>::new(panda(DEFAULT_EE_FRAME).unwrap(), &Pose::identity()).with_backend::<B>();
     let mut s = dynamics.state();
     let mut m = nalgebra::DMatrix::zeros(7, 7);
     let (q, v, a) = ([0.1, -0.5, 0.2, -2.0, 0.3, 1.6, 0.4], [0.2; 7], [0.5; 7]);
@@ -139,10 +144,11 @@ fn dynamics_allocate_nothing_with(backend: Backend) {
 /// residuals and Jacobians, the iLQR passes) allocates nothing.
 #[test]
 fn mpc_steps_allocate_nothing() {
-    for backend in Backend::ALL {
-        let (arms, phases) = cdts::experiments::balance::cga_phases(&ready_configuration(), backend).unwrap();
+    each_backend!(B => {
+        let backend = B::NAME;
+        let (arms, phases) = cdts::experiments::balance::cga_phases::<B>(&ready_configuration()).unwrap();
         let mut fixture = cdts::bench::MpcFixture::new(&arms, &phases.hold, phases.rows(14));
         fixture.step();
         assert_eq!(allocations_during(|| drop(fixture.step())), 0, "{backend}");
-    }
+    });
 }

@@ -7,6 +7,7 @@ use cdts::experiments::run_experiment;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
 use cdts_algebra::LogConvention;
 use cdts_algebra::MotorChart;
+use cdts_algebra::Native;
 use cdts_cga::Motor;
 use cdts_conformal::tasks as conformal;
 use cdts_conformal::ConformalDualArm;
@@ -45,9 +46,7 @@ fn the_plate_stays_level_and_the_grasp_holds_on_the_double_integrator() {
 fn check_outcome(e: &cdts::experiments::Experiment) {
     assert_eq!(e.series.len(), 3);
     // The native DQ pass: another algebra and another computation than the run's canonical one.
-    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled)
-        .unwrap()
-        .with_backend(cdts_algebra::Backend::Native);
+    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap().with_backend::<Native>();
     let mut s = arms.state();
     arms.evaluate(&ready_configuration(), &mut s).unwrap();
     let (p1, p2) = (s.arm1.ee.translation(), s.arm2.ee.translation());

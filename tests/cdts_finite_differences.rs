@@ -6,12 +6,12 @@ use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::finite_difference::relative_error;
-use cdts_algebra::Backend;
 use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_api::each_backend;
 use cdts_cga::Motor;
 use cdts_core::kinematics::{Chain, TwistFrame};
 use cdts_core::robot::{panda, Pose};
-use cdts_core::space::{CdtsState, DualArm};
+use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
 use cdts_dq::DualQuaternion;
 use common::cdts_fd_errors;
 use nalgebra::{DMatrix, Matrix3, Matrix6xX, UnitQuaternion, Vector3};
@@ -52,7 +52,7 @@ fn relative_turn(delta: f64) -> Vec<f64> {
     joined(&Q, &q2)
 }
 
-fn assert_fd<A: MotorAlgebra<Scalar = f64>>(arms: &DualArm<A>, q: &[f64], tol: f64, what: &str) {
+fn assert_fd<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(arms: &DualArm<A, B>, q: &[f64], tol: f64, what: &str) {
     let errs = cdts_fd_errors(arms, q);
     let b = arms.backend();
     assert!(errs.iter().all(|e| *e < tol), "{} {b} {what}: [J1, J2, Jr, Ja] errors {errs:?}", A::NAME);
@@ -92,7 +92,7 @@ fn dense(m: &Matrix6xX<f64>) -> DMatrix<f64> {
     DMatrix::from_iterator(6, m.ncols(), m.iter().copied())
 }
 
-fn twist_fd_error<A: MotorAlgebra<Scalar = f64>>(arms: &DualArm<A>, q: &[f64]) -> f64 {
+fn twist_fd_error<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(arms: &DualArm<A, B>, q: &[f64]) -> f64 {
     let mut s = arms.state();
     arms.evaluate(q, &mut s).unwrap();
     let at = |x: &[f64]| {
@@ -119,10 +119,12 @@ fn jacobians_at_random_configurations() {
     for _ in 0..16 {
         let q = (ranges.clone(), ranges.clone()).new_tree(&mut rng).unwrap().current();
         let q = joined(&q.0, &q.1);
-        for (c, b) in LogConvention::ALL.into_iter().flat_map(|c| Backend::ALL.map(|b| (c, b))) {
-            assert_fd(&workcell::<Cga>(c).with_backend(b), &q, 1e-6, "random");
-            assert_fd(&workcell::<Dq>(c).with_backend(b), &q, 1e-6, "random");
-            assert_fd(&workcell::<Pga>(c).with_backend(b), &q, 1e-6, "random");
+        for c in LogConvention::ALL {
+            each_backend!(B => {
+                assert_fd(&workcell::<Cga>(c).with_backend::<B>(), &q, 1e-6, "random");
+                assert_fd(&workcell::<Dq>(c).with_backend::<B>(), &q, 1e-6, "random");
+                assert_fd(&workcell::<Pga>(c).with_backend::<B>(), &q, 1e-6, "random");
+            });
         }
     }
 }
@@ -130,10 +132,16 @@ fn jacobians_at_random_configurations() {
 #[test]
 fn jacobians_at_singular_configurations() {
     let same = Pose::identity();
-    for (c, b) in LogConvention::ALL.into_iter().flat_map(|c| Backend::ALL.map(|b| (c, b))) {
+    for c in LogConvention::ALL {
+        each_backend!(B => singular_configurations::<B>(c, &same));
+    }
+}
+
+fn singular_configurations<B: CdtsBackend>(c: LogConvention, same: &Pose) {
+    {
         // Both arms stretched upright: joints 1, 3, 5 and 7 are aligned.
-        assert_fd(&workcell::<Cga>(c).with_backend(b), &joined(&STRETCHED, &STRETCHED), 1e-6, "stretched");
-        assert_fd(&workcell::<Dq>(c).with_backend(b), &joined(&STRETCHED, &Q), 1e-6, "stretched arm 1");
+        assert_fd(&workcell::<Cga>(c).with_backend::<B>(), &joined(&STRETCHED, &STRETCHED), 1e-6, "stretched");
+        assert_fd(&workcell::<Dq>(c).with_backend::<B>(), &joined(&STRETCHED, &Q), 1e-6, "stretched arm 1");
         for (delta, what) in [
             (1e-5, "Mr near the identity"),
             (0.0, "Mr = identity"),
@@ -143,9 +151,9 @@ fn jacobians_at_singular_configurations() {
             (2.0 * PI, "a full turn (Mr = identity)"),
         ] {
             let q = relative_turn(delta);
-            assert_fd(&arms::<Cga>(&same, &same, c).with_backend(b), &q, 1e-5, what);
-            assert_fd(&arms::<Dq>(&same, &same, c).with_backend(b), &q, 1e-5, what);
-            assert_fd(&arms::<Pga>(&same, &same, c).with_backend(b), &q, 1e-5, what);
+            assert_fd(&arms::<Cga>(same, same, c).with_backend::<B>(), &q, 1e-5, what);
+            assert_fd(&arms::<Dq>(same, same, c).with_backend::<B>(), &q, 1e-5, what);
+            assert_fd(&arms::<Pga>(same, same, c).with_backend::<B>(), &q, 1e-5, what);
         }
     }
 }

@@ -6,7 +6,11 @@
 //! broken algebras (a wrong chart sign, an exp that ignores the screw convention) make the suite
 //! fail, and tests below assert that they do.
 
+use cdts_algebra::Canonical;
 use cdts_algebra::MotorChart;
+use cdts_algebra::Native;
+use cdts_conformal::ConformalBackend;
+use cdts_core::space::CdtsBackend;
 mod common;
 
 use cdts_algebra::{
@@ -88,14 +92,13 @@ impl Snapshot {
     }
 }
 
-fn arms<A: MotorAlgebra<Scalar = f64>>(
+fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     m: &ArmModel,
     b1: &Pose,
     b2: &Pose,
     c: LogConvention,
-    be: Backend,
-) -> DualArm<A> {
-    DualArm::new(Chain::new(m.clone(), b1), Chain::new(m.clone(), b2), c).with_backend(be)
+) -> DualArm<A, B> {
+    DualArm::new(Chain::new(m.clone(), b1), Chain::new(m.clone(), b2), c)
 }
 
 fn task<S: cdts_core::tasks::CdtsView<Algebra: MotorAlgebra<Scalar = f64>>>(
@@ -114,15 +117,14 @@ fn task<S: cdts_core::tasks::CdtsView<Algebra: MotorAlgebra<Scalar = f64>>>(
 
 /// Everything the generic code computes for algebra `A` by `backend` (an error if the CDTS
 /// refuses the configuration, which a correct algebra never does here).
-fn try_snapshot<A: MotorAlgebra<Scalar = f64>>(
+fn try_snapshot<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     q: &[f64],
     b1: &Pose,
     b2: &Pose,
     c: LogConvention,
-    backend: Backend,
 ) -> Result<Snapshot, String> {
     let model = panda("panda_hand_tcp").unwrap();
-    let arms = arms::<A>(&model, b1, b2, c, backend);
+    let arms = arms::<A, B>(&model, b1, b2, c);
     let mut s = arms.state();
     arms.evaluate(q, &mut s).map_err(|e| e.to_string())?;
     let mut snap = Snapshot::default();
@@ -163,22 +165,21 @@ fn try_snapshot<A: MotorAlgebra<Scalar = f64>>(
     Ok(snap)
 }
 
-fn snapshot<A: MotorAlgebra<Scalar = f64>>(
+fn snapshot<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     q: &[f64],
     b1: &Pose,
     b2: &Pose,
     c: LogConvention,
-    backend: Backend,
 ) -> Snapshot {
-    try_snapshot::<A>(q, b1, b2, c, backend).unwrap()
+    try_snapshot::<A, B>(q, b1, b2, c).unwrap()
 }
 
 /// The conformal extension: the point pair and the tasks on conformal primitives, for CGA by
 /// `backend`.
-fn conformal_snapshot(q: &[f64], b1: &Pose, b2: &Pose, c: LogConvention, backend: Backend) -> Snapshot {
+fn conformal_snapshot<B: ConformalBackend>(q: &[f64], b1: &Pose, b2: &Pose, c: LogConvention) -> Snapshot {
     let model = panda("panda_hand_tcp").unwrap();
-    let arms = arms::<Cga>(&model, b1, b2, c, backend);
-    let mut cdts: CdtsState<Cga> = arms.state();
+    let arms = arms::<Cga, B>(&model, b1, b2, c);
+    let mut cdts: CdtsState<Cga, B> = arms.state();
     arms.evaluate(q, &mut cdts).unwrap();
     let mut point_pair = PointPairState::new(7, 7);
     point_pair.evaluate(&cdts);
@@ -216,19 +217,19 @@ proptest! {
     #[test]
     fn native_cga_native_dq_and_canonical_agree(q in configuration(&panda("panda_hand_tcp").unwrap()), b1 in pose(), b2 in pose()) {
         for c in LogConvention::ALL {
-            let reference = snapshot::<Dq>(&q, &b1, &b2, c, Backend::Canonical);
+            let reference = snapshot::<Dq, Canonical>(&q, &b1, &b2, c);
             for (name, snap) in [
-                ("native CGA", snapshot::<Cga>(&q, &b1, &b2, c, Backend::Native)),
-                ("native DQ", snapshot::<Dq>(&q, &b1, &b2, c, Backend::Native)),
-                ("native PGA", snapshot::<Pga>(&q, &b1, &b2, c, Backend::Native)),
-                ("canonical CGA", snapshot::<Cga>(&q, &b1, &b2, c, Backend::Canonical)),
-                ("canonical PGA", snapshot::<Pga>(&q, &b1, &b2, c, Backend::Canonical)),
+                ("native CGA", snapshot::<Cga, Native>(&q, &b1, &b2, c)),
+                ("native DQ", snapshot::<Dq, Native>(&q, &b1, &b2, c)),
+                ("native PGA", snapshot::<Pga, Native>(&q, &b1, &b2, c)),
+                ("canonical CGA", snapshot::<Cga, Canonical>(&q, &b1, &b2, c)),
+                ("canonical PGA", snapshot::<Pga, Canonical>(&q, &b1, &b2, c)),
             ] {
                 let (err, what) = snap.difference(&reference);
                 prop_assert!(err < TOLERANCE, "{name} {c:?}: {what} differs by {err:e}");
             }
-            let (err, what) = conformal_snapshot(&q, &b1, &b2, c, Backend::Native)
-                .difference(&conformal_snapshot(&q, &b1, &b2, c, Backend::Canonical));
+            let (err, what) = conformal_snapshot::<Native>(&q, &b1, &b2, c)
+                .difference(&conformal_snapshot::<Canonical>(&q, &b1, &b2, c));
             prop_assert!(err < TOLERANCE, "point pair {c:?}: {what} differs by {err:e}");
         }
     }
@@ -241,12 +242,12 @@ fn the_computations_are_independent() {
     let (b1, b2) =
         (Pose::from_xyz_rpy([0.0, 0.3, 0.0], [0.1, 0.0, 0.2]), Pose::from_xyz_rpy([0.0, -0.3, 0.1], [0.0, 0.3, -0.1]));
     for c in LogConvention::ALL {
-        let canonical = snapshot::<Dq>(&q, &b1, &b2, c, Backend::Canonical);
-        let (cga, dq) =
-            (snapshot::<Cga>(&q, &b1, &b2, c, Backend::Native), snapshot::<Dq>(&q, &b1, &b2, c, Backend::Native));
+        let canonical = snapshot::<Dq, Canonical>(&q, &b1, &b2, c);
+        let (cga, dq) = (snapshot::<Cga, Native>(&q, &b1, &b2, c), snapshot::<Dq, Native>(&q, &b1, &b2, c));
         assert!(cga.differing_bits(&canonical) > 0 && dq.differing_bits(&canonical) > 0 && cga.differing_bits(&dq) > 0);
-        let pair = |b| conformal_snapshot(&q, &b1, &b2, c, b);
-        assert!(pair(Backend::Native).differing_bits(&pair(Backend::Canonical)) > 0);
+        let (native, canonical) =
+            (conformal_snapshot::<Native>(&q, &b1, &b2, c), conformal_snapshot::<Canonical>(&q, &b1, &b2, c));
+        assert!(native.differing_bits(&canonical) > 0);
     }
 }
 
@@ -298,8 +299,8 @@ fn mutant_difference<const K: u8>(c: LogConvention) -> f64 {
     let q = [0.1, -0.4, 0.3, -2.0, 0.2, 1.8, 0.7, -0.2, -0.5, 0.1, -1.9, -0.1, 1.6, 0.9];
     let (b1, b2) =
         (Pose::from_xyz_rpy([0.0, 0.3, 0.0], [0.1, 0.0, 0.2]), Pose::from_xyz_rpy([0.0, -0.3, 0.1], [0.0, 0.3, -0.1]));
-    let reference = snapshot::<Dq>(&q, &b1, &b2, c, Backend::Canonical);
-    try_snapshot::<Mutant<K>>(&q, &b1, &b2, c, Backend::Native).map_or(f64::INFINITY, |s| s.difference(&reference).0)
+    let reference = snapshot::<Dq, Canonical>(&q, &b1, &b2, c);
+    try_snapshot::<Mutant<K>, Native>(&q, &b1, &b2, c).map_or(f64::INFINITY, |s| s.difference(&reference).0)
 }
 
 #[test]
@@ -320,6 +321,6 @@ fn the_suite_fails_for_an_exp_that_ignores_the_screw_convention() {
 #[test]
 fn conformal_states_hold_the_backend_of_their_kinematics() {
     let model = panda("panda_hand_tcp").unwrap();
-    let arms = arms::<Cga>(&model, &Pose::identity(), &Pose::identity(), LogConvention::Decoupled, Backend::Native);
-    assert_eq!(arms.state().backend, Backend::Native);
+    let arms = arms::<Cga, Native>(&model, &Pose::identity(), &Pose::identity(), LogConvention::Decoupled);
+    assert_eq!(arms.state().backend(), Backend::Native);
 }

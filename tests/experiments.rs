@@ -3,8 +3,9 @@
 //! the canonical pass the experiments ran on), not from the checks the experiment reports itself.
 
 use cdts::experiments::{run_experiment, Experiment, Solve};
+use cdts_algebra::LogConvention;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{Backend, LogConvention};
+use cdts_algebra::Native;
 use cdts_core::space::CdtsState;
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
@@ -12,8 +13,8 @@ use nalgebra::Vector3;
 
 type Dq = DualQuaternion<f64>;
 
-fn fk(q: &[f64]) -> CdtsState<Dq> {
-    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap().with_backend(Backend::Native);
+fn fk(q: &[f64]) -> CdtsState<Dq, Native> {
+    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap().with_backend::<Native>();
     let mut s = arms.state();
     arms.evaluate(q, &mut s).unwrap();
     s
@@ -204,7 +205,7 @@ fn ring_positions(e: &Experiment, n: usize, solve: usize) -> Vec<Vector3<f64>> {
                 rotation: nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(r[0], r[1], r[2], r[3])),
                 translation: Vector3::new(t[0], t[1], t[2]),
             };
-            let chain = cdts_core::kinematics::Chain::<Dq>::new(model.clone(), &base).with_backend(Backend::Native);
+            let chain = cdts_core::kinematics::Chain::<Dq>::new(model.clone(), &base).with_backend::<Native>();
             chain.forward(&q[7 * k..7 * k + 7]).unwrap().translation()
         })
         .collect()

@@ -7,10 +7,12 @@
 //! effector, every joint frame and the analytic Jacobian are compared with nalgebra isometries
 //! and central finite differences, in both algebras.
 
+use cdts_algebra::MotorBackend;
 use cdts_algebra::MotorChart;
+use cdts_api::each_backend;
+use cdts_core::space::CdtsBackend;
 mod common;
 
-use cdts_algebra::Backend;
 use cdts_algebra::MotorAlgebra;
 use cdts_cga::Motor;
 use cdts_core::kinematics::Chain;
@@ -118,13 +120,12 @@ fn homogeneous_error<A: MotorAlgebra<Scalar = f64>>(m: &A, iso: &Isometry3<f64>)
     (m.to_homogeneous() - iso.to_homogeneous()).amax()
 }
 
-fn check<A: MotorAlgebra<Scalar = f64>>(
+fn check<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     model: &ArmModel,
     base: &Pose,
     q: &[f64],
-    backend: Backend,
 ) -> Result<(), TestCaseError> {
-    let chain = Chain::<A>::new(model.clone(), base).with_backend(backend);
+    let chain = Chain::<A>::new(model.clone(), base).with_backend::<B>();
     let mut state = chain.state();
     chain.evaluate(q, &mut state).map_err(|e| TestCaseError::fail(e.to_string()))?;
     let (frames, ee) = reference(model, base, q);
@@ -164,11 +165,11 @@ proptest! {
         seed in proptest::collection::vec(-3.0..3.0f64, 10),
     ) {
         let q = &seed[..model.dof()];
-        for backend in Backend::ALL {
-            check::<DualQuaternion<f64>>(&model, &base, q, backend)?;
-            check::<Motor<f64>>(&model, &base, q, backend)?;
-            check::<cdts_pga::Motor<f64>>(&model, &base, q, backend)?;
-        }
+        each_backend!(B => {
+            check::<DualQuaternion<f64>, B>(&model, &base, q)?;
+            check::<Motor<f64>, B>(&model, &base, q)?;
+            check::<cdts_pga::Motor<f64>, B>(&model, &base, q)?;
+        });
     }
 }
 
@@ -195,9 +196,10 @@ fn chains_longer_than_one_batch_of_half_angles() {
         warnings: vec![],
     };
     let q: Vec<f64> = (0..17).map(|k| 0.3 * (k as f64).cos()).collect();
-    for backend in Backend::ALL {
-        check::<DualQuaternion<f64>>(&model, &Pose::identity(), &q, backend).unwrap();
-        check::<Motor<f64>>(&model, &Pose::identity(), &q, backend).unwrap();
-        check::<cdts_pga::Motor<f64>>(&model, &Pose::identity(), &q, backend).unwrap();
-    }
+    each_backend!(B => {
+        let _backend = B::NAME;
+        check::<DualQuaternion<f64>, B>(&model, &Pose::identity(), &q).unwrap();
+        check::<Motor<f64>, B>(&model, &Pose::identity(), &q).unwrap();
+        check::<cdts_pga::Motor<f64>, B>(&model, &Pose::identity(), &q).unwrap();
+    });
 }

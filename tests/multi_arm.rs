@@ -3,19 +3,20 @@
 //! end-effector poses), the mean the same pose in every algebra, and bad input.
 
 use cdts_algebra::finite_difference::central_jacobian;
+use cdts_algebra::MotorBackend;
 use cdts_algebra::MotorChart;
+use cdts_algebra::Native;
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_api::each_backend;
+use cdts_conformal::ConformalBackend;
 use cdts_core::kinematics::Chain;
 use cdts_core::multi_arm::CooperativeTaskSpace;
 use cdts_core::robot::{panda, Pose};
+use cdts_core::space::CdtsBackend;
 use nalgebra::{DVector, UnitQuaternion, Vector3};
 
 /// N Pandas on a circle of radius 0.6 m around the origin, facing its centre.
-fn ring<A: MotorAlgebra<Scalar = f64>>(
-    n: usize,
-    convention: LogConvention,
-    backend: Backend,
-) -> CooperativeTaskSpace<A> {
+fn ring<A: MotorAlgebra<Scalar = f64>>(n: usize, convention: LogConvention) -> CooperativeTaskSpace<A> {
     let model = panda("panda_hand_tcp").unwrap();
     let chains = (0..n)
         .map(|k| {
@@ -27,14 +28,14 @@ fn ring<A: MotorAlgebra<Scalar = f64>>(
             Chain::<A>::new(model.clone(), &base)
         })
         .collect();
-    CooperativeTaskSpace::new(chains, convention).unwrap().with_backend(backend)
+    CooperativeTaskSpace::new(chains, convention).unwrap()
 }
 
 fn configuration(n: usize, seed: f64) -> Vec<f64> {
     (0..7 * n).map(|i| 0.9 * ((i as f64 + 1.0) * seed).sin()).collect()
 }
 
-fn mean_fd_error<A: MotorAlgebra<Scalar = f64>>(space: &CooperativeTaskSpace<A>, q: &[f64]) -> f64 {
+fn mean_fd_error<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(space: &CooperativeTaskSpace<A, B>, q: &[f64]) -> f64 {
     let mut s = space.state();
     space.evaluate(q, &mut s).unwrap();
     let sign = s.mean.coefficients();
@@ -54,9 +55,13 @@ fn mean_fd_error<A: MotorAlgebra<Scalar = f64>>(space: &CooperativeTaskSpace<A>,
 type MeanError<'a> = &'a dyn Fn(usize, LogConvention, Backend, &[f64]) -> f64;
 
 fn each_algebra(check: &dyn Fn(&str, MeanError<'_>)) {
-    check("cga", &|n, c, b, q| mean_fd_error(&ring::<cdts_cga::Motor<f64>>(n, c, b), q));
-    check("dq", &|n, c, b, q| mean_fd_error(&ring::<cdts_dq::DualQuaternion<f64>>(n, c, b), q));
-    check("pga", &|n, c, b, q| mean_fd_error(&ring::<cdts_pga::Motor<f64>>(n, c, b), q));
+    use cdts_api::with_backend;
+    type Cga = cdts_cga::Motor<f64>;
+    type Dq = cdts_dq::DualQuaternion<f64>;
+    type Pga = cdts_pga::Motor<f64>;
+    check("cga", &|n, c, b, q| with_backend!(b, B => mean_fd_error(&ring::<Cga>(n, c).with_backend::<B>(), q)));
+    check("dq", &|n, c, b, q| with_backend!(b, B => mean_fd_error(&ring::<Dq>(n, c).with_backend::<B>(), q)));
+    check("pga", &|n, c, b, q| with_backend!(b, B => mean_fd_error(&ring::<Pga>(n, c).with_backend::<B>(), q)));
 }
 
 #[test]
@@ -64,17 +69,18 @@ fn the_mean_motor_jacobian_is_its_derivative() {
     each_algebra(&|name, error| {
         for n in 2..=4 {
             for c in LogConvention::ALL {
-                for b in Backend::ALL {
-                    for seed in [0.37, 1.3, 2.9] {
-                        let e = error(n, c, b, &configuration(n, seed));
-                        assert!(e < 1e-6, "{name} N={n} {c:?} {b:?} seed {seed}: {e:e}");
-                    }
-                    // Nearly equal end-effector orientations: every arm at the same configuration
-                    // (their poses differ by the ring's rotation only), small rotations between.
-                    let same: Vec<f64> = (0..n).flat_map(|_| configuration(1, 0.5)).collect();
-                    let e = error(n, c, b, &same);
-                    assert!(e < 1e-6, "{name} N={n} {c:?} {b:?} same configuration: {e:e}");
-                }
+                each_backend!(B => {
+                let b = B::NAME;
+                            for seed in [0.37, 1.3, 2.9] {
+                                let e = error(n, c, b, &configuration(n, seed));
+                                assert!(e < 1e-6, "{name} N={n} {c:?} {b:?} seed {seed}: {e:e}");
+                            }
+                            // Nearly equal end-effector orientations: every arm at the same configuration
+                            // (their poses differ by the ring's rotation only), small rotations between.
+                            let same: Vec<f64> = (0..n).flat_map(|_| configuration(1, 0.5)).collect();
+                            let e = error(n, c, b, &same);
+                            assert!(e < 1e-6, "{name} N={n} {c:?} {b:?} same configuration: {e:e}");
+                        });
             }
         }
     });
@@ -85,9 +91,9 @@ fn the_mean_is_one_pose_in_every_algebra_and_not_the_absolute_motor() {
     for n in 2..=4 {
         let q = configuration(n, 0.8);
         let pose = |t: nalgebra::Matrix4<f64>| t;
-        let cga = ring::<cdts_cga::Motor<f64>>(n, LogConvention::Decoupled, Backend::Native);
-        let dq = ring::<cdts_dq::DualQuaternion<f64>>(n, LogConvention::Decoupled, Backend::Native);
-        let pga = ring::<cdts_pga::Motor<f64>>(n, LogConvention::Decoupled, Backend::Canonical);
+        let cga = ring::<cdts_cga::Motor<f64>>(n, LogConvention::Decoupled).with_backend::<Native>();
+        let dq = ring::<cdts_dq::DualQuaternion<f64>>(n, LogConvention::Decoupled).with_backend::<Native>();
+        let pga = ring::<cdts_pga::Motor<f64>>(n, LogConvention::Decoupled);
         let (mut a, mut b, mut c) = (cga.state(), dq.state(), pga.state());
         cga.evaluate(&q, &mut a).unwrap();
         dq.evaluate(&q, &mut b).unwrap();
@@ -111,7 +117,7 @@ fn bad_input_is_a_typed_error() {
     let one = vec![Chain::<cdts_dq::DualQuaternion<f64>>::new(model, &Pose::identity())];
     let e = CooperativeTaskSpace::new(one, LogConvention::Decoupled).unwrap_err();
     assert!(e.to_string().contains("at least 2 chains"));
-    let space = ring::<cdts_dq::DualQuaternion<f64>>(3, LogConvention::Decoupled, Backend::Canonical);
+    let space = ring::<cdts_dq::DualQuaternion<f64>>(3, LogConvention::Decoupled);
     let mut s = space.state();
     assert!(space.evaluate(&[0.0; 20], &mut s).is_err());
     let mut q = vec![0.0; 21];
@@ -129,7 +135,10 @@ mod primitive {
 
     type Cga = cdts_cga::Motor<f64>;
 
-    fn primitive(space: &CooperativeTaskSpace<Cga>, q: &[f64]) -> CooperativePrimitiveState<Cga> {
+    fn primitive<B: ConformalBackend>(
+        space: &CooperativeTaskSpace<Cga, B>,
+        q: &[f64],
+    ) -> CooperativePrimitiveState<Cga> {
         let mut s = space.state();
         space.evaluate(q, &mut s).unwrap();
         let dofs: Vec<usize> = space.chains().iter().map(|c| c.dof()).collect();
@@ -138,7 +147,7 @@ mod primitive {
         p
     }
 
-    fn fd_error(space: &CooperativeTaskSpace<Cga>, q: &[f64]) -> f64 {
+    fn fd_error<B: ConformalBackend>(space: &CooperativeTaskSpace<Cga, B>, q: &[f64]) -> f64 {
         let p = primitive(space, q);
         let f = |x: &DVector<f64>| DVector::from_vec(primitive(space, x.as_slice()).value);
         let fd = central_jacobian(f, &DVector::from_column_slice(q), 1e-6);
@@ -148,13 +157,14 @@ mod primitive {
     #[test]
     fn the_cooperative_primitive_jacobian_is_its_derivative() {
         for n in 2..=4 {
-            for b in Backend::ALL {
-                let space = ring::<Cga>(n, LogConvention::Decoupled, b);
-                for seed in [0.37, 1.3, 2.9] {
-                    let e = fd_error(&space, &configuration(n, seed));
-                    assert!(e < 1e-6, "N={n} {b:?} seed {seed}: {e:e}");
-                }
-            }
+            each_backend!(B => {
+            let b = B::NAME;
+                    let space = ring::<Cga>(n, LogConvention::Decoupled).with_backend::<B>();
+                    for seed in [0.37, 1.3, 2.9] {
+                        let e = fd_error(&space, &configuration(n, seed));
+                        assert!(e < 1e-6, "N={n} {b:?} seed {seed}: {e:e}");
+                    }
+                });
         }
     }
 
@@ -187,7 +197,7 @@ mod primitive {
     #[test]
     fn every_end_effector_lies_on_the_cooperative_primitive() {
         for n in [3, 4] {
-            let p = primitive(&ring::<Cga>(n, LogConvention::Decoupled, Backend::Canonical), &configuration(n, 1.1));
+            let p = primitive(&ring::<Cga>(n, LogConvention::Decoupled), &configuration(n, 1.1));
             let scale = p.value.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
             for x in &p.points {
                 // X ∧ X_c = 0 for a point on X_c (grade N + 1).
@@ -207,7 +217,7 @@ mod primitive {
 
     #[test]
     fn two_end_effectors_give_the_cdts_point_pair() {
-        let space = ring::<Cga>(2, LogConvention::Decoupled, Backend::Canonical);
+        let space = ring::<Cga>(2, LogConvention::Decoupled);
         let q = configuration(2, 0.9);
         let p = primitive(&space, &q);
         let arms = DualArm::new(space.chains()[0].clone(), space.chains()[1].clone(), LogConvention::Decoupled);
@@ -219,7 +229,7 @@ mod primitive {
         assert!(value_error < 1e-15 && (&p.jacobian - &pair.jacobian).amax() < 1e-15);
     }
 
-    fn ee_positions(space: &CooperativeTaskSpace<Cga>, q: &[f64]) -> Vec<Vector3<f64>> {
+    fn ee_positions<B: ConformalBackend>(space: &CooperativeTaskSpace<Cga, B>, q: &[f64]) -> Vec<Vector3<f64>> {
         let mut s = space.state();
         space.evaluate(q, &mut s).unwrap();
         s.chains.iter().map(|c| c.ee.to_homogeneous().fixed_view::<3, 1>(0, 3).into_owned()).collect()
@@ -238,7 +248,7 @@ mod primitive {
     #[test]
     fn the_squared_radius_is_the_geometric_one_and_its_gradient_its_derivative() {
         for n in 2..=4 {
-            let space = ring::<Cga>(n, LogConvention::Decoupled, Backend::Canonical);
+            let space = ring::<Cga>(n, LogConvention::Decoupled);
             for seed in [0.37, 1.3] {
                 let q = configuration(n, seed);
                 let (r2, gradient) = primitive(&space, &q).squared_radius().unwrap();

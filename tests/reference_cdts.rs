@@ -2,9 +2,11 @@
 //! both algebras, and every CDTS Jacobian against central finite differences.
 
 use cdts_algebra::MotorChart;
+use cdts_api::each_backend;
+use cdts_core::space::CdtsBackend;
 mod common;
 
-use cdts_algebra::{Backend, Isomorphism, LogConvention, MotorAlgebra};
+use cdts_algebra::{Isomorphism, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::kinematics::{AnalyticJacobian, Chain};
 use cdts_core::robot::{panda, Pose};
@@ -28,9 +30,9 @@ fn mapped<A: MotorAlgebra<Scalar = f64>>(j: &AnalyticJacobian<f64>, sign: f64) -
     DMatrix::from_fn(8, j.ncols(), |r, k| Isomorphism::<A, Dq>::map_coefficients(&j.column(k).into_owned())[r] * sign)
 }
 
-fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>>(backend: Backend) -> f64 {
+fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() -> f64 {
     let data = reference("panda_three_libraries.json");
-    let arms = dq_robotics_pair::<A>(LogConvention::Decoupled).with_backend(backend);
+    let arms = dq_robotics_pair::<A>(LogConvention::Decoupled).with_backend::<B>();
     let mut s = arms.state();
     let mut worst_dq_robotics_ja = 0.0_f64;
     let mut other_hemisphere = 0;
@@ -82,10 +84,13 @@ fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>>(backend: Backend) -> f64 {
 
 #[test]
 fn cdts_matches_dq_robotics() {
-    let errors = Backend::ALL.map(|b| {
-        [against_dq_robotics::<Cga>(b), against_dq_robotics::<Dq>(b), against_dq_robotics::<cdts_pga::Motor<f64>>(b)]
-    });
-    for err in errors.into_iter().flatten() {
+    let mut errors = Vec::new();
+    each_backend!(B => errors.extend([
+        against_dq_robotics::<Cga, B>(),
+        against_dq_robotics::<Dq, B>(),
+        against_dq_robotics::<cdts_pga::Motor<f64>, B>(),
+    ]));
+    for err in errors {
         // DQ Robotics' own absolute_pose_jacobian is not the derivative of its absolute_pose.
         println!("max |Ja - DQ Robotics absolute_pose_jacobian| = {err:.3}");
         assert!(err > 0.1);

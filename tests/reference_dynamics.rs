@@ -4,18 +4,19 @@
 
 mod common;
 
-use cdts_algebra::Backend;
 use cdts_algebra::MotorAlgebra;
+use cdts_api::each_backend;
 use cdts_cga::Motor;
 use cdts_core::dynamics::{Dynamics, DynamicsError};
 use cdts_core::robot::{panda, Pose};
+use cdts_core::space::CdtsBackend;
 use cdts_dq::DualQuaternion;
 use common::*;
 use nalgebra::{DMatrix, DVector, Vector3};
 
-fn against_pinocchio<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
+fn against_pinocchio<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() {
     let data = reference("pinocchio_dynamics.json");
-    let dynamics = Dynamics::<A>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity()).with_backend(backend);
+    let dynamics = Dynamics::<A>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity()).with_backend::<B>();
     let masses = numbers(&data["masses"]);
     for (joint, m) in dynamics.chain().model().joints.iter().zip(&masses) {
         assert!((joint.inertial.unwrap().mass - m).abs() < 1e-12, "{}: mass", joint.name);
@@ -44,11 +45,11 @@ fn against_pinocchio<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
 
 #[test]
 fn dynamics_match_pinocchio() {
-    for backend in Backend::ALL {
-        against_pinocchio::<Motor<f64>>(backend);
-        against_pinocchio::<DualQuaternion<f64>>(backend);
-        against_pinocchio::<cdts_pga::Motor<f64>>(backend);
-    }
+    each_backend!(B => {
+        against_pinocchio::<Motor<f64>, B>();
+        against_pinocchio::<DualQuaternion<f64>, B>();
+        against_pinocchio::<cdts_pga::Motor<f64>, B>();
+    });
 }
 
 /// `|x - y|∞ / max(1, |y|∞)`.

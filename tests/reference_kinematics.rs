@@ -1,10 +1,13 @@
 //! Panda kinematics against pygafro, DQ Robotics and Pinocchio (tests/data/panda_three_libraries.json),
 //! for every algebra (CGA, DQ, PGA) and both backends, at 1e-12.
 
+use cdts_algebra::MotorBackend;
 use cdts_algebra::MotorChart;
+use cdts_api::each_backend;
+use cdts_core::space::CdtsBackend;
 mod common;
 
-use cdts_algebra::{Backend, Isomorphism, MotorAlgebra};
+use cdts_algebra::{Isomorphism, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};
@@ -20,9 +23,9 @@ fn max_diff(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
     (a - b).amax()
 }
 
-fn gafro_and_pinocchio<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
+fn gafro_and_pinocchio<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() {
     let data = reference("panda_three_libraries.json");
-    let chain = Chain::<A>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity()).with_backend(backend);
+    let chain = Chain::<A>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity()).with_backend::<B>();
     let mut state = chain.state();
     let to_cga = |c: &nalgebra::SVector<f64, 8>| Isomorphism::<A, Cga>::map_coefficients(c);
     for sample in data["single"].as_array().unwrap() {
@@ -60,10 +63,10 @@ fn gafro_and_pinocchio<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
     }
 }
 
-fn dq_robotics<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
+fn dq_robotics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() {
     let data = reference("panda_three_libraries.json");
     let base = Pose { translation: Vector3::new(0.0413, 0.0, 0.0), ..Pose::identity() };
-    let chain = Chain::<A>::new(panda("panda_link8").unwrap(), &base).with_backend(backend);
+    let chain = Chain::<A>::new(panda("panda_link8").unwrap(), &base).with_backend::<B>();
     let mut state = chain.state();
     let to_dq = |c: &nalgebra::SVector<f64, 8>| Isomorphism::<A, Dq>::map_coefficients(c);
     for sample in data["single"].as_array().unwrap() {
@@ -77,7 +80,7 @@ fn dq_robotics<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
         let jac = DMatrix::from_fn(8, 7, |r, k| to_dq(&state.jacobian.column(k).into_owned())[r] * sign);
         assert!(max_diff(&jac, &matrix(&d["pose_jacobian"])) < 1e-12, "{}: pose_jacobian", A::NAME);
         for (name, frame) in [("panda_link8", "panda_link8"), ("panda_hand", "panda_hand")] {
-            let c = Chain::<A>::new(panda(frame).unwrap(), &Pose::identity()).with_backend(backend);
+            let c = Chain::<A>::new(panda(frame).unwrap(), &Pose::identity()).with_backend::<B>();
             let (rot, t) = c.forward(&q).unwrap().to_rotation_translation();
             let p = &sample["pinocchio"][name];
             assert!((t - Vector3::from_iterator(numbers(&p["p"]))).amax() < 1e-12);
@@ -88,20 +91,21 @@ fn dq_robotics<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
 
 #[test]
 fn panda_matches_pygafro_and_pinocchio() {
-    for backend in Backend::ALL {
-        gafro_and_pinocchio::<Cga>(backend);
-        gafro_and_pinocchio::<Dq>(backend);
-        gafro_and_pinocchio::<cdts_pga::Motor<f64>>(backend);
-    }
+    each_backend!(B => {
+        gafro_and_pinocchio::<Cga, B>();
+        gafro_and_pinocchio::<Dq, B>();
+        gafro_and_pinocchio::<cdts_pga::Motor<f64>, B>();
+    });
 }
 
 #[test]
 fn panda_matches_dq_robotics() {
-    for backend in Backend::ALL {
-        dq_robotics::<Cga>(backend);
-        dq_robotics::<Dq>(backend);
-        dq_robotics::<cdts_pga::Motor<f64>>(backend);
-    }
+    each_backend!(B => {
+        let _backend = B::NAME;
+        dq_robotics::<Cga, B>();
+        dq_robotics::<Dq, B>();
+        dq_robotics::<cdts_pga::Motor<f64>, B>();
+    });
 }
 
 #[test]

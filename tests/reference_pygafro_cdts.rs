@@ -4,10 +4,13 @@
 //! Mr by 9e-11, ours by 2e-16), so ½ log Mr, Ma and the absolute Jacobian, which derive from it,
 //! agree to 1e-9 and the test says which side is exact.
 
+use cdts_algebra::MotorBackend;
 use cdts_algebra::MotorChart;
+use cdts_api::each_backend;
+use cdts_conformal::ConformalBackend;
 mod common;
 
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};
@@ -23,13 +26,14 @@ fn motor(v: &serde_json::Value) -> SVector<f64, 8> {
 
 #[test]
 fn cga_cdts_matches_pygafro() {
-    for backend in Backend::ALL {
+    each_backend!(B => {
+        let backend = B::NAME;
         println!("backend {backend}");
-        cga_cdts_matches_pygafro_with(backend);
-    }
+        cga_cdts_matches_pygafro_with::<B>();
+    });
 }
 
-fn cga_cdts_matches_pygafro_with(backend: Backend) {
+fn cga_cdts_matches_pygafro_with<B: ConformalBackend>() {
     let data = reference("pygafro_values.json");
     let sample = &data["cdts"];
     // The bases are given as motors (translators by ±0.3 m along y).
@@ -44,7 +48,7 @@ fn cga_cdts_matches_pygafro_with(backend: Backend) {
         Chain::new(model, &pose("base2")),
         LogConvention::Decoupled,
     )
-    .with_backend(backend);
+    .with_backend::<B>();
     let q: Vec<f64> = numbers(&sample["q1"]).into_iter().chain(numbers(&sample["q2"])).collect();
     let mut s = arms.state();
     arms.evaluate(&q, &mut s).unwrap();
@@ -57,7 +61,7 @@ fn cga_cdts_matches_pygafro_with(backend: Backend) {
     for (key, ours) in [("M1", s.arm1.ee), ("M2", s.arm2.ee), ("Mr", s.relative), ("Ma", s.absolute)] {
         worst.push((key, report(key, ours.coefficients().as_slice(), motor(&sample[key]).as_slice())));
     }
-    let half = backend.log(&s.relative, LogConvention::Decoupled).unwrap() * 0.5;
+    let half = B::log(&s.relative, LogConvention::Decoupled).unwrap() * 0.5;
     worst.push(("half_log_Mr", report("half_log_Mr", half.as_slice(), &numbers(&sample["half_log_Mr"]))));
     for (key, ours) in
         [("relative_analytic_jacobian", &s.relative_jacobian), ("absolute_analytic_jacobian", &s.absolute_jacobian)]

@@ -3,9 +3,14 @@
 //! give the same joint; any finite revolute angle has one answer in both backends; and the
 //! concyclic test of the cooperative similarity reads the shape, not the size.
 
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::Canonical;
+use cdts_algebra::MotorBackend;
+use cdts_algebra::Native;
+use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_api::each_backend;
 use cdts_conformal::similarity::{CooperativeSimilarityState, SimilarityError};
 use cdts_core::dynamics::Dynamics;
+use cdts_core::kinematics::KinematicsBackend;
 use cdts_core::kinematics::{Chain, KinematicsError};
 use cdts_core::multi_arm::CooperativeTaskSpace;
 use cdts_core::robot::{panda, ArmModel, Pose, PANDA_URDF};
@@ -32,7 +37,7 @@ fn relative(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// Mass matrix, RNEA and ABA of a dynamics at three states.
-fn dynamics_results<A: MotorAlgebra<Scalar = f64>>(d: &Dynamics<A>) -> Vec<[Vec<f64>; 3]> {
+fn dynamics_results<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend>(d: &Dynamics<A, B>) -> Vec<[Vec<f64>; 3]> {
     let mut s = d.state();
     (0..3)
         .map(|k| {
@@ -48,13 +53,14 @@ fn dynamics_results<A: MotorAlgebra<Scalar = f64>>(d: &Dynamics<A>) -> Vec<[Vec<
         .collect()
 }
 
-fn dynamics_far_away<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
-    let at_origin = dynamics_results(&Dynamics::<A>::new(panda_at(0.0), &Pose::identity()).with_backend(backend));
+fn dynamics_far_away<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend>() {
+    let backend = B::NAME;
+    let at_origin = dynamics_results(&Dynamics::<A>::new(panda_at(0.0), &Pose::identity()).with_backend::<B>());
     for l in [1e3, 1e6] {
         // Placed by the URDF's root joint, and by the base pose.
-        let by_urdf = Dynamics::<A>::new(panda_at(l), &Pose::identity()).with_backend(backend);
+        let by_urdf = Dynamics::<A>::new(panda_at(l), &Pose::identity()).with_backend::<B>();
         let base = Pose { rotation: UnitQuaternion::identity(), translation: Vector3::new(l, -l, l) };
-        let by_base = Dynamics::<A>::new(panda_at(0.0), &base).with_backend(backend);
+        let by_base = Dynamics::<A>::new(panda_at(0.0), &base).with_backend::<B>();
         for far in [by_urdf, by_base] {
             for (near, far) in at_origin.iter().zip(dynamics_results(&far)) {
                 for (name, (x, y)) in ["M", "rnea", "aba"].iter().zip(far.iter().zip(near)) {
@@ -68,10 +74,10 @@ fn dynamics_far_away<A: MotorAlgebra<Scalar = f64>>(backend: Backend) {
 
 #[test]
 fn dynamics_far_from_the_origin_equals_the_dynamics_at_it() {
-    for backend in Backend::ALL {
-        dynamics_far_away::<Cga>(backend);
-        dynamics_far_away::<Dq>(backend);
-    }
+    each_backend!(B => {
+        dynamics_far_away::<Cga, B>();
+        dynamics_far_away::<Dq, B>();
+    });
 }
 
 /// One revolute joint about `axis` as a URDF.
@@ -90,18 +96,19 @@ fn urdf_axes_of_any_finite_length_are_the_same_joint() {
     for axis in ["1e200 0 0", "1e-160 0 0", "1e-300 0 0", "5e-324 0 0", "1.7e308 0 0"] {
         let model = one_joint(axis);
         assert_eq!(model.joints[0].axis.into_inner(), Vector3::x(), "{axis}");
-        for backend in Backend::ALL {
-            let m = Chain::<Cga>::new(model.clone(), &Pose::identity()).with_backend(backend).forward(&[0.3]).unwrap();
+        each_backend!(B => {
+        let backend = B::NAME;
+            let m = Chain::<Cga>::new(model.clone(), &Pose::identity()).with_backend::<B>().forward(&[0.3]).unwrap();
             let e = (m.coefficients() - unit.coefficients()).amax();
             assert!(e < 1e-16, "{axis} {backend:?}: {e:e}");
-        }
+        });
     }
 }
 
 fn revolute_angles_have_one_answer<A: MotorAlgebra<Scalar = f64>>() {
     let model = panda("panda_hand_tcp").unwrap();
-    let native = Chain::<A>::new(model.clone(), &Pose::identity()).with_backend(Backend::Native);
-    let canonical = Chain::<A>::new(model, &Pose::identity()).with_backend(Backend::Canonical);
+    let native = Chain::<A>::new(model.clone(), &Pose::identity()).with_backend::<Native>();
+    let canonical = Chain::<A>::new(model, &Pose::identity()).with_backend::<Canonical>();
     for angle in [13.0, -40.0, 1e3, 1e15, 1.34e154, 1e200, -1e300, f64::MAX] {
         let q = [0.1, -0.4, angle, -1.9, 0.3, 1.7, angle];
         let (a, b) = (native.forward(&q).unwrap(), canonical.forward(&q).unwrap());
@@ -128,15 +135,16 @@ fn prismatic_values_outside_the_length_range_are_refused_by_the_kinematics() {
   <joint name="j" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
     <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>"#;
     let model = ArmModel::from_urdf_str(urdf, "b").unwrap();
-    for backend in Backend::ALL {
-        let chain = Chain::<Cga>::new(model.clone(), &Pose::identity()).with_backend(backend);
+    each_backend!(B => {
+        let _backend = B::NAME;
+        let chain = Chain::<Cga>::new(model.clone(), &Pose::identity()).with_backend::<B>();
         assert!(chain.forward(&[1e6]).is_ok());
         for x in [1.1e6, 1e7, -1e300] {
             let e = chain.forward(&[x]).unwrap_err();
             assert_eq!(e, KinematicsError::OutOfRange { joint: 0, value: x });
             assert!(e.to_string().contains("outside the validity range of ±1e6 m"), "{e}");
         }
-    }
+    });
 }
 
 /// Four Pandas whose end effectors are the corners of a regular tetrahedron of edge `size`.

@@ -5,10 +5,13 @@
 //! effectors), and flat or unsupported input is a typed error.
 
 use cdts_algebra::finite_difference::central_jacobian;
+use cdts_algebra::MotorBackend;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{Backend, ConformalPrimitive, LogConvention, MotorAlgebra, Similarity};
+use cdts_algebra::{ConformalPrimitive, LogConvention, MotorAlgebra, Native, Similarity};
+use cdts_api::each_backend;
 use cdts_conformal::cooperative_tasks::{circle_similarity, Containment, Coordinates, Radius, ReachSimilarity};
 use cdts_conformal::similarity::{CooperativeSimilarityState, SimilarityError};
+use cdts_conformal::ConformalBackend;
 use cdts_core::kinematics::Chain;
 use cdts_core::multi_arm::CooperativeTaskSpace;
 use cdts_core::robot::{panda, Pose};
@@ -16,10 +19,10 @@ use nalgebra::{DMatrix, DVector, Matrix3, UnitQuaternion, Vector3};
 
 type Cga = cdts_cga::Motor<f64>;
 
-fn space(bases: &[Pose], convention: LogConvention, backend: Backend) -> CooperativeTaskSpace<Cga> {
+fn space<B: ConformalBackend>(bases: &[Pose], convention: LogConvention) -> CooperativeTaskSpace<Cga, B> {
     let model = panda("panda_hand_tcp").unwrap();
-    let chains = bases.iter().map(|b| Chain::new(model.clone(), b)).collect();
-    CooperativeTaskSpace::new(chains, convention).unwrap().with_backend(backend)
+    let chains = bases.iter().map(|b| Chain::<Cga, B>::new(model.clone(), b)).collect();
+    CooperativeTaskSpace::new(chains, convention).unwrap()
 }
 
 /// N Pandas on a circle of radius 0.6 m, facing its centre.
@@ -64,7 +67,10 @@ fn same(n: usize) -> Vec<f64> {
     (0..n).flat_map(|_| configuration(1, 0.5)).collect()
 }
 
-fn state(space: &CooperativeTaskSpace<Cga>, q: &[f64]) -> Result<CooperativeSimilarityState<Cga>, SimilarityError> {
+fn state<B: ConformalBackend>(
+    space: &CooperativeTaskSpace<Cga, B>,
+    q: &[f64],
+) -> Result<CooperativeSimilarityState<Cga>, SimilarityError> {
     let dofs: Vec<usize> = space.chains().iter().map(|c| c.dof()).collect();
     let mut s = space.state();
     space.evaluate(q, &mut s).unwrap();
@@ -100,13 +106,14 @@ fn cases() -> Vec<(&'static str, Vec<Pose>, Vec<f64>)> {
 fn the_log_jacobian_is_its_derivative() {
     for (name, bases, q) in cases() {
         for convention in LogConvention::ALL {
-            for backend in Backend::ALL {
-                let space = space(&bases, convention, backend);
-                let v = state(&space, &q).unwrap();
-                let e = fd_error(|x| state(&space, x).unwrap().value.as_slice().to_vec(), &v.jacobian, &q);
-                assert!(e < 1e-6, "{name} N={} {convention:?} {backend:?}: {e:e}", bases.len());
-                assert!(v.value.iter().chain(v.jacobian.iter()).all(|x| x.is_finite()));
-            }
+            each_backend!(B => {
+            let backend = B::NAME;
+                    let space = space::<B>(&bases, convention);
+                    let v = state(&space, &q).unwrap();
+                    let e = fd_error(|x| state(&space, x).unwrap().value.as_slice().to_vec(), &v.jacobian, &q);
+                    assert!(e < 1e-6, "{name} N={} {convention:?} {backend:?}: {e:e}", bases.len());
+                    assert!(v.value.iter().chain(v.jacobian.iter()).all(|x| x.is_finite()));
+                });
         }
     }
 }
@@ -129,7 +136,7 @@ fn round_through(p: &[Vector3<f64>]) -> (Vector3<f64>, f64) {
 #[test]
 fn the_similarity_maps_the_reference_onto_the_primitive() {
     for (name, bases, q) in cases() {
-        let space = space(&bases, LogConvention::Decoupled, Backend::Native);
+        let space = space::<Native>(&bases, LogConvention::Decoupled);
         let v = state(&space, &q).unwrap();
         let mut s = space.state();
         space.evaluate(&q, &mut s).unwrap();
@@ -162,7 +169,12 @@ fn the_similarity_maps_the_reference_onto_the_primitive() {
 /// A residual: state in, values and Jacobian out.
 type Evaluate<'a> = &'a dyn Fn(&CooperativeSimilarityState<Cga>, &mut [f64], &mut DMatrix<f64>);
 
-fn residual_error(space: &CooperativeTaskSpace<Cga>, q: &[f64], rows: usize, evaluate: Evaluate<'_>) -> f64 {
+fn residual_error<B: ConformalBackend>(
+    space: &CooperativeTaskSpace<Cga, B>,
+    q: &[f64],
+    rows: usize,
+    evaluate: Evaluate<'_>,
+) -> f64 {
     let n = space.dof();
     let run = |x: &[f64]| {
         let v = state(space, x).unwrap();
@@ -181,8 +193,9 @@ fn every_residual_jacobian_is_its_derivative() {
     let sphere = cdts_cga::Sphere::from_center_radius(&Vector3::new(0.0, 0.1, 0.4), 0.5).unwrap();
     let plane = cdts_cga::Plane::from_normal_distance(&Vector3::new(0.1, 0.0, 1.0).normalize(), 0.4).unwrap();
     for (name, bases, q) in cases() {
-        for backend in Backend::ALL {
-            let space = space(&bases, LogConvention::Decoupled, backend);
+        each_backend!(B => {
+        let backend = B::NAME;
+            let space = space::<B>(&bases, LogConvention::Decoupled);
             for coordinates in [Coordinates::Similarity, Coordinates::Circle, Coordinates::Sphere] {
                 let task = ReachSimilarity { target, coordinates };
                 let e = residual_error(&space, &q, task.rows(), &|v, r, j| task.evaluate(v, r, j).unwrap());
@@ -195,7 +208,7 @@ fn every_residual_jacobian_is_its_derivative() {
                 let e = residual_error(&space, &q, contain.rows(), &|v, r, j| contain.evaluate(v, r, j));
                 assert!(e < 1e-6, "{name} {backend:?} containment: {e:e}");
             }
-        }
+        });
     }
 }
 
@@ -208,7 +221,7 @@ fn residual(task: &ReachSimilarity<Cga>, v: &CooperativeSimilarityState<Cga>) ->
 #[test]
 fn a_residual_vanishes_exactly_where_its_coordinates_say() {
     for n in [3, 4] {
-        let space = space(&ring(n), LogConvention::Decoupled, Backend::Native);
+        let space = space::<Native>(&ring(n), LogConvention::Decoupled);
         let v = state(&space, &configuration(n, 1.3)).unwrap();
         let reach = |target, coordinates| ReachSimilarity { target, coordinates };
         assert!(residual(&reach(v.similarity, Coordinates::Similarity), &v) < 1e-12);
@@ -243,20 +256,20 @@ fn a_residual_vanishes_exactly_where_its_coordinates_say() {
 fn flat_and_unsupported_input_is_a_typed_error() {
     // Exactly collinear end effectors: bases in a row, one configuration.
     let row = shifted(&[Vector3::zeros(), Vector3::new(0.5, 0.0, 0.0), Vector3::new(1.0, 0.0, 0.0)]);
-    let e = state(&space(&row, LogConvention::Decoupled, Backend::Native), &same(3)).unwrap_err();
+    let e = state(&space::<Native>(&row, LogConvention::Decoupled), &same(3)).unwrap_err();
     assert_eq!(e, SimilarityError::Flat { count: 3 });
     assert!(e.to_string().contains("collinear"));
     let plane = shifted(&[Vector3::zeros(), Vector3::x() * 0.6, Vector3::y() * 0.6, Vector3::new(0.5, 0.4, 0.0)]);
-    let e = state(&space(&plane, LogConvention::Decoupled, Backend::Native), &same(4)).unwrap_err();
+    let e = state(&space::<Native>(&plane, LogConvention::Decoupled), &same(4)).unwrap_err();
     assert_eq!(e, SimilarityError::Flat { count: 4 });
     assert!(e.to_string().contains("coplanar"));
     // A square's corners lie on one circle: X_c vanishes.
     let square = shifted(&[Vector3::zeros(), Vector3::x() * 0.6, Vector3::y() * 0.6, Vector3::new(0.6, 0.6, 0.0)]);
-    let e = state(&space(&square, LogConvention::Decoupled, Backend::Native), &same(4)).unwrap_err();
+    let e = state(&space::<Native>(&square, LogConvention::Decoupled), &same(4)).unwrap_err();
     assert_eq!(e, SimilarityError::Concyclic);
     // Coincident end effectors.
     let twice = shifted(&[Vector3::zeros(), Vector3::zeros(), Vector3::x()]);
-    let e = state(&space(&twice, LogConvention::Decoupled, Backend::Native), &same(3)).unwrap_err();
+    let e = state(&space::<Native>(&twice, LogConvention::Decoupled), &same(3)).unwrap_err();
     assert!(matches!(e, SimilarityError::Coincident(_)), "{e}");
     // Two or five end effectors.
     for n in [2, 5] {

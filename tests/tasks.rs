@@ -2,12 +2,15 @@
 //! configurations, both algebras where the task exists), geometric truth on random primitives,
 //! the point pair against an independent computation, and DQ vs CGA formulations.
 
+use cdts_algebra::MotorBackend;
 use cdts_algebra::MotorChart;
+use cdts_api::each_backend;
+use cdts_conformal::ConformalBackend;
+use cdts_core::space::CdtsBackend;
 mod common;
 
 use cdts::tasks_report::NormalEquations;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::Backend;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Line, Motor, Plane, Point, PointPair, Primitive, Sphere};
 use cdts_conformal::tasks::{self as conformal, axis_line};
@@ -63,7 +66,8 @@ fn fd_error<E: F64Evaluator>(arms: &E, task: &dyn Residual<E::State>, q: &[f64])
     relative_error(&j, &central_jacobian(f, &DVector::from_column_slice(q), 1e-6))
 }
 
-fn generic_tasks<A: MotorAlgebra<Scalar = f64>>() -> Vec<Box<dyn Residual<cdts_core::space::CdtsState<A>>>> {
+fn generic_tasks<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+) -> Vec<Box<dyn Residual<cdts_core::space::CdtsState<A, B>>>> {
     let target = A::from_rotation_translation(
         &UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -1.2, 0.4)),
         &Vector3::new(0.4, 0.1, 0.5),
@@ -94,7 +98,7 @@ fn generic_tasks<A: MotorAlgebra<Scalar = f64>>() -> Vec<Box<dyn Residual<cdts_c
     out
 }
 
-fn conformal_tasks() -> Vec<Box<dyn Residual<cdts_conformal::ConformalState<Cga>>>> {
+fn conformal_tasks<B: ConformalBackend>() -> Vec<Box<dyn Residual<cdts_conformal::ConformalState<Cga, B>>>> {
     let (a, b, c, d) = (
         Vector3::new(0.5, 0.1, 0.3),
         Vector3::new(0.4, -0.3, 0.5),
@@ -148,18 +152,19 @@ fn random_configurations(n: usize) -> Vec<Vec<f64>> {
 #[test]
 fn every_jacobian_matches_finite_differences() {
     let configurations = random_configurations(6);
-    for b in Backend::ALL {
+    each_backend!(B => {
+        let b = B::NAME;
         for q in configurations.iter().map(|q| q.as_slice()).chain([Q.as_slice()]) {
-            for task in generic_tasks::<Cga>() {
-                let e = fd_error(&workcell::<Cga>().with_backend(b), task.as_ref(), q);
+            for task in generic_tasks::<Cga, B>() {
+                let e = fd_error(&workcell::<Cga>().with_backend::<B>(), task.as_ref(), q);
                 assert!(e < 1e-6, "cga {b} {}: {e}", task.name());
             }
-            for task in generic_tasks::<Dq>() {
-                let e = fd_error(&workcell::<Dq>().with_backend(b), task.as_ref(), q);
+            for task in generic_tasks::<Dq, B>() {
+                let e = fd_error(&workcell::<Dq>().with_backend::<B>(), task.as_ref(), q);
                 assert!(e < 1e-6, "dq {b} {}: {e}", task.name());
             }
-            for task in generic_tasks::<cdts_pga::Motor<f64>>() {
-                let e = fd_error(&workcell::<cdts_pga::Motor<f64>>().with_backend(b), task.as_ref(), q);
+            for task in generic_tasks::<cdts_pga::Motor<f64>, B>() {
+                let e = fd_error(&workcell::<cdts_pga::Motor<f64>>().with_backend::<B>(), task.as_ref(), q);
                 assert!(e < 1e-6, "pga {b} {}: {e}", task.name());
             }
             // PGA's own formulation of a point on a plane (incidence with its trivector point).
@@ -168,10 +173,10 @@ fn every_jacobian_matches_finite_differences() {
                 let task =
                     cdts_core::tasks::projective::PlaneIncidence::<cdts_pga::Motor<f64>>::new(source, &normal, 0.4)
                         .unwrap();
-                let e = fd_error(&workcell::<cdts_pga::Motor<f64>>().with_backend(b), &task, q);
+                let e = fd_error(&workcell::<cdts_pga::Motor<f64>>().with_backend::<B>(), &task, q);
                 assert!(e < 1e-6, "pga {b} plane incidence: {e}");
             }
-            let pga = workcell::<cdts_pga::Motor<f64>>().with_backend(b);
+            let pga = workcell::<cdts_pga::Motor<f64>>().with_backend::<B>();
             let distance = cdts_core::tasks::projective::PointDistance { distance: 0.3 };
             let e = fd_error(&pga, &distance, q);
             assert!(e < 1e-6, "pga {b} point distance: {e}");
@@ -181,12 +186,12 @@ fn every_jacobian_matches_finite_differences() {
                 value_norm(&pga, &cdts_core::tasks::generic::Distance { distance: 0.3 }, q),
             );
             assert!((a - t).abs() < 1e-12 * (1.0 + t), "pga {b}: {a} against {t}");
-            for task in conformal_tasks() {
-                let e = fd_error(&ConformalDualArm(workcell::<Cga>().with_backend(b)), task.as_ref(), q);
+            for task in conformal_tasks::<B>() {
+                let e = fd_error(&ConformalDualArm(workcell::<Cga>().with_backend::<B>()), task.as_ref(), q);
                 assert!(e < 1e-6, "cga {b} {}: {e}", task.name());
             }
         }
-    }
+    });
 }
 
 /// Arm 2 on arm 1's base, in arm 1's configuration nudged by `eps` at joint 4: the end
@@ -200,17 +205,17 @@ fn nearly_coincident(eps: f64) -> (DualArm<Cga>, Vec<f64>) {
 
 #[test]
 fn jacobians_near_singular_cases() {
-    for b in Backend::ALL {
-        jacobians_near_singular_cases_with(b);
-    }
+    each_backend!(B => {
+        jacobians_near_singular_cases_with::<B>();
+    });
 }
 
-fn jacobians_near_singular_cases_with(backend: Backend) {
+fn jacobians_near_singular_cases_with<B: ConformalBackend>() {
     // The point pair nearly vanishes (end effectors ~0.3 mm apart).
     let (arms, q) = nearly_coincident(1e-3);
-    let arms = arms.with_backend(backend);
+    let arms = arms.with_backend::<B>();
     let conformal = ConformalDualArm(arms.clone());
-    for task in conformal_tasks() {
+    for task in conformal_tasks::<B>() {
         let e = fd_error(&conformal, task.as_ref(), &q);
         assert!(e < 1e-5, "near-coincident {}: {e}", task.name());
     }
@@ -317,9 +322,9 @@ fn containment_is_zero_exactly_on_the_primitive() {
         let normal = (x2 - x1).cross(&(extra - x1)).normalize();
         let fourth = extra + Vector3::new(0.1, 0.05, 0.15);
         // Each residual relative to the primitive's own scale (primitives are homogeneous).
-        fn scaled<X: Primitive<f64> + Send + Sync + 'static>(
+        fn scaled<X: Primitive<f64> + Send + Sync + 'static, B: ConformalBackend>(
             x: X,
-        ) -> (Box<dyn Residual<cdts_conformal::ConformalState<Cga>>>, f64) {
+        ) -> (Box<dyn Residual<cdts_conformal::ConformalState<Cga, B>>>, f64) {
             let scale = x.coefficients().iter().fold(0.0_f64, |m, c| m.max(c.abs()));
             (Box::new(conformal::Containment { target: x }), scale)
         }

@@ -1,7 +1,10 @@
 //! Which computation answers: each algebra's own operations, or the canonical chart.
 //!
-//! [`Backend::Native`] calls the algebra's own `exp`/`log` (CGA's in blades, DQ's as dual
-//! extensions; an algebra that brings only a product falls back to the chart). [`Backend::Canonical`]
+//! Each backend is a type implementing [`MotorBackend`] ([`Native`], [`Canonical`]); the enum
+//! [`Backend`] is its name, for command lines and requests.
+//!
+//! [`Native`] calls the algebra's own `exp`/`log` (CGA's in blades, DQ's as dual
+//! extensions; an algebra that brings only a product falls back to the chart). [`Canonical`]
 //! maps every algebra onto the unit dual quaternion by its constant signed permutation
 //! ([`crate::Chart`]) and runs the formulas of [`crate::canonical`] there: the fast path, and the
 //! same numbers for every algebra up to that permutation.
@@ -14,7 +17,8 @@ use crate::MotorChart;
 use std::fmt;
 use std::str::FromStr;
 
-/// The computation behind kinematics, the CDTS and the tasks.
+/// The name of a backend: the runtime choice (`--backend`, a request's `"backend"`), mapped to
+/// its type ([`Native`], [`Canonical`]) once, at the edge.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Backend {
     /// Each algebra in its own terms: its product for every composition, its own exp and log.
@@ -35,40 +39,68 @@ impl Backend {
             Backend::Canonical => "canonical",
         }
     }
+}
 
-    /// `exp(g)` and its Jacobian, by this backend.
+/// A backend as a type: the computation that answers exp and log for kinematics, the CDTS and
+/// the tasks. Code written once is generic over it (`B: MotorBackend`); the runtime name
+/// ([`Backend`]) picks the type once, at the edge of a program.
+pub trait MotorBackend: Copy + Default + fmt::Debug + Send + Sync + 'static {
+    /// The name of this backend.
+    const NAME: Backend;
+
+    /// `exp(g)` and its Jacobian.
+    fn exp_with_jacobian<A: MotorAlgebra>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobian<A::Scalar>);
+
+    /// `log(m)` and its Jacobian, without the unit check.
+    fn log_with_jacobian_unchecked<A: MotorAlgebra>(m: &A, c: LogConvention) -> LogWithJacobian<A::Scalar>;
+
+    /// `log(m)`: finite unit motors only.
+    fn log<A: MotorAlgebra>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError>;
+}
+
+/// Each algebra in its own terms: its product for every composition, its own exp and log.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Native;
+
+/// Everything in the canonical (dual-quaternion) chart: the fast kernel, shared by all algebras.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Canonical;
+
+impl MotorBackend for Native {
+    const NAME: Backend = Backend::Native;
+
     #[inline]
-    pub fn exp_with_jacobian<A: MotorAlgebra>(
-        self,
-        g: &Generator<A::Scalar>,
-        c: LogConvention,
-    ) -> (A, ExpJacobian<A::Scalar>) {
-        match self {
-            Backend::Native => A::exp_with_jacobian(g, c),
-            Backend::Canonical => chart_exp_with_jacobian(g, c),
-        }
+    fn exp_with_jacobian<A: MotorAlgebra>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobian<A::Scalar>) {
+        A::exp_with_jacobian(g, c)
     }
 
-    /// `log(m)` and its Jacobian, by this backend, without the unit check.
     #[inline]
-    pub fn log_with_jacobian_unchecked<A: MotorAlgebra>(self, m: &A, c: LogConvention) -> LogWithJacobian<A::Scalar> {
-        match self {
-            Backend::Native => m.log_with_jacobian_unchecked(c),
-            Backend::Canonical => chart_log_with_jacobian_unchecked(m, c),
-        }
+    fn log_with_jacobian_unchecked<A: MotorAlgebra>(m: &A, c: LogConvention) -> LogWithJacobian<A::Scalar> {
+        m.log_with_jacobian_unchecked(c)
     }
 
-    /// `log(m)` by this backend: finite unit motors only.
     #[inline]
-    pub fn log<A: MotorAlgebra>(self, m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
-        match self {
-            Backend::Native => m.log(c),
-            Backend::Canonical => {
-                let x = m.to_canonical();
-                canonical::check_loggable(&x, "log")?;
-                Ok(A::GENERATOR_CHART.from_canonical(&canonical::log_unchecked(&x, c)))
-            }
-        }
+    fn log<A: MotorAlgebra>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
+        m.log(c)
+    }
+}
+
+impl MotorBackend for Canonical {
+    const NAME: Backend = Backend::Canonical;
+
+    #[inline]
+    fn exp_with_jacobian<A: MotorAlgebra>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobian<A::Scalar>) {
+        chart_exp_with_jacobian(g, c)
+    }
+
+    #[inline]
+    fn log_with_jacobian_unchecked<A: MotorAlgebra>(m: &A, c: LogConvention) -> LogWithJacobian<A::Scalar> {
+        chart_log_with_jacobian_unchecked(m, c)
+    }
+
+    #[inline]
+    fn log<A: MotorAlgebra>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
+        chart_log(m, c)
     }
 }
 
@@ -87,6 +119,14 @@ impl FromStr for Backend {
             other => Err(format!("unknown backend {other:?}: expected \"native\" or \"canonical\"")),
         }
     }
+}
+
+/// `log(m)` through the chart: finite unit motors only.
+#[inline]
+pub fn chart_log<A: MotorAlgebra>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
+    let x = m.to_canonical();
+    canonical::check_loggable(&x, "log")?;
+    Ok(A::GENERATOR_CHART.from_canonical(&canonical::log_unchecked(&x, c)))
 }
 
 /// `exp(g)` through the chart.

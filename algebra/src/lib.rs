@@ -33,7 +33,7 @@ pub mod series;
 pub mod similarity;
 pub mod trig;
 
-pub use backend::Backend;
+pub use backend::{Backend, Canonical, MotorBackend, Native};
 pub use canonical::{LogConvention, UNIT_TOLERANCE};
 pub use chart::Chart;
 pub use chart_derived::MotorChart;

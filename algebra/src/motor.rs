@@ -76,7 +76,7 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// rotation angle is not wrapped: `log(-M) ≠ log(M)` (see [`MotorChart::with_positive_scalar`](crate::MotorChart::with_positive_scalar)).
     #[inline]
     fn log(&self, convention: LogConvention) -> Result<Generator<Self::Scalar>, AlgebraError> {
-        crate::backend::Backend::Canonical.log(self, convention)
+        crate::backend::chart_log(self, convention)
     }
 
     /// `log(self)` and its 6x8 Jacobian with respect to the coefficients.

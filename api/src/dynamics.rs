@@ -26,6 +26,7 @@ use cdts_algebra::Backend;
 use cdts_cga::Motor;
 use cdts_core::dynamics::DynamicsState;
 use cdts_core::dynamics::{Dynamics, DynamicsError, GRAVITY};
+use cdts_core::kinematics::KinematicsBackend;
 use cdts_core::robot::Pose;
 use nalgebra::{DMatrix, Vector3};
 use schemars::JsonSchema;
@@ -129,28 +130,30 @@ struct Settings {
 }
 
 /// A validated request: the model, its dynamics and gravity.
-struct Batch {
+struct Batch<B: KinematicsBackend> {
     robot: String,
-    dynamics: Dynamics<Motor<f64>>,
+    dynamics: Dynamics<Motor<f64>, B>,
     gravity: [f64; 3],
 }
 
-fn prepare(
+/// The backend a request names (`"canonical"` unless given), or the override.
+fn backend_of(requested: Option<&str>, backend: Option<Backend>) -> Result<Backend, EvalError> {
+    let requested = parse_backend(requested.unwrap_or("canonical"))?;
+    Ok(backend.unwrap_or(requested))
+}
+
+fn prepare<B: KinematicsBackend>(
     robot: Option<&str>,
     ee_frame: Option<&str>,
     gravity: Option<&[f64]>,
-    requested: Option<&str>,
-    backend: Option<Backend>,
-) -> Result<Batch, EvalError> {
-    let requested = parse_backend(requested.unwrap_or("canonical"))?;
-    let backend = backend.unwrap_or(requested);
+) -> Result<Batch<B>, EvalError> {
     let robot = robot.unwrap_or("panda").to_string();
     let gravity = match gravity {
         None => [GRAVITY.x, GRAVITY.y, GRAVITY.z],
         Some(g) => fixed::<3>("\"gravity\"", g).map_err(EvalError::Request)?,
     };
     let model = load_model(&robot, ee_frame)?;
-    let mut dynamics = Dynamics::<Motor<f64>>::new(model, &Pose::identity()).with_backend(backend);
+    let mut dynamics = Dynamics::<Motor<f64>, B>::new(model, &Pose::identity());
     dynamics.gravity = Vector3::from(gravity);
     Ok(Batch { robot, dynamics, gravity })
 }
@@ -171,9 +174,9 @@ fn joint_field<'a>(
 }
 
 /// The per-sample evaluation with its reused buffers.
-struct SampleEvaluator<'a> {
-    batch: &'a Batch,
-    state: DynamicsState<Motor<f64>>,
+struct SampleEvaluator<'a, B: KinematicsBackend> {
+    batch: &'a Batch<B>,
+    state: DynamicsState<Motor<f64>, B>,
     lower: Vec<f64>,
     upper: Vec<f64>,
     zeros: Vec<f64>,
@@ -183,8 +186,8 @@ struct SampleEvaluator<'a> {
     m: DMatrix<f64>,
 }
 
-impl<'a> SampleEvaluator<'a> {
-    fn new(batch: &'a Batch) -> Self {
+impl<'a, B: KinematicsBackend> SampleEvaluator<'a, B> {
+    fn new(batch: &'a Batch<B>) -> Self {
         let dynamics = &batch.dynamics;
         let model = dynamics.chain().model();
         let n = dynamics.dof();
@@ -239,21 +242,19 @@ impl<'a> SampleEvaluator<'a> {
 /// Evaluates a parsed request into memory (a library convenience; the program streams with
 /// [`run`]).
 pub fn evaluate(request: &Request, backend: Option<Backend>) -> Result<Response, EvalError> {
-    let batch = prepare(
-        request.robot.as_deref(),
-        request.ee_frame.as_deref(),
-        request.gravity.as_deref(),
-        request.backend.as_deref(),
-        backend,
-    )?;
-    let mut evaluator = SampleEvaluator::new(&batch);
-    let results =
-        request.samples.iter().enumerate().map(|(i, s)| evaluator.evaluate(i, s)).collect::<Result<Vec<_>, _>>()?;
-    Ok(Response { results, ..header(&batch) })
+    let backend = backend_of(request.backend.as_deref(), backend)?;
+    crate::with_backend!(backend, B => {
+        let batch =
+            prepare::<B>(request.robot.as_deref(), request.ee_frame.as_deref(), request.gravity.as_deref())?;
+        let mut evaluator = SampleEvaluator::new(&batch);
+        let samples = request.samples.iter().enumerate();
+        let results = samples.map(|(i, s)| evaluator.evaluate(i, s)).collect::<Result<Vec<_>, _>>()?;
+        Ok(Response { results, ..header(&batch) })
+    })
 }
 
 /// The response without its results.
-fn header(batch: &Batch) -> Response {
+fn header<B: KinematicsBackend>(batch: &Batch<B>) -> Response {
     Response {
         robot: batch.robot.clone(),
         dof: batch.dynamics.dof(),
@@ -275,22 +276,20 @@ fn header(batch: &Batch) -> Response {
 pub fn run(input: impl Read, output: impl Write, backend: Option<Backend>) -> Result<(), EvalError> {
     let mut spool = Spool::copy(input, REQUEST_LIMIT)?;
     let settings: Settings = batch::read_object(spool.reader()?, REQUEST_LIMIT)?;
-    let batch = prepare(
-        settings.robot.as_deref(),
-        settings.ee_frame.as_deref(),
-        settings.gravity.as_deref(),
-        settings.backend.as_deref(),
-        backend,
-    )?;
-    let mut evaluator = SampleEvaluator::new(&batch);
-    for_each_sample(spool.reader()?, |index, sample| evaluator.evaluate(index, &sample).map(drop))?;
-    let mut writer = ResultsWriter::begin(output, &header(&batch))?;
-    for_each_sample(spool.reader()?, |index, sample| {
-        let result = evaluator.evaluate(index, &sample)?;
-        writer.push(&result).map_err(EvalError::from)
-    })?;
-    writer.finish()?;
-    Ok(())
+    let backend = backend_of(settings.backend.as_deref(), backend)?;
+    crate::with_backend!(backend, B => {
+        let batch =
+            prepare::<B>(settings.robot.as_deref(), settings.ee_frame.as_deref(), settings.gravity.as_deref())?;
+        let mut evaluator = SampleEvaluator::new(&batch);
+        for_each_sample(spool.reader()?, |index, sample| evaluator.evaluate(index, &sample).map(drop))?;
+        let mut writer = ResultsWriter::begin(output, &header(&batch))?;
+        for_each_sample(spool.reader()?, |index, sample| {
+            let result = evaluator.evaluate(index, &sample)?;
+            writer.push(&result).map_err(EvalError::from)
+        })?;
+        writer.finish()?;
+        Ok(())
+    })
 }
 
 /// A request copied to a temporary file that has no name (removed as soon as it is open), read

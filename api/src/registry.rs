@@ -73,6 +73,44 @@ macro_rules! with_algebra {
     };
 }
 
+/// The backend types, for [`with_backend!`](crate::with_backend).
+pub use cdts_algebra::{Backend, Canonical, Native};
+
+/// Runs `$body` with the type `$B` bound to the backend type the runtime name `$backend`
+/// ([`Backend`]) stands for: the one dispatch from a user's choice to code generic over the
+/// backend (`with_backend!(backend, B => DualArm::<A, B>::new(...))`).
+#[macro_export]
+macro_rules! with_backend {
+    ($backend:expr, $B:ident => $body:expr) => {
+        match $backend {
+            $crate::registry::Backend::Native => {
+                type $B = $crate::registry::Native;
+                $body
+            }
+            $crate::registry::Backend::Canonical => {
+                type $B = $crate::registry::Canonical;
+                $body
+            }
+        }
+    };
+}
+
+/// Runs `$body` once for each backend type, with `$B` bound to it: code written once over the
+/// backend, run by every backend (`each_backend!(B => check(&arms.clone().with_backend::<B>()))`).
+#[macro_export]
+macro_rules! each_backend {
+    ($B:ident => $body:expr) => {{
+        {
+            type $B = $crate::registry::Canonical;
+            $body
+        }
+        {
+            type $B = $crate::registry::Native;
+            $body
+        }
+    }};
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -26,4 +26,5 @@ pub mod similarity;
 pub mod state;
 pub mod tasks;
 
+pub use point_pair::ConformalBackend;
 pub use state::{ConformalDualArm, ConformalState, ConformalView};

@@ -31,9 +31,9 @@
 //! ```
 
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, Backend, ConformalAlgebra, ConformalPrimitive};
+use cdts_algebra::{lit, Canonical, ConformalAlgebra, ConformalPrimitive, Native};
 use cdts_core::kinematics::AnalyticJacobian;
-use cdts_core::space::CdtsState;
+use cdts_core::space::{CdtsBackend, CdtsState};
 pub use cdts_core::tasks::{CoincidentEndEffectors, COINCIDENCE_DISTANCE};
 use nalgebra::{DMatrix, Vector3};
 
@@ -62,31 +62,32 @@ pub struct PointPairState<A: ConformalAlgebra> {
     pub distance: A::Scalar,
 }
 
-/// The derivative of a moved primitive `M X M̃` along the motor velocity `Ṁ = rate`, by
-/// `backend`: the native backend evaluates eq. 13 as written, `Ṁ X M̃ + M X Ṁ~` (two
-/// sandwiches); the canonical one the same derivative as `-2 X' × (Ṁ M̃)` from the moved
-/// primitive `X'` (one commutator, [`ConformalAlgebra::moved_rate`]).
-pub fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(
-    backend: Backend,
-    object: &X,
-    moved: &X,
-    m: &A,
-    rate: &A,
-) -> X {
-    match backend {
-        Backend::Native => {
-            let mut sum = object.between(rate, m);
-            let other = object.between(m, rate);
-            sum.coefficients_mut().iter_mut().zip(other.coefficients()).for_each(|(a, b)| *a += *b);
-            sum
-        }
-        Backend::Canonical => A::moved_rate(moved, m, rate),
+/// How a backend differentiates a moved primitive `M X M̃` along the motor velocity `Ṁ = rate`:
+/// [`Native`] evaluates eq. 13 as written, `Ṁ X M̃ + M X Ṁ~` (two sandwiches); [`Canonical`]
+/// the same derivative as `-2 X' × (Ṁ M̃)` from the moved primitive `X'` (one commutator,
+/// [`ConformalAlgebra::moved_rate`]).
+pub trait ConformalBackend: CdtsBackend {
+    /// `d(M X M̃)` for the motor velocity `rate`, with `moved = M X M̃`.
+    fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(object: &X, moved: &X, m: &A, rate: &A) -> X;
+}
+
+impl ConformalBackend for Native {
+    fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(object: &X, _moved: &X, m: &A, rate: &A) -> X {
+        let mut sum = object.between(rate, m);
+        let other = object.between(m, rate);
+        sum.coefficients_mut().iter_mut().zip(other.coefficients()).for_each(|(a, b)| *a += *b);
+        sum
     }
 }
 
-/// `∂(M e0 M̃)/∂q` column by column ([`moved_derivative`]).
-pub(crate) fn point_jacobian<A: ConformalAlgebra>(
-    backend: Backend,
+impl ConformalBackend for Canonical {
+    fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(_object: &X, moved: &X, m: &A, rate: &A) -> X {
+        A::moved_rate(moved, m, rate)
+    }
+}
+
+/// `∂(M e0 M̃)/∂q` column by column ([`ConformalBackend::moved_derivative`]).
+pub(crate) fn point_jacobian<A: ConformalAlgebra, B: ConformalBackend>(
     m: &A,
     x: &A::Point,
     j: &AnalyticJacobian<A::Scalar>,
@@ -95,7 +96,7 @@ pub(crate) fn point_jacobian<A: ConformalAlgebra>(
     let origin = A::point(&Vector3::zeros());
     for k in 0..j.ncols() {
         let rate = cdts_core::tasks::rate::<A>(j, k);
-        let dx = moved_derivative(backend, &origin, x, m, &rate);
+        let dx = B::moved_derivative(&origin, x, m, &rate);
         out.column_mut(k).copy_from_slice(dx.coefficients());
     }
 }
@@ -124,13 +125,13 @@ impl<A: ConformalAlgebra> PointPairState<A> {
     }
 
     /// Fills the point pair and its Jacobian from an evaluated CDTS state.
-    pub fn evaluate(&mut self, cdts: &CdtsState<A>) {
+    pub fn evaluate<B: ConformalBackend>(&mut self, cdts: &CdtsState<A, B>) {
         let (m1, m2) = (&cdts.arm1.ee, &cdts.arm2.ee);
         let origin = A::point(&Vector3::zeros());
         self.x1 = origin.transform(m1);
         self.x2 = origin.transform(m2);
-        point_jacobian::<A>(cdts.backend, m1, &self.x1, &cdts.arm1.jacobian, &mut self.x1_jacobian);
-        point_jacobian::<A>(cdts.backend, m2, &self.x2, &cdts.arm2.jacobian, &mut self.x2_jacobian);
+        point_jacobian::<A, B>(m1, &self.x1, &cdts.arm1.jacobian, &mut self.x1_jacobian);
+        point_jacobian::<A, B>(m2, &self.x2, &cdts.arm2.jacobian, &mut self.x2_jacobian);
         self.value = A::wedge(&self.x1, &self.x2);
         let n1 = self.x1_jacobian.ncols();
         for k in 0..n1 {

@@ -13,7 +13,7 @@
 //!
 //! [`check`]: CooperativePrimitiveState::check
 
-use crate::point_pair::point_jacobian;
+use crate::point_pair::{point_jacobian, ConformalBackend};
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, ConformalAlgebra, ConformalPrimitive};
 use cdts_core::multi_arm::CooperativeState;
@@ -92,7 +92,7 @@ impl<A: ConformalAlgebra> CooperativePrimitiveState<A> {
 
     /// Evaluates `X_c` and its Jacobian from the chains' kinematics in `s` (as many chains as
     /// this buffer was made for).
-    pub fn evaluate(&mut self, s: &CooperativeState<A>) -> Result<(), UnsupportedCount> {
+    pub fn evaluate<B: ConformalBackend>(&mut self, s: &CooperativeState<A, B>) -> Result<(), UnsupportedCount> {
         let n = s.chains.len();
         if n != self.points.len() {
             return Err(UnsupportedCount { found: n });
@@ -100,7 +100,7 @@ impl<A: ConformalAlgebra> CooperativePrimitiveState<A> {
         let origin = A::point(&Vector3::zeros());
         for (i, c) in s.chains.iter().enumerate() {
             self.points[i] = origin.transform(&c.ee);
-            point_jacobian::<A>(s.backend, &c.ee, &self.points[i], &c.jacobian, &mut self.point_jacobians[i]);
+            point_jacobian::<A, B>(&c.ee, &self.points[i], &c.jacobian, &mut self.point_jacobians[i]);
         }
         self.min_distance = min_distance(s);
         let x = &self.points;
@@ -191,7 +191,7 @@ fn column_point<A: ConformalAlgebra>(j: &DMatrix<A::Scalar>, k: usize) -> A::Poi
 }
 
 /// The smallest distance between two end effectors, from the motors' translations.
-fn min_distance<A: ConformalAlgebra>(s: &CooperativeState<A>) -> A::Scalar {
+fn min_distance<A: ConformalAlgebra, B: ConformalBackend>(s: &CooperativeState<A, B>) -> A::Scalar {
     let mut best: Option<A::Scalar> = None;
     for (i, a) in s.chains.iter().enumerate() {
         let ta = a.ee.translation();

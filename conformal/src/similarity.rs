@@ -32,6 +32,7 @@
 //! them the values stay finite and grow, the radius like the inverse distance to collinearity
 //! (tested 1 mm off a line and off a plane).
 
+use crate::point_pair::ConformalBackend;
 use crate::primitive::{CoincidentEndEffectors, CooperativePrimitiveState, UnsupportedCount};
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, LogConvention, MotorAlgebra, Similarity, SimilarityAlgebra};
@@ -174,7 +175,7 @@ impl<A: SimilarityAlgebra> CooperativeSimilarityState<A> {
     }
 
     /// Evaluates `X_c`, `V`, `log V` and the Jacobian from the chains' kinematics in `s`.
-    pub fn evaluate(&mut self, s: &CooperativeState<A>) -> Result<(), SimilarityError> {
+    pub fn evaluate<B: ConformalBackend>(&mut self, s: &CooperativeState<A, B>) -> Result<(), SimilarityError> {
         self.primitive.evaluate(s)?;
         self.primitive.check().map_err(SimilarityError::Coincident)?;
         let count = s.chains.len();

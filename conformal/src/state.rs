@@ -1,35 +1,36 @@
 //! The states conformal tasks read: the CDTS with the cooperative point pair, and the evaluator
 //! that fills both from one kinematics pass per arm.
 
-use crate::point_pair::PointPairState;
-use cdts_algebra::ConformalAlgebra;
+use crate::point_pair::{ConformalBackend, PointPairState};
+use cdts_algebra::{Canonical, ConformalAlgebra};
 use cdts_core::space::{CdtsState, DualArm};
 use cdts_core::tasks::{CdtsView, Evaluator, TaskError};
 
 /// What conformal tasks read in addition to the CDTS: the cooperative point pair. Only states of a
 /// [`ConformalAlgebra`] provide it.
-pub trait ConformalView: CdtsView<Algebra: ConformalAlgebra> {
+pub trait ConformalView: CdtsView<Algebra: ConformalAlgebra, Backend: ConformalBackend> {
     /// The cooperative point pair, its points and Jacobians.
     fn point_pair(&self) -> &PointPairState<Self::Algebra>;
 }
 
 /// The CDTS state with the cooperative point pair (for conformal tasks).
 #[derive(Clone, Debug)]
-pub struct ConformalState<A: ConformalAlgebra> {
+pub struct ConformalState<A: ConformalAlgebra, B: ConformalBackend = Canonical> {
     /// The CDTS quantities.
-    pub cdts: CdtsState<A>,
+    pub cdts: CdtsState<A, B>,
     /// The point pair.
     pub point_pair: PointPairState<A>,
 }
 
-impl<A: ConformalAlgebra> CdtsView for ConformalState<A> {
+impl<A: ConformalAlgebra, B: ConformalBackend> CdtsView for ConformalState<A, B> {
     type Algebra = A;
-    fn cdts(&self) -> &CdtsState<A> {
+    type Backend = B;
+    fn cdts(&self) -> &CdtsState<A, B> {
         &self.cdts
     }
 }
 
-impl<A: ConformalAlgebra> ConformalView for ConformalState<A> {
+impl<A: ConformalAlgebra, B: ConformalBackend> ConformalView for ConformalState<A, B> {
     fn point_pair(&self) -> &PointPairState<A> {
         &self.point_pair
     }
@@ -37,17 +38,17 @@ impl<A: ConformalAlgebra> ConformalView for ConformalState<A> {
 
 /// Two arms of a conformal algebra: the CDTS and the cooperative point pair per evaluation.
 #[derive(Clone, Debug)]
-pub struct ConformalDualArm<A: ConformalAlgebra>(pub DualArm<A>);
+pub struct ConformalDualArm<A: ConformalAlgebra, B: ConformalBackend = Canonical>(pub DualArm<A, B>);
 
-impl<A: ConformalAlgebra> Evaluator for ConformalDualArm<A> {
-    type State = ConformalState<A>;
+impl<A: ConformalAlgebra, B: ConformalBackend> Evaluator for ConformalDualArm<A, B> {
+    type State = ConformalState<A, B>;
     fn dof(&self) -> usize {
         self.0.dof()
     }
-    fn new_state(&self) -> ConformalState<A> {
+    fn new_state(&self) -> ConformalState<A, B> {
         ConformalState { cdts: self.0.state(), point_pair: PointPairState::new(self.0.arm1.dof(), self.0.arm2.dof()) }
     }
-    fn evaluate(&self, q: &[A::Scalar], state: &mut ConformalState<A>) -> Result<(), TaskError> {
+    fn evaluate(&self, q: &[A::Scalar], state: &mut ConformalState<A, B>) -> Result<(), TaskError> {
         self.0.evaluate(q, &mut state.cdts)?;
         state.point_pair.evaluate(&state.cdts);
         Ok(())

@@ -7,7 +7,7 @@
 //! columns of the point pair's Jacobian (eq. 18 and 20, the latter with `J_P` where the paper
 //! writes `J_E`).
 
-use crate::point_pair::moved_derivative;
+use crate::point_pair::ConformalBackend;
 use crate::state::ConformalView;
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, Coefficients, ConformalAlgebra, ConformalPrimitive};
@@ -72,7 +72,7 @@ where
         let mut buffer = [nalgebra::zero::<A::Scalar>(); 10];
         let column = &mut buffer[..value.len()];
         for k in 0..j.ncols() {
-            let dx = moved_derivative(state.cdts().backend, &self.object, &moved, m, &rate::<A>(j, k));
+            let dx = S::Backend::moved_derivative(&self.object, &moved, m, &rate::<A>(j, k));
             A::outer_grade(&self.target, &dx.to_multivector(), self.grade, column);
             jacobian.column_mut(offset + k).copy_from_slice(column);
         }
@@ -213,11 +213,11 @@ impl<A: ConformalAlgebra, S: ConformalView<Algebra = A>> Residual<S> for LineAli
         value.copy_from_slice(A::line_commutator(&a, &b).coefficients());
         let n1 = cdts.arm1.jacobian.ncols();
         for k in 0..n1 {
-            let da = moved_derivative(cdts.backend, &self.line1, &a, m1, &rate::<A>(&cdts.arm1.jacobian, k));
+            let da = S::Backend::moved_derivative(&self.line1, &a, m1, &rate::<A>(&cdts.arm1.jacobian, k));
             jacobian.column_mut(k).copy_from_slice(A::line_commutator(&da, &b).coefficients());
         }
         for k in 0..cdts.arm2.jacobian.ncols() {
-            let db = moved_derivative(cdts.backend, &self.line2, &b, m2, &rate::<A>(&cdts.arm2.jacobian, k));
+            let db = S::Backend::moved_derivative(&self.line2, &b, m2, &rate::<A>(&cdts.arm2.jacobian, k));
             jacobian.column_mut(n1 + k).copy_from_slice(A::line_commutator(&a, &db).coefficients());
         }
         Ok(())
@@ -254,8 +254,8 @@ impl<A: ConformalAlgebra, S: ConformalView<Algebra = A>> Residual<S> for Absolut
             // T(t) is affine in t: its derivative is the pure translation part of ṫ.
             let (zero, dt) = (nalgebra::zero::<A::Scalar>(), ma.translation_rate(&dm) * lit::<A::Scalar>(0.5));
             let dta = A::from_canonical(&Coefficients::from([zero, zero, zero, zero, zero, dt.x, dt.y, dt.z]));
-            let da = moved_derivative(cdts.backend, &self.line, &a, &ta, &dta);
-            let db = moved_derivative(cdts.backend, &self.line, &b, ma, &dm);
+            let da = S::Backend::moved_derivative(&self.line, &a, &ta, &dta);
+            let db = S::Backend::moved_derivative(&self.line, &b, ma, &dm);
             let (c1, c2) = (A::line_commutator(&da, &b), A::line_commutator(&a, &db));
             for (r, (x, y)) in c1.coefficients().iter().zip(c2.coefficients()).enumerate() {
                 jacobian[(r, k)] = *x + *y;

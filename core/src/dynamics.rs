@@ -15,10 +15,10 @@
 //!
 //! Everything runs on a reusable [`DynamicsState`]: no allocation.
 
-use crate::kinematics::{Chain, ChainState, KinematicsError};
+use crate::kinematics::{Chain, ChainState, KinematicsBackend, KinematicsError};
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::MotorAlgebra;
 use cdts_algebra::MotorChart;
+use cdts_algebra::{Canonical, MotorAlgebra};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::fmt;
 
@@ -112,17 +112,17 @@ impl SpatialInertia {
 
 /// A chain with its mass properties and gravity.
 #[derive(Clone, Debug)]
-pub struct Dynamics<A: MotorAlgebra<Scalar = f64>> {
-    chain: Chain<A>,
+pub struct Dynamics<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Canonical> {
+    chain: Chain<A, B>,
     /// Gravity in the world (default [`GRAVITY`]).
     pub gravity: Vector3<f64>,
 }
 
 /// The reusable workspace of [`Dynamics`].
 #[derive(Clone, Debug)]
-pub struct DynamicsState<A: MotorAlgebra<Scalar = f64>> {
+pub struct DynamicsState<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Canonical> {
     /// The kinematics pass (frames, end effector, analytic Jacobian).
-    pub kinematics: ChainState<A>,
+    pub kinematics: ChainState<A, B>,
     axes: Vec<(Vector3<f64>, Vector3<f64>)>,
     bodies: Vec<SpatialInertia>,
     composite: Vec<SpatialInertia>,
@@ -173,7 +173,7 @@ fn cholesky_solve_upper(m: &mut DMatrix<f64>, b: &mut [f64]) -> Result<(), Dynam
     Ok(())
 }
 
-impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
+impl<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend> Dynamics<A, B> {
     /// The dynamics of `model` with its root at `base`, under [`GRAVITY`] (in world axes).
     ///
     /// The chain is placed with its first joint's frame at the origin, keeping every rotation:
@@ -188,14 +188,14 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
         Dynamics { chain: Chain::new(model, &oriented), gravity: GRAVITY }
     }
 
-    /// The same dynamics with the kinematics pass of `backend`.
-    pub fn with_backend(self, backend: cdts_algebra::Backend) -> Self {
-        Dynamics { chain: self.chain.with_backend(backend), ..self }
+    /// The same dynamics with the kinematics pass of the backend `C`.
+    pub fn with_backend<C: KinematicsBackend>(self) -> Dynamics<A, C> {
+        Dynamics { chain: self.chain.with_backend(), gravity: self.gravity }
     }
 
     /// The kinematic chain the dynamics runs on: the arm's, in world axes, its first joint's
     /// frame at the origin ([`Dynamics::new`]).
-    pub fn chain(&self) -> &Chain<A> {
+    pub fn chain(&self) -> &Chain<A, B> {
         &self.chain
     }
 
@@ -205,7 +205,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
     }
 
     /// A workspace.
-    pub fn state(&self) -> DynamicsState<A> {
+    pub fn state(&self) -> DynamicsState<A, B> {
         let n = self.dof();
         DynamicsState {
             kinematics: self.chain.state(),
@@ -239,7 +239,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
     }
 
     /// One kinematics pass, then the joint motion subspaces `S_i` and body inertias in the world.
-    fn placements(&self, q: &[f64], s: &mut DynamicsState<A>) -> Result<(), KinematicsError> {
+    fn placements(&self, q: &[f64], s: &mut DynamicsState<A, B>) -> Result<(), KinematicsError> {
         self.chain.evaluate(q, &mut s.kinematics)?;
         for (i, joint) in self.chain.model().joints.iter().enumerate() {
             let (r, p) = s.kinematics.frame_rotation_translation(i);
@@ -266,7 +266,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
     }
 
     /// RNEA on evaluated placements, with gravity scaled by `with_gravity` (0 or 1).
-    fn rnea_placed(&self, v: &[f64], a: &[f64], with_gravity: f64, s: &mut DynamicsState<A>, tau: &mut [f64]) {
+    fn rnea_placed(&self, v: &[f64], a: &[f64], with_gravity: f64, s: &mut DynamicsState<A, B>, tau: &mut [f64]) {
         let n = self.dof();
         // Gravity as an acceleration of the base: A_0 = [0; -g].
         let mut vel = (Vector3::zeros(), Vector3::zeros());
@@ -300,7 +300,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
         q: &[f64],
         v: &[f64],
         a: &[f64],
-        s: &mut DynamicsState<A>,
+        s: &mut DynamicsState<A, B>,
         tau: &mut [f64],
     ) -> Result<(), DynamicsError> {
         self.check(q)?;
@@ -313,7 +313,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
     }
 
     /// The gravity torque `g(q)` into `tau`.
-    pub fn gravity_torque(&self, q: &[f64], s: &mut DynamicsState<A>, tau: &mut [f64]) -> Result<(), DynamicsError> {
+    pub fn gravity_torque(&self, q: &[f64], s: &mut DynamicsState<A, B>, tau: &mut [f64]) -> Result<(), DynamicsError> {
         self.check(q)?;
         self.check_output(tau.len())?;
         self.placements(q, s)?;
@@ -326,7 +326,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
 
     /// CRBA on evaluated placements: the upper triangle of `s.mass` (column j holds
     /// `M_ij = S_iᵀ IC_j S_j` for i ≤ j, the subtree of the later joint; contiguous in memory).
-    fn mass_placed(&self, s: &mut DynamicsState<A>) {
+    fn mass_placed(&self, s: &mut DynamicsState<A, B>) {
         let n = self.dof();
         let mut acc = SpatialInertia::ZERO;
         for i in (0..n).rev() {
@@ -345,7 +345,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
     pub fn mass_matrix(
         &self,
         q: &[f64],
-        s: &mut DynamicsState<A>,
+        s: &mut DynamicsState<A, B>,
         out: &mut DMatrix<f64>,
     ) -> Result<(), DynamicsError> {
         self.check(q)?;
@@ -371,7 +371,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
         q: &[f64],
         v: &[f64],
         tau: &[f64],
-        s: &mut DynamicsState<A>,
+        s: &mut DynamicsState<A, B>,
         ddq: &mut [f64],
     ) -> Result<(), DynamicsError> {
         self.check(q)?;
@@ -400,7 +400,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Dynamics<A> {
     /// velocity Jacobian (independent of the reference point, which is the first joint's).
     pub fn external_torque(
         &self,
-        s: &DynamicsState<A>,
+        s: &DynamicsState<A, B>,
         force: &Vector3<f64>,
         tau: &mut [f64],
     ) -> Result<(), DynamicsError> {

@@ -30,10 +30,10 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use crate::kinematics::{AnalyticJacobian, Chain, ChainState, KinematicsError};
+use crate::kinematics::{AnalyticJacobian, Chain, ChainState, KinematicsBackend, KinematicsError};
 use crate::space::CdtsError;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, Backend, LogConvention, LogJacobian, MotorAlgebra};
+use cdts_algebra::{lit, Backend, Canonical, LogConvention, LogJacobian, MotorAlgebra};
 use std::fmt;
 
 /// Why a cooperative task space could not be built.
@@ -53,8 +53,8 @@ impl std::error::Error for TooFewChains {}
 
 /// N chains and the exp/log convention of their mean motor.
 #[derive(Clone, Debug)]
-pub struct CooperativeTaskSpace<A: MotorAlgebra> {
-    chains: Vec<Chain<A>>,
+pub struct CooperativeTaskSpace<A: MotorAlgebra, B: KinematicsBackend = Canonical> {
+    chains: Vec<Chain<A, B>>,
     /// Convention of the mean motor's exp and log.
     pub convention: LogConvention,
     /// First configuration index of each chain.
@@ -63,24 +63,29 @@ pub struct CooperativeTaskSpace<A: MotorAlgebra> {
 
 /// Everything the cooperative task space computes for one configuration.
 #[derive(Clone, Debug)]
-pub struct CooperativeState<A: MotorAlgebra> {
+pub struct CooperativeState<A: MotorAlgebra, B: KinematicsBackend = Canonical> {
     /// The configuration `[q1; ...; qN]` this state was evaluated at.
     pub configuration: Vec<A::Scalar>,
     /// Each chain's kinematics (`M_i`, `∂M_i/∂q_i`).
-    pub chains: Vec<ChainState<A>>,
+    pub chains: Vec<ChainState<A, B>>,
     /// The mean motor `M̄`.
     pub mean: A,
     /// `∂M̄/∂q` (8 x Σ n_i).
     pub mean_jacobian: AnalyticJacobian<A::Scalar>,
-    /// The backend that computed this state.
-    pub backend: Backend,
     /// Each chain's `s_i J_log(s_i M_i) / N` (a workspace: the mean's Jacobian is formed from it).
     log_jacobians: Vec<LogJacobian<A::Scalar>>,
 }
 
-impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
+impl<A: MotorAlgebra, B: KinematicsBackend> CooperativeState<A, B> {
+    /// The backend that computed this state.
+    pub fn backend(&self) -> Backend {
+        B::NAME
+    }
+}
+
+impl<A: MotorAlgebra, B: KinematicsBackend> CooperativeTaskSpace<A, B> {
     /// The space of `chains` (at least two, each with its own base).
-    pub fn new(chains: Vec<Chain<A>>, convention: LogConvention) -> Result<Self, TooFewChains> {
+    pub fn new(chains: Vec<Chain<A, B>>, convention: LogConvention) -> Result<Self, TooFewChains> {
         if chains.len() < 2 {
             return Err(TooFewChains { found: chains.len() });
         }
@@ -95,14 +100,14 @@ impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
         Ok(CooperativeTaskSpace { chains, convention, offsets })
     }
 
-    /// The same chains, evaluated by `backend`.
-    pub fn with_backend(self, backend: Backend) -> Self {
-        let chains = self.chains.into_iter().map(|c| c.with_backend(backend)).collect();
-        CooperativeTaskSpace { chains, ..self }
+    /// The same chains, evaluated by the backend `C`.
+    pub fn with_backend<C: KinematicsBackend>(self) -> CooperativeTaskSpace<A, C> {
+        let chains = self.chains.into_iter().map(Chain::with_backend).collect();
+        CooperativeTaskSpace { chains, convention: self.convention, offsets: self.offsets }
     }
 
     /// The chains.
-    pub fn chains(&self) -> &[Chain<A>] {
+    pub fn chains(&self) -> &[Chain<A, B>] {
         &self.chains
     }
 
@@ -116,25 +121,24 @@ impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
         self.chains.iter().map(Chain::dof).sum()
     }
 
-    /// The backend of the chains (the first's; [`CooperativeTaskSpace::with_backend`] sets all).
+    /// The backend of the chains.
     pub fn backend(&self) -> Backend {
-        self.chains[0].backend()
+        B::NAME
     }
 
     /// A state buffer sized for these chains.
-    pub fn state(&self) -> CooperativeState<A> {
+    pub fn state(&self) -> CooperativeState<A, B> {
         CooperativeState {
             configuration: vec![nalgebra::zero(); self.dof()],
             chains: self.chains.iter().map(Chain::state).collect(),
             mean: A::identity(),
             mean_jacobian: AnalyticJacobian::zeros(self.dof()),
             log_jacobians: vec![LogJacobian::zeros(); self.chains.len()],
-            backend: self.backend(),
         }
     }
 
     /// Evaluates every chain at its part of `q = [q1; ...; qN]`, and the mean motor.
-    pub fn evaluate(&self, q: &[A::Scalar], state: &mut CooperativeState<A>) -> Result<(), CdtsError> {
+    pub fn evaluate(&self, q: &[A::Scalar], state: &mut CooperativeState<A, B>) -> Result<(), CdtsError> {
         if q.len() != self.dof() {
             return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() }.into());
         }
@@ -142,14 +146,12 @@ impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
             chain.evaluate(&q[first..first + chain.dof()], s).map_err(|e| e.offset(first))?;
         }
         state.configuration.copy_from_slice(q);
-        state.backend = self.backend();
         self.mean(state)
     }
 
     /// eq. (mean motor): `M̄ = exp((1/N) Σ log(s_i M_i))` and its Jacobian, by the backend's exp
     /// and log, from the kinematics already in `state`.
-    fn mean(&self, state: &mut CooperativeState<A>) -> Result<(), CdtsError> {
-        let backend = state.backend;
+    fn mean(&self, state: &mut CooperativeState<A, B>) -> Result<(), CdtsError> {
         let weight = lit::<A::Scalar>(1.0 / self.chains.len() as f64);
         let mut sum = cdts_algebra::Generator::<A::Scalar>::zeros();
         // Each chain's `s_i J_log(s_i M_i) / N`, applied to its columns below.
@@ -160,11 +162,11 @@ impl<A: MotorAlgebra> CooperativeTaskSpace<A> {
                 quantity: format!("mean motor (arm {} of {})", arm + 1, self.chains.len()),
                 error,
             })?;
-            let (log, jacobian) = backend.log_with_jacobian_unchecked(&m, self.convention);
+            let (log, jacobian) = B::log_with_jacobian_unchecked(&m, self.convention);
             sum += log * weight;
             *chain_log = jacobian * (weight * sign);
         }
-        let (mean, exp_jacobian) = backend.exp_with_jacobian::<A>(&sum, self.convention);
+        let (mean, exp_jacobian) = B::exp_with_jacobian::<A>(&sum, self.convention);
         state.mean = mean;
         for ((s, log_jacobian), &first) in state.chains.iter().zip(&state.log_jacobians).zip(&self.offsets) {
             let chain = exp_jacobian * log_jacobian;

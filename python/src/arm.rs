@@ -1,6 +1,7 @@
 //! `cdts.DualArm`: two arms in the cooperative dual-task space, in CGA, DQ or PGA.
 
 use crate::convert::{rows, value_error, with_vector, Evaluation};
+use crate::instances::{for_each_instance, for_each_pair, instance_enum, instance_of, Cga, Dq, Pga};
 use crate::kernel::{batch, batch_into, single, Kernel};
 use crate::kernels::{CdtsKernel, ConformalKernel};
 use crate::options::{parse_algebra, parse_backend, parse_bases, parse_convention, Algebra};
@@ -8,38 +9,29 @@ use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, ArmModel, Pose};
-use cdts_core::space::{CdtsState, DualArm as Arms};
+use cdts_core::space::{CdtsBackend, CdtsState, DualArm as Arms};
 use cdts_core::workcell::DEFAULT_EE_FRAME;
 use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use std::sync::Mutex;
 
-type Cga = cdts_cga::Motor<f64>;
-type Dq = cdts_dq::DualQuaternion<f64>;
-type Pga = cdts_pga::Motor<f64>;
-
-/// The arms in their algebra.
-pub enum AnyArms {
-    Cga(ConformalKernel<Cga>),
-    Dq(CdtsKernel<Dq>),
-    Pga(CdtsKernel<Pga>),
+instance_enum! {
+    /// The arms in their algebra and backend.
+    pub enum AnyArms { cga: ConformalKernel, motor: CdtsKernel }
 }
 
-// One per arm object, never moved: the variants' sizes do not matter.
-#[allow(clippy::large_enum_variant)]
-enum AnyState {
-    Cga(ConformalState<Cga>),
-    Dq(CdtsState<Dq>),
-    Pga(CdtsState<Pga>),
+instance_enum! {
+    // One per arm object, never moved: the variants' sizes do not matter.
+    #[allow(clippy::large_enum_variant)]
+    enum AnyState { cga: ConformalState, motor: CdtsState }
 }
 
-fn arms_of<A: MotorAlgebra<Scalar = f64>>(
+fn arms_of<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     model: &ArmModel,
     bases: &[Pose; 2],
     c: LogConvention,
-    b: Backend,
-) -> Arms<A> {
-    Arms::new(Chain::new(model.clone(), &bases[0]), Chain::new(model.clone(), &bases[1]), c).with_backend(b)
+) -> Arms<A, B> {
+    Arms::new(Chain::new(model.clone(), &bases[0]), Chain::new(model.clone(), &bases[1]), c)
 }
 
 /// Two arms of one model, their bases, the exp/log convention of the absolute motor and the
@@ -62,32 +54,27 @@ pub struct DualArm {
 
 impl DualArm {
     pub fn build(model: ArmModel, bases: [Pose; 2], algebra: Algebra, c: LogConvention, b: Backend) -> Self {
-        let (arms, state) = match algebra {
-            Algebra::Cga => {
-                let k = ConformalKernel(ConformalDualArm(arms_of::<Cga>(&model, &bases, c, b)));
-                let s = AnyState::Cga(k.new_state());
-                (AnyArms::Cga(k), s)
-            }
-            Algebra::Dq => {
-                let k = CdtsKernel(arms_of::<Dq>(&model, &bases, c, b));
-                let s = AnyState::Dq(k.new_state());
-                (AnyArms::Dq(k), s)
-            }
-            Algebra::Pga => {
-                let k = CdtsKernel(arms_of::<Pga>(&model, &bases, c, b));
-                let s = AnyState::Pga(k.new_state());
-                (AnyArms::Pga(k), s)
-            }
-        };
+        let arms = instance_of!(algebra, b, AnyArms, |A, B|
+            cga: ConformalKernel(ConformalDualArm(arms_of::<A, B>(&model, &bases, c))),
+            motor: CdtsKernel(arms_of::<A, B>(&model, &bases, c)));
+        let state = state_of(&arms);
         DualArm { arms, state: Mutex::new(state), algebra, convention: c, backend: b }
     }
 
     pub(crate) fn input_len(&self) -> usize {
-        match &self.arms {
-            AnyArms::Cga(k) => k.input_len(),
-            AnyArms::Dq(k) => k.input_len(),
-            AnyArms::Pga(k) => k.input_len(),
-        }
+        for_each_instance!(&self.arms, AnyArms, k => k.input_len())
+    }
+}
+
+/// A state buffer for `arms`, of the same instance.
+fn state_of(arms: &AnyArms) -> AnyState {
+    match arms {
+        AnyArms::CgaCanonical(k) => AnyState::CgaCanonical(k.new_state()),
+        AnyArms::CgaNative(k) => AnyState::CgaNative(k.new_state()),
+        AnyArms::DqCanonical(k) => AnyState::DqCanonical(k.new_state()),
+        AnyArms::DqNative(k) => AnyState::DqNative(k.new_state()),
+        AnyArms::PgaCanonical(k) => AnyState::PgaCanonical(k.new_state()),
+        AnyArms::PgaNative(k) => AnyState::PgaNative(k.new_state()),
     }
 }
 
@@ -181,11 +168,9 @@ impl DualArm {
     /// `T1 T2 Tr Ta` (4, 4), and for CGA `pointpair` (10,) and `pointpair_jacobian` (10, 2n).
     fn evaluate(&self, q: &Bound<'_, PyAny>) -> PyResult<Evaluation> {
         let mut guard = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
-        let outputs = with_vector(q, "q", |q| match (&self.arms, &mut *guard) {
-            (AnyArms::Cga(k), AnyState::Cga(s)) => single(k, s, q),
-            (AnyArms::Dq(k), AnyState::Dq(s)) => single(k, s, q),
-            (AnyArms::Pga(k), AnyState::Pga(s)) => single(k, s, q),
-            _ => Err("internal: state of another algebra".into()),
+        let outputs = with_vector(q, "q", |q| {
+            for_each_pair!(&self.arms, &mut *guard, AnyArms, AnyState, (k, s) => single(k, s, q),
+                else Err("internal: state of another algebra".into()))
         })?
         .map_err(value_error)?;
         Ok(Evaluation::new(outputs, None))
@@ -204,20 +189,11 @@ impl DualArm {
     ) -> PyResult<Bound<'py, Evaluation>> {
         let (q, count) = rows(configurations, self.input_len(), "Q")?;
         let Some(out) = out else {
-            let outputs = py
-                .detach(|| match &self.arms {
-                    AnyArms::Cga(k) => batch(k, &q, count),
-                    AnyArms::Dq(k) => batch(k, &q, count),
-                    AnyArms::Pga(k) => batch(k, &q, count),
-                })
-                .map_err(PyErr::from)?;
+            let outputs =
+                py.detach(|| for_each_instance!(&self.arms, AnyArms, k => batch(k, &q, count))).map_err(PyErr::from)?;
             return Bound::new(py, Evaluation::new(outputs, Some(count)));
         };
-        let fields = match &self.arms {
-            AnyArms::Cga(k) => k.fields(),
-            AnyArms::Dq(k) => k.fields(),
-            AnyArms::Pga(k) => k.fields(),
-        };
+        let fields = for_each_instance!(&self.arms, AnyArms, k => k.fields());
         {
             let result = out.get();
             let (size, existing) = result.layout();
@@ -245,12 +221,8 @@ impl DualArm {
             for a in &views {
                 slices.push(unsafe { a.as_slice_mut() }.map_err(|e| value_error(format!("out: {e}")))?);
             }
-            py.detach(|| match &self.arms {
-                AnyArms::Cga(k) => batch_into(k, &q, count, &fields, &mut slices),
-                AnyArms::Dq(k) => batch_into(k, &q, count, &fields, &mut slices),
-                AnyArms::Pga(k) => batch_into(k, &q, count, &fields, &mut slices),
-            })
-            .map_err(value_error)?;
+            py.detach(|| for_each_instance!(&self.arms, AnyArms, k => batch_into(k, &q, count, &fields, &mut slices)))
+                .map_err(value_error)?;
         }
         Ok(out)
     }

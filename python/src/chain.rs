@@ -1,22 +1,21 @@
 //! `cdts.Chain`: one serial chain's forward kinematics and Jacobians, in CGA, DQ or PGA.
 
 use crate::convert::{array, rows, value_error, vector, with_vector};
+use crate::instances::{for_each_instance, for_each_pair, instance_enum, instance_of, Dq};
 use crate::kernel::{batch, single, Failure, Kernel, Outputs};
 use crate::kernels::{ChainKernel, ChainOutput};
 use crate::options::{parse_algebra, parse_backend, parse_base, Algebra};
-use cdts_algebra::{Backend, MotorAlgebra};
-use cdts_core::kinematics::ChainState;
+use cdts_algebra::{Backend, Canonical, MotorAlgebra};
 use cdts_core::kinematics::{Chain as RustChain, TwistFrame};
+use cdts_core::kinematics::{ChainState, KinematicsBackend};
 use cdts_core::robot::{panda, ArmModel, Pose};
 use cdts_core::workcell::DEFAULT_EE_FRAME;
 use nalgebra::Matrix6xX;
 use pyo3::prelude::*;
 use std::sync::Mutex;
 
-enum AnyChain {
-    Cga(RustChain<cdts_cga::Motor<f64>>),
-    Dq(RustChain<cdts_dq::DualQuaternion<f64>>),
-    Pga(RustChain<cdts_pga::Motor<f64>>),
+instance_enum! {
+    enum AnyChain { cga: RustChain, motor: RustChain }
 }
 
 /// An arm from its root (at `base`) to an end-effector frame: `fk(q)` the end-effector motor,
@@ -36,10 +35,11 @@ pub struct Chain {
     state: Mutex<AnyChainState>,
 }
 
-enum AnyChainState {
-    Cga(<ChainKernel<'static, cdts_cga::Motor<f64>> as Kernel>::State),
-    Dq(<ChainKernel<'static, cdts_dq::DualQuaternion<f64>> as Kernel>::State),
-    Pga(<ChainKernel<'static, cdts_pga::Motor<f64>> as Kernel>::State),
+/// A chain's state and its twist buffer.
+type Workspace<A, B> = (ChainState<A, B>, Matrix6xX<f64>);
+
+instance_enum! {
+    enum AnyChainState { cga: Workspace, motor: Workspace }
 }
 
 fn frame_of(name: &str) -> PyResult<TwistFrame> {
@@ -56,34 +56,28 @@ fn frame_of(name: &str) -> PyResult<TwistFrame> {
 impl Chain {
     fn build(model: ArmModel, base: &Pose, algebra: Algebra, backend: Backend) -> Self {
         let dof = model.dof();
-        fn state<A: MotorAlgebra<Scalar = f64>>(c: &RustChain<A>) -> (ChainState<A>, Matrix6xX<f64>) {
+        let chain = instance_of!(algebra, backend, AnyChain, |A, B|
+            cga: RustChain::<A, B>::new(model, base),
+            motor: RustChain::<A, B>::new(model, base));
+        fn state<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend>(c: &RustChain<A, B>) -> Workspace<A, B> {
             (c.state(), Matrix6xX::zeros(c.dof()))
         }
-        let (chain, s) = match algebra {
-            Algebra::Cga => {
-                let c = RustChain::new(model, base).with_backend(backend);
-                let s = AnyChainState::Cga(state(&c));
-                (AnyChain::Cga(c), s)
-            }
-            Algebra::Dq => {
-                let c = RustChain::new(model, base).with_backend(backend);
-                let s = AnyChainState::Dq(state(&c));
-                (AnyChain::Dq(c), s)
-            }
-            Algebra::Pga => {
-                let c = RustChain::new(model, base).with_backend(backend);
-                let s = AnyChainState::Pga(state(&c));
-                (AnyChain::Pga(c), s)
-            }
+        let s = match &chain {
+            AnyChain::CgaCanonical(c) => AnyChainState::CgaCanonical(state(c)),
+            AnyChain::CgaNative(c) => AnyChainState::CgaNative(state(c)),
+            AnyChain::DqCanonical(c) => AnyChainState::DqCanonical(state(c)),
+            AnyChain::DqNative(c) => AnyChainState::DqNative(state(c)),
+            AnyChain::PgaCanonical(c) => AnyChainState::PgaCanonical(state(c)),
+            AnyChain::PgaNative(c) => AnyChainState::PgaNative(state(c)),
         };
         Chain { chain, algebra, dof, state: Mutex::new(s) }
     }
 
     /// `output` of one configuration, into a numpy array made once (the workspace is reused).
     fn single<'py>(&self, py: Python<'py>, q: &Bound<'_, PyAny>, output: ChainOutput) -> PyResult<Bound<'py, PyAny>> {
-        fn go<A: MotorAlgebra<Scalar = f64>>(
-            chain: &RustChain<A>,
-            state: &mut (ChainState<A>, Matrix6xX<f64>),
+        fn go<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend>(
+            chain: &RustChain<A, B>,
+            state: &mut Workspace<A, B>,
             output: ChainOutput,
             q: &[f64],
             out: &mut [f64],
@@ -94,7 +88,7 @@ impl Chain {
             }
             kernel.write(state, q, &mut [out])
         }
-        let field = ChainKernel::<cdts_dq::DualQuaternion<f64>>::field(output, self.dof);
+        let field = ChainKernel::<Dq, Canonical>::field(output, self.dof);
         let mut buffer = [0.0; 6 * 64];
         let len = field.len();
         if len > buffer.len() {
@@ -104,11 +98,9 @@ impl Chain {
         }
         let out = &mut buffer[..len];
         let mut guard = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
-        with_vector(q, "q", |q| match (&self.chain, &mut *guard) {
-            (AnyChain::Cga(c), AnyChainState::Cga(s)) => go(c, s, output, q, out),
-            (AnyChain::Dq(c), AnyChainState::Dq(s)) => go(c, s, output, q, out),
-            (AnyChain::Pga(c), AnyChainState::Pga(s)) => go(c, s, output, q, out),
-            _ => Err("internal: state of another algebra".into()),
+        with_vector(q, "q", |q| {
+            for_each_pair!(&self.chain, &mut *guard, AnyChain, AnyChainState, (c, s) => go(c, s, output, q, out),
+                else Err("internal: state of another algebra".into()))
         })?
         .map_err(value_error)?;
         array(py, out, field.shape())
@@ -117,8 +109,8 @@ impl Chain {
     /// Runs `output` on one configuration, or on a batch with the GIL released.
     /// The outputs and the batch size (1 for one configuration).
     fn run(&self, py: Python<'_>, q: &Bound<'_, PyAny>, output: ChainOutput, many: bool) -> PyResult<(Outputs, usize)> {
-        fn go<A: MotorAlgebra<Scalar = f64>>(
-            chain: &RustChain<A>,
+        fn go<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend>(
+            chain: &RustChain<A, B>,
             output: ChainOutput,
             q: &[f64],
             count: Option<usize>,
@@ -129,11 +121,7 @@ impl Chain {
                 Some(n) => batch(&kernel, q, n),
             }
         }
-        let dispatch = |values: &[f64], count: Option<usize>| match &self.chain {
-            AnyChain::Cga(c) => go(c, output, values, count),
-            AnyChain::Dq(c) => go(c, output, values, count),
-            AnyChain::Pga(c) => go(c, output, values, count),
-        };
+        let dispatch = |values: &[f64], count: Option<usize>| for_each_instance!(&self.chain, AnyChain, c => go(c, output, values, count));
         let (result, count) = if many {
             let (values, count) = rows(q, self.dof, "Q")?;
             (py.detach(|| dispatch(&values, Some(count))), count)

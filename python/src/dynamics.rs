@@ -4,6 +4,7 @@
 use crate::convert::{value_error, vector};
 use crate::kernels::copy_rows;
 use crate::options::{parse_backend, parse_base};
+use cdts_algebra::{Backend, Canonical, Native};
 use cdts_core::dynamics::{Dynamics as RustDynamics, DynamicsState};
 use cdts_core::robot::{panda, ArmModel, Pose};
 use cdts_core::workcell::DEFAULT_EE_FRAME;
@@ -22,33 +23,48 @@ type Algebra = cdts_dq::DualQuaternion<f64>;
 /// ```
 #[pyclass(module = "cdts", frozen)]
 pub struct Dynamics {
-    dynamics: RustDynamics<Algebra>,
-    state: Mutex<DynamicsState<Algebra>>,
+    dynamics: AnyDynamics,
+    dof: usize,
+}
+
+/// The dynamics and its workspace, by the backend of the kinematics pass under it.
+enum AnyDynamics {
+    Canonical(RustDynamics<Algebra, Canonical>, Mutex<DynamicsState<Algebra, Canonical>>),
+    Native(RustDynamics<Algebra, Native>, Mutex<DynamicsState<Algebra, Native>>),
+}
+
+/// Runs `$body` (a `Result<_, String>`) with `$d` the dynamics and `$s` its locked workspace.
+macro_rules! with_state {
+    ($dynamics:expr, |$d:ident, $s:ident| $body:expr) => {{
+        match $dynamics {
+            AnyDynamics::Canonical($d, state) => {
+                let $s = &mut *state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
+                $body.map_err(value_error)
+            }
+            AnyDynamics::Native($d, state) => {
+                let $s = &mut *state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
+                $body.map_err(value_error)
+            }
+        }
+    }};
 }
 
 impl Dynamics {
     fn build(model: ArmModel, base: &Pose, backend: &str) -> PyResult<Self> {
-        let dynamics = RustDynamics::new(model, base).with_backend(parse_backend(backend)?);
-        let state = Mutex::new(dynamics.state());
-        Ok(Dynamics { dynamics, state })
-    }
-
-    fn with_state<R>(
-        &self,
-        f: impl FnOnce(&RustDynamics<Algebra>, &mut DynamicsState<Algebra>) -> Result<R, String>,
-    ) -> PyResult<R> {
-        let mut s = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
-        f(&self.dynamics, &mut s).map_err(value_error)
-    }
-
-    fn torques<'py>(
-        &self,
-        py: Python<'py>,
-        f: impl FnOnce(&RustDynamics<Algebra>, &mut DynamicsState<Algebra>, &mut [f64]) -> Result<(), String>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let mut out = vec![0.0; self.dynamics.dof()];
-        self.with_state(|d, s| f(d, s, &mut out))?;
-        Ok(PyArray1::from_vec(py, out))
+        let dof = model.dof();
+        let dynamics = match parse_backend(backend)? {
+            Backend::Canonical => {
+                let d = RustDynamics::<Algebra, Canonical>::new(model, base);
+                let s = Mutex::new(d.state());
+                AnyDynamics::Canonical(d, s)
+            }
+            Backend::Native => {
+                let d = RustDynamics::<Algebra, Native>::new(model, base);
+                let s = Mutex::new(d.state());
+                AnyDynamics::Native(d, s)
+            }
+        };
+        Ok(Dynamics { dynamics, dof })
     }
 }
 
@@ -76,7 +92,7 @@ impl Dynamics {
     /// Number of joints.
     #[getter]
     fn dof(&self) -> usize {
-        self.dynamics.dof()
+        self.dof
     }
 
     /// Inverse dynamics: the torques `τ = M(q) a + C(q, v) v + g(q)` (n,).
@@ -88,15 +104,17 @@ impl Dynamics {
         a: &Bound<'_, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (q, v, a) = (vector(q, "q")?, vector(v, "v")?, vector(a, "a")?);
-        self.torques(py, |d, s, out| d.rnea(&q, &v, &a, s, out).map_err(|e| e.to_string()))
+        let mut out = vec![0.0; self.dof];
+        with_state!(&self.dynamics, |d, s| d.rnea(&q, &v, &a, s, &mut out).map_err(|e| e.to_string()))?;
+        Ok(PyArray1::from_vec(py, out))
     }
 
     /// The joint-space mass matrix `M(q)` (n, n), by the composite rigid-body algorithm.
     fn mass_matrix<'py>(&self, py: Python<'py>, q: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let q = vector(q, "q")?;
-        let n = self.dynamics.dof();
+        let n = self.dof;
         let mut m = DMatrix::zeros(n, n);
-        self.with_state(|d, s| d.mass_matrix(&q, s, &mut m).map_err(|e| e.to_string()))?;
+        with_state!(&self.dynamics, |d, s| d.mass_matrix(&q, s, &mut m).map_err(|e| e.to_string()))?;
         let mut out = vec![0.0; n * n];
         copy_rows(&m, &mut out);
         PyArray1::from_vec(py, out).reshape([n, n])
@@ -105,7 +123,9 @@ impl Dynamics {
     /// The gravity torques `g(q)` (n,).
     fn gravity<'py>(&self, py: Python<'py>, q: &Bound<'_, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let q = vector(q, "q")?;
-        self.torques(py, |d, s, out| d.gravity_torque(&q, s, out).map_err(|e| e.to_string()))
+        let mut out = vec![0.0; self.dof];
+        with_state!(&self.dynamics, |d, s| d.gravity_torque(&q, s, &mut out).map_err(|e| e.to_string()))?;
+        Ok(PyArray1::from_vec(py, out))
     }
 
     /// Forward dynamics: the accelerations under the torques `tau` (n,), by the articulated-body
@@ -118,6 +138,8 @@ impl Dynamics {
         tau: &Bound<'_, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (q, v, tau) = (vector(q, "q")?, vector(v, "v")?, vector(tau, "tau")?);
-        self.torques(py, |d, s, out| d.forward(&q, &v, &tau, s, out).map_err(|e| e.to_string()))
+        let mut out = vec![0.0; self.dof];
+        with_state!(&self.dynamics, |d, s| d.forward(&q, &v, &tau, s, &mut out).map_err(|e| e.to_string()))?;
+        Ok(PyArray1::from_vec(py, out))
     }
 }

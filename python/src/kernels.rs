@@ -4,9 +4,9 @@
 use crate::kernel::{Field, Kernel};
 use cdts_algebra::MotorChart;
 use cdts_algebra::{ConformalAlgebra, ConformalPrimitive, MotorAlgebra};
-use cdts_conformal::{ConformalDualArm, ConformalState};
-use cdts_core::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, TwistFrame};
-use cdts_core::space::{CdtsState, DualArm};
+use cdts_conformal::{ConformalBackend, ConformalDualArm, ConformalState};
+use cdts_core::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsBackend, TwistFrame};
+use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
 use cdts_core::tasks::Evaluator;
 use nalgebra::{DMatrix, Matrix6xX};
 
@@ -52,7 +52,7 @@ fn cdts_fields(n1: usize, n2: usize) -> Vec<Field> {
     CDTS_FIELDS.iter().zip(shapes).map(|(name, shape)| Field::new(name, shape)).collect()
 }
 
-fn write_cdts<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>, out: &mut [&mut [f64]]) {
+fn write_cdts<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(s: &CdtsState<A, B>, out: &mut [&mut [f64]]) {
     let motors = [&s.arm1.ee, &s.arm2.ee, &s.relative, &s.absolute];
     for (k, m) in motors.iter().enumerate() {
         copy_motor(*m, out[k]);
@@ -65,11 +65,11 @@ fn write_cdts<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>, out: &mut [&mut [
 }
 
 /// The two-arm CDTS of a motor algebra.
-pub struct CdtsKernel<A: MotorAlgebra<Scalar = f64>>(pub DualArm<A>);
+pub struct CdtsKernel<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(pub DualArm<A, B>);
 
-impl<A: MotorAlgebra<Scalar = f64>> Kernel for CdtsKernel<A> {
-    type State = CdtsState<A>;
-    fn new_state(&self) -> CdtsState<A> {
+impl<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend> Kernel for CdtsKernel<A, B> {
+    type State = CdtsState<A, B>;
+    fn new_state(&self) -> CdtsState<A, B> {
         self.0.state()
     }
     fn input_len(&self) -> usize {
@@ -78,7 +78,7 @@ impl<A: MotorAlgebra<Scalar = f64>> Kernel for CdtsKernel<A> {
     fn fields(&self) -> Vec<Field> {
         cdts_fields(self.0.arm1.dof(), self.0.arm2.dof())
     }
-    fn write(&self, s: &mut CdtsState<A>, q: &[f64], out: &mut [&mut [f64]]) -> Result<(), String> {
+    fn write(&self, s: &mut CdtsState<A, B>, q: &[f64], out: &mut [&mut [f64]]) -> Result<(), String> {
         self.0.evaluate(q, s).map_err(|e| e.to_string())?;
         write_cdts(s, out);
         Ok(())
@@ -86,11 +86,11 @@ impl<A: MotorAlgebra<Scalar = f64>> Kernel for CdtsKernel<A> {
 }
 
 /// The CDTS of a conformal algebra, with the cooperative point pair and its Jacobian.
-pub struct ConformalKernel<A: ConformalAlgebra<Scalar = f64>>(pub ConformalDualArm<A>);
+pub struct ConformalKernel<A: ConformalAlgebra<Scalar = f64>, B: ConformalBackend>(pub ConformalDualArm<A, B>);
 
-impl<A: ConformalAlgebra<Scalar = f64>> Kernel for ConformalKernel<A> {
-    type State = ConformalState<A>;
-    fn new_state(&self) -> ConformalState<A> {
+impl<A: ConformalAlgebra<Scalar = f64>, B: ConformalBackend> Kernel for ConformalKernel<A, B> {
+    type State = ConformalState<A, B>;
+    fn new_state(&self) -> ConformalState<A, B> {
         self.0.new_state()
     }
     fn input_len(&self) -> usize {
@@ -104,7 +104,7 @@ impl<A: ConformalAlgebra<Scalar = f64>> Kernel for ConformalKernel<A> {
         f.push(Field::new("pointpair_jacobian", &[rows, n1 + n2]));
         f
     }
-    fn write(&self, s: &mut ConformalState<A>, q: &[f64], out: &mut [&mut [f64]]) -> Result<(), String> {
+    fn write(&self, s: &mut ConformalState<A, B>, q: &[f64], out: &mut [&mut [f64]]) -> Result<(), String> {
         self.0.evaluate(q, s).map_err(|e| e.to_string())?;
         write_cdts(&s.cdts, out);
         out[12].copy_from_slice(s.point_pair.value.coefficients());
@@ -127,12 +127,12 @@ pub enum ChainOutput {
 }
 
 /// One chain's forward kinematics, in one of its outputs.
-pub struct ChainKernel<'a, A: MotorAlgebra<Scalar = f64>> {
-    pub chain: &'a Chain<A>,
+pub struct ChainKernel<'a, A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend> {
+    pub chain: &'a Chain<A, B>,
     pub output: ChainOutput,
 }
 
-impl<A: MotorAlgebra<Scalar = f64>> ChainKernel<'_, A> {
+impl<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend> ChainKernel<'_, A, B> {
     /// The field of `output` for a chain of `n` joints.
     pub fn field(output: ChainOutput, n: usize) -> Field {
         match output {
@@ -144,8 +144,8 @@ impl<A: MotorAlgebra<Scalar = f64>> ChainKernel<'_, A> {
     }
 }
 
-impl<A: MotorAlgebra<Scalar = f64>> Kernel for ChainKernel<'_, A> {
-    type State = (ChainState<A>, Matrix6xX<f64>);
+impl<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend> Kernel for ChainKernel<'_, A, B> {
+    type State = (ChainState<A, B>, Matrix6xX<f64>);
     fn new_state(&self) -> Self::State {
         (self.chain.state(), Matrix6xX::zeros(self.chain.dof()))
     }

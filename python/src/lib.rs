@@ -6,6 +6,7 @@ mod arm;
 mod chain;
 mod convert;
 mod dynamics;
+mod instances;
 mod kernel;
 mod kernels;
 mod options;

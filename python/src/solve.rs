@@ -5,7 +5,10 @@
 
 use crate::arm::{AnyArms, DualArm};
 use crate::convert::{value_error, vector};
-use crate::tasks::{cga_task, dq_task, pga_task, stack, weighted, Task};
+use crate::instances::{for_each_instance, for_each_pair, instance_enum};
+use crate::tasks::{stack, weighted, Task, TaskBuilder};
+use cdts_conformal::ConformalState;
+use cdts_core::space::CdtsState;
 use cdts_core::tasks::control::TaskCost;
 use cdts_core::tasks::problem::TaskProblem;
 use cdts_core::tasks::{CdtsView, F64Evaluator, Residual, TaskStack};
@@ -18,33 +21,6 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::sync::Mutex;
-
-type Cga = cdts_cga::Motor<f64>;
-type Dq = cdts_dq::DualQuaternion<f64>;
-type Pga = cdts_pga::Motor<f64>;
-
-/// Runs `$body` with `$e` the arm's evaluator and `$build` its task builder.
-macro_rules! with_arm {
-    ($arm:expr, |$e:ident, $build:ident| $body:expr) => {
-        match &$arm.arms {
-            AnyArms::Cga(k) => {
-                let $e = &k.0;
-                let $build = cga_task;
-                $body
-            }
-            AnyArms::Dq(k) => {
-                let $e = &k.0;
-                let $build = dq_task;
-                $body
-            }
-            AnyArms::Pga(k) => {
-                let $e = &k.0;
-                let $build = pga_task;
-                $body
-            }
-        }
-    };
-}
 
 struct Outcome {
     q: Vec<f64>,
@@ -193,10 +169,10 @@ pub fn solve<'py>(
         damping,
         joint_limits,
     };
-    let outcome = with_arm!(arm, |e, build| {
-        let f = stack(&objective, build)?;
-        let c = constraints.as_ref().map(|c| stack(c, build)).transpose()?;
-        py.detach(|| run(e, &f, c.as_ref(), &q0, &o))
+    let outcome = for_each_instance!(&arm.arms, AnyArms, k => {
+        let f = stack(&objective)?;
+        let c = constraints.as_ref().map(|c| stack(c)).transpose()?;
+        py.detach(|| run(&k.0, &f, c.as_ref(), &q0, &o))
     })
     .map_err(value_error)?;
     let norms = [Some(outcome.residual_norm), outcome.constraint_norm];
@@ -261,9 +237,9 @@ pub fn residual<'py>(
 ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let tasks = weighted(tasks, "tasks")?;
     let q = vector(q, "q")?;
-    let (v, j) = with_arm!(arm, |e, build| {
-        let s = stack(&tasks, build)?;
-        stacked(e, &s, &q)
+    let (v, j) = for_each_instance!(&arm.arms, AnyArms, k => {
+        let s = stack(&tasks)?;
+        stacked(&k.0, &s, &q)
     })
     .map_err(value_error)?;
     if !v.iter().chain(j.iter()).all(|x| x.is_finite()) {
@@ -275,10 +251,17 @@ pub fn residual<'py>(
     Ok((PyArray1::from_vec(py, v).into_any(), jac))
 }
 
-enum AnyStacks {
-    Cga(TaskStack<cdts_conformal::ConformalState<Cga>>, TaskStack<cdts_conformal::ConformalState<Cga>>),
-    Dq(TaskStack<cdts_core::space::CdtsState<Dq>>, TaskStack<cdts_core::space::CdtsState<Dq>>),
-    Pga(TaskStack<cdts_core::space::CdtsState<Pga>>, TaskStack<cdts_core::space::CdtsState<Pga>>),
+/// The stage and terminal stacks of an `Mpc`, in its arm's instance.
+struct Stacks<S: CdtsView> {
+    stage: TaskStack<S>,
+    terminal: TaskStack<S>,
+}
+
+type ConformalStacks<A, B> = Stacks<ConformalState<A, B>>;
+type CdtsStacks<A, B> = Stacks<CdtsState<A, B>>;
+
+instance_enum! {
+    enum AnyStacks { cga: ConformalStacks, motor: CdtsStacks }
 }
 
 struct Control {
@@ -303,22 +286,18 @@ pub struct Mpc {
 }
 
 fn stacks(arm: &DualArm, stage: &[(Task, f64)], terminal: &[(Task, f64)]) -> PyResult<(AnyStacks, usize)> {
+    fn of<S: TaskBuilder>(stage: &[(Task, f64)], terminal: &[(Task, f64)]) -> PyResult<(Stacks<S>, usize)> {
+        let (stage, terminal) = (stack(stage)?, stack(terminal)?);
+        let m = stage.dim().max(terminal.dim());
+        Ok((Stacks { stage, terminal }, m))
+    }
     Ok(match &arm.arms {
-        AnyArms::Cga(_) => {
-            let (s, t) = (stack(stage, cga_task)?, stack(terminal, cga_task)?);
-            let m = s.dim().max(t.dim());
-            (AnyStacks::Cga(s, t), m)
-        }
-        AnyArms::Dq(_) => {
-            let (s, t) = (stack(stage, dq_task)?, stack(terminal, dq_task)?);
-            let m = s.dim().max(t.dim());
-            (AnyStacks::Dq(s, t), m)
-        }
-        AnyArms::Pga(_) => {
-            let (s, t) = (stack(stage, pga_task)?, stack(terminal, pga_task)?);
-            let m = s.dim().max(t.dim());
-            (AnyStacks::Pga(s, t), m)
-        }
+        AnyArms::CgaCanonical(_) => of(stage, terminal).map(|(s, m)| (AnyStacks::CgaCanonical(s), m))?,
+        AnyArms::CgaNative(_) => of(stage, terminal).map(|(s, m)| (AnyStacks::CgaNative(s), m))?,
+        AnyArms::DqCanonical(_) => of(stage, terminal).map(|(s, m)| (AnyStacks::DqCanonical(s), m))?,
+        AnyArms::DqNative(_) => of(stage, terminal).map(|(s, m)| (AnyStacks::DqNative(s), m))?,
+        AnyArms::PgaCanonical(_) => of(stage, terminal).map(|(s, m)| (AnyStacks::PgaCanonical(s), m))?,
+        AnyArms::PgaNative(_) => of(stage, terminal).map(|(s, m)| (AnyStacks::PgaNative(s), m))?,
     })
 }
 
@@ -444,18 +423,10 @@ impl Mpc {
         let report = py.detach(|| {
             let mut guard = self.control.lock().map_err(|_| "a previous step panicked")?;
             let control = &mut *guard;
-            let report = match (&arm.arms, &control.stacks) {
-                (AnyArms::Cga(k), AnyStacks::Cga(s, t)) => {
-                    step_with(&k.0, (s, t), &mut control.mpc, settings, &x, &mut u)
-                }
-                (AnyArms::Dq(k), AnyStacks::Dq(s, t)) => {
-                    step_with(&k.0, (s, t), &mut control.mpc, settings, &x, &mut u)
-                }
-                (AnyArms::Pga(k), AnyStacks::Pga(s, t)) => {
-                    step_with(&k.0, (s, t), &mut control.mpc, settings, &x, &mut u)
-                }
-                _ => return Err("internal: tasks of another algebra"),
-            };
+            let mpc = &mut control.mpc;
+            let report = for_each_pair!(&arm.arms, &control.stacks, AnyArms, AnyStacks,
+                (k, s) => step_with(&k.0, (&s.stage, &s.terminal), mpc, settings, &x, &mut u),
+                else return Err("internal: tasks of another algebra"));
             control.report = Some(report.clone());
             Ok(report)
         });

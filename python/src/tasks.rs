@@ -7,9 +7,9 @@ use crate::options::Algebra;
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, LogConvention, MotorAlgebra};
 use cdts_conformal::tasks::{self as conformal, axis_line, Containment, CooperativePointReach, PrimitiveReach};
-use cdts_conformal::ConformalState;
+use cdts_conformal::{ConformalBackend, ConformalState};
 use cdts_core::robot::LENGTH_LIMIT;
-use cdts_core::space::CdtsState;
+use cdts_core::space::{CdtsBackend, CdtsState};
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::joint::{JointLimits, JointTarget};
 use cdts_core::tasks::projective::{PlaneIncidence, PointDistance};
@@ -241,8 +241,33 @@ fn motor_task<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A> + 'static>
     }))
 }
 
+/// The states of an algebra's instances build its own formulation of each task: the one
+/// expressiveness table of the package (which task each algebra expresses, and how).
+pub trait TaskBuilder: CdtsView + Sized + 'static {
+    /// `spec` in this state's algebra (a `ValueError` for a task the algebra cannot express).
+    fn task(spec: &Spec) -> PyResult<BoxedResidual<Self>>;
+}
+
+impl<B: ConformalBackend> TaskBuilder for ConformalState<Cga, B> {
+    fn task(spec: &Spec) -> PyResult<BoxedResidual<Self>> {
+        cga_task(spec)
+    }
+}
+
+impl<B: CdtsBackend> TaskBuilder for CdtsState<Dq, B> {
+    fn task(spec: &Spec) -> PyResult<BoxedResidual<Self>> {
+        motor_task::<Dq, Self>(spec)?.ok_or_else(|| not_expressed(spec, Algebra::Dq))
+    }
+}
+
+impl<B: CdtsBackend> TaskBuilder for CdtsState<Pga, B> {
+    fn task(spec: &Spec) -> PyResult<BoxedResidual<Self>> {
+        pga_task(spec)
+    }
+}
+
 /// A task in CGA: its conformal formulations.
-pub fn cga_task(spec: &Spec) -> PyResult<BoxedResidual<ConformalState<Cga>>> {
+fn cga_task<B: ConformalBackend>(spec: &Spec) -> PyResult<BoxedResidual<ConformalState<Cga, B>>> {
     use cdts_cga::{Circle, Line, Plane, Sphere};
     Ok(match spec {
         Spec::Distance(distance) => Box::new(conformal::ConformalDistance { distance: *distance }),
@@ -268,23 +293,18 @@ pub fn cga_task(spec: &Spec) -> PyResult<BoxedResidual<ConformalState<Cga>>> {
             let sphere = Sphere::from_center_radius(center, *radius).map_err(err)?;
             Box::new(PrimitiveReach::<Cga, cdts_cga::Point<f64>>::point(*source, &sphere).ok_or_else(|| err("grade"))?)
         }
-        other => motor_task::<Cga, ConformalState<Cga>>(other)?.ok_or_else(|| not_expressed(other, Algebra::Cga))?,
+        other => motor_task::<Cga, ConformalState<Cga, B>>(other)?.ok_or_else(|| not_expressed(other, Algebra::Cga))?,
     })
 }
 
-/// A task in DQ: DQ-CDTS's formulations.
-pub fn dq_task(spec: &Spec) -> PyResult<BoxedResidual<CdtsState<Dq>>> {
-    motor_task::<Dq, CdtsState<Dq>>(spec)?.ok_or_else(|| not_expressed(spec, Algebra::Dq))
-}
-
 /// A task in PGA: its own points and planes where it has them, DQ-CDTS's otherwise.
-pub fn pga_task(spec: &Spec) -> PyResult<BoxedResidual<CdtsState<Pga>>> {
+fn pga_task<B: CdtsBackend>(spec: &Spec) -> PyResult<BoxedResidual<CdtsState<Pga, B>>> {
     Ok(match spec {
         Spec::Distance(distance) => Box::new(PointDistance { distance: *distance }),
         Spec::PointOnPlane { source, normal, offset } => {
             Box::new(PlaneIncidence::<Pga>::new(*source, normal, lit(*offset)).map_err(err)?)
         }
-        other => motor_task::<Pga, CdtsState<Pga>>(other)?.ok_or_else(|| not_expressed(other, Algebra::Pga))?,
+        other => motor_task::<Pga, CdtsState<Pga, B>>(other)?.ok_or_else(|| not_expressed(other, Algebra::Pga))?,
     })
 }
 
@@ -309,14 +329,11 @@ pub fn weighted(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<(Task, f64)>
         .collect()
 }
 
-/// A stack from weighted tasks, each built by `build`.
-pub fn stack<S: CdtsView>(
-    tasks: &[(Task, f64)],
-    build: impl Fn(&Spec) -> PyResult<BoxedResidual<S>>,
-) -> PyResult<TaskStack<S>> {
+/// A stack from weighted tasks, each in the states' algebra.
+pub fn stack<S: TaskBuilder>(tasks: &[(Task, f64)]) -> PyResult<TaskStack<S>> {
     let mut out = TaskStack::new();
     for (task, w) in tasks {
-        out.push(build(&task.spec)?, *w);
+        out.push(S::task(&task.spec)?, *w);
     }
     Ok(out)
 }

@@ -9,10 +9,11 @@
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, ConformalAlgebra, ConformalPrimitive, LogConvention, MotorAlgebra, ProjectiveAlgebra, Scalar};
 use cdts_conformal::tasks::{self as conformal, axis_line, CooperativePointReach, PrimitiveReach};
+use cdts_conformal::ConformalBackend;
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{ArmModel, Pose};
-use cdts_core::space::{CdtsState, DualArm};
+use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::projective::{PlaneIncidence, PointDistance};
 use cdts_core::tasks::{Evaluator, MotorSource, Residual, ScalarOf};
@@ -59,10 +60,9 @@ pub struct Workcell {
 }
 
 impl Workcell {
-    fn arms<A: MotorAlgebra>(&self, convention: LogConvention, backend: cdts_algebra::Backend) -> DualArm<A> {
+    fn arms<A: MotorAlgebra, B: CdtsBackend>(&self, convention: LogConvention) -> DualArm<A, B> {
         let [b1, b2] = &self.bases;
         DualArm::new(Chain::new(self.model.clone(), b1), Chain::new(self.model.clone(), b2), convention)
-            .with_backend(backend)
     }
 }
 
@@ -71,12 +71,12 @@ fn err(e: impl std::fmt::Display) -> String {
 }
 
 /// Forward kinematics of arm 1: its end-effector motor.
-struct Fk<A: MotorAlgebra> {
-    arms: DualArm<A>,
+struct Fk<A: MotorAlgebra, B: CdtsBackend> {
+    arms: DualArm<A, B>,
     ee: A,
 }
 
-impl<A: MotorAlgebra> Instance<A::Scalar> for Fk<A> {
+impl<A: MotorAlgebra, B: CdtsBackend> Instance<A::Scalar> for Fk<A, B> {
     fn run(&mut self, q: &[A::Scalar]) -> Result<(), String> {
         self.ee = self.arms.arm1.forward(&q[..self.arms.arm1.dof()]).map_err(err)?;
         Ok(())
@@ -87,12 +87,12 @@ impl<A: MotorAlgebra> Instance<A::Scalar> for Fk<A> {
 }
 
 /// Arm 1's kinematics pass: its motor and analytic Jacobian (eq. 4-5).
-struct Jacobian<A: MotorAlgebra> {
-    arms: DualArm<A>,
-    state: CdtsState<A>,
+struct Jacobian<A: MotorAlgebra, B: CdtsBackend> {
+    arms: DualArm<A, B>,
+    state: CdtsState<A, B>,
 }
 
-impl<A: MotorAlgebra> Instance<A::Scalar> for Jacobian<A> {
+impl<A: MotorAlgebra, B: CdtsBackend> Instance<A::Scalar> for Jacobian<A, B> {
     fn run(&mut self, q: &[A::Scalar]) -> Result<(), String> {
         self.arms.arm1.evaluate(&q[..self.arms.arm1.dof()], &mut self.state.arm1).map_err(err)
     }
@@ -103,12 +103,12 @@ impl<A: MotorAlgebra> Instance<A::Scalar> for Jacobian<A> {
 }
 
 /// The CDTS: both arms, `Mr`, `Jr`, `Ma`, `Ja` (eq. 6-10).
-struct Cdts<A: MotorAlgebra> {
-    arms: DualArm<A>,
-    state: CdtsState<A>,
+struct Cdts<A: MotorAlgebra, B: CdtsBackend> {
+    arms: DualArm<A, B>,
+    state: CdtsState<A, B>,
 }
 
-impl<A: MotorAlgebra> Instance<A::Scalar> for Cdts<A> {
+impl<A: MotorAlgebra, B: CdtsBackend> Instance<A::Scalar> for Cdts<A, B> {
     fn run(&mut self, q: &[A::Scalar]) -> Result<(), String> {
         self.arms.evaluate(q, &mut self.state).map_err(err)
     }
@@ -121,12 +121,12 @@ impl<A: MotorAlgebra> Instance<A::Scalar> for Cdts<A> {
 }
 
 /// The cooperative point pair and its Jacobian (eq. 11-14), after the CDTS it reads.
-struct PointPair<A: ConformalAlgebra> {
-    arms: ConformalDualArm<A>,
-    state: ConformalState<A>,
+struct PointPair<A: ConformalAlgebra, B: ConformalBackend> {
+    arms: ConformalDualArm<A, B>,
+    state: ConformalState<A, B>,
 }
 
-impl<A: ConformalAlgebra> Instance<A::Scalar> for PointPair<A> {
+impl<A: ConformalAlgebra, B: ConformalBackend> Instance<A::Scalar> for PointPair<A, B> {
     fn prepare(&mut self, q: &[A::Scalar]) -> Result<(), String> {
         self.arms.0.evaluate(q, &mut self.state.cdts).map_err(err)
     }
@@ -196,14 +196,11 @@ fn second_line() -> (Vector3<f64>, Vector3<f64>) {
 }
 
 /// The kernels every motor algebra expresses, in its motor-algebra (DQ-CDTS) formulation.
-fn motor_kernel<A: MotorAlgebra>(
-    name: &str,
-    cell: &Workcell,
-    backend: cdts_algebra::Backend,
-) -> Option<Box<dyn Instance<A::Scalar>>> {
-    let arms = |c| cell.arms::<A>(c, backend);
+fn motor_kernel<A: MotorAlgebra, B: CdtsBackend>(name: &str, cell: &Workcell) -> Option<Box<dyn Instance<A::Scalar>>> {
+    let arms = |c| cell.arms::<A, B>(c);
     let decoupled = LogConvention::Decoupled;
-    let task = |t: Box<dyn Residual<CdtsState<A>>>| -> Box<dyn Instance<A::Scalar>> { Task::boxed(arms(decoupled), t) };
+    let task =
+        |t: Box<dyn Residual<CdtsState<A, B>>>| -> Box<dyn Instance<A::Scalar>> { Task::boxed(arms(decoupled), t) };
     Some(match name {
         "fk" => Box::new(Fk { arms: arms(decoupled), ee: A::identity() }),
         "jacobian" => {
@@ -237,14 +234,10 @@ fn motor_kernel<A: MotorAlgebra>(
 }
 
 /// CGA's formulations: its primitives replace the motor-algebra ones wherever it has them.
-pub fn conformal_kernel<T: Scalar>(
-    name: &str,
-    cell: &Workcell,
-    backend: cdts_algebra::Backend,
-) -> Option<Box<dyn Instance<T>>> {
+pub fn conformal_kernel<T: Scalar, B: ConformalBackend>(name: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
     type A<T> = cdts_cga::Motor<T>;
-    let arms = || ConformalDualArm(cell.arms::<A<T>>(LogConvention::Decoupled, backend));
-    let task = |t: Box<dyn Residual<ConformalState<A<T>>>>| -> Box<dyn Instance<T>> { Task::boxed(arms(), t) };
+    let arms = || ConformalDualArm(cell.arms::<A<T>, B>(LogConvention::Decoupled));
+    let task = |t: Box<dyn Residual<ConformalState<A<T>, B>>>| -> Box<dyn Instance<T>> { Task::boxed(arms(), t) };
     let (a, b, c, d) = ([0.5, 0.1, 0.3], [0.4, -0.3, 0.5], [0.6, 0.2, 0.7], [0.2, 0.0, 0.4]);
     Some(match name {
         "pointpair" => {
@@ -270,37 +263,35 @@ pub fn conformal_kernel<T: Scalar>(
             let sphere = cdts_cga::Sphere::through(&vector(a), &vector(b), &vector(c), &vector(d)).ok()?;
             task(Box::new(PrimitiveReach::<A<T>, cdts_cga::Point<T>>::point(MotorSource::Arm1, &sphere)?))
         }
-        _ => return motor_kernel::<A<T>>(name, cell, backend),
+        _ => return motor_kernel::<A<T>, B>(name, cell),
     })
 }
 
 /// PGA's formulations: its own plane incidence for the point on a plane, its own points for the
 /// distance.
-pub fn projective_kernel<A: ProjectiveAlgebra>(
+pub fn projective_kernel<A: ProjectiveAlgebra, B: CdtsBackend>(
     name: &str,
     cell: &Workcell,
-    backend: cdts_algebra::Backend,
 ) -> Option<Box<dyn Instance<A::Scalar>>> {
     match name {
         "task_point_on_plane" => {
             let incidence =
                 PlaneIncidence::<A>::new(MotorSource::Arm1, &vector(PLANE_NORMAL), lit(PLANE_OFFSET)).ok()?;
-            let t: Box<dyn Residual<CdtsState<A>>> = Box::new(incidence);
-            Some(Task::boxed(cell.arms::<A>(LogConvention::Decoupled, backend), t))
+            let t: Box<dyn Residual<CdtsState<A, B>>> = Box::new(incidence);
+            Some(Task::boxed(cell.arms::<A, B>(LogConvention::Decoupled), t))
         }
         "task_distance" => {
-            let t: Box<dyn Residual<CdtsState<A>>> = Box::new(PointDistance { distance: DISTANCE });
-            Some(Task::boxed(cell.arms::<A>(LogConvention::Decoupled, backend), t))
+            let t: Box<dyn Residual<CdtsState<A, B>>> = Box::new(PointDistance { distance: DISTANCE });
+            Some(Task::boxed(cell.arms::<A, B>(LogConvention::Decoupled), t))
         }
-        _ => motor_kernel::<A>(name, cell, backend),
+        _ => motor_kernel::<A, B>(name, cell),
     }
 }
 
 /// The dual quaternions' formulations: the motor-algebra ones throughout.
-pub fn dual_quaternion_kernel<A: MotorAlgebra>(
+pub fn dual_quaternion_kernel<A: MotorAlgebra, B: CdtsBackend>(
     name: &str,
     cell: &Workcell,
-    backend: cdts_algebra::Backend,
 ) -> Option<Box<dyn Instance<A::Scalar>>> {
-    motor_kernel::<A>(name, cell, backend)
+    motor_kernel::<A, B>(name, cell)
 }

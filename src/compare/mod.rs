@@ -85,12 +85,12 @@ pub struct Options {
 
 /// A kernel for one algebra, in the scalar `T`.
 fn instance<T: Scalar>(algebra: &str, kernel: &str, cell: &Workcell, backend: Backend) -> Option<Box<dyn Instance<T>>> {
-    match algebra {
-        "cga" => kernels::conformal_kernel::<T>(kernel, cell, backend),
-        "dq" => kernels::dual_quaternion_kernel::<cdts_dq::DualQuaternion<T>>(kernel, cell, backend),
-        "pga" => kernels::projective_kernel::<cdts_pga::Motor<T>>(kernel, cell, backend),
+    cdts_api::with_backend!(backend, B => match algebra {
+        "cga" => kernels::conformal_kernel::<T, B>(kernel, cell),
+        "dq" => kernels::dual_quaternion_kernel::<cdts_dq::DualQuaternion<T>, B>(kernel, cell),
+        "pga" => kernels::projective_kernel::<cdts_pga::Motor<T>, B>(kernel, cell),
         _ => None,
-    }
+    })
 }
 
 /// Runs `kernel` at `q` in the scalar `T` and returns its outputs.
@@ -177,18 +177,18 @@ fn solve(algebra: &str, kernel: &str, backend: Backend, budget: Duration) -> Res
     use cdts_dq::DualQuaternion;
     type Pga<T> = cdts_pga::Motor<T>;
     type Cga<T> = cdts_cga::Motor<T>;
-    let measure = match (kernel, algebra) {
+    let measure = cdts_api::with_backend!(backend, B => match (kernel, algebra) {
         ("ik_reach_pose", "dq") => {
-            solves::ik_reach_pose::<DualQuaternion<f64>, DualQuaternion<Counted>>(budget, backend)?
+            solves::ik_reach_pose::<DualQuaternion<f64>, DualQuaternion<Counted>, B>(budget)?
         }
-        ("ik_reach_pose", "cga") => solves::ik_reach_pose::<Cga<f64>, Cga<Counted>>(budget, backend)?,
-        ("ik_reach_pose", "pga") => solves::ik_reach_pose::<Pga<f64>, Pga<Counted>>(budget, backend)?,
-        ("ik_reach_point", "cga") => solves::ik_reach_point(budget, backend)?,
-        ("mpc_step", "dq") => solves::mpc_step_motor::<DualQuaternion<f64>, DualQuaternion<Counted>>(budget, backend)?,
-        ("mpc_step", "cga") => solves::mpc_step_conformal(budget, backend)?,
-        ("mpc_step", "pga") => solves::mpc_step_motor::<Pga<f64>, Pga<Counted>>(budget, backend)?,
+        ("ik_reach_pose", "cga") => solves::ik_reach_pose::<Cga<f64>, Cga<Counted>, B>(budget)?,
+        ("ik_reach_pose", "pga") => solves::ik_reach_pose::<Pga<f64>, Pga<Counted>, B>(budget)?,
+        ("ik_reach_point", "cga") => solves::ik_reach_point::<B>(budget)?,
+        ("mpc_step", "dq") => solves::mpc_step_motor::<DualQuaternion<f64>, DualQuaternion<Counted>, B>(budget)?,
+        ("mpc_step", "cga") => solves::mpc_step_conformal::<B>(budget)?,
+        ("mpc_step", "pga") => solves::mpc_step_motor::<Pga<f64>, Pga<Counted>, B>(budget)?,
         _ => return Ok(None),
-    };
+    });
     let mut entry = Entry::with_ops(measure.ops, measure.ns);
     entry.evaluations = Some(measure.evaluations);
     Ok(Some(entry))

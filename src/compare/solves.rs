@@ -9,9 +9,11 @@
 use crate::bench::{median_ns, MpcFixture};
 use crate::experiments::balance::{conformal_phases, motor_phases};
 use cdts_algebra::counted::{count, Counted, Ops};
-use cdts_algebra::{lit, Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::{lit, LogConvention, MotorAlgebra};
 use cdts_conformal::tasks::CooperativePointReach;
+use cdts_conformal::ConformalBackend;
 use cdts_conformal::ConformalDualArm;
+use cdts_core::space::CdtsBackend;
 use cdts_core::space::DualArm;
 use cdts_core::tasks::generic::MotorTarget;
 use cdts_core::tasks::problem::TaskProblem;
@@ -83,12 +85,13 @@ fn ik_options() -> Options {
     Options { method: Method::GaussNewton { relative_damping: 1e-6 }, residual_tolerance: 1e-12, ..Options::default() }
 }
 
+/// An evaluator and the task stack it solves.
+type Problem<E> = (E, TaskStack<<E as Evaluator>::State>);
+
 /// The absolute motor at a configuration away from the ready pose: the IK target.
-fn reach_pose_problem<A: MotorAlgebra>(
-    backend: Backend,
-) -> Result<(DualArm<A>, TaskStack<cdts_core::space::CdtsState<A>>), String> {
+fn reach_pose_problem<A: MotorAlgebra, B: CdtsBackend>() -> Result<Problem<DualArm<A, B>>, String> {
     let arms =
-        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
     let mut q = ready_configuration();
     for (k, qk) in q.iter_mut().enumerate() {
         *qk += 0.15 * (k as f64 + 0.5).sin();
@@ -123,29 +126,27 @@ fn ik<E: F64Evaluator, C: Evaluator>(
 }
 
 /// `ik_reach_pose`: the absolute motor to a target motor (every algebra).
-pub fn ik_reach_pose<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Counted>>(
+pub fn ik_reach_pose<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Counted>, B: CdtsBackend>(
     budget: Duration,
-    backend: Backend,
 ) -> Result<SolveMeasure, String> {
-    let (arms, stack) = reach_pose_problem::<A>(backend)?;
-    let (counted_arms, counted_stack) = reach_pose_problem::<C>(backend)?;
+    let (arms, stack) = reach_pose_problem::<A, B>()?;
+    let (counted_arms, counted_stack) = reach_pose_problem::<C, B>()?;
     ik(budget, (&arms, &stack), (&counted_arms, &counted_stack))
 }
 
 /// `ik_reach_point`: the cooperative point pair through a point (CGA; as `cdts bench`).
-pub fn ik_reach_point(budget: Duration, backend: Backend) -> Result<SolveMeasure, String> {
-    fn problem<A: cdts_algebra::ConformalAlgebra>(
-        backend: Backend,
-    ) -> Result<(ConformalDualArm<A>, TaskStack<cdts_conformal::ConformalState<A>>), String> {
+pub fn ik_reach_point<B: ConformalBackend>(budget: Duration) -> Result<SolveMeasure, String> {
+    fn problem<A: cdts_algebra::ConformalAlgebra, B: ConformalBackend>(
+    ) -> Result<Problem<ConformalDualArm<A, B>>, String> {
         let arms = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
         let target = Vector3::new(0.45, 0.32, 0.32).map(lit);
         Ok((
-            ConformalDualArm(arms.with_backend(backend)),
+            ConformalDualArm(arms.with_backend::<B>()),
             TaskStack::new().with(CooperativePointReach::new(&target), 1.0),
         ))
     }
-    let (arms, stack) = problem::<cdts_cga::Motor<f64>>(backend)?;
-    let (counted_arms, counted_stack) = problem::<cdts_cga::Motor<Counted>>(backend)?;
+    let (arms, stack) = problem::<cdts_cga::Motor<f64>, B>()?;
+    let (counted_arms, counted_stack) = problem::<cdts_cga::Motor<Counted>, B>()?;
     ik(budget, (&arms, &stack), (&counted_arms, &counted_stack))
 }
 
@@ -170,20 +171,19 @@ fn mpc<E: F64Evaluator, C: Evaluator>(
 }
 
 /// `mpc_step` with the motor-algebra formulation (DQ, PGA).
-pub fn mpc_step_motor<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Counted>>(
+pub fn mpc_step_motor<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Counted>, B: CdtsBackend>(
     budget: Duration,
-    backend: Backend,
 ) -> Result<SolveMeasure, String> {
     let q0 = ready_configuration();
-    let (arms, phases) = motor_phases::<A>(&q0, backend)?;
-    let (counted_arms, counted) = motor_phases::<C>(&q0, backend)?;
+    let (arms, phases) = motor_phases::<A, B>(&q0)?;
+    let (counted_arms, counted) = motor_phases::<C, B>(&q0)?;
     mpc(budget, (&arms, &phases.hold, phases.rows(14)), (&counted_arms, &counted.hold))
 }
 
 /// `mpc_step` with CGA's conformal formulation.
-pub fn mpc_step_conformal(budget: Duration, backend: Backend) -> Result<SolveMeasure, String> {
+pub fn mpc_step_conformal<B: ConformalBackend>(budget: Duration) -> Result<SolveMeasure, String> {
     let q0 = ready_configuration();
-    let (arms, phases) = conformal_phases::<cdts_cga::Motor<f64>>(&q0, backend)?;
-    let (counted_arms, counted) = conformal_phases::<cdts_cga::Motor<Counted>>(&q0, backend)?;
+    let (arms, phases) = conformal_phases::<cdts_cga::Motor<f64>, B>(&q0)?;
+    let (counted_arms, counted) = conformal_phases::<cdts_cga::Motor<Counted>, B>(&q0)?;
     mpc(budget, (&arms, &phases.hold, phases.rows(14)), (&counted_arms, &counted.hold))
 }

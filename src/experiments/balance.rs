@@ -13,14 +13,16 @@
 use super::figure::{plot, Curve, Panel};
 use super::{Check, Experiment};
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, to_f64, Backend, ConformalAlgebra, LogConvention, MotorAlgebra};
+use cdts_algebra::{lit, to_f64, ConformalAlgebra, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_conformal::tasks as conformal;
-use cdts_conformal::{ConformalDualArm, ConformalState};
+use cdts_conformal::ConformalBackend;
+use cdts_conformal::ConformalDualArm;
+use cdts_core::space::CdtsBackend;
 use cdts_core::space::{CdtsState, DualArm};
 use cdts_core::tasks::control::TaskCost;
 use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::{CdtsView, F64Evaluator, MotorSource, Residual, TaskStack};
+use cdts_core::tasks::{CdtsView, Evaluator, F64Evaluator, MotorSource, Residual, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use cdts_solvers::{DoubleIntegrator, Dynamics, IlqrOptions, Mpc};
@@ -216,7 +218,7 @@ struct Grasp {
     distance: f64,
 }
 
-fn grasp_at(s: &CdtsState<Dq>) -> Grasp {
+fn grasp_at<B: CdtsBackend>(s: &CdtsState<Dq, B>) -> Grasp {
     let (r1, p1) = s.arm1.ee.to_rotation_translation();
     let (r2, p2) = s.arm2.ee.to_rotation_translation();
     let d = p2 - p1;
@@ -228,7 +230,7 @@ fn grasp_at(s: &CdtsState<Dq>) -> Grasp {
 }
 
 /// Tilt (degrees), grasp error (m) and absolute height, by dual-quaternion kinematics.
-fn metrics(s: &CdtsState<Dq>, grasp: &Grasp, z0: f64) -> (f64, f64, f64) {
+fn metrics<B: CdtsBackend>(s: &CdtsState<Dq, B>, grasp: &Grasp, z0: f64) -> (f64, f64, f64) {
     let (r1, p1) = s.arm1.ee.to_rotation_translation();
     let (r2, p2) = s.arm2.ee.to_rotation_translation();
     let (ra, ta) = s.absolute.to_rotation_translation();
@@ -396,7 +398,7 @@ where
     Ok(series)
 }
 
-fn lift_target<A: MotorAlgebra>(arms: &DualArm<A>, q0: &[f64]) -> Result<A, String> {
+fn lift_target<A: MotorAlgebra, B: CdtsBackend>(arms: &DualArm<A, B>, q0: &[f64]) -> Result<A, String> {
     let mut s = arms.state();
     let q0: Vec<A::Scalar> = q0.iter().map(|&q| lit(q)).collect();
     arms.evaluate(&q0, &mut s).map_err(|e| e.to_string())?;
@@ -438,22 +440,21 @@ where
     }
 }
 
+/// An evaluator and its phases' task stacks.
+pub type Formulation<E> = (E, Phases<<E as Evaluator>::State>);
+
 /// The CGA-CDTS formulation (conformal lines and axis) on the built-in workcell, from `q0`.
-pub fn cga_phases(
-    q0: &[f64],
-    backend: Backend,
-) -> Result<(ConformalDualArm<Cga>, Phases<ConformalState<Cga>>), String> {
-    conformal_phases::<Cga>(q0, backend)
+pub fn cga_phases<B: ConformalBackend>(q0: &[f64]) -> Result<Formulation<ConformalDualArm<Cga, B>>, String> {
+    conformal_phases::<Cga, B>(q0)
 }
 
 /// [`cga_phases`] for any conformal algebra (and scalar: `cdts compare` counts its operations).
-pub fn conformal_phases<A: ConformalAlgebra>(
+pub fn conformal_phases<A: ConformalAlgebra, B: ConformalBackend>(
     q0: &[f64],
-    backend: Backend,
-) -> Result<(ConformalDualArm<A>, Phases<ConformalState<A>>), String> {
+) -> Result<Formulation<ConformalDualArm<A, B>>, String> {
     let grasp = grasp_of_workcell(q0)?;
     let arms =
-        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
     let target = lift_target(&arms, q0)?;
     let line = |u: &Vector3<f64>| A::line(&Vector3::zeros(), &u.map(lit)).map_err(|e| e.to_string());
     let lines = conformal::LineAlignment { line1: line(&grasp.direction1)?, line2: line(&grasp.direction2)? };
@@ -463,19 +464,16 @@ pub fn conformal_phases<A: ConformalAlgebra>(
 }
 
 /// The DQ-CDTS formulation (Plücker lines and axis) on the built-in workcell, from `q0`.
-pub fn dq_phases(q0: &[f64], backend: Backend) -> Result<(DualArm<Dq>, Phases<CdtsState<Dq>>), String> {
-    motor_phases::<Dq>(q0, backend)
+pub fn dq_phases<B: ConformalBackend>(q0: &[f64]) -> Result<Formulation<DualArm<Dq, B>>, String> {
+    motor_phases::<Dq, B>(q0)
 }
 
 /// The motor-algebra formulation (lines and axis as motor-shaped elements: DQ's Plücker lines,
 /// PGA's bivectors) for any algebra, on the built-in workcell, from `q0`.
-pub fn motor_phases<A: MotorAlgebra>(
-    q0: &[f64],
-    backend: Backend,
-) -> Result<(DualArm<A>, Phases<CdtsState<A>>), String> {
+pub fn motor_phases<A: MotorAlgebra, B: CdtsBackend>(q0: &[f64]) -> Result<Formulation<DualArm<A, B>>, String> {
     let grasp = grasp_of_workcell(q0)?;
     let arms =
-        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend);
+        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
     let target = lift_target(&arms, q0)?;
     let lines = generic::LineAlignment {
         line1: line_element::<A>(&Vector3::zeros(), &grasp.direction1)?,
@@ -497,11 +495,11 @@ pub fn perturbed_state(dof: usize) -> DVector<f64> {
 }
 
 /// Runs the experiment for both algebras on the given plant.
-pub fn balance_plate(kind: PlantKind, backend: Backend) -> Result<Experiment, String> {
+pub fn balance_plate<B: ConformalBackend>(kind: PlantKind) -> Result<Experiment, String> {
     let q0 = ready_configuration();
-    let (cga_arms, cga) = cga_phases(&q0, backend)?;
-    let (dq_arms, dq) = dq_phases(&q0, backend)?;
-    let (pga_arms, pga) = motor_phases::<cdts_pga::Motor<f64>>(&q0, backend)?;
+    let (cga_arms, cga) = cga_phases::<B>(&q0)?;
+    let (dq_arms, dq) = dq_phases::<B>(&q0)?;
+    let (pga_arms, pga) = motor_phases::<cdts_pga::Motor<f64>, B>(&q0)?;
     let cga = run(&cga_arms, &cga, &q0, kind)?;
     let dq = run(&dq_arms, &dq, &q0, kind)?;
     let pga = run(&pga_arms, &pga, &q0, kind)?;
@@ -509,7 +507,7 @@ pub fn balance_plate(kind: PlantKind, backend: Backend) -> Result<Experiment, St
     let figure = plate_figure(&cga, &dq, kind);
     Ok(Experiment {
         extra: Default::default(),
-        backend: backend.name().into(),
+        backend: B::NAME.name().into(),
         name: "balance-plate".into(),
         description: format!(
             "Paper IV-D, eq. 26: MPC (iLQR, horizon {HORIZON}, dt {DT} s, 2 iterations per step, warm-started) lifts the \

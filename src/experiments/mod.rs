@@ -7,6 +7,7 @@
 //! its outcome computed from the result, and a figure.
 
 use cdts_algebra::MotorChart;
+use cdts_core::space::CdtsBackend;
 pub mod balance;
 pub mod figure;
 pub mod multi;
@@ -147,8 +148,11 @@ impl Experiment {
 }
 
 /// Joint positions of both arms: base, every joint frame, end effector.
-pub fn chains<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>, bases: [Vector3<f64>; 2]) -> [Vec<Vector3<f64>>; 2] {
-    let chain = |arm: &cdts_core::kinematics::ChainState<A>, base: Vector3<f64>| {
+pub fn chains<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    s: &CdtsState<A, B>,
+    bases: [Vector3<f64>; 2],
+) -> [Vec<Vector3<f64>>; 2] {
+    let chain = |arm: &cdts_core::kinematics::ChainState<A, B>, base: Vector3<f64>| {
         let mut points = vec![base];
         points.extend((0..arm.dof()).map(|i| arm.frame_rotation_translation(i).1));
         points.push(arm.ee.translation());
@@ -157,7 +161,7 @@ pub fn chains<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>, bases: [Vector3<f
     [chain(&s.arm1, bases[0]), chain(&s.arm2, bases[1])]
 }
 
-fn bases<A: MotorAlgebra<Scalar = f64>>(s: &CdtsState<A>) -> [Vector3<f64>; 2] {
+fn bases<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(s: &CdtsState<A, B>) -> [Vector3<f64>; 2] {
     // The first joint frame sits on the base's z-axis; the base itself is below it at z = 0.
     let below = |v: Vector3<f64>| Vector3::new(v.x, v.y, 0.0);
     [below(s.arm1.frame_rotation_translation(0).1), below(s.arm2.frame_rotation_translation(0).1)]

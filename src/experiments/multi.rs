@@ -18,14 +18,17 @@
 use super::figure::{render, Figure, Scene, Shape};
 use super::view;
 use super::{Check, Experiment};
+use cdts_algebra::Canonical;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_conformal::cooperative_tasks::{circle_similarity, sphere_similarity, Coordinates, ReachSimilarity};
 use cdts_conformal::primitive::CooperativePrimitiveState;
 use cdts_conformal::similarity::CooperativeSimilarityState;
+use cdts_conformal::ConformalBackend;
 use cdts_core::kinematics::Chain;
 use cdts_core::multi_arm::{CooperativeState, CooperativeTaskSpace};
 use cdts_core::robot::{panda, Pose};
+use cdts_core::space::CdtsBackend;
 use cdts_core::workcell::{DEFAULT_EE_FRAME, PANDA_READY};
 use cdts_solvers::{least_squares, FnLeastSquares, Method, NullSpacePull, Options, ProblemError};
 use cdts_view::{Shape as ViewShape, View, ViewScene};
@@ -64,17 +67,16 @@ pub fn ceiling_bases(n: usize) -> Vec<Pose> {
         .collect()
 }
 
-fn space<A: MotorAlgebra<Scalar = f64>>(n: usize, backend: Backend) -> Result<CooperativeTaskSpace<A>, String> {
-    space_at::<A>(&ring_bases(n), backend)
+fn space<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(n: usize) -> Result<CooperativeTaskSpace<A, B>, String> {
+    space_at::<A, B>(&ring_bases(n))
 }
 
-fn space_at<A: MotorAlgebra<Scalar = f64>>(
+fn space_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     bases: &[Pose],
-    backend: Backend,
-) -> Result<CooperativeTaskSpace<A>, String> {
+) -> Result<CooperativeTaskSpace<A, B>, String> {
     let model = panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
-    let chains = bases.iter().map(|b| Chain::new(model.clone(), b)).collect();
-    Ok(CooperativeTaskSpace::new(chains, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend))
+    let chains = bases.iter().map(|b| Chain::<A, B>::new(model.clone(), b)).collect();
+    CooperativeTaskSpace::new(chains, LogConvention::Decoupled).map_err(|e| e.to_string())
 }
 
 /// Every arm at the ready pose; with four, the elbows alternately bent ±0.3 rad, so that the end
@@ -145,8 +147,11 @@ fn normalized_difference(x: &[f64], jx: &DMatrix<f64>, y: &[f64], r: &mut DVecto
 }
 
 /// Reaches the primitive `target` (coefficients of grade N) with N arms.
-fn reach_primitive(n: usize, target: &[f64], backend: Backend) -> Result<(MultiSolve, CooperativeState<Cga>), String> {
-    let space = space::<Cga>(n, backend)?;
+fn reach_primitive<B: ConformalBackend>(
+    n: usize,
+    target: &[f64],
+) -> Result<(MultiSolve, CooperativeState<Cga, B>), String> {
+    let space = space::<Cga, B>(n)?;
     let dofs: Vec<usize> = space.chains().iter().map(|c| c.dof()).collect();
     let (mut s, mut x) = (space.state(), CooperativePrimitiveState::<Cga>::new(&dofs).map_err(|e| e.to_string())?);
     let q0 = start(n);
@@ -165,12 +170,11 @@ fn reach_primitive(n: usize, target: &[f64], backend: Backend) -> Result<(MultiS
 }
 
 /// Reaches a target similarity (`log(V_t⁻¹ V)` in `task`'s coordinates) with N arms.
-fn reach_similarity(
+fn reach_similarity<B: ConformalBackend>(
     n: usize,
     task: ReachSimilarity<Cga>,
-    backend: Backend,
-) -> Result<(MultiSolve, CooperativeState<Cga>), String> {
-    let space = space::<Cga>(n, backend)?;
+) -> Result<(MultiSolve, CooperativeState<Cga, B>), String> {
+    let space = space::<Cga, B>(n)?;
     let dofs: Vec<usize> = space.chains().iter().map(|c| c.dof()).collect();
     let mut s = space.state();
     let mut v = CooperativeSimilarityState::<Cga>::new(&dofs, LogConvention::Decoupled).map_err(|e| e.to_string())?;
@@ -191,12 +195,12 @@ fn reach_similarity(
 }
 
 /// Solves `problem` from `q0` with [`pulled`]'s options, and the state at the solution.
-fn solve_pulled<A: MotorAlgebra<Scalar = f64>>(
-    space: &CooperativeTaskSpace<A>,
+fn solve_pulled<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    space: &CooperativeTaskSpace<A, B>,
     problem: &mut impl cdts_solvers::LeastSquares,
     q0: Vec<f64>,
     (algebra, residual): (&str, &str),
-) -> Result<(MultiSolve, CooperativeState<A>), String> {
+) -> Result<(MultiSolve, CooperativeState<A, B>), String> {
     let report = least_squares::solve(problem, &q0, &Options { record_iterates: true, ..pulled(space, &q0) });
     let mut state = space.state();
     let mut frames = Vec::with_capacity(report.iterates.len());
@@ -219,7 +223,7 @@ fn solve_pulled<A: MotorAlgebra<Scalar = f64>>(
 }
 
 /// Damped Gauss-Newton inside the joint limits, the null space pulled toward `q0`.
-fn pulled<A: MotorAlgebra<Scalar = f64>>(space: &CooperativeTaskSpace<A>, q0: &[f64]) -> Options {
+fn pulled<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(space: &CooperativeTaskSpace<A, B>, q0: &[f64]) -> Options {
     let (lower, upper) = space.chains().iter().fold((Vec::new(), Vec::new()), |(mut l, mut u), c| {
         l.extend(c.model().lower_limits());
         u.extend(c.model().upper_limits());
@@ -238,7 +242,7 @@ fn pulled<A: MotorAlgebra<Scalar = f64>>(space: &CooperativeTaskSpace<A>, q0: &[
 }
 
 /// End-effector positions from the chains' homogeneous matrices (the checks' independent path).
-fn positions(s: &CooperativeState<Cga>) -> Vec<Vector3<f64>> {
+fn positions<B: ConformalBackend>(s: &CooperativeState<Cga, B>) -> Vec<Vector3<f64>> {
     s.chains.iter().map(|c| c.ee.to_homogeneous().fixed_view::<3, 1>(0, 3).into_owned()).collect()
 }
 
@@ -293,7 +297,7 @@ fn primitive_through(arms: &[Vec<Vector3<f64>>]) -> Vec<ViewShape> {
 }
 
 /// The arms as chains of joint positions (base, joints, end effector), for the figure.
-fn arms<A: MotorAlgebra<Scalar = f64>>(s: &CooperativeState<A>) -> Vec<Vec<Vector3<f64>>> {
+fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(s: &CooperativeState<A, B>) -> Vec<Vec<Vector3<f64>>> {
     s.chains
         .iter()
         .map(|c| {
@@ -306,10 +310,10 @@ fn arms<A: MotorAlgebra<Scalar = f64>>(s: &CooperativeState<A>) -> Vec<Vec<Vecto
         .collect()
 }
 
-fn figure(
+fn figure<B: ConformalBackend>(
     title: &str,
     initial: &CooperativeState<Cga>,
-    last: &CooperativeState<Cga>,
+    last: &CooperativeState<Cga, B>,
     draw: impl Fn(&mut Scene),
 ) -> Figure {
     let mut scene = Scene::new(title);
@@ -327,17 +331,17 @@ fn figure(
 }
 
 fn initial_state(n: usize) -> Result<CooperativeState<Cga>, String> {
-    let space = space::<Cga>(n, Backend::Canonical)?;
+    let space = space::<Cga, Canonical>(n)?;
     let mut s = space.state();
     space.evaluate(&start(n), &mut s).map_err(|e| e.to_string())?;
     Ok(s)
 }
 
 /// The checks of one circle solve, recomputed from the end effectors' homogeneous matrices.
-fn circle_checks(
+fn circle_checks<B: ConformalBackend>(
     label: &str,
     solve: &MultiSolve,
-    last: &CooperativeState<Cga>,
+    last: &CooperativeState<Cga, B>,
     (center, normal, radius): (&Vector3<f64>, &Vector3<f64>, f64),
 ) -> Vec<Check> {
     let p = positions(last);
@@ -361,13 +365,13 @@ fn circle_checks(
 }
 
 /// `three-arm-circle`: by the normalized primitive and by the similarity.
-pub fn three_arm_circle(backend: Backend) -> Result<Experiment, String> {
+pub fn three_arm_circle<B: ConformalBackend>() -> Result<Experiment, String> {
     let (center, normal, radius) = (Vector3::new(0.0, 0.0, 0.45), Vector3::z(), 0.3);
     let target = cdts_cga::Circle::from_center_radius_normal(&center, radius, &normal).map_err(|e| e.to_string())?;
-    let (by_primitive, first) = reach_primitive(3, cdts_algebra::ConformalPrimitive::coefficients(&target), backend)?;
+    let (by_primitive, first) = reach_primitive::<B>(3, cdts_algebra::ConformalPrimitive::coefficients(&target))?;
     let similarity = circle_similarity::<Cga>(&center, &normal, radius).map_err(|e| e.to_string())?;
     let task = ReachSimilarity { target: similarity, coordinates: Coordinates::Circle };
-    let (by_similarity, last) = reach_similarity(3, task, backend)?;
+    let (by_similarity, last) = reach_similarity::<B>(3, task)?;
     let target_of = (&center, &normal, radius);
     let mut checks = circle_checks("primitive", &by_primitive, &first, target_of);
     checks.extend(circle_checks("similarity", &by_similarity, &last, target_of));
@@ -376,14 +380,14 @@ pub fn three_arm_circle(backend: Backend) -> Result<Experiment, String> {
             s.circle(&center, &normal, radius, "#d62728")
         });
     let target_json = serde_json::json!({"kind": "circle", "center": center.as_slice(), "normal": normal.as_slice(), "radius": radius});
-    Ok(multi_experiment("three-arm-circle", "Three Pandas 120° apart reach a target circle through their cooperative circle X1 ∧ X2 ∧ X3 (Löw, Bilaloglu, Calinon 2025), once by the normalized primitive, once by the cooperative similarity V = T R D (log(V_t⁻¹ V), the rotation about the normal left free), Gauss-Newton with the null space pulled to the start, CGA", backend, 3, target_json, vec![by_primitive, by_similarity], checks, figure))
+    Ok(multi_experiment::<B>("three-arm-circle", "Three Pandas 120° apart reach a target circle through their cooperative circle X1 ∧ X2 ∧ X3 (Löw, Bilaloglu, Calinon 2025), once by the normalized primitive, once by the cooperative similarity V = T R D (log(V_t⁻¹ V), the rotation about the normal left free), Gauss-Newton with the null space pulled to the start, CGA", 3, target_json, vec![by_primitive, by_similarity], checks, figure))
 }
 
 /// The checks of one sphere solve.
-fn sphere_checks(
+fn sphere_checks<B: ConformalBackend>(
     label: &str,
     solve: &MultiSolve,
-    last: &CooperativeState<Cga>,
+    last: &CooperativeState<Cga, B>,
     center: &Vector3<f64>,
     radius: f64,
 ) -> Result<Vec<Check>, String> {
@@ -409,13 +413,13 @@ fn sphere_checks(
 }
 
 /// `four-arm-sphere`: by the normalized primitive and by the similarity.
-pub fn four_arm_sphere(backend: Backend) -> Result<Experiment, String> {
+pub fn four_arm_sphere<B: ConformalBackend>() -> Result<Experiment, String> {
     let (center, radius) = (Vector3::new(0.0, 0.0, 0.4), 0.35);
     let target = cdts_cga::Sphere::from_center_radius(&center, radius).map_err(|e| e.to_string())?;
-    let (by_primitive, first) = reach_primitive(4, cdts_algebra::ConformalPrimitive::coefficients(&target), backend)?;
+    let (by_primitive, first) = reach_primitive::<B>(4, cdts_algebra::ConformalPrimitive::coefficients(&target))?;
     let similarity = sphere_similarity::<Cga>(&center, radius).map_err(|e| e.to_string())?;
     let task = ReachSimilarity { target: similarity, coordinates: Coordinates::Sphere };
-    let (by_similarity, last) = reach_similarity(4, task, backend)?;
+    let (by_similarity, last) = reach_similarity::<B>(4, task)?;
     let mut checks = sphere_checks("primitive", &by_primitive, &first, &center, radius)?;
     checks.extend(sphere_checks("similarity", &by_similarity, &last, &center, radius)?);
     let figure =
@@ -424,7 +428,7 @@ pub fn four_arm_sphere(backend: Backend) -> Result<Experiment, String> {
             s.circle(&center, &Vector3::x(), radius, "#d62728");
         });
     let target_json = serde_json::json!({"kind": "sphere", "center": center.as_slice(), "radius": radius});
-    Ok(multi_experiment("four-arm-sphere", "Four Pandas 90° apart reach a target sphere through their cooperative sphere X1 ∧ X2 ∧ X3 ∧ X4, once by the normalized primitive, once by the cooperative similarity (log(V_t⁻¹ V), translation and scale), Gauss-Newton with the null space pulled to the start, CGA", backend, 4, target_json, vec![by_primitive, by_similarity], checks, figure))
+    Ok(multi_experiment::<B>("four-arm-sphere", "Four Pandas 90° apart reach a target sphere through their cooperative sphere X1 ∧ X2 ∧ X3 ∧ X4, once by the normalized primitive, once by the cooperative similarity (log(V_t⁻¹ V), translation and scale), Gauss-Newton with the null space pulled to the start, CGA", 4, target_json, vec![by_primitive, by_similarity], checks, figure))
 }
 
 fn success(s: &MultiSolve) -> f64 {
@@ -436,10 +440,9 @@ fn success(s: &MultiSolve) -> f64 {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn multi_experiment(
+fn multi_experiment<B: ConformalBackend>(
     name: &str,
     description: &str,
-    backend: Backend,
     n: usize,
     target: serde_json::Value,
     solves: Vec<MultiSolve>,
@@ -474,7 +477,7 @@ fn multi_experiment(
     Experiment {
         name: name.into(),
         description: description.into(),
-        backend: backend.name().into(),
+        backend: B::NAME.name().into(),
         solves: Vec::new(),
         series: Vec::new(),
         checks,
@@ -485,12 +488,11 @@ fn multi_experiment(
 }
 
 /// `log(M̃_t M̄)` of the mean motor and its Jacobian `J_log · L(M̃_t) · ∂M̄/∂q`, by the backend.
-fn reach_mean<A: MotorAlgebra<Scalar = f64>>(
+fn reach_mean<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     target: &UnitQuaternion<f64>,
     translation: &Vector3<f64>,
-    backend: Backend,
-) -> Result<(MultiSolve, CooperativeState<A>), String> {
-    let space = space_at::<A>(&ceiling_bases(3), backend)?;
+) -> Result<(MultiSolve, CooperativeState<A, B>), String> {
+    let space = space_at::<A, B>(&ceiling_bases(3))?;
     let target_reverse = A::from_rotation_translation(target, translation).reverse();
     let left = target_reverse.left_matrix();
     let mut s = space.state();
@@ -503,7 +505,7 @@ fn reach_mean<A: MotorAlgebra<Scalar = f64>>(
             let sign = error.hemisphere();
             let error = error.with_positive_scalar();
             cdts_algebra::canonical::check_loggable(&error.to_canonical(), "log").map_err(ProblemError::from_source)?;
-            let (log, jacobian) = s.backend.log_with_jacobian_unchecked(&error, LogConvention::Decoupled);
+            let (log, jacobian) = B::log_with_jacobian_unchecked(&error, LogConvention::Decoupled);
             // The canonical generator (DQ Robotics' log), whatever the algebra's own scale.
             let to_canonical = A::GENERATOR_CHART.matrix::<f64>();
             r.copy_from(&(to_canonical * log));
@@ -517,7 +519,9 @@ fn reach_mean<A: MotorAlgebra<Scalar = f64>>(
 /// The mean pose of the end effectors computed apart from the algebras: the rotation
 /// `exp(mean of the axis-angles)` (each quaternion in the identity's hemisphere) and the mean
 /// translation — the decoupled mean of logarithms, by nalgebra.
-fn independent_mean<A: MotorAlgebra<Scalar = f64>>(s: &CooperativeState<A>) -> (UnitQuaternion<f64>, Vector3<f64>) {
+fn independent_mean<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    s: &CooperativeState<A, B>,
+) -> (UnitQuaternion<f64>, Vector3<f64>) {
     let n = s.chains.len() as f64;
     let (mut axis_angle, mut translation) = (Vector3::zeros(), Vector3::zeros());
     for c in &s.chains {
@@ -530,10 +534,10 @@ fn independent_mean<A: MotorAlgebra<Scalar = f64>>(s: &CooperativeState<A>) -> (
 }
 
 /// `three-arm-mean`.
-pub fn three_arm_mean(backend: Backend) -> Result<Experiment, String> {
+pub fn three_arm_mean<B: ConformalBackend>() -> Result<Experiment, String> {
     // The target: the start's mean pose raised 0.1 m and turned 0.2 rad about the vertical.
     let initial = {
-        let space = space_at::<Cga>(&ceiling_bases(3), Backend::Canonical)?;
+        let space = space_at::<Cga, Canonical>(&ceiling_bases(3))?;
         let mut s = space.state();
         space.evaluate(&start(3), &mut s).map_err(|e| e.to_string())?;
         s
@@ -541,9 +545,9 @@ pub fn three_arm_mean(backend: Backend) -> Result<Experiment, String> {
     let (r0, t0) = independent_mean(&initial);
     let rotation = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.2) * r0;
     let translation = t0 + Vector3::new(0.0, 0.0, 0.1);
-    let (dq, dq_state) = reach_mean::<cdts_dq::DualQuaternion<f64>>(&rotation, &translation, backend)?;
-    let (cga, cga_state) = reach_mean::<Cga>(&rotation, &translation, backend)?;
-    let (pga, _) = reach_mean::<cdts_pga::Motor<f64>>(&rotation, &translation, backend)?;
+    let (dq, dq_state) = reach_mean::<cdts_dq::DualQuaternion<f64>, B>(&rotation, &translation)?;
+    let (cga, cga_state) = reach_mean::<Cga, B>(&rotation, &translation)?;
+    let (pga, _) = reach_mean::<cdts_pga::Motor<f64>, B>(&rotation, &translation)?;
     let mut checks = Vec::new();
     for (solve, (r, t)) in [(&dq, independent_mean(&dq_state)), (&cga, independent_mean(&cga_state))] {
         let a = solve.algebra.to_uppercase();
@@ -558,7 +562,7 @@ pub fn three_arm_mean(backend: Backend) -> Result<Experiment, String> {
     checks.push(Check::at_most("DQ and CGA solutions agree (rad)", difference(&dq, &cga), 1e-9));
     checks.push(Check::at_most("DQ and PGA solutions agree (rad)", difference(&dq, &pga), 1e-9));
     let last = {
-        let space = space_at::<Cga>(&ceiling_bases(3), Backend::Canonical)?;
+        let space = space_at::<Cga, Canonical>(&ceiling_bases(3))?;
         let mut s = space.state();
         space.evaluate(&cga.q_final, &mut s).map_err(|e| e.to_string())?;
         s
@@ -571,5 +575,5 @@ pub fn three_arm_mean(backend: Backend) -> Result<Experiment, String> {
     let q = rotation.quaternion();
     let target_json =
         serde_json::json!({"kind": "pose", "translation": translation.as_slice(), "quaternion": [q.w, q.i, q.j, q.k]});
-    Ok(multi_experiment("three-arm-mean", "The mean motor exp(⅓ Σ log M_i) of three Pandas reaches a pose, Gauss-Newton with the null space pulled to the start, in DQ, CGA and PGA", backend, 3, target_json, vec![dq, cga, pga], checks, figure))
+    Ok(multi_experiment::<B>("three-arm-mean", "The mean motor exp(⅓ Σ log M_i) of three Pandas reaches a pose, Gauss-Newton with the null space pulled to the start, in DQ, CGA and PGA", 3, target_json, vec![dq, cga, pga], checks, figure))
 }

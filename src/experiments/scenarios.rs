@@ -10,7 +10,9 @@ use cdts_algebra::MotorChart;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_cga::{Circle, Motor, Plane};
 use cdts_conformal::tasks::{self as conformal, axis_line};
+use cdts_conformal::ConformalBackend;
 use cdts_conformal::ConformalDualArm;
+use cdts_core::space::CdtsBackend;
 use cdts_core::space::DualArm;
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::{Evaluator, F64Evaluator, MotorSource, TaskStack};
@@ -44,30 +46,38 @@ pub fn run_experiment(name: &str) -> Result<Experiment, String> {
 /// Runs one experiment by name, the control experiment on `plant`, the kinematics, CDTS and
 /// tasks by `backend`.
 pub fn run_experiment_on(name: &str, plant: super::balance::PlantKind, backend: Backend) -> Result<Experiment, String> {
-    let mut e = run_named(name, plant, backend)?;
+    cdts_api::with_backend!(backend, B => run_experiment_by::<B>(name, plant))
+}
+
+/// [`run_experiment_on`] by the backend type `B`.
+pub fn run_experiment_by<B: ConformalBackend>(
+    name: &str,
+    plant: super::balance::PlantKind,
+) -> Result<Experiment, String> {
+    let mut e = run_named::<B>(name, plant)?;
     if e.view.is_none() {
         e.view = super::view::of_experiment(&e);
     }
     Ok(e)
 }
 
-fn run_named(name: &str, plant: super::balance::PlantKind, backend: Backend) -> Result<Experiment, String> {
+fn run_named<B: ConformalBackend>(name: &str, plant: super::balance::PlantKind) -> Result<Experiment, String> {
     match name {
-        "reach-point" => reach_point(backend),
-        "reach-circle" => reach_circle(backend),
-        "align-axes" => align_axes(backend),
-        "absolute-axis" => absolute_axis(backend),
-        "reach-plane" => reach_plane(backend),
-        "balance-plate" => super::balance::balance_plate(plant, backend),
-        "three-arm-circle" => super::multi::three_arm_circle(backend),
-        "four-arm-sphere" => super::multi::four_arm_sphere(backend),
-        "three-arm-mean" => super::multi::three_arm_mean(backend),
+        "reach-point" => reach_point::<B>(),
+        "reach-circle" => reach_circle::<B>(),
+        "align-axes" => align_axes::<B>(),
+        "absolute-axis" => absolute_axis::<B>(),
+        "reach-plane" => reach_plane::<B>(),
+        "balance-plate" => super::balance::balance_plate::<B>(plant),
+        "three-arm-circle" => super::multi::three_arm_circle::<B>(),
+        "four-arm-sphere" => super::multi::four_arm_sphere::<B>(),
+        "three-arm-mean" => super::multi::three_arm_mean::<B>(),
         other => Err(format!("unknown experiment '{other}'")),
     }
 }
 
-fn arms<A: MotorAlgebra<Scalar = f64>>(backend: Backend) -> Result<DualArm<A>, String> {
-    Ok(two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend(backend))
+fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() -> Result<DualArm<A, B>, String> {
+    Ok(two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>())
 }
 
 /// Gauss-Newton with a small relative damping: the arms are redundant, so the Jacobians are rank
@@ -132,8 +142,8 @@ fn joint_motion(solve: &Solve, arm: usize) -> f64 {
 }
 
 /// Paper Section IV-A: one point, two arms, `min |P_target ∧ P_cdts|²` (eq. 22).
-fn reach_point(backend: Backend) -> Result<Experiment, String> {
-    let evaluator = ConformalDualArm(arms::<Cga>(backend)?);
+fn reach_point<B: ConformalBackend>() -> Result<Experiment, String> {
+    let evaluator = ConformalDualArm(arms::<Cga, B>()?);
     let q0 = ready_configuration();
     let targets = [
         ("near the left arm", Vector3::new(0.45, 0.32, 0.32)),
@@ -205,7 +215,7 @@ fn reach_point(backend: Backend) -> Result<Experiment, String> {
     }
     Ok(Experiment {
         extra: Default::default(),
-        backend: backend.name().into(),
+        backend: B::NAME.name().into(),
         name: "reach-point".into(),
         description: "Paper IV-A: min |P_target ∧ P_cdts|² (eq. 22), CGA only; plain minimum-norm Gauss-Newton vs \
                       Gauss-Newton with a null-space pull toward the initial configuration"
@@ -232,8 +242,8 @@ fn circle_distance(p: &Vector3<f64>, center: &Vector3<f64>, normal: &Vector3<f64
 }
 
 /// Paper Section IV-B: `min |log(M̃r(q0) Mr(q))|²` s.t. `C × P_cdts = 0` (eq. 23).
-fn reach_circle(backend: Backend) -> Result<Experiment, String> {
-    let evaluator = ConformalDualArm(arms::<Cga>(backend)?);
+fn reach_circle<B: ConformalBackend>() -> Result<Experiment, String> {
+    let evaluator = ConformalDualArm(arms::<Cga, B>()?);
     let q0 = ready_configuration();
     let (center, normal, radius) = target_circle();
     let circle = Circle::from_center_radius_normal(&center, radius, &normal).map_err(|e| e.to_string())?;
@@ -273,7 +283,7 @@ fn reach_circle(backend: Backend) -> Result<Experiment, String> {
     scene.label("#d62728", "target circle");
     Ok(Experiment {
         extra: Default::default(),
-        backend: backend.name().into(),
+        backend: B::NAME.name().into(),
         name: "reach-circle".into(),
         description:
             "Paper IV-B: min |log(M̃r(q0) Mr(q))|² s.t. C × P_cdts = 0 (eq. 23), augmented Lagrangian, CGA only".into(),
@@ -305,21 +315,20 @@ fn agreement_checks(prefix: &str, reference: &Solve, others: &[&Solve]) -> Vec<C
 }
 
 /// eq. 24 with lines as motor-shaped elements of `A` (DQ's Plücker lines, PGA's bivectors).
-fn motor_lines<A: MotorAlgebra<Scalar = f64>>(
+fn motor_lines<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     variant: &str,
-    backend: Backend,
     q0: &[f64],
     options: &Options,
 ) -> Result<Solve, String> {
     let x = line_element::<A>(&Vector3::zeros(), &Vector3::x())?;
     let stack = TaskStack::new().with(generic::LineAlignment { line1: x, line2: x }, 1.0);
-    solve_least_squares(variant, &arms::<A>(backend)?, &stack, q0, options)
+    solve_least_squares(variant, &arms::<A, B>()?, &stack, q0, options)
 }
 
 /// Paper Section IV-C: `min |(M1 L1 M̃1) × (M2 L2 M̃2)|²` (eq. 24), L1 = L2 = the x-axis.
-fn align_axes(backend: Backend) -> Result<Experiment, String> {
+fn align_axes<B: ConformalBackend>() -> Result<Experiment, String> {
     let q0 = ready_configuration();
-    let cga = ConformalDualArm(arms::<Cga>(backend)?);
+    let cga = ConformalDualArm(arms::<Cga, B>()?);
     let conformal_stack = TaskStack::new().with(
         conformal::LineAlignment {
             line1: axis_line::<cdts_cga::Motor<f64>>(&Vector3::x())?,
@@ -327,10 +336,10 @@ fn align_axes(backend: Backend) -> Result<Experiment, String> {
         },
         1.0,
     );
-    let options = bounded(&arms::<Dq>(backend)?, gauss_newton());
+    let options = bounded(&arms::<Dq, B>()?, gauss_newton());
     let s_cga = solve_least_squares("(M1 L1 M̃1) × (M2 L2 M̃2), CGA lines", &cga, &conformal_stack, &q0, &options)?;
-    let s_dq = motor_lines::<Dq>("Plücker (x1 l1 x1*) × (x2 l2 x2*), DQ lines", backend, &q0, &options)?;
-    let s_pga = motor_lines::<Pga>("(M1 l1 M̃1) × (M2 l2 M̃2), PGA lines (bivectors)", backend, &q0, &options)?;
+    let s_dq = motor_lines::<Dq, B>("Plücker (x1 l1 x1*) × (x2 l2 x2*), DQ lines", &q0, &options)?;
+    let s_pga = motor_lines::<Pga, B>("(M1 l1 M̃1) × (M2 l2 M̃2), PGA lines (bivectors)", &q0, &options)?;
     for s in [&s_cga, &s_dq, &s_pga] {
         require(s)?;
     }
@@ -355,7 +364,7 @@ fn align_axes(backend: Backend) -> Result<Experiment, String> {
     scene.label("#d62728", "end-effector x-axes");
     Ok(Experiment {
         extra: Default::default(),
-        backend: backend.name().into(),
+        backend: B::NAME.name().into(),
         name: "align-axes".into(),
         description: "Paper IV-C: collinear end-effector x-axes (eq. 24), CGA lines, DQ Plücker lines and PGA lines"
             .into(),
@@ -377,23 +386,22 @@ fn tilted_start() -> [f64; 14] {
 }
 
 /// eq. 25 with the axis as a motor-shaped element of `A`: raise the absolute frame subject to it.
-fn motor_axis<A: MotorAlgebra<Scalar = f64>>(
+fn motor_axis<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     variant: &str,
-    backend: Backend,
     raise: generic::Position,
     q0: &[f64],
     options: &ConstrainedSolver,
 ) -> Result<Solve, String> {
     let axis = generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), &Vector3::z())? };
     let (objective, constraint) = (TaskStack::new().with(raise, 1.0), TaskStack::new().with(axis, 1.0));
-    solve_constrained_ls(variant, &arms::<A>(backend)?, &objective, &constraint, q0, options)
+    solve_constrained_ls(variant, &arms::<A, B>()?, &objective, &constraint, q0, options)
 }
 
 /// Paper eq. 25: the absolute frame raised by 15 cm while its z-axis stays vertical.
-fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
+fn absolute_axis<B: ConformalBackend>() -> Result<Experiment, String> {
     let q0 = tilted_start();
-    let cga = ConformalDualArm(arms::<Cga>(backend)?);
-    let dq = arms::<Dq>(backend)?;
+    let cga = ConformalDualArm(arms::<Cga, B>()?);
+    let dq = arms::<Dq, B>()?;
     let mut s = dq.state();
     dq.evaluate(&q0, &mut s).map_err(|e| e.to_string())?;
     let target = s.absolute.translation() + Vector3::new(0.0, 0.0, 0.15);
@@ -408,8 +416,8 @@ fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
         &q0,
         &options,
     )?;
-    let s_dq = motor_axis::<Dq>("raise xa s.t. (ta l ta*) × (xa l xa*) = 0, DQ", backend, raise, &q0, &options)?;
-    let s_pga = motor_axis::<Pga>("raise Ma s.t. (Ta l T̃a) × (Ma l M̃a) = 0, PGA", backend, raise, &q0, &options)?;
+    let s_dq = motor_axis::<Dq, B>("raise xa s.t. (ta l ta*) × (xa l xa*) = 0, DQ", raise, &q0, &options)?;
+    let s_pga = motor_axis::<Pga, B>("raise Ma s.t. (Ta l T̃a) × (Ma l M̃a) = 0, PGA", raise, &q0, &options)?;
     for s in [&s_cga, &s_dq, &s_pga] {
         require(s)?;
     }
@@ -452,7 +460,7 @@ fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
     scene.label("#d62728", "target and final absolute z-axis");
     Ok(Experiment {
         extra: Default::default(),
-        backend: backend.name().into(),
+        backend: B::NAME.name().into(),
         name: "absolute-axis".into(),
         description: "Paper eq. 25: reach a position with the absolute motor subject to its z-axis staying vertical, \
                       CGA lines, DQ Plücker lines and PGA lines"
@@ -467,19 +475,19 @@ fn absolute_axis(backend: Backend) -> Result<Experiment, String> {
 
 /// Paper Section III-B: a plane reached individually (stacked per-arm residuals) and
 /// cooperatively (the point pair contained in the plane).
-fn reach_plane(backend: Backend) -> Result<Experiment, String> {
+fn reach_plane<B: ConformalBackend>() -> Result<Experiment, String> {
     let q0 = ready_configuration();
     let normal = Vector3::new(-0.35, 0.0, 1.0).normalize();
     let point = Vector3::new(0.45, 0.0, 0.3);
     let offset = normal.dot(&point);
     let plane = Plane::from_normal_distance(&normal, offset).map_err(|e| e.to_string())?;
-    let cga = ConformalDualArm(arms::<Cga>(backend)?);
-    let dq = arms::<Dq>(backend)?;
+    let cga = ConformalDualArm(arms::<Cga, B>()?);
+    let dq = arms::<Dq, B>()?;
     let options = bounded(&dq, gauss_newton());
     let individual = |source| generic::PointOnPlane::new(source, &normal, offset);
     let stack = TaskStack::new().with(individual(MotorSource::Arm1)?, 1.0).with(individual(MotorSource::Arm2)?, 1.0);
     let s_dq = solve_least_squares("individually: [n·t1 - d; n·t2 - d], DQ", &dq, &stack, &q0, &options)?;
-    let pga = arms::<Pga>(backend)?;
+    let pga = arms::<Pga, B>()?;
     let stack = TaskStack::new().with(individual(MotorSource::Arm1)?, 1.0).with(individual(MotorSource::Arm2)?, 1.0);
     let s_pga = solve_least_squares("individually: [n·t1 - d; n·t2 - d], PGA", &pga, &stack, &q0, &options)?;
     let point_on =
@@ -540,7 +548,7 @@ fn reach_plane(backend: Backend) -> Result<Experiment, String> {
     scene.label("#d62728", "target plane");
     Ok(Experiment {
         extra: Default::default(),
-        backend: backend.name().into(),
+        backend: B::NAME.name().into(),
         name: "reach-plane".into(),
         description: "Paper III-B: a plane reached individually (per-arm, DQ and CGA) and cooperatively (Π × P_cdts)"
             .into(),

@@ -33,7 +33,7 @@ impl Drop for TempDir {
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
 use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
 use cdts_core::kinematics::AnalyticJacobian;
-use cdts_core::space::DualArm;
+use cdts_core::space::{CdtsBackend, DualArm};
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 use proptest::prelude::*;
 
@@ -122,7 +122,7 @@ pub fn pose_distance(a: &nalgebra::SVector<f64, 8>, b: &nalgebra::SVector<f64, 8
 }
 
 /// Relative errors of J1, J2 (padded to 8 x 2n), Jr and Ja against central differences at `q`.
-pub fn cdts_fd_errors<A: MotorAlgebra<Scalar = f64>>(arms: &DualArm<A>, q: &[f64]) -> [f64; 4] {
+pub fn cdts_fd_errors<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(arms: &DualArm<A, B>, q: &[f64]) -> [f64; 4] {
     let mut s = arms.state();
     arms.evaluate(q, &mut s).unwrap();
     let eval = |which: usize| {

@@ -8,10 +8,11 @@ use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::{Motor, PointPair};
 use cdts_conformal::point_pair::PointPairState;
 use cdts_conformal::similarity::{log_basis, CooperativeSimilarityState, SimilarityError};
+use cdts_conformal::ConformalBackend;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
 use cdts_core::multi_arm::{CooperativeState, CooperativeTaskSpace};
 use cdts_core::robot::{panda, ArmModel, Pose};
-use cdts_core::space::{CdtsError, CdtsState, DualArm};
+use cdts_core::space::{CdtsBackend, CdtsError, CdtsState, DualArm};
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use nalgebra::Matrix4;
@@ -29,12 +30,12 @@ struct MultiExtra {
     similarity_error: Option<String>,
 }
 
-type MultiExtras<'a, A> = &'a mut dyn FnMut(&CooperativeState<A>) -> MultiExtra;
+type MultiExtras<'a, A, B> = &'a mut dyn FnMut(&CooperativeState<A, B>) -> MultiExtra;
 
 /// The cooperative primitive and similarity into `workspace` (made at the first configuration,
 /// reused after).
-fn conformal_result(
-    s: &CooperativeState<Motor<f64>>,
+fn conformal_result<B: ConformalBackend>(
+    s: &CooperativeState<Motor<f64>, B>,
     convention: LogConvention,
     workspace: &mut Option<CooperativeSimilarityState<Motor<f64>>>,
 ) -> MultiExtra {
@@ -73,17 +74,15 @@ fn conformal_result(
 }
 
 /// Three or more bases: every arm, the mean motor, and what the algebra adds.
-fn evaluate_many<A: MotorAlgebra<Scalar = f64>>(
+fn evaluate_many<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     batch: &Batch<'_>,
-    extras: MultiExtras<'_, A>,
+    extras: MultiExtras<'_, A, B>,
     sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
     checked: &dyn Fn(usize, EvalResult) -> Result<EvalResult, EvalError>,
     limits: &dyn Fn(&[f64]) -> Option<Vec<usize>>,
 ) -> Result<(), EvalError> {
-    let chains = batch.bases.iter().map(|b| Chain::<A>::new(batch.model.clone(), b)).collect();
-    let space = CooperativeTaskSpace::new(chains, batch.convention)
-        .map_err(|e| EvalError::Request(e.to_string()))?
-        .with_backend(batch.backend);
+    let chains = batch.bases.iter().map(|b| Chain::<A, B>::new(batch.model.clone(), b)).collect();
+    let space = CooperativeTaskSpace::new(chains, batch.convention).map_err(|e| EvalError::Request(e.to_string()))?;
     let mut s = space.state();
     for (index, q) in batch.configurations.iter().enumerate() {
         space.evaluate(q, &mut s).map_err(|error| EvalError::Configuration { index, error })?;
@@ -109,7 +108,10 @@ fn evaluate_many<A: MotorAlgebra<Scalar = f64>>(
     Ok(())
 }
 
-fn point_pair_result(s: &CdtsState<Motor<f64>>, pair: &mut PointPairState<Motor<f64>>) -> PointPairResult {
+fn point_pair_result<B: ConformalBackend>(
+    s: &CdtsState<Motor<f64>, B>,
+    pair: &mut PointPairState<Motor<f64>>,
+) -> PointPairResult {
     pair.evaluate(s);
     PointPairResult {
         basis: PointPair::<f64>::basis().iter().map(|b| b.to_string()).collect(),
@@ -144,7 +146,7 @@ pub fn load_model(robot: &str, ee_frame: Option<&str>) -> Result<ArmModel, EvalE
 }
 
 /// What an algebra adds to a two-arm result (the CGA point pair).
-type Extras<'a, A> = &'a mut dyn FnMut(&CdtsState<A>) -> Option<PointPairResult>;
+type Extras<'a, A, B> = &'a mut dyn FnMut(&CdtsState<A, B>) -> Option<PointPairResult>;
 
 /// A validated request: the robot, the arms' bases, and how to evaluate.
 struct Batch<'a> {
@@ -156,10 +158,10 @@ struct Batch<'a> {
 }
 
 /// Evaluates every configuration of `batch` in order and hands each result to `sink`.
-fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
+fn evaluate_with<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     batch: &Batch<'_>,
-    extras: Extras<'_, A>,
-    multi_extras: MultiExtras<'_, A>,
+    extras: Extras<'_, A, B>,
+    multi_extras: MultiExtras<'_, A, B>,
     sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
 ) -> Result<(), EvalError> {
     let model = &batch.model;
@@ -184,7 +186,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
         return evaluate_many(batch, multi_extras, sink, &checked, &limits);
     }
     if let [base] = batch.bases[..] {
-        let chain = Chain::<A>::new(model.clone(), &base).with_backend(batch.backend);
+        let chain = Chain::<A, B>::new(model.clone(), &base);
         let mut s = chain.state();
         for (index, q) in batch.configurations.iter().enumerate() {
             chain
@@ -213,12 +215,11 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>>(
         }
         return Ok(());
     }
-    let arms = DualArm::<A>::new(
+    let arms = DualArm::<A, B>::new(
         Chain::new(model.clone(), &batch.bases[0]),
         Chain::new(model.clone(), &batch.bases[1]),
         batch.convention,
-    )
-    .with_backend(batch.backend);
+    );
     let mut s = arms.state();
     for (index, q) in batch.configurations.iter().enumerate() {
         arms.evaluate(q, &mut s).map_err(|error| EvalError::Configuration { index, error })?;
@@ -275,11 +276,11 @@ fn dispatch(
     batch: &Batch<'_>,
     sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
 ) -> Result<(), EvalError> {
-    match algebra {
+    crate::with_backend!(batch.backend, B => match algebra {
         AlgebraName::Cga => {
             let n = batch.model.dof();
             let (mut pair, mut primitive) = (PointPairState::new(n, n), None);
-            evaluate_with::<Motor<f64>>(
+            evaluate_with::<Motor<f64>, B>(
                 batch,
                 &mut |s| Some(point_pair_result(s, &mut pair)),
                 &mut |s| conformal_result(s, batch.convention, &mut primitive),
@@ -287,12 +288,12 @@ fn dispatch(
             )
         }
         AlgebraName::Dq => {
-            evaluate_with::<DualQuaternion<f64>>(batch, &mut |_| None, &mut |_| MultiExtra::default(), sink)
+            evaluate_with::<DualQuaternion<f64>, B>(batch, &mut |_| None, &mut |_| MultiExtra::default(), sink)
         }
         AlgebraName::Pga => {
-            evaluate_with::<cdts_pga::Motor<f64>>(batch, &mut |_| None, &mut |_| MultiExtra::default(), sink)
+            evaluate_with::<cdts_pga::Motor<f64>, B>(batch, &mut |_| None, &mut |_| MultiExtra::default(), sink)
         }
-    }
+    })
 }
 
 /// The response without its results: what answered, and how.

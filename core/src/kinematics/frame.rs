@@ -12,10 +12,12 @@
 use crate::robot::Pose;
 use cdts_algebra::{lit, Coefficients, Scalar};
 
-/// A rigid transform in the canonical chart.
+/// A rigid transform in the canonical chart: a joint frame of the canonical backend.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Frame<T> {
+pub struct Frame<T> {
+    /// The rotation quaternion `[w, x, y, z]`.
     pub r: [T; 4],
+    /// The translation.
     pub t: [T; 3],
 }
 

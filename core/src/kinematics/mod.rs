@@ -12,15 +12,19 @@
 
 use crate::robot::{ArmModel, JointKind, Pose, LENGTH_LIMIT};
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, Backend, MotorAlgebra, Scalar};
+use cdts_algebra::{lit, Backend, Canonical, MotorAlgebra};
 use nalgebra::ComplexField;
 use nalgebra::{Dyn, Matrix3, Matrix6xX, OMatrix, Quaternion, UnitQuaternion, Vector3, U8};
 use std::fmt;
 
+mod backend;
+mod canonical;
 pub(crate) mod frame;
 mod native;
-use frame::{Axis, Frame, Placement};
-use native::NativeChain;
+pub use backend::KinematicsBackend;
+pub use canonical::CanonicalArm;
+pub use frame::Frame as CanonicalFrame;
+pub use native::NativeArm;
 
 /// An 8 x n analytic Jacobian: column i is `∂M/∂q_i` as motor coefficients.
 pub type AnalyticJacobian<T> = OMatrix<T, U8, Dyn>;
@@ -152,64 +156,14 @@ pub fn motor_of<A: MotorAlgebra>(pose: &Pose) -> A {
     A::from_rotation_translation(&rotation, &pose.translation.map(lit))
 }
 
-/// Joints processed together: the half angles' sines and cosines, and the Jacobian columns.
-const LANES: usize = 8;
-
-/// The canonical Jacobian column `W_i M` of a revolute joint (eq. 5 as `∂M/∂q_i = W_i M`): with
-/// the joint's world axis line `W_i = u + ε t_i × u` (`u` half the world axis) and
-/// `M_d = ½ t_e M_r`, the column is `[u M_r; n M_r]` with `n = ½ u t_e + t_i × u
-/// = (-u·½t_e, u × (½t_e - t_i))`: two quaternion products with `M_r`.
-#[inline(always)]
-fn joint_column<T: Scalar>(u: &[T; 3], t: &[T; 3], half_ee: &[T; 3], mr: &[T; 4]) -> [T; 8] {
-    let h = [half_ee[0] - t[0], half_ee[1] - t[1], half_ee[2] - t[2]];
-    let n0 = -(u[0] * half_ee[0] + u[1] * half_ee[1] + u[2] * half_ee[2]);
-    let [n1, n2, n3] = frame::cross(u, &h);
-    let (r, d) = (frame::pure_mul(u, mr), frame::qmul(&[n0, n1, n2, n3], mr));
-    [r[0], r[1], r[2], r[3], d[0], d[1], d[2], d[3]]
-}
-
-/// A joint's constant data in the canonical chart.
-#[derive(Clone, Copy, Debug)]
-struct JointFrame<T> {
-    kind: JointKind,
-    /// The placement `P`, classified by its zeros.
-    placement: Placement<T>,
-    /// The axis in the joint frame, classified.
-    axis: Axis<T>,
-    /// Prismatic motion: the placement, and the axis in the parent frame `R_P a`.
-    dense: Frame<T>,
-    moved_axis: [T; 3],
-}
-
-impl<T: Scalar> JointFrame<T> {
-    /// `F P exp(q G)`: the joint's frame after its motion, from its parent's frame `F`, with
-    /// `(c, s)` the cosine and sine of `q / 2` (unused by a prismatic joint).
-    #[inline(always)]
-    fn advance(&self, parent: &Frame<T>, q: T, c: T, s: T) -> Frame<T> {
-        match self.kind {
-            JointKind::Revolute => {
-                let placed = self.placement.after(parent);
-                Frame { r: self.axis.turned(&placed.r, c, s), t: placed.t }
-            }
-            JointKind::Prismatic => parent.compose(&Frame {
-                r: self.dense.r,
-                t: core::array::from_fn(|i| self.dense.t[i] + q * self.moved_axis[i]),
-            }),
-        }
-    }
-}
-
-/// An arm model instantiated for the algebra `A`, with a base pose.
+/// An arm model instantiated for the algebra `A` and evaluated by the backend `B`, with a base
+/// pose.
 ///
-/// One kinematics pass composes the joint transforms in the canonical chart (rotation
-/// quaternion and translation) and maps the frames, the end effector and each Jacobian column
-/// into the algebra's coefficients by its chart. The Jacobian column of joint i is
-/// `∂M/∂q_i = W_i M` (eq. 5 rewritten: `F_i G_i S_i = (F_i G_i F̃_i) M`), with `W_i` the joint's
-/// world axis line `½(u + ε p × u)` (revolute) or `½ ε u` (prismatic): no suffix products.
-/// [`Chain::new`] classifies every constant transform by its zeros (a placement about one
-/// principal axis, a translation along one axis, a principal joint axis), so that each product
-/// of the pass costs only the multiplications its non-zero terms need, with the same result as
-/// the dense product.
+/// The backend is a type ([`KinematicsBackend`]) with its own model data and its own joint
+/// frames: [`Canonical`] (the default) composes in the canonical chart with every constant
+/// transform classified by its zeros ([`CanonicalArm`]); [`cdts_algebra::Native`] in the
+/// algebra's own product and exp ([`NativeArm`]). Both give eq. 4 and eq. 5; the choice is made
+/// once, where the chain is built (`Chain::<A, Native>::new`, or [`Chain::with_backend`]).
 ///
 /// ```
 /// use cdts_algebra::MotorAlgebra;
@@ -219,6 +173,10 @@ impl<T: Scalar> JointFrame<T> {
 /// use cdts_dq::DualQuaternion;
 ///
 /// let chain = Chain::<DualQuaternion<f64>>::new(panda(DEFAULT_EE_FRAME)?, &Pose::identity());
+/// // The same arm in the algebra's own operations: the same motor to rounding.
+/// let native = chain.clone().with_backend::<cdts_algebra::Native>();
+/// let (a, b) = (chain.forward(&PANDA_READY)?, native.forward(&PANDA_READY)?);
+/// assert!((a.coefficients() - b.coefficients()).norm() < 1e-14);
 /// let mut state = chain.state(); // reuse it: evaluation allocates nothing
 /// chain.evaluate(&PANDA_READY, &mut state)?;
 /// assert_eq!(state.jacobian.shape(), (8, 7));
@@ -228,112 +186,76 @@ impl<T: Scalar> JointFrame<T> {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Clone, Debug)]
-pub struct Chain<A: MotorAlgebra> {
+pub struct Chain<A: MotorAlgebra, B: KinematicsBackend = Canonical> {
     model: ArmModel,
+    base_pose: Pose,
     base: A,
-    base_frame: Frame<A::Scalar>,
-    joints: Vec<JointFrame<A::Scalar>>,
-    tip: Placement<A::Scalar>,
-    backend: Backend,
-    native: NativeChain<A>,
+    arm: B::Arm<A>,
 }
 
 /// Everything one kinematics pass computes; reuse it across calls (no allocation).
 #[derive(Clone, Debug)]
-pub struct ChainState<A: MotorAlgebra> {
+pub struct ChainState<A: MotorAlgebra, B: KinematicsBackend = Canonical> {
     /// The end-effector motor `M`.
     pub ee: A,
     /// The analytic Jacobian `∂M/∂q` (8 x n).
     pub jacobian: AnalyticJacobian<A::Scalar>,
-    /// The joint frames `F_i` in the canonical chart (canonical backend; mapped into the
-    /// algebra on request).
-    canonical: Vec<Frame<A::Scalar>>,
-    /// The joint frames `F_i` as motors of the algebra (native backend).
-    frames: Vec<A>,
-    /// The backend that filled this state.
-    backend: Backend,
+    /// The joint frames `F_i`, as the backend keeps them.
+    frames: Vec<B::Frame<A>>,
 }
 
-impl<A: MotorAlgebra> ChainState<A> {
+impl<A: MotorAlgebra, B: KinematicsBackend> ChainState<A, B> {
     /// `F_i`: the world frame of joint i after its motion, as a motor of the algebra.
     pub fn frame(&self, i: usize) -> A {
-        match self.backend {
-            Backend::Native => self.frames[i],
-            Backend::Canonical => A::from_canonical(&self.canonical[i].canonical()),
-        }
+        B::motor::<A>(&self.frames[i])
     }
 
     /// Every joint frame, as motors of the algebra.
     pub fn frames(&self) -> impl Iterator<Item = A> + '_ {
-        (0..self.dof()).map(|i| self.frame(i))
+        self.frames.iter().map(B::motor::<A>)
     }
 
     /// The backend that filled this state.
     pub fn backend(&self) -> Backend {
-        self.backend
+        B::NAME
     }
 
     /// Rotation matrix and position of joint frame i.
     pub fn frame_rotation_translation(&self, i: usize) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>) {
-        if self.backend == Backend::Native {
-            return self.frames[i].to_rotation_translation();
-        }
-        let f = &self.canonical[i];
-        let q = UnitQuaternion::new_unchecked(Quaternion::new(f.r[0], f.r[1], f.r[2], f.r[3]));
-        (q.to_rotation_matrix().into_inner(), Vector3::new(f.t[0], f.t[1], f.t[2]))
+        B::rotation_translation::<A>(&self.frames[i])
     }
 
     /// Number of joints.
     pub fn dof(&self) -> usize {
-        self.canonical.len()
+        self.frames.len()
     }
 }
 
-impl<A: MotorAlgebra> Chain<A> {
-    /// Instantiates `model` for the algebra, with its root link at `base` in the world.
+impl<A: MotorAlgebra, B: KinematicsBackend> Chain<A, B> {
+    /// Instantiates `model` for the algebra and the backend, with its root link at `base` in the
+    /// world.
     pub fn new(model: ArmModel, base: &Pose) -> Self {
-        let joints = model
-            .joints
-            .iter()
-            .map(|j| {
-                let dense = Frame::of(&j.placement);
-                let a = [j.axis.x, j.axis.y, j.axis.z].map(lit);
-                JointFrame {
-                    kind: j.kind,
-                    placement: Placement::new(&dense),
-                    axis: Axis::classify(&a),
-                    dense,
-                    moved_axis: frame::rotate(&dense.r, &a),
-                }
-            })
-            .collect();
-        let tip = Placement::new(&Frame::of(&model.tip));
-        let native = NativeChain::new(&model, base);
-        Chain {
-            base: motor_of::<A>(base),
-            base_frame: Frame::of(base),
-            tip,
-            joints,
-            model,
-            backend: Backend::default(),
-            native,
-        }
+        Chain { arm: B::arm::<A>(&model, base), base: motor_of::<A>(base), base_pose: *base, model }
     }
 
-    /// The same chain, evaluated by `backend` ([`Backend::Canonical`] unless set).
-    pub fn with_backend(mut self, backend: Backend) -> Self {
-        self.backend = backend;
-        self
+    /// The same arm, evaluated by the backend `C` (its model data built afresh).
+    pub fn with_backend<C: KinematicsBackend>(self) -> Chain<A, C> {
+        Chain::new(self.model, &self.base_pose)
     }
 
     /// The backend that evaluates this chain.
     pub fn backend(&self) -> Backend {
-        self.backend
+        B::NAME
     }
 
     /// The model.
     pub fn model(&self) -> &ArmModel {
         &self.model
+    }
+
+    /// The base pose the chain was built with.
+    pub fn base_pose(&self) -> &Pose {
+        &self.base_pose
     }
 
     /// Number of joints.
@@ -347,14 +269,12 @@ impl<A: MotorAlgebra> Chain<A> {
     }
 
     /// A state buffer sized for this chain.
-    pub fn state(&self) -> ChainState<A> {
+    pub fn state(&self) -> ChainState<A, B> {
         let n = self.dof();
         ChainState {
             ee: A::identity(),
             jacobian: AnalyticJacobian::zeros(n),
-            canonical: vec![self.base_frame; n],
-            frames: vec![self.base; n],
-            backend: self.backend,
+            frames: vec![B::base_frame::<A>(&self.arm); n],
         }
     }
 
@@ -381,71 +301,19 @@ impl<A: MotorAlgebra> Chain<A> {
     /// Forward kinematics only: the end-effector motor.
     pub fn forward(&self, q: &[A::Scalar]) -> Result<A, KinematicsError> {
         self.check(q)?;
-        if self.backend == Backend::Native {
-            return Ok(self.native.forward(q));
-        }
-        let last = self.pass(q, |_, _| ());
-        Ok(A::from_canonical(&self.tip.after(&last).canonical()))
-    }
-
-    /// The kinematics pass over a checked configuration: hands each joint frame to `visit` and
-    /// returns the last. The half angles' sines and cosines are taken eight joints at a time
-    /// (independent of the chain of products, and vectorised).
-    #[inline(always)]
-    fn pass(&self, q: &[A::Scalar], mut visit: impl FnMut(usize, &Frame<A::Scalar>)) -> Frame<A::Scalar> {
-        let mut frame = self.base_frame;
-        let one_half = lit::<A::Scalar>(0.5);
-        for (chunk, (joints, q)) in self.joints.chunks(LANES).zip(q.chunks(LANES)).enumerate() {
-            let mut half = [nalgebra::zero::<A::Scalar>(); LANES];
-            for (h, &qi) in half.iter_mut().zip(q) {
-                *h = one_half * qi;
-            }
-            let (sin, cos) = A::Scalar::sin_cos_lanes(&half);
-            for (k, (joint, &qk)) in joints.iter().zip(q).enumerate() {
-                frame = joint.advance(&frame, qk, cos[k], sin[k]);
-                visit(chunk * LANES + k, &frame);
-            }
-        }
-        frame
+        Ok(B::forward::<A>(&self.arm, q))
     }
 
     /// One kinematics pass: every joint frame, the end-effector motor and the analytic Jacobian.
-    pub fn evaluate(&self, q: &[A::Scalar], state: &mut ChainState<A>) -> Result<(), KinematicsError> {
+    pub fn evaluate(&self, q: &[A::Scalar], state: &mut ChainState<A, B>) -> Result<(), KinematicsError> {
         self.check(q)?;
-        state.backend = self.backend;
-        if self.backend == Backend::Native {
-            self.native.evaluate(q, state);
-            return Ok(());
-        }
-        let last = self.pass(q, |i, frame| state.canonical[i] = *frame);
-        let tip = self.tip.after(&last);
-        let ee = tip.canonical();
-        let (zero, one_half) = (nalgebra::zero::<A::Scalar>(), lit::<A::Scalar>(0.5));
-        state.ee = A::from_canonical(&ee);
-        let mr = [ee[0], ee[1], ee[2], ee[3]];
-        let half_ee = tip.t.map(|v| one_half * v);
-        let columns = state.jacobian.as_mut_slice();
-        for (i, joint) in self.joints.iter().enumerate() {
-            let f = &state.canonical[i];
-            let c = joint_column(&joint.axis.half_moved(&f.r), &f.t, &half_ee, &mr);
-            let c = match joint.kind {
-                JointKind::Revolute => c,
-                // ½ ε u M: the revolute column's real part moves to the dual part.
-                JointKind::Prismatic => [zero, zero, zero, zero, c[0], c[1], c[2], c[3]],
-            };
-            // The chart map (as in space.rs) written in place: moved into a shared helper, the
-            // compiler schedules this loop worse (CGA FK + Jacobian 151 -> 164 ns, measured).
-            let out = &mut columns[8 * i..8 * (i + 1)];
-            for r in 0..8 {
-                out[A::CHART.index[r]] = cdts_algebra::chart::scale(1.0 / A::CHART.factor[r], c[r]);
-            }
-        }
+        state.ee = B::evaluate::<A>(&self.arm, q, &mut state.frames, &mut state.jacobian);
         Ok(())
     }
 
     /// The spatial geometric Jacobian (Pinocchio's WORLD frame), rows `[v; w]`: the twist of
     /// the end effector expressed at the world origin, from an evaluated state.
-    pub fn geometric_jacobian_world(&self, state: &ChainState<A>) -> Matrix6xX<A::Scalar> {
+    pub fn geometric_jacobian_world(&self, state: &ChainState<A, B>) -> Matrix6xX<A::Scalar> {
         let mut j = Matrix6xX::zeros(self.dof());
         for (i, joint) in self.model.joints.iter().enumerate() {
             let (rot, p) = state.frame_rotation_translation(i);
@@ -462,7 +330,7 @@ impl<A: MotorAlgebra> Chain<A> {
 
     /// The geometric Jacobian in Pinocchio's LOCAL_WORLD_ALIGNED frame, rows `[v; w]`: the
     /// linear velocity of the end-effector point and the angular velocity, in world axes.
-    pub fn geometric_jacobian_local_world_aligned(&self, state: &ChainState<A>) -> Matrix6xX<A::Scalar> {
+    pub fn geometric_jacobian_local_world_aligned(&self, state: &ChainState<A, B>) -> Matrix6xX<A::Scalar> {
         let mut j = self.geometric_jacobian_world(state);
         let p = state.ee.translation();
         for i in 0..self.dof() {

@@ -8,10 +8,10 @@
 //! classification of zeros: the algebra's product does all the work, which is what a comparison
 //! of algebras measures.
 
-use super::{AnalyticJacobian, ChainState};
+use super::{AnalyticJacobian, KinematicsBackend};
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::{lit, Generator, LogConvention, MotorAlgebra};
-use nalgebra::{ComplexField, RealField, Vector3};
+use cdts_algebra::{lit, Generator, LogConvention, MotorAlgebra, MotorChart, Native};
+use nalgebra::{ComplexField, Matrix3, RealField, Vector3};
 
 /// A joint in the algebra: its placement, its generator and the generator as an element.
 #[derive(Clone, Debug)]
@@ -24,7 +24,7 @@ struct NativeJoint<A: MotorAlgebra> {
 
 /// An arm's constant motors and generators in the algebra `A`.
 #[derive(Clone, Debug)]
-pub(crate) struct NativeChain<A: MotorAlgebra> {
+pub struct NativeArm<A: MotorAlgebra> {
     base: A,
     joints: Vec<NativeJoint<A>>,
     tip: A,
@@ -61,8 +61,8 @@ impl<A: MotorAlgebra> NativeJoint<A> {
     }
 }
 
-impl<A: MotorAlgebra> NativeChain<A> {
-    pub(crate) fn new(model: &ArmModel, base: &Pose) -> Self {
+impl<A: MotorAlgebra> NativeArm<A> {
+    fn new(model: &ArmModel, base: &Pose) -> Self {
         // Ġ = J_exp(0) G: the algebra's own exp Jacobian at the identity, the same for every joint.
         let (_, at_identity) = A::exp_with_jacobian(&Generator::zeros(), LogConvention::Decoupled);
         let joints = model
@@ -79,7 +79,7 @@ impl<A: MotorAlgebra> NativeChain<A> {
                 }
             })
             .collect();
-        NativeChain { base: motor::<A>(base), joints, tip: motor::<A>(&model.tip) }
+        NativeArm { base: motor::<A>(base), joints, tip: motor::<A>(&model.tip) }
     }
 
     /// `F_i = F_{i-1} P_i exp(q_i G_i)` for every joint (into `frames`), and the end effector.
@@ -94,23 +94,47 @@ impl<A: MotorAlgebra> NativeChain<A> {
         }
         frame.compose(&self.tip)
     }
+}
 
-    /// The end-effector motor of a checked configuration.
-    pub(crate) fn forward(&self, q: &[A::Scalar]) -> A {
-        self.pass(q, |_, _| ())
+impl KinematicsBackend for Native {
+    type Arm<A: MotorAlgebra> = NativeArm<A>;
+    type Frame<A: MotorAlgebra> = A;
+
+    fn arm<A: MotorAlgebra>(model: &ArmModel, base: &Pose) -> Self::Arm<A> {
+        NativeArm::new(model, base)
     }
 
-    /// Frames, end effector and analytic Jacobian of a checked configuration.
-    pub(crate) fn evaluate(&self, q: &[A::Scalar], state: &mut ChainState<A>) {
-        let frames = &mut state.frames;
-        let ee = self.pass(q, |i, f| frames[i] = *f);
-        state.ee = ee;
-        let columns: &mut AnalyticJacobian<A::Scalar> = &mut state.jacobian;
-        for (i, joint) in self.joints.iter().enumerate() {
+    fn base_frame<A: MotorAlgebra>(arm: &Self::Arm<A>) -> A {
+        arm.base
+    }
+
+    #[inline]
+    fn forward<A: MotorAlgebra>(arm: &Self::Arm<A>, q: &[A::Scalar]) -> A {
+        arm.pass(q, |_, _| ())
+    }
+
+    #[inline]
+    fn evaluate<A: MotorAlgebra>(
+        arm: &Self::Arm<A>,
+        q: &[A::Scalar],
+        frames: &mut [A],
+        jacobian: &mut AnalyticJacobian<A::Scalar>,
+    ) -> A {
+        let ee = arm.pass(q, |i, f| frames[i] = *f);
+        for (i, joint) in arm.joints.iter().enumerate() {
             // eq. 5: ∂M/∂q_i = F_i Ġ_i F̃_i M.
-            let f = &state.frames[i];
+            let f = &frames[i];
             let column = f.compose(&joint.rate).compose(&f.reverse()).compose(&ee);
-            columns.fixed_view_mut::<8, 1>(0, i).copy_from(&column.coefficients());
+            jacobian.fixed_view_mut::<8, 1>(0, i).copy_from(&column.coefficients());
         }
+        ee
+    }
+
+    fn motor<A: MotorAlgebra>(frame: &A) -> A {
+        *frame
+    }
+
+    fn rotation_translation<A: MotorAlgebra>(frame: &A) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>) {
+        frame.to_rotation_translation()
     }
 }

@@ -7,7 +7,7 @@
 
 use super::{rate, unit_direction, CdtsView, MotorSource, Residual, Rows, ScalarOf, TaskError};
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, Coefficients, LogConvention, MotorAlgebra};
+use cdts_algebra::{lit, Coefficients, LogConvention, MotorAlgebra, MotorBackend};
 use nalgebra::{SMatrix, Vector3};
 
 /// The positions, in an algebra's own coefficient order, of the six pure (bivector)
@@ -99,7 +99,7 @@ impl<A: MotorAlgebra, S: CdtsView<Algebra = A>> Residual<S> for MotorTarget<A> {
         let error = error.with_positive_scalar();
         cdts_algebra::canonical::check_loggable(&error.to_canonical(), "log").map_err(TaskError::Algebra)?;
         // The logarithm of the backend that computed the state: the algebra's own, or the chart's.
-        let (log, log_jacobian) = state.cdts().backend.log_with_jacobian_unchecked(&error, self.convention);
+        let (log, log_jacobian) = <S::Backend as MotorBackend>::log_with_jacobian_unchecked(&error, self.convention);
         value.copy_from_slice(log.as_slice());
         // ∂/∂q log(s M̃t M) = s J_log · H⁺(M̃t) · ∂M/∂q.
         let chain: SMatrix<A::Scalar, 6, 8> = log_jacobian * self.target_reverse.left_matrix() * sign;

@@ -21,7 +21,7 @@ pub mod problem;
 pub mod projective;
 
 use crate::kinematics::AnalyticJacobian;
-use crate::space::{CdtsError, CdtsState, DualArm};
+use crate::space::{CdtsBackend, CdtsError, CdtsState, DualArm};
 use cdts_algebra::{lit, AlgebraError, MotorAlgebra};
 use nalgebra::{DMatrix, DMatrixViewMut, DVector, Vector3};
 use std::fmt;
@@ -167,7 +167,7 @@ impl MotorSource {
 
     /// The motor, its analytic Jacobian and the first configuration column the Jacobian's
     /// columns belong to.
-    pub fn of<A: MotorAlgebra>(self, s: &CdtsState<A>) -> (&A, &AnalyticJacobian<A::Scalar>, usize) {
+    pub fn of<A: MotorAlgebra, B: CdtsBackend>(self, s: &CdtsState<A, B>) -> (&A, &AnalyticJacobian<A::Scalar>, usize) {
         match self {
             MotorSource::Arm1 => (&s.arm1.ee, &s.arm1.jacobian, 0),
             MotorSource::Arm2 => (&s.arm2.ee, &s.arm2.jacobian, s.arm1.jacobian.ncols()),
@@ -187,13 +187,16 @@ pub fn rate<A: MotorAlgebra>(j: &AnalyticJacobian<A::Scalar>, k: usize) -> A {
 pub trait CdtsView {
     /// The motor algebra.
     type Algebra: MotorAlgebra;
+    /// The backend that computed the state (tasks take their logarithms from the same one).
+    type Backend: CdtsBackend;
     /// The CDTS state.
-    fn cdts(&self) -> &CdtsState<Self::Algebra>;
+    fn cdts(&self) -> &CdtsState<Self::Algebra, Self::Backend>;
 }
 
-impl<A: MotorAlgebra> CdtsView for CdtsState<A> {
+impl<A: MotorAlgebra, B: CdtsBackend> CdtsView for CdtsState<A, B> {
     type Algebra = A;
-    fn cdts(&self) -> &CdtsState<A> {
+    type Backend = B;
+    fn cdts(&self) -> &CdtsState<A, B> {
         self
     }
 }
@@ -272,20 +275,20 @@ pub trait F64Evaluator: Evaluator<State: CdtsView<Algebra: MotorAlgebra<Scalar =
 
 impl<E: Evaluator<State: CdtsView<Algebra: MotorAlgebra<Scalar = f64>>>> F64Evaluator for E {}
 
-fn limits<A: MotorAlgebra>(arms: &DualArm<A>, upper: bool) -> Vec<f64> {
+fn limits<A: MotorAlgebra, B: CdtsBackend>(arms: &DualArm<A, B>, upper: bool) -> Vec<f64> {
     let pick = |m: &crate::robot::ArmModel| if upper { m.upper_limits() } else { m.lower_limits() };
     pick(arms.arm1.model()).into_iter().chain(pick(arms.arm2.model())).collect()
 }
 
-impl<A: MotorAlgebra> Evaluator for DualArm<A> {
-    type State = CdtsState<A>;
+impl<A: MotorAlgebra, B: CdtsBackend> Evaluator for DualArm<A, B> {
+    type State = CdtsState<A, B>;
     fn dof(&self) -> usize {
         DualArm::dof(self)
     }
-    fn new_state(&self) -> CdtsState<A> {
+    fn new_state(&self) -> CdtsState<A, B> {
         self.state()
     }
-    fn evaluate(&self, q: &[A::Scalar], state: &mut CdtsState<A>) -> Result<(), TaskError> {
+    fn evaluate(&self, q: &[A::Scalar], state: &mut CdtsState<A, B>) -> Result<(), TaskError> {
         DualArm::evaluate(self, q, state).map_err(TaskError::Kinematics)
     }
     fn lower_limits(&self) -> Vec<f64> {
