@@ -5,6 +5,7 @@
 use cdts::compare::kernels::KINEMATIC_KERNELS;
 use cdts::compare::{self, entry, Report, ALGEBRAS, SOLVE_KERNELS};
 use cdts_algebra::Backend;
+use cdts_api::registry::Algebra;
 use std::process::Command;
 use std::sync::OnceLock;
 use std::time::Duration;
@@ -23,7 +24,7 @@ fn every_kernel_algebra_and_backend_is_in_the_report() {
     for kernel in KINEMATIC_KERNELS.iter().chain(&SOLVE_KERNELS) {
         for algebra in ALGEBRAS {
             let conformal_only = ["pointpair", "task_reach_point", "task_reach_sphere", "ik_reach_point"];
-            let expressed = algebra == "cga" || !conformal_only.contains(kernel);
+            let expressed = algebra == Algebra::Cga || !conformal_only.contains(kernel);
             for backend in Backend::ALL {
                 let e = entry(r, kernel, algebra, backend);
                 assert_eq!(e.is_some(), expressed, "{kernel} {algebra} {backend:?}");

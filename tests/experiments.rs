@@ -22,6 +22,15 @@ fn fk(q: &[f64]) -> CdtsState<Dq, Native> {
 
 fn experiment(name: &str) -> Experiment {
     let e = run_experiment(name).unwrap();
+    // Solved in exactly the algebras the task catalogue says express its tasks.
+    let mut solved: Vec<String> = e.solves.iter().map(|s| s.algebra.clone()).collect();
+    solved.extend(e.series.iter().map(|s| s.algebra.clone()));
+    if let Some(multi) = e.extra.get("multi_solves").and_then(|m| m.as_array()) {
+        solved.extend(multi.iter().filter_map(|s| s["algebra"].as_str().map(str::to_string)));
+    }
+    solved.sort();
+    solved.dedup();
+    assert_eq!(solved, cdts::experiments::algebras_of(name), "{name}");
     for s in &e.solves {
         assert!(
             s.status == "converged" || s.status == "stationary",

@@ -17,6 +17,12 @@ pub enum Algebra {
     Pga,
 }
 
+impl std::fmt::Display for Algebra {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// The double-precision motor type of each algebra, for [`with_algebra!`](crate::with_algebra).
 pub type Cga = cdts_cga::Motor<f64>;
 /// See [`Cga`].

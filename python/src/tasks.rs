@@ -3,41 +3,14 @@
 //! otherwise; a task an algebra cannot express is a `ValueError` saying so.
 
 use crate::convert::{value_error, vector};
-use crate::options::Algebra;
-use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, LogConvention, MotorAlgebra};
-use cdts_conformal::tasks::{self as conformal, axis_line, Containment, CooperativePointReach, PrimitiveReach};
-use cdts_conformal::{ConformalBackend, ConformalState};
 use cdts_core::robot::LENGTH_LIMIT;
-use cdts_core::space::{CdtsBackend, CdtsState};
-use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::joint::{JointLimits, JointTarget};
-use cdts_core::tasks::projective::{PlaneIncidence, PointDistance};
-use cdts_core::tasks::{BoxedResidual, CdtsView, MotorSource, TaskStack};
+use cdts_core::tasks::{MotorSource, TaskStack};
 use nalgebra::Vector3;
 use pyo3::prelude::*;
 
-type Cga = cdts_cga::Motor<f64>;
-type Dq = cdts_dq::DualQuaternion<f64>;
-type Pga = cdts_pga::Motor<f64>;
-
-/// What a task is, in plain data (built into a residual per algebra).
-#[derive(Clone, Debug)]
-pub enum Spec {
-    ReachMotor { source: MotorSource, motor: Vec<f64> },
-    ReachPose { source: MotorSource, rotation: nalgebra::UnitQuaternion<f64>, translation: Vector3<f64> },
-    Position { source: MotorSource, target: Vector3<f64> },
-    Distance(f64),
-    PointOnPlane { source: MotorSource, normal: Vector3<f64>, offset: f64 },
-    LineAlignment { lines: [(Vector3<f64>, Vector3<f64>); 2] },
-    AbsoluteAxis(Vector3<f64>),
-    CooperativePoint(Vector3<f64>),
-    PointPairInCircle { center: Vector3<f64>, normal: Vector3<f64>, radius: f64 },
-    PointPairInSphere { center: Vector3<f64>, radius: f64 },
-    PointOnSphere { source: MotorSource, center: Vector3<f64>, radius: f64 },
-    JointTarget(Vec<f64>),
-    JointLimits { lower: Vec<f64>, upper: Vec<f64> },
-}
+pub use cdts_api::tasks::TaskBuilder;
+/// What a task is, in plain data: the catalogue's, built per algebra by its [`TaskBuilder`].
+pub use cdts_api::tasks::TaskSpec as Spec;
 
 /// A task (residual and Jacobian), built for an arm's algebra when a solver, `Mpc` or
 /// `residual` uses it. Construct with the static methods, e.g. `Task.point_pair_in_circle(c, n, r)`.
@@ -199,115 +172,6 @@ impl Task {
     }
 }
 
-fn not_expressed(spec: &Spec, algebra: Algebra) -> PyErr {
-    value_error(format!(
-        "{spec:?} is not expressible in {}: it needs CGA's point pair, circles or spheres",
-        algebra.name()
-    ))
-}
-
-fn err(e: impl std::fmt::Display) -> PyErr {
-    value_error(e.to_string())
-}
-
-/// The formulations every motor algebra has (DQ-CDTS's); `None` for the conformal-only tasks.
-fn motor_task<A: MotorAlgebra<Scalar = f64>, S: CdtsView<Algebra = A> + 'static>(
-    spec: &Spec,
-) -> PyResult<Option<BoxedResidual<S>>> {
-    let d = LogConvention::Decoupled;
-    Ok(Some(match spec {
-        Spec::ReachMotor { source, motor } => {
-            let target = A::from_coefficients(&nalgebra::SVector::<f64, 8>::from_column_slice(motor));
-            Box::new(generic::MotorTarget::new(*source, &target, d))
-        }
-        Spec::ReachPose { source, rotation, translation } => {
-            Box::new(generic::MotorTarget::new(*source, &A::from_rotation_translation(rotation, translation), d))
-        }
-        Spec::Position { source, target } => Box::new(generic::Position { source: *source, target: *target }),
-        Spec::Distance(distance) => Box::new(generic::Distance { distance: *distance }),
-        Spec::PointOnPlane { source, normal, offset } => {
-            Box::new(generic::PointOnPlane::new(*source, normal, *offset).map_err(err)?)
-        }
-        Spec::LineAlignment { lines: [(p1, u1), (p2, u2)] } => Box::new(generic::LineAlignment {
-            line1: line_element::<A>(p1, u1).map_err(err)?,
-            line2: line_element::<A>(p2, u2).map_err(err)?,
-        }),
-        Spec::AbsoluteAxis(axis) => {
-            Box::new(generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), axis).map_err(err)? })
-        }
-        Spec::JointTarget(q0) => Box::new(JointTarget { reference: q0.clone() }),
-        Spec::JointLimits { lower, upper } => Box::new(JointLimits { lower: lower.clone(), upper: upper.clone() }),
-        _ => return Ok(None),
-    }))
-}
-
-/// The states of an algebra's instances build its own formulation of each task: the one
-/// expressiveness table of the package (which task each algebra expresses, and how).
-pub trait TaskBuilder: CdtsView + Sized + 'static {
-    /// `spec` in this state's algebra (a `ValueError` for a task the algebra cannot express).
-    fn task(spec: &Spec) -> PyResult<BoxedResidual<Self>>;
-}
-
-impl<B: ConformalBackend> TaskBuilder for ConformalState<Cga, B> {
-    fn task(spec: &Spec) -> PyResult<BoxedResidual<Self>> {
-        cga_task(spec)
-    }
-}
-
-impl<B: CdtsBackend> TaskBuilder for CdtsState<Dq, B> {
-    fn task(spec: &Spec) -> PyResult<BoxedResidual<Self>> {
-        motor_task::<Dq, Self>(spec)?.ok_or_else(|| not_expressed(spec, Algebra::Dq))
-    }
-}
-
-impl<B: CdtsBackend> TaskBuilder for CdtsState<Pga, B> {
-    fn task(spec: &Spec) -> PyResult<BoxedResidual<Self>> {
-        pga_task(spec)
-    }
-}
-
-/// A task in CGA: its conformal formulations.
-fn cga_task<B: ConformalBackend>(spec: &Spec) -> PyResult<BoxedResidual<ConformalState<Cga, B>>> {
-    use cdts_cga::{Circle, Line, Plane, Sphere};
-    Ok(match spec {
-        Spec::Distance(distance) => Box::new(conformal::ConformalDistance { distance: *distance }),
-        Spec::PointOnPlane { source, normal, offset } => {
-            let plane = Plane::from_normal_distance(normal, *offset).map_err(err)?;
-            Box::new(PrimitiveReach::<Cga, cdts_cga::Point<f64>>::point(*source, &plane).ok_or_else(|| err("grade"))?)
-        }
-        Spec::LineAlignment { lines: [(p1, u1), (p2, u2)] } => Box::new(conformal::LineAlignment::<Cga> {
-            line1: Line::from_point_direction(p1, u1).map_err(err)?,
-            line2: Line::from_point_direction(p2, u2).map_err(err)?,
-        }),
-        Spec::AbsoluteAxis(axis) => {
-            Box::new(conformal::AbsoluteAxis::<Cga> { line: axis_line::<Cga>(axis).map_err(err)? })
-        }
-        Spec::CooperativePoint(p) => Box::new(CooperativePointReach::<Cga>::new(p)),
-        Spec::PointPairInCircle { center, normal, radius } => {
-            Box::new(Containment { target: Circle::from_center_radius_normal(center, *radius, normal).map_err(err)? })
-        }
-        Spec::PointPairInSphere { center, radius } => {
-            Box::new(Containment { target: Sphere::from_center_radius(center, *radius).map_err(err)? })
-        }
-        Spec::PointOnSphere { source, center, radius } => {
-            let sphere = Sphere::from_center_radius(center, *radius).map_err(err)?;
-            Box::new(PrimitiveReach::<Cga, cdts_cga::Point<f64>>::point(*source, &sphere).ok_or_else(|| err("grade"))?)
-        }
-        other => motor_task::<Cga, ConformalState<Cga, B>>(other)?.ok_or_else(|| not_expressed(other, Algebra::Cga))?,
-    })
-}
-
-/// A task in PGA: its own points and planes where it has them, DQ-CDTS's otherwise.
-fn pga_task<B: CdtsBackend>(spec: &Spec) -> PyResult<BoxedResidual<CdtsState<Pga, B>>> {
-    Ok(match spec {
-        Spec::Distance(distance) => Box::new(PointDistance { distance: *distance }),
-        Spec::PointOnPlane { source, normal, offset } => {
-            Box::new(PlaneIncidence::<Pga>::new(*source, normal, lit(*offset)).map_err(err)?)
-        }
-        other => motor_task::<Pga, CdtsState<Pga, B>>(other)?.ok_or_else(|| not_expressed(other, Algebra::Pga))?,
-    })
-}
-
 /// `(task, weight)` pairs from Python, a list of tasks or of `(task, weight)`.
 pub fn weighted(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<(Task, f64)>> {
     let items: Vec<Bound<'_, PyAny>> =
@@ -333,7 +197,7 @@ pub fn weighted(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<(Task, f64)>
 pub fn stack<S: TaskBuilder>(tasks: &[(Task, f64)]) -> PyResult<TaskStack<S>> {
     let mut out = TaskStack::new();
     for (task, w) in tasks {
-        out.push(S::task(&task.spec)?, *w);
+        out.push(S::task(&task.spec).map_err(|e| value_error(e.to_string()))?, *w);
     }
     Ok(out)
 }

@@ -21,7 +21,7 @@ pub fn svg(report: &Report) -> String {
     let counts = |k: &str, a: &str, b: &str| -> Option<u64> { report.get(k)?.get(a)?.as_ref()?.get(b).map(|e| e.mul) };
     let max = kernels
         .iter()
-        .flat_map(|k| ALGEBRAS.iter().flat_map(move |a| Backend::ALL.map(|b| counts(k, a, b.name()))))
+        .flat_map(|k| ALGEBRAS.iter().flat_map(move |a| Backend::ALL.map(|b| counts(k, a.name(), b.name()))))
         .flatten()
         .max()
         .unwrap_or(10) as f64;
@@ -66,12 +66,13 @@ pub fn svg(report: &Report) -> String {
             let y = y0 + i as f64 * ROW;
             let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{k}</text>"#, x0 - 6.0, y + 14.0);
             for (j, a) in ALGEBRAS.iter().enumerate() {
-                if let Some(n) = counts(k, a, backend.name()) {
+                if let Some(n) = counts(k, a.name(), backend.name()) {
                     let w = log_position(n as f64, decades);
                     let _ = writeln!(
                         s,
-                        r#"<rect x="{x0:.1}" y="{:.1}" width="{w:.1}" height="6" fill="{}"><title>{k} {a} {}: {n}</title></rect>"#,
+                        r#"<rect x="{x0:.1}" y="{:.1}" width="{w:.1}" height="6" fill="{}"><title>{k} {} {}: {n}</title></rect>"#,
                         y + 3.0 + j as f64 * 6.0,
+                        a.name(),
                         COLORS[j],
                         backend.name()
                     );
@@ -83,7 +84,7 @@ pub fn svg(report: &Report) -> String {
         let x = LEFT + j as f64 * 90.0;
         let y = height - 14.0;
         let _ = writeln!(s, r#"<rect x="{x}" y="{}" width="12" height="12" fill="{}"/>"#, y - 10.0, COLORS[j]);
-        let _ = writeln!(s, r#"<text x="{}" y="{y}">{}</text>"#, x + 16.0, a.to_uppercase());
+        let _ = writeln!(s, r#"<text x="{}" y="{y}">{}</text>"#, x + 16.0, a.name().to_uppercase());
     }
     s.push_str("</svg>\n");
     s

@@ -2,21 +2,20 @@
 //! code runs in `f64` (timed), in the counted scalar (operation counts), in double-double (the
 //! reference for the rounding error) and in `f32`.
 //!
-//! Each task kernel is the algebra's own formulation of the task (as `cdts tasks` lists them):
-//! CGA's conformal primitives, PGA's planes, DQ's Plücker lines and translations; a task an
-//! algebra cannot express has no instance for it.
+//! Each task kernel is a task of the catalogue ([`cdts_api::tasks`]) in the algebra's own
+//! formulation, as the expressiveness table lists them (CGA's conformal primitives, PGA's points
+//! and planes, DQ's Plücker lines and translations); a task an algebra does not express has no
+//! instance for it.
 
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, ConformalAlgebra, ConformalPrimitive, LogConvention, MotorAlgebra, ProjectiveAlgebra, Scalar};
-use cdts_conformal::tasks::{self as conformal, axis_line, CooperativePointReach, PrimitiveReach};
+use cdts_algebra::{ConformalAlgebra, ConformalPrimitive, LogConvention, MotorAlgebra, Scalar};
+use cdts_api::tasks::{TaskBuilder, TaskSpec};
 use cdts_conformal::ConformalBackend;
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{ArmModel, Pose};
 use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
-use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::projective::{PlaneIncidence, PointDistance};
-use cdts_core::tasks::{Evaluator, MotorSource, Residual, ScalarOf};
+use cdts_core::tasks::{CdtsView, Evaluator, MotorSource, Residual, ScalarOf};
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 
 /// Every kernel, in report order: the kinematics, the CDTS, the point pair, each task residual
@@ -171,127 +170,76 @@ impl<E: Evaluator> Instance<ScalarOf<E::State>> for Task<E> {
     }
 }
 
-/// The task data, shared by every algebra (the geometry of `cdts tasks`).
-fn target_pose() -> (UnitQuaternion<f64>, Vector3<f64>) {
-    (UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -1.2, 0.4)), Vector3::new(0.4, 0.1, 0.5))
-}
-const PLANE_NORMAL: [f64; 3] = [0.2, -0.3, 1.0];
-const PLANE_OFFSET: f64 = 0.4;
-const DISTANCE: f64 = 0.3;
-const REACH_POINT: [f64; 3] = [0.45, 0.32, 0.32];
-
-fn motor_in<A: MotorAlgebra>(r: &UnitQuaternion<f64>, t: &Vector3<f64>) -> A {
-    let q = r.quaternion();
-    let r = UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(lit(q.w), lit(q.i), lit(q.j), lit(q.k)));
-    A::from_rotation_translation(&r, &t.map(lit))
-}
-
-fn vector<T: Scalar>(v: [f64; 3]) -> Vector3<T> {
-    Vector3::new(lit(v[0]), lit(v[1]), lit(v[2]))
-}
-
-/// The second grasp line of the line-alignment task, in arm 2's end-effector frame.
-fn second_line() -> (Vector3<f64>, Vector3<f64>) {
-    (Vector3::new(0.1, 0.0, -0.03), Vector3::new(0.2, 1.0, -0.1).normalize())
-}
-
-/// The kernels every motor algebra expresses, in its motor-algebra (DQ-CDTS) formulation.
-fn motor_kernel<A: MotorAlgebra, B: CdtsBackend>(name: &str, cell: &Workcell) -> Option<Box<dyn Instance<A::Scalar>>> {
-    let arms = |c| cell.arms::<A, B>(c);
-    let decoupled = LogConvention::Decoupled;
-    let task =
-        |t: Box<dyn Residual<CdtsState<A, B>>>| -> Box<dyn Instance<A::Scalar>> { Task::boxed(arms(decoupled), t) };
-    Some(match name {
-        "fk" => Box::new(Fk { arms: arms(decoupled), ee: A::identity() }),
-        "jacobian" => {
-            let a = arms(decoupled);
-            Box::new(Jacobian { state: a.state(), arms: a })
-        }
-        "cdts" | "cdts_screw" => {
-            let a = arms(if name == "cdts" { decoupled } else { LogConvention::Screw });
-            Box::new(Cdts { state: a.state(), arms: a })
-        }
+/// The task of each task kernel, in the catalogue's terms (the same data for every algebra; each
+/// algebra builds its own formulation of it, as `cdts tasks` lists them).
+fn task_spec(kernel: &str) -> Option<TaskSpec> {
+    let (x, z) = (Vector3::x(), Vector3::z());
+    Some(match kernel {
         "task_reach_motor" => {
-            let (r, t) = target_pose();
-            task(Box::new(generic::MotorTarget::new(MotorSource::Absolute, &motor_in::<A>(&r, &t), decoupled)))
+            let (rotation, translation) =
+                (UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -1.2, 0.4)), Vector3::new(0.4, 0.1, 0.5));
+            TaskSpec::ReachPose { source: MotorSource::Absolute, rotation, translation }
         }
-        "task_distance" => task(Box::new(generic::Distance { distance: DISTANCE })),
-        "task_point_on_plane" => task(Box::new(
-            generic::PointOnPlane::new(MotorSource::Arm1, &Vector3::from(PLANE_NORMAL), PLANE_OFFSET).ok()?,
-        )),
-        "task_line_alignment" => {
-            let (p2, u2) = second_line();
-            task(Box::new(generic::LineAlignment {
-                line1: line_element::<A>(&Vector3::zeros(), &Vector3::x()).ok()?,
-                line2: line_element::<A>(&p2, &u2).ok()?,
-            }))
+        "task_distance" => TaskSpec::Distance(0.3),
+        "task_point_on_plane" => {
+            TaskSpec::PointOnPlane { source: MotorSource::Arm1, normal: Vector3::new(0.2, -0.3, 1.0), offset: 0.4 }
         }
-        "task_absolute_axis" => {
-            task(Box::new(generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), &Vector3::z()).ok()? }))
+        // The second grasp line in arm 2's end-effector frame.
+        "task_line_alignment" => TaskSpec::LineAlignment {
+            lines: [(Vector3::zeros(), x), (Vector3::new(0.1, 0.0, -0.03), Vector3::new(0.2, 1.0, -0.1).normalize())],
+        },
+        "task_absolute_axis" => TaskSpec::AbsoluteAxis(z),
+        "task_reach_point" => TaskSpec::CooperativePoint(Vector3::new(0.45, 0.32, 0.32)),
+        "task_reach_sphere" => {
+            TaskSpec::PointOnSphere { source: MotorSource::Arm1, center: Vector3::new(0.4, 0.1, 0.45), radius: 0.25 }
         }
         _ => return None,
     })
 }
 
-/// CGA's formulations: its primitives replace the motor-algebra ones wherever it has them.
-pub fn conformal_kernel<T: Scalar, B: ConformalBackend>(name: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
-    type A<T> = cdts_cga::Motor<T>;
-    let arms = || ConformalDualArm(cell.arms::<A<T>, B>(LogConvention::Decoupled));
-    let task = |t: Box<dyn Residual<ConformalState<A<T>, B>>>| -> Box<dyn Instance<T>> { Task::boxed(arms(), t) };
-    let (a, b, c, d) = ([0.5, 0.1, 0.3], [0.4, -0.3, 0.5], [0.6, 0.2, 0.7], [0.2, 0.0, 0.4]);
+/// A kernel for the states `S` of an algebra and backend on `evaluator`: the kinematics, the
+/// CDTS, or a task of the catalogue in the algebra's own formulation (`None` where the algebra
+/// does not express it).
+fn kernel<A, B, E>(name: &str, cell: &Workcell, evaluator: impl Fn() -> E) -> Option<Box<dyn Instance<A::Scalar>>>
+where
+    A: MotorAlgebra,
+    B: CdtsBackend,
+    E: Evaluator<State: TaskBuilder + CdtsView<Algebra = A>> + 'static,
+{
+    let arms = |c| cell.arms::<A, B>(c);
     Some(match name {
-        "pointpair" => {
-            let arms = arms();
-            Box::new(PointPair { state: arms.new_state(), arms })
+        "fk" => Box::new(Fk { arms: arms(LogConvention::Decoupled), ee: A::identity() }),
+        "jacobian" => {
+            let a = arms(LogConvention::Decoupled);
+            Box::new(Jacobian { state: a.state(), arms: a })
         }
-        "task_distance" => task(Box::new(conformal::ConformalDistance { distance: DISTANCE })),
-        "task_point_on_plane" => {
-            let plane = cdts_cga::Plane::from_normal_distance(&vector(PLANE_NORMAL), lit(PLANE_OFFSET)).ok()?;
-            task(Box::new(PrimitiveReach::<A<T>, cdts_cga::Point<T>>::point(MotorSource::Arm1, &plane)?))
+        "cdts" | "cdts_screw" => {
+            let a = arms(if name == "cdts" { LogConvention::Decoupled } else { LogConvention::Screw });
+            Box::new(Cdts { state: a.state(), arms: a })
         }
-        "task_line_alignment" => {
-            let (p2, u2) = second_line();
-            let line1 = A::<T>::line(&Vector3::zeros(), &Vector3::x()).ok()?;
-            let line2 = A::<T>::line(&p2.map(lit), &u2.map(lit)).ok()?;
-            task(Box::new(conformal::LineAlignment { line1, line2 }))
-        }
-        "task_absolute_axis" => {
-            task(Box::new(conformal::AbsoluteAxis { line: axis_line::<A<T>>(&Vector3::z()).ok()? }))
-        }
-        "task_reach_point" => task(Box::new(CooperativePointReach::<A<T>>::new(&vector(REACH_POINT)))),
-        "task_reach_sphere" => {
-            let sphere = cdts_cga::Sphere::through(&vector(a), &vector(b), &vector(c), &vector(d)).ok()?;
-            task(Box::new(PrimitiveReach::<A<T>, cdts_cga::Point<T>>::point(MotorSource::Arm1, &sphere)?))
-        }
-        _ => return motor_kernel::<A<T>, B>(name, cell),
+        task => Task::boxed(evaluator(), E::State::task(&task_spec(task)?).ok()?),
     })
 }
 
-/// PGA's formulations: its own plane incidence for the point on a plane, its own points for the
-/// distance.
-pub fn projective_kernel<A: ProjectiveAlgebra, B: CdtsBackend>(
-    name: &str,
-    cell: &Workcell,
-) -> Option<Box<dyn Instance<A::Scalar>>> {
-    match name {
-        "task_point_on_plane" => {
-            let incidence =
-                PlaneIncidence::<A>::new(MotorSource::Arm1, &vector(PLANE_NORMAL), lit(PLANE_OFFSET)).ok()?;
-            let t: Box<dyn Residual<CdtsState<A, B>>> = Box::new(incidence);
-            Some(Task::boxed(cell.arms::<A, B>(LogConvention::Decoupled), t))
-        }
-        "task_distance" => {
-            let t: Box<dyn Residual<CdtsState<A, B>>> = Box::new(PointDistance { distance: DISTANCE });
-            Some(Task::boxed(cell.arms::<A, B>(LogConvention::Decoupled), t))
-        }
-        _ => motor_kernel::<A, B>(name, cell),
+/// CGA's kernels: the point pair, and its own formulation of each task.
+pub fn conformal_kernel<T: Scalar, B: ConformalBackend>(name: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
+    type A<T> = cdts_cga::Motor<T>;
+    let arms = || ConformalDualArm(cell.arms::<A<T>, B>(LogConvention::Decoupled));
+    if name == "pointpair" {
+        let arms = arms();
+        return Some(Box::new(PointPair { state: arms.new_state(), arms }));
     }
+    kernel::<A<T>, B, _>(name, cell, arms)
 }
 
-/// The dual quaternions' formulations: the motor-algebra ones throughout.
-pub fn dual_quaternion_kernel<A: MotorAlgebra, B: CdtsBackend>(
-    name: &str,
-    cell: &Workcell,
-) -> Option<Box<dyn Instance<A::Scalar>>> {
-    motor_kernel::<A, B>(name, cell)
+/// DQ's kernels: DQ-CDTS's motor-algebra formulation of each task.
+pub fn dual_quaternion_kernel<T: Scalar, B: CdtsBackend>(name: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
+    type A<T> = cdts_dq::DualQuaternion<T>;
+    kernel::<A<T>, B, _>(name, cell, || cell.arms::<A<T>, B>(LogConvention::Decoupled))
+}
+
+/// PGA's kernels: its own points and planes where it has them, DQ-CDTS's formulation otherwise.
+pub fn projective_kernel<T: Scalar, B: CdtsBackend>(name: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
+    type A<T> = cdts_pga::Motor<T>;
+    kernel::<A<T>, B, _>(name, cell, || cell.arms::<A<T>, B>(LogConvention::Decoupled))
 }

@@ -22,6 +22,7 @@ use cases::{Case, Cases, CASE_NAMES};
 use cdts_algebra::counted::{count, Counted, Ops};
 use cdts_algebra::double_double::DoubleDouble;
 use cdts_algebra::{lit, to_f64, Backend, Scalar};
+use cdts_api::registry::Algebra;
 use cdts_core::robot::panda;
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
 use kernels::{Instance, Workcell, KINEMATIC_KERNELS};
@@ -31,7 +32,7 @@ use std::fmt::Write as _;
 use std::time::Duration;
 
 /// The algebras, in report order.
-pub const ALGEBRAS: [&str; 3] = ["dq", "cga", "pga"];
+pub const ALGEBRAS: [Algebra; 3] = [Algebra::Dq, Algebra::Cga, Algebra::Pga];
 /// The solve kernels (after [`KINEMATIC_KERNELS`]).
 pub const SOLVE_KERNELS: [&str; 3] = ["ik_reach_pose", "ik_reach_point", "mpc_step"];
 
@@ -84,17 +85,21 @@ pub struct Options {
 }
 
 /// A kernel for one algebra, in the scalar `T`.
-fn instance<T: Scalar>(algebra: &str, kernel: &str, cell: &Workcell, backend: Backend) -> Option<Box<dyn Instance<T>>> {
+fn instance<T: Scalar>(
+    algebra: Algebra,
+    kernel: &str,
+    cell: &Workcell,
+    backend: Backend,
+) -> Option<Box<dyn Instance<T>>> {
     cdts_api::with_backend!(backend, B => match algebra {
-        "cga" => kernels::conformal_kernel::<T, B>(kernel, cell),
-        "dq" => kernels::dual_quaternion_kernel::<cdts_dq::DualQuaternion<T>, B>(kernel, cell),
-        "pga" => kernels::projective_kernel::<cdts_pga::Motor<T>, B>(kernel, cell),
-        _ => None,
+        Algebra::Cga => kernels::conformal_kernel::<T, B>(kernel, cell),
+        Algebra::Dq => kernels::dual_quaternion_kernel::<T, B>(kernel, cell),
+        Algebra::Pga => kernels::projective_kernel::<T, B>(kernel, cell),
     })
 }
 
 /// Runs `kernel` at `q` in the scalar `T` and returns its outputs.
-fn outputs<T: Scalar>(algebra: &str, kernel: &str, case: &Case, backend: Backend) -> Result<Vec<T>, String> {
+fn outputs<T: Scalar>(algebra: Algebra, kernel: &str, case: &Case, backend: Backend) -> Result<Vec<T>, String> {
     let mut k = instance::<T>(algebra, kernel, &case.cell, backend).ok_or("not expressed")?;
     let q: Vec<T> = case.q.iter().map(|&x| lit(x)).collect();
     k.prepare(&q)?;
@@ -119,13 +124,13 @@ fn relative_error<T: Scalar, R: Scalar>(y: &[T], reference: &[R]) -> f64 {
 }
 
 /// Precision of one kernel for one algebra and backend over all cases.
-fn precision(entry: &mut Entry, algebra: &str, kernel: &str, backend: Backend, cases: &Cases) -> Result<(), String> {
+fn precision(entry: &mut Entry, algebra: Algebra, kernel: &str, backend: Backend, cases: &Cases) -> Result<(), String> {
     let mut f32_error = Some(0.0_f64);
     for case in cases.iter() {
         let y = outputs::<f64>(algebra, kernel, &case, backend)
-            .map_err(|e| format!("{kernel} {algebra} {}: {e}", case.name))?;
+            .map_err(|e| format!("{kernel} {} {}: {e}", algebra.name(), case.name))?;
         let reference = outputs::<DoubleDouble>(algebra, kernel, &case, backend)
-            .map_err(|e| format!("{kernel} {algebra} {} in double-double: {e}", case.name))?;
+            .map_err(|e| format!("{kernel} {} {} in double-double: {e}", algebra.name(), case.name))?;
         let e = relative_error(&y, &reference);
         let slot = entry.errors.entry(case.name.to_string()).or_insert(0.0);
         *slot = slot.max(e);
@@ -155,7 +160,7 @@ fn bench_case() -> Result<Case, String> {
 }
 
 /// Counts and times one kinematic kernel.
-fn cost(algebra: &str, kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
+fn cost(algebra: Algebra, kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
     let case = bench_case()?;
     let Some(mut counted) = instance::<Counted>(algebra, kernel, &case.cell, backend) else {
         return Ok(None);
@@ -173,20 +178,20 @@ fn cost(algebra: &str, kernel: &str, backend: Backend, budget: Duration) -> Resu
     Ok(Some(Entry::with_ops(ops, ns)))
 }
 
-fn solve(algebra: &str, kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
+fn solve(algebra: Algebra, kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
     use cdts_dq::DualQuaternion;
     type Pga<T> = cdts_pga::Motor<T>;
     type Cga<T> = cdts_cga::Motor<T>;
     let measure = cdts_api::with_backend!(backend, B => match (kernel, algebra) {
-        ("ik_reach_pose", "dq") => {
+        ("ik_reach_pose", Algebra::Dq) => {
             solves::ik_reach_pose::<DualQuaternion<f64>, DualQuaternion<Counted>, B>(budget)?
         }
-        ("ik_reach_pose", "cga") => solves::ik_reach_pose::<Cga<f64>, Cga<Counted>, B>(budget)?,
-        ("ik_reach_pose", "pga") => solves::ik_reach_pose::<Pga<f64>, Pga<Counted>, B>(budget)?,
-        ("ik_reach_point", "cga") => solves::ik_reach_point::<B>(budget)?,
-        ("mpc_step", "dq") => solves::mpc_step_motor::<DualQuaternion<f64>, DualQuaternion<Counted>, B>(budget)?,
-        ("mpc_step", "cga") => solves::mpc_step_conformal::<B>(budget)?,
-        ("mpc_step", "pga") => solves::mpc_step_motor::<Pga<f64>, Pga<Counted>, B>(budget)?,
+        ("ik_reach_pose", Algebra::Cga) => solves::ik_reach_pose::<Cga<f64>, Cga<Counted>, B>(budget)?,
+        ("ik_reach_pose", Algebra::Pga) => solves::ik_reach_pose::<Pga<f64>, Pga<Counted>, B>(budget)?,
+        ("ik_reach_point", Algebra::Cga) => solves::ik_reach_point::<B>(budget)?,
+        ("mpc_step", Algebra::Dq) => solves::mpc_step_motor::<DualQuaternion<f64>, DualQuaternion<Counted>, B>(budget)?,
+        ("mpc_step", Algebra::Cga) => solves::mpc_step_conformal::<B>(budget)?,
+        ("mpc_step", Algebra::Pga) => solves::mpc_step_motor::<Pga<f64>, Pga<Counted>, B>(budget)?,
         _ => return Ok(None),
     });
     let mut entry = Entry::with_ops(measure.ops, measure.ns);
@@ -220,7 +225,7 @@ pub fn run(options: Options, mut progress: impl FnMut(&str)) -> Result<Report, S
                     by_backend.insert(backend.name().to_string(), entry);
                 }
             }
-            row.insert(algebra.to_string(), (!by_backend.is_empty()).then_some(by_backend));
+            row.insert(algebra.name().to_string(), (!by_backend.is_empty()).then_some(by_backend));
         }
     }
     Ok(report)
@@ -232,7 +237,7 @@ fn cells(report: &Report, kernel: &str, backend: &str, f: impl Fn(&Entry) -> Str
         .map(|a| {
             report
                 .get(kernel)
-                .and_then(|r| r.get(*a))
+                .and_then(|r| r.get(a.name()))
                 .and_then(|b| b.as_ref())
                 .and_then(|b| b.get(backend))
                 .map_or("—".to_string(), &f)
@@ -303,8 +308,8 @@ pub fn text(report: &Report, samples: usize) -> Result<String, String> {
 }
 
 /// Checks used by tests and the README: the count of one entry.
-pub fn entry<'a>(report: &'a Report, kernel: &str, algebra: &str, backend: Backend) -> Option<&'a Entry> {
-    report.get(kernel)?.get(algebra)?.as_ref()?.get(backend.name())
+pub fn entry<'a>(report: &'a Report, kernel: &str, algebra: Algebra, backend: Backend) -> Option<&'a Entry> {
+    report.get(kernel)?.get(algebra.name())?.as_ref()?.get(backend.name())
 }
 
 #[cfg(test)]
@@ -332,7 +337,7 @@ mod tests {
                 for backend in Backend::ALL {
                     let Ok(y) = outputs::<f64>(algebra, kernel, &case, backend) else { continue };
                     let c = outputs::<Counted>(algebra, kernel, &case, backend).unwrap();
-                    assert!(y.iter().zip(&c).all(|(a, b)| a.to_bits() == b.0.to_bits()), "{kernel} {algebra}");
+                    assert!(y.iter().zip(&c).all(|(a, b)| a.to_bits() == b.0.to_bits()), "{kernel} {}", algebra.name());
                     assert_eq!(y.len(), c.len());
                 }
             }

@@ -7,6 +7,8 @@
 //! its outcome computed from the result, and a figure.
 
 use cdts_algebra::MotorChart;
+use cdts_api::registry::Algebra;
+use cdts_api::tasks::{expresses, TaskKind};
 use cdts_core::space::CdtsBackend;
 pub mod balance;
 pub mod figure;
@@ -420,13 +422,28 @@ pub fn summary(experiments: &[Experiment]) -> String {
     out
 }
 
-/// The algebras in which an experiment is solved (the ones that express its tasks).
-pub fn algebras_of(name: &str) -> &'static [&'static str] {
+/// The tasks an experiment solves, as kinds of the task catalogue.
+pub fn tasks_of(name: &str) -> &'static [TaskKind] {
+    use TaskKind::*;
     match name {
-        "align-axes" | "absolute-axis" | "reach-plane" => &["cga", "dq", "pga"],
-        "balance-plate" | "three-arm-mean" => &["cga", "dq", "pga"],
-        _ => &["cga"],
+        "reach-point" => &[CooperativePoint],
+        "reach-circle" => &[PointPairInCircle, ReachPose],
+        "align-axes" => &[LineAlignment],
+        "absolute-axis" => &[AbsoluteAxis],
+        "reach-plane" => &[PointOnPlane],
+        "balance-plate" => &[ReachPose, LineAlignment, AbsoluteAxis, Distance, Position],
+        "three-arm-circle" => &[CooperativeCircle],
+        "four-arm-sphere" => &[CooperativeSphere],
+        "three-arm-mean" => &[MeanMotor],
+        _ => &[],
     }
+}
+
+/// The algebras in which an experiment is solved: those that express all its tasks (the
+/// catalogue's expressiveness table).
+pub fn algebras_of(name: &str) -> Vec<&'static str> {
+    let expresses_all = |a: &Algebra| tasks_of(name).iter().all(|&k| expresses(*a, k));
+    Algebra::ALL.iter().filter(|a| expresses_all(a)).map(|a| a.name()).collect()
 }
 
 /// Runs the named experiments (all when `names` is empty; with `algebra`, those it expresses), writes `<dir>/<name>.json` and
