@@ -84,21 +84,7 @@ pub fn check_output_file(path: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// Makes the folder `dir` (and its parents) and checks that a file can be created in it, by
-/// creating and removing one: a read-only folder or a path through a file fails here, before
-/// any work.
-pub fn check_output_dir(dir: &Path) -> Result<(), String> {
-    let name = dir.display();
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {name}: {e}"))?;
-    let probe = dir.join(format!(".cdts-write-check-{}", std::process::id()));
-    std::fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(&probe)
-        .map_err(|e| format!("cannot write into {name}: {e}"))?;
-    let _ = std::fs::remove_file(&probe);
-    Ok(())
-}
+pub use cdts_api::batch::check_output_dir;
 
 #[cfg(test)]
 mod tests {

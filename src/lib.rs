@@ -5,7 +5,6 @@
 pub mod algebra_report;
 pub mod bench;
 pub mod compare;
-pub mod experiments;
 pub mod files;
 pub mod rng;
 pub mod tasks_report;
@@ -13,3 +12,5 @@ pub mod tasks_report;
 // The request API lives in `cdts-api`; the program's own paths to it.
 pub use cdts_api::dynamics as dynamics_cli;
 pub use cdts_api::{batch, eval, registry, schema, with_algebra};
+/// The experiments, from their own crate.
+pub use cdts_experiments as experiments;

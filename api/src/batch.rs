@@ -203,3 +203,19 @@ pub fn norm(values: &[f64]) -> f64 {
 pub fn outside_limits(q: &[f64], lower: &[f64], upper: &[f64]) -> Vec<usize> {
     (0..q.len()).filter(|&i| q[i] < lower[i] || q[i] > upper[i]).collect()
 }
+
+/// Makes the folder `dir` (and its parents) and checks that a file can be created in it, by
+/// creating and removing one: a read-only folder or a path through a file fails here, before
+/// any work.
+pub fn check_output_dir(dir: &std::path::Path) -> Result<(), String> {
+    let name = dir.display();
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {name}: {e}"))?;
+    let probe = dir.join(format!(".cdts-write-check-{}", std::process::id()));
+    std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&probe)
+        .map_err(|e| format!("cannot write into {name}: {e}"))?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}

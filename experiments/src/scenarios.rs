@@ -5,6 +5,7 @@ use super::{
     bounded, draw_solve, max_difference, solve_constrained_ls, solve_least_squares, Check, ConstrainedSolver,
     Experiment, Solve,
 };
+use crate::error::ExperimentError;
 use cdts_algebra::Backend;
 use cdts_algebra::MotorChart;
 use cdts_algebra::{LogConvention, MotorAlgebra};
@@ -39,13 +40,17 @@ pub const NAMES: [&str; 9] = [
 ];
 
 /// Runs one experiment by name (balance-plate on the rigid-body plant).
-pub fn run_experiment(name: &str) -> Result<Experiment, String> {
+pub fn run_experiment(name: &str) -> Result<Experiment, ExperimentError> {
     run_experiment_on(name, super::balance::PlantKind::RigidBody, Backend::default())
 }
 
 /// Runs one experiment by name, the control experiment on `plant`, the kinematics, CDTS and
 /// tasks by `backend`.
-pub fn run_experiment_on(name: &str, plant: super::balance::PlantKind, backend: Backend) -> Result<Experiment, String> {
+pub fn run_experiment_on(
+    name: &str,
+    plant: super::balance::PlantKind,
+    backend: Backend,
+) -> Result<Experiment, ExperimentError> {
     cdts_api::with_backend!(backend, B => run_experiment_by::<B>(name, plant))
 }
 
@@ -53,7 +58,7 @@ pub fn run_experiment_on(name: &str, plant: super::balance::PlantKind, backend: 
 pub fn run_experiment_by<B: ConformalBackend>(
     name: &str,
     plant: super::balance::PlantKind,
-) -> Result<Experiment, String> {
+) -> Result<Experiment, ExperimentError> {
     let mut e = run_named::<B>(name, plant)?;
     if e.view.is_none() {
         e.view = super::view::of_experiment(&e);
@@ -61,7 +66,7 @@ pub fn run_experiment_by<B: ConformalBackend>(
     Ok(e)
 }
 
-fn run_named<B: ConformalBackend>(name: &str, plant: super::balance::PlantKind) -> Result<Experiment, String> {
+fn run_named<B: ConformalBackend>(name: &str, plant: super::balance::PlantKind) -> Result<Experiment, ExperimentError> {
     match name {
         "reach-point" => reach_point::<B>(),
         "reach-circle" => reach_circle::<B>(),
@@ -72,12 +77,12 @@ fn run_named<B: ConformalBackend>(name: &str, plant: super::balance::PlantKind) 
         "three-arm-circle" => super::multi::three_arm_circle::<B>(),
         "four-arm-sphere" => super::multi::four_arm_sphere::<B>(),
         "three-arm-mean" => super::multi::three_arm_mean::<B>(),
-        other => Err(format!("unknown experiment '{other}'")),
+        other => Err(ExperimentError::Unknown { name: other.to_string() }),
     }
 }
 
-fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() -> Result<DualArm<A, B>, String> {
-    Ok(two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>())
+fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() -> Result<DualArm<A, B>, ExperimentError> {
+    Ok(two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?.with_backend::<B>())
 }
 
 /// Gauss-Newton with a small relative damping: the arms are redundant, so the Jacobians are rank
@@ -124,11 +129,11 @@ fn augmented_lagrangian<E: F64Evaluator>(evaluator: &E) -> ConstrainedSolver {
     ConstrainedSolver::AugmentedLagrangian(ConstrainedOptions { inner, ..ConstrainedOptions::default() })
 }
 
-fn require(solve: &Solve) -> Result<(), String> {
+fn require(solve: &Solve) -> Result<(), ExperimentError> {
     if solve.q_final.iter().all(|q| q.is_finite()) {
         Ok(())
     } else {
-        Err(format!("{} ({}): non-finite solution", solve.variant, solve.algebra))
+        Err(ExperimentError::Failed(format!("{} ({}): non-finite solution", solve.variant, solve.algebra)))
     }
 }
 
@@ -142,7 +147,7 @@ fn joint_motion(solve: &Solve, arm: usize) -> f64 {
 }
 
 /// Paper Section IV-A: one point, two arms, `min |P_target ∧ P_cdts|²` (eq. 22).
-fn reach_point<B: ConformalBackend>() -> Result<Experiment, String> {
+fn reach_point<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     let evaluator = ConformalDualArm(arms::<Cga, B>()?);
     let q0 = ready_configuration();
     let targets = [
@@ -242,13 +247,13 @@ fn circle_distance(p: &Vector3<f64>, center: &Vector3<f64>, normal: &Vector3<f64
 }
 
 /// Paper Section IV-B: `min |log(M̃r(q0) Mr(q))|²` s.t. `C × P_cdts = 0` (eq. 23).
-fn reach_circle<B: ConformalBackend>() -> Result<Experiment, String> {
+fn reach_circle<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     let evaluator = ConformalDualArm(arms::<Cga, B>()?);
     let q0 = ready_configuration();
     let (center, normal, radius) = target_circle();
-    let circle = Circle::from_center_radius_normal(&center, radius, &normal).map_err(|e| e.to_string())?;
+    let circle = Circle::from_center_radius_normal(&center, radius, &normal)?;
     let mut s = evaluator.new_state();
-    evaluator.evaluate(&q0, &mut s).map_err(|e| e.to_string())?;
+    evaluator.evaluate(&q0, &mut s)?;
     let relative0 = s.cdts.relative;
     let objective = TaskStack::new()
         .with(generic::MotorTarget::new(MotorSource::Relative, &relative0, LogConvention::Decoupled), 1.0);
@@ -319,14 +324,14 @@ fn motor_lines<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     variant: &str,
     q0: &[f64],
     options: &Options,
-) -> Result<Solve, String> {
+) -> Result<Solve, ExperimentError> {
     let x = line_element::<A>(&Vector3::zeros(), &Vector3::x())?;
     let stack = TaskStack::new().with(generic::LineAlignment { line1: x, line2: x }, 1.0);
     solve_least_squares(variant, &arms::<A, B>()?, &stack, q0, options)
 }
 
 /// Paper Section IV-C: `min |(M1 L1 M̃1) × (M2 L2 M̃2)|²` (eq. 24), L1 = L2 = the x-axis.
-fn align_axes<B: ConformalBackend>() -> Result<Experiment, String> {
+fn align_axes<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     let q0 = ready_configuration();
     let cga = ConformalDualArm(arms::<Cga, B>()?);
     let conformal_stack = TaskStack::new().with(
@@ -391,19 +396,19 @@ fn motor_axis<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     raise: generic::Position,
     q0: &[f64],
     options: &ConstrainedSolver,
-) -> Result<Solve, String> {
+) -> Result<Solve, ExperimentError> {
     let axis = generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), &Vector3::z())? };
     let (objective, constraint) = (TaskStack::new().with(raise, 1.0), TaskStack::new().with(axis, 1.0));
     solve_constrained_ls(variant, &arms::<A, B>()?, &objective, &constraint, q0, options)
 }
 
 /// Paper eq. 25: the absolute frame raised by 15 cm while its z-axis stays vertical.
-fn absolute_axis<B: ConformalBackend>() -> Result<Experiment, String> {
+fn absolute_axis<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     let q0 = tilted_start();
     let cga = ConformalDualArm(arms::<Cga, B>()?);
     let dq = arms::<Dq, B>()?;
     let mut s = dq.state();
-    dq.evaluate(&q0, &mut s).map_err(|e| e.to_string())?;
+    dq.evaluate(&q0, &mut s)?;
     let target = s.absolute.translation() + Vector3::new(0.0, 0.0, 0.15);
     let raise = generic::Position { source: MotorSource::Absolute, target };
     let options = constrained(&dq);
@@ -425,7 +430,7 @@ fn absolute_axis<B: ConformalBackend>() -> Result<Experiment, String> {
     let mut axes = Vec::new();
     for solve in [&s_cga, &s_dq, &s_pga] {
         let mut st = dq.state();
-        dq.evaluate(&solve.q_final, &mut st).map_err(|e| e.to_string())?;
+        dq.evaluate(&solve.q_final, &mut st)?;
         let (r, t) = st.absolute.to_rotation_translation();
         let z = r * Vector3::z();
         checks.push(Check::at_most(
@@ -441,7 +446,7 @@ fn absolute_axis<B: ConformalBackend>() -> Result<Experiment, String> {
         axes.push((t, z));
     }
     let mut st = dq.state();
-    dq.evaluate(&q0, &mut st).map_err(|e| e.to_string())?;
+    dq.evaluate(&q0, &mut st)?;
     let (r0, t0) = st.absolute.to_rotation_translation();
     checks.push(Check::at_least(
         "the start is tilted, ‖z0 × e3‖",
@@ -475,12 +480,12 @@ fn absolute_axis<B: ConformalBackend>() -> Result<Experiment, String> {
 
 /// Paper Section III-B: a plane reached individually (stacked per-arm residuals) and
 /// cooperatively (the point pair contained in the plane).
-fn reach_plane<B: ConformalBackend>() -> Result<Experiment, String> {
+fn reach_plane<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     let q0 = ready_configuration();
     let normal = Vector3::new(-0.35, 0.0, 1.0).normalize();
     let point = Vector3::new(0.45, 0.0, 0.3);
     let offset = normal.dot(&point);
-    let plane = Plane::from_normal_distance(&normal, offset).map_err(|e| e.to_string())?;
+    let plane = Plane::from_normal_distance(&normal, offset)?;
     let cga = ConformalDualArm(arms::<Cga, B>()?);
     let dq = arms::<Dq, B>()?;
     let options = bounded(&dq, gauss_newton());
@@ -493,7 +498,7 @@ fn reach_plane<B: ConformalBackend>() -> Result<Experiment, String> {
     let point_on =
         |source| conformal::PrimitiveReach::<cdts_cga::Motor<f64>, cdts_cga::Point<f64>>::point(source, &plane);
     let (Some(p1), Some(p2)) = (point_on(MotorSource::Arm1), point_on(MotorSource::Arm2)) else {
-        return Err("plane reaching: invalid grades".into());
+        return Err(ExperimentError::Failed("plane reaching: invalid grades".into()));
     };
     let s_cga = solve_least_squares(
         "individually: [Π ∧ X1; Π ∧ X2], CGA",

@@ -4,6 +4,7 @@
 
 use super::balance::{pushes, PUSH_DURATION};
 use super::{bases, chains, Experiment};
+use crate::error::ExperimentError;
 use cdts_algebra::LogConvention;
 use cdts_algebra::MotorChart;
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
@@ -55,13 +56,13 @@ pub fn of_experiment(e: &Experiment) -> Option<View> {
 }
 
 /// A `balance-plate` series: the arms at each step, the plate between the hands, the pushes.
-fn series_scene(s: &super::balance::TimeSeries) -> Result<ViewScene, String> {
-    let arm = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+fn series_scene(s: &super::balance::TimeSeries) -> Result<ViewScene, ExperimentError> {
+    let arm = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?;
     let mut state = arm.state();
     let pushes = pushes();
     let mut frames = Vec::with_capacity(s.q.len());
     for (t, q) in s.time.iter().zip(&s.q) {
-        arm.evaluate(q, &mut state).map_err(|e| e.to_string())?;
+        arm.evaluate(q, &mut state)?;
         let arms = chains(&state, bases(&state));
         let (p1, p2) = (state.arm1.ee.translation(), state.arm2.ee.translation());
         let mut shapes = vec![plate(&p1, &p2)];

@@ -12,6 +12,7 @@
 
 use super::figure::{plot, Curve, Panel};
 use super::{Check, Experiment};
+use crate::error::ExperimentError;
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, to_f64, ConformalAlgebra, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
@@ -86,8 +87,8 @@ struct RigidBodyPlant {
 }
 
 impl RigidBodyPlant {
-    fn new() -> Result<Self, String> {
-        let model = cdts_core::robot::panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
+    fn new() -> Result<Self, ExperimentError> {
+        let model = cdts_core::robot::panda(DEFAULT_EE_FRAME)?;
         let [b1, b2] = cdts_core::workcell::default_bases();
         let arms = [
             cdts_core::dynamics::Dynamics::new(model.clone(), &b1),
@@ -102,7 +103,12 @@ impl RigidBodyPlant {
     /// One control period: track `q̈ = u` from the period's start state `start` for `DT`,
     /// applying `force` (per arm, N) at the end effectors; returns the largest commanded
     /// torque relative to the effort limit.
-    fn period(&mut self, x: &mut DVector<f64>, u: &DVector<f64>, forces: [Vector3<f64>; 2]) -> Result<f64, String> {
+    fn period(
+        &mut self,
+        x: &mut DVector<f64>,
+        u: &DVector<f64>,
+        forces: [Vector3<f64>; 2],
+    ) -> Result<f64, ExperimentError> {
         let n = 7;
         self.start.copy_from(x);
         let start = &self.start;
@@ -122,17 +128,17 @@ impl RigidBodyPlant {
                     reference[i] = a + KP * (q_des - q[i]) + KD * (v_des - v[i]);
                 }
                 let (dynamics, state) = (&self.arms[arm], &mut self.states[arm]);
-                dynamics.rnea(&q, &v, &reference, state, &mut tau).map_err(|e| e.to_string())?;
+                dynamics.rnea(&q, &v, &reference, state, &mut tau)?;
                 for (t, &limit) in tau.iter_mut().zip(&self.effort[arm * n..arm * n + n]) {
                     worst = worst.max(t.abs() / limit);
                     *t = t.clamp(-limit, limit);
                 }
                 // The push: τ_ext = J_vᵀ f at the end effector (the state holds this q's kinematics).
-                dynamics.external_torque(state, &forces[arm], &mut external).map_err(|e| e.to_string())?;
+                dynamics.external_torque(state, &forces[arm], &mut external)?;
                 for i in 0..n {
                     tau[i] += external[i];
                 }
-                dynamics.forward(&q, &v, &tau, state, &mut ddq).map_err(|e| e.to_string())?;
+                dynamics.forward(&q, &v, &tau, state, &mut ddq)?;
                 for i in 0..n {
                     x[vs + i] += PLANT_DT * ddq[i];
                     x[qs + i] += PLANT_DT * x[vs + i];
@@ -298,13 +304,13 @@ fn run<E: F64Evaluator>(
     phases: &Phases<E::State>,
     q0: &[f64],
     kind: PlantKind,
-) -> Result<TimeSeries, String>
+) -> Result<TimeSeries, ExperimentError>
 where
     E::State: CdtsView,
 {
-    let dq = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+    let dq = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?;
     let mut dq_state = dq.state();
-    dq.evaluate(q0, &mut dq_state).map_err(|e| e.to_string())?;
+    dq.evaluate(q0, &mut dq_state)?;
     let grasp = grasp_at(&dq_state);
     let z0 = dq_state.absolute.translation().z;
     let n = evaluator.dof();
@@ -360,9 +366,9 @@ where
         dq.evaluate(&q, &mut dq_state).map_err(|e| format!("t = {t:.2} s: {e}"))?;
         let (tilt, error, height) = metrics(&dq_state, &grasp, z0);
         let active = if t >= LIFT_END { &phases.hold } else { &phases.lift };
-        evaluator.evaluate(&q, &mut state).map_err(|e| e.to_string())?;
+        evaluator.evaluate(&q, &mut state)?;
         let m = active.dim();
-        active.evaluate_into(&state, &mut stack_value, &mut stack_jacobian, n).map_err(|e| e.to_string())?;
+        active.evaluate_into(&state, &mut stack_value, &mut stack_jacobian, n)?;
         series.time.push(t);
         series.tilt_deg.push(tilt);
         series.grasp_error_m.push(error);
@@ -373,7 +379,7 @@ where
         series.iterations.push(report.iterations);
         series.q.push(q);
         if !u.iter().all(|v| v.is_finite()) {
-            return Err(format!("t = {t:.2} s: non-finite control ({})", report.status));
+            return Err(ExperimentError::Failed(format!("t = {t:.2} s: non-finite control ({})", report.status)));
         }
         match rigid.as_mut() {
             Some(plant) => {
@@ -392,16 +398,16 @@ where
             }
         }
         if !x.iter().all(|v| v.is_finite()) {
-            return Err(format!("t = {t:.2} s: the simulation diverged"));
+            return Err(ExperimentError::Failed(format!("t = {t:.2} s: the simulation diverged")));
         }
     }
     Ok(series)
 }
 
-fn lift_target<A: MotorAlgebra, B: CdtsBackend>(arms: &DualArm<A, B>, q0: &[f64]) -> Result<A, String> {
+fn lift_target<A: MotorAlgebra, B: CdtsBackend>(arms: &DualArm<A, B>, q0: &[f64]) -> Result<A, ExperimentError> {
     let mut s = arms.state();
     let q0: Vec<A::Scalar> = q0.iter().map(|&q| lit(q)).collect();
-    arms.evaluate(&q0, &mut s).map_err(|e| e.to_string())?;
+    arms.evaluate(&q0, &mut s)?;
     Ok(A::from_translation(&Vector3::new(0.0, 0.0, LIFT).map(lit)).compose(&s.absolute))
 }
 
@@ -411,10 +417,10 @@ fn generator_scale<A: MotorAlgebra>() -> f64 {
     A::GENERATOR_CHART.factor[0].abs()
 }
 
-fn grasp_of_workcell(q0: &[f64]) -> Result<Grasp, String> {
-    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+fn grasp_of_workcell(q0: &[f64]) -> Result<Grasp, ExperimentError> {
+    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?;
     let mut s = arms.state();
-    arms.evaluate(q0, &mut s).map_err(|e| e.to_string())?;
+    arms.evaluate(q0, &mut s)?;
     Ok(grasp_at(&s))
 }
 
@@ -444,17 +450,16 @@ where
 pub type Formulation<E> = (E, Phases<<E as Evaluator>::State>);
 
 /// The CGA-CDTS formulation (conformal lines and axis) on the built-in workcell, from `q0`.
-pub fn cga_phases<B: ConformalBackend>(q0: &[f64]) -> Result<Formulation<ConformalDualArm<Cga, B>>, String> {
+pub fn cga_phases<B: ConformalBackend>(q0: &[f64]) -> Result<Formulation<ConformalDualArm<Cga, B>>, ExperimentError> {
     conformal_phases::<Cga, B>(q0)
 }
 
 /// [`cga_phases`] for any conformal algebra (and scalar: `cdts compare` counts its operations).
 pub fn conformal_phases<A: ConformalAlgebra, B: ConformalBackend>(
     q0: &[f64],
-) -> Result<Formulation<ConformalDualArm<A, B>>, String> {
+) -> Result<Formulation<ConformalDualArm<A, B>>, ExperimentError> {
     let grasp = grasp_of_workcell(q0)?;
-    let arms =
-        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
+    let arms = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?.with_backend::<B>();
     let target = lift_target(&arms, q0)?;
     let line = |u: &Vector3<f64>| A::line(&Vector3::zeros(), &u.map(lit)).map_err(|e| e.to_string());
     let lines = conformal::LineAlignment { line1: line(&grasp.direction1)?, line2: line(&grasp.direction2)? };
@@ -464,16 +469,17 @@ pub fn conformal_phases<A: ConformalAlgebra, B: ConformalBackend>(
 }
 
 /// The DQ-CDTS formulation (Plücker lines and axis) on the built-in workcell, from `q0`.
-pub fn dq_phases<B: ConformalBackend>(q0: &[f64]) -> Result<Formulation<DualArm<Dq, B>>, String> {
+pub fn dq_phases<B: ConformalBackend>(q0: &[f64]) -> Result<Formulation<DualArm<Dq, B>>, ExperimentError> {
     motor_phases::<Dq, B>(q0)
 }
 
 /// The motor-algebra formulation (lines and axis as motor-shaped elements: DQ's Plücker lines,
 /// PGA's bivectors) for any algebra, on the built-in workcell, from `q0`.
-pub fn motor_phases<A: MotorAlgebra, B: CdtsBackend>(q0: &[f64]) -> Result<Formulation<DualArm<A, B>>, String> {
+pub fn motor_phases<A: MotorAlgebra, B: CdtsBackend>(
+    q0: &[f64],
+) -> Result<Formulation<DualArm<A, B>>, ExperimentError> {
     let grasp = grasp_of_workcell(q0)?;
-    let arms =
-        two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
+    let arms = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?.with_backend::<B>();
     let target = lift_target(&arms, q0)?;
     let lines = generic::LineAlignment {
         line1: line_element::<A>(&Vector3::zeros(), &grasp.direction1)?,
@@ -495,7 +501,7 @@ pub fn perturbed_state(dof: usize) -> DVector<f64> {
 }
 
 /// Runs the experiment for both algebras on the given plant.
-pub fn balance_plate<B: ConformalBackend>(kind: PlantKind) -> Result<Experiment, String> {
+pub fn balance_plate<B: ConformalBackend>(kind: PlantKind) -> Result<Experiment, ExperimentError> {
     let q0 = ready_configuration();
     let (cga_arms, cga) = cga_phases::<B>(&q0)?;
     let (dq_arms, dq) = dq_phases::<B>(&q0)?;

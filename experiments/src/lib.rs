@@ -10,6 +10,8 @@ use cdts_algebra::MotorChart;
 use cdts_api::registry::Algebra;
 use cdts_api::tasks::{expresses, TaskKind};
 use cdts_core::space::CdtsBackend;
+mod error;
+pub use error::ExperimentError;
 pub mod balance;
 pub mod figure;
 pub mod multi;
@@ -190,17 +192,17 @@ fn algebra_of<S: CdtsView>() -> &'static str {
 /// Initial and final end-effector poses, and both arms' chains at both ends.
 type Recorded = ([PoseRecord; 2], [PoseRecord; 2], [[Vec<Vector3<f64>>; 2]; 2]);
 
-fn record<E: F64Evaluator>(evaluator: &E, q0: &[f64], q: &[f64]) -> Result<Recorded, String>
+fn record<E: F64Evaluator>(evaluator: &E, q0: &[f64], q: &[f64]) -> Result<Recorded, ExperimentError>
 where
     E::State: CdtsView,
 {
     let mut s = evaluator.new_state();
-    evaluator.evaluate(q0, &mut s).map_err(|e| e.to_string())?;
+    evaluator.evaluate(q0, &mut s)?;
     let c = s.cdts();
     let b = bases(c);
     let initial = [PoseRecord::of(&c.arm1.ee), PoseRecord::of(&c.arm2.ee)];
     let chains_initial = chains(c, b);
-    evaluator.evaluate(q, &mut s).map_err(|e| e.to_string())?;
+    evaluator.evaluate(q, &mut s)?;
     let c = s.cdts();
     Ok((initial, [PoseRecord::of(&c.arm1.ee), PoseRecord::of(&c.arm2.ee)], [chains_initial, chains(c, b)]))
 }
@@ -217,7 +219,7 @@ pub fn solve_least_squares<E: F64Evaluator>(
     objective: &TaskStack<E::State>,
     q0: &[f64],
     options: &Options,
-) -> Result<Solve, String>
+) -> Result<Solve, ExperimentError>
 where
     E::State: CdtsView,
 {
@@ -257,7 +259,7 @@ where
     let mut s = evaluator.new_state();
     let mut out = Vec::with_capacity(iterates.len());
     for q in iterates {
-        evaluator.evaluate(q, &mut s).map_err(|e| e.to_string())?;
+        evaluator.evaluate(q, &mut s)?;
         let c = s.cdts();
         out.push(chains(c, bases(c)));
     }
@@ -301,7 +303,7 @@ pub fn solve_constrained_ls<E: F64Evaluator>(
     constraint: &TaskStack<E::State>,
     q0: &[f64],
     solver: &ConstrainedSolver,
-) -> Result<Solve, String>
+) -> Result<Solve, ExperimentError>
 where
     E::State: CdtsView,
 {
@@ -455,7 +457,7 @@ pub fn run(
     backend: cdts_algebra::Backend,
     algebra: Option<&str>,
     mut progress: impl FnMut(&str),
-) -> Result<Vec<Experiment>, String> {
+) -> Result<Vec<Experiment>, ExperimentError> {
     let expresses = |n: &str| algebra.is_none_or(|a| algebras_of(n).contains(&a));
     let names: Vec<&str> = if names.is_empty() {
         NAMES.iter().copied().filter(|n| expresses(n)).collect()
@@ -464,22 +466,26 @@ pub fn run(
     };
     for n in &names {
         if !NAMES.contains(n) {
-            return Err(format!("unknown experiment '{n}' (available: {})", NAMES.join(", ")));
+            return Err(ExperimentError::Unknown { name: n.to_string() });
         }
         if !expresses(n) {
-            let a = algebra.unwrap_or_default();
-            return Err(format!("{a} does not express '{n}' (it is solved in {})", algebras_of(n).join(", ")));
+            let (algebra, experiment) = (algebra.unwrap_or_default().to_string(), n.to_string());
+            return Err(ExperimentError::NotExpressed { algebra, experiment, solved_in: algebras_of(n) });
         }
     }
-    crate::files::check_output_dir(dir)?;
+    cdts_api::batch::check_output_dir(dir)
+        .map_err(|message| ExperimentError::Output { path: dir.display().to_string(), message })?;
     let mut out = Vec::new();
     for name in names {
         let start = Instant::now();
         let e = run_experiment_on(name, plant, backend)?;
-        let json = serde_json::to_string_pretty(&e).map_err(|e| e.to_string())?;
+        let json = serde_json::to_string_pretty(&e).map_err(|e| ExperimentError::Failed(e.to_string()))?;
         let write = |ext: &str, text: &str| {
             let path = dir.join(format!("{name}.{ext}"));
-            std::fs::write(&path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
+            std::fs::write(&path, text).map_err(|e| ExperimentError::Output {
+                path: path.display().to_string(),
+                message: format!("cannot write: {e}"),
+            })
         };
         write("json", &json)?;
         write("svg", &e.figure.svg)?;

@@ -18,6 +18,7 @@
 use super::figure::{render, Figure, Scene, Shape};
 use super::view;
 use super::{Check, Experiment};
+use crate::error::ExperimentError;
 use cdts_algebra::Canonical;
 use cdts_algebra::MotorChart;
 use cdts_algebra::{LogConvention, MotorAlgebra};
@@ -67,16 +68,18 @@ pub fn ceiling_bases(n: usize) -> Vec<Pose> {
         .collect()
 }
 
-fn space<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(n: usize) -> Result<CooperativeTaskSpace<A, B>, String> {
+fn space<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    n: usize,
+) -> Result<CooperativeTaskSpace<A, B>, ExperimentError> {
     space_at::<A, B>(&ring_bases(n))
 }
 
 fn space_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     bases: &[Pose],
-) -> Result<CooperativeTaskSpace<A, B>, String> {
-    let model = panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
+) -> Result<CooperativeTaskSpace<A, B>, ExperimentError> {
+    let model = panda(DEFAULT_EE_FRAME)?;
     let chains = bases.iter().map(|b| Chain::<A, B>::new(model.clone(), b)).collect();
-    CooperativeTaskSpace::new(chains, LogConvention::Decoupled).map_err(|e| e.to_string())
+    Ok(CooperativeTaskSpace::new(chains, LogConvention::Decoupled)?)
 }
 
 /// Every arm at the ready pose; with four, the elbows alternately bent ±0.3 rad, so that the end
@@ -150,10 +153,10 @@ fn normalized_difference(x: &[f64], jx: &DMatrix<f64>, y: &[f64], r: &mut DVecto
 fn reach_primitive<B: ConformalBackend>(
     n: usize,
     target: &[f64],
-) -> Result<(MultiSolve, CooperativeState<Cga, B>), String> {
+) -> Result<(MultiSolve, CooperativeState<Cga, B>), ExperimentError> {
     let space = space::<Cga, B>(n)?;
     let dofs: Vec<usize> = space.chains().iter().map(|c| c.dof()).collect();
-    let (mut s, mut x) = (space.state(), CooperativePrimitiveState::<Cga>::new(&dofs).map_err(|e| e.to_string())?);
+    let (mut s, mut x) = (space.state(), CooperativePrimitiveState::<Cga>::new(&dofs)?);
     let q0 = start(n);
     let rows = x.value.len();
     let mut problem = FnLeastSquares {
@@ -173,11 +176,11 @@ fn reach_primitive<B: ConformalBackend>(
 fn reach_similarity<B: ConformalBackend>(
     n: usize,
     task: ReachSimilarity<Cga>,
-) -> Result<(MultiSolve, CooperativeState<Cga, B>), String> {
+) -> Result<(MultiSolve, CooperativeState<Cga, B>), ExperimentError> {
     let space = space::<Cga, B>(n)?;
     let dofs: Vec<usize> = space.chains().iter().map(|c| c.dof()).collect();
     let mut s = space.state();
-    let mut v = CooperativeSimilarityState::<Cga>::new(&dofs, LogConvention::Decoupled).map_err(|e| e.to_string())?;
+    let mut v = CooperativeSimilarityState::<Cga>::new(&dofs, LogConvention::Decoupled)?;
     let mut problem = FnLeastSquares {
         dimensions: (space.dof(), task.rows()),
         evaluate: |q: &[f64], r: &mut DVector<f64>, j: &mut DMatrix<f64>| {
@@ -200,15 +203,15 @@ fn solve_pulled<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     problem: &mut impl cdts_solvers::LeastSquares,
     q0: Vec<f64>,
     (algebra, residual): (&str, &str),
-) -> Result<(MultiSolve, CooperativeState<A, B>), String> {
+) -> Result<(MultiSolve, CooperativeState<A, B>), ExperimentError> {
     let report = least_squares::solve(problem, &q0, &Options { record_iterates: true, ..pulled(space, &q0) });
     let mut state = space.state();
     let mut frames = Vec::with_capacity(report.iterates.len());
     for q in &report.iterates {
-        space.evaluate(q, &mut state).map_err(|e| e.to_string())?;
+        space.evaluate(q, &mut state)?;
         frames.push(arms(&state));
     }
-    space.evaluate(&report.x, &mut state).map_err(|e| e.to_string())?;
+    space.evaluate(&report.x, &mut state)?;
     let solve = MultiSolve {
         algebra: algebra.into(),
         residual: residual.into(),
@@ -330,10 +333,10 @@ fn figure<B: ConformalBackend>(
     render(title, &[scene])
 }
 
-fn initial_state(n: usize) -> Result<CooperativeState<Cga>, String> {
+fn initial_state(n: usize) -> Result<CooperativeState<Cga>, ExperimentError> {
     let space = space::<Cga, Canonical>(n)?;
     let mut s = space.state();
-    space.evaluate(&start(n), &mut s).map_err(|e| e.to_string())?;
+    space.evaluate(&start(n), &mut s)?;
     Ok(s)
 }
 
@@ -365,11 +368,11 @@ fn circle_checks<B: ConformalBackend>(
 }
 
 /// `three-arm-circle`: by the normalized primitive and by the similarity.
-pub fn three_arm_circle<B: ConformalBackend>() -> Result<Experiment, String> {
+pub fn three_arm_circle<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     let (center, normal, radius) = (Vector3::new(0.0, 0.0, 0.45), Vector3::z(), 0.3);
-    let target = cdts_cga::Circle::from_center_radius_normal(&center, radius, &normal).map_err(|e| e.to_string())?;
+    let target = cdts_cga::Circle::from_center_radius_normal(&center, radius, &normal)?;
     let (by_primitive, first) = reach_primitive::<B>(3, cdts_algebra::ConformalPrimitive::coefficients(&target))?;
-    let similarity = circle_similarity::<Cga>(&center, &normal, radius).map_err(|e| e.to_string())?;
+    let similarity = circle_similarity::<Cga>(&center, &normal, radius)?;
     let task = ReachSimilarity { target: similarity, coordinates: Coordinates::Circle };
     let (by_similarity, last) = reach_similarity::<B>(3, task)?;
     let target_of = (&center, &normal, radius);
@@ -390,7 +393,7 @@ fn sphere_checks<B: ConformalBackend>(
     last: &CooperativeState<Cga, B>,
     center: &Vector3<f64>,
     radius: f64,
-) -> Result<Vec<Check>, String> {
+) -> Result<Vec<Check>, ExperimentError> {
     let p = positions(last);
     let (c, r) = sphere_through(&p).ok_or("the four end effectors are coplanar")?;
     let mut checks = vec![
@@ -413,11 +416,11 @@ fn sphere_checks<B: ConformalBackend>(
 }
 
 /// `four-arm-sphere`: by the normalized primitive and by the similarity.
-pub fn four_arm_sphere<B: ConformalBackend>() -> Result<Experiment, String> {
+pub fn four_arm_sphere<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     let (center, radius) = (Vector3::new(0.0, 0.0, 0.4), 0.35);
-    let target = cdts_cga::Sphere::from_center_radius(&center, radius).map_err(|e| e.to_string())?;
+    let target = cdts_cga::Sphere::from_center_radius(&center, radius)?;
     let (by_primitive, first) = reach_primitive::<B>(4, cdts_algebra::ConformalPrimitive::coefficients(&target))?;
-    let similarity = sphere_similarity::<Cga>(&center, radius).map_err(|e| e.to_string())?;
+    let similarity = sphere_similarity::<Cga>(&center, radius)?;
     let task = ReachSimilarity { target: similarity, coordinates: Coordinates::Sphere };
     let (by_similarity, last) = reach_similarity::<B>(4, task)?;
     let mut checks = sphere_checks("primitive", &by_primitive, &first, &center, radius)?;
@@ -491,7 +494,7 @@ fn multi_experiment<B: ConformalBackend>(
 fn reach_mean<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     target: &UnitQuaternion<f64>,
     translation: &Vector3<f64>,
-) -> Result<(MultiSolve, CooperativeState<A, B>), String> {
+) -> Result<(MultiSolve, CooperativeState<A, B>), ExperimentError> {
     let space = space_at::<A, B>(&ceiling_bases(3))?;
     let target_reverse = A::from_rotation_translation(target, translation).reverse();
     let left = target_reverse.left_matrix();
@@ -534,12 +537,12 @@ fn independent_mean<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 }
 
 /// `three-arm-mean`.
-pub fn three_arm_mean<B: ConformalBackend>() -> Result<Experiment, String> {
+pub fn three_arm_mean<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     // The target: the start's mean pose raised 0.1 m and turned 0.2 rad about the vertical.
     let initial = {
         let space = space_at::<Cga, Canonical>(&ceiling_bases(3))?;
         let mut s = space.state();
-        space.evaluate(&start(3), &mut s).map_err(|e| e.to_string())?;
+        space.evaluate(&start(3), &mut s)?;
         s
     };
     let (r0, t0) = independent_mean(&initial);
@@ -564,7 +567,7 @@ pub fn three_arm_mean<B: ConformalBackend>() -> Result<Experiment, String> {
     let last = {
         let space = space_at::<Cga, Canonical>(&ceiling_bases(3))?;
         let mut s = space.state();
-        space.evaluate(&cga.q_final, &mut s).map_err(|e| e.to_string())?;
+        space.evaluate(&cga.q_final, &mut s)?;
         s
     };
     let figure = figure("three-arm-mean: the mean motor of three Pandas reaches a pose", &initial, &last, |s| {
