@@ -228,6 +228,65 @@ fn emit(out: &mut dyn std::io::Write, text: &str) -> Result<(), String> {
     out.write_all(text.as_bytes()).and_then(|_| out.flush()).map_err(|e| format!("cannot write the response: {e}"))
 }
 
+/// `cdts compare`: the report to `out` (JSON or text), and its files into `dir`.
+fn compare(
+    out: &mut dyn std::io::Write,
+    json: bool,
+    millis: u64,
+    samples: usize,
+    dir: Option<&std::path::Path>,
+) -> Result<(), String> {
+    if let Some(dir) = dir {
+        cdts::files::check_output_dir(dir)?;
+    }
+    let options = cdts::compare::Options { budget: std::time::Duration::from_millis(millis), samples };
+    let report = cdts::compare::run(options, |k| eprintln!("cdts compare: {k}"))?;
+    let json_text = serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n";
+    if let Some(dir) = dir {
+        let write = |name: &str, text: &str| {
+            let path = dir.join(name);
+            std::fs::create_dir_all(dir)
+                .and_then(|_| std::fs::write(&path, text))
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))
+        };
+        write("compare.json", &json_text)?;
+        write("compare.svg", &cdts::compare::chart::svg(&report))?;
+    }
+    let text = if json { json_text } else { cdts::compare::text(&report, samples)? };
+    emit(out, &text)
+}
+
+/// `cdts view`: the result's 3-D page, next to it (`.html`), at `out`, or to standard output.
+fn view(
+    stdout: &mut dyn std::io::Write,
+    result: &std::path::Path,
+    out: Option<std::path::PathBuf>,
+) -> Result<(), String> {
+    use cdts::files::{self, Source};
+    let source = Source::of(result);
+    // Standard input has no name to put `.html` on: its page goes to standard output.
+    let target = out.or_else(|| match &source {
+        Source::Stdin => None,
+        Source::File(p) => Some(p.with_extension("html")),
+    });
+    if let Some(path) = &target {
+        files::check_output_file(path)?;
+        if files::same_file(path, result) {
+            return Err(format!("{} is the result itself: name another page with --out", path.display()));
+        }
+    }
+    let result = files::read_result(&source)?;
+    let page = cdts_view::page_of_view(result.view).map_err(|e| format!("{}: {e}", source.name()))?;
+    match target {
+        Some(path) => {
+            std::fs::write(&path, page).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            eprintln!("cdts view: {}", path.display());
+            Ok(())
+        }
+        None => emit(stdout, &page),
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
@@ -261,54 +320,13 @@ fn main() -> ExitCode {
             };
             emit(out, &text)
         }),
-        Command::Compare { json, millis, samples, out: dir } => report("compare", |out| {
-            if let Some(dir) = &dir {
-                cdts::files::check_output_dir(dir)?;
-            }
-            let options = cdts::compare::Options { budget: std::time::Duration::from_millis(millis), samples };
-            let report = cdts::compare::run(options, |k| eprintln!("cdts compare: {k}"))?;
-            let json_text = serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n";
-            if let Some(dir) = dir {
-                let write = |name: &str, text: &str| {
-                    let path = dir.join(name);
-                    std::fs::create_dir_all(&dir)
-                        .and_then(|_| std::fs::write(&path, text))
-                        .map_err(|e| format!("cannot write {}: {e}", path.display()))
-                };
-                write("compare.json", &json_text)?;
-                write("compare.svg", &cdts::compare::chart::svg(&report))?;
-            }
-            let text = if json { json_text } else { cdts::compare::text(&report, samples)? };
-            emit(out, &text)
-        }),
+        Command::Compare { json, millis, samples, out: dir } => {
+            report("compare", |out| compare(out, json, millis, samples, dir.as_deref()))
+        }
         Command::Dynamics { backend } => report("dynamics", |out| {
             cdts::dynamics_cli::run(std::io::stdin().lock(), out, backend.map(Into::into)).map_err(|e| e.to_string())
         }),
-        Command::View { result, out } => report("view", |stdout| {
-            use cdts::files::{self, Source};
-            let source = Source::of(&result);
-            // Standard input has no name to put `.html` on: its page goes to standard output.
-            let target = out.or_else(|| match &source {
-                Source::Stdin => None,
-                Source::File(p) => Some(p.with_extension("html")),
-            });
-            if let Some(path) = &target {
-                files::check_output_file(path)?;
-                if files::same_file(path, &result) {
-                    return Err(format!("{} is the result itself: name another page with --out", path.display()));
-                }
-            }
-            let result = files::read_result(&source)?;
-            let page = cdts_view::page_of_view(result.view).map_err(|e| format!("{}: {e}", source.name()))?;
-            match target {
-                Some(path) => {
-                    std::fs::write(&path, page).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-                    eprintln!("cdts view: {}", path.display());
-                    Ok(())
-                }
-                None => emit(stdout, &page),
-            }
-        }),
+        Command::View { result, out } => report("view", |stdout| view(stdout, &result, out)),
         Command::Schema { name } => report("schema", |out| {
             let schema = cdts::schema::of(&name)?;
             emit(out, &(serde_json::to_string_pretty(&schema).map_err(|e| e.to_string())? + "\n"))

@@ -154,6 +154,38 @@ pub fn log_basis<A: MotorAlgebra>() -> Vec<String> {
     A::GENERATOR_BASIS.iter().map(|s| s.to_string()).chain(std::iter::once("mu".to_string())).collect()
 }
 
+/// The largest distance between two of the points.
+fn spread<A: SimilarityAlgebra>(points: &[Vector3<A::Scalar>]) -> A::Scalar {
+    let pairs = (0..points.len()).flat_map(|i| (0..i).map(move |j| (i, j)));
+    pairs.fold(nalgebra::zero::<A::Scalar>(), |m, (i, j)| {
+        let d = (points[i] - points[j]).norm();
+        if d > m {
+            d
+        } else {
+            m
+        }
+    })
+}
+
+/// The linear maps from `Ẋ_c`'s blade coefficients to `[ċ; (ρ²)˙; ṅ]`, one column per blade.
+fn rate_maps<A: SimilarityAlgebra>(rates: &[RoundReading<A::Scalar>]) -> SMatrix<A::Scalar, 7, 10> {
+    let mut maps = SMatrix::<A::Scalar, 7, 10>::zeros();
+    for (b, rate) in rates.iter().enumerate() {
+        maps.fixed_view_mut::<3, 1>(0, b).copy_from(&rate.center);
+        maps[(3, b)] = rate.squared_radius;
+        maps.fixed_view_mut::<3, 1>(4, b).copy_from(&rate.normal);
+    }
+    maps
+}
+
+/// `ω` of a rotating frame `F` from its rate: `½ Σ_k F e_k × Ḟ e_k`.
+fn angular_rate<T: Scalar>(frame: &Matrix3<T>, rate: &Matrix3<T>) -> Vector3<T> {
+    let sum = frame.column(0).cross(&rate.column(0))
+        + frame.column(1).cross(&rate.column(1))
+        + frame.column(2).cross(&rate.column(2));
+    sum * lit::<T>(0.5)
+}
+
 impl<A: SimilarityAlgebra> CooperativeSimilarityState<A> {
     /// A buffer for three or four chains of `dofs` joints each.
     pub fn new(dofs: &[usize], convention: LogConvention) -> Result<Self, UnsupportedCount> {
@@ -175,6 +207,10 @@ impl<A: SimilarityAlgebra> CooperativeSimilarityState<A> {
     }
 
     /// Evaluates `X_c`, `V`, `log V` and the Jacobian from the chains' kinematics in `s`.
+    ///
+    /// The Jacobian column of a joint: the rates of the centre, squared radius and normal it
+    /// causes (linear in `Ẋ_c`, by [`rate_maps`]), the frame's rate, and from those the motor's
+    /// twist and `log V`'s rate.
     pub fn evaluate<B: ConformalBackend>(&mut self, s: &CooperativeState<A, B>) -> Result<(), SimilarityError> {
         self.primitive.evaluate(s)?;
         self.primitive.check().map_err(SimilarityError::Coincident)?;
@@ -206,16 +242,7 @@ impl<A: SimilarityAlgebra> CooperativeSimilarityState<A> {
         let (c, r2, normal) = (reading.center, reading.squared_radius, reading.normal);
         let (x1, x2) = (ee[0], ee[1]);
         // A radius beyond FLAT_RATIO times the end effectors' spread is rounding, not geometry.
-        let spread =
-            (0..count).flat_map(|i| (0..i).map(move |j| (i, j))).fold(nalgebra::zero::<A::Scalar>(), |m, (i, j)| {
-                let d = (ee[i] - ee[j]).norm();
-                if d > m {
-                    d
-                } else {
-                    m
-                }
-            });
-        let limit = spread * lit::<A::Scalar>(FLAT_RATIO);
+        let limit = spread::<A>(&ee) * lit::<A::Scalar>(FLAT_RATIO);
         if !greater(limit * limit, r2) {
             return Err(flat);
         }
@@ -231,12 +258,7 @@ impl<A: SimilarityAlgebra> CooperativeSimilarityState<A> {
         self.value.fixed_rows_mut::<6>(0).copy_from(&g);
         self.value[6] = mu;
         // Columns: chain `i`'s joints move only its end effector.
-        let mut maps = SMatrix::<A::Scalar, 7, 10>::zeros();
-        for (b, rate) in rates[..blades].iter().enumerate() {
-            maps.fixed_view_mut::<3, 1>(0, b).copy_from(&rate.center);
-            maps[(3, b)] = rate.squared_radius;
-            maps.fixed_view_mut::<3, 1>(4, b).copy_from(&rate.normal);
-        }
+        let maps = rate_maps::<A>(&rates[..blades]);
         let mut column = 0;
         for (i, chain) in s.chains.iter().enumerate() {
             for k in 0..chain.jacobian.ncols() {
@@ -249,11 +271,7 @@ impl<A: SimilarityAlgebra> CooperativeSimilarityState<A> {
                 let velocity = chain.ee.translation_rate(&cdts_core::tasks::rate::<A>(&chain.jacobian, k));
                 let moving = |j: usize| if j == i { velocity } else { zero };
                 let (_, df) = frame_and_rate(count, &c, &dc, &x1, &moving(0), &x2, &moving(1), &normal, &dn)?;
-                let half = lit::<A::Scalar>(0.5);
-                let omega = (frame.column(0).cross(&df.column(0))
-                    + frame.column(1).cross(&df.column(1))
-                    + frame.column(2).cross(&df.column(2)))
-                    * half;
+                let omega = angular_rate(&frame, &df);
                 let v = dc - omega.cross(&c);
                 let twist = SVector::<A::Scalar, 6>::from([v.x, v.y, v.z, omega.x, omega.y, omega.z]);
                 let rate = motor.rate_from_spatial_twist(&twist).coefficients();

@@ -299,6 +299,45 @@ pub fn stage_cost<'a, E: F64Evaluator>(evaluator: &'a E, stack: &'a TaskStack<E:
     cost
 }
 
+impl TimeSeries {
+    /// An empty series of `steps` samples.
+    fn with_capacity(algebra: &str, kind: PlantKind, steps: usize) -> Self {
+        TimeSeries {
+            algebra: algebra.into(),
+            plant: kind.name().into(),
+            time: Vec::with_capacity(steps),
+            tilt_deg: Vec::with_capacity(steps),
+            grasp_error_m: Vec::with_capacity(steps),
+            height_m: Vec::with_capacity(steps),
+            residual_norm: Vec::with_capacity(steps),
+            solve_time_us: Vec::with_capacity(steps),
+            torque_ratio: Vec::with_capacity(steps),
+            status: Vec::with_capacity(steps),
+            iterations: Vec::with_capacity(steps),
+            q: Vec::with_capacity(steps),
+        }
+    }
+}
+
+/// The double integrator's pushes at `t`: each a displacement and a velocity impulse of its arm.
+fn apply_impulses(x: &mut DVector<f64>, pushes: &[Push], t: f64, n: usize) {
+    for p in pushes.iter().filter(|p| (p.time - t).abs() < 0.5 * DT) {
+        for j in 0..7 {
+            x[p.arm * 7 + j] += p.displacement[j];
+            x[n + p.arm * 7 + j] += p.impulse[j];
+        }
+    }
+}
+
+/// The rigid-body plant's push forces on each hand over the control period starting at `t`.
+fn push_forces(pushes: &[Push], t: f64) -> [Vector3<f64>; 2] {
+    let mut forces = [Vector3::zeros(); 2];
+    for p in pushes.iter().filter(|p| t + 0.5 * DT >= p.time && t + 0.5 * DT < p.time + PUSH_DURATION) {
+        forces[p.arm] = push_force(p);
+    }
+    forces
+}
+
 fn run<E: F64Evaluator>(
     evaluator: &E,
     phases: &Phases<E::State>,
@@ -323,20 +362,7 @@ where
     let (mut u, mut next) = (DVector::zeros(n), DVector::zeros(2 * n));
     let steps = (DURATION / DT).round() as usize;
     let substeps = (DT / PLANT_DT).round() as usize;
-    let mut series = TimeSeries {
-        algebra: <E::State as CdtsView>::Algebra::NAME.into(),
-        plant: kind.name().into(),
-        time: Vec::with_capacity(steps),
-        tilt_deg: Vec::with_capacity(steps),
-        grasp_error_m: Vec::with_capacity(steps),
-        height_m: Vec::with_capacity(steps),
-        residual_norm: Vec::with_capacity(steps),
-        solve_time_us: Vec::with_capacity(steps),
-        torque_ratio: Vec::with_capacity(steps),
-        status: Vec::with_capacity(steps),
-        iterations: Vec::with_capacity(steps),
-        q: Vec::with_capacity(steps),
-    };
+    let mut series = TimeSeries::with_capacity(<E::State as CdtsView>::Algebra::NAME, kind, steps);
     let pushes = pushes();
     let mut rigid = match kind {
         PlantKind::RigidBody => Some(RigidBodyPlant::new()?),
@@ -349,12 +375,7 @@ where
     for step in 0..steps {
         let t = step as f64 * DT;
         if rigid.is_none() {
-            for p in pushes.iter().filter(|p| (p.time - t).abs() < 0.5 * DT) {
-                for j in 0..7 {
-                    x[p.arm * 7 + j] += p.displacement[j];
-                    x[n + p.arm * 7 + j] += p.impulse[j];
-                }
-            }
+            apply_impulses(&mut x, &pushes, t, n);
         }
         if t >= LIFT_END {
             cost.set_tasks(&phases.hold, &phases.hold);
@@ -381,22 +402,17 @@ where
         if !u.iter().all(|v| v.is_finite()) {
             return Err(ExperimentError::Failed(format!("t = {t:.2} s: non-finite control ({})", report.status)));
         }
-        match rigid.as_mut() {
-            Some(plant) => {
-                let mut forces = [Vector3::zeros(); 2];
-                for p in pushes.iter().filter(|p| t + 0.5 * DT >= p.time && t + 0.5 * DT < p.time + PUSH_DURATION) {
-                    forces[p.arm] = push_force(p);
-                }
-                series.torque_ratio.push(plant.period(&mut x, &u, forces)?);
-            }
+        let torque_ratio = match rigid.as_mut() {
+            Some(plant) => plant.period(&mut x, &u, push_forces(&pushes, t))?,
             None => {
                 for _ in 0..substeps {
                     plant.step(&x, &u, &mut next);
                     x.copy_from(&next);
                 }
-                series.torque_ratio.push(0.0);
+                0.0
             }
-        }
+        };
+        series.torque_ratio.push(torque_ratio);
         if !x.iter().all(|v| v.is_finite()) {
             return Err(ExperimentError::Failed(format!("t = {t:.2} s: the simulation diverged")));
         }

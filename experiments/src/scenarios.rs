@@ -146,6 +146,37 @@ fn joint_motion(solve: &Solve, arm: usize) -> f64 {
     max_difference(&solve.q_final[r.clone()], &solve.q_initial[r])
 }
 
+/// The checks of one reach-point target: the paper's variant moves only the nearer arm, plain
+/// minimum-norm Gauss-Newton moves both.
+fn reach_point_checks(where_: &str, target: &Vector3<f64>, plain: &Solve, pulled: &Solve) -> Vec<Check> {
+    let mut checks = Vec::new();
+    // The closer arm at the start is the one that must reach.
+    let d0 = [0, 1].map(|a| (pulled.ee_initial[a].position() - *target).norm());
+    let (mover, other) = if d0[0] <= d0[1] { (0, 1) } else { (1, 0) };
+    let arm_name = ["left (1)", "right (2)"];
+    checks.push(Check::at_most(
+        format!("paper variant, target {where_}: {} arm's end effector to the target (m)", arm_name[mover]),
+        (position(pulled, mover) - *target).norm(),
+        1e-6,
+    ));
+    checks.push(Check::at_most(
+        format!("paper variant, target {where_}: {} arm's joint motion (rad)", arm_name[other]),
+        joint_motion(pulled, other),
+        1e-6,
+    ));
+    checks.push(Check::at_most(
+        format!("min-norm GN, target {where_}: distance of the nearer end effector to the target (m)"),
+        (position(plain, 0) - *target).norm().min((position(plain, 1) - *target).norm()),
+        1e-6,
+    ));
+    checks.push(Check::at_least(
+        format!("min-norm GN, target {where_}: the far arm moves too (rad)"),
+        joint_motion(plain, other),
+        1e-3,
+    ));
+    checks
+}
+
 /// Paper Section IV-A: one point, two arms, `min |P_target ∧ P_cdts|²` (eq. 22).
 fn reach_point<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     let evaluator = ConformalDualArm(arms::<Cga, B>()?);
@@ -182,30 +213,7 @@ fn reach_point<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
         )?;
         require(&plain)?;
         require(&pulled)?;
-        // The closer arm at the start is the one that must reach.
-        let d0 = [0, 1].map(|a| (pulled.ee_initial[a].position() - target).norm());
-        let (mover, other) = if d0[0] <= d0[1] { (0, 1) } else { (1, 0) };
-        let arm_name = ["left (1)", "right (2)"];
-        checks.push(Check::at_most(
-            format!("paper variant, target {where_}: {} arm's end effector to the target (m)", arm_name[mover]),
-            (position(&pulled, mover) - target).norm(),
-            1e-6,
-        ));
-        checks.push(Check::at_most(
-            format!("paper variant, target {where_}: {} arm's joint motion (rad)", arm_name[other]),
-            joint_motion(&pulled, other),
-            1e-6,
-        ));
-        checks.push(Check::at_most(
-            format!("min-norm GN, target {where_}: distance of the nearer end effector to the target (m)"),
-            (position(&plain, 0) - target).norm().min((position(&plain, 1) - target).norm()),
-            1e-6,
-        ));
-        checks.push(Check::at_least(
-            format!("min-norm GN, target {where_}: the far arm moves too (rad)"),
-            joint_motion(&plain, other),
-            1e-3,
-        ));
+        checks.extend(reach_point_checks(where_, &target, &plain, &pulled));
         let mut scene = Scene::new(format!("target {where_}"));
         draw_solve(&mut scene, &pulled, "#3a6fd8", false, true);
         draw_solve(&mut scene, &plain, "#e08a1e", true, false);
@@ -480,6 +488,39 @@ fn absolute_axis<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
 
 /// Paper Section III-B: a plane reached individually (stacked per-arm residuals) and
 /// cooperatively (the point pair contained in the plane).
+/// The checks of reach-plane: every end effector on the plane, the individual formulations
+/// agreeing across the algebras, and the cooperative one reaching other solutions.
+fn reach_plane_checks((normal, offset): (&Vector3<f64>, f64), solves: [&Solve; 4]) -> Vec<Check> {
+    let [s_dq, s_pga, s_cga, s_coop] = solves;
+    let mut checks = Vec::new();
+    for s in solves {
+        for arm in 0..2 {
+            checks.push(Check::at_most(
+                format!(
+                    "{} ({}): end effector {} on the plane (m)",
+                    s.variant.split(':').next().unwrap_or(""),
+                    s.algebra,
+                    arm + 1
+                ),
+                (normal.dot(&position(s, arm)) - offset).abs(),
+                1e-6,
+            ));
+        }
+    }
+    checks.extend(agreement_checks("individual ", s_dq, &[s_cga, s_pga]));
+    checks.push(Check::at_least(
+        "individual and cooperative solutions differ (rad)",
+        max_difference(&s_cga.q_final, &s_coop.q_final),
+        1e-3,
+    ));
+    checks.push(Check::at_least(
+        "... and so do their end-effector positions (m)",
+        (position(s_cga, 0) - position(s_coop, 0)).norm().max((position(s_cga, 1) - position(s_coop, 1)).norm()),
+        1e-3,
+    ));
+    checks
+}
+
 fn reach_plane<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     let q0 = ready_configuration();
     let normal = Vector3::new(-0.35, 0.0, 1.0).normalize();
@@ -517,32 +558,7 @@ fn reach_plane<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     for s in [&s_dq, &s_pga, &s_cga, &s_coop] {
         require(s)?;
     }
-    let mut checks = Vec::new();
-    for s in [&s_dq, &s_pga, &s_cga, &s_coop] {
-        for arm in 0..2 {
-            checks.push(Check::at_most(
-                format!(
-                    "{} ({}): end effector {} on the plane (m)",
-                    s.variant.split(':').next().unwrap_or(""),
-                    s.algebra,
-                    arm + 1
-                ),
-                (normal.dot(&position(s, arm)) - offset).abs(),
-                1e-6,
-            ));
-        }
-    }
-    checks.extend(agreement_checks("individual ", &s_dq, &[&s_cga, &s_pga]));
-    checks.push(Check::at_least(
-        "individual and cooperative solutions differ (rad)",
-        max_difference(&s_cga.q_final, &s_coop.q_final),
-        1e-3,
-    ));
-    checks.push(Check::at_least(
-        "... and so do their end-effector positions (m)",
-        (position(&s_cga, 0) - position(&s_coop, 0)).norm().max((position(&s_cga, 1) - position(&s_coop, 1)).norm()),
-        1e-3,
-    ));
+    let checks = reach_plane_checks((&normal, offset), [&s_dq, &s_pga, &s_cga, &s_coop]);
     let mut scene = Scene::new("the same plane reached individually (green) and cooperatively (blue)");
     draw_solve(&mut scene, &s_cga, "#2ca02c", false, true);
     draw_solve(&mut scene, &s_coop, "#3a6fd8", false, false);

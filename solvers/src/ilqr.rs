@@ -435,6 +435,43 @@ impl Ilqr {
         gauss_newton_terms(&self.rs[k], &self.rxs[k], m, &mut self.qxx, &mut self.qx, &mut self.spans);
     }
 
+    /// Zeroes the couplings of the clamped controls in `Q_uu`, `Q_u` and `Q_ux`.
+    fn decouple_clamped(&mut self) {
+        let (nx, nu) = (self.nx, self.nu);
+        for i in (0..nu).filter(|&i| self.clamped[i]) {
+            for j in (0..nu).filter(|&j| j != i) {
+                self.quu[(i, j)] = 0.0;
+                self.quu[(j, i)] = 0.0;
+            }
+            self.qu[i] = 0.0;
+            for j in 0..nx {
+                self.qux[(i, j)] = 0.0;
+            }
+        }
+    }
+
+    /// `Vxx = Qxx - Gᵀ G` from the rows of `G` in `gain_rows`: the upper triangle column by
+    /// column (contiguous in column-major storage), mirrored.
+    fn value_hessian(&mut self) {
+        let (nx, nu) = (self.nx, self.nu);
+        self.vxx.copy_from(&self.qxx);
+        let (g, vxx) = (&self.gain_rows, self.vxx.as_mut_slice());
+        for p in 0..nu {
+            let row = &g[p * nx..(p + 1) * nx];
+            for j in 0..nx {
+                let coefficient = row[j];
+                for (v, gi) in vxx[j * nx..j * nx + j + 1].iter_mut().zip(&row[..=j]) {
+                    *v -= gi * coefficient;
+                }
+            }
+        }
+        for j in 0..nx {
+            for i in j + 1..nx {
+                self.vxx[(i, j)] = self.vxx[(j, i)];
+            }
+        }
+    }
+
     /// The backward pass with regularisation `mu`; false if `Q_uu` is not positive definite.
     fn backward<D: Dynamics, C: StageResiduals>(
         &mut self,
@@ -462,20 +499,7 @@ impl Ilqr {
             self.propagate(structure);
             // Controls at a bound get no feedback (their rows of Q_uu are decoupled).
             at_bounds(&self.us[k], options, &mut self.clamped);
-            for i in 0..nu {
-                if self.clamped[i] {
-                    for j in 0..nu {
-                        if i != j {
-                            self.quu[(i, j)] = 0.0;
-                            self.quu[(j, i)] = 0.0;
-                        }
-                    }
-                    self.qu[i] = 0.0;
-                    for j in 0..nx {
-                        self.qux[(i, j)] = 0.0;
-                    }
-                }
-            }
+            self.decouple_clamped();
             if !cholesky_in_place(&mut self.quu) {
                 return Ok(false);
             }
@@ -495,23 +519,7 @@ impl Ilqr {
                 }
             }
             forward_substitute_many(&self.quu, g, nx);
-            self.vxx.copy_from(&self.qxx);
-            let vxx = self.vxx.as_mut_slice();
-            for p in 0..nu {
-                let row = &g[p * nx..(p + 1) * nx];
-                for j in 0..nx {
-                    // The upper triangle, column by column (contiguous in column-major storage).
-                    let coefficient = row[j];
-                    for (v, gi) in vxx[j * nx..j * nx + j + 1].iter_mut().zip(&row[..=j]) {
-                        *v -= gi * coefficient;
-                    }
-                }
-            }
-            for j in 0..nx {
-                for i in j + 1..nx {
-                    self.vxx[(i, j)] = self.vxx[(j, i)];
-                }
-            }
+            self.value_hessian();
             for i in 0..nx {
                 self.vx[i] = self.qx[i] + dot(column(&self.qux, i, 0..nu), self.feedforward[k].as_slice());
             }

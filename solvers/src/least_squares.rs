@@ -207,6 +207,13 @@ impl Workspace {
     fn fits(&self, n: usize, m: usize) -> bool {
         self.r.len() == m && self.x.len() == n
     }
+
+    /// Resized for `n` unknowns and `m` residuals (kept if it already fits).
+    fn fit(&mut self, n: usize, m: usize) {
+        if !self.fits(n, m) {
+            *self = Workspace::new(n, m);
+        }
+    }
 }
 
 fn project(x: &mut [f64], options: &Options) {
@@ -252,29 +259,137 @@ fn failed(status: Status, x: &[f64], iterations: usize, r0: f64, history: Vec<It
     }
 }
 
+/// What one iteration sees before its step: the gradient's and residual's norms, whether the
+/// task is met, and the normal matrix's largest diagonal entry (the damping's scale).
+struct Progress {
+    g_norm: f64,
+    converged_task: bool,
+    scale: f64,
+}
+
+/// The checks before a step: `Err` with the status that ends the solve, or the progress.
+fn before_step(ws: &Workspace, options: &Options) -> Result<Progress, Status> {
+    let n = ws.x.len();
+    let g_norm = inf_norm(&ws.g);
+    let r_norm = ws.r.norm();
+    let converged_task = r_norm <= options.residual_tolerance;
+    if !r_norm.is_finite() || !g_norm.is_finite() {
+        return Err(Status::Singular);
+    }
+    if options.pull.is_none() && converged_task {
+        return Err(Status::Converged);
+    }
+    let scale = (0..n).fold(1e-300_f64, |s, i| s.max(ws.normal[(i, i)]));
+    // Relative stationarity: |Jᵀr| small against |J| |r|.
+    if !converged_task && g_norm <= options.gradient_tolerance * (1.0 + r_norm * scale.sqrt()) {
+        return Err(Status::Stationary);
+    }
+    Ok(Progress { g_norm, converged_task, scale })
+}
+
+/// The checks after the step is computed: the pull met, or a step below the tolerance.
+fn after_step(ws: &Workspace, options: &Options, converged_task: bool) -> Option<Status> {
+    let n = ws.x.len();
+    if let Some(pull) = &options.pull {
+        if converged_task && inf_norm(&ws.pull) <= pull.tolerance {
+            return Some(Status::Converged);
+        }
+    }
+    let x_scale = 1.0 + ws.x.iter().fold(0.0_f64, |s, x| s.max(x.abs()));
+    let full_norm = (0..n).fold(0.0_f64, |s, i| s.max((ws.step[i] + ws.pull[i]).abs()));
+    (full_norm <= options.step_tolerance * x_scale).then_some(if converged_task {
+        Status::Converged
+    } else {
+        Status::Stalled
+    })
+}
+
+/// Moves to the accepted trial point and records the iteration.
+fn accept(ws: &mut Workspace, history: &mut Vec<Iteration>, g_norm: f64, step_length: f64, damping: f64) {
+    let n = ws.x.len();
+    let step_norm = (0..n).map(|i| (ws.x_trial[i] - ws.x[i]).powi(2)).sum::<f64>().sqrt();
+    std::mem::swap(&mut ws.x, &mut ws.x_trial);
+    std::mem::swap(&mut ws.r, &mut ws.r_trial);
+    std::mem::swap(&mut ws.j, &mut ws.j_trial);
+    history.push(Iteration { residual_norm: ws.r.norm(), gradient_norm: g_norm, step_norm, step_length, damping });
+}
+
+/// The damping of this iteration: Gauss-Newton's relative one, or Levenberg-Marquardt's current.
+fn damping(method: Method, mu_lm: Option<f64>, scale: f64) -> f64 {
+    match (method, mu_lm) {
+        (Method::GaussNewton { relative_damping }, _) => relative_damping * scale,
+        (_, Some(mu)) => mu * scale,
+        _ => 0.0,
+    }
+}
+
+/// The report at the end of a solve, from the last accepted point.
+fn finished(
+    ws: &mut Workspace,
+    status: Status,
+    iterations: usize,
+    r0: f64,
+    history: Vec<Iteration>,
+    iterates: Vec<Vec<f64>>,
+) -> Report {
+    gradient(&ws.j, &ws.r, &mut ws.g);
+    Report {
+        status,
+        x: ws.x.clone(),
+        iterations,
+        residual_norm: ws.r.norm(),
+        gradient_norm: inf_norm(&ws.g),
+        initial_residual_norm: r0,
+        history,
+        iterates,
+    }
+}
+
+/// The initial point into `ws.x`, projected onto the bounds, and the problem evaluated there.
+fn start<P: LeastSquares>(
+    problem: &mut P,
+    x0: &[f64],
+    options: &Options,
+    ws: &mut Workspace,
+) -> Result<(), ProblemError> {
+    let n = ws.x.len();
+    if x0.len() != n || x0.iter().any(|x| !x.is_finite()) {
+        return Err(ProblemError::new(format!("initial point: expected {n} finite values, found {}", x0.len())));
+    }
+    ws.x.copy_from_slice(x0);
+    project(&mut ws.x, options);
+    problem.evaluate(&ws.x, &mut ws.r, &mut ws.j)
+}
+
+impl Iteration {
+    /// A rejected Levenberg-Marquardt step at `cost`: the point stays, the damping grows.
+    fn rejected(cost: f64, gradient_norm: f64, damping: f64) -> Self {
+        Iteration {
+            residual_norm: cost.sqrt() * std::f64::consts::SQRT_2,
+            gradient_norm,
+            step_norm: 0.0,
+            step_length: 0.0,
+            damping,
+        }
+    }
+}
+
 /// Solves from `x0` on reusable buffers.
 pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Options, ws: &mut Workspace) -> Report {
     let (n, m) = problem.dimensions();
-    if !ws.fits(n, m) {
-        *ws = Workspace::new(n, m);
-    }
+    ws.fit(n, m);
     // Reserved for the usual budgets; a larger one grows (a huge budget is no allocation).
     let mut history = Vec::with_capacity(options.max_iterations.min(HISTORY_RESERVED) + 1);
     if x0.len() != n || x0.iter().any(|x| !x.is_finite()) {
         let e = ProblemError::new(format!("initial point: expected {n} finite values, found {}", x0.len()));
         return failed(Status::Failed(e), x0, 0, f64::NAN, history);
     }
-    ws.x.copy_from_slice(x0);
-    project(&mut ws.x, options);
-    let mut iterates = Vec::new();
-    let mut keep = |x: &[f64]| {
-        if options.record_iterates {
-            iterates.push(x.to_vec());
-        }
-    };
-    keep(&ws.x);
-    if let Err(e) = problem.evaluate(&ws.x, &mut ws.r, &mut ws.j) {
+    if let Err(e) = start(problem, x0, options, ws) {
         return failed(Status::Failed(e), &ws.x, 0, f64::NAN, history);
+    }
+    let mut iterates = Vec::new();
+    if options.record_iterates {
+        iterates.push(ws.x.to_vec());
     }
     let r0 = ws.r.norm();
     let mut cost = 0.5 * ws.r.norm_squared();
@@ -289,43 +404,21 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
         normal_matrix(&ws.j, &mut ws.normal);
         gradient(&ws.j, &ws.r, &mut ws.g);
         hold_active(ws, options);
-        let g_norm = inf_norm(&ws.g);
-        let r_norm = ws.r.norm();
-        let converged_task = r_norm <= options.residual_tolerance;
-        if !r_norm.is_finite() || !g_norm.is_finite() {
-            status = Status::Singular;
-            break;
-        }
-        if options.pull.is_none() && converged_task {
-            status = Status::Converged;
-            break;
-        }
-        let scale = (0..n).fold(1e-300_f64, |s, i| s.max(ws.normal[(i, i)]));
-        // Relative stationarity: |Jᵀr| small against |J| |r|.
-        if !converged_task && g_norm <= options.gradient_tolerance * (1.0 + r_norm * scale.sqrt()) {
-            status = Status::Stationary;
-            break;
-        }
-        let mu = match (options.method, mu_lm) {
-            (Method::GaussNewton { relative_damping }, _) => relative_damping * scale,
-            (_, Some(mu)) => mu * scale,
-            _ => 0.0,
+        let Progress { g_norm, converged_task, scale } = match before_step(ws, options) {
+            Ok(p) => p,
+            Err(end) => {
+                status = end;
+                break;
+            }
         };
+        let mu = damping(options.method, mu_lm, scale);
         if !damped_step(ws, mu) {
             status = Status::Singular;
             break;
         }
         null_space_pull(ws, options);
-        if let Some(pull) = &options.pull {
-            if converged_task && inf_norm(&ws.pull) <= pull.tolerance {
-                status = Status::Converged;
-                break;
-            }
-        }
-        let x_scale = 1.0 + ws.x.iter().fold(0.0_f64, |s, x| s.max(x.abs()));
-        let full_norm = (0..n).fold(0.0_f64, |s, i| s.max((ws.step[i] + ws.pull[i]).abs()));
-        if full_norm <= options.step_tolerance * x_scale {
-            status = if converged_task { Status::Converged } else { Status::Stalled };
+        if let Some(end) = after_step(ws, options, converged_task) {
+            status = end;
             break;
         }
         let slope = ws.g.dot(&ws.step);
@@ -346,48 +439,24 @@ pub fn solve_with<P: LeastSquares>(problem: &mut P, x0: &[f64], options: &Option
         }
         if !accepted {
             if mu_lm.is_some() {
-                history.push(Iteration {
-                    residual_norm: cost.sqrt() * std::f64::consts::SQRT_2,
-                    gradient_norm: g_norm,
-                    step_norm: 0.0,
-                    step_length: 0.0,
-                    damping: mu,
-                });
+                history.push(Iteration::rejected(cost, g_norm, mu));
                 continue;
             }
             status = if converged_task { Status::Converged } else { Status::Stalled };
             break;
         }
-        let step_norm = (0..n).map(|i| (ws.x_trial[i] - ws.x[i]).powi(2)).sum::<f64>().sqrt();
-        std::mem::swap(&mut ws.x, &mut ws.x_trial);
-        std::mem::swap(&mut ws.r, &mut ws.r_trial);
-        std::mem::swap(&mut ws.j, &mut ws.j_trial);
+        accept(ws, &mut history, g_norm, alpha, mu);
         cost = new_cost;
-        history.push(Iteration {
-            residual_norm: ws.r.norm(),
-            gradient_norm: g_norm,
-            step_norm,
-            step_length: alpha,
-            damping: mu,
-        });
-        keep(&ws.x);
+        if options.record_iterates {
+            iterates.push(ws.x.to_vec());
+        }
         if converged_task && with_pull && alpha < 1.0 / 64.0 {
             // The pull is blocked by the curvature of the solution set at this tolerance.
             status = Status::Converged;
             break;
         }
     }
-    gradient(&ws.j, &ws.r, &mut ws.g);
-    Report {
-        status,
-        x: ws.x.clone(),
-        iterations,
-        residual_norm: ws.r.norm(),
-        gradient_norm: inf_norm(&ws.g),
-        initial_residual_norm: r0,
-        history,
-        iterates,
-    }
+    finished(ws, status, iterations, r0, history, iterates)
 }
 
 /// Unknowns held at a bound leave the system: their gradient entries and their rows and columns

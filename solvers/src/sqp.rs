@@ -119,14 +119,7 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
         let e = ProblemError::new(format!("initial point: expected {n} finite values, found {}", x0.len()));
         return report(Status::Failed(e), &b, 0, history, iterates);
     }
-    let project = |x: &mut [f64]| {
-        if let Some(l) = &options.lower {
-            x.iter_mut().zip(l).for_each(|(xi, li)| *xi = xi.max(*li));
-        }
-        if let Some(u) = &options.upper {
-            x.iter_mut().zip(u).for_each(|(xi, ui)| *xi = xi.min(*ui));
-        }
-    };
+    let project = |x: &mut [f64]| project_onto(x, options);
     project(&mut b.x);
     if let Err(e) = problem.evaluate(&b.x, &mut b.f, &mut b.jf, &mut b.c, &mut b.jc) {
         return report(Status::Failed(e), &b, 0, history, iterates);
@@ -152,11 +145,8 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
             status = Status::Singular;
             break;
         }
-        let step_norm = inf(&b.step);
-        let x_scale = 1.0 + b.x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        if c_norm <= options.constraint_tolerance
-            && (kkt <= options.optimality_tolerance * (1.0 + inf(&b.g)) || step_norm <= 1e-14 * x_scale)
-        {
+        let (step_norm, x_scale) = (inf(&b.step), 1.0 + b.x.iter().fold(0.0_f64, |m, v| m.max(v.abs())));
+        if converged(&b, options, (c_norm, kkt), step_norm <= 1e-14 * x_scale) {
             status = Status::Converged;
             break;
         }
@@ -176,11 +166,7 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
             status = if c_norm <= options.constraint_tolerance { Status::Converged } else { Status::Infeasible };
             break;
         }
-        std::mem::swap(&mut b.x, &mut b.x_t);
-        std::mem::swap(&mut b.f, &mut b.f_t);
-        std::mem::swap(&mut b.jf, &mut b.jf_t);
-        std::mem::swap(&mut b.c, &mut b.c_t);
-        std::mem::swap(&mut b.jc, &mut b.jc_t);
+        b.take_trial();
         history.push((b.f.norm(), inf(&b.c)));
         if options.record_iterates {
             iterates.push(b.x.clone());
@@ -189,7 +175,31 @@ pub fn solve_sqp<P: Constrained>(problem: &mut P, x0: &[f64], options: &SqpOptio
     report(status, &b, iterations, history, iterates)
 }
 
+/// `x` clamped to the bounds of `options`.
+fn project_onto(x: &mut [f64], options: &SqpOptions) {
+    if let Some(l) = &options.lower {
+        x.iter_mut().zip(l).for_each(|(xi, li)| *xi = xi.max(*li));
+    }
+    if let Some(u) = &options.upper {
+        x.iter_mut().zip(u).for_each(|(xi, ui)| *xi = xi.min(*ui));
+    }
+}
+
+/// Feasible, and stationary (or no longer moving).
+fn converged(b: &Buffers, options: &SqpOptions, (c_norm, kkt): (f64, f64), not_moving: bool) -> bool {
+    c_norm <= options.constraint_tolerance && (kkt <= options.optimality_tolerance * (1.0 + inf(&b.g)) || not_moving)
+}
+
 impl Buffers {
+    /// The accepted trial point becomes the current one.
+    fn take_trial(&mut self) {
+        std::mem::swap(&mut self.x, &mut self.x_t);
+        std::mem::swap(&mut self.f, &mut self.f_t);
+        std::mem::swap(&mut self.jf, &mut self.jf_t);
+        std::mem::swap(&mut self.c, &mut self.c_t);
+        std::mem::swap(&mut self.jc, &mut self.jc_t);
+    }
+
     /// The buffers of `n` unknowns, `mf` objective and `mc` constraint rows, from `x0`.
     fn new(n: usize, mf: usize, mc: usize, x0: &[f64]) -> Self {
         Buffers {

@@ -157,6 +157,42 @@ struct Batch<'a> {
     configurations: &'a [Vec<f64>],
 }
 
+/// One base: the arm's motor, Jacobian and homogeneous matrix at every configuration.
+fn evaluate_one<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    batch: &Batch<'_>,
+    base: &Pose,
+    sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
+    checked: &dyn Fn(usize, EvalResult) -> Result<EvalResult, EvalError>,
+    limits: &dyn Fn(&[f64]) -> Option<Vec<usize>>,
+) -> Result<(), EvalError> {
+    let chain = Chain::<A, B>::new(batch.model.clone(), base);
+    let mut s = chain.state();
+    for (index, q) in batch.configurations.iter().enumerate() {
+        chain.evaluate(q, &mut s).map_err(|e| EvalError::Configuration { index, error: CdtsError::Kinematics(e) })?;
+        sink(checked(
+            index,
+            EvalResult {
+                M1: motor_row(&s.ee),
+                M2: None,
+                Mr: None,
+                Ma: None,
+                J1: rows(&s.jacobian),
+                J2: None,
+                Jr: None,
+                Ja: None,
+                T1: homogeneous(&s.ee),
+                T2: None,
+                Tr: None,
+                Ta: None,
+                pointpair: None,
+                outside_limits: limits(q),
+                ..EvalResult::default()
+            },
+        )?)?;
+    }
+    Ok(())
+}
+
 /// Evaluates every configuration of `batch` in order and hands each result to `sink`.
 fn evaluate_with<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     batch: &Batch<'_>,
@@ -186,34 +222,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
         return evaluate_many(batch, multi_extras, sink, &checked, &limits);
     }
     if let [base] = batch.bases[..] {
-        let chain = Chain::<A, B>::new(model.clone(), &base);
-        let mut s = chain.state();
-        for (index, q) in batch.configurations.iter().enumerate() {
-            chain
-                .evaluate(q, &mut s)
-                .map_err(|e| EvalError::Configuration { index, error: CdtsError::Kinematics(e) })?;
-            sink(checked(
-                index,
-                EvalResult {
-                    M1: motor_row(&s.ee),
-                    M2: None,
-                    Mr: None,
-                    Ma: None,
-                    J1: rows(&s.jacobian),
-                    J2: None,
-                    Jr: None,
-                    Ja: None,
-                    T1: homogeneous(&s.ee),
-                    T2: None,
-                    Tr: None,
-                    Ta: None,
-                    pointpair: None,
-                    outside_limits: limits(q),
-                    ..EvalResult::default()
-                },
-            )?)?;
-        }
-        return Ok(());
+        return evaluate_one::<A, B>(batch, &base, sink, &checked, &limits);
     }
     let arms = DualArm::<A, B>::new(
         Chain::new(model.clone(), &batch.bases[0]),

@@ -202,60 +202,8 @@ pub(crate) fn parse(text: &str) -> Result<Description, ModelError> {
             line,
             attributes: attributes(e, &reader, line)?,
         };
-        match (depth, element.tag.as_str(), &mut open) {
-            (1, "robot", _) => {
-                robot = Some(element.get("name").unwrap_or_default().to_string());
-            }
-            (1, other, _) => return Err(element.error(format_args!("the root element is <{other}>, not <robot>"))),
-            (2, "link", None) => {
-                open = Some(Open::Link(LinkElement { name: element.required("name")?.into(), line, inertial: None }));
-            }
-            (2, "joint", None) => {
-                let joint = JointElement {
-                    name: element.required("name")?.into(),
-                    line,
-                    kind: element.required("type")?.into(),
-                    origin: Pose::identity(),
-                    parent: String::new(),
-                    child: String::new(),
-                    axis: [1.0, 0.0, 0.0],
-                    limit: None,
-                };
-                open = Some(Open::Joint { joint, parent: None, child: None });
-            }
-            (3, "inertial", Some(Open::Link(link))) => {
-                if link.inertial.is_some() {
-                    return Err(element.error(format_args!("link '{}' has a second <inertial>", link.name)));
-                }
-                let link = link.clone();
-                let inertial = InertialElement { line, origin: Pose::identity(), mass: 0.0, inertia: [0.0; 6] };
-                open = Some(Open::Inertial { link, inertial, mass: None, inertia: None });
-            }
-            (4, "origin", Some(Open::Inertial { inertial, .. })) => inertial.origin = element.pose()?,
-            (4, "mass", Some(Open::Inertial { mass, .. })) => *mass = Some(element.number("value", None)?),
-            (4, "inertia", Some(Open::Inertial { inertia, .. })) => {
-                let mut six = [0.0; 6];
-                for (k, key) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"].iter().enumerate() {
-                    six[k] = element.number(key, None)?;
-                }
-                *inertia = Some(six);
-            }
-            (3, "origin", Some(Open::Joint { joint, .. })) => joint.origin = element.pose()?,
-            (3, "parent", Some(Open::Joint { parent, .. })) => *parent = Some(element.required("link")?.into()),
-            (3, "child", Some(Open::Joint { child, .. })) => *child = Some(element.required("link")?.into()),
-            (3, "axis", Some(Open::Joint { joint, .. })) => {
-                joint.axis = element.numbers::<3>("xyz", [1.0, 0.0, 0.0])?
-            }
-            (3, "limit", Some(Open::Joint { joint, .. })) => {
-                joint.limit = Some(LimitElement {
-                    lower: element.number("lower", Some(0.0))?,
-                    upper: element.number("upper", Some(0.0))?,
-                    effort: element.number("effort", Some(0.0))?,
-                    velocity: element.number("velocity", Some(0.0))?,
-                });
-            }
-            // Anything else is not read, with everything inside it.
-            _ => skipping = Some(depth),
+        if !open_element(depth, &element, &mut open, &mut robot)? {
+            skipping = Some(depth);
         }
         if empty {
             if skipping == Some(depth) {
@@ -268,6 +216,72 @@ pub(crate) fn parse(text: &str) -> Result<Description, ModelError> {
     }
     description.name = robot.ok_or_else(|| ModelError::Urdf("no <robot> element".into()))?;
     Ok(description)
+}
+
+/// Starts the element `element` at `depth`: a link, an inertial, a joint or one of their parts
+/// (into `open`), the robot (its name into `robot`); `false` for an element that is not read,
+/// with everything inside it.
+fn open_element(
+    depth: usize,
+    element: &Element,
+    open: &mut Option<Open>,
+    robot: &mut Option<String>,
+) -> Result<bool, ModelError> {
+    let line = element.line;
+    match (depth, element.tag.as_str(), &mut *open) {
+        (1, "robot", _) => {
+            *robot = Some(element.get("name").unwrap_or_default().to_string());
+        }
+        (1, other, _) => return Err(element.error(format_args!("the root element is <{other}>, not <robot>"))),
+        (2, "link", None) => {
+            *open = Some(Open::Link(LinkElement { name: element.required("name")?.into(), line, inertial: None }));
+        }
+        (2, "joint", None) => {
+            let joint = JointElement {
+                name: element.required("name")?.into(),
+                line,
+                kind: element.required("type")?.into(),
+                origin: Pose::identity(),
+                parent: String::new(),
+                child: String::new(),
+                axis: [1.0, 0.0, 0.0],
+                limit: None,
+            };
+            *open = Some(Open::Joint { joint, parent: None, child: None });
+        }
+        (3, "inertial", Some(Open::Link(link))) => {
+            if link.inertial.is_some() {
+                return Err(element.error(format_args!("link '{}' has a second <inertial>", link.name)));
+            }
+            let link = link.clone();
+            let inertial = InertialElement { line, origin: Pose::identity(), mass: 0.0, inertia: [0.0; 6] };
+            *open = Some(Open::Inertial { link, inertial, mass: None, inertia: None });
+        }
+        (4, "origin", Some(Open::Inertial { inertial, .. })) => inertial.origin = element.pose()?,
+        (4, "mass", Some(Open::Inertial { mass, .. })) => *mass = Some(element.number("value", None)?),
+        (4, "inertia", Some(Open::Inertial { inertia, .. })) => {
+            let mut six = [0.0; 6];
+            for (k, key) in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"].iter().enumerate() {
+                six[k] = element.number(key, None)?;
+            }
+            *inertia = Some(six);
+        }
+        (3, "origin", Some(Open::Joint { joint, .. })) => joint.origin = element.pose()?,
+        (3, "parent", Some(Open::Joint { parent, .. })) => *parent = Some(element.required("link")?.into()),
+        (3, "child", Some(Open::Joint { child, .. })) => *child = Some(element.required("link")?.into()),
+        (3, "axis", Some(Open::Joint { joint, .. })) => joint.axis = element.numbers::<3>("xyz", [1.0, 0.0, 0.0])?,
+        (3, "limit", Some(Open::Joint { joint, .. })) => {
+            joint.limit = Some(LimitElement {
+                lower: element.number("lower", Some(0.0))?,
+                upper: element.number("upper", Some(0.0))?,
+                effort: element.number("effort", Some(0.0))?,
+                velocity: element.number("velocity", Some(0.0))?,
+            });
+        }
+        // Anything else is not read, with everything inside it.
+        _ => return Ok(false),
+    }
+    Ok(true)
 }
 
 /// Finishes the element at `depth` when it is a link, an inertial or a joint.
