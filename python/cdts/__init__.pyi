@@ -171,6 +171,11 @@ def schema(name: str) -> str:
     """The JSON Schema of a batch interface ("eval" or "dynamics") as JSON text {"request", "response"}."""
     ...
 
+def urdf_tree(text: str) -> dict:
+    """The link tree of a URDF text, read by the Rust reader (links with inertials, joints with
+    origin, axis and limits)."""
+    ...
+
 def view_page(result_json: str) -> str:
     """The self-contained 3-D page (HTML) of a result file's JSON text (its ``"view"``)."""
     ...

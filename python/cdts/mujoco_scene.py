@@ -1,6 +1,7 @@
 """MuJoCo scenes (MJCF) of the project's arms, generated from the same URDF as the Rust model.
 
-Each URDF link becomes a body at its joint's origin, each revolute joint a hinge with its axis and
+The URDF is read by the Rust reader (:func:`cdts.urdf_tree`), the one the kinematics and the
+dynamics use. Each URDF link becomes a body at its joint's origin, each revolute joint a hinge with its axis and
 limits and a torque motor with the URDF's effort limit; fixed joints attach their child rigidly,
 and joints off the chain (the Panda's fingers) are locked at zero, as the Rust model locks them.
 Inertials are copied as given (``fullinertia`` in the inertial frame); there is no armature, no
@@ -16,30 +17,13 @@ only the standard library and numpy; ``mujoco`` itself is imported by whoever co
 """
 
 import math
-import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from . import PANDA_URDF
+from . import PANDA_URDF, urdf_tree
 
 #: MuJoCo's gravity here: the Rust dynamics' ``GRAVITY`` (-9.81 z).
 GRAVITY = (0.0, 0.0, -9.81)
-
-
-def rpy_quaternion(rpy):
-    """The quaternion (w, x, y, z) of URDF roll-pitch-yaw angles (``Rz(y) Ry(p) Rx(r)``)."""
-    r, p, y = (0.5 * float(a) for a in rpy)
-    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
-    return (
-        cr * cp * cy + sr * sp * sy,
-        sr * cp * cy - cr * sp * sy,
-        cr * sp * cy + sr * cp * sy,
-        cr * cp * sy - sr * sp * cy,
-    )
-
-
-def _numbers(text, default="0 0 0"):
-    return [float(v) for v in (text if text is not None else default).split()]
 
 
 def _fmt(values):
@@ -47,65 +31,57 @@ def _fmt(values):
 
 
 class _Urdf:
-    """The link tree of a URDF: inertials by link, joints by parent link."""
+    """The link tree of a URDF, as the Rust reader reads it (:func:`cdts.urdf_tree`): inertials
+    by link, joints by parent link."""
 
     def __init__(self, text):
-        root = ET.fromstring(text)
+        tree = urdf_tree(text)
         self.inertial = {}
-        for link in root.findall("link"):
-            inertial = link.find("inertial")
+        for link in tree["links"]:
+            inertial = link["inertial"]
             if inertial is None:
                 continue
-            mass = float(inertial.find("mass").get("value"))
-            origin = inertial.find("origin")
-            i = inertial.find("inertia")
-            full = [float(i.get(k, "0")) for k in ["ixx", "iyy", "izz", "ixy", "ixz", "iyz"]]
-            xyz = _numbers(origin.get("xyz") if origin is not None else None)
-            rpy = _numbers(origin.get("rpy") if origin is not None else None)
-            self.inertial[link.get("name")] = (mass, xyz, rpy, full)
+            ixx, ixy, ixz, iyy, iyz, izz = inertial["inertia"]
+            full = [ixx, iyy, izz, ixy, ixz, iyz]
+            self.inertial[link["name"]] = (inertial["mass"], inertial["xyz"], inertial["quaternion"], full)
         self.children = {}
         children = set()
-        for joint in root.findall("joint"):
-            parent, child = joint.find("parent").get("link"), joint.find("child").get("link")
-            children.add(child)
-            self.children.setdefault(parent, []).append(joint)
-        roots = [link.get("name") for link in root.findall("link") if link.get("name") not in children]
+        for joint in tree["joints"]:
+            children.add(joint["child"])
+            self.children.setdefault(joint["parent"], []).append(joint)
+        roots = [link["name"] for link in tree["links"] if link["name"] not in children]
         if len(roots) != 1:
             raise ValueError(f"the URDF must have one root link, found {roots}")
         self.root = roots[0]
 
 
 def _inertial_xml(inertial):
-    mass, xyz, rpy, full = inertial
+    mass, xyz, quaternion, full = inertial
     if mass <= 0.0:
         return ""
     # MuJoCo's fullinertia is in the body frame: the URDF's, given in the inertial frame, turned.
     ixx, iyy, izz, ixy, ixz, iyz = full
     tensor = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-    r = pose_matrix([0, 0, 0], rpy_quaternion(rpy))[:3, :3]
+    r = pose_matrix([0, 0, 0], quaternion)[:3, :3]
     t = r @ tensor @ r.T
     body = [t[0, 0], t[1, 1], t[2, 2], t[0, 1], t[0, 2], t[1, 2]]
     return f'<inertial pos="{_fmt(xyz)}" mass="{mass:.17g}" fullinertia="{_fmt(body)}"/>'
 
 
 def _body(urdf, link, prefix, out, actuated):
-    out.append(_inertial_xml(urdf.inertial.get(link, (0.0, [0, 0, 0], [0, 0, 0], [0] * 6))))
+    out.append(_inertial_xml(urdf.inertial.get(link, (0.0, [0, 0, 0], [1, 0, 0, 0], [0] * 6))))
     for joint in urdf.children.get(link, []):
-        child = joint.find("child").get("link")
-        origin = joint.find("origin")
-        xyz = _numbers(origin.get("xyz") if origin is not None else None)
-        rpy = _numbers(origin.get("rpy") if origin is not None else None)
-        out.append(f'<body name="{prefix}{child}" pos="{_fmt(xyz)}" quat="{_fmt(rpy_quaternion(rpy))}">')
-        kind = joint.get("type")
+        child = joint["child"]
+        out.append(f'<body name="{prefix}{child}" pos="{_fmt(joint["xyz"])}" quat="{_fmt(joint["quaternion"])}">')
+        kind = joint["type"]
         if kind in ("revolute", "continuous"):
-            name = prefix + joint.get("name")
-            axis = _numbers(joint.find("axis").get("xyz") if joint.find("axis") is not None else None, "1 0 0")
-            limit = joint.find("limit")
+            name = prefix + joint["name"]
+            limit = joint["limit"]
             limits = ""
             if kind == "revolute" and limit is not None:
-                limits = f' range="{float(limit.get("lower")):.17g} {float(limit.get("upper")):.17g}"'
-            out.append(f'<joint name="{name}" type="hinge" axis="{_fmt(axis)}"{limits}/>')
-            effort = float(limit.get("effort")) if limit is not None and limit.get("effort") else 0.0
+                limits = f' range="{limit["lower"]:.17g} {limit["upper"]:.17g}"'
+            out.append(f'<joint name="{name}" type="hinge" axis="{_fmt(joint["axis"])}"{limits}/>')
+            effort = limit["effort"] if limit is not None else 0.0
             actuated.append((name, effort))
         elif kind not in ("fixed", "prismatic"):
             raise ValueError(f"joint type {kind} is not supported in a MuJoCo scene")

@@ -32,6 +32,76 @@ fn schema(name: &str) -> PyResult<String> {
     serde_json::to_string(&schema).map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
+/// A pose as ``(xyz, quaternion wxyz)`` lists.
+fn pose_lists(p: &cdts_core::robot::Pose) -> (Vec<f64>, Vec<f64>) {
+    let q = p.rotation.quaternion();
+    (p.translation.iter().copied().collect(), vec![q.w, q.i, q.j, q.k])
+}
+
+/// The link tree of a URDF text, as the Rust reader reads it (the project's one URDF reader):
+/// ``{"name", "links": [{"name", "inertial": {"mass", "xyz", "quaternion", "inertia"} or None}],
+/// "joints": [{"name", "type", "parent", "child", "xyz", "quaternion", "axis", "limit": {"lower",
+/// "upper", "effort", "velocity"} or None}]}`` (quaternions w, x, y, z; inertia ixx, ixy, ixz,
+/// iyy, iyz, izz). ``ValueError`` for a text that is not such a URDF.
+#[pyfunction]
+fn urdf_tree<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    use pyo3::types::PyDict;
+    if text.len() as u64 > cdts_core::robot::URDF_SIZE_LIMIT {
+        return Err(PyValueError::new_err("the URDF text is larger than the 64 MiB a URDF may be"));
+    }
+    let tree = cdts_core::robot::urdf_xml::parse(text).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let out = PyDict::new(py);
+    out.set_item("name", &tree.name)?;
+    let mut links = Vec::new();
+    for link in &tree.links {
+        let d = PyDict::new(py);
+        d.set_item("name", &link.name)?;
+        let inertial = match &link.inertial {
+            None => None,
+            Some(i) => {
+                let e = PyDict::new(py);
+                let (xyz, quaternion) = pose_lists(&i.origin);
+                e.set_item("mass", i.mass)?;
+                e.set_item("xyz", xyz)?;
+                e.set_item("quaternion", quaternion)?;
+                e.set_item("inertia", i.inertia.to_vec())?;
+                Some(e)
+            }
+        };
+        d.set_item("inertial", inertial)?;
+        links.push(d);
+    }
+    out.set_item("links", links)?;
+    let mut joints = Vec::new();
+    for joint in &tree.joints {
+        let d = PyDict::new(py);
+        let (xyz, quaternion) = pose_lists(&joint.origin);
+        for (key, value) in
+            [("name", &joint.name), ("type", &joint.kind), ("parent", &joint.parent), ("child", &joint.child)]
+        {
+            d.set_item(key, value)?;
+        }
+        d.set_item("xyz", xyz)?;
+        d.set_item("quaternion", quaternion)?;
+        d.set_item("axis", joint.axis.to_vec())?;
+        let limit = match &joint.limit {
+            None => None,
+            Some(l) => {
+                let e = PyDict::new(py);
+                e.set_item("lower", l.lower)?;
+                e.set_item("upper", l.upper)?;
+                e.set_item("effort", l.effort)?;
+                e.set_item("velocity", l.velocity)?;
+                Some(e)
+            }
+        };
+        d.set_item("limit", limit)?;
+        joints.push(d);
+    }
+    out.set_item("joints", joints)?;
+    Ok(out)
+}
+
 #[pymodule]
 fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<arm::DualArm>()?;
@@ -44,6 +114,7 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve::residual, m)?)?;
     m.add_function(wrap_pyfunction!(view_page, m)?)?;
     m.add_function(wrap_pyfunction!(schema, m)?)?;
+    m.add_function(wrap_pyfunction!(urdf_tree, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The built-in Panda's URDF, for scenes built around the same model (the MuJoCo example).
     m.add("PANDA_URDF", cdts_core::robot::PANDA_URDF)?;

@@ -5,7 +5,7 @@
 
 mod model;
 mod urdf;
-mod urdf_xml;
+pub mod urdf_xml;
 
 pub use model::{ArmModel, Inertial, Joint, JointKind, Pose};
 

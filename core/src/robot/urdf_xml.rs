@@ -10,50 +10,72 @@ use quick_xml::Reader;
 
 /// A `<link>`.
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) struct LinkElement {
+pub struct LinkElement {
+    /// Its name.
     pub name: String,
+    /// The line it starts on.
     pub line: usize,
+    /// Its `<inertial>`, if it has one.
     pub inertial: Option<InertialElement>,
 }
 
 /// An `<inertial>`: mass, and the inertia about the centre of mass in the `origin` frame.
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) struct InertialElement {
+pub struct InertialElement {
+    /// The line it starts on.
     pub line: usize,
+    /// The inertial frame in the link's.
     pub origin: Pose,
+    /// Mass (kg).
     pub mass: f64,
-    /// `ixx, ixy, ixz, iyy, iyz, izz`.
+    /// `ixx, ixy, ixz, iyy, iyz, izz` (kg m²).
     pub inertia: [f64; 6],
 }
 
 /// A `<limit>`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct LimitElement {
+pub struct LimitElement {
+    /// Lower position limit.
     pub lower: f64,
+    /// Upper position limit.
     pub upper: f64,
+    /// Effort limit.
     pub effort: f64,
+    /// Velocity limit.
     pub velocity: f64,
 }
 
 /// A `<joint>`.
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) struct JointElement {
+pub struct JointElement {
+    /// Its name.
     pub name: String,
+    /// The line it starts on.
     pub line: usize,
     /// The `type` attribute as written.
     pub kind: String,
+    /// The child link's frame in the parent's.
     pub origin: Pose,
+    /// The parent link.
     pub parent: String,
+    /// The child link.
     pub child: String,
+    /// The axis in the joint frame, as written (default `1 0 0`).
     pub axis: [f64; 3],
+    /// Its `<limit>`, if it has one.
     pub limit: Option<LimitElement>,
 }
 
-/// A URDF document, as far as a chain needs it.
+/// A URDF document's link tree: every link with its inertial, every joint with origin, axis and
+/// limits (the one URDF reader of the project: the kinematics, the dynamics and Python's MuJoCo
+/// scenes all read it).
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) struct Description {
+pub struct Description {
+    /// The robot's name.
     pub name: String,
+    /// Its links, in document order.
     pub links: Vec<LinkElement>,
+    /// Its joints, in document order.
     pub joints: Vec<JointElement>,
 }
 
@@ -156,7 +178,7 @@ enum Open {
 }
 
 /// Parses the URDF `text` into its links and joints.
-pub(crate) fn parse(text: &str) -> Result<Description, ModelError> {
+pub fn parse(text: &str) -> Result<Description, ModelError> {
     let mut reader = Reader::from_str(text);
     let mut lines = Lines { text: text.as_bytes(), offset: 0, line: 1 };
     let mut robot: Option<String> = None;
