@@ -1,4 +1,7 @@
 #![doc = include_str!("../README.md")]
+// The book's chapters with Rust examples: their code runs as doctests of this crate.
+#![doc = include_str!("../docs/src/algebras.md")]
+#![doc = include_str!("../docs/src/kinematics.md")]
 //! The `cdts` program's library: the reports and command-line front ends, shared by the binary,
 //! the tests and the benches.
 

@@ -1,4 +1,4 @@
-//! `cdts schema`: the schema the program prints is the API's, and a response of the README's
+//! `cdts schema`: the schema the program prints is the API's, and a response of the book's
 //! example request has the fields its response schema names (the requests are validated against
 //! the request schemas in `python/tests/test_schema.py`).
 

@@ -209,7 +209,7 @@ impl<A: SimilarityAlgebra> CooperativeSimilarityState<A> {
     /// Evaluates `X_c`, `V`, `log V` and the Jacobian from the chains' kinematics in `s`.
     ///
     /// The Jacobian column of a joint: the rates of the centre, squared radius and normal it
-    /// causes (linear in `Ẋ_c`, by [`rate_maps`]), the frame's rate, and from those the motor's
+    /// causes (linear in `Ẋ_c`, by `rate_maps`), the frame's rate, and from those the motor's
     /// twist and `log V`'s rate.
     pub fn evaluate<B: ConformalBackend>(&mut self, s: &CooperativeState<A, B>) -> Result<(), SimilarityError> {
         self.primitive.evaluate(s)?;

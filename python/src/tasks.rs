@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use pyo3::prelude::*;
 
 pub use cdts_api::tasks::TaskBuilder;
-/// What a task is, in plain data: the catalogue's, built per algebra by its [`TaskBuilder`].
+/// What a task is, in plain data: the catalogue's, built per algebra by its `TaskBuilder`.
 pub use cdts_api::tasks::TaskSpec as Spec;
 
 /// A task (residual and Jacobian), built for an arm's algebra when a solver, `Mpc` or

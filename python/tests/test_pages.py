@@ -3,7 +3,7 @@ Playwright, opens each page of ``results/*.json`` (made by ``cdts.view_page``, a
 makes it) from disk. A test fails on any console error or uncaught exception, on a blank canvas
 (pixel statistics of a screenshot) and when moving the slider does not move the arms (two
 screenshots differ). With ``CDTS_UPDATE_SCREENSHOTS=1`` the screenshots go to ``results/<name>.png``
-(the README shows them)."""
+(the book shows them)."""
 
 import glob
 import io

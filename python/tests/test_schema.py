@@ -1,5 +1,5 @@
 """The JSON Schemas of ``cdts eval`` and ``cdts dynamics`` (``cdts.schema``, as ``cdts schema``
-prints them): every example request in the README validates against its schema, and requests
+prints them): every example request in the book validates against its schema, and requests
 the program refuses for their shape do not."""
 
 import json
@@ -17,7 +17,10 @@ EXAMPLE = re.compile(r"echo '(\{.*?\})' \\\s*\|\s*cargo run --release -q -- (eva
 
 
 def examples():
-    text = open(os.path.join(ROOT, "README.md")).read()
+    """The example requests of the book's chapters (docs/src) and the README."""
+    book = os.path.join(ROOT, "docs", "src")
+    paths = [os.path.join(ROOT, "README.md")] + [os.path.join(book, f) for f in sorted(os.listdir(book)) if f.endswith(".md")]
+    text = "\n".join(open(p).read() for p in paths)
     return [(name, json.loads(body)) for body, name in EXAMPLE.findall(text)]
 
 
@@ -27,12 +30,12 @@ def validator(name):
     return jsonschema.Draft202012Validator(schema)
 
 
-def test_the_readme_has_examples_of_both():
+def test_the_book_has_examples_of_both():
     assert {name for name, _ in examples()} == {"eval", "dynamics"}
 
 
 @pytest.mark.parametrize("name, request_", examples(), ids=lambda x: x if isinstance(x, str) else "")
-def test_every_readme_example_request_validates(name, request_):
+def test_every_book_example_request_validates(name, request_):
     validator(name).validate(request_)
 
 
