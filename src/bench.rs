@@ -274,6 +274,75 @@ fn run_with<B: ConformalBackend>(budget: Duration) -> Result<BenchReport, String
     Ok(out)
 }
 
+/// Both backends measured in one process, in interleaved rounds.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct BothBackends {
+    /// The native backend: each kernel's best median over the rounds.
+    pub native: BenchReport,
+    /// The canonical backend, the same way.
+    pub canonical: BenchReport,
+    /// `native / canonical` per kernel and algebra.
+    pub native_over_canonical: BTreeMap<String, BTreeMap<String, Option<f64>>>,
+}
+
+/// Runs every kernel by both backends, `rounds` times in interleaved order (native, canonical,
+/// native, ...), and keeps each kernel's best median: this machine's times vary between rounds,
+/// the best of several interleaved rounds compares the backends under the same conditions.
+pub fn run_both(budget: Duration, rounds: usize) -> Result<BothBackends, String> {
+    let mut best = [BenchReport::default(), BenchReport::default()];
+    for _ in 0..rounds.max(1) {
+        for (slot, backend) in best.iter_mut().zip([Backend::Native, Backend::Canonical]) {
+            let round = run(budget, backend)?;
+            for (kernel, by_algebra) in round.kernels {
+                let kept = slot.kernels.entry(kernel).or_default();
+                for (algebra, ns) in by_algebra {
+                    let entry = kept.entry(algebra).or_insert(ns);
+                    if let (Some(a), Some(b)) = (*entry, ns) {
+                        *entry = Some(a.min(b));
+                    }
+                }
+            }
+        }
+    }
+    let [native, canonical] = best;
+    let native_over_canonical = native
+        .kernels
+        .iter()
+        .map(|(kernel, by_algebra)| {
+            let ratios = by_algebra.iter().map(|(algebra, n)| {
+                let c = canonical.kernels.get(kernel).and_then(|k| k.get(algebra)).copied().flatten();
+                (algebra.clone(), n.zip(c).map(|(n, c)| n / c))
+            });
+            (kernel.clone(), ratios.collect())
+        })
+        .collect();
+    Ok(BothBackends { native, canonical, native_over_canonical })
+}
+
+/// Both backends as a markdown table: per kernel and algebra the native and canonical medians
+/// and their ratio.
+pub fn both_table(report: &BothBackends) -> String {
+    use std::fmt::Write as _;
+    let mut out = String::from(
+        "| kernel | CGA native / canonical (ns) | ratio | DQ native / canonical (ns) | ratio | PGA native / canonical (ns) | ratio |\n|---|---|---|---|---|---|---|\n",
+    );
+    for (kernel, by_algebra) in &report.native.kernels {
+        let cells: Vec<String> = ["cga", "dq", "pga"]
+            .iter()
+            .map(|a| {
+                let n = by_algebra.get(*a).copied().flatten();
+                let c = report.canonical.kernels.get(kernel).and_then(|k| k.get(*a)).copied().flatten();
+                match (n, c) {
+                    (Some(n), Some(c)) => format!("{n:.0} / {c:.0} | {:.2}", n / c),
+                    _ => "— | —".to_string(),
+                }
+            })
+            .collect();
+        let _ = writeln!(out, "| {kernel} | {} |", cells.join(" | "));
+    }
+    out
+}
+
 /// The report as a markdown table: one column per algebra, and CGA and PGA relative to DQ.
 pub fn table(report: &BenchReport) -> String {
     use std::fmt::Write as _;

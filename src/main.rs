@@ -2,6 +2,7 @@
 
 use cdts::eval::{self, Overrides};
 use cdts::registry::Algebra;
+use cdts_algebra::Backend;
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
 
@@ -55,9 +56,13 @@ enum Command {
         /// Measurement time per kernel and algebra, in milliseconds (1 to 60000).
         #[arg(long, default_value_t = 300, value_parser = clap::value_parser!(u64).range(1..=60_000))]
         millis: u64,
-        /// The backend measured.
-        #[arg(long, value_enum, default_value_t = BackendArg::Canonical)]
-        backend: BackendArg,
+        /// The backend measured; `all` measures both in one process, in interleaved rounds
+        /// (best of `--rounds`), with the native/canonical ratios.
+        #[arg(long, value_enum, default_value_t = BenchBackendArg::Canonical)]
+        backend: BenchBackendArg,
+        /// With `--backend all`: the interleaved rounds (1 to 100).
+        #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u64).range(1..=100))]
+        rounds: u64,
     },
     /// The cost, precision and expressiveness of DQ-, CGA- and PGA-CDTS side by side: per kernel
     /// (fk, jacobian, cdts, cdts_screw, pointpair, every task, ik_reach_pose, ik_reach_point,
@@ -154,6 +159,17 @@ impl From<BackendArg> for cdts_algebra::Backend {
             BackendArg::Canonical => cdts_algebra::Backend::Canonical,
         }
     }
+}
+
+/// The backends `cdts bench` measures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum BenchBackendArg {
+    /// Each algebra in its own terms.
+    Native,
+    /// The canonical chart.
+    Canonical,
+    /// Both, in interleaved rounds, with their ratios.
+    All,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -311,12 +327,26 @@ fn main() -> ExitCode {
                 }
             })
         }
-        Command::Bench { json, millis, backend } => report("bench", |out| {
-            let report = cdts::bench::run(std::time::Duration::from_millis(millis), backend.into())
-                .map_err(|e| e.to_string())?;
-            let text = match json {
-                true => serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n",
-                false => cdts::bench::table(&report),
+        Command::Bench { json, millis, backend, rounds } => report("bench", |out| {
+            let budget = std::time::Duration::from_millis(millis);
+            let single = |b: Backend| cdts::bench::run(budget, b);
+            let text = match (backend, json) {
+                (BenchBackendArg::All, true) => {
+                    serde_json::to_string(&cdts::bench::run_both(budget, rounds as usize)?)
+                        .map_err(|e| e.to_string())?
+                        + "\n"
+                }
+                (BenchBackendArg::All, false) => {
+                    cdts::bench::both_table(&cdts::bench::run_both(budget, rounds as usize)?)
+                }
+                (BenchBackendArg::Native, true) => {
+                    serde_json::to_string(&single(Backend::Native)?).map_err(|e| e.to_string())? + "\n"
+                }
+                (BenchBackendArg::Canonical, true) => {
+                    serde_json::to_string(&single(Backend::Canonical)?).map_err(|e| e.to_string())? + "\n"
+                }
+                (BenchBackendArg::Native, false) => cdts::bench::table(&single(Backend::Native)?),
+                (BenchBackendArg::Canonical, false) => cdts::bench::table(&single(Backend::Canonical)?),
             };
             emit(out, &text)
         }),
