@@ -44,6 +44,22 @@ fn pose() -> impl Strategy<Value = Pose> {
         .prop_map(|(r, t)| Pose { rotation: UnitQuaternion::from_scaled_axis(r * 0.8), translation: t * 0.5 })
 }
 
+/// The end effectors' distance at `q` on bases `b1`, `b2` (canonical DQ).
+fn end_effector_distance(q: &[f64], b1: &Pose, b2: &Pose) -> f64 {
+    let model = panda("panda_hand_tcp").unwrap();
+    let arms = arms::<Dq, Canonical>(&model, b1, b2, LogConvention::Decoupled);
+    let mut s = arms.state();
+    arms.evaluate(q, &mut s).map_or(0.0, |()| (s.arm1.ee.translation() - s.arm2.ee.translation()).norm())
+}
+
+/// A configuration and two bases whose end effectors are at least 1 mm apart: the point pair and
+/// the tasks on it are defined there, so a draw (and a shrunk one) never reaches the degenerate
+/// case, where the suite would have nothing to compare.
+fn draw() -> impl Strategy<Value = (Vec<f64>, Pose, Pose)> {
+    (configuration(&panda("panda_hand_tcp").unwrap()), pose(), pose())
+        .prop_filter("end effectors at least 1 mm apart", |(q, b1, b2)| end_effector_distance(q, b1, b2) >= 1e-3)
+}
+
 /// Joint values uniformly inside the Panda's limits, both arms.
 fn configuration(model: &ArmModel) -> impl Strategy<Value = Vec<f64>> {
     let ranges: Vec<_> = model.joints.iter().map(|j| j.lower..j.upper).collect();
@@ -215,7 +231,8 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
     #[test]
-    fn native_cga_native_dq_and_canonical_agree(q in configuration(&panda("panda_hand_tcp").unwrap()), b1 in pose(), b2 in pose()) {
+    fn native_cga_native_dq_and_canonical_agree((q, b1, b2) in draw()) {
+        let at = format!("at q = {q:?}, bases at {:?} and {:?}", b1.translation.as_slice(), b2.translation.as_slice());
         for c in LogConvention::ALL {
             let reference = snapshot::<Dq, Canonical>(&q, &b1, &b2, c);
             for (name, snap) in [
@@ -226,11 +243,11 @@ proptest! {
                 ("canonical PGA", snapshot::<Pga, Canonical>(&q, &b1, &b2, c)),
             ] {
                 let (err, what) = snap.difference(&reference);
-                prop_assert!(err < TOLERANCE, "{name} {c:?}: {what} differs by {err:e}");
+                prop_assert!(err < TOLERANCE, "{name} against canonical DQ, {c:?}: {what} differs by {err:e} {at}");
             }
             let (err, what) = conformal_snapshot::<Native>(&q, &b1, &b2, c)
                 .difference(&conformal_snapshot::<Canonical>(&q, &b1, &b2, c));
-            prop_assert!(err < TOLERANCE, "point pair {c:?}: {what} differs by {err:e}");
+            prop_assert!(err < TOLERANCE, "native against canonical CGA, {c:?}: {what} differs by {err:e} {at}");
         }
     }
 }
