@@ -230,6 +230,8 @@ const fn row(
 
 /// The table's row of `kind`.
 pub fn expression(kind: TaskKind) -> &'static Expression {
+    // Cannot fire: TABLE has one row per kind, held by the test `every_kind_has_one_row` (which
+    // names every variant in an exhaustive match).
     TABLE.iter().find(|e| e.kind == kind).expect("every task kind has a row")
 }
 
@@ -487,6 +489,36 @@ mod tests {
 
     #[test]
     fn every_kind_has_one_row() {
+        use TaskKind::*;
+        let every = [
+            ReachMotor,
+            ReachPose,
+            Position,
+            Distance,
+            PointOnPlane,
+            PointOnSphere,
+            LineAlignment,
+            AbsoluteAxis,
+            CooperativePoint,
+            PointPairInCircle,
+            PointPairInSphere,
+            PointPairInPlane,
+            JointTarget,
+            JointLimits,
+            MeanMotor,
+            CooperativeCircle,
+            CooperativeSphere,
+        ];
+        // A new kind fails to compile in this match: the reminder to list it above as well.
+        for kind in every {
+            match kind {
+                ReachMotor | ReachPose | Position | Distance | PointOnPlane | PointOnSphere | LineAlignment
+                | AbsoluteAxis | CooperativePoint | PointPairInCircle | PointPairInSphere | PointPairInPlane
+                | JointTarget | JointLimits | MeanMotor | CooperativeCircle | CooperativeSphere => {}
+            }
+            assert_eq!(TABLE.iter().filter(|e| e.kind == kind).count(), 1, "{kind:?}");
+        }
+        assert_eq!(TABLE.len(), every.len());
         for e in TABLE {
             assert_eq!(TABLE.iter().filter(|f| f.kind == e.kind).count(), 1, "{:?}", e.kind);
         }
