@@ -64,7 +64,7 @@ fn main() -> GenResult<()> {
         ("line", vec![E0 | E1 | EI, E0 | E2 | EI, E1 | E2 | EI, E0 | E3 | EI, E1 | E3 | EI, E2 | E3 | EI]),
         ("plane", vec![E0 | E1 | E2 | EI, E0 | E1 | E3 | EI, E0 | E2 | E3 | EI, E1 | E2 | E3 | EI]),
     ];
-    let generator = Generator { metric: metric.clone(), sets };
+    let generator = Generator { metric: metric.clone(), sets, tables: vec!["motor"] };
     let kernels: Vec<Kernel> =
         KERNELS[..3].iter().copied().chain(sandwich(SANDWICHES)).chain(KERNELS[3..].iter().copied()).collect();
     let source =

@@ -40,8 +40,14 @@ fn every_kernel_algebra_and_backend_is_in_the_report() {
 fn counts_differ_between_algebras_where_their_formulas_differ() {
     let r = report();
     let mul = |k, a, b| entry(r, k, a, b).map(|e| e.mul);
-    // Native: each algebra's own product and exp; the counts differ.
-    for kernel in ["fk", "jacobian", "cdts", "cdts_screw", "mpc_step"] {
+    // Native kinematics: each algebra's own blade table, the same shape in all three (a one-blade
+    // factor reaches as many blades in each), so the sparse passes cost the same.
+    for kernel in ["fk", "jacobian"] {
+        let [dq, cga, pga] = ALGEBRAS.map(|a| mul(kernel, a, Backend::Native));
+        assert!(dq == cga && cga == pga, "{kernel}: {dq:?} {cga:?} {pga:?}");
+    }
+    // Native CDTS: each algebra's own exp and log; the counts differ.
+    for kernel in ["cdts", "cdts_screw", "mpc_step"] {
         let [dq, cga, pga] = ALGEBRAS.map(|a| mul(kernel, a, Backend::Native));
         assert!(dq != cga && dq != pga && cga != pga, "{kernel}: {dq:?} {cga:?} {pga:?}");
     }

@@ -187,7 +187,8 @@ fn snapshot<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     b2: &Pose,
     c: LogConvention,
 ) -> Snapshot {
-    try_snapshot::<A, B>(q, b1, b2, c).unwrap()
+    try_snapshot::<A, B>(q, b1, b2, c)
+        .unwrap_or_else(|e| panic!("{} {} ({c:?}) refused q = {q:?}, bases at {b1:?}, {b2:?}: {e}", B::NAME, A::NAME))
 }
 
 /// The conformal extension: the point pair and the tasks on conformal primitives, for CGA by
@@ -286,6 +287,7 @@ impl<const K: u8> MotorAlgebra for Mutant<K> {
     const GENERATOR_BASIS: [&'static str; 6] = Cga::GENERATOR_BASIS;
     const CHART: Chart<8> = if K == 0 { flipped_chart() } else { Cga::CHART };
     const GENERATOR_CHART: Chart<6> = Cga::GENERATOR_CHART;
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = Cga::PRODUCTS;
     fn from_coefficients(c: &Coefficients<f64>) -> Self {
         Mutant(Cga::from_coefficients(c))
     }

@@ -80,3 +80,30 @@ fn exp_and_log_counts_per_algebra() {
         report("pga", e, count(|| m.0.log_with_jacobian_unchecked(c)).1);
     }
 }
+
+/// Multiplications of one kinematics pass of the built-in Panda in the algebra `A`.
+fn pass_ops<A: MotorAlgebra<Scalar = Counted>, B: cdts_core::kinematics::KinematicsBackend>(jacobian: bool) -> Ops {
+    use cdts_core::robot::{panda, Pose};
+    let chain = cdts_core::kinematics::Chain::<A, B>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity());
+    let q = cdts_core::workcell::PANDA_READY.map(Counted);
+    let mut state = chain.state();
+    count(|| if jacobian { chain.evaluate(&q, &mut state).unwrap() } else { chain.forward(&q).map(|_| ()).unwrap() }).1
+}
+
+#[test]
+fn the_native_pass_runs_only_the_terms_of_its_blades() {
+    use cdts_algebra::{Canonical, Native};
+    // Every Panda placement and joint is a one-blade factor in each algebra's own basis, so the
+    // sparse products of the three algebras (their own tables, the same shape) cost the same,
+    // and close to the canonical pass: a dense product per placement and joint took 1029-1225.
+    let fk = [pass_ops::<Cga, Native>(false), pass_ops::<Dq, Native>(false), pass_ops::<Pga, Native>(false)];
+    let canonical = pass_ops::<Cga, Canonical>(false);
+    println!("native FK {fk:?}; canonical {canonical:?}");
+    assert!(fk.iter().all(|ops| ops.mul == fk[0].mul), "{fk:?}");
+    assert!(fk[0].mul as f64 <= 1.5 * canonical.mul as f64, "native {:?}, canonical {canonical:?}", fk[0]);
+    let jacobian = [pass_ops::<Cga, Native>(true), pass_ops::<Dq, Native>(true), pass_ops::<Pga, Native>(true)];
+    let canonical = pass_ops::<Cga, Canonical>(true);
+    println!("native FK + Jacobian {jacobian:?}; canonical {canonical:?}");
+    assert!(jacobian.iter().all(|ops| ops.mul == jacobian[0].mul), "{jacobian:?}");
+    assert!(jacobian[0].mul as f64 <= 2.0 * canonical.mul as f64, "native {:?}, canonical {canonical:?}", jacobian[0]);
+}

@@ -55,3 +55,18 @@ pub fn exp_log_report<A: MotorAlgebra<Scalar = f64>>(g: &Generator<f64>, c: LogC
             + differing(l.as_slice(), lc.as_slice()),
     }
 }
+
+/// The largest difference between the algebra's product of two basis blades and its blade
+/// table [`MotorAlgebra::PRODUCTS`], over all 64 pairs (zero when the table is the product's).
+pub fn blade_products_disagreement<A: MotorAlgebra<Scalar = f64>>() -> f64 {
+    let blade = |k: usize| A::from_coefficients(&Coefficients::from_fn(|i, _| if i == k { 1.0 } else { 0.0 }));
+    let mut worst: f64 = 0.0;
+    for i in 0..8 {
+        for j in 0..8 {
+            let (k, sign) = A::PRODUCTS[i][j];
+            let expected = Coefficients::from_fn(|r, _| if r == k as usize { f64::from(sign) } else { 0.0 });
+            worst = worst.max((blade(i).compose(&blade(j)).coefficients() - expected).amax());
+        }
+    }
+    worst
+}

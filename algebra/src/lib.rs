@@ -31,6 +31,7 @@ pub mod rotor;
 pub mod scalar;
 pub mod series;
 pub mod similarity;
+pub mod sparse;
 pub mod trig;
 
 pub use backend::{Backend, Canonical, MotorBackend, Native};

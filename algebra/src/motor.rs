@@ -50,6 +50,11 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     const CHART: Chart<8>;
     /// Own generator coefficients → canonical generator `[a; b]`.
     const GENERATOR_CHART: Chart<6>;
+    /// The product of the basis blades, `PRODUCTS[i][j] = (k, sign)`: `BASIS[i] BASIS[j] =
+    /// sign · BASIS[k]` (`sign` 0 for zero). The sparse kernels of the native backend
+    /// ([`crate::sparse`]) read it; [`crate::conformance::blade_products_disagreement`] holds it
+    /// equal to [`MotorAlgebra::compose`].
+    const PRODUCTS: crate::sparse::BladeProducts;
 
     /// The element with these coefficients.
     fn from_coefficients(c: &Coefficients<Self::Scalar>) -> Self;

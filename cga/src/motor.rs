@@ -133,6 +133,8 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
         Chart { index: [0, 3, 2, 1, 7, 4, 5, 6], factor: [1.0, -1.0, 1.0, -1.0, -1.0, -1.0, -1.0, -1.0] };
     /// `-½ B` maps to the pure dual quaternion `a + ε b`: `a = ½(b23, -b13, b12)`, `b = ½ t`.
     const GENERATOR_CHART: Chart<6> = Chart { index: [2, 1, 0, 3, 4, 5], factor: [0.5, -0.5, 0.5, 0.5, 0.5, 0.5] };
+    /// Generated from the metric (`build.rs`).
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = crate::generated::MOTOR_PRODUCTS;
 
     #[inline(always)]
     fn from_coefficients(c: &Coefficients<T>) -> Self {

@@ -108,3 +108,10 @@ fn pure_motions_are_what_the_conventions_say() {
         assert!((along.coefficients() - tr.coefficients()).amax() < 1e-16);
     }
 }
+
+#[test]
+fn the_blade_table_is_the_product() {
+    // The generated table the sparse kernels read is the generated product's; a table with one
+    // sign flipped is seen.
+    assert_eq!(cdts_algebra::conformance::blade_products_disagreement::<cdts_cga::Motor<f64>>(), 0.0);
+}

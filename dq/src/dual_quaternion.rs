@@ -167,6 +167,36 @@ impl<T: Scalar> DualQuaternion<T> {
     }
 }
 
+/// Hamilton's rules for the units `1, i, j, k`: `UNITS[a][b] = (c, sign)`, `e_a e_b = sign e_c`
+/// (`i² = j² = k² = ijk = -1`).
+const UNITS: [[(u8, i8); 4]; 4] = [
+    [(0, 1), (1, 1), (2, 1), (3, 1)],
+    [(1, 1), (0, -1), (3, 1), (2, -1)],
+    [(2, 1), (3, -1), (0, -1), (1, 1)],
+    [(3, 1), (2, 1), (1, -1), (0, -1)],
+];
+
+/// The products of `vec8`'s units `[1, i, j, k, ε, εi, εj, εk]`: the quaternion units multiply
+/// by Hamilton's rules, `ε` commutes with them and `ε² = 0`.
+const HAMILTON_PRODUCTS: cdts_algebra::sparse::BladeProducts = {
+    let mut table = [[(0u8, 0i8); 8]; 8];
+    let mut a = 0;
+    while a < 8 {
+        let mut b = 0;
+        while b < 8 {
+            let (unit, sign) = UNITS[a % 4][b % 4];
+            table[a][b] = match (a / 4) + (b / 4) {
+                0 => (unit, sign),
+                1 => (unit + 4, sign),
+                _ => (0, 0),
+            };
+            b += 1;
+        }
+        a += 1;
+    }
+    table
+};
+
 impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
     type Scalar = T;
     const NAME: &'static str = "dq";
@@ -174,6 +204,8 @@ impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
     const GENERATOR_BASIS: [&'static str; 6] = ["i", "j", "k", "Ei", "Ej", "Ek"];
     const CHART: Chart<8> = Chart::identity();
     const GENERATOR_CHART: Chart<6> = Chart::identity();
+    /// Hamilton's rules with `ε² = 0` and `ε` central.
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = HAMILTON_PRODUCTS;
 
     #[inline(always)]
     fn from_coefficients(c: &Coefficients<T>) -> Self {

@@ -49,3 +49,9 @@ fn the_screw_log_is_a_different_computation_from_the_chart() {
         .sum();
     assert!(differing > 0);
 }
+
+#[test]
+fn the_blade_table_is_the_product() {
+    // The table the sparse kernels read is Hamilton's product of vec8's units.
+    assert_eq!(cdts_algebra::conformance::blade_products_disagreement::<cdts_dq::DualQuaternion<f64>>(), 0.0);
+}

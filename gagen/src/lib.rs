@@ -287,6 +287,10 @@ pub struct Generator {
     pub metric: Metric,
     /// Named blade sets, each in its container's coefficient order.
     pub sets: Vec<(&'static str, Vec<usize>)>,
+    /// Sets closed under the geometric product whose blade products are emitted as a table
+    /// `{SET}_PRODUCTS[i][j] = (k, sign)`: blade i times blade j is `sign` times blade k (`sign`
+    /// 0 for a zero product). The generic sparse kernels read a motor algebra's from it.
+    pub tables: Vec<&'static str>,
 }
 
 impl Generator {
@@ -351,10 +355,50 @@ impl Generator {
             writeln!(out, "/// Blades (bitmasks) of the `{set}` container, in order.")?;
             writeln!(out, "pub const {}_BLADES: [u8; {}] = {:?};\n", set.to_uppercase(), blades.len(), blades)?;
         }
+        for set in &self.tables {
+            self.emit_table(&mut out, set)?;
+        }
         for k in kernels {
             self.emit_kernel(&mut out, k)?;
         }
         Ok(out)
+    }
+
+    /// `{SET}_PRODUCTS`: the geometric product of the set's blades, each a signed blade of the
+    /// set or zero. A product outside the set, or with a coefficient other than ±1, is an error.
+    fn emit_table(&self, out: &mut String, name: &str) -> GenResult<()> {
+        let set = self.set(name)?;
+        let mut rows = vec![];
+        for &a in set {
+            let mut row = vec![];
+            for &b in set {
+                let entry = match self.metric.geometric(a, b).as_slice() {
+                    [] => (0, 0),
+                    &[(k, c)] if c == 1.0 || c == -1.0 => {
+                        let slot = set
+                            .iter()
+                            .position(|&m| m == k)
+                            .ok_or_else(|| format!("{name}: blade {a:b} times {b:b} is {k:b}, outside the set"))?;
+                        (slot, c as i8)
+                    }
+                    terms => {
+                        return Err(format!("{name}: blade {a:b} times {b:b} is {terms:?}, not a signed blade").into())
+                    }
+                };
+                row.push(format!("({}, {})", entry.0, entry.1));
+            }
+            rows.push(format!("    [{}],", row.join(", ")));
+        }
+        let n = set.len();
+        writeln!(out, "/// The geometric product on the `{name}` blades: `[i][j] = (k, sign)`, blade i times blade j")?;
+        writeln!(out, "/// is `sign` times blade k (`sign` 0: the product vanishes).")?;
+        writeln!(
+            out,
+            "pub const {}_PRODUCTS: [[(u8, i8); {n}]; {n}] = [\n{}\n];\n",
+            name.to_uppercase(),
+            rows.join("\n")
+        )?;
+        Ok(())
     }
 
     fn emit_kernel(&self, out: &mut String, k: &Kernel) -> GenResult<usize> {

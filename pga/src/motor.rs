@@ -47,6 +47,8 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
         Chart { index: [0, 3, 2, 1, 7, 4, 5, 6], factor: [1.0, -1.0, 1.0, -1.0, 1.0, 1.0, 1.0, 1.0] };
     /// `B` maps to the pure dual quaternion `a + ε b` with `a = (-b23, b13, -b12)`, `b = (b01, b02, b03)`.
     const GENERATOR_CHART: Chart<6> = Chart { index: [2, 1, 0, 3, 4, 5], factor: [-1.0, 1.0, -1.0, 1.0, 1.0, 1.0] };
+    /// Generated from the metric (`build.rs`).
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = crate::generated::MOTOR_PRODUCTS;
 
     #[inline(always)]
     fn from_coefficients(c: &Coefficients<T>) -> Self {

@@ -48,3 +48,9 @@ fn the_native_maps_are_independent_computations() {
         .sum();
     assert!(differing > 0);
 }
+
+#[test]
+fn the_blade_table_is_the_product() {
+    // The generated table the sparse kernels read is the generated product's.
+    assert_eq!(cdts_algebra::conformance::blade_products_disagreement::<cdts_pga::Motor<f64>>(), 0.0);
+}

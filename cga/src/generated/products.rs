@@ -1586,6 +1586,19 @@ pub const LINE_BLADES: [u8; 6] = [19, 21, 22, 25, 26, 28];
 /// Blades (bitmasks) of the `plane` container, in order.
 pub const PLANE_BLADES: [u8; 4] = [23, 27, 29, 30];
 
+/// The geometric product on the `motor` blades: `[i][j] = (k, sign)`, blade i times blade j
+/// is `sign` times blade k (`sign` 0: the product vanishes).
+pub const MOTOR_PRODUCTS: [[(u8, i8); 8]; 8] = [
+    [(0, 1), (1, 1), (2, 1), (3, 1), (4, 1), (5, 1), (6, 1), (7, 1)],
+    [(1, 1), (0, -1), (3, -1), (2, 1), (5, -1), (4, 1), (7, 1), (6, -1)],
+    [(2, 1), (3, 1), (0, -1), (1, -1), (6, -1), (7, -1), (4, 1), (5, 1)],
+    [(3, 1), (2, -1), (1, 1), (0, -1), (7, 1), (6, -1), (5, 1), (4, -1)],
+    [(4, 1), (5, 1), (6, 1), (7, 1), (0, 0), (0, 0), (0, 0), (0, 0)],
+    [(5, 1), (4, -1), (7, -1), (6, 1), (0, 0), (0, 0), (0, 0), (0, 0)],
+    [(6, 1), (7, 1), (4, -1), (5, -1), (0, 0), (0, 0), (0, 0), (0, 0)],
+    [(7, 1), (6, -1), (5, 1), (4, -1), (0, 0), (0, 0), (0, 0), (0, 0)],
+];
+
 /// `motor * motor -> motor`: 48 multiplications (generated from the metric).
 #[inline(always)]
 #[allow(clippy::all)]

@@ -1,7 +1,8 @@
 //! eq. 6-10 in the algebra's own terms: its product, reverse, exp and log and their Jacobians.
 
 use super::{CdtsBackend, CdtsError, CdtsState, DualArm};
-use cdts_algebra::{lit, MotorAlgebra, MotorChart, Native};
+use cdts_algebra::sparse::ExpLogChain;
+use cdts_algebra::{lit, Coefficients, MotorAlgebra, MotorChart, Native};
 
 impl CdtsBackend for Native {
     fn relative_absolute<A: MotorAlgebra>(
@@ -24,7 +25,7 @@ impl CdtsBackend for Native {
         state.half_relative = half;
         state.absolute = m2.compose(&half);
         // δMa = M2 · ½ J_exp J_log · δMr for arm 1's motion and arm 2's through Mr.
-        let chain = m2.left_matrix() * (exp_jacobian * log_jacobian * one_half);
+        let chain = ExpLogChain::new::<A>(&m2.coefficients().into(), &exp_jacobian, &log_jacobian);
         for k in 0..arms.dof() {
             let (jr, tail) = if k < n1 {
                 let j1 = A::from_coefficients(&state.arm1.jacobian.fixed_view::<8, 1>(0, k).into_owned());
@@ -34,7 +35,7 @@ impl CdtsBackend for Native {
                 (j2.reverse().compose(&m1), Some(j2.compose(&half)))
             };
             let jr = jr.coefficients();
-            let mut ja = chain * jr;
+            let mut ja = Coefficients::from(chain.apply::<A>(&jr.into()));
             if let Some(tail) = tail {
                 ja += tail.coefficients();
             }

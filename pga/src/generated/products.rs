@@ -393,6 +393,19 @@ pub const TRANSLATOR_BLADES: [u8; 4] = [0, 3, 5, 9];
 /// Blades (bitmasks) of the `translation` container, in order.
 pub const TRANSLATION_BLADES: [u8; 3] = [3, 5, 9];
 
+/// The geometric product on the `motor` blades: `[i][j] = (k, sign)`, blade i times blade j
+/// is `sign` times blade k (`sign` 0: the product vanishes).
+pub const MOTOR_PRODUCTS: [[(u8, i8); 8]; 8] = [
+    [(0, 1), (1, 1), (2, 1), (3, 1), (4, 1), (5, 1), (6, 1), (7, 1)],
+    [(1, 1), (0, -1), (3, -1), (2, 1), (5, -1), (4, 1), (7, 1), (6, -1)],
+    [(2, 1), (3, 1), (0, -1), (1, -1), (6, -1), (7, -1), (4, 1), (5, 1)],
+    [(3, 1), (2, -1), (1, 1), (0, -1), (7, 1), (6, -1), (5, 1), (4, -1)],
+    [(4, 1), (5, 1), (6, 1), (7, 1), (0, 0), (0, 0), (0, 0), (0, 0)],
+    [(5, 1), (4, -1), (7, -1), (6, 1), (0, 0), (0, 0), (0, 0), (0, 0)],
+    [(6, 1), (7, 1), (4, -1), (5, -1), (0, 0), (0, 0), (0, 0), (0, 0)],
+    [(7, 1), (6, -1), (5, 1), (4, -1), (0, 0), (0, 0), (0, 0), (0, 0)],
+];
+
 /// `motor * motor -> motor`: 48 multiplications (generated from the metric).
 #[inline(always)]
 #[allow(clippy::all)]

@@ -1,0 +1,312 @@
+//! Products with elements of few blades, written once from an algebra's own blade table.
+//!
+//! Every motor algebra of the project multiplies its basis blades into signed basis blades
+//! ([`MotorAlgebra::PRODUCTS`]: generated from the metric for CGA and PGA, from Hamilton's rules
+//! for the dual quaternions). A constant element with few non-zero coefficients, found once when
+//! a model is built (a URDF placement about one axis, a translation along one, a joint's motion
+//! `c + s e_k`), then multiplies a dense one in only the terms its blades reach: the loops below
+//! run over constant tables and are unrolled and folded by the compiler, so that each call is the
+//! straight-line code of its blade set, as gafro's compile-time blade types are. Which terms run
+//! is decided by the algebra's table, so each algebra's kernels are its own.
+
+use crate::motor::MotorAlgebra;
+use crate::scalar::Scalar;
+
+/// `PRODUCTS[i][j] = (k, sign)`: blade i times blade j is `sign` times blade k (`sign` 0: zero).
+pub type BladeProducts = [[(u8, i8); 8]; 8];
+
+/// A mask of coefficient slots (bit k: slot k).
+pub type SlotMask = u8;
+
+/// The slots whose blade commutes with every blade (the scalar and the pseudoscalar, or `ε`).
+pub const fn central_slots(table: &BladeProducts) -> SlotMask {
+    let mut mask = 0;
+    let mut k = 0;
+    while k < 8 {
+        let mut central = true;
+        let mut j = 0;
+        while j < 8 {
+            let (a, b) = (table[k][j], table[j][k]);
+            if a.0 != b.0 || a.1 != b.1 {
+                central = false;
+            }
+            j += 1;
+        }
+        if central {
+            mask |= 1 << k;
+        }
+        k += 1;
+    }
+    mask
+}
+
+/// The slots of the line (bivector) part: every slot but the central ones. A joint's axis, a
+/// twist and a Jacobian column's `W = F Ġ F̃` live there.
+pub const fn line_slots(table: &BladeProducts) -> SlotMask {
+    !central_slots(table)
+}
+
+/// The slots whose blade squares to zero (the translation part and the pseudoscalar, or the
+/// `ε` part): a product of two such blades vanishes.
+pub const fn null_slots(table: &BladeProducts) -> SlotMask {
+    let mut mask = 0;
+    let mut k = 0;
+    while k < 8 {
+        if table[k][k].1 == 0 {
+            mask |= 1 << k;
+        }
+        k += 1;
+    }
+    mask
+}
+
+/// Calls `$body` with the const `$k` bound to each slot `0..8` in turn (a literal unrolling, so
+/// that table lookups on `$k` are constants).
+macro_rules! each_slot {
+    ($k:ident => $body:block) => {{
+        {
+            const $k: usize = 0;
+            $body
+        }
+        {
+            const $k: usize = 1;
+            $body
+        }
+        {
+            const $k: usize = 2;
+            $body
+        }
+        {
+            const $k: usize = 3;
+            $body
+        }
+        {
+            const $k: usize = 4;
+            $body
+        }
+        {
+            const $k: usize = 5;
+            $body
+        }
+        {
+            const $k: usize = 6;
+            $body
+        }
+        {
+            const $k: usize = 7;
+            $body
+        }
+    }};
+}
+
+/// Dispatches a runtime slot to a const generic one: `with_slot!(slot, K => expr)`.
+macro_rules! with_slot {
+    ($slot:expr, $k:ident => $e:expr) => {
+        match $slot {
+            0 => { const $k: usize = 0; $e }
+            1 => { const $k: usize = 1; $e }
+            2 => { const $k: usize = 2; $e }
+            3 => { const $k: usize = 3; $e }
+            4 => { const $k: usize = 4; $e }
+            5 => { const $k: usize = 5; $e }
+            6 => { const $k: usize = 6; $e }
+            _ => { const $k: usize = 7; $e }
+        }
+    };
+}
+
+/// `out[k] += sign · x` for a table sign (±1).
+#[inline(always)]
+fn accumulate<T: Scalar>(out: &mut T, sign: i8, x: T) {
+    if sign > 0 {
+        *out += x;
+    } else {
+        *out -= x;
+    }
+}
+
+/// `out += β (x e_K)`: the signed permutation `x e_K` of the algebra's table, scaled.
+#[inline(always)]
+fn add_times_blade<A: MotorAlgebra, const K: usize>(out: &mut [A::Scalar; 8], x: &[A::Scalar; 8], beta: A::Scalar) {
+    each_slot!(I => {
+        let (k, sign) = A::PRODUCTS[I][K];
+        if sign != 0 {
+            accumulate(&mut out[k as usize], sign, beta * x[I]);
+        }
+    });
+}
+
+/// `x (α + β e_K)` on coefficients.
+#[inline(always)]
+fn binomial_const<A: MotorAlgebra, const K: usize>(
+    x: &[A::Scalar; 8],
+    alpha: A::Scalar,
+    beta: A::Scalar,
+) -> [A::Scalar; 8] {
+    let mut out = x.map(|v| alpha * v);
+    add_times_blade::<A, K>(&mut out, x, beta);
+    out
+}
+
+/// `x (1 + β e_K)`: [`binomial_const`] with `α = 1` (a translator along an axis).
+#[inline(always)]
+fn unit_binomial_const<A: MotorAlgebra, const K: usize>(x: &[A::Scalar; 8], beta: A::Scalar) -> [A::Scalar; 8] {
+    let mut out = *x;
+    add_times_blade::<A, K>(&mut out, x, beta);
+    out
+}
+
+/// `x (α + β e_slot)`: a rotation about one axis (`α = cos ½θ`), in the algebra's own table.
+#[inline(always)]
+pub fn binomial<A: MotorAlgebra>(x: &[A::Scalar; 8], slot: u8, alpha: A::Scalar, beta: A::Scalar) -> [A::Scalar; 8] {
+    with_slot!(slot, K => binomial_const::<A, K>(x, alpha, beta))
+}
+
+/// `x (1 + β e_slot)`: a translation along one axis, in the algebra's own table.
+#[inline(always)]
+pub fn unit_binomial<A: MotorAlgebra>(x: &[A::Scalar; 8], slot: u8, beta: A::Scalar) -> [A::Scalar; 8] {
+    with_slot!(slot, K => unit_binomial_const::<A, K>(x, beta))
+}
+
+/// The product `a b` in the algebra's own table, with only the terms whose left factor is in
+/// `left`, right factor in `right` and result in `out` (constants at every call, so the unrolled
+/// loops keep exactly those terms); the other result slots are zero.
+// `started` is read by the next term of the same slot, if any (the last writes are dead).
+#[allow(unused_assignments)]
+#[inline(always)]
+pub fn product_on<A: MotorAlgebra>(
+    a: &[A::Scalar; 8],
+    b: &[A::Scalar; 8],
+    left: SlotMask,
+    right: SlotMask,
+    out: SlotMask,
+) -> [A::Scalar; 8] {
+    let mut result = [nalgebra::zero::<A::Scalar>(); 8];
+    let mut started = [false; 8];
+    each_slot!(I => {
+        each_slot!(J => {
+            let (k, sign) = A::PRODUCTS[I][J];
+            let k = k as usize;
+            if sign != 0 && left & (1 << I) != 0 && right & (1 << J) != 0 && out & (1 << k) != 0 {
+                let term = a[I] * b[J];
+                // The first term is stored, not added to zero, so that no `0 + x` is left.
+                if started[k] {
+                    accumulate(&mut result[k], sign, term);
+                } else {
+                    result[k] = if sign > 0 { term } else { -term };
+                    started[k] = true;
+                }
+            }
+        });
+    });
+    result
+}
+
+/// `[a e_slot b]` on the line slots: the sandwich `F e_k F̃` of a joint's axis blade by its
+/// frame when `b = F̃` (a Jacobian column's world line, up to the joint's rate).
+#[inline(always)]
+pub fn blade_sandwich_line<A: MotorAlgebra>(a: &[A::Scalar; 8], slot: u8, b: &[A::Scalar; 8]) -> [A::Scalar; 8] {
+    with_slot!(slot, K => {
+        let moved = times_blade_const::<A, K>(a);
+        product_on::<A>(&moved, b, const { image_slots(&A::PRODUCTS, K) }, !0, const { line_slots(&A::PRODUCTS) })
+    })
+}
+
+/// The slots `x e_k` can reach.
+pub const fn image_slots(table: &BladeProducts, k: usize) -> SlotMask {
+    let mut mask = 0;
+    let mut i = 0;
+    while i < 8 {
+        if table[i][k].1 != 0 {
+            mask |= 1 << table[i][k].0;
+        }
+        i += 1;
+    }
+    mask
+}
+
+/// `x e_K`: a signed partial permutation of the coefficients.
+#[inline(always)]
+fn times_blade_const<A: MotorAlgebra, const K: usize>(x: &[A::Scalar; 8]) -> [A::Scalar; 8] {
+    let mut out = [nalgebra::zero::<A::Scalar>(); 8];
+    each_slot!(I => {
+        let (k, sign) = A::PRODUCTS[I][K];
+        if sign != 0 {
+            out[k as usize] = if sign > 0 { x[I] } else { -x[I] };
+        }
+    });
+    out
+}
+
+/// The generator coordinates of rotations (bit p: coordinate p), by the algebra's generator
+/// basis ([`MotorAlgebra::GENERATOR_CHART`] says which three coordinates rotate).
+pub const fn rotation_generators(chart: &crate::Chart<6>) -> u8 {
+    (1 << chart.index[0]) | (1 << chart.index[1]) | (1 << chart.index[2])
+}
+
+/// The linear map `δMr ↦ M2 · ½ J_exp J_log · δMr` of eq. 9-10 in the algebra's own
+/// coordinates, with the zeros every motor algebra's exp and log Jacobians have: a log's
+/// rotation coordinates do not depend on the null (translation) slots, and an exp's rotor slots
+/// not on the translation coordinates. So `½ J_exp J_log` maps null slots to null slots only,
+/// and each product with `M2` (the algebra's own, from its blade table) and each column applied
+/// skips those terms: 192 + 256 multiplications to build, 48 per column, in every algebra.
+#[derive(Clone, Copy, Debug)]
+pub struct ExpLogChain<T> {
+    /// Column j: `M2 · ½ J_exp J_log e_j`.
+    columns: [[T; 8]; 8],
+}
+
+impl<T: Scalar> ExpLogChain<T> {
+    /// The chain for the absolute motor `M2 exp(½ log Mr)`, from `M2` and the Jacobians of the
+    /// log at `Mr` and of the exp at `½ log Mr`.
+    #[inline(always)]
+    pub fn new<A: MotorAlgebra<Scalar = T>>(
+        m2: &[T; 8],
+        exp_jacobian: &crate::ExpJacobian<T>,
+        log_jacobian: &crate::LogJacobian<T>,
+    ) -> Self {
+        let null = const { null_slots(&A::PRODUCTS) };
+        let rotation = const { rotation_generators(&A::GENERATOR_CHART) };
+        let half = crate::lit::<T>(0.5);
+        let mut columns = [[T::zero(); 8]; 8];
+        for (j, column) in columns.iter_mut().enumerate() {
+            let null_column = null & (1 << j) != 0;
+            let mut c = [T::zero(); 8];
+            for (i, ci) in c.iter_mut().enumerate() {
+                let rotor_row = null & (1 << i) == 0;
+                if rotor_row && null_column {
+                    continue; // a rotor slot does not move with a null one
+                }
+                let mut sum = T::zero();
+                for p in 0..6 {
+                    let rotation_coordinate = rotation & (1 << p) != 0;
+                    if (rotor_row && !rotation_coordinate) || (rotation_coordinate && null_column) {
+                        continue;
+                    }
+                    sum += exp_jacobian[(i, p)] * log_jacobian[(p, j)];
+                }
+                *ci = half * sum;
+            }
+            *column =
+                if null_column { product_on::<A>(m2, &c, !0, null, !0) } else { product_on::<A>(m2, &c, !0, !0, !0) };
+        }
+        ExpLogChain { columns }
+    }
+
+    /// The chain applied to one relative-Jacobian column.
+    #[inline(always)]
+    pub fn apply<A: MotorAlgebra<Scalar = T>>(&self, x: &[T; 8]) -> [T; 8] {
+        let null = const { null_slots(&A::PRODUCTS) };
+        let mut out = [T::zero(); 8];
+        for (j, column) in self.columns.iter().enumerate() {
+            for (i, o) in out.iter_mut().enumerate() {
+                // M2 times a null-only column is null-only.
+                if null & (1 << j) != 0 && null & (1 << i) == 0 {
+                    continue;
+                }
+                *o += column[i] * x[j];
+            }
+        }
+        out
+    }
+}
