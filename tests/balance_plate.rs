@@ -6,6 +6,7 @@ use cdts::experiments::balance::{self, windows, LIFT, LIFT_END};
 use cdts::experiments::run_experiment;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
 use cdts_algebra::LogConvention;
+use cdts_algebra::MotorAlgebra as _;
 use cdts_algebra::MotorChart;
 use cdts_algebra::Native;
 use cdts_cga::Motor;

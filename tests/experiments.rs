@@ -4,6 +4,7 @@
 
 use cdts::experiments::{run_experiment, Experiment, Solve};
 use cdts_algebra::LogConvention;
+use cdts_algebra::MotorAlgebra as _;
 use cdts_algebra::MotorChart;
 use cdts_algebra::Native;
 use cdts_core::space::CdtsState;

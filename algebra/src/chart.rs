@@ -43,12 +43,14 @@ impl<const N: usize> Chart<N> {
     /// Own coefficients to canonical ones.
     #[inline(always)]
     pub fn to_canonical<T: Scalar>(&self, own: &SVector<T, N>) -> SVector<T, N> {
+        crate::own::count_conversion();
         SVector::from_fn(|i, _| own[self.index[i]] * lit::<T>(self.factor[i]))
     }
 
     /// Canonical coefficients to own ones.
     #[inline(always)]
     pub fn from_canonical<T: Scalar>(&self, canonical: &SVector<T, N>) -> SVector<T, N> {
+        crate::own::count_conversion();
         // Factors are powers of two (±1, ±½, ±2), so the reciprocal is exact.
         let mut own = SVector::<T, N>::zeros();
         for i in 0..N {
@@ -88,6 +90,7 @@ pub fn jacobian_to_own<T: Scalar, const R: usize, const C: usize>(
     out: &Chart<R>,
     input: &Chart<C>,
 ) -> SMatrix<T, R, C> {
+    crate::own::count_conversion();
     let mut own = SMatrix::<T, R, C>::zeros();
     for i in 0..R {
         let row_scale = lit::<T>(1.0 / out.factor[i]);

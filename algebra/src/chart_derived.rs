@@ -66,12 +66,6 @@ pub trait MotorChart: MotorAlgebra {
         Quaternion::new(c[0], c[1], c[2], c[3])
     }
 
-    /// The translation `t` of the motor `T(t) R`.
-    #[inline]
-    fn translation(&self) -> Vector3<Self::Scalar> {
-        canonical::rotation_translation(&self.to_canonical()).1
-    }
-
     /// Rotation matrix and translation.
     #[inline]
     fn to_rotation_translation(&self) -> (Matrix3<Self::Scalar>, Vector3<Self::Scalar>) {
@@ -89,18 +83,16 @@ pub trait MotorChart: MotorAlgebra {
         h
     }
 
-    /// `H⁺(self)`: `coefficients(self * b) = H⁺ coefficients(b)` (DQ Robotics' `hamiplus8`).
+    /// `H⁺(self)`: `coefficients(self * b) = H⁺ coefficients(b)` (DQ Robotics' `hamiplus8`),
+    /// from the algebra's own blade table.
     fn left_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
-        SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
-            self.compose(&Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one()))).coefficients()
-        }))
+        crate::own::left_matrix(self)
     }
 
-    /// `H⁻(self)`: `coefficients(a * self) = H⁻ coefficients(a)` (DQ Robotics' `haminus8`).
+    /// `H⁻(self)`: `coefficients(a * self) = H⁻ coefficients(a)` (DQ Robotics' `haminus8`), from
+    /// the algebra's own blade table.
     fn right_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
-        SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
-            Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one())).compose(self).coefficients()
-        }))
+        crate::own::right_matrix(self)
     }
 
     /// The matrix of the reverse: `coefficients(reverse(a)) = R coefficients(a)`.
@@ -123,22 +115,12 @@ pub trait MotorChart: MotorAlgebra {
         self.pow(lit(0.5), convention)
     }
 
-    /// `+1` or `-1`: the sign that puts `M` in the hemisphere of the identity, where the rotation
-    /// angle lies in `[0, π]`. `M` and `-M` are one pose; `M · hemisphere(M)` is the same
-    /// motor whichever of the two was given. The scalar part decides; on the equator (a half
-    /// turn, scalar part `±0`) the first non-zero bivector coefficient of the rotation does, so
-    /// that the rule is exactly sign-invariant there too.
-    #[inline]
-    fn hemisphere(&self) -> Self::Scalar {
-        canonical::hemisphere(&self.to_canonical())
-    }
-
-    /// `M` or `-M`, whichever lies in the identity's hemisphere ([`MotorChart::hemisphere`]):
+    /// `M` or `-M`, whichever lies in the identity's hemisphere ([`MotorAlgebra::hemisphere`]):
     /// the same pose, with a rotation angle in `[0, π]` (the shortest path).
     #[inline]
     fn with_positive_scalar(&self) -> Self {
         if self.hemisphere() < Self::Scalar::zero() {
-            Self::from_canonical(&(-self.to_canonical()))
+            Self::from_coefficients(&(-self.coefficients()))
         } else {
             *self
         }
@@ -161,16 +143,6 @@ pub trait MotorChart: MotorAlgebra {
         Ok(Self::from_canonical(&SVector::from([rn[0], rn[1], rn[2], rn[3], dn[0], dn[1], dn[2], dn[3]])))
     }
 
-    /// Whether `M M̃ = 1` within `tolerance`.
-    fn is_unit(&self, tolerance: Self::Scalar) -> bool {
-        let c = self.to_canonical();
-        let r = Vector4::new(c[0], c[1], c[2], c[3]);
-        let d = Vector4::new(c[4], c[5], c[6], c[7]);
-        c.iter().all(|x| x.is_finite())
-            && (r.norm_squared() - Self::Scalar::one()).abs() <= tolerance
-            && r.dot(&d).abs() <= tolerance
-    }
-
     /// Transforms a point: `M x M̃` read as a position.
     #[inline]
     fn transform_point(&self, x: &Vector3<Self::Scalar>) -> Vector3<Self::Scalar> {
@@ -178,18 +150,7 @@ pub trait MotorChart: MotorAlgebra {
         rot * x + t
     }
 
-    /// The spatial twist `[v; ω]` of a motion whose motor is `self` and whose derivative is
-    /// `rate` (`Ṁ`): `ξ = 2 Ṁ M̃`, read in the canonical chart as `ω + ε v`. `ω` is the angular
-    /// velocity and `v = ṫ - ω × t` the velocity of the point at the reference frame's origin,
-    /// both in the reference frame's axes (Pinocchio's WORLD convention).
-    #[inline]
-    fn spatial_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
-        let xi = rate.compose(&self.reverse()).to_canonical();
-        let two = lit::<Self::Scalar>(2.0);
-        SVector::<Self::Scalar, 6>::from([xi[5], xi[6], xi[7], xi[1], xi[2], xi[3]]) * two
-    }
-
-    /// The inverse of [`MotorChart::spatial_twist`]: the rate `Ṁ = ½ ξ M` of the motion with
+    /// The inverse of [`MotorAlgebra::spatial_twist`]: the rate `Ṁ = ½ ξ M` of the motion with
     /// spatial twist `[v; ω]` (`ξ = ω + ε v` in the canonical chart).
     #[inline]
     fn rate_from_spatial_twist(&self, twist: &SVector<Self::Scalar, 6>) -> Self {
@@ -197,38 +158,6 @@ pub trait MotorChart: MotorAlgebra {
         let (z, t) = (Self::Scalar::zero(), twist);
         let xi = Coefficients::from([z, t[3] * h, t[4] * h, t[5] * h, z, t[0] * h, t[1] * h, t[2] * h]);
         Self::from_canonical(&xi).compose(self)
-    }
-
-    /// The velocity `ṫ` of the translation of a unit motor with derivative `rate`: with
-    /// `x = r + ε d` in the canonical chart, `t = 2 d r̄`, so `ṫ = 2 (ḋ r̄ + d ṙ̄)`. No product with
-    /// the reverse and no translation are needed (tasks call it once per Jacobian column).
-    #[inline]
-    fn translation_rate(&self, rate: &Self) -> Vector3<Self::Scalar> {
-        let (x, dx) = (self.to_canonical(), rate.to_canonical());
-        let q = |c: &Coefficients<Self::Scalar>, i: usize| Vector4::new(c[i], c[i + 1], c[i + 2], c[i + 3]);
-        let conj = |v: Vector4<Self::Scalar>| Vector4::new(v[0], -v[1], -v[2], -v[3]);
-        let (r, d, dr, dd) = (q(&x, 0), q(&x, 4), q(&dx, 0), q(&dx, 4));
-        let v = (canonical::quat_mul(&dd, &conj(r)) + canonical::quat_mul(&d, &conj(dr))) * lit::<Self::Scalar>(2.0);
-        Vector3::new(v[1], v[2], v[3])
-    }
-
-    /// The twist `[ṫ; ω]` of the moving frame's origin, in the reference frame's axes
-    /// (Pinocchio's LOCAL_WORLD_ALIGNED convention): [`MotorChart::translation_rate`] and the
-    /// angular velocity of [`MotorChart::spatial_twist`].
-    #[inline]
-    fn aligned_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
-        let mut xi = self.spatial_twist(rate);
-        xi.fixed_rows_mut::<3>(0).copy_from(&self.translation_rate(rate));
-        xi
-    }
-
-    /// The body twist `[v; ω]` in the moving frame's own axes (Pinocchio's LOCAL convention):
-    /// `ξ_b = 2 M̃ Ṁ`.
-    #[inline]
-    fn body_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
-        let xi = self.reverse().compose(rate).to_canonical();
-        let two = lit::<Self::Scalar>(2.0);
-        SVector::<Self::Scalar, 6>::from([xi[5], xi[6], xi[7], xi[1], xi[2], xi[3]]) * two
     }
 }
 

@@ -70,3 +70,21 @@ pub fn blade_products_disagreement<A: MotorAlgebra<Scalar = f64>>() -> f64 {
     }
     worst
 }
+
+/// The largest difference between the algebra's own readings (translation, its rate, the twist
+/// of a line, the hemisphere, the unit check) and the chart's, at the unit motor `m` moving with
+/// `rate`: zero to rounding when each own formula is the chart's in the algebra's terms.
+pub fn own_readings_disagreement<A: MotorAlgebra<Scalar = f64>>(m: &A, rate: &A) -> f64 {
+    use crate::own;
+    let line = rate.compose(&m.reverse());
+    let differences = [
+        (m.translation() - own::chart_translation(m)).amax(),
+        (m.translation_rate(rate) - own::chart_translation_rate(m, rate)).amax(),
+        (A::twist_of(&line) - own::chart_twist_of(&line)).amax(),
+        (m.hemisphere() - own::chart_hemisphere(m)).abs(),
+        (crate::canonical::check_loggable(&A::CHART.to_canonical(&m.coefficients()), "log").is_ok() as u8 as f64
+            - m.check_loggable("log").is_ok() as u8 as f64)
+            .abs(),
+    ];
+    differences.into_iter().fold(0.0, f64::max)
+}

@@ -25,6 +25,7 @@ pub mod error;
 pub mod finite_difference;
 pub mod isomorphism;
 pub mod motor;
+pub mod own;
 pub mod projective;
 pub mod quaternion;
 pub mod rotor;

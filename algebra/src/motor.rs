@@ -1,10 +1,10 @@
 //! The [`MotorAlgebra`] trait: what every algebra of rigid motions offers.
 
-use crate::canonical::{self, LogConvention};
+use crate::canonical::LogConvention;
 use crate::chart::Chart;
 use crate::error::AlgebraError;
 use crate::scalar::Scalar;
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{SMatrix, SVector, Vector3};
 use std::fmt::Debug;
 
 /// The 8 coefficients of a motor-shaped element, in the algebra's own order ([`MotorAlgebra::BASIS`]).
@@ -65,6 +65,77 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// The reverse (the conjugate of a dual quaternion), the inverse of a unit motor.
     fn reverse(&self) -> Self;
 
+    /// The translation `t` of the unit motor `T(t) R`, in the algebra's own terms (the default
+    /// reads it through the chart, and is counted as a chart conversion).
+    #[inline]
+    fn translation(&self) -> Vector3<Self::Scalar> {
+        crate::own::chart_translation(self)
+    }
+
+    /// The velocity `ṫ` of the translation of a unit motor whose derivative is `rate` (`Ṁ`), in
+    /// the algebra's own terms (default: through the chart).
+    #[inline]
+    fn translation_rate(&self, rate: &Self) -> Vector3<Self::Scalar> {
+        crate::own::chart_translation_rate(self, rate)
+    }
+
+    /// The twist `[v; ω]` of a motion whose `Ṁ M̃` is `line` (a bivector: only the line slots are
+    /// read): `ω` the angular velocity and `v` the velocity of the point at the origin, in the
+    /// algebra's own reading of its line (default: through the chart, `Ṁ M̃ = ½(ω + ε v)`).
+    #[inline]
+    fn twist_of(line: &Self) -> SVector<Self::Scalar, 6> {
+        crate::own::chart_twist_of(line)
+    }
+
+    /// `+1` or `-1`: the sign that puts `M` in the hemisphere of the identity, where the rotation
+    /// angle lies in `[0, π]` ([`crate::own::hemisphere_of`] on the algebra's own reading of its
+    /// rotation; default: through the chart). `M` and `-M` are one pose; `M · hemisphere(M)` is
+    /// the same motor whichever of the two was given.
+    #[inline]
+    fn hemisphere(&self) -> Self::Scalar {
+        crate::own::chart_hemisphere(self)
+    }
+
+    /// Checks that `self` is finite, unit (`M M̃ = 1` within the unit tolerance) and not a full
+    /// turn, before a logarithm: in the algebra's own product ([`crate::own::check_loggable`]).
+    #[inline]
+    fn check_loggable(&self, operation: &'static str) -> Result<(), AlgebraError> {
+        crate::own::check_loggable(self, operation)
+    }
+
+    /// Whether `M M̃ = 1` within `tolerance` (and finite), in the algebra's own product.
+    #[inline]
+    fn is_unit(&self, tolerance: Self::Scalar) -> bool {
+        self.coefficients().iter().all(nalgebra::ComplexField::is_finite)
+            && crate::own::unit_deviation(self) <= tolerance
+    }
+
+    /// The spatial twist `[v; ω]` of a motion whose motor is `self` and whose derivative is
+    /// `rate`: [`MotorAlgebra::twist_of`] `Ṁ M̃`. `ω` is the angular velocity and `v = ṫ - ω × t`
+    /// the velocity of the point at the reference frame's origin, both in the reference frame's
+    /// axes (Pinocchio's WORLD convention).
+    #[inline]
+    fn spatial_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
+        Self::twist_of(&rate.compose(&self.reverse()))
+    }
+
+    /// The body twist `[v; ω]` in the moving frame's own axes (Pinocchio's LOCAL convention):
+    /// [`MotorAlgebra::twist_of`] `M̃ Ṁ`.
+    #[inline]
+    fn body_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
+        Self::twist_of(&self.reverse().compose(rate))
+    }
+
+    /// The twist `[ṫ; ω]` of the moving frame's origin, in the reference frame's axes
+    /// (Pinocchio's LOCAL_WORLD_ALIGNED convention): [`MotorAlgebra::translation_rate`] and the
+    /// angular velocity of [`MotorAlgebra::spatial_twist`].
+    #[inline]
+    fn aligned_twist(&self, rate: &Self) -> SVector<Self::Scalar, 6> {
+        let mut xi = self.spatial_twist(rate);
+        xi.fixed_rows_mut::<3>(0).copy_from(&self.translation_rate(rate));
+        xi
+    }
+
     /// `exp(g)` under `convention`.
     #[inline]
     fn exp(g: &Generator<Self::Scalar>, convention: LogConvention) -> Self {
@@ -87,8 +158,7 @@ pub trait MotorAlgebra: Copy + Debug + PartialEq + Send + Sync + 'static {
     /// `log(self)` and its 6x8 Jacobian with respect to the coefficients.
     #[inline]
     fn log_with_jacobian(&self, convention: LogConvention) -> Result<LogWithJacobian<Self::Scalar>, AlgebraError> {
-        let c = Self::CHART.to_canonical(&self.coefficients());
-        canonical::check_loggable(&c, "log")?;
+        self.check_loggable("log")?;
         Ok(self.log_with_jacobian_unchecked(convention))
     }
 
@@ -138,7 +208,7 @@ macro_rules! own_exp_log {
         /// The algebra's own logarithm, not through the chart: finite unit motors only.
         #[inline]
         fn log(&self, convention: $crate::LogConvention) -> Result<$crate::Generator<$scalar>, $crate::AlgebraError> {
-            $crate::canonical::check_loggable(&$crate::MotorChart::to_canonical(self), "log")?;
+            $crate::MotorAlgebra::check_loggable(self, "log")?;
             Ok($log(self, convention))
         }
 

@@ -62,15 +62,6 @@ pub fn dual_hamilton<T: Scalar>(a: &[T; 8], b: &[T; 8]) -> [T; 8] {
     [r[0], r[1], r[2], r[3], d1[0] + d2[0], d1[1] + d2[1], d1[2] + d2[2], d1[3] + d2[3]]
 }
 
-/// The vector parts of the real and dual parts of `a b` (a twist's `ω` and `v` when `a b` is a
-/// pure bivector): 36 multiplications instead of the product's 48.
-#[inline(always)]
-pub fn dual_hamilton_vectors<T: Scalar>(a: &[T; 8], b: &[T; 8]) -> ([T; 3], [T; 3]) {
-    let ((ar, ad), (br, bd)) = (halves(a), halves(b));
-    let (r, d1, d2) = (hamilton_vector(&ar, &br), hamilton_vector(&ar, &bd), hamilton_vector(&ad, &br));
-    (r, [d1[0] + d2[0], d1[1] + d2[1], d1[2] + d2[2]])
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -59,7 +59,7 @@ fn infinity_part<T: Scalar>(c: &[T; 8]) -> Vector3<T> {
 }
 
 /// The decoupled translation `t = -2 ⟨M R̃⟩_{e∞}`.
-fn decoupled_translation<T: Scalar>(c: &[T; 8]) -> Vector3<T> {
+pub(crate) fn decoupled_translation<T: Scalar>(c: &[T; 8]) -> Vector3<T> {
     Vector3::from(motor_gp_rotor_to_translation(c, &rotor_part_reverse(c))) * lit::<T>(-2.0)
 }
 

@@ -1,10 +1,12 @@
 //! Motors, rotors and translators: the compact even elements of CGA that move things.
 
-use crate::generated::{motor_gp_motor, rotor_gp_rotor, translator_gp_rotor, MOTOR_BLADES};
+use crate::generated::{
+    motor_gp_motor, motor_gp_rotor_to_translation, rotor_gp_rotor, translator_gp_rotor, MOTOR_BLADES,
+};
 use crate::multivector::Multivector;
-use cdts_algebra::MotorChart;
+use cdts_algebra::rotor::rotor_part_reverse;
 use cdts_algebra::{lit, Chart, Coefficients, MotorAlgebra, Scalar};
-use nalgebra::Vector3;
+use nalgebra::{SVector, Vector3};
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// A motor `M = T R` with coefficients `[1, e12, e13, e23, e1i, e2i, e3i, e123i]` (pygafro's
@@ -156,6 +158,35 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
     fn reverse(&self) -> Self {
         let c = &self.c;
         Motor { c: [c[0], -c[1], -c[2], -c[3], -c[4], -c[5], -c[6], c[7]] }
+    }
+
+    /// `t = -2 ⟨M R̃⟩_{e∞}`: the translator `T = M R̃ = 1 - ½ t e∞` (gafro's `Motor::getTranslator`).
+    #[inline]
+    fn translation(&self) -> Vector3<T> {
+        crate::log::decoupled_translation(&self.c)
+    }
+
+    /// `ṫ = -2 (⟨Ṁ R̃⟩ + ⟨M Ṙ̃⟩)_{e∞}`, the derivative of [`MotorAlgebra::translation`].
+    #[inline]
+    fn translation_rate(&self, rate: &Self) -> Vector3<T> {
+        let moving = motor_gp_rotor_to_translation(&rate.c, &rotor_part_reverse(&self.c));
+        let turning = motor_gp_rotor_to_translation(&self.c, &rotor_part_reverse(&rate.c));
+        Vector3::new(moving[0] + turning[0], moving[1] + turning[1], moving[2] + turning[2]) * lit::<T>(-2.0)
+    }
+
+    /// With `M = exp(-½ B)`, `Ṁ M̃ = -½ (Φ̇ + v e∞)`: `ω = (b23, -b13, b12)` of `-2 Ṁ M̃`'s rotation
+    /// bivector and `v` of its `e1∞, e2∞, e3∞` part.
+    #[inline]
+    fn twist_of(line: &Self) -> SVector<T, 6> {
+        let (x, m2) = (&line.c, lit::<T>(-2.0));
+        SVector::<T, 6>::from([m2 * x[4], m2 * x[5], m2 * x[6], m2 * x[3], -(m2 * x[2]), m2 * x[1]])
+    }
+
+    /// The rotor `cos ½θ - sin ½θ (n1 e23 - n2 e13 + n3 e12)` rotates about `n`: the quaternion
+    /// components of the rule are `(s, -e23, e13, -e12)`.
+    #[inline]
+    fn hemisphere(&self) -> T {
+        cdts_algebra::own::hemisphere_of(self.c[0], -self.c[3], self.c[2], -self.c[1])
     }
 
     cdts_algebra::own_exp_log!(

@@ -4,7 +4,6 @@
 use crate::generated::*;
 use crate::motor::Motor;
 use crate::multivector::Multivector;
-use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, MotorAlgebra, Scalar};
 use nalgebra::Vector3;
 

@@ -30,7 +30,6 @@
 //! pair.evaluate(&s);
 //! ```
 
-use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, Canonical, ConformalAlgebra, ConformalPrimitive, Native};
 use cdts_core::kinematics::AnalyticJacobian;
 use cdts_core::space::{CdtsBackend, CdtsState};

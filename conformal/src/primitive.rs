@@ -14,7 +14,6 @@
 //! [`check`]: CooperativePrimitiveState::check
 
 use crate::point_pair::{point_jacobian, ConformalBackend};
-use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, ConformalAlgebra, ConformalPrimitive};
 use cdts_core::multi_arm::CooperativeState;
 pub use cdts_core::tasks::{CoincidentEndEffectors, COINCIDENCE_DISTANCE};

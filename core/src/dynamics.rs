@@ -17,7 +17,6 @@
 
 use crate::kinematics::{Chain, ChainState, KinematicsBackend, KinematicsError};
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::MotorChart;
 use cdts_algebra::{Canonical, MotorAlgebra};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::fmt;

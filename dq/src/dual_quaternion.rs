@@ -1,8 +1,9 @@
 //! The dual quaternion `x = r + ε d`, with DQ Robotics' conventions.
 
+use cdts_algebra::quaternion;
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, Chart, Coefficients, LogConvention, MotorAlgebra, Scalar};
-use nalgebra::{SMatrix, Vector3, Vector4};
+use nalgebra::{SMatrix, SVector, Vector3, Vector4};
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// A dual quaternion `x = r + ε d` with `vec8 = [r_w, r_i, r_j, r_k, d_w, d_i, d_j, d_k]`
@@ -32,7 +33,25 @@ pub struct DualQuaternion<T: Scalar> {
 /// A dual quaternion over `f64`.
 pub type DQ = DualQuaternion<f64>;
 
+/// The quaternion conjugate `[w, -x, -y, -z]`.
+#[inline(always)]
+fn conjugate<T: Scalar>(q: &[T; 4]) -> [T; 4] {
+    [q[0], -q[1], -q[2], -q[3]]
+}
+
 impl<T: Scalar> DualQuaternion<T> {
+    /// The primary part `[w, i, j, k]`.
+    #[inline(always)]
+    fn primary_array(&self) -> [T; 4] {
+        [self.c[0], self.c[1], self.c[2], self.c[3]]
+    }
+
+    /// The dual part `[w, i, j, k]`.
+    #[inline(always)]
+    fn dual_array(&self) -> [T; 4] {
+        [self.c[4], self.c[5], self.c[6], self.c[7]]
+    }
+
     /// From `vec8 = [r_w, r_i, r_j, r_k, d_w, d_i, d_j, d_k]`.
     #[inline]
     pub fn from_vec8(c: [T; 8]) -> Self {
@@ -114,7 +133,7 @@ impl<T: Scalar> DualQuaternion<T> {
     /// The translation `t = 2 d r*` of a unit dual quaternion, as a vector.
     #[inline]
     pub fn translation_vector(&self) -> Vector3<T> {
-        MotorChart::translation(self)
+        MotorAlgebra::translation(self)
     }
 
     /// The rotation (primary part) as a dual quaternion with zero dual part.
@@ -226,6 +245,34 @@ impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
     #[inline(always)]
     fn reverse(&self) -> Self {
         self.conj()
+    }
+
+    /// `t = 2 d r*` (DQ Robotics' `translation`), as a vector.
+    #[inline]
+    fn translation(&self) -> Vector3<T> {
+        let t = quaternion::hamilton(&self.dual_array(), &conjugate(&self.primary_array()));
+        Vector3::new(t[1], t[2], t[3]) * lit::<T>(2.0)
+    }
+
+    /// `ṫ = 2 (ḋ r* + d ṙ*)`, the derivative of [`MotorAlgebra::translation`].
+    #[inline]
+    fn translation_rate(&self, rate: &Self) -> Vector3<T> {
+        let a = quaternion::hamilton(&rate.dual_array(), &conjugate(&self.primary_array()));
+        let b = quaternion::hamilton(&self.dual_array(), &conjugate(&rate.primary_array()));
+        Vector3::new(a[1] + b[1], a[2] + b[2], a[3] + b[3]) * lit::<T>(2.0)
+    }
+
+    /// `ẋ x* = ½ (ω + ε v)`: the twist is twice its vector parts.
+    #[inline]
+    fn twist_of(line: &Self) -> SVector<T, 6> {
+        let (x, two) = (&line.c, lit::<T>(2.0));
+        SVector::<T, 6>::from([x[5], x[6], x[7], x[1], x[2], x[3]]) * two
+    }
+
+    /// The primary part is the rotation quaternion itself.
+    #[inline]
+    fn hemisphere(&self) -> T {
+        cdts_algebra::own::hemisphere_of(self.c[0], self.c[1], self.c[2], self.c[3])
     }
 
     cdts_algebra::own_exp_log!(

@@ -1,7 +1,9 @@
 //! PGA motors: the even elements of G(3,0,1) that move points, lines and planes.
 
-use crate::generated::motor_gp_motor;
-use cdts_algebra::{Chart, Coefficients, MotorAlgebra, Scalar};
+use crate::generated::{motor_gp_motor, motor_gp_rotor_to_translation};
+use cdts_algebra::rotor::rotor_part_reverse;
+use cdts_algebra::{lit, Chart, Coefficients, MotorAlgebra, Scalar};
+use nalgebra::{SVector, Vector3};
 
 /// A PGA motor with coefficients `[1, e12, e13, e23, e01, e02, e03, e0123]`: a rotor part
 /// `s + e12, e13, e23` and, through the degenerate `e0`, a translation part and the
@@ -70,6 +72,34 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
     fn reverse(&self) -> Self {
         let c = &self.c;
         Motor { c: [c[0], -c[1], -c[2], -c[3], -c[4], -c[5], -c[6], c[7]] }
+    }
+
+    /// `t = 2 ⟨M R̃⟩_{e0i}`: the translator `T = M R̃ = 1 + ½ t e0i` (`e0i = e01, e02, e03`).
+    #[inline]
+    fn translation(&self) -> Vector3<T> {
+        Vector3::from(motor_gp_rotor_to_translation(&self.c, &rotor_part_reverse(&self.c))) * lit::<T>(2.0)
+    }
+
+    /// `ṫ = 2 (⟨Ṁ R̃⟩ + ⟨M Ṙ̃⟩)_{e0i}`, the derivative of [`MotorAlgebra::translation`].
+    #[inline]
+    fn translation_rate(&self, rate: &Self) -> Vector3<T> {
+        let moving = motor_gp_rotor_to_translation(&rate.c, &rotor_part_reverse(&self.c));
+        let turning = motor_gp_rotor_to_translation(&self.c, &rotor_part_reverse(&rate.c));
+        Vector3::new(moving[0] + turning[0], moving[1] + turning[1], moving[2] + turning[2]) * lit::<T>(2.0)
+    }
+
+    /// With `M = exp(B)`, `Ṁ M̃ = Ḃ`: `ω = 2 (-b23, b13, -b12)` and `v = 2 (b01, b02, b03)`.
+    #[inline]
+    fn twist_of(line: &Self) -> SVector<T, 6> {
+        let (x, two) = (&line.c, lit::<T>(2.0));
+        SVector::<T, 6>::from([two * x[4], two * x[5], two * x[6], -(two * x[3]), two * x[2], -(two * x[1])])
+    }
+
+    /// A rotation about `n` has `(-b23, b13, -b12) = ½ θ n`: the quaternion components of the
+    /// rule are `(s, -e23, e13, -e12)`.
+    #[inline]
+    fn hemisphere(&self) -> T {
+        cdts_algebra::own::hemisphere_of(self.c[0], -self.c[3], self.c[2], -self.c[1])
     }
 
     cdts_algebra::own_exp_log!(

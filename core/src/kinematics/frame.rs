@@ -28,8 +28,7 @@ pub(crate) type Canonical<T> = [T; 8];
 // One Hamilton product for the workspace (cdts_algebra::quaternion), under the names this
 // module's arithmetic reads best with.
 pub(crate) use cdts_algebra::quaternion::{
-    cross, dual_hamilton as dq_mul, dual_hamilton_vectors as dq_vector_parts, hamilton as qmul,
-    pure_hamilton as pure_mul, rotate,
+    cross, dual_hamilton as dq_mul, hamilton as qmul, pure_hamilton as pure_mul, rotate,
 };
 
 /// The reverse (quaternion conjugate of both parts).

@@ -103,38 +103,39 @@ pub enum TwistFrame {
 /// and analytic Jacobian `∂M/∂q`, in `frame`; the reference frame is the one `M` is expressed
 /// in (the world for an arm or the absolute motor, arm 2's end effector for `Mr = M̃2 M1`).
 /// Writes into `out` (resized only if its width differs).
+///
+/// In the algebra's own terms: each column is [`MotorAlgebra::twist_of`] the line `∂M/∂q_k M̃`
+/// (or `M̃ ∂M/∂q_k` in the moving frame), its product restricted to the line slots; the shift to
+/// the moving origin uses the algebra's own translation, once for all columns.
 pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
     motor: &A,
     jacobian: &AnalyticJacobian<f64>,
     frame: TwistFrame,
     out: &mut Matrix6xX<f64>,
 ) {
+    use cdts_algebra::sparse::{line_slots, product_on};
     if out.ncols() != jacobian.ncols() {
         *out = Matrix6xX::zeros(jacobian.ncols());
     }
-    // In the canonical chart, as MotorChart::spatial_twist / body_twist (`2 Ṁ M̃`, `2 M̃ Ṁ`),
-    // keeping only the six vector parts of the product.
-    let m: frame::Canonical<f64> = motor.to_canonical().into();
-    let m_rev = frame::dq_reverse(&m);
-    // The shift to the moving origin uses one translation for all columns.
+    let line = const { line_slots(&A::PRODUCTS) };
+    let m_rev: [f64; 8] = motor.reverse().coefficients().into();
     let t = match frame {
-        TwistFrame::LocalWorldAligned => motor.translation().into(),
-        _ => [0.0; 3],
+        TwistFrame::LocalWorldAligned => motor.translation(),
+        _ => Vector3::zeros(),
     };
-    for (k, own) in jacobian.as_slice().chunks_exact(8).enumerate() {
-        let rate: frame::Canonical<f64> = core::array::from_fn(|i| own[A::CHART.index[i]] * A::CHART.factor[i]);
-        let (a, b) = match frame {
-            TwistFrame::World | TwistFrame::LocalWorldAligned => (&rate, &m_rev),
-            TwistFrame::Local => (&m_rev, &rate),
+    for (k, column) in jacobian.as_slice().chunks_exact(8).enumerate() {
+        let rate: [f64; 8] = core::array::from_fn(|i| column[i]);
+        let xi = match frame {
+            TwistFrame::World | TwistFrame::LocalWorldAligned => product_on::<A>(&rate, &m_rev, !0, !0, line),
+            TwistFrame::Local => product_on::<A>(&m_rev, &rate, !0, !0, line),
         };
-        let (w, v) = frame::dq_vector_parts(a, b);
-        let mut v = v.map(|x| 2.0 * x);
-        let w = w.map(|x| 2.0 * x);
+        let mut twist = A::twist_of(&A::from_coefficients(&xi.into()));
         if frame == TwistFrame::LocalWorldAligned {
-            let shift = frame::cross(&w, &t);
-            v = core::array::from_fn(|i| v[i] + shift[i]);
+            let w = Vector3::new(twist[3], twist[4], twist[5]);
+            let v = Vector3::new(twist[0], twist[1], twist[2]) + w.cross(&t);
+            twist.fixed_rows_mut::<3>(0).copy_from(&v);
         }
-        out.fixed_view_mut::<6, 1>(0, k).copy_from_slice(&[v[0], v[1], v[2], w[0], w[1], w[2]]);
+        out.fixed_view_mut::<6, 1>(0, k).copy_from(&twist);
     }
 }
 
@@ -235,7 +236,8 @@ impl<A: MotorAlgebra, B: KinematicsBackend> Chain<A, B> {
     /// Instantiates `model` for the algebra and the backend, with its root link at `base` in the
     /// world.
     pub fn new(model: ArmModel, base: &Pose) -> Self {
-        Chain { arm: B::arm::<A>(&model, base), base: motor_of::<A>(base), base_pose: *base, model }
+        let arm = B::arm::<A>(&model, base);
+        Chain { base: B::motor::<A>(&B::base_frame::<A>(&arm)), arm, base_pose: *base, model }
     }
 
     /// The same arm, evaluated by the backend `C` (its model data built afresh).
@@ -312,32 +314,21 @@ impl<A: MotorAlgebra, B: KinematicsBackend> Chain<A, B> {
     }
 
     /// The spatial geometric Jacobian (Pinocchio's WORLD frame), rows `[v; w]`: the twist of
-    /// the end effector expressed at the world origin, from an evaluated state.
-    pub fn geometric_jacobian_world(&self, state: &ChainState<A, B>) -> Matrix6xX<A::Scalar> {
-        let mut j = Matrix6xX::zeros(self.dof());
-        for (i, joint) in self.model.joints.iter().enumerate() {
-            let (rot, p) = state.frame_rotation_translation(i);
-            let axis = rot * joint.axis.into_inner().map(lit::<A::Scalar>);
-            let (v, w) = match joint.kind {
-                JointKind::Revolute => (p.cross(&axis), axis),
-                JointKind::Prismatic => (axis, Vector3::zeros()),
-            };
-            j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
-            j.fixed_view_mut::<3, 1>(3, i).copy_from(&w);
-        }
-        j
+    /// the end effector expressed at the world origin, from an evaluated state
+    /// ([`twist_jacobian_into`] in the algebra's own terms).
+    pub fn geometric_jacobian_world(&self, state: &ChainState<A, B>) -> Matrix6xX<A::Scalar>
+    where
+        A: MotorAlgebra<Scalar = f64>,
+    {
+        twist_jacobian(&state.ee, &state.jacobian, TwistFrame::World)
     }
 
     /// The geometric Jacobian in Pinocchio's LOCAL_WORLD_ALIGNED frame, rows `[v; w]`: the
     /// linear velocity of the end-effector point and the angular velocity, in world axes.
-    pub fn geometric_jacobian_local_world_aligned(&self, state: &ChainState<A, B>) -> Matrix6xX<A::Scalar> {
-        let mut j = self.geometric_jacobian_world(state);
-        let p = state.ee.translation();
-        for i in 0..self.dof() {
-            let w = Vector3::new(j[(3, i)], j[(4, i)], j[(5, i)]);
-            let v = Vector3::new(j[(0, i)], j[(1, i)], j[(2, i)]) + w.cross(&p);
-            j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
-        }
-        j
+    pub fn geometric_jacobian_local_world_aligned(&self, state: &ChainState<A, B>) -> Matrix6xX<A::Scalar>
+    where
+        A: MotorAlgebra<Scalar = f64>,
+    {
+        twist_jacobian(&state.ee, &state.jacobian, TwistFrame::LocalWorldAligned)
     }
 }

@@ -2,7 +2,7 @@
 
 use super::{CdtsBackend, CdtsError, CdtsState, DualArm};
 use cdts_algebra::sparse::ExpLogChain;
-use cdts_algebra::{lit, Coefficients, MotorAlgebra, MotorChart, Native};
+use cdts_algebra::{lit, Coefficients, MotorAlgebra, Native};
 
 impl CdtsBackend for Native {
     fn relative_absolute<A: MotorAlgebra>(
@@ -18,7 +18,7 @@ impl CdtsBackend for Native {
         let scaled = |m: &A| A::from_coefficients(&(m.coefficients() * sign));
         let (relative, m2_rev, m1) = (scaled(&relative), scaled(&m2_rev), scaled(&m1));
         state.relative = relative;
-        cdts_algebra::canonical::check_loggable(&relative.to_canonical(), "log").map_err(CdtsError::relative)?;
+        relative.check_loggable("log").map_err(CdtsError::relative)?;
         let (log, log_jacobian) = relative.log_with_jacobian_unchecked(arms.convention);
         let one_half = lit::<A::Scalar>(0.5);
         let (half, exp_jacobian) = A::exp_with_jacobian(&(log * one_half), arms.convention);
