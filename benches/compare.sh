@@ -16,7 +16,7 @@ cargo build --release --quiet --manifest-path "$HERE/../Cargo.toml"
 for r in $(seq "$ROUNDS"); do
   "$NATIVE" 2>/dev/null | tail -1 >"$OUT/pin_kin.$r"
   "$HERE/pinocchio_dynamics.sh" 2>/dev/null | tail -1 >"$OUT/pin_dyn.$r"
-  "$HERE/../target/release/cdts" bench --json >"$OUT/cdts.$r"
+  "$HERE/../target/release/cdts" bench --json --backend canonical >"$OUT/cdts.$r"
   "$HERE/../target/release/cdts" bench --json --backend native >"$OUT/native.$r"
 done
 python3 - "$OUT" "$ROUNDS" <<'EOF'

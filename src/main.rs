@@ -35,7 +35,7 @@ enum Command {
         #[arg(long, value_enum, default_value_t = PlantArg::RigidBody)]
         plant: PlantArg,
         /// The backend of the kinematics, the CDTS and the tasks.
-        #[arg(long, value_enum, default_value_t = BackendArg::Canonical)]
+        #[arg(long, value_enum, default_value_t = BackendArg::Native)]
         backend: BackendArg,
         /// Only the experiments this algebra expresses (each still solved in every algebra that
         /// expresses it, and checked against them).
@@ -58,7 +58,7 @@ enum Command {
         millis: u64,
         /// The backend measured; `all` measures both in one process, in interleaved rounds
         /// (best of `--rounds`), with the native/canonical ratios.
-        #[arg(long, value_enum, default_value_t = BenchBackendArg::Canonical)]
+        #[arg(long, value_enum, default_value_t = BenchBackendArg::Native)]
         backend: BenchBackendArg,
         /// With `--backend all`: the interleaved rounds (1 to 100).
         #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u64).range(1..=100))]

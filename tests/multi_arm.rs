@@ -287,3 +287,28 @@ mod primitive {
         }
     }
 }
+
+#[test]
+fn the_mean_motor_jacobian_is_its_derivative_for_ceiling_mounts() {
+    // Upside-down bases (a half turn about x): the motors' signs as the poses give them. At the
+    // ready pose the first arm's rotation is a half turn (its hemisphere is decided by rounding,
+    // and the mean jumps there); its first joint turned -0.3 rad is off that equator.
+    use cdts_algebra::Canonical;
+    let model = panda("panda_hand_tcp").unwrap();
+    let bases = cdts::experiments::multi::ceiling_bases(3);
+    let mut q: Vec<f64> = (0..3).flat_map(|_| cdts_core::workcell::PANDA_READY).collect();
+    q[0] -= 0.3;
+    let chains = |b: &[Pose]| {
+        b.iter().map(|b| cdts_core::kinematics::Chain::<cdts_cga::Motor<f64>>::new(model.clone(), b)).collect()
+    };
+    let native = CooperativeTaskSpace::new(chains(&bases), LogConvention::Decoupled).unwrap();
+    let e = mean_fd_error(&native, &q);
+    assert!(e < 1e-6, "native: {e:e}");
+    let canonical: CooperativeTaskSpace<cdts_cga::Motor<f64>, Canonical> = CooperativeTaskSpace::new(
+        bases.iter().map(|b| cdts_core::kinematics::Chain::new(model.clone(), b)).collect(),
+        LogConvention::Decoupled,
+    )
+    .unwrap();
+    let e = mean_fd_error(&canonical, &q);
+    assert!(e < 1e-6, "canonical: {e:e}");
+}

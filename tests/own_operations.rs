@@ -70,3 +70,21 @@ fn a_native_evaluation_converts_nothing_through_the_chart() {
     // The counter counts: the canonical backend converts every motor it reads and writes.
     assert!(conversions::<Cga, Canonical>() > 0);
 }
+
+#[test]
+fn native_bases_upside_down_are_the_canonical_ones() {
+    // A ceiling mount: a half turn about x after a turn about z (the scalar part is ~6e-17).
+    use nalgebra::{UnitQuaternion, Vector3};
+    let model = cdts_core::robot::panda(cdts_core::workcell::DEFAULT_EE_FRAME).unwrap();
+    for yaw in [0.0, 2.0944, 4.18879] {
+        let rotation = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw)
+            * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI);
+        let base = Pose { rotation, translation: Vector3::new(0.5, 0.2, 1.2) };
+        let native =
+            Chain::<Cga, Native>::new(model.clone(), &base).forward(&cdts_core::workcell::PANDA_READY).unwrap();
+        let canonical =
+            Chain::<Cga, Canonical>::new(model.clone(), &base).forward(&cdts_core::workcell::PANDA_READY).unwrap();
+        let d = (native.coefficients() - canonical.coefficients()).amax();
+        assert!(d < 1e-14, "yaw {yaw}: native and canonical differ by {d:e}");
+    }
+}

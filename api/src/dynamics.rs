@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! request:  {"robot": "panda" | "<URDF path>", "ee_frame": "...",   (panda default: panda_hand_tcp)
-//!            "backend": "native" | "canonical",                       (default: canonical)
+//!            "backend": "native" | "canonical",                       (default: native)
 //!            "gravity": [0, 0, -9.81],                                (optional)
 //!            "samples": [{"q": [...], "v": [...], "a": [...], "tau": [...]}, ...]}
 //!                                                  (v, a, tau default to zeros)
@@ -65,8 +65,8 @@ pub struct Request {
     /// Gravity in the base frame (default `[0, 0, -9.81]`).
     #[serde(default)]
     pub gravity: Option<Vec<f64>>,
-    /// The kinematics pass under the dynamics: `"canonical"` (default) or `"native"` (CGA
-    /// motors composed by their own product).
+    /// The kinematics pass under the dynamics: `"native"` (default: each algebra in its own sparse
+    /// products) or `"canonical"` (the canonical chart, the cross-check).
     #[serde(default)]
     pub backend: Option<String>,
     /// The samples.
@@ -138,7 +138,7 @@ struct Batch<B: KinematicsBackend> {
 
 /// The backend a request names (`"canonical"` unless given), or the override.
 fn backend_of(requested: Option<&str>, backend: Option<Backend>) -> Result<Backend, EvalError> {
-    let requested = parse_backend(requested.unwrap_or("canonical"))?;
+    let requested = parse_backend(requested.unwrap_or("native"))?;
     Ok(backend.unwrap_or(requested))
 }
 

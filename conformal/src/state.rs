@@ -2,7 +2,7 @@
 //! that fills both from one kinematics pass per arm.
 
 use crate::point_pair::{ConformalBackend, PointPairState};
-use cdts_algebra::{Canonical, ConformalAlgebra};
+use cdts_algebra::{ConformalAlgebra, Native};
 use cdts_core::space::{CdtsState, DualArm};
 use cdts_core::tasks::{CdtsView, Evaluator, TaskError};
 
@@ -15,7 +15,7 @@ pub trait ConformalView: CdtsView<Algebra: ConformalAlgebra, Backend: ConformalB
 
 /// The CDTS state with the cooperative point pair (for conformal tasks).
 #[derive(Clone, Debug)]
-pub struct ConformalState<A: ConformalAlgebra, B: ConformalBackend = Canonical> {
+pub struct ConformalState<A: ConformalAlgebra, B: ConformalBackend = Native> {
     /// The CDTS quantities.
     pub cdts: CdtsState<A, B>,
     /// The point pair.
@@ -38,7 +38,7 @@ impl<A: ConformalAlgebra, B: ConformalBackend> ConformalView for ConformalState<
 
 /// Two arms of a conformal algebra: the CDTS and the cooperative point pair per evaluation.
 #[derive(Clone, Debug)]
-pub struct ConformalDualArm<A: ConformalAlgebra, B: ConformalBackend = Canonical>(pub DualArm<A, B>);
+pub struct ConformalDualArm<A: ConformalAlgebra, B: ConformalBackend = Native>(pub DualArm<A, B>);
 
 impl<A: ConformalAlgebra, B: ConformalBackend> Evaluator for ConformalDualArm<A, B> {
     type State = ConformalState<A, B>;

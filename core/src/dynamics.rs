@@ -17,7 +17,7 @@
 
 use crate::kinematics::{Chain, ChainState, KinematicsBackend, KinematicsError};
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::{Canonical, MotorAlgebra};
+use cdts_algebra::{MotorAlgebra, Native};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::fmt;
 
@@ -111,7 +111,7 @@ impl SpatialInertia {
 
 /// A chain with its mass properties and gravity.
 #[derive(Clone, Debug)]
-pub struct Dynamics<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Canonical> {
+pub struct Dynamics<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Native> {
     chain: Chain<A, B>,
     /// Gravity in the world (default [`GRAVITY`]).
     pub gravity: Vector3<f64>,
@@ -119,7 +119,7 @@ pub struct Dynamics<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Canoni
 
 /// The reusable workspace of [`Dynamics`].
 #[derive(Clone, Debug)]
-pub struct DynamicsState<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Canonical> {
+pub struct DynamicsState<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Native> {
     /// The kinematics pass (frames, end effector, analytic Jacobian).
     pub kinematics: ChainState<A, B>,
     axes: Vec<(Vector3<f64>, Vector3<f64>)>,

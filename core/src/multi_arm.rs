@@ -33,7 +33,7 @@
 use crate::kinematics::{AnalyticJacobian, Chain, ChainState, KinematicsBackend, KinematicsError};
 use crate::space::CdtsError;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, Backend, Canonical, LogConvention, LogJacobian, MotorAlgebra};
+use cdts_algebra::{lit, Backend, LogConvention, LogJacobian, MotorAlgebra, Native};
 use std::fmt;
 
 /// Why a cooperative task space could not be built.
@@ -53,7 +53,7 @@ impl std::error::Error for TooFewChains {}
 
 /// N chains and the exp/log convention of their mean motor.
 #[derive(Clone, Debug)]
-pub struct CooperativeTaskSpace<A: MotorAlgebra, B: KinematicsBackend = Canonical> {
+pub struct CooperativeTaskSpace<A: MotorAlgebra, B: KinematicsBackend = Native> {
     chains: Vec<Chain<A, B>>,
     /// Convention of the mean motor's exp and log.
     pub convention: LogConvention,
@@ -63,7 +63,7 @@ pub struct CooperativeTaskSpace<A: MotorAlgebra, B: KinematicsBackend = Canonica
 
 /// Everything the cooperative task space computes for one configuration.
 #[derive(Clone, Debug)]
-pub struct CooperativeState<A: MotorAlgebra, B: KinematicsBackend = Canonical> {
+pub struct CooperativeState<A: MotorAlgebra, B: KinematicsBackend = Native> {
     /// The configuration `[q1; ...; qN]` this state was evaluated at.
     pub configuration: Vec<A::Scalar>,
     /// Each chain's kinematics (`M_i`, `∂M_i/∂q_i`).

@@ -19,8 +19,8 @@ use super::figure::{render, Figure, Scene, Shape};
 use super::view;
 use super::{Check, Experiment};
 use crate::error::ExperimentError;
-use cdts_algebra::Canonical;
 use cdts_algebra::MotorChart;
+use cdts_algebra::Native;
 use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_conformal::cooperative_tasks::{circle_similarity, sphere_similarity, Coordinates, ReachSimilarity};
 use cdts_conformal::primitive::CooperativePrimitiveState;
@@ -334,7 +334,7 @@ fn figure<B: ConformalBackend>(
 }
 
 fn initial_state(n: usize) -> Result<CooperativeState<Cga>, ExperimentError> {
-    let space = space::<Cga, Canonical>(n)?;
+    let space = space::<Cga, Native>(n)?;
     let mut s = space.state();
     space.evaluate(&start(n), &mut s)?;
     Ok(s)
@@ -499,7 +499,7 @@ fn reach_mean<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     let target_reverse = A::from_rotation_translation(target, translation).reverse();
     let left = target_reverse.left_matrix();
     let mut s = space.state();
-    let q0 = start(3);
+    let q0 = mean_start();
     let mut problem = FnLeastSquares {
         dimensions: (space.dof(), 6),
         evaluate: |q: &[f64], r: &mut DVector<f64>, j: &mut DMatrix<f64>| {
@@ -536,13 +536,24 @@ fn independent_mean<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     (UnitQuaternion::from_scaled_axis(axis_angle / n), translation / n)
 }
 
+/// The start of `three-arm-mean`: [`start`] with the first arm's first joint turned -0.3 rad. At
+/// the ready pose that arm's rotation is exactly a half turn, where `M` and `-M` are equally far
+/// from the identity: the hemisphere of its motor is decided by rounding (a zero scalar part in
+/// one backend, 6e-17 in the other) and the mean of logarithms jumps there. Turned the other
+/// way (+0.3 rad) the solve's path crosses that half turn and stalls in both backends.
+fn mean_start() -> Vec<f64> {
+    let mut q = start(3);
+    q[0] -= 0.3;
+    q
+}
+
 /// `three-arm-mean`.
 pub fn three_arm_mean<B: ConformalBackend>() -> Result<Experiment, ExperimentError> {
     // The target: the start's mean pose raised 0.1 m and turned 0.2 rad about the vertical.
     let initial = {
-        let space = space_at::<Cga, Canonical>(&ceiling_bases(3))?;
+        let space = space_at::<Cga, Native>(&ceiling_bases(3))?;
         let mut s = space.state();
-        space.evaluate(&start(3), &mut s)?;
+        space.evaluate(&mean_start(), &mut s)?;
         s
     };
     let (r0, t0) = independent_mean(&initial);
@@ -565,7 +576,7 @@ pub fn three_arm_mean<B: ConformalBackend>() -> Result<Experiment, ExperimentErr
     checks.push(Check::at_most("DQ and CGA solutions agree (rad)", difference(&dq, &cga), 1e-9));
     checks.push(Check::at_most("DQ and PGA solutions agree (rad)", difference(&dq, &pga), 1e-9));
     let last = {
-        let space = space_at::<Cga, Canonical>(&ceiling_bases(3))?;
+        let space = space_at::<Cga, Native>(&ceiling_bases(3))?;
         let mut s = space.state();
         space.evaluate(&cga.q_final, &mut s)?;
         s

@@ -37,7 +37,7 @@ class DualArm:
     def panda(
         algebra: str = "cga",
         log: str = "decoupled",
-        backend: str = "canonical",
+        backend: str = "native",
         ee_frame: str = "panda_hand_tcp",
         bases: Optional[Sequence[Base]] = None,
     ) -> "DualArm": ...
@@ -48,7 +48,7 @@ class DualArm:
         bases: Sequence[Base],
         algebra: str = "cga",
         log: str = "decoupled",
-        backend: str = "canonical",
+        backend: str = "native",
     ) -> "DualArm": ...
     @property
     def algebra(self) -> str: ...
@@ -68,11 +68,11 @@ class DualArm:
 class Chain:
     @staticmethod
     def panda(
-        ee_frame: str = "panda_hand_tcp", algebra: str = "cga", backend: str = "canonical", base: Optional[Base] = None
+        ee_frame: str = "panda_hand_tcp", algebra: str = "cga", backend: str = "native", base: Optional[Base] = None
     ) -> "Chain": ...
     @staticmethod
     def from_urdf(
-        path: str, ee_frame: str, algebra: str = "cga", backend: str = "canonical", base: Optional[Base] = None
+        path: str, ee_frame: str, algebra: str = "cga", backend: str = "native", base: Optional[Base] = None
     ) -> "Chain": ...
     @property
     def dof(self) -> int: ...
@@ -93,9 +93,9 @@ class Chain:
 
 class Dynamics:
     @staticmethod
-    def panda(ee_frame: str = "panda_hand_tcp", backend: str = "canonical", base: Optional[Base] = None) -> "Dynamics": ...
+    def panda(ee_frame: str = "panda_hand_tcp", backend: str = "native", base: Optional[Base] = None) -> "Dynamics": ...
     @staticmethod
-    def from_urdf(path: str, ee_frame: str, backend: str = "canonical", base: Optional[Base] = None) -> "Dynamics": ...
+    def from_urdf(path: str, ee_frame: str, backend: str = "native", base: Optional[Base] = None) -> "Dynamics": ...
     @property
     def dof(self) -> int: ...
     def rnea(self, q: ArrayLike, v: ArrayLike, a: ArrayLike) -> npt.NDArray[np.float64]: ...

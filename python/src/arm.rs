@@ -95,7 +95,7 @@ impl DualArm {
     /// Two built-in Pandas (the default workcell: bases at y = ±0.4 m, facing +x) or at `bases`,
     /// a list of two `(translation (3,), quaternion wxyz (4,))`.
     #[staticmethod]
-    #[pyo3(signature = (algebra = "cga", log = "decoupled", backend = "canonical", ee_frame = DEFAULT_EE_FRAME, bases = None))]
+    #[pyo3(signature = (algebra = "cga", log = "decoupled", backend = "native", ee_frame = DEFAULT_EE_FRAME, bases = None))]
     fn panda(
         algebra: &str,
         log: &str,
@@ -109,7 +109,7 @@ impl DualArm {
 
     /// Two copies of the arm of a URDF file, from its root to `ee_frame`, at `bases`.
     #[staticmethod]
-    #[pyo3(signature = (path, ee_frame, bases, algebra = "cga", log = "decoupled", backend = "canonical"))]
+    #[pyo3(signature = (path, ee_frame, bases, algebra = "cga", log = "decoupled", backend = "native"))]
     fn from_urdf(
         path: &str,
         ee_frame: &str,

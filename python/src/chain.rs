@@ -155,7 +155,7 @@ impl Chain {
     /// The built-in Panda from its root at `base` (`(translation, quaternion wxyz)`, default the
     /// world origin) to `ee_frame`.
     #[staticmethod]
-    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, algebra = "cga", backend = "canonical", base = None))]
+    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, algebra = "cga", backend = "native", base = None))]
     fn panda(ee_frame: &str, algebra: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
         let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
@@ -164,7 +164,7 @@ impl Chain {
 
     /// The arm of a URDF file from its root to `ee_frame`.
     #[staticmethod]
-    #[pyo3(signature = (path, ee_frame, algebra = "cga", backend = "canonical", base = None))]
+    #[pyo3(signature = (path, ee_frame, algebra = "cga", backend = "native", base = None))]
     fn from_urdf(
         path: &str,
         ee_frame: &str,

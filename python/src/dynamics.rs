@@ -72,7 +72,7 @@ impl Dynamics {
 impl Dynamics {
     /// The built-in Panda (its root at `base`, default the world origin).
     #[staticmethod]
-    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, backend = "canonical", base = None))]
+    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, backend = "native", base = None))]
     fn panda(ee_frame: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
         let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
@@ -81,7 +81,7 @@ impl Dynamics {
 
     /// The arm of a URDF file from its root to `ee_frame`, with the file's inertias.
     #[staticmethod]
-    #[pyo3(signature = (path, ee_frame, backend = "canonical", base = None))]
+    #[pyo3(signature = (path, ee_frame, backend = "native", base = None))]
     fn from_urdf(path: &str, ee_frame: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let model =
             ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;

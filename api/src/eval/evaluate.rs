@@ -261,7 +261,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 fn prepare<'a>(request: &'a Request, overrides: Overrides) -> Result<(AlgebraName, Batch<'a>), EvalError> {
     let requested_algebra = parse_algebra(request.algebra.as_deref().unwrap_or("cga"))?;
     let requested_convention = parse_convention(request.log.as_deref().unwrap_or("decoupled"))?;
-    let requested_backend = parse_backend(request.backend.as_deref().unwrap_or("canonical"))?;
+    let requested_backend = parse_backend(request.backend.as_deref().unwrap_or("native"))?;
     let algebra = overrides.algebra.unwrap_or(requested_algebra);
     let convention = overrides.log.unwrap_or(requested_convention);
     let backend = overrides.backend.unwrap_or(requested_backend);

@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! request:  {"algebra": "cga"|"dq"|"pga", "log": "decoupled"|"screw",    (defaults: cga, decoupled)
-//!            "backend": "native"|"canonical",                           (default: canonical)
+//!            "backend": "native"|"canonical",                           (default: native)
 //!            "robot": "panda" | "<path to a URDF>", "ee_frame": "...",  (defaults: panda, panda_hand_tcp)
 //!            "bases": [{"translation": [x,y,z], "quaternion": [w,x,y,z]}, ...],  (1 or 2 arms;
 //!                                                    default: the built-in two-Panda workcell)

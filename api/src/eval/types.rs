@@ -65,8 +65,8 @@ pub struct Request {
     /// `"decoupled"` (default) or `"screw"`.
     #[serde(default)]
     pub log: Option<String>,
-    /// `"canonical"` (default: the fast chart kernel) or `"native"` (each algebra in its own
-    /// products, exp and log).
+    /// `"native"` (default: each algebra in its own sparse products, exp and log) or
+    /// `"canonical"` (every algebra through the canonical chart, the cross-check).
     #[serde(default)]
     pub backend: Option<String>,
     /// `"panda"` (default) or a URDF path.

@@ -12,7 +12,7 @@
 
 use crate::robot::{ArmModel, JointKind, Pose, LENGTH_LIMIT};
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, Backend, Canonical, MotorAlgebra};
+use cdts_algebra::{lit, Backend, MotorAlgebra, Native};
 use nalgebra::ComplexField;
 use nalgebra::{Dyn, Matrix3, Matrix6xX, OMatrix, Quaternion, UnitQuaternion, Vector3, U8};
 use std::fmt;
@@ -187,7 +187,7 @@ pub fn motor_of<A: MotorAlgebra>(pose: &Pose) -> A {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Clone, Debug)]
-pub struct Chain<A: MotorAlgebra, B: KinematicsBackend = Canonical> {
+pub struct Chain<A: MotorAlgebra, B: KinematicsBackend = Native> {
     model: ArmModel,
     base_pose: Pose,
     base: A,
@@ -196,7 +196,7 @@ pub struct Chain<A: MotorAlgebra, B: KinematicsBackend = Canonical> {
 
 /// Everything one kinematics pass computes; reuse it across calls (no allocation).
 #[derive(Clone, Debug)]
-pub struct ChainState<A: MotorAlgebra, B: KinematicsBackend = Canonical> {
+pub struct ChainState<A: MotorAlgebra, B: KinematicsBackend = Native> {
     /// The end-effector motor `M`.
     pub ee: A,
     /// The analytic Jacobian `∂M/∂q` (8 x n).

@@ -103,11 +103,19 @@ fn exp_of<A: MotorAlgebra>(a: &Vector3<f64>, b: &Vector3<f64>) -> A {
     A::exp(&A::GENERATOR_CHART.from_canonical(&canonical), LogConvention::Decoupled)
 }
 
-/// A pose as the algebra's own motor `exp(G_t) exp(G_r)`, in its two factors.
+/// A pose as the algebra's own motor `exp(G_t) exp(G_r)`, in its two factors. The rotation
+/// vector is the quaternion's own, `2 atan2(|v|, w) v/|v|` (up to 2π), so that the motor has the
+/// quaternion's sign: `q` and `-q` are one rotation but two motors, and the canonical pass keeps
+/// the one given.
 fn factors_of<A: MotorAlgebra>(pose: &Pose) -> (A, A) {
-    let rotation_vector = pose.rotation.scaled_axis();
+    let q = pose.rotation.quaternion();
+    let (v, n) = (q.imag(), q.imag().norm());
+    let rotation_vector = if n > 0.0 { v * (2.0 * n.atan2(q.w) / n) } else { Vector3::zeros() };
     let zero = Vector3::zeros();
-    (exp_of::<A>(&zero, &(pose.translation * 0.5)), exp_of::<A>(&(rotation_vector * 0.5), &zero))
+    let rotation = exp_of::<A>(&(rotation_vector * 0.5), &zero);
+    // A full turn (q = -1) has no rotation vector: its motor is the identity's negative.
+    let rotation = if n == 0.0 && q.w < 0.0 { A::from_coefficients(&-rotation.coefficients()) } else { rotation };
+    (exp_of::<A>(&zero, &(pose.translation * 0.5)), rotation)
 }
 
 impl<A: MotorAlgebra> Placement<A> {

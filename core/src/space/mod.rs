@@ -13,7 +13,7 @@
 use crate::kinematics::{
     twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsBackend, KinematicsError, TwistFrame,
 };
-use cdts_algebra::{AlgebraError, Backend, Canonical, LogConvention, MotorAlgebra, MotorChart};
+use cdts_algebra::{AlgebraError, Backend, LogConvention, MotorAlgebra, MotorChart, Native};
 use nalgebra::Matrix6xX;
 use std::fmt;
 
@@ -72,7 +72,7 @@ impl From<KinematicsError> for CdtsError {
 
 /// Two arms and the exp/log convention of the absolute motor.
 #[derive(Clone, Debug)]
-pub struct DualArm<A: MotorAlgebra, B: CdtsBackend = Canonical> {
+pub struct DualArm<A: MotorAlgebra, B: CdtsBackend = Native> {
     /// Arm 1 (its joints come first in the configuration).
     pub arm1: Chain<A, B>,
     /// Arm 2.
@@ -83,7 +83,7 @@ pub struct DualArm<A: MotorAlgebra, B: CdtsBackend = Canonical> {
 
 /// Everything the CDTS computes for one configuration.
 #[derive(Clone, Debug)]
-pub struct CdtsState<A: MotorAlgebra, B: CdtsBackend = Canonical> {
+pub struct CdtsState<A: MotorAlgebra, B: CdtsBackend = Native> {
     /// The configuration `[q1; q2]` this state was evaluated at.
     pub configuration: Vec<A::Scalar>,
     /// Arm 1's kinematics (M1, J1).
