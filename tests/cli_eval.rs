@@ -292,13 +292,14 @@ fn the_native_backend_answers_and_agrees_with_the_canonical_one() {
         ("pga", "decoupled"),
         ("pga", "screw"),
     ] {
-        let canonical = ok(&[], &request(algebra, log));
-        let mut native_request = request(algebra, log);
-        native_request["backend"] = json!("native");
-        let native = ok(&[], &native_request);
+        // Native is the default; canonical is asked for, by the field or the flag.
+        let native = ok(&[], &request(algebra, log));
+        let mut canonical_request = request(algebra, log);
+        canonical_request["backend"] = json!("canonical");
+        let canonical = ok(&[], &canonical_request);
         assert_eq!(canonical["backend"], "canonical");
         assert_eq!(native["backend"], "native");
-        assert_eq!(ok(&["--backend", "native"], &request(algebra, log)), native, "the flag and the field agree");
+        assert_eq!(ok(&["--backend", "canonical"], &request(algebra, log)), canonical, "the flag and the field agree");
         let (mut a, mut b) = (vec![], vec![]);
         numbers_of(&native["results"], &mut a);
         numbers_of(&canonical["results"], &mut b);

@@ -123,12 +123,13 @@ fn task<S: cdts_core::tasks::CdtsView<Algebra: MotorAlgebra<Scalar = f64>>>(
     r: &dyn Residual<S>,
     s: &S,
     map: &DMatrix<f64>,
-) {
+) -> Result<(), String> {
     let dof = s.cdts().configuration.len();
     let (mut v, mut j) = (DVector::zeros(r.dim()), DMatrix::zeros(r.dim(), dof));
-    r.evaluate(s, v.as_mut_slice(), j.as_view_mut()).unwrap();
+    r.evaluate(s, v.as_mut_slice(), j.as_view_mut()).map_err(|e| format!("{name}: {e}"))?;
     snap.push(name, map * DMatrix::from_column_slice(r.dim(), 1, v.as_slice()));
     snap.push(&format!("∂{name}/∂q"), map * j);
+    Ok(())
 }
 
 /// Everything the generic code computes for algebra `A` by `backend` (an error if the CDTS
@@ -172,12 +173,12 @@ fn try_snapshot<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
             &MotorTarget::new(source, &target, c),
             &s,
             &generator_map,
-        );
+        )?;
     }
     let one = DMatrix::identity(1, 1);
-    task(&mut snap, "distance", &Distance { distance: 0.3 }, &s, &one);
+    task(&mut snap, "distance", &Distance { distance: 0.3 }, &s, &one)?;
     let plane = PointOnPlane::new(MotorSource::Absolute, &Vector3::new(0.2, 0.1, 1.0), 0.4).unwrap();
-    task(&mut snap, "point on plane", &plane, &s, &one);
+    task(&mut snap, "point on plane", &plane, &s, &one)?;
     Ok(snap)
 }
 
@@ -200,13 +201,14 @@ fn conformal_snapshot<B: ConformalBackend>(q: &[f64], b1: &Pose, b2: &Pose, c: L
     arms.evaluate(q, &mut cdts).unwrap();
     let mut point_pair = PointPairState::new(7, 7);
     point_pair.evaluate(&cdts);
+    let fail = |e: String| panic!("{} CGA refused q = {q:?}: {e}", B::NAME);
     let mut snap = Snapshot::default();
     snap.push("X1 ∧ X2", DMatrix::from_column_slice(10, 1, &point_pair.value.c));
     snap.push("∂(X1 ∧ X2)/∂q", DMatrix::from_column_slice(10, 14, point_pair.jacobian.as_slice()));
     let state = ConformalState { cdts, point_pair };
     let id = |r: &dyn Residual<ConformalState<Cga>>| DMatrix::identity(r.dim(), r.dim());
     let reach = CooperativePointReach::new(&Vector3::new(0.5, 0.0, 0.4));
-    task(&mut snap, "cooperative point reach", &reach, &state, &id(&reach));
+    task(&mut snap, "cooperative point reach", &reach, &state, &id(&reach)).unwrap_or_else(fail);
     let sphere = Sphere::from_center_radius(&Vector3::new(0.4, 0.1, 0.5), 0.3).unwrap();
     task(
         &mut snap,
@@ -214,17 +216,19 @@ fn conformal_snapshot<B: ConformalBackend>(q: &[f64], b1: &Pose, b2: &Pose, c: L
         &Containment { target: sphere },
         &state,
         &id(&Containment { target: sphere }),
-    );
+    )
+    .unwrap_or_else(fail);
     let plane = Plane::from_normal_distance(&Vector3::new(0.1, 0.2, 1.0), 0.4).unwrap();
     for source in [MotorSource::Arm1, MotorSource::Absolute] {
         let on_plane = PrimitiveReach::<cdts_cga::Motor<f64>, Point<f64>>::point(source, &plane).unwrap();
-        task(&mut snap, &format!("{} on a plane", source.name()), &on_plane, &state, &id(&on_plane));
+        task(&mut snap, &format!("{} on a plane", source.name()), &on_plane, &state, &id(&on_plane))
+            .unwrap_or_else(fail);
     }
     let line = |d: Vector3<f64>| Line::from_point_direction(&Vector3::zeros(), &d).unwrap();
     let lines = ConformalLineAlignment { line1: line(Vector3::x()), line2: line(Vector3::new(0.0, 1.0, 0.3)) };
-    task(&mut snap, "collinear lines", &lines, &state, &id(&lines));
+    task(&mut snap, "collinear lines", &lines, &state, &id(&lines)).unwrap_or_else(fail);
     let axis = ConformalAbsoluteAxis { line: line(Vector3::z()) };
-    task(&mut snap, "absolute axis", &axis, &state, &id(&axis));
+    task(&mut snap, "absolute axis", &axis, &state, &id(&axis)).unwrap_or_else(fail);
     snap
 }
 
@@ -269,8 +273,12 @@ fn the_computations_are_independent() {
     }
 }
 
-/// CGA motors with one deliberate defect: `K = 0` flips the chart's sign of `e1∞`; `K = 1` has an
-/// exp that ignores the convention (always decoupled).
+/// CGA motors with one deliberate defect, by `K`: 0 flips the chart's sign of `e1∞`; 1 has an
+/// exp that ignores the convention (always decoupled); 2 a product off by 0.1 % in `e2∞`; 3 a
+/// reverse that keeps `e1∞`'s sign; 4 an exp Jacobian off by 0.1 % in one column; 5 a log off by
+/// 0.1 % in its translation; 6 a log Jacobian off in one row; 7 a translation rate scaled by
+/// 2.001; 8 a translation off by 0.1 %; 9 a twist reading off by 0.1 % in `v`; 10 a blade table
+/// with one sign flipped (`e12 e1∞`), which the sparse placements and joints read.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Mutant<const K: u8>(Cga);
 
@@ -280,6 +288,20 @@ const fn flipped_chart() -> Chart<8> {
     chart
 }
 
+const fn flipped_table() -> cdts_algebra::sparse::BladeProducts {
+    let mut table = Cga::PRODUCTS;
+    table[1][4].1 = -table[1][4].1;
+    table
+}
+
+/// `x` with coefficient `i` scaled by `f` when `K == k`.
+fn off<const N: usize>(mut x: nalgebra::SVector<f64, N>, i: usize, on: bool) -> nalgebra::SVector<f64, N> {
+    if on {
+        x[i] *= 1.001;
+    }
+    x
+}
+
 impl<const K: u8> MotorAlgebra for Mutant<K> {
     type Scalar = f64;
     const NAME: &'static str = "mutant";
@@ -287,7 +309,7 @@ impl<const K: u8> MotorAlgebra for Mutant<K> {
     const GENERATOR_BASIS: [&'static str; 6] = Cga::GENERATOR_BASIS;
     const CHART: Chart<8> = if K == 0 { flipped_chart() } else { Cga::CHART };
     const GENERATOR_CHART: Chart<6> = Cga::GENERATOR_CHART;
-    const PRODUCTS: cdts_algebra::sparse::BladeProducts = Cga::PRODUCTS;
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = if K == 10 { flipped_table() } else { Cga::PRODUCTS };
     fn from_coefficients(c: &Coefficients<f64>) -> Self {
         Mutant(Cga::from_coefficients(c))
     }
@@ -295,20 +317,46 @@ impl<const K: u8> MotorAlgebra for Mutant<K> {
         self.0.coefficients()
     }
     fn compose(&self, rhs: &Self) -> Self {
-        Mutant(self.0.compose(&rhs.0))
+        Mutant(Cga::from_coefficients(&off(self.0.compose(&rhs.0).coefficients(), 5, K == 2)))
     }
     fn reverse(&self) -> Self {
-        Mutant(self.0.reverse())
+        let mut r = self.0.reverse();
+        if K == 3 {
+            r.c[4] = -r.c[4];
+        }
+        Mutant(r)
     }
     fn exp(g: &Generator<f64>, c: LogConvention) -> Self {
         Mutant(Cga::exp(g, if K == 1 { LogConvention::Decoupled } else { c }))
     }
     fn exp_with_jacobian(g: &Generator<f64>, c: LogConvention) -> (Self, ExpJacobian<f64>) {
-        let (m, j) = Cga::exp_with_jacobian(g, if K == 1 { LogConvention::Decoupled } else { c });
+        let (m, mut j) = Cga::exp_with_jacobian(g, if K == 1 { LogConvention::Decoupled } else { c });
+        if K == 4 {
+            j.column_mut(3).scale_mut(1.001);
+        }
         (Mutant(m), j)
     }
+    fn log(&self, c: LogConvention) -> Result<Generator<f64>, cdts_algebra::AlgebraError> {
+        Ok(off(self.0.log(c)?, 3, K == 5))
+    }
     fn log_with_jacobian_unchecked(&self, c: LogConvention) -> LogWithJacobian<f64> {
-        self.0.log_with_jacobian_unchecked(c)
+        let (g, mut j) = self.0.log_with_jacobian_unchecked(c);
+        if K == 6 {
+            j.row_mut(0).scale_mut(1.001);
+        }
+        (off(g, 3, K == 5), j)
+    }
+    fn translation(&self) -> Vector3<f64> {
+        off(self.0.translation(), 0, K == 8)
+    }
+    fn translation_rate(&self, rate: &Self) -> Vector3<f64> {
+        self.0.translation_rate(&rate.0) * if K == 7 { 2.001 } else { 1.0 }
+    }
+    fn twist_of(line: &Self) -> nalgebra::SVector<f64, 6> {
+        off(Cga::twist_of(&line.0), 0, K == 9)
+    }
+    fn hemisphere(&self) -> f64 {
+        self.0.hemisphere()
     }
 }
 
@@ -335,6 +383,32 @@ fn the_suite_fails_for_an_exp_that_ignores_the_screw_convention() {
     assert!(mutant_difference::<1>(LogConvention::Decoupled) < TOLERANCE, "the mutant is right where it should be");
     let err = mutant_difference::<1>(LogConvention::Screw);
     assert!(err > 1e-3, "a wrong screw exp went unnoticed ({err:e})");
+}
+
+/// A mutation's name and the suite's difference for it under a convention.
+type MutantCheck = (&'static str, fn(LogConvention) -> f64);
+
+#[test]
+fn the_suite_fails_for_each_wrong_own_operation() {
+    // Nothing but the generic formulas is shared between the algebras, so each own operation
+    // broken by 0.1 % (or the 2.001 translation rate) shows in the comparison with canonical DQ.
+    let mutants: [MutantCheck; 9] = [
+        ("compose", mutant_difference::<2>),
+        ("reverse", mutant_difference::<3>),
+        ("exp Jacobian", mutant_difference::<4>),
+        ("log", mutant_difference::<5>),
+        ("log Jacobian", mutant_difference::<6>),
+        ("translation rate x 2.001", mutant_difference::<7>),
+        ("translation", mutant_difference::<8>),
+        ("twist of a line", mutant_difference::<9>),
+        ("blade table (placements, joints)", mutant_difference::<10>),
+    ];
+    for (name, difference) in mutants {
+        for c in LogConvention::ALL {
+            let err = difference(c);
+            assert!(err > 1e-6, "{c:?}: a wrong {name} went unnoticed ({err:e})");
+        }
+    }
 }
 
 #[test]

@@ -21,7 +21,7 @@ def ready():
 @pytest.mark.parametrize("algebra", ALGEBRAS)
 def test_shapes_and_names(algebra):
     arm = cdts.DualArm.panda(algebra=algebra)
-    assert (arm.algebra, arm.log, arm.backend, arm.dof) == (algebra, "decoupled", "canonical", 14)
+    assert (arm.algebra, arm.log, arm.backend, arm.dof) == (algebra, "decoupled", "native", 14)
     assert len(arm.motor_basis) == 8 and arm.motor_basis[0] == "1"
     s = arm.evaluate(ready())
     for name in ["M1", "M2", "Mr", "Ma"]:

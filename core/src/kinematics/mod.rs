@@ -90,12 +90,12 @@ impl std::error::Error for KinematicsError {}
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TwistFrame {
     /// Spatial twist in the reference frame: `ω`, and the velocity of the point at the
-    /// reference origin (`2 Ṁ M̃`, [`MotorChart::spatial_twist`]).
+    /// reference origin (`2 Ṁ M̃`, [`MotorAlgebra::spatial_twist`]).
     World,
     /// Velocity of the moving frame's origin and `ω`, in the reference frame's axes
-    /// ([`MotorChart::aligned_twist`]).
+    /// ([`MotorAlgebra::aligned_twist`]).
     LocalWorldAligned,
-    /// Body twist in the moving frame's axes (`2 M̃ Ṁ`, [`MotorChart::body_twist`]).
+    /// Body twist in the moving frame's axes (`2 M̃ Ṁ`, [`MotorAlgebra::body_twist`]).
     Local,
 }
 
@@ -161,10 +161,11 @@ pub fn motor_of<A: MotorAlgebra>(pose: &Pose) -> A {
 /// pose.
 ///
 /// The backend is a type ([`KinematicsBackend`]) with its own model data and its own joint
-/// frames: [`Canonical`] (the default) composes in the canonical chart with every constant
-/// transform classified by its zeros ([`CanonicalArm`]); [`cdts_algebra::Native`] in the
-/// algebra's own product and exp ([`NativeArm`]). Both give eq. 4 and eq. 5; the choice is made
-/// once, where the chain is built (`Chain::<A, Native>::new`, or [`Chain::with_backend`]).
+/// frames: [`Native`] (the default) in the algebra's own exp and blade table, each constant
+/// reduced to its non-zero blades ([`NativeArm`]); [`cdts_algebra::Canonical`] in the canonical
+/// chart with every constant transform classified by its zeros ([`CanonicalArm`]). Both give
+/// eq. 4 and eq. 5; the choice is made once, where the chain is built
+/// (`Chain::<A, Canonical>::new`, or [`Chain::with_backend`]).
 ///
 /// ```
 /// use cdts_algebra::MotorAlgebra;
@@ -174,9 +175,9 @@ pub fn motor_of<A: MotorAlgebra>(pose: &Pose) -> A {
 /// use cdts_dq::DualQuaternion;
 ///
 /// let chain = Chain::<DualQuaternion<f64>>::new(panda(DEFAULT_EE_FRAME)?, &Pose::identity());
-/// // The same arm in the algebra's own operations: the same motor to rounding.
-/// let native = chain.clone().with_backend::<cdts_algebra::Native>();
-/// let (a, b) = (chain.forward(&PANDA_READY)?, native.forward(&PANDA_READY)?);
+/// // The same arm in the canonical chart (the cross-check): the same motor to rounding.
+/// let canonical = chain.clone().with_backend::<cdts_algebra::Canonical>();
+/// let (a, b) = (chain.forward(&PANDA_READY)?, canonical.forward(&PANDA_READY)?);
 /// assert!((a.coefficients() - b.coefficients()).norm() < 1e-14);
 /// let mut state = chain.state(); // reuse it: evaluation allocates nothing
 /// chain.evaluate(&PANDA_READY, &mut state)?;

@@ -7,7 +7,7 @@
 //!
 //! [`DualArm::evaluate`] runs one kinematics pass per arm and derives everything from it,
 //! allocating nothing on a reused [`CdtsState`]. The products are the backend's
-//! ([`CdtsBackend`]): [`Canonical`] runs them in the canonical chart (`canonical.rs`),
+//! ([`CdtsBackend`]): [`cdts_algebra::Canonical`] runs them in the canonical chart (`canonical.rs`),
 //! [`cdts_algebra::Native`] in the algebra's own product, exp and log (`native.rs`).
 
 use crate::kinematics::{
