@@ -45,15 +45,9 @@ enum Factor<A: MotorAlgebra> {
     Dense(A),
 }
 
-/// The slot of the algebra's scalar blade: where its own identity `exp(0)` has its 1.
-fn scalar_slot<A: MotorAlgebra>() -> usize {
-    let identity = A::exp(&Generator::zeros(), LogConvention::Decoupled).coefficients();
-    identity.iter().position(|&c| c == one::<A::Scalar>()).unwrap_or(0)
-}
-
 impl<A: MotorAlgebra> Factor<A> {
     fn classify(m: &A) -> Self {
-        let (c, s) = (m.coefficients(), scalar_slot::<A>());
+        let (c, s) = (m.coefficients(), const { cdts_algebra::own::scalar_slot(&A::PRODUCTS) });
         let others: Vec<usize> = (0..8).filter(|&k| k != s && c[k] != zero::<A::Scalar>()).collect();
         match others[..] {
             [] if c[s] == one::<A::Scalar>() => Factor::Identity,
