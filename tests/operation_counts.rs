@@ -93,17 +93,19 @@ fn pass_ops<A: MotorAlgebra<Scalar = Counted>, B: cdts_core::kinematics::Kinemat
 #[test]
 fn the_native_pass_runs_only_the_terms_of_its_blades() {
     use cdts_algebra::{Canonical, Native};
-    // Every Panda placement and joint is a one-blade factor in each algebra's own basis, so the
-    // sparse products of the three algebras (their own tables, the same shape) cost the same,
-    // and close to the canonical pass: a dense product per placement and joint took 1029-1225.
+    // Every Panda placement and joint is a one-blade factor in each algebra's own basis, and the
+    // frame is carried as translator times rotor, so the sparse products of the three algebras
+    // (their own tables, the same shape) cost the same, and as much as the canonical pass: 222
+    // multiplications against 220 (a full motor per frame took 297, a dense product per
+    // placement and joint 1029-1225).
     let fk = [pass_ops::<Cga, Native>(false), pass_ops::<Dq, Native>(false), pass_ops::<Pga, Native>(false)];
     let canonical = pass_ops::<Cga, Canonical>(false);
     println!("native FK {fk:?}; canonical {canonical:?}");
     assert!(fk.iter().all(|ops| ops.mul == fk[0].mul), "{fk:?}");
-    assert!(fk[0].mul as f64 <= 1.5 * canonical.mul as f64, "native {:?}, canonical {canonical:?}", fk[0]);
+    assert!(fk[0].mul as f64 <= 1.02 * canonical.mul as f64, "native {:?}, canonical {canonical:?}", fk[0]);
     let jacobian = [pass_ops::<Cga, Native>(true), pass_ops::<Dq, Native>(true), pass_ops::<Pga, Native>(true)];
     let canonical = pass_ops::<Cga, Canonical>(true);
     println!("native FK + Jacobian {jacobian:?}; canonical {canonical:?}");
     assert!(jacobian.iter().all(|ops| ops.mul == jacobian[0].mul), "{jacobian:?}");
-    assert!(jacobian[0].mul as f64 <= 2.0 * canonical.mul as f64, "native {:?}, canonical {canonical:?}", jacobian[0]);
+    assert!(jacobian[0].mul as f64 <= 1.2 * canonical.mul as f64, "native {:?}, canonical {canonical:?}", jacobian[0]);
 }

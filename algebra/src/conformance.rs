@@ -88,3 +88,41 @@ pub fn own_readings_disagreement<A: MotorAlgebra<Scalar = f64>>(m: &A, rate: &A)
     ];
     differences.into_iter().fold(0.0, f64::max)
 }
+
+/// The largest difference between the factored kernels ([`crate::factored`]) and the algebra's
+/// full product at the unit motor `m = (1 + τ) R`: the split and its composition, the rotor
+/// sandwich of every blade (`R e_k R̃`), a rotor product, and a line moved by the translator
+/// (`T L T̃`), each against [`MotorAlgebra::compose`] of the whole elements.
+pub fn factored_disagreement<A: MotorAlgebra<Scalar = f64>>(m: &A, line: &A) -> f64 {
+    use crate::factored::{compose, rotor_product, rotor_sandwich, split, translate_line};
+    let c = |x: &A| -> [f64; 8] { x.coefficients().into() };
+    let of = |x: &[f64; 8]| A::from_coefficients(&Coefficients::from(*x));
+    let amax = |a: &[f64; 8], b: &[f64; 8]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let (tau, r) = split::<A>(&c(m));
+    let rotor = of(&r);
+    let translator = m.compose(&rotor.reverse());
+    let mut worst = amax(&compose::<A>(&tau, &r), &c(m));
+    let line_slots = crate::sparse::line_slots(&A::PRODUCTS);
+    for k in (0..8).filter(|k| line_slots & (1 << k) != 0) {
+        let blade = Coefficients::from_fn(|i, _| if i == k { 1.0 } else { 0.0 });
+        let expected = rotor.compose(&A::from_coefficients(&blade)).compose(&rotor.reverse());
+        worst = worst.max(amax(&rotor_sandwich::<A>(&r, k as u8, 1.0), &c(&expected)));
+    }
+    worst = worst.max(amax(&rotor_product::<A>(&r, &r), &c(&rotor.compose(&rotor))));
+    let l: [f64; 8] = core::array::from_fn(|k| if line_slots & (1 << k) != 0 { c(line)[k] } else { 0.0 });
+    let moved = translator.compose(&of(&l)).compose(&translator.reverse());
+    worst.max(amax(&translate_line::<A>(&tau, &l), &c(&moved)))
+}
+
+/// [`factored_disagreement`] at motors with and without rotation (a half turn among them) and a
+/// general line: what each algebra's test bounds.
+pub fn factored_disagreement_at_samples<A: MotorAlgebra<Scalar = f64>>() -> f64 {
+    let line = A::from_coefficients(&Coefficients::from_fn(|i, _| 0.3 * i as f64 - 0.7));
+    let generators = [
+        [0.3, -0.2, 0.5, 1.0, -2.0, 0.5],
+        [0.0, 0.0, 0.0, 0.4, 0.1, -0.3],
+        [std::f64::consts::FRAC_PI_2, 0.0, 0.0, -0.2, 0.3, 0.9],
+    ];
+    let at = |g: [f64; 6]| factored_disagreement(&A::exp(&Generator::from(g), LogConvention::Decoupled), &line);
+    generators.into_iter().map(at).fold(0.0, f64::max)
+}

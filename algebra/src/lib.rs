@@ -22,6 +22,7 @@ pub mod conformance;
 pub mod counted;
 pub mod double_double;
 pub mod error;
+pub mod factored;
 pub mod finite_difference;
 pub mod isomorphism;
 pub mod motor;

@@ -99,6 +99,8 @@ macro_rules! each_slot {
     }};
 }
 
+pub(crate) use each_slot;
+
 /// Dispatches a runtime slot to a const generic one: `with_slot!(slot, K => expr)`.
 macro_rules! with_slot {
     ($slot:expr, $k:ident => $e:expr) => {
@@ -115,9 +117,11 @@ macro_rules! with_slot {
     };
 }
 
+pub(crate) use with_slot;
+
 /// `out[k] += sign · x` for a table sign (±1).
 #[inline(always)]
-fn accumulate<T: Scalar>(out: &mut T, sign: i8, x: T) {
+pub(crate) fn accumulate<T: Scalar>(out: &mut T, sign: i8, x: T) {
     if sign > 0 {
         *out += x;
     } else {
@@ -125,47 +129,48 @@ fn accumulate<T: Scalar>(out: &mut T, sign: i8, x: T) {
     }
 }
 
-/// `out += β (x e_K)`: the signed permutation `x e_K` of the algebra's table, scaled.
+/// `out += β (x e_K)` over the slots of `x` in `mask`: the signed permutation `x e_K` of the
+/// algebra's table, scaled.
 #[inline(always)]
-fn add_times_blade<A: MotorAlgebra, const K: usize>(out: &mut [A::Scalar; 8], x: &[A::Scalar; 8], beta: A::Scalar) {
+fn add_times_blade<A: MotorAlgebra, const K: usize>(
+    out: &mut [A::Scalar; 8],
+    x: &[A::Scalar; 8],
+    beta: A::Scalar,
+    mask: SlotMask,
+) {
     each_slot!(I => {
         let (k, sign) = A::PRODUCTS[I][K];
-        if sign != 0 {
+        if sign != 0 && mask & (1 << I) != 0 {
             accumulate(&mut out[k as usize], sign, beta * x[I]);
         }
     });
 }
 
-/// `x (α + β e_K)` on coefficients.
+/// `x (α + β e_K)` on coefficients, `x` in the slots `mask` (zero elsewhere).
 #[inline(always)]
 fn binomial_const<A: MotorAlgebra, const K: usize>(
     x: &[A::Scalar; 8],
     alpha: A::Scalar,
     beta: A::Scalar,
+    mask: SlotMask,
 ) -> [A::Scalar; 8] {
-    let mut out = x.map(|v| alpha * v);
-    add_times_blade::<A, K>(&mut out, x, beta);
+    let zero = nalgebra::zero::<A::Scalar>();
+    let mut out: [A::Scalar; 8] = core::array::from_fn(|k| if mask & (1 << k) != 0 { alpha * x[k] } else { zero });
+    add_times_blade::<A, K>(&mut out, x, beta, mask);
     out
 }
 
-/// `x (1 + β e_K)`: [`binomial_const`] with `α = 1` (a translator along an axis).
+/// `x (α + β e_slot)` for `x` in the slots `mask` (zero elsewhere; `!0` for any element): a
+/// rotation about one axis (`α = cos ½θ`), in the algebra's own table.
 #[inline(always)]
-fn unit_binomial_const<A: MotorAlgebra, const K: usize>(x: &[A::Scalar; 8], beta: A::Scalar) -> [A::Scalar; 8] {
-    let mut out = *x;
-    add_times_blade::<A, K>(&mut out, x, beta);
-    out
-}
-
-/// `x (α + β e_slot)`: a rotation about one axis (`α = cos ½θ`), in the algebra's own table.
-#[inline(always)]
-pub fn binomial<A: MotorAlgebra>(x: &[A::Scalar; 8], slot: u8, alpha: A::Scalar, beta: A::Scalar) -> [A::Scalar; 8] {
-    with_slot!(slot, K => binomial_const::<A, K>(x, alpha, beta))
-}
-
-/// `x (1 + β e_slot)`: a translation along one axis, in the algebra's own table.
-#[inline(always)]
-pub fn unit_binomial<A: MotorAlgebra>(x: &[A::Scalar; 8], slot: u8, beta: A::Scalar) -> [A::Scalar; 8] {
-    with_slot!(slot, K => unit_binomial_const::<A, K>(x, beta))
+pub fn binomial<A: MotorAlgebra>(
+    x: &[A::Scalar; 8],
+    slot: u8,
+    alpha: A::Scalar,
+    beta: A::Scalar,
+    mask: SlotMask,
+) -> [A::Scalar; 8] {
+    with_slot!(slot, K => binomial_const::<A, K>(x, alpha, beta, mask))
 }
 
 /// The product `a b` in the algebra's own table, with only the terms whose left factor is in
@@ -200,42 +205,6 @@ pub fn product_on<A: MotorAlgebra>(
         });
     });
     result
-}
-
-/// `[a e_slot b]` on the line slots: the sandwich `F e_k F̃` of a joint's axis blade by its
-/// frame when `b = F̃` (a Jacobian column's world line, up to the joint's rate).
-#[inline(always)]
-pub fn blade_sandwich_line<A: MotorAlgebra>(a: &[A::Scalar; 8], slot: u8, b: &[A::Scalar; 8]) -> [A::Scalar; 8] {
-    with_slot!(slot, K => {
-        let moved = times_blade_const::<A, K>(a);
-        product_on::<A>(&moved, b, const { image_slots(&A::PRODUCTS, K) }, !0, const { line_slots(&A::PRODUCTS) })
-    })
-}
-
-/// The slots `x e_k` can reach.
-pub const fn image_slots(table: &BladeProducts, k: usize) -> SlotMask {
-    let mut mask = 0;
-    let mut i = 0;
-    while i < 8 {
-        if table[i][k].1 != 0 {
-            mask |= 1 << table[i][k].0;
-        }
-        i += 1;
-    }
-    mask
-}
-
-/// `x e_K`: a signed partial permutation of the coefficients.
-#[inline(always)]
-fn times_blade_const<A: MotorAlgebra, const K: usize>(x: &[A::Scalar; 8]) -> [A::Scalar; 8] {
-    let mut out = [nalgebra::zero::<A::Scalar>(); 8];
-    each_slot!(I => {
-        let (k, sign) = A::PRODUCTS[I][K];
-        if sign != 0 {
-            out[k as usize] = if sign > 0 { x[I] } else { -x[I] };
-        }
-    });
-    out
 }
 
 /// The generator coordinates of rotations (bit p: coordinate p), by the algebra's generator

@@ -115,3 +115,10 @@ fn the_blade_table_is_the_product() {
     // sign flipped is seen.
     assert_eq!(cdts_algebra::conformance::blade_products_disagreement::<cdts_cga::Motor<f64>>(), 0.0);
 }
+
+#[test]
+fn the_factored_kernels_are_the_product() {
+    // (1 + τ) R, R e_k R̃, R R and T L T̃ from the blade table, against the full product.
+    let worst = cdts_algebra::conformance::factored_disagreement_at_samples::<cdts_cga::Motor<f64>>();
+    assert!(worst < 1e-14, "{worst:e}");
+}

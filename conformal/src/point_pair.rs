@@ -61,28 +61,29 @@ pub struct PointPairState<A: ConformalAlgebra> {
     pub distance: A::Scalar,
 }
 
-/// How a backend differentiates a moved primitive `M X M̃` along the motor velocity `Ṁ = rate`:
-/// [`Native`] evaluates eq. 13 as written, `Ṁ X M̃ + M X Ṁ~` (two sandwiches); [`Canonical`]
-/// the same derivative as `-2 X' × (Ṁ M̃)` from the moved primitive `X'` (one commutator,
-/// [`ConformalAlgebra::moved_rate`]).
+/// How a backend differentiates a moved primitive `M X M̃` along the motor velocity `Ṁ = rate`.
+/// Both backends take the algebra's own commutator, `-2 X' × (Ṁ M̃)` from the moved primitive
+/// `X'` ([`ConformalAlgebra::moved_rate`]): eq. 13's two sandwiches `Ṁ X M̃ + M X Ṁ~` in one
+/// product, since `M Ṁ~ = -(Ṁ M̃)` (the tests hold the two forms equal).
 pub trait ConformalBackend: CdtsBackend {
     /// `d(M X M̃)` for the motor velocity `rate`, with `moved = M X M̃`.
-    fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(object: &X, moved: &X, m: &A, rate: &A) -> X;
-}
-
-impl ConformalBackend for Native {
-    fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(object: &X, _moved: &X, m: &A, rate: &A) -> X {
-        let mut sum = object.between(rate, m);
-        let other = object.between(m, rate);
-        sum.coefficients_mut().iter_mut().zip(other.coefficients()).for_each(|(a, b)| *a += *b);
-        sum
-    }
-}
-
-impl ConformalBackend for Canonical {
+    #[inline]
     fn moved_derivative<A: ConformalAlgebra, X: ConformalPrimitive<A>>(_object: &X, moved: &X, m: &A, rate: &A) -> X {
         A::moved_rate(moved, m, rate)
     }
+}
+
+impl ConformalBackend for Native {}
+
+impl ConformalBackend for Canonical {}
+
+/// eq. 13 as written, `Ṁ X M̃ + M X Ṁ~`: two sandwiches (the cross-check of
+/// [`ConformalBackend::moved_derivative`]).
+pub fn moved_derivative_by_sandwiches<A: ConformalAlgebra, X: ConformalPrimitive<A>>(object: &X, m: &A, rate: &A) -> X {
+    let mut sum = object.between(rate, m);
+    let other = object.between(m, rate);
+    sum.coefficients_mut().iter_mut().zip(other.coefficients()).for_each(|(a, b)| *a += *b);
+    sum
 }
 
 /// `∂(M e0 M̃)/∂q` column by column ([`ConformalBackend::moved_derivative`]).
@@ -162,6 +163,55 @@ impl<A: ConformalAlgebra> PointPairState<A> {
             Ok(())
         } else {
             Err(CoincidentEndEffectors { distance: cdts_algebra::to_f64(self.distance) })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cdts_algebra::{Coefficients, Generator, LogConvention, MotorAlgebra};
+    use cdts_cga::Motor;
+
+    /// Pseudo-random numbers in [-1, 1] (a fixed sequence: the identity is linear in `X`).
+    fn numbers(seed: u64, n: usize) -> Vec<f64> {
+        let mut x = seed;
+        (0..n)
+            .map(|_| {
+                x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+            })
+            .collect()
+    }
+
+    fn max_difference<X: ConformalPrimitive<Motor<f64>>>(seed: u64) -> f64 {
+        let g = numbers(seed, 6);
+        let m = Motor::<f64>::exp(&Generator::from_column_slice(&g), LogConvention::Decoupled);
+        // Ṁ = M ξ for a line ξ: the motor's velocity.
+        let line = cdts_algebra::sparse::line_slots(&Motor::<f64>::PRODUCTS);
+        let xi: Vec<f64> =
+            numbers(seed + 1, 8).iter().enumerate().map(|(k, &v)| if line & (1 << k) != 0 { v } else { 0.0 }).collect();
+        let rate = m.compose(&Motor::from_coefficients(&Coefficients::from_column_slice(&xi)));
+        let object = X::from_coefficients(&numbers(seed + 2, X::zero().coefficients().len())).unwrap();
+        let moved = object.transform(&m);
+        let fast = Native::moved_derivative(&object, &moved, &m, &rate);
+        let literal = moved_derivative_by_sandwiches(&object, &m, &rate);
+        fast.coefficients().iter().zip(literal.coefficients()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn the_commutator_is_eq_13s_two_sandwiches_for_every_primitive() {
+        type C = Motor<f64>;
+        for seed in 0..32 {
+            let worst = [
+                max_difference::<<C as ConformalAlgebra>::Point>(seed),
+                max_difference::<<C as ConformalAlgebra>::PointPair>(seed),
+                max_difference::<<C as ConformalAlgebra>::Line>(seed),
+                max_difference::<<C as ConformalAlgebra>::Circle>(seed),
+                max_difference::<<C as ConformalAlgebra>::Plane>(seed),
+                max_difference::<<C as ConformalAlgebra>::Sphere>(seed),
+            ];
+            assert!(worst.iter().all(|&d| d < 1e-12), "seed {seed}: {worst:?}");
         }
     }
 }

@@ -1,23 +1,27 @@
 //! The native kinematics pass: eq. 4 and 5 in the algebra's own terms, written once, with each
 //! product reduced to the blades its operands have.
 //!
-//! `M = B Π_i P_i exp(q_i G_i) E` with the algebra's own exp and product. When the model is
-//! built, every constant motor is made with the algebra's own exp (a placement is
-//! `exp(G_t) exp(G_r)`: CGA's translator times rotor, the dual quaternions' `(1 + ½ ε t) r`) and
-//! classified by its non-zero coefficients in the algebra's own basis: `α + β e_k` (a rotation
-//! about a principal axis), `1 + β e_k` (a translation along one), or dense. A joint about a
-//! principal axis moves by `cos ½q + sin ½q Ĝ` with `Ĝ = σ e_k` one blade (the closed form of the
-//! algebra's exp for a generator squaring to -1, checked against it when the model is built); a
-//! prismatic one by `1 + q ρ e_k`. The products then run only over the terms the algebra's blade
-//! table [`MotorAlgebra::PRODUCTS`] gives those blades ([`cdts_algebra::sparse`]), so each
-//! algebra's pass is its own sparse code.
+//! `M = B Π_i P_i exp(q_i G_i) E` with the algebra's own exp and product. The pass carries each
+//! joint frame as the algebra's own translator and rotor, `F = (1 + τ) R`
+//! ([`cdts_algebra::factored`]): CGA's `T R`, the dual quaternions' `(1 + ½ ε t) r`, PGA's
+//! translator and rotor. When the model is built, every constant motor is made with the
+//! algebra's own exp (a placement is `exp(G_t) exp(G_r)`) and classified by its non-zero blades
+//! in the algebra's own basis: a rotor `α + β e_k` (a rotation about a principal axis) or
+//! general, and a translation by its few translation blades. A joint about a principal axis
+//! moves by `cos ½q + sin ½q Ĝ` with `Ĝ = σ e_k` one blade (the closed form of the algebra's exp
+//! for a generator squaring to -1, checked against it when the model is built); a prismatic one
+//! by `1 + q ρ e_k`. So a rotation touches the rotor alone (8 multiplications), a translation
+//! adds `β R e_k R̃` to `τ`, and the motor `R + τ R` is formed once, at the end. The products run
+//! only over the terms the algebra's blade table [`MotorAlgebra::PRODUCTS`] gives those blades
+//! ([`cdts_algebra::sparse`]), so each algebra's pass is its own sparse code.
 //!
 //! The Jacobian column (eq. 5) is `∂M/∂q_i = F_i Ġ_i F̃_i M = W_i M`: the joint's world line
-//! `W_i = ρ [F_i e_k F̃_i]` (only its line slots) times the end effector. Anything outside these
-//! shapes (a skew joint axis, a general placement rotation) takes the dense product and exp.
+//! `W_i = T_i (R_i Ġ_i R̃_i) T̃_i` (the rate's blade turned by the rotor, then moved by the
+//! translator) times the end effector. A skew joint axis takes the algebra's exp, factored.
 
 use super::{AnalyticJacobian, KinematicsBackend};
 use crate::robot::{ArmModel, JointKind, Pose};
+use cdts_algebra::factored;
 use cdts_algebra::sparse::{self, line_slots};
 use cdts_algebra::{lit, Coefficients, Generator, LogConvention, MotorAlgebra, MotorChart, Native, Scalar};
 use nalgebra::{one, zero, ComplexField, Matrix3, Vector3};
@@ -27,49 +31,53 @@ const LANES: usize = 8;
 
 type Coeffs<A> = [<A as MotorAlgebra>::Scalar; 8];
 
-/// A constant motor by its non-zero coefficients in the algebra's own basis.
-#[derive(Clone, Copy, Debug)]
-enum Factor<A: MotorAlgebra> {
-    Identity,
-    /// `1 + β e_slot` (a translation along a principal axis).
-    Unit {
-        slot: u8,
-        beta: A::Scalar,
-    },
-    /// `α + β e_slot` (a rotation about a principal axis).
-    Binomial {
-        slot: u8,
-        alpha: A::Scalar,
-        beta: A::Scalar,
-    },
-    Dense(A),
+/// A joint frame `F = (1 + τ) R` of the native pass, in the algebra's own blades: the rotor
+/// `R` (rotor slots) and the translator's bivector `τ` (translation slots)
+/// ([`cdts_algebra::factored`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NativeFrame<T> {
+    rotor: [T; 8],
+    tau: [T; 8],
 }
 
-impl<A: MotorAlgebra> Factor<A> {
-    fn classify(m: &A) -> Self {
-        let (c, s) = (m.coefficients(), const { cdts_algebra::own::scalar_slot(&A::PRODUCTS) });
-        let others: Vec<usize> = (0..8).filter(|&k| k != s && c[k] != zero::<A::Scalar>()).collect();
-        match others[..] {
-            [] if c[s] == one::<A::Scalar>() => Factor::Identity,
-            [k] if c[s] == one::<A::Scalar>() => Factor::Unit { slot: k as u8, beta: c[k] },
-            [k] => Factor::Binomial { slot: k as u8, alpha: c[s], beta: c[k] },
-            _ => Factor::Dense(*m),
-        }
+impl<T: Scalar> NativeFrame<T> {
+    fn of<A: MotorAlgebra<Scalar = T>>(m: &A) -> Self {
+        let (tau, rotor) = factored::split::<A>(&coeffs(m));
+        NativeFrame { rotor, tau }
     }
 
-    /// `x · self`.
+    /// The motor `R + τ R`.
     #[inline(always)]
-    fn right_of(&self, x: &Coeffs<A>) -> Coeffs<A> {
-        match *self {
-            Factor::Identity => *x,
-            Factor::Unit { slot, beta } => sparse::unit_binomial::<A>(x, slot, beta),
-            Factor::Binomial { slot, alpha, beta } => sparse::binomial::<A>(x, slot, alpha, beta),
-            Factor::Dense(m) => coeffs(&from_coeffs::<A>(x).compose(&m)),
-        }
+    fn motor<A: MotorAlgebra<Scalar = T>>(&self) -> A {
+        from_coeffs(&factored::compose::<A>(&self.tau, &self.rotor))
     }
 
-    fn is_dense(&self) -> bool {
-        matches!(self, Factor::Dense(_))
+    /// `F (1 + β e_slot)`: the translation moved by the rotor and added, `τ + β R e_slot R̃`.
+    #[inline(always)]
+    fn translated<A: MotorAlgebra<Scalar = T>>(&self, slot: u8, beta: T) -> Self {
+        let moved = factored::rotor_sandwich::<A>(&self.rotor, slot, beta);
+        let t = const { factored::translation_slots(&A::PRODUCTS) };
+        let tau = core::array::from_fn(|k| if t & (1 << k) != 0 { self.tau[k] + moved[k] } else { self.tau[k] });
+        NativeFrame { rotor: self.rotor, tau }
+    }
+
+    /// `F (α + β e_slot)`: a rotation about a principal axis, on the rotor alone.
+    #[inline(always)]
+    fn rotated<A: MotorAlgebra<Scalar = T>>(&self, slot: u8, alpha: T, beta: T) -> Self {
+        let rotor = const { factored::rotor_slots(&A::PRODUCTS) };
+        NativeFrame { rotor: sparse::binomial::<A>(&self.rotor, slot, alpha, beta, rotor), tau: self.tau }
+    }
+
+    /// `F (1 + τ') R'` for any constant or joint motion in its factors.
+    #[inline(always)]
+    fn times<A: MotorAlgebra<Scalar = T>>(&self, translation: &Blades<T>, rotation: &Rotation<T>) -> Self {
+        let mut f = *self;
+        translation.for_each(|slot, beta| f = f.translated::<A>(slot, beta));
+        match *rotation {
+            Rotation::Identity => f,
+            Rotation::Axis { slot, alpha, beta } => f.rotated::<A>(slot, alpha, beta),
+            Rotation::General(r) => NativeFrame { rotor: factored::rotor_product::<A>(&f.rotor, &r), tau: f.tau },
+        }
     }
 }
 
@@ -83,11 +91,77 @@ fn from_coeffs<A: MotorAlgebra>(c: &Coeffs<A>) -> A {
     A::from_coefficients(&Coefficients::from(*c))
 }
 
-/// A constant transform `P = exp(G_t) exp(G_r)` (translation after rotation), factored.
+/// An element by its non-zero blades (at most six: a line), found when the model is built.
 #[derive(Clone, Copy, Debug)]
-struct Placement<A: MotorAlgebra> {
-    translation: Factor<A>,
-    rotation: Factor<A>,
+struct Blades<T> {
+    slots: [u8; 6],
+    values: [T; 6],
+    len: u8,
+}
+
+impl<T: Scalar> Blades<T> {
+    /// The non-zero coefficients of `c` in the slots `mask`.
+    fn of(c: &[T; 8], mask: u8) -> Self {
+        let mut blades = Blades { slots: [0; 6], values: [zero(); 6], len: 0 };
+        for (k, &x) in c.iter().enumerate() {
+            if mask & (1 << k) != 0 && x != zero::<T>() {
+                let n = blades.len as usize;
+                (blades.slots[n], blades.values[n]) = (k as u8, x);
+                blades.len += 1;
+            }
+        }
+        blades
+    }
+
+    /// Calls `f(slot, value)` for each blade; one blade (the common case) without a loop.
+    #[inline(always)]
+    fn for_each(&self, mut f: impl FnMut(u8, T)) {
+        match self.len {
+            0 => {}
+            1 => f(self.slots[0], self.values[0]),
+            n => (0..n as usize).for_each(|i| f(self.slots[i], self.values[i])),
+        }
+    }
+
+    fn single(&self) -> Option<(u8, T)> {
+        (self.len == 1).then(|| (self.slots[0], self.values[0]))
+    }
+}
+
+/// A constant rotor by its non-zero blades.
+#[derive(Clone, Copy, Debug)]
+enum Rotation<T> {
+    Identity,
+    /// `α + β e_slot`: a rotation about a principal axis.
+    Axis {
+        slot: u8,
+        alpha: T,
+        beta: T,
+    },
+    General([T; 8]),
+}
+
+impl<T: Scalar> Rotation<T> {
+    fn classify<A: MotorAlgebra<Scalar = T>>(r: &[T; 8]) -> Self {
+        let s = const { cdts_algebra::own::scalar_slot(&A::PRODUCTS) };
+        let bivector = Blades::of(r, const { cdts_algebra::own::rotation_slots(&A::PRODUCTS) });
+        match (bivector.len, r[s] == one::<T>()) {
+            (0, true) => Rotation::Identity,
+            (1, _) => Rotation::Axis { slot: bivector.slots[0], alpha: r[s], beta: bivector.values[0] },
+            _ => Rotation::General(*r),
+        }
+    }
+
+    fn is_general(&self) -> bool {
+        matches!(self, Rotation::General(_))
+    }
+}
+
+/// A constant transform `P = exp(G_t) exp(G_r)` (translation after rotation), in its factors.
+#[derive(Clone, Copy, Debug)]
+struct Placement<T> {
+    translation: Blades<T>,
+    rotation: Rotation<T>,
 }
 
 /// The algebra's own exp of the canonical generator `[a; b]` (`a` half the rotation vector, `b`
@@ -112,21 +186,15 @@ fn factors_of<A: MotorAlgebra>(pose: &Pose) -> (A, A) {
     (exp_of::<A>(&zero, &(pose.translation * 0.5)), rotation)
 }
 
-impl<A: MotorAlgebra> Placement<A> {
-    fn new(pose: &Pose) -> Self {
+impl<T: Scalar> Placement<T> {
+    fn new<A: MotorAlgebra<Scalar = T>>(pose: &Pose) -> Self {
         let (t, r) = factors_of::<A>(pose);
-        let (translation, rotation) = (Factor::classify(&t), Factor::classify(&r));
-        if translation.is_dense() || rotation.is_dense() {
-            // One dense product instead of two.
-            return Placement { translation: Factor::Identity, rotation: Factor::Dense(t.compose(&r)) };
+        let (tau, _) = factored::split::<A>(&coeffs(&t));
+        let (_, rotor) = factored::split::<A>(&coeffs(&r));
+        Placement {
+            translation: Blades::of(&tau, const { factored::translation_slots(&A::PRODUCTS) }),
+            rotation: Rotation::classify::<A>(&rotor),
         }
-        Placement { translation, rotation }
-    }
-
-    /// `x P`.
-    #[inline(always)]
-    fn right_of(&self, x: &Coeffs<A>) -> Coeffs<A> {
-        self.rotation.right_of(&self.translation.right_of(x))
     }
 }
 
@@ -141,21 +209,20 @@ enum Motion<A: MotorAlgebra> {
     Exp { generator: Generator<A::Scalar> },
 }
 
-/// A joint: its placement, its motion and its rate `Ġ = ∂exp(q G)/∂q` at 0.
+/// A joint: its placement, its motion and its rate `Ġ = ∂exp(q G)/∂q` at 0 (a line).
 #[derive(Clone, Debug)]
 struct NativeJoint<A: MotorAlgebra> {
-    placement: Placement<A>,
+    placement: Placement<A::Scalar>,
     motion: Motion<A>,
-    /// `Ġ` as one blade `rate e_slot` (principal axes), or dense.
-    rate: Factor<A>,
+    rate: Blades<A::Scalar>,
 }
 
 /// An arm's constant motors and joints in the algebra `A`, classified by their blades.
 #[derive(Clone, Debug)]
 pub struct NativeArm<A: MotorAlgebra> {
-    base: A,
+    base: NativeFrame<A::Scalar>,
     joints: Vec<NativeJoint<A>>,
-    tip: Placement<A>,
+    tip: Placement<A::Scalar>,
 }
 
 /// The unit joint generator in the algebra's coordinates: a rotation about the joint axis
@@ -174,39 +241,34 @@ fn joint_generator<A: MotorAlgebra>(kind: JointKind, axis: &Vector3<f64>) -> Gen
 impl<A: MotorAlgebra> Motion<A> {
     /// The closed form for a one-blade rate, if the algebra's exp agrees with it at a test
     /// angle (else the exp itself).
-    fn new(kind: JointKind, generator: Generator<A::Scalar>, rate: &Factor<A>) -> Self {
+    fn new(kind: JointKind, generator: Generator<A::Scalar>, rate: &Blades<A::Scalar>) -> Self {
         let general = Motion::Exp { generator };
-        let (slot, beta) = match *rate {
-            Factor::Binomial { slot, alpha, beta } if alpha == zero::<A::Scalar>() => (slot, beta),
-            _ => return general,
-        };
+        let Some((slot, beta)) = rate.single() else { return general };
         let closed = match kind {
             JointKind::Revolute => Motion::Turn { slot, sign: beta + beta },
             JointKind::Prismatic => Motion::Slide { slot, rate: beta },
         };
         let q = lit::<A::Scalar>(0.7);
         let exact = A::exp(&(generator * q), LogConvention::Decoupled).coefficients();
-        let mine = Coefficients::from(closed.apply(
-            &coeffs(&A::exp(&Generator::zeros(), LogConvention::Decoupled)),
-            q,
-            (q * lit(0.5)).cos(),
-            (q * lit(0.5)).sin(),
-        ));
-        if (exact - mine).amax() <= lit(1e-14) {
+        let identity = NativeFrame::of(&A::exp(&Generator::zeros(), LogConvention::Decoupled));
+        let mine = closed.apply(&identity, q, (q * lit(0.5)).cos(), (q * lit(0.5)).sin()).motor::<A>();
+        if (exact - mine.coefficients()).amax() <= lit(1e-14) {
             closed
         } else {
             general
         }
     }
 
-    /// `x exp(q G)`, with `(c, s)` the cosine and sine of `q / 2`.
+    /// `F exp(q G)`, with `(c, s)` the cosine and sine of `q / 2`.
     #[inline(always)]
-    fn apply(&self, x: &Coeffs<A>, q: A::Scalar, c: A::Scalar, s: A::Scalar) -> Coeffs<A> {
+    fn apply(&self, f: &NativeFrame<A::Scalar>, q: A::Scalar, c: A::Scalar, s: A::Scalar) -> NativeFrame<A::Scalar> {
         match *self {
-            Motion::Turn { slot, sign } => sparse::binomial::<A>(x, slot, c, sign * s),
-            Motion::Slide { slot, rate } => sparse::unit_binomial::<A>(x, slot, q * rate),
+            Motion::Turn { slot, sign } => f.rotated::<A>(slot, c, sign * s),
+            Motion::Slide { slot, rate } => f.translated::<A>(slot, q * rate),
             Motion::Exp { generator } => {
-                coeffs(&from_coeffs::<A>(x).compose(&A::exp(&(generator * reduced(q)), LogConvention::Decoupled)))
+                let motion = NativeFrame::of(&A::exp(&(generator * reduced(q)), LogConvention::Decoupled));
+                let translation = Blades::of(&motion.tau, const { factored::translation_slots(&A::PRODUCTS) });
+                f.times::<A>(&translation, &Rotation::General(motion.rotor))
             }
         }
     }
@@ -224,40 +286,36 @@ fn reduced<T: Scalar>(q: T) -> T {
     sin.atan2(cos) * lit::<T>(2.0)
 }
 
-/// A raw element `e` as a [`Factor`] with a zero scalar (a joint's rate).
-fn rate_factor<A: MotorAlgebra>(rate: &A) -> Factor<A> {
-    let c = rate.coefficients();
-    let nonzero: Vec<usize> = (0..8).filter(|&k| c[k] != zero::<A::Scalar>()).collect();
-    match nonzero[..] {
-        [k] => Factor::Binomial { slot: k as u8, alpha: zero::<A::Scalar>(), beta: c[k] },
-        _ => Factor::Dense(*rate),
-    }
-}
-
 impl<A: MotorAlgebra> NativeJoint<A> {
     fn new(joint: &crate::robot::Joint, at_identity: &cdts_algebra::ExpJacobian<A::Scalar>) -> Self {
         let generator = joint_generator::<A>(joint.kind, &joint.axis);
         // Ġ = J_exp(0) G: the algebra's own exp Jacobian at the identity.
-        let rate = rate_factor(&A::from_coefficients(&(at_identity * generator)));
+        let rate = coeffs(&A::from_coefficients(&(at_identity * generator)));
+        let rate = Blades::of(&rate, const { line_slots(&A::PRODUCTS) });
         NativeJoint {
-            placement: Placement::new(&joint.placement),
+            placement: Placement::new::<A>(&joint.placement),
             motion: Motion::new(joint.kind, generator, &rate),
             rate,
         }
     }
 
-    /// eq. 5's column `Ġ`-sandwich: `W M` with `W = F Ġ F̃` the joint's world line.
+    /// eq. 5's column `W M`, with `W = F Ġ F̃` the joint's world line: `Ġ`'s blades moved by
+    /// the rotor (`R e_k R̃`), then by the translator.
     #[inline(always)]
-    fn column(&self, frame: &Coeffs<A>, ee: &Coeffs<A>) -> Coeffs<A> {
+    fn column(&self, frame: &NativeFrame<A::Scalar>, ee: &Coeffs<A>) -> Coeffs<A> {
         let line = const { line_slots(&A::PRODUCTS) };
-        let reverse = coeffs(&from_coeffs::<A>(frame).reverse());
-        let world_line = match self.rate {
-            Factor::Binomial { slot, beta, .. } => {
-                sparse::blade_sandwich_line::<A>(frame, slot, &reverse).map(|w| w * beta)
+        let turned = match self.rate.single() {
+            Some((slot, beta)) => factored::rotor_sandwich::<A>(&frame.rotor, slot, beta),
+            None => {
+                let mut sum = [zero::<A::Scalar>(); 8];
+                self.rate.for_each(|slot, beta| {
+                    let moved = factored::rotor_sandwich::<A>(&frame.rotor, slot, beta);
+                    sum = core::array::from_fn(|k| sum[k] + moved[k]);
+                });
+                sum
             }
-            Factor::Dense(rate) => coeffs(&from_coeffs::<A>(frame).compose(&rate).compose(&from_coeffs(&reverse))),
-            _ => [zero::<A::Scalar>(); 8],
         };
+        let world_line = factored::translate_line::<A>(&frame.tau, &turned);
         sparse::product_on::<A>(&world_line, ee, line, !0, !0)
     }
 }
@@ -267,14 +325,14 @@ impl<A: MotorAlgebra> NativeArm<A> {
         let (_, at_identity) = A::exp_with_jacobian(&Generator::zeros(), LogConvention::Decoupled);
         let joints = model.joints.iter().map(|j| NativeJoint::new(j, &at_identity)).collect();
         let (t, r) = factors_of::<A>(base);
-        NativeArm { base: t.compose(&r), joints, tip: Placement::new(&model.tip) }
+        NativeArm { base: NativeFrame::of(&t.compose(&r)), joints, tip: Placement::new::<A>(&model.tip) }
     }
 
     /// `F_i = F_{i-1} P_i exp(q_i G_i)` for every joint (into `visit`), and the end effector.
     /// The half angles' sines and cosines are taken eight joints at a time (vectorised).
     #[inline(always)]
-    fn pass(&self, q: &[A::Scalar], mut visit: impl FnMut(usize, &Coeffs<A>)) -> Coeffs<A> {
-        let mut frame = coeffs(&self.base);
+    fn pass(&self, q: &[A::Scalar], mut visit: impl FnMut(usize, &NativeFrame<A::Scalar>)) -> NativeFrame<A::Scalar> {
+        let mut frame = self.base;
         let one_half = lit::<A::Scalar>(0.5);
         for (chunk, (joints, q)) in self.joints.chunks(LANES).zip(q.chunks(LANES)).enumerate() {
             let mut half = [zero::<A::Scalar>(); LANES];
@@ -283,64 +341,63 @@ impl<A: MotorAlgebra> NativeArm<A> {
             }
             let (sin, cos) = A::Scalar::sin_cos_lanes(&half);
             for (k, (joint, &qk)) in joints.iter().zip(q).enumerate() {
-                frame = joint.motion.apply(&joint.placement.right_of(&frame), qk, cos[k], sin[k]);
+                let placed = frame.times::<A>(&joint.placement.translation, &joint.placement.rotation);
+                frame = joint.motion.apply(&placed, qk, cos[k], sin[k]);
                 visit(chunk * LANES + k, &frame);
             }
         }
-        self.tip.right_of(&frame)
+        frame.times::<A>(&self.tip.translation, &self.tip.rotation)
     }
 
-    /// The number of constant factors and joints that take the dense product (zero for the
-    /// built-in Panda: every placement and joint axis is principal).
-    pub fn dense_count(&self) -> usize {
-        let placement = |p: &Placement<A>| usize::from(p.translation.is_dense() || p.rotation.is_dense());
-        self.joints
-            .iter()
-            .map(|j| placement(&j.placement) + usize::from(matches!(j.motion, Motion::Exp { .. })))
-            .sum::<usize>()
-            + placement(&self.tip)
+    /// The number of placements and joints that take a general rotor product or the algebra's
+    /// exp (zero for the built-in Panda: every placement rotation and joint axis is principal).
+    pub fn general_count(&self) -> usize {
+        let joints = self.joints.iter().map(|j| {
+            usize::from(j.placement.rotation.is_general()) + usize::from(matches!(j.motion, Motion::Exp { .. }))
+        });
+        joints.sum::<usize>() + usize::from(self.tip.rotation.is_general())
     }
 }
 
 impl KinematicsBackend for Native {
     type Arm<A: MotorAlgebra> = NativeArm<A>;
-    type Frame<A: MotorAlgebra> = A;
+    type Frame<A: MotorAlgebra> = NativeFrame<A::Scalar>;
 
     fn arm<A: MotorAlgebra>(model: &ArmModel, base: &Pose) -> Self::Arm<A> {
         NativeArm::new(model, base)
     }
 
-    fn base_frame<A: MotorAlgebra>(arm: &Self::Arm<A>) -> A {
+    fn base_frame<A: MotorAlgebra>(arm: &Self::Arm<A>) -> Self::Frame<A> {
         arm.base
     }
 
     #[inline]
     fn forward<A: MotorAlgebra>(arm: &Self::Arm<A>, q: &[A::Scalar]) -> A {
-        from_coeffs(&arm.pass(q, |_, _| ()))
+        arm.pass(q, |_, _| ()).motor()
     }
 
     #[inline]
     fn evaluate<A: MotorAlgebra>(
         arm: &Self::Arm<A>,
         q: &[A::Scalar],
-        frames: &mut [A],
+        frames: &mut [Self::Frame<A>],
         jacobian: &mut AnalyticJacobian<A::Scalar>,
     ) -> A {
-        let ee = arm.pass(q, |i, f| frames[i] = from_coeffs(f));
+        let ee = coeffs(&arm.pass(q, |i, f| frames[i] = *f).motor::<A>());
         let columns = jacobian.as_mut_slice();
         for (i, joint) in arm.joints.iter().enumerate() {
             // eq. 5: ∂M/∂q_i = F_i Ġ_i F̃_i M.
-            let column = joint.column(&coeffs(&frames[i]), &ee);
+            let column = joint.column(&frames[i], &ee);
             columns[8 * i..8 * (i + 1)].copy_from_slice(&column);
         }
         from_coeffs(&ee)
     }
 
-    fn motor<A: MotorAlgebra>(frame: &A) -> A {
-        *frame
+    fn motor<A: MotorAlgebra>(frame: &Self::Frame<A>) -> A {
+        frame.motor()
     }
 
-    fn rotation_translation<A: MotorAlgebra>(frame: &A) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>) {
-        frame.to_rotation_translation()
+    fn rotation_translation<A: MotorAlgebra>(frame: &Self::Frame<A>) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>) {
+        frame.motor::<A>().to_rotation_translation()
     }
 }
