@@ -80,6 +80,7 @@ const fn folded_sandwich(table: &BladeProducts, i: usize, k: usize, j: usize) ->
 const fn folded_commutator(table: &BladeProducts, i: usize, j: usize) -> (u8, i8) {
     let (a, s1) = table[i][j];
     let (b, s2) = table[j][i];
+    // Evaluated only in `const` blocks: a malformed blade table fails the build, never a run.
     assert!(s1 == 0 || s2 == 0 || a == b, "two basis blades neither commute nor anticommute");
     (a, s1 - s2)
 }
@@ -180,6 +181,7 @@ pub fn commutator_on<A: MotorAlgebra>(
 /// [`translations_annihilate`] checks of the table when the program is compiled).
 #[inline(always)]
 pub fn translate_line<A: MotorAlgebra>(tau: &[A::Scalar; 8], line: &[A::Scalar; 8]) -> [A::Scalar; 8] {
+    // A compile-time check of the algebra's table, not of any input.
     const { assert!(translations_annihilate(&A::PRODUCTS), "τ x τ' is not zero in this algebra") };
     let (t, l) = (const { translation_slots(&A::PRODUCTS) }, const { line_slots(&A::PRODUCTS) });
     let moved = commutator_on::<A>(tau, line, t, l);
