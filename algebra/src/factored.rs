@@ -68,6 +68,7 @@ const fn folded_sandwich(table: &BladeProducts, i: usize, k: usize, j: usize) ->
     if b.1 == 0 {
         return a;
     }
+    // Evaluated only in `const` blocks: a malformed blade table fails the build, never a run.
     assert!(
         a.0 == b.0,
         "the two orders of a sandwich pair land on different blades: the table's reverse is not an anti-automorphism"
