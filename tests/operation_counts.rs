@@ -95,17 +95,18 @@ fn the_native_pass_runs_only_the_terms_of_its_blades() {
     use cdts_algebra::{Canonical, Native};
     // Every Panda placement and joint is a one-blade factor in each algebra's own basis, and the
     // frame is carried as translator times rotor, so the sparse products of the three algebras
-    // (their own tables, the same shape) cost the same, and as much as the canonical pass: 222
-    // multiplications against 220 (a full motor per frame took 297, a dense product per
-    // placement and joint 1029-1225).
+    // (their own tables, the same shape) cost the same, and no more than the canonical pass: 208
+    // multiplications against 220, since a unit rotor's sandwich takes its squares as
+    // `1 - 2 Σ_anti r_i²` (a full motor per frame took 297, a dense product per placement and
+    // joint 1029-1225). With the Jacobian, 565 against 545: a column is a line times the motor.
     let fk = [pass_ops::<Cga, Native>(false), pass_ops::<Dq, Native>(false), pass_ops::<Pga, Native>(false)];
     let canonical = pass_ops::<Cga, Canonical>(false);
     println!("native FK {fk:?}; canonical {canonical:?}");
     assert!(fk.iter().all(|ops| ops.mul == fk[0].mul), "{fk:?}");
-    assert!(fk[0].mul as f64 <= 1.02 * canonical.mul as f64, "native {:?}, canonical {canonical:?}", fk[0]);
+    assert!(fk[0].mul <= canonical.mul, "native {:?}, canonical {canonical:?}", fk[0]);
     let jacobian = [pass_ops::<Cga, Native>(true), pass_ops::<Dq, Native>(true), pass_ops::<Pga, Native>(true)];
     let canonical = pass_ops::<Cga, Canonical>(true);
     println!("native FK + Jacobian {jacobian:?}; canonical {canonical:?}");
     assert!(jacobian.iter().all(|ops| ops.mul == jacobian[0].mul), "{jacobian:?}");
-    assert!(jacobian[0].mul as f64 <= 1.2 * canonical.mul as f64, "native {:?}, canonical {canonical:?}", jacobian[0]);
+    assert!(jacobian[0].mul as f64 <= 1.05 * canonical.mul as f64, "native {:?}, canonical {canonical:?}", jacobian[0]);
 }

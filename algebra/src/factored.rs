@@ -109,43 +109,72 @@ pub const fn translations_annihilate(table: &BladeProducts) -> bool {
     true
 }
 
-/// `out[k] += c · p` for a folded coefficient `c` (`±1`, `±2`); the first term of a slot is
-/// stored rather than added to zero.
-#[inline(always)]
-fn add_folded<T: Scalar>(out: &mut [T; 8], started: &mut [bool; 8], k: usize, c: i8, p: T) {
-    let term = if c.abs() == 2 { p + p } else { p };
-    let sign = if c > 0 { 1 } else { -1 };
-    if started[k] {
-        crate::sparse::accumulate(&mut out[k], sign, term);
-    } else {
-        out[k] = if sign > 0 { term } else { -term };
-        started[k] = true;
+/// Whether `e_i e_K ẽ_i` is `±e_K` (or zero) for every rotor blade `e_i`: basis blades commute
+/// or anticommute.
+const fn squares_keep_their_blade(table: &BladeProducts, k: usize) -> bool {
+    let rotor = rotor_slots(table);
+    let mut i = 0;
+    while i < 8 {
+        let (b, sign) = sandwich_term(table, i, k, i);
+        if rotor & (1 << i) != 0 && sign != 0 && b as usize != k {
+            return false;
+        }
+        i += 1;
     }
+    true
 }
 
-/// `β R e_K R̃` for a rotor `R` (rotor slots only), restricted to the line slots.
-// `started` is read by the next term of the same slot, if any (the last writes are dead).
-#[allow(unused_assignments)]
+/// `β R e_K R̃` for a unit rotor `R` (rotor slots only), restricted to the line slots.
+///
+/// The squares `r_i²` land on `e_K` itself, with `+` where `e_i` commutes with `e_K` and `-` where
+/// it anticommutes: with `R R̃ = Σ r_i² = 1` their sum is `1 - 2 Σ_anti r_i²`, half the squares
+/// (a rotation matrix's diagonal `1 - 2(y² + z²)`, in the algebra's terms). The pairs `r_i r_j`
+/// come twice (folded to `±2`), so they are summed once and scaled by `2β`.
 #[inline(always)]
 fn rotor_sandwich_const<A: MotorAlgebra, const K: usize>(r: &[A::Scalar; 8], beta: A::Scalar) -> [A::Scalar; 8] {
     let (rotor, line) = (const { rotor_slots(&A::PRODUCTS) }, const { line_slots(&A::PRODUCTS) });
-    let mut out = [nalgebra::zero::<A::Scalar>(); 8];
-    let mut started = [false; 8];
+    // A compile-time check of the algebra's table, not of any input.
+    const { assert!(squares_keep_their_blade(&A::PRODUCTS, K), "e_i e_K e_i is not ±e_K in this algebra") };
+    // Per slot, the pairs folded to ±2 and to ±1; and Σ_anti r_i².
+    let (mut doubled, mut single) = ([None::<A::Scalar>; 8], [None::<A::Scalar>; 8]);
+    let mut anti = None::<A::Scalar>;
     each_slot!(I => {
         each_slot!(J => {
             let (k, c) = const { folded_sandwich(&A::PRODUCTS, I, K, J) };
             if c != 0 && rotor & (1 << I) != 0 && rotor & (1 << J) != 0 && line & (1 << k) != 0 {
-                add_folded(&mut out, &mut started, k as usize, c, r[I] * r[J]);
+                let k = k as usize;
+                match (I == J, c.abs()) {
+                    (true, _) if c < 0 => signed_add(&mut anti, 1, r[I] * r[I]),
+                    (true, _) => {}
+                    (false, 2) => signed_add(&mut doubled[k], c, r[I] * r[J]),
+                    (false, _) => signed_add(&mut single[k], c, r[I] * r[J]),
+                }
             }
         });
     });
-    // Scaled once per slot reached (the others are zero constants).
+    let twice = beta + beta;
+    let mut out = [nalgebra::zero::<A::Scalar>(); 8];
     each_slot!(S => {
-        if started[S] {
-            out[S] *= beta;
-        }
+        let scaled = [doubled[S].map(|d| twice * d), single[S].map(|p| beta * p)];
+        let diagonal = (S == K && line & (1 << K) != 0).then(|| anti.map_or(beta, |a| beta - twice * a));
+        out[S] = [scaled[0], scaled[1], diagonal]
+            .into_iter()
+            .flatten()
+            .reduce(|x, y| x + y)
+            .unwrap_or(nalgebra::zero());
     });
     out
+}
+
+/// `sum += sign · p`, the first term stored rather than added to zero.
+#[inline(always)]
+fn signed_add<T: Scalar>(sum: &mut Option<T>, sign: i8, p: T) {
+    *sum = Some(match *sum {
+        None if sign > 0 => p,
+        None => -p,
+        Some(s) if sign > 0 => s + p,
+        Some(s) => s - p,
+    });
 }
 
 /// `β R e_slot R̃`: the blade `e_slot` moved by the rotor `R` (rotor slots only), as a quadratic
@@ -156,8 +185,9 @@ pub fn rotor_sandwich<A: MotorAlgebra>(r: &[A::Scalar; 8], slot: u8, beta: A::Sc
     with_slot!(slot, K => rotor_sandwich_const::<A, K>(r, beta))
 }
 
-/// `a b - b a` with `a` in the slots `left` and `b` in `right`, each pair of terms taken once.
-#[allow(unused_assignments)]
+/// `a b - b a` with `a` in the slots `left` and `b` in `right`, each pair of terms taken once
+/// (basis blades commute or anticommute, so a pair comes twice or not at all: summed once per
+/// slot, then doubled).
 #[inline(always)]
 pub fn commutator_on<A: MotorAlgebra>(
     a: &[A::Scalar; 8],
@@ -165,17 +195,19 @@ pub fn commutator_on<A: MotorAlgebra>(
     left: SlotMask,
     right: SlotMask,
 ) -> [A::Scalar; 8] {
-    let mut out = [nalgebra::zero::<A::Scalar>(); 8];
-    let mut started = [false; 8];
+    let (mut doubled, mut single) = ([None::<A::Scalar>; 8], [None::<A::Scalar>; 8]);
     each_slot!(I => {
         each_slot!(J => {
             let (k, c) = const { folded_commutator(&A::PRODUCTS, I, J) };
             if c != 0 && left & (1 << I) != 0 && right & (1 << J) != 0 {
-                add_folded(&mut out, &mut started, k as usize, c, a[I] * b[J]);
+                let sum = if c.abs() == 2 { &mut doubled[k as usize] } else { &mut single[k as usize] };
+                signed_add(sum, c, a[I] * b[J]);
             }
         });
     });
-    out
+    core::array::from_fn(|k| {
+        [doubled[k].map(|d| d + d), single[k]].into_iter().flatten().reduce(|x, y| x + y).unwrap_or(nalgebra::zero())
+    })
 }
 
 /// `(1 + τ) L (1 - τ) = L + τ L - L τ`: a line moved by a translator (`τ L τ` vanishes, which
