@@ -155,15 +155,21 @@ fn rotor_sandwich_const<A: MotorAlgebra, const K: usize>(r: &[A::Scalar; 8], bet
     let twice = beta + beta;
     let mut out = [nalgebra::zero::<A::Scalar>(); 8];
     each_slot!(S => {
-        let scaled = [doubled[S].map(|d| twice * d), single[S].map(|p| beta * p)];
         let diagonal = (S == K && line & (1 << K) != 0).then(|| anti.map_or(beta, |a| beta - twice * a));
-        out[S] = [scaled[0], scaled[1], diagonal]
-            .into_iter()
-            .flatten()
-            .reduce(|x, y| x + y)
-            .unwrap_or(nalgebra::zero());
+        out[S] = sum_of(&[doubled[S].map(|d| twice * d), single[S].map(|p| beta * p), diagonal]);
     });
     out
+}
+
+/// The sum of the terms present (zero if none), without adding zeros.
+#[inline(always)]
+fn sum_of<T: Scalar>(terms: &[Option<T>; 3]) -> T {
+    match *terms {
+        [None, None, None] => nalgebra::zero(),
+        [Some(a), None, None] | [None, Some(a), None] | [None, None, Some(a)] => a,
+        [Some(a), Some(b), None] | [Some(a), None, Some(b)] | [None, Some(a), Some(b)] => a + b,
+        [Some(a), Some(b), Some(c)] => a + b + c,
+    }
 }
 
 /// `sum += sign · p`, the first term stored rather than added to zero.
@@ -205,9 +211,11 @@ pub fn commutator_on<A: MotorAlgebra>(
             }
         });
     });
-    core::array::from_fn(|k| {
-        [doubled[k].map(|d| d + d), single[k]].into_iter().flatten().reduce(|x, y| x + y).unwrap_or(nalgebra::zero())
-    })
+    let mut out = [nalgebra::zero::<A::Scalar>(); 8];
+    each_slot!(S => {
+        out[S] = sum_of(&[doubled[S].map(|d| d + d), single[S], None]);
+    });
+    out
 }
 
 /// `(1 + τ) L (1 - τ) = L + τ L - L τ`: a line moved by a translator (`τ L τ` vanishes, which
