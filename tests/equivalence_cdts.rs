@@ -2,7 +2,8 @@
 //! are independent computations of the same quantities, and agree on every one of them — joint
 //! frames, M1, M2, Mr, Ma and their analytic and geometric Jacobians, the point pair and its
 //! Jacobian, task residuals and their Jacobians — at 256 random configurations and base poses,
-//! under each exp/log convention. They agree to rounding, not bit for bit. Two deliberately
+//! under each exp/log convention. CGA's own point sandwich `M e0 M̃`, which no other algebra has,
+//! is checked against canonical DQ's end-effector positions and velocities. They agree to rounding, not bit for bit. Two deliberately
 //! broken algebras (a wrong chart sign, an exp that ignores the screw convention) make the suite
 //! fail, and tests below assert that they do.
 
@@ -232,6 +233,45 @@ fn conformal_snapshot<B: ConformalBackend>(q: &[f64], b1: &Pose, b2: &Pose, c: L
     snap
 }
 
+/// The end effectors' conformal points by `sandwich` (`M e0 M̃`, CGA's own) and the cooperative
+/// point pair's points and their Jacobians (eq. 13) from native CGA, against the points of the
+/// positions and velocities that canonical DQ computes (`X = e0 + x + ½|x|² e∞`, with `∂X =
+/// (X(x + ∂x) - X(x - ∂x)) / 2`, exact for a quadratic): the one check across algebras of the
+/// point sandwich, which no other algebra has.
+fn point_disagreement(q: &[f64], b1: &Pose, b2: &Pose, sandwich: impl Fn(&Point<f64>, &Cga) -> Point<f64>) -> f64 {
+    use cdts_core::kinematics::twist_jacobian_into;
+    let model = panda("panda_hand_tcp").unwrap();
+    let (cga, dq) = (
+        arms::<Cga, Native>(&model, b1, b2, LogConvention::Decoupled),
+        arms::<Dq, Canonical>(&model, b1, b2, LogConvention::Decoupled),
+    );
+    let (mut s, mut reference) = (cga.state(), dq.state());
+    cga.evaluate(q, &mut s).unwrap();
+    dq.evaluate(q, &mut reference).unwrap();
+    let mut pair = PointPairState::new(7, 7);
+    pair.evaluate(&s);
+    let amax = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let mut worst = 0.0_f64;
+    let mut twist = nalgebra::Matrix6xX::zeros(7);
+    let arms = [
+        (&s.arm1.ee, &reference.arm1, &pair.x1, &pair.x1_jacobian),
+        (&s.arm2.ee, &reference.arm2, &pair.x2, &pair.x2_jacobian),
+    ];
+    for (m, dq_arm, x, jacobian) in arms {
+        let t = dq_arm.ee.translation();
+        let expected = Point::new(&t);
+        worst = worst.max(amax(&sandwich(&Point::origin(), m).c, &expected.c)).max(amax(&x.c, &expected.c));
+        twist_jacobian_into(&dq_arm.ee, &dq_arm.jacobian, TwistFrame::LocalWorldAligned, &mut twist);
+        for k in 0..7 {
+            let v = twist.fixed_view::<3, 1>(0, k).into_owned();
+            let rate: Vec<f64> =
+                (0..5).map(|i| 0.5 * (Point::new(&(t + v)).c[i] - Point::new(&(t - v)).c[i])).collect();
+            worst = worst.max(amax(jacobian.column(k).as_slice(), &rate));
+        }
+    }
+    worst
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
@@ -250,6 +290,8 @@ proptest! {
                 let (err, what) = snap.difference(&reference);
                 prop_assert!(err < TOLERANCE, "{name} against canonical DQ, {c:?}: {what} differs by {err:e} {at}");
             }
+            let err = point_disagreement(&q, &b1, &b2, |x, m| x.transform(m));
+            prop_assert!(err < TOLERANCE, "CGA's points against canonical DQ's positions differ by {err:e} {at}");
             let (err, what) = conformal_snapshot::<Native>(&q, &b1, &b2, c)
                 .difference(&conformal_snapshot::<Canonical>(&q, &b1, &b2, c));
             prop_assert!(err < TOLERANCE, "native against canonical CGA, {c:?}: {what} differs by {err:e} {at}");
@@ -408,6 +450,27 @@ fn the_suite_fails_for_each_wrong_own_operation() {
             let err = difference(c);
             assert!(err > 1e-6, "{c:?}: a wrong {name} went unnoticed ({err:e})");
         }
+    }
+}
+
+#[test]
+fn the_suite_fails_for_a_wrong_point_sandwich() {
+    let q = [0.1, -0.4, 0.3, -2.0, 0.2, 1.8, 0.7, -0.2, -0.5, 0.1, -1.9, -0.1, 1.6, 0.9];
+    let (b1, b2) =
+        (Pose::from_xyz_rpy([0.0, 0.3, 0.0], [0.1, 0.0, 0.2]), Pose::from_xyz_rpy([0.0, -0.3, 0.1], [0.0, 0.3, -0.1]));
+    assert!(point_disagreement(&q, &b1, &b2, |x, m| x.transform(m)) < TOLERANCE, "the right sandwich agrees");
+    // M e0 M̃ off by 0.1 % in e1, or the sandwich taken with the motor unreversed on the right.
+    let scaled = |x: &Point<f64>, m: &Cga| {
+        let mut y = x.transform(m);
+        y.c[1] *= 1.001;
+        y
+    };
+    let unreversed = |x: &Point<f64>, m: &Cga| x.between(m, &m.reverse());
+    for (name, err) in [
+        ("scaled", point_disagreement(&q, &b1, &b2, scaled)),
+        ("unreversed", point_disagreement(&q, &b1, &b2, unreversed)),
+    ] {
+        assert!(err > 1e-6, "a {name} point sandwich went unnoticed ({err:e})");
     }
 }
 
