@@ -1,6 +1,6 @@
-//! The CGA ↔ DQ map of CONVENTIONS.md is an algebra isomorphism that commutes with exp and log
-//! under each convention, and both instantiations of the trait layer satisfy the group
-//! identities and have exact exp/log Jacobians.
+//! The CGA ↔ DQ map is an algebra isomorphism that commutes with exp and log under each
+//! convention. The group identities and the exp/log Jacobians of each algebra are the exported
+//! suite's (`cdts-conformance`, run by `tests/conformance.rs`).
 
 use cdts_algebra::MotorChart;
 mod common;
@@ -30,52 +30,8 @@ fn the_map_is_the_one_of_conventions_md() {
     assert_eq!(back * m, nalgebra::SMatrix::<f64, 8, 8>::identity());
 }
 
-fn group_identities<A: MotorAlgebra<Scalar = f64>>(a: A, b: A, c: A) -> Result<(), TestCaseError> {
-    let tol = 1e-13;
-    let abc1 = a.compose(&b).compose(&c).coefficients();
-    let abc2 = a.compose(&b.compose(&c)).coefficients();
-    prop_assert!((abc1 - abc2).amax() < tol);
-    let rev = a.compose(&b).reverse().coefficients() - b.reverse().compose(&a.reverse()).coefficients();
-    prop_assert!(rev.amax() < tol);
-    prop_assert!((a.compose(&a.reverse()).coefficients() - A::identity().coefficients()).amax() < tol);
-    prop_assert!((a.left_matrix() * b.coefficients() - a.compose(&b).coefficients()).amax() < tol);
-    prop_assert!((b.right_matrix() * a.coefficients() - a.compose(&b).coefficients()).amax() < tol);
-    prop_assert!((A::reverse_matrix() * a.coefficients() - a.reverse().coefficients()).amax() < 1e-15);
-    // The homogeneous matrix is a group homomorphism.
-    prop_assert!(((a.compose(&b)).to_homogeneous() - a.to_homogeneous() * b.to_homogeneous()).amax() < 1e-12);
-    Ok(())
-}
-
-fn exp_log_identities<A: MotorAlgebra<Scalar = f64>>(
-    m: A,
-    g: cdts_algebra::Generator<f64>,
-) -> Result<(), TestCaseError> {
-    for c in LogConvention::ALL {
-        let back = A::exp(&m.log(c).unwrap(), c);
-        prop_assert!(pose_distance(&back.coefficients(), &m.coefficients()) < 1e-13);
-        prop_assert!((A::exp(&g, c).log(c).unwrap() - g).amax() < 1e-12);
-        prop_assert!(exp_jacobian_error::<A>(&g, c) < 1e-7);
-        prop_assert!(log_jacobian_error(&m, c) < 1e-6);
-    }
-    let half = m.sqrt(LogConvention::Screw).unwrap();
-    prop_assert!((half.compose(&half).coefficients() - m.coefficients()).amax() < 1e-12);
-    Ok(())
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
-
-    #[test]
-    fn dq_group_identities(a in motor::<Dq>(), b in motor::<Dq>(), c in motor::<Dq>()) { group_identities(a, b, c)?; }
-
-    #[test]
-    fn cga_group_identities(a in motor::<Cga>(), b in motor::<Cga>(), c in motor::<Cga>()) { group_identities(a, b, c)?; }
-
-    #[test]
-    fn dq_exp_log(m in motor::<Dq>(), g in principal_generator::<Dq>()) { exp_log_identities(m, g)?; }
-
-    #[test]
-    fn cga_exp_log(m in motor::<Cga>(), g in principal_generator::<Cga>()) { exp_log_identities(m, g)?; }
 
     /// Products of arbitrary (non-unit) elements too: Jacobian columns are such elements.
     #[test]
@@ -115,23 +71,4 @@ proptest! {
         prop_assert!((m.to_homogeneous() - to_dq(&m).to_homogeneous()).amax() < 1e-15);
         prop_assert!((m.to_homogeneous() - (-m).to_homogeneous()).amax() == 0.0);
     }
-}
-
-#[test]
-fn exp_log_jacobians_at_the_edge_cases() {
-    fn check<A: MotorAlgebra<Scalar = f64>>() {
-        for c in LogConvention::ALL {
-            for g in edge_generators::<A>() {
-                let e = exp_jacobian_error::<A>(&g, c);
-                assert!(e < 1e-7, "{} exp {c:?} at {g:?}: {e:e}", A::NAME);
-                let m = A::exp(&g, c);
-                let e = log_jacobian_error(&m, c);
-                assert!(e < 1e-7, "{} log {c:?} at {g:?}: {e:e}", A::NAME);
-                let back = m.log(c).unwrap();
-                assert!((back - g).amax() < 1e-14 * (1.0 + g.amax()), "{} log(exp) {c:?} at {g:?}", A::NAME);
-            }
-        }
-    }
-    check::<Dq>();
-    check::<Cga>();
 }

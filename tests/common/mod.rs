@@ -2,7 +2,6 @@
 //! of the trait layer's maps in an algebra's own coordinates.
 #![allow(dead_code)]
 
-use cdts_algebra::MotorChart;
 pub mod cli;
 pub mod urdf;
 
@@ -31,11 +30,10 @@ impl Drop for TempDir {
 }
 
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, MotorAlgebra};
 use cdts_core::kinematics::AnalyticJacobian;
 use cdts_core::space::{CdtsBackend, DualArm};
-use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
-use proptest::prelude::*;
+use nalgebra::{DMatrix, DVector};
 
 /// A test's JSON reference file from `tests/data/`.
 pub fn reference(name: &str) -> serde_json::Value {
@@ -55,35 +53,13 @@ pub fn matrix(v: &serde_json::Value) -> DMatrix<f64> {
     DMatrix::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j])
 }
 
-pub fn vec3() -> impl Strategy<Value = Vector3<f64>> {
-    (-2.0..2.0f64, -2.0..2.0f64, -2.0..2.0f64).prop_map(|(x, y, z)| Vector3::new(x, y, z))
-}
-
-/// A random unit motor (rotation vector up to ~3.5 rad, translation up to 2 m per axis).
-pub fn motor<A: MotorAlgebra<Scalar = f64>>() -> impl Strategy<Value = A> {
-    (vec3(), vec3()).prop_map(|(r, t)| A::from_rotation_translation(&UnitQuaternion::from_scaled_axis(r), &t))
-}
-
-/// A random generator in the principal range (rotation angle below π).
-pub fn principal_generator<A: MotorAlgebra<Scalar = f64>>() -> impl Strategy<Value = Generator<f64>> {
-    (vec3(), vec3()).prop_map(|(r, t)| {
-        let r = if r.norm() > 3.0 { r * (3.0 / r.norm()) } else { r };
-        // A generator built from the canonical one, so that its rotation angle is |r| < π.
-        let canonical = Generator::from([0.5 * r.x, 0.5 * r.y, 0.5 * r.z, 0.5 * t.x, 0.5 * t.y, 0.5 * t.z]);
-        A::GENERATOR_CHART.from_canonical(&canonical)
-    })
-}
+// The suite's own draws (random motors up to ~3.5 rad and 2 m per axis, principal-range
+// generators), shared with the exported suite.
+#[allow(unused_imports)]
+pub use cdts_conformance::strategies::{motor, principal_generator, vec3};
 
 pub fn to_d<const N: usize>(v: &nalgebra::SVector<f64, N>) -> DVector<f64> {
     DVector::from_iterator(N, v.iter().copied())
-}
-
-/// Relative error of the trait's exp Jacobian against central differences.
-pub fn exp_jacobian_error<A: MotorAlgebra<Scalar = f64>>(g: &Generator<f64>, c: LogConvention) -> f64 {
-    let (_, j) = A::exp_with_jacobian(g, c);
-    let f = |x: &DVector<f64>| to_d(&A::exp(&Generator::from_iterator(x.iter().copied()), c).coefficients());
-    let fd = central_jacobian(f, &to_d(g), 1e-6 * (1.0 + g.norm()));
-    relative_error(&DMatrix::from_iterator(8, 6, j.iter().copied()), &fd)
 }
 
 /// Relative error of the trait's log Jacobian against central differences.
@@ -98,22 +74,6 @@ pub fn log_jacobian_error<A: MotorAlgebra<Scalar = f64>>(m: &A, c: LogConvention
     };
     let fd = central_jacobian(f, &to_d(&m.coefficients()), 1e-7);
     relative_error(&DMatrix::from_iterator(6, 8, j.iter().copied()), &fd)
-}
-
-/// Generators at every edge case: identity, pure translation, rotation angles from 1e-9 to
-/// 1e-3 (where DQ Robotics and gafro are wrong), near and at π, and beyond π.
-pub fn edge_generators<A: MotorAlgebra<Scalar = f64>>() -> Vec<Generator<f64>> {
-    let axis = Vector3::new(0.3, -0.5, 0.8).normalize();
-    let t = Vector3::new(0.4, -0.2, 0.7);
-    let mut out = vec![Generator::zeros()];
-    let mut angles = vec![0.0, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 0.3];
-    angles.extend([std::f64::consts::PI - 1e-7, std::f64::consts::PI, std::f64::consts::PI + 1e-4, 5.0]);
-    for theta in angles {
-        let a = axis * (0.5 * theta);
-        let canonical = Generator::from([a.x, a.y, a.z, 0.5 * t.x, 0.5 * t.y, 0.5 * t.z]);
-        out.push(A::GENERATOR_CHART.from_canonical(&canonical));
-    }
-    out
 }
 
 /// `|a - b|` up to the double-cover sign.

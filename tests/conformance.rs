@@ -1,0 +1,8 @@
+//! The exported equivalence suite (`cdts-conformance`) on the workspace's three algebras: what an
+//! algebra plugged in from another crate runs, the same checks.
+
+use cdts_conformance::{conformance_tests, Config};
+
+conformance_tests!(dual_quaternions, cdts_dq::DualQuaternion<f64>, Config { cases: 256 });
+conformance_tests!(cga_motors, cdts_cga::Motor<f64>, Config { cases: 256 });
+conformance_tests!(pga_motors, cdts_pga::Motor<f64>, Config { cases: 256 });
