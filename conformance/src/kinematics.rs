@@ -8,7 +8,7 @@ use cdts_algebra::{Canonical, LogConvention, MotorAlgebra, MotorChart, Native};
 use cdts_core::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, TwistFrame};
 use cdts_core::robot::{ArmModel, JointKind, Pose};
 use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
-use cdts_core::tasks::generic::{Distance, PointOnPlane};
+use cdts_core::tasks::generic::{Distance, PointOnPlane, Position};
 use cdts_core::tasks::{MotorSource, Residual};
 use cdts_dq::DualQuaternion;
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix6xX, Translation3, UnitQuaternion, Vector3};
@@ -182,6 +182,39 @@ fn analytic_errors<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     core::array::from_fn(|k| relative_error(&analytic[k], &central_jacobian(eval(k), &x, 1e-6)))
 }
 
+/// The largest error of the LOCAL_WORLD_ALIGNED geometric Jacobians of M1, M2, Mr and Ma
+/// against central differences of their poses: `ṫ`, and `ω` from the skew part of
+/// `R(q + h) R(q - h)ᵀ = exp([ω] 2h)`.
+fn twist_fd_error<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    arms: &DualArm<A, B>,
+    s: &CdtsState<A, B>,
+    q: &[f64],
+) -> Result<f64, TestCaseError> {
+    let h = 1e-6;
+    let analytic = twists(s, TwistFrame::LocalWorldAligned);
+    let mut t = arms.state();
+    let mut poses = |x: &[f64]| -> Result<Vec<_>, TestCaseError> {
+        arms.evaluate(x, &mut t).map_err(|e| refused("the CDTS", e))?;
+        Ok([t.arm1.ee, t.arm2.ee, t.relative, t.absolute].iter().map(|m| m.to_rotation_translation()).collect())
+    };
+    let mut worst = 0.0_f64;
+    for k in 0..q.len() {
+        let (mut plus, mut minus) = (q.to_vec(), q.to_vec());
+        plus[k] += h;
+        minus[k] -= h;
+        for (i, ((rp, tp), (rm, tm))) in poses(&plus)?.into_iter().zip(poses(&minus)?).enumerate() {
+            let d = rp * rm.transpose();
+            let w = Vector3::new(d[(2, 1)] - d[(1, 2)], d[(0, 2)] - d[(2, 0)], d[(1, 0)] - d[(0, 1)]) / (4.0 * h);
+            let v = (tp - tm) / (2.0 * h);
+            let column = analytic[i].column(k);
+            let scale = analytic[i].amax().max(1.0);
+            worst = worst.max((column.fixed_rows::<3>(0) - v).amax() / scale);
+            worst = worst.max((column.fixed_rows::<3>(3) - w).amax() / scale);
+        }
+    }
+    Ok(worst)
+}
+
 /// The residual and Jacobian of a generic task.
 fn task<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     r: &dyn Residual<CdtsState<A, B>>,
@@ -201,9 +234,43 @@ fn tasks<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 ) -> Result<Vec<TaskReading>, TestCaseError> {
     let plane = PointOnPlane::new(MotorSource::Absolute, &Vector3::new(0.2, 0.1, 1.0), 0.4)
         .map_err(|e| TestCaseError::fail(e.to_string()))?;
-    let (dv, dj) = task(&Distance { distance: 0.3 }, s)?;
-    let (pv, pj) = task(&plane, s)?;
-    Ok(vec![("distance", dv, dj), ("absolute point on a plane", pv, pj)])
+    let relative = Position { source: MotorSource::Relative, target: Vector3::new(0.1, -0.2, 0.3) };
+    let arm2 = Position { source: MotorSource::Arm2, target: Vector3::new(0.4, 0.0, 0.5) };
+    let residuals: [(&'static str, &dyn Residual<CdtsState<A, B>>); 4] = [
+        ("distance", &Distance { distance: 0.3 }),
+        ("absolute point on a plane", &plane),
+        ("relative position", &relative),
+        ("arm 2 position", &arm2),
+    ];
+    residuals.into_iter().map(|(name, r)| task(r, s).map(|(v, j)| (name, v, j))).collect()
+}
+
+/// The largest relative error of the tasks' Jacobians against central differences of their
+/// residuals.
+fn task_fd_error<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    arms: &DualArm<A, B>,
+    readings: &[TaskReading],
+    q: &[f64],
+) -> Result<f64, TestCaseError> {
+    let h = 1e-6;
+    let mut worst = 0.0_f64;
+    let mut t = arms.state();
+    let mut at = |x: &[f64]| -> Result<Vec<DVector<f64>>, TestCaseError> {
+        arms.evaluate(x, &mut t).map_err(|e| refused("the CDTS", e))?;
+        Ok(tasks(&t)?.into_iter().map(|(_, v, _)| v).collect())
+    };
+    for k in 0..q.len() {
+        let (mut plus, mut minus) = (q.to_vec(), q.to_vec());
+        plus[k] += h;
+        minus[k] -= h;
+        let (p, m) = (at(&plus)?, at(&minus)?);
+        for ((_, _, j), (vp, vm)) in readings.iter().zip(p.iter().zip(&m)) {
+            let fd = (vp - vm) / (2.0 * h);
+            let scale = j.amax().max(1.0);
+            worst = worst.max((fd - j.column(k)).amax() / scale);
+        }
+    }
+    Ok(worst)
 }
 
 fn dual_arm_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
@@ -243,7 +310,18 @@ fn dual_arm_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     for (k, e) in analytic_errors(&arms, &s, &d.q).into_iter().enumerate() {
         within(&format!("{b} {c:?} analytic Jacobian of {} (relative, central differences)", names[k]), e, 1e-6)?;
     }
-    for ((name, v, j), (_, rv, rj)) in tasks(&s)?.into_iter().zip(tasks(&r)?) {
+    within(
+        &format!("{b} {c:?} geometric Jacobians (relative, central differences)"),
+        twist_fd_error(&arms, &s, &d.q)?,
+        1e-6,
+    )?;
+    let readings = tasks(&s)?;
+    within(
+        &format!("{b} {c:?} task Jacobians (relative, central differences)"),
+        task_fd_error(&arms, &readings, &d.q)?,
+        1e-6,
+    )?;
+    for ((name, v, j), (_, rv, rj)) in readings.into_iter().zip(tasks(&r)?) {
         within(&format!("{b} {c:?} {name} residual (against the reference)"), (v - rv).amax(), 1e-11)?;
         within(&format!("{b} {c:?} {name} Jacobian (against the reference)"), (j - rj).amax(), 1e-10)?;
     }
@@ -252,8 +330,9 @@ fn dual_arm_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 
 /// The two-arm CDTS of two random arms on random bases, by both backends and under both exp/log
 /// conventions: M1, M2, Mr and Ma as poses, their geometric Jacobians in the three frames and
-/// the generic tasks' residuals and Jacobians against the dual-quaternion reference, and the
-/// analytic Jacobians (in the algebra's own coefficients) against central differences.
+/// the generic tasks' residuals and Jacobians (distance, point on a plane, positions) against the
+/// dual-quaternion reference; the analytic Jacobians (in the algebra's own coefficients), the
+/// geometric ones and the tasks' against central differences.
 pub fn dual_arm<A: MotorAlgebra<Scalar = f64>>(config: &Config) -> Result<(), Failure> {
     run_cases::<A, _>("dual_arm", config, two_arms(), |d| {
         for c in LogConvention::ALL {
