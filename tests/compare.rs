@@ -10,12 +10,54 @@ use std::process::Command;
 use std::sync::OnceLock;
 use std::time::Duration;
 
+/// A fourth algebra plugged into the comparison: the dual quaternions' kernels under another
+/// name, so that each of its entries must equal DQ's.
+struct Twin;
+
+impl compare::Compared for Twin {
+    const NAME: &'static str = "twin";
+    fn instance<T: cdts_algebra::Scalar, B: cdts_conformal::ConformalBackend>(
+        kernel: &str,
+        cell: &compare::kernels::Workcell,
+    ) -> Option<Box<dyn compare::kernels::Instance<T>>> {
+        compare::kernels::dual_quaternion_kernel::<T, B>(kernel, cell)
+    }
+    fn solve<B: cdts_conformal::ConformalBackend>(
+        kernel: &str,
+        budget: Duration,
+    ) -> Result<Option<compare::solves::SolveMeasure>, String> {
+        type Dq<T> = cdts_dq::DualQuaternion<T>;
+        compare::solves::motor_solve::<Dq<f64>, Dq<cdts_algebra::counted::Counted>, B>(kernel, budget)
+    }
+}
+
+/// The report of the three algebras and [`Twin`], by `compare::run_with`.
 fn report() -> &'static Report {
     static REPORT: OnceLock<Report> = OnceLock::new();
     REPORT.get_or_init(|| {
         let options = compare::Options { budget: Duration::from_millis(1), samples: 2 };
-        compare::run(options, |_| ()).expect("cdts compare runs")
+        let mut algebras = compare::builtin();
+        algebras.push(compare::measurer::<Twin>());
+        compare::run_with(options, &algebras, |_| ()).expect("cdts compare runs")
     })
+}
+
+#[test]
+fn an_algebra_plugged_in_is_measured_by_the_same_code() {
+    let r = report();
+    for (kernel, row) in r {
+        let strip = |e: &Option<std::collections::BTreeMap<String, compare::Entry>>| {
+            e.as_ref().map(|b| b.iter().map(|(k, e)| (k.clone(), e.mul, e.add, e.max_rel_error)).collect::<Vec<_>>())
+        };
+        assert_eq!(strip(&row["twin"]), strip(&row["dq"]), "{kernel}");
+    }
+    assert_eq!(compare::algebra_names(r), ["dq", "cga", "pga", "twin"]);
+    let header = compare::cost_table(r).lines().next().unwrap().to_string();
+    assert_eq!(
+        header,
+        "| kernel | backend | DQ mul / add / sqrt / trig | CGA | PGA | TWIN | DQ ns | CGA ns | PGA ns | TWIN ns |"
+    );
+    assert!(compare::chart::svg(r).contains(">TWIN</text>"));
 }
 
 #[test]

@@ -1,11 +1,11 @@
 //! The SVG chart of `cdts compare --svg`: multiplications per kernel for each algebra, one panel
 //! per backend, on a logarithmic axis (the kernels span four orders of magnitude). Plain SVG text.
 
-use super::{Report, ALGEBRAS};
+use super::{algebra_names, Report};
 use cdts_algebra::Backend;
 use std::fmt::Write as _;
 
-const COLORS: [&str; 3] = ["#1f77b4", "#d62728", "#2ca02c"];
+const COLORS: [&str; 6] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"];
 const ROW: f64 = 22.0;
 const LEFT: f64 = 150.0;
 const WIDTH: f64 = 420.0;
@@ -18,10 +18,13 @@ fn log_position(x: f64, decades: (f64, f64)) -> f64 {
 /// The chart as an SVG document.
 pub fn svg(report: &Report) -> String {
     let kernels: Vec<&String> = report.keys().collect();
+    let algebras = algebra_names(report);
+    // The algebras' bars share a row: 6 px each for three.
+    let bar = 18.0 / algebras.len().max(1) as f64;
     let counts = |k: &str, a: &str, b: &str| -> Option<u64> { report.get(k)?.get(a)?.as_ref()?.get(b).map(|e| e.mul) };
     let max = kernels
         .iter()
-        .flat_map(|k| ALGEBRAS.iter().flat_map(move |a| Backend::ALL.map(|b| counts(k, a.name(), b.name()))))
+        .flat_map(|k| algebras.iter().flat_map(move |a| Backend::ALL.map(|b| counts(k, a, b.name()))))
         .flatten()
         .max()
         .unwrap_or(10) as f64;
@@ -65,26 +68,30 @@ pub fn svg(report: &Report) -> String {
         for (i, k) in kernels.iter().enumerate() {
             let y = y0 + i as f64 * ROW;
             let _ = writeln!(s, r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{k}</text>"#, x0 - 6.0, y + 14.0);
-            for (j, a) in ALGEBRAS.iter().enumerate() {
-                if let Some(n) = counts(k, a.name(), backend.name()) {
+            for (j, a) in algebras.iter().enumerate() {
+                if let Some(n) = counts(k, a, backend.name()) {
                     let w = log_position(n as f64, decades);
                     let _ = writeln!(
                         s,
-                        r#"<rect x="{x0:.1}" y="{:.1}" width="{w:.1}" height="6" fill="{}"><title>{k} {} {}: {n}</title></rect>"#,
-                        y + 3.0 + j as f64 * 6.0,
-                        a.name(),
-                        COLORS[j],
+                        r#"<rect x="{x0:.1}" y="{:.1}" width="{w:.1}" height="{bar}" fill="{}"><title>{k} {a} {}: {n}</title></rect>"#,
+                        y + 3.0 + j as f64 * bar,
+                        COLORS[j % COLORS.len()],
                         backend.name()
                     );
                 }
             }
         }
     }
-    for (j, a) in ALGEBRAS.iter().enumerate() {
+    for (j, a) in algebras.iter().enumerate() {
         let x = LEFT + j as f64 * 90.0;
         let y = height - 14.0;
-        let _ = writeln!(s, r#"<rect x="{x}" y="{}" width="12" height="12" fill="{}"/>"#, y - 10.0, COLORS[j]);
-        let _ = writeln!(s, r#"<text x="{}" y="{y}">{}</text>"#, x + 16.0, a.name().to_uppercase());
+        let _ = writeln!(
+            s,
+            r#"<rect x="{x}" y="{}" width="12" height="12" fill="{}"/>"#,
+            y - 10.0,
+            COLORS[j % COLORS.len()]
+        );
+        let _ = writeln!(s, r#"<text x="{}" y="{y}">{}</text>"#, x + 16.0, a.to_uppercase());
     }
     s.push_str("</svg>\n");
     s

@@ -11,6 +11,10 @@
 //!   configurations and the hard cases of [`cases`]; the `f32` error is the same measure of `f32`
 //!   against `f64`. The solvers are `f64` code: they have no precision entry.
 //! - **Expressiveness** is the table of `cdts tasks`.
+//!
+//! The algebras measured are any list of [`Compared`] implementations ([`run_with`]); `cdts
+//! compare` runs the workspace's three ([`builtin`]). The tables and the chart take a column per
+//! algebra in the report.
 
 pub mod cases;
 pub mod chart;
@@ -23,10 +27,12 @@ use cdts_algebra::counted::{count, Counted, Ops};
 use cdts_algebra::double_double::DoubleDouble;
 use cdts_algebra::{lit, to_f64, Backend, Scalar};
 use cdts_api::registry::Algebra;
+use cdts_conformal::ConformalBackend;
 use cdts_core::robot::panda;
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
 use kernels::{Instance, Workcell, KINEMATIC_KERNELS};
 use serde::Serialize;
+use solves::SolveMeasure;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::time::Duration;
@@ -84,23 +90,71 @@ pub struct Options {
     pub samples: usize,
 }
 
-/// A kernel for one algebra, in the scalar `T`.
-fn instance<T: Scalar>(
-    algebra: Algebra,
-    kernel: &str,
-    cell: &Workcell,
-    backend: Backend,
-) -> Option<Box<dyn Instance<T>>> {
-    cdts_api::with_backend!(backend, B => match algebra {
-        Algebra::Cga => kernels::conformal_kernel::<T, B>(kernel, cell),
-        Algebra::Dq => kernels::dual_quaternion_kernel::<T, B>(kernel, cell),
-        Algebra::Pga => kernels::projective_kernel::<T, B>(kernel, cell),
-    })
+/// An algebra `cdts compare` measures, from this crate or another: its kernels in any scalar by
+/// either backend (the instrumented scalar counts them, double-double is their reference, `f32`
+/// their low-precision twin) and its solves. [`run_with`] measures any list of them through the
+/// same code; the three of the workspace are [`DqCompared`], [`CgaCompared`], [`PgaCompared`].
+pub trait Compared {
+    /// The algebra's key in the report (`MotorAlgebra::NAME`).
+    const NAME: &'static str;
+    /// `kernel` in the scalar `T` by the backend `B`, on `cell` (`None`: not expressed).
+    fn instance<T: Scalar, B: ConformalBackend>(kernel: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>>;
+    /// The solve `kernel` by the backend `B` (`Ok(None)`: not expressed).
+    fn solve<B: ConformalBackend>(kernel: &str, budget: Duration) -> Result<Option<SolveMeasure>, String>;
+}
+
+/// The dual quaternions: DQ-CDTS's formulation of each task.
+pub struct DqCompared;
+/// CGA: the point pair and its own formulation of each task.
+pub struct CgaCompared;
+/// PGA: its own points and planes where it has them.
+pub struct PgaCompared;
+
+impl Compared for DqCompared {
+    const NAME: &'static str = "dq";
+    fn instance<T: Scalar, B: ConformalBackend>(kernel: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
+        kernels::dual_quaternion_kernel::<T, B>(kernel, cell)
+    }
+    fn solve<B: ConformalBackend>(kernel: &str, budget: Duration) -> Result<Option<SolveMeasure>, String> {
+        type A<T> = cdts_dq::DualQuaternion<T>;
+        solves::motor_solve::<A<f64>, A<Counted>, B>(kernel, budget)
+    }
+}
+
+impl Compared for CgaCompared {
+    const NAME: &'static str = "cga";
+    fn instance<T: Scalar, B: ConformalBackend>(kernel: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
+        kernels::conformal_kernel::<T, B>(kernel, cell)
+    }
+    fn solve<B: ConformalBackend>(kernel: &str, budget: Duration) -> Result<Option<SolveMeasure>, String> {
+        type A<T> = cdts_cga::Motor<T>;
+        match kernel {
+            "ik_reach_point" => solves::ik_reach_point::<B>(budget).map(Some),
+            "mpc_step" => solves::mpc_step_conformal::<B>(budget).map(Some),
+            _ => solves::motor_solve::<A<f64>, A<Counted>, B>(kernel, budget),
+        }
+    }
+}
+
+impl Compared for PgaCompared {
+    const NAME: &'static str = "pga";
+    fn instance<T: Scalar, B: ConformalBackend>(kernel: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
+        kernels::projective_kernel::<T, B>(kernel, cell)
+    }
+    fn solve<B: ConformalBackend>(kernel: &str, budget: Duration) -> Result<Option<SolveMeasure>, String> {
+        type A<T> = cdts_pga::Motor<T>;
+        solves::motor_solve::<A<f64>, A<Counted>, B>(kernel, budget)
+    }
+}
+
+/// A kernel of `C` in the scalar `T`.
+fn instance<C: Compared, T: Scalar>(kernel: &str, cell: &Workcell, backend: Backend) -> Option<Box<dyn Instance<T>>> {
+    cdts_api::with_backend!(backend, B => C::instance::<T, B>(kernel, cell))
 }
 
 /// Runs `kernel` at `q` in the scalar `T` and returns its outputs.
-fn outputs<T: Scalar>(algebra: Algebra, kernel: &str, case: &Case, backend: Backend) -> Result<Vec<T>, String> {
-    let mut k = instance::<T>(algebra, kernel, &case.cell, backend).ok_or("not expressed")?;
+fn outputs<C: Compared, T: Scalar>(kernel: &str, case: &Case, backend: Backend) -> Result<Vec<T>, String> {
+    let mut k = instance::<C, T>(kernel, &case.cell, backend).ok_or("not expressed")?;
     let q: Vec<T> = case.q.iter().map(|&x| lit(x)).collect();
     k.prepare(&q)?;
     k.run(&q)?;
@@ -124,17 +178,17 @@ fn relative_error<T: Scalar, R: Scalar>(y: &[T], reference: &[R]) -> f64 {
 }
 
 /// Precision of one kernel for one algebra and backend over all cases.
-fn precision(entry: &mut Entry, algebra: Algebra, kernel: &str, backend: Backend, cases: &Cases) -> Result<(), String> {
+fn precision<C: Compared>(entry: &mut Entry, kernel: &str, backend: Backend, cases: &Cases) -> Result<(), String> {
     let mut f32_error = Some(0.0_f64);
     for case in cases.iter() {
-        let y = outputs::<f64>(algebra, kernel, &case, backend)
-            .map_err(|e| format!("{kernel} {} {}: {e}", algebra.name(), case.name))?;
-        let reference = outputs::<DoubleDouble>(algebra, kernel, &case, backend)
-            .map_err(|e| format!("{kernel} {} {} in double-double: {e}", algebra.name(), case.name))?;
+        let y = outputs::<C, f64>(kernel, &case, backend)
+            .map_err(|e| format!("{kernel} {} {}: {e}", C::NAME, case.name))?;
+        let reference = outputs::<C, DoubleDouble>(kernel, &case, backend)
+            .map_err(|e| format!("{kernel} {} {} in double-double: {e}", C::NAME, case.name))?;
         let e = relative_error(&y, &reference);
         let slot = entry.errors.entry(case.name.to_string()).or_insert(0.0);
         *slot = slot.max(e);
-        match outputs::<f32>(algebra, kernel, &case, backend) {
+        match outputs::<C, f32>(kernel, &case, backend) {
             Ok(y32) => f32_error = f32_error.map(|f| f.max(relative_error(&y32, &y))),
             Err(why) => {
                 f32_error = None;
@@ -160,16 +214,16 @@ fn bench_case() -> Result<Case, String> {
 }
 
 /// Counts and times one kinematic kernel.
-fn cost(algebra: Algebra, kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
+fn cost<C: Compared>(kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
     let case = bench_case()?;
-    let Some(mut counted) = instance::<Counted>(algebra, kernel, &case.cell, backend) else {
+    let Some(mut counted) = instance::<C, Counted>(kernel, &case.cell, backend) else {
         return Ok(None);
     };
     let qc: Vec<Counted> = case.q.iter().map(|&x| Counted(x)).collect();
     counted.prepare(&qc)?;
     let (result, ops) = count(|| counted.run(&qc));
     result?;
-    let mut timed = instance::<f64>(algebra, kernel, &case.cell, backend).ok_or("no f64 instance")?;
+    let mut timed = instance::<C, f64>(kernel, &case.cell, backend).ok_or("no f64 instance")?;
     timed.prepare(&case.q)?;
     let q = case.q.clone();
     let ns = median_ns(budget, || {
@@ -178,29 +232,63 @@ fn cost(algebra: Algebra, kernel: &str, backend: Backend, budget: Duration) -> R
     Ok(Some(Entry::with_ops(ops, ns)))
 }
 
-fn solve(algebra: Algebra, kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
-    use cdts_dq::DualQuaternion;
-    type Pga<T> = cdts_pga::Motor<T>;
-    type Cga<T> = cdts_cga::Motor<T>;
-    let measure = cdts_api::with_backend!(backend, B => match (kernel, algebra) {
-        ("ik_reach_pose", Algebra::Dq) => {
-            solves::ik_reach_pose::<DualQuaternion<f64>, DualQuaternion<Counted>, B>(budget)?
-        }
-        ("ik_reach_pose", Algebra::Cga) => solves::ik_reach_pose::<Cga<f64>, Cga<Counted>, B>(budget)?,
-        ("ik_reach_pose", Algebra::Pga) => solves::ik_reach_pose::<Pga<f64>, Pga<Counted>, B>(budget)?,
-        ("ik_reach_point", Algebra::Cga) => solves::ik_reach_point::<B>(budget)?,
-        ("mpc_step", Algebra::Dq) => solves::mpc_step_motor::<DualQuaternion<f64>, DualQuaternion<Counted>, B>(budget)?,
-        ("mpc_step", Algebra::Cga) => solves::mpc_step_conformal::<B>(budget)?,
-        ("mpc_step", Algebra::Pga) => solves::mpc_step_motor::<Pga<f64>, Pga<Counted>, B>(budget)?,
-        _ => return Ok(None),
-    });
+fn solve<C: Compared>(kernel: &str, backend: Backend, budget: Duration) -> Result<Option<Entry>, String> {
+    let Some(measure) = cdts_api::with_backend!(backend, B => C::solve::<B>(kernel, budget)?) else {
+        return Ok(None);
+    };
     let mut entry = Entry::with_ops(measure.ops, measure.ns);
     entry.evaluations = Some(measure.evaluations);
     Ok(Some(entry))
 }
 
 /// Measures every kernel × algebra × backend; `progress` hears one line per kernel.
-pub fn run(options: Options, mut progress: impl FnMut(&str)) -> Result<Report, String> {
+pub fn run(options: Options, progress: impl FnMut(&str)) -> Result<Report, String> {
+    run_with(options, &builtin(), progress)
+}
+
+/// One algebra's entries for one kernel, by backend (`None`: expressed by neither).
+pub type Measurer = fn(&str, &Options, &Cases) -> Result<Option<BTreeMap<String, Entry>>, String>;
+
+/// The workspace's three algebras, in report order.
+pub fn builtin() -> Vec<(&'static str, Measurer)> {
+    vec![measurer::<DqCompared>(), measurer::<CgaCompared>(), measurer::<PgaCompared>()]
+}
+
+/// `C`'s name and measurer, for [`run_with`].
+pub fn measurer<C: Compared>() -> (&'static str, Measurer) {
+    (C::NAME, measure::<C>)
+}
+
+fn measure<C: Compared>(
+    kernel: &str,
+    options: &Options,
+    cases: &Cases,
+) -> Result<Option<BTreeMap<String, Entry>>, String> {
+    let mut by_backend = BTreeMap::new();
+    for backend in Backend::ALL {
+        let entry = if SOLVE_KERNELS.contains(&kernel) {
+            solve::<C>(kernel, backend, options.budget)?
+        } else {
+            let mut e = cost::<C>(kernel, backend, options.budget)?;
+            if let Some(e) = &mut e {
+                precision::<C>(e, kernel, backend, cases)?;
+            }
+            e
+        };
+        if let Some(entry) = entry {
+            by_backend.insert(backend.name().to_string(), entry);
+        }
+    }
+    Ok((!by_backend.is_empty()).then_some(by_backend))
+}
+
+/// Measures every kernel of each of `algebras` (from [`measurer`]; [`builtin`] and any plugged
+/// in from another crate), kernel by kernel, calling `progress` with each kernel's name.
+pub fn run_with(
+    options: Options,
+    algebras: &[(&'static str, Measurer)],
+    mut progress: impl FnMut(&str),
+) -> Result<Report, String> {
     if options.samples == 0 {
         return Err("--samples must be at least 1".into());
     }
@@ -209,35 +297,33 @@ pub fn run(options: Options, mut progress: impl FnMut(&str)) -> Result<Report, S
     for kernel in KINEMATIC_KERNELS.iter().chain(&SOLVE_KERNELS) {
         progress(kernel);
         let row = report.entry(kernel.to_string()).or_default();
-        for algebra in ALGEBRAS {
-            let mut by_backend = BTreeMap::new();
-            for backend in Backend::ALL {
-                let entry = if SOLVE_KERNELS.contains(kernel) {
-                    solve(algebra, kernel, backend, options.budget)?
-                } else {
-                    let mut e = cost(algebra, kernel, backend, options.budget)?;
-                    if let Some(e) = &mut e {
-                        precision(e, algebra, kernel, backend, &cases)?;
-                    }
-                    e
-                };
-                if let Some(entry) = entry {
-                    by_backend.insert(backend.name().to_string(), entry);
-                }
-            }
-            row.insert(algebra.name().to_string(), (!by_backend.is_empty()).then_some(by_backend));
+        for (name, measure) in algebras {
+            row.insert(name.to_string(), measure(kernel, &options, &cases)?);
         }
     }
     Ok(report)
 }
 
+/// The algebras of `report`, the workspace's three first (in [`ALGEBRAS`] order), then any other
+/// in name order.
+pub fn algebra_names(report: &Report) -> Vec<String> {
+    let mut names: Vec<String> = ALGEBRAS.iter().map(|a| a.name().to_string()).collect();
+    let others = report.values().flat_map(|row| row.keys()).filter(|n| !names.contains(n));
+    let mut others: Vec<String> = others.cloned().collect();
+    others.sort();
+    others.dedup();
+    names.extend(others);
+    names.retain(|n| report.values().any(|row| row.contains_key(n)));
+    names
+}
+
 fn cells(report: &Report, kernel: &str, backend: &str, f: impl Fn(&Entry) -> String) -> Vec<String> {
-    ALGEBRAS
+    algebra_names(report)
         .iter()
         .map(|a| {
             report
                 .get(kernel)
-                .and_then(|r| r.get(a.name()))
+                .and_then(|r| r.get(a))
                 .and_then(|b| b.as_ref())
                 .and_then(|b| b.get(backend))
                 .map_or("—".to_string(), &f)
@@ -245,11 +331,24 @@ fn cells(report: &Report, kernel: &str, backend: &str, f: impl Fn(&Entry) -> Str
         .collect()
 }
 
+/// A column's label from the algebra's name (upper case) and its place among the algebras.
+type ColumnLabel = dyn Fn(&str, usize) -> String;
+
+/// A table's header: `first` columns, then `label(name, k)` for each algebra, in `groups` runs.
+fn header(report: &Report, first: &str, groups: &[&ColumnLabel]) -> String {
+    let names: Vec<String> = algebra_names(report).iter().map(|n| n.to_uppercase()).collect();
+    let mut columns = vec![first.to_string()];
+    for label in groups {
+        columns.extend(names.iter().enumerate().map(|(k, n)| label(n, k)));
+    }
+    let rule = vec!["---"; first.matches('|').count() + 1 + columns.len() - 1].join("|");
+    format!("| {} |\n|{rule}|\n", columns.join(" | "))
+}
+
 /// The cost table: operations `mul / add / sqrt / trig` and median ns per algebra.
 pub fn cost_table(report: &Report) -> String {
-    let mut out = String::from(
-        "| kernel | backend | DQ mul / add / sqrt / trig | CGA | PGA | DQ ns | CGA ns | PGA ns |\n|---|---|---|---|---|---|---|---|\n",
-    );
+    let ops = |n: &str, k: usize| if k == 0 { format!("{n} mul / add / sqrt / trig") } else { n.to_string() };
+    let mut out = header(report, "kernel | backend", &[&ops, &|n, _| format!("{n} ns")]);
     for kernel in report.keys() {
         for backend in Backend::ALL.map(Backend::name) {
             let ops = cells(report, kernel, backend, |e| format!("{} / {} / {} / {}", e.mul, e.add, e.sqrt, e.trig));
@@ -263,9 +362,9 @@ pub fn cost_table(report: &Report) -> String {
 /// The precision table: the largest relative error against double-double (and its case), and
 /// `f32` against `f64`.
 pub fn precision_table(report: &Report) -> String {
-    let mut out = String::from(
-        "| kernel | backend | DQ f64 error (worst case) | CGA | PGA | DQ f32 error | CGA f32 | PGA f32 |\n|---|---|---|---|---|---|---|---|\n",
-    );
+    let f64_label = |n: &str, k: usize| if k == 0 { format!("{n} f64 error (worst case)") } else { n.to_string() };
+    let f32_label = |n: &str, k: usize| if k == 0 { format!("{n} f32 error") } else { format!("{n} f32") };
+    let mut out = header(report, "kernel | backend", &[&f64_label, &f32_label]);
     for kernel in KINEMATIC_KERNELS {
         for backend in Backend::ALL.map(Backend::name) {
             let f64_error = cells(report, kernel, backend, |e| match (&e.max_rel_error, &e.worst_case) {
@@ -284,7 +383,7 @@ pub fn precision_table(report: &Report) -> String {
 
 /// The per-case error of the CDTS kernel, each algebra and backend: where precision differs.
 pub fn case_table(report: &Report, kernel: &str) -> String {
-    let mut out = format!("| {kernel}: case | backend | DQ | CGA | PGA |\n|---|---|---|---|---|\n");
+    let mut out = header(report, &format!("{kernel}: case | backend"), &[&|n, _| n.to_string()]);
     for case in CASE_NAMES {
         for backend in Backend::ALL.map(Backend::name) {
             let e = cells(report, kernel, backend, |e| e.errors.get(case).map_or("—".into(), |x| format!("{x:.1e}")));
@@ -332,15 +431,18 @@ mod tests {
     fn counted_kernels_compute_the_f64_numbers_bit_for_bit() {
         // So that the counts are the counts of the very computation that is timed.
         let case = bench_case().unwrap();
-        for kernel in KINEMATIC_KERNELS {
-            for algebra in ALGEBRAS {
+        fn check<C: Compared>(case: &Case) {
+            for kernel in KINEMATIC_KERNELS {
                 for backend in Backend::ALL {
-                    let Ok(y) = outputs::<f64>(algebra, kernel, &case, backend) else { continue };
-                    let c = outputs::<Counted>(algebra, kernel, &case, backend).unwrap();
-                    assert!(y.iter().zip(&c).all(|(a, b)| a.to_bits() == b.0.to_bits()), "{kernel} {}", algebra.name());
+                    let Ok(y) = outputs::<C, f64>(kernel, case, backend) else { continue };
+                    let c = outputs::<C, Counted>(kernel, case, backend).unwrap();
+                    assert!(y.iter().zip(&c).all(|(a, b)| a.to_bits() == b.0.to_bits()), "{kernel} {}", C::NAME);
                     assert_eq!(y.len(), c.len());
                 }
             }
         }
+        check::<DqCompared>(&case);
+        check::<CgaCompared>(&case);
+        check::<PgaCompared>(&case);
     }
 }

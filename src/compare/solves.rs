@@ -134,6 +134,19 @@ pub fn ik_reach_pose<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Cou
     ik(budget, (&arms, &stack), (&counted_arms, &counted_stack))
 }
 
+/// The solves every motor algebra expresses (`ik_reach_pose`, `mpc_step` in its motor
+/// formulation), by name; `Ok(None)` for another.
+pub fn motor_solve<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Counted>, B: CdtsBackend>(
+    kernel: &str,
+    budget: Duration,
+) -> Result<Option<SolveMeasure>, String> {
+    match kernel {
+        "ik_reach_pose" => ik_reach_pose::<A, C, B>(budget).map(Some),
+        "mpc_step" => mpc_step_motor::<A, C, B>(budget).map(Some),
+        _ => Ok(None),
+    }
+}
+
 /// `ik_reach_point`: the cooperative point pair through a point (CGA; as `cdts bench`).
 pub fn ik_reach_point<B: ConformalBackend>(budget: Duration) -> Result<SolveMeasure, String> {
     fn problem<A: cdts_algebra::ConformalAlgebra, B: ConformalBackend>(
