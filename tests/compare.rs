@@ -4,30 +4,97 @@
 
 use cdts::compare::kernels::KINEMATIC_KERNELS;
 use cdts::compare::{self, entry, Report, ALGEBRAS, SOLVE_KERNELS};
-use cdts_algebra::Backend;
+use cdts_algebra::counted::Counted;
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra, Scalar};
 use cdts_api::registry::Algebra;
+use cdts_api::tasks::{motor_expression, motor_task, MotorTasks, TaskBuildError, TaskKind, TaskSpec};
+use cdts_conformal::ConformalBackend;
+use cdts_core::space::{CdtsBackend, CdtsState};
+use cdts_core::tasks::BoxedResidual;
 use std::process::Command;
 use std::sync::OnceLock;
 use std::time::Duration;
 
-/// A fourth algebra plugged into the comparison: the dual quaternions' kernels under another
-/// name, so that each of its entries must equal DQ's.
+/// An algebra of this crate, outside the workspace's list: the dual quaternions behind a type of
+/// its own, every operation delegated, so that each of its entries must equal DQ's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Wrapped<T: Scalar>(cdts_dq::DualQuaternion<T>);
+
+type Dq<T> = cdts_dq::DualQuaternion<T>;
+
+impl<T: Scalar> MotorAlgebra for Wrapped<T> {
+    type Scalar = T;
+    const NAME: &'static str = "twin";
+    const BASIS: [&'static str; 8] = Dq::<T>::BASIS;
+    const GENERATOR_BASIS: [&'static str; 6] = Dq::<T>::GENERATOR_BASIS;
+    const CHART: cdts_algebra::Chart<8> = Dq::<T>::CHART;
+    const GENERATOR_CHART: cdts_algebra::Chart<6> = Dq::<T>::GENERATOR_CHART;
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = Dq::<T>::PRODUCTS;
+    fn from_coefficients(c: &cdts_algebra::Coefficients<T>) -> Self {
+        Wrapped(Dq::from_coefficients(c))
+    }
+    fn coefficients(&self) -> cdts_algebra::Coefficients<T> {
+        self.0.coefficients()
+    }
+    fn compose(&self, rhs: &Self) -> Self {
+        Wrapped(self.0.compose(&rhs.0))
+    }
+    fn reverse(&self) -> Self {
+        Wrapped(self.0.reverse())
+    }
+    fn translation(&self) -> nalgebra::Vector3<T> {
+        self.0.translation()
+    }
+    fn translation_rate(&self, rate: &Self) -> nalgebra::Vector3<T> {
+        self.0.translation_rate(&rate.0)
+    }
+    fn twist_of(line: &Self) -> nalgebra::SVector<T, 6> {
+        Dq::twist_of(&line.0)
+    }
+    fn hemisphere(&self) -> T {
+        self.0.hemisphere()
+    }
+    fn exp(g: &cdts_algebra::Generator<T>, c: LogConvention) -> Self {
+        Wrapped(Dq::exp(g, c))
+    }
+    fn exp_with_jacobian(g: &cdts_algebra::Generator<T>, c: LogConvention) -> (Self, cdts_algebra::ExpJacobian<T>) {
+        let (m, j) = Dq::exp_with_jacobian(g, c);
+        (Wrapped(m), j)
+    }
+    fn log(&self, c: LogConvention) -> Result<cdts_algebra::Generator<T>, cdts_algebra::AlgebraError> {
+        self.0.log(c)
+    }
+    fn log_with_jacobian_unchecked(&self, c: LogConvention) -> cdts_algebra::LogWithJacobian<T> {
+        self.0.log_with_jacobian_unchecked(c)
+    }
+}
+
+/// Its tasks: the formulations every motor algebra has.
+impl<T: Scalar> MotorTasks for Wrapped<T> {
+    fn expression(kind: TaskKind) -> Result<&'static str, &'static str> {
+        motor_expression(kind)
+    }
+    fn own<B: CdtsBackend>(spec: &TaskSpec) -> Result<Option<BoxedResidual<CdtsState<Self, B>>>, TaskBuildError> {
+        motor_task::<Self, CdtsState<Self, B>>(spec)
+    }
+}
+
+/// It in the comparison, through the library's generic kernels and solves.
 struct Twin;
 
 impl compare::Compared for Twin {
     const NAME: &'static str = "twin";
-    fn instance<T: cdts_algebra::Scalar, B: cdts_conformal::ConformalBackend>(
+    fn instance<T: Scalar, B: ConformalBackend>(
         kernel: &str,
         cell: &compare::kernels::Workcell,
     ) -> Option<Box<dyn compare::kernels::Instance<T>>> {
-        compare::kernels::dual_quaternion_kernel::<T, B>(kernel, cell)
+        compare::kernels::motor_kernel::<Wrapped<T>, B>(kernel, cell)
     }
-    fn solve<B: cdts_conformal::ConformalBackend>(
+    fn solve<B: ConformalBackend>(
         kernel: &str,
         budget: Duration,
     ) -> Result<Option<compare::solves::SolveMeasure>, String> {
-        type Dq<T> = cdts_dq::DualQuaternion<T>;
-        compare::solves::motor_solve::<Dq<f64>, Dq<cdts_algebra::counted::Counted>, B>(kernel, budget)
+        compare::solves::motor_solve::<Wrapped<f64>, Wrapped<Counted>, B>(kernel, budget)
     }
 }
 

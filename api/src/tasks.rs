@@ -308,23 +308,32 @@ fn invalid(e: impl fmt::Display) -> TaskBuildError {
 
 /// The states of an algebra build its own formulation of each task it expresses.
 pub trait TaskBuilder: CdtsView + Sized + 'static {
-    /// The algebra of these states.
-    const ALGEBRA: Algebra;
+    /// The algebra's name, for messages.
+    const NAME: &'static str;
 
-    /// `spec` in this state's algebra: a [`TaskBuildError::NotExpressed`] where [`TABLE`] says
-    /// the algebra has no formula for it.
+    /// The algebra's formula for a task kind, or why it has none: for the workspace's algebras,
+    /// their column of [`TABLE`]; an algebra from another crate says its own (the motor
+    /// formulations every motor algebra has: [`motor_expression`]).
+    fn expression(kind: TaskKind) -> Result<&'static str, &'static str>;
+
+    /// `spec` in this state's algebra: a [`TaskBuildError::NotExpressed`] where
+    /// [`TaskBuilder::expression`] says the algebra has no formula for it.
     fn task(spec: &TaskSpec) -> Result<BoxedResidual<Self>, TaskBuildError> {
-        if let Err(reason) = expression(spec.kind()).of(Self::ALGEBRA) {
-            let algebra = Self::ALGEBRA.name();
-            return Err(TaskBuildError::NotExpressed { task: format!("{spec:?}"), algebra, reason });
+        if let Err(reason) = Self::expression(spec.kind()) {
+            return Err(TaskBuildError::NotExpressed { task: format!("{spec:?}"), algebra: Self::NAME, reason });
         }
-        Self::own(spec)?
-            .ok_or_else(|| invalid(format!("internal: {:?} has no builder in {}", spec.kind(), Self::ALGEBRA.name())))
+        Self::own(spec)?.ok_or_else(|| invalid(format!("internal: {:?} has no builder in {}", spec.kind(), Self::NAME)))
     }
 
-    /// The algebra's own formulation of a task [`TABLE`] says it expresses (`None` if there is
-    /// none, which a test rules out).
+    /// The algebra's own formulation of a task it expresses (`None` if there is none, which a
+    /// test rules out for the workspace's algebras).
     fn own(spec: &TaskSpec) -> Result<Option<BoxedResidual<Self>>, TaskBuildError>;
+}
+
+/// What every motor algebra expresses with the formulations written against `MotorAlgebra` alone
+/// ([`motor_task`]): the dual quaternions' column of [`TABLE`].
+pub fn motor_expression(kind: TaskKind) -> Result<&'static str, &'static str> {
+    expression(kind).of(Algebra::Dq)
 }
 
 fn vector<T: Scalar>(v: &Vector3<f64>) -> Vector3<T> {
@@ -337,8 +346,9 @@ fn motor_of<A: MotorAlgebra>(r: &UnitQuaternion<f64>, t: &Vector3<f64>) -> A {
     A::from_rotation_translation(&r, &vector(t))
 }
 
-/// The formulations every motor algebra has (DQ-CDTS's, written against `MotorAlgebra` alone).
-fn motor_task<A: MotorAlgebra, S: CdtsView<Algebra = A> + 'static>(
+/// The formulations every motor algebra has (DQ-CDTS's, written against `MotorAlgebra` alone):
+/// what an algebra from another crate builds its tasks with.
+pub fn motor_task<A: MotorAlgebra, S: CdtsView<Algebra = A> + 'static>(
     spec: &TaskSpec,
 ) -> Result<Option<BoxedResidual<S>>, TaskBuildError> {
     let d = LogConvention::Decoupled;
@@ -370,7 +380,11 @@ fn motor_task<A: MotorAlgebra, S: CdtsView<Algebra = A> + 'static>(
 
 /// CGA: its conformal primitives and point pair wherever it has them.
 impl<T: Scalar, B: ConformalBackend> TaskBuilder for ConformalState<cdts_cga::Motor<T>, B> {
-    const ALGEBRA: Algebra = Algebra::Cga;
+    const NAME: &'static str = <cdts_cga::Motor<T> as MotorAlgebra>::NAME;
+
+    fn expression(kind: TaskKind) -> Result<&'static str, &'static str> {
+        expression(kind).of(Algebra::Cga)
+    }
 
     fn own(spec: &TaskSpec) -> Result<Option<BoxedResidual<Self>>, TaskBuildError> {
         use cdts_cga::{Circle, Line, Plane, Point, Sphere};
@@ -410,27 +424,53 @@ impl<T: Scalar, B: ConformalBackend> TaskBuilder for ConformalState<cdts_cga::Mo
     }
 }
 
-/// DQ: DQ-CDTS's formulations throughout.
-impl<T: Scalar, B: CdtsBackend> TaskBuilder for CdtsState<cdts_dq::DualQuaternion<T>, B> {
-    const ALGEBRA: Algebra = Algebra::Dq;
+/// The tasks of a motor algebra's CDTS states, by the algebra: the dual quaternions, PGA, and any
+/// algebra from another crate (which implements this for its own type; the states' builder
+/// [`TaskBuilder`] follows for every backend).
+pub trait MotorTasks: MotorAlgebra {
+    /// The algebra's formula for a task kind, or why it has none ([`motor_expression`] for the
+    /// formulations every motor algebra has).
+    fn expression(kind: TaskKind) -> Result<&'static str, &'static str>;
+    /// The algebra's own formulation of a task it expresses ([`motor_task`] for the generic ones).
+    fn own<B: CdtsBackend>(spec: &TaskSpec) -> Result<Option<BoxedResidual<CdtsState<Self, B>>>, TaskBuildError>;
+}
+
+impl<A: MotorTasks, B: CdtsBackend> TaskBuilder for CdtsState<A, B> {
+    const NAME: &'static str = A::NAME;
+
+    fn expression(kind: TaskKind) -> Result<&'static str, &'static str> {
+        A::expression(kind)
+    }
 
     fn own(spec: &TaskSpec) -> Result<Option<BoxedResidual<Self>>, TaskBuildError> {
-        motor_task::<cdts_dq::DualQuaternion<T>, Self>(spec)
+        A::own::<B>(spec)
+    }
+}
+
+/// DQ: DQ-CDTS's formulations throughout.
+impl<T: Scalar> MotorTasks for cdts_dq::DualQuaternion<T> {
+    fn expression(kind: TaskKind) -> Result<&'static str, &'static str> {
+        expression(kind).of(Algebra::Dq)
+    }
+
+    fn own<B: CdtsBackend>(spec: &TaskSpec) -> Result<Option<BoxedResidual<CdtsState<Self, B>>>, TaskBuildError> {
+        motor_task::<Self, CdtsState<Self, B>>(spec)
     }
 }
 
 /// PGA: its own points and planes where it has them, DQ-CDTS's otherwise.
-impl<T: Scalar, B: CdtsBackend> TaskBuilder for CdtsState<cdts_pga::Motor<T>, B> {
-    const ALGEBRA: Algebra = Algebra::Pga;
+impl<T: Scalar> MotorTasks for cdts_pga::Motor<T> {
+    fn expression(kind: TaskKind) -> Result<&'static str, &'static str> {
+        expression(kind).of(Algebra::Pga)
+    }
 
-    fn own(spec: &TaskSpec) -> Result<Option<BoxedResidual<Self>>, TaskBuildError> {
-        type A<T> = cdts_pga::Motor<T>;
+    fn own<B: CdtsBackend>(spec: &TaskSpec) -> Result<Option<BoxedResidual<CdtsState<Self, B>>>, TaskBuildError> {
         Ok(Some(match spec {
             TaskSpec::Distance(distance) => Box::new(PointDistance { distance: *distance }),
             TaskSpec::PointOnPlane { source, normal, offset } => {
-                Box::new(PlaneIncidence::<A<T>>::new(*source, &vector(normal), lit(*offset)).map_err(invalid)?)
+                Box::new(PlaneIncidence::<Self>::new(*source, &vector(normal), lit(*offset)).map_err(invalid)?)
             }
-            other => return motor_task::<A<T>, Self>(other),
+            other => return motor_task::<Self, CdtsState<Self, B>>(other),
         }))
     }
 }

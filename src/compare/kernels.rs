@@ -232,14 +232,24 @@ pub fn conformal_kernel<T: Scalar, B: ConformalBackend>(name: &str, cell: &Workc
     kernel::<A<T>, B, _>(name, cell, arms)
 }
 
+/// The kernels of any motor algebra whose CDTS states build their tasks
+/// ([`cdts_api::tasks::MotorTasks`]): the dual quaternions, PGA, and an algebra from another crate.
+pub fn motor_kernel<A: MotorAlgebra, B: CdtsBackend>(
+    name: &str,
+    cell: &Workcell,
+) -> Option<Box<dyn Instance<A::Scalar>>>
+where
+    CdtsState<A, B>: TaskBuilder + CdtsView<Algebra = A>,
+{
+    kernel::<A, B, _>(name, cell, || cell.arms::<A, B>(LogConvention::Decoupled))
+}
+
 /// DQ's kernels: DQ-CDTS's motor-algebra formulation of each task.
 pub fn dual_quaternion_kernel<T: Scalar, B: CdtsBackend>(name: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
-    type A<T> = cdts_dq::DualQuaternion<T>;
-    kernel::<A<T>, B, _>(name, cell, || cell.arms::<A<T>, B>(LogConvention::Decoupled))
+    motor_kernel::<cdts_dq::DualQuaternion<T>, B>(name, cell)
 }
 
 /// PGA's kernels: its own points and planes where it has them, DQ-CDTS's formulation otherwise.
 pub fn projective_kernel<T: Scalar, B: CdtsBackend>(name: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>> {
-    type A<T> = cdts_pga::Motor<T>;
-    kernel::<A<T>, B, _>(name, cell, || cell.arms::<A<T>, B>(LogConvention::Decoupled))
+    motor_kernel::<cdts_pga::Motor<T>, B>(name, cell)
 }
