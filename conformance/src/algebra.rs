@@ -3,7 +3,7 @@
 use crate::strategies::{motor, principal_generator};
 use crate::{run_cases, within, Config, Failure};
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::{Generator, LogConvention, MotorAlgebra, MotorChart};
+use cdts_algebra::{AlgebraError, Generator, LogConvention, MotorAlgebra, MotorChart};
 use nalgebra::{DMatrix, DVector, SVector, Vector3};
 use proptest::test_runner::TestCaseError;
 
@@ -49,7 +49,7 @@ pub fn group_laws<A: MotorAlgebra<Scalar = f64>>(config: &Config) -> Result<(), 
 }
 
 /// The exp Jacobian's relative error against central differences.
-fn exp_jacobian_error<A: MotorAlgebra<Scalar = f64>>(g: &Generator<f64>, c: LogConvention) -> f64 {
+pub fn exp_jacobian_error<A: MotorAlgebra<Scalar = f64>>(g: &Generator<f64>, c: LogConvention) -> f64 {
     let (_, j) = A::exp_with_jacobian(g, c);
     let f = |x: &DVector<f64>| dense(&A::exp(&Generator::from_iterator(x.iter().copied()), c).coefficients());
     let fd = central_jacobian(f, &dense(g), 1e-6 * (1.0 + g.norm()));
@@ -58,14 +58,18 @@ fn exp_jacobian_error<A: MotorAlgebra<Scalar = f64>>(g: &Generator<f64>, c: LogC
 
 /// The log Jacobian's relative error against central differences (off the unit manifold, the
 /// algebra's own extension of its formula).
-fn log_jacobian_error<A: MotorAlgebra<Scalar = f64>>(m: &A, c: LogConvention) -> Result<f64, TestCaseError> {
-    let (_, j) = m.log_with_jacobian(c).map_err(|e| TestCaseError::fail(format!("log refused a unit motor: {e}")))?;
+pub fn log_jacobian_error<A: MotorAlgebra<Scalar = f64>>(m: &A, c: LogConvention) -> Result<f64, AlgebraError> {
+    let (_, j) = m.log_with_jacobian(c)?;
     let f = |x: &DVector<f64>| {
         let m = A::from_coefficients(&SVector::<f64, 8>::from_iterator(x.iter().copied()));
         dense(&m.log_with_jacobian_unchecked(c).0)
     };
     let fd = central_jacobian(f, &dense(&m.coefficients()), 1e-7);
     Ok(relative_error(&DMatrix::from_iterator(6, 8, j.iter().copied()), &fd))
+}
+
+fn log_refused(e: AlgebraError) -> TestCaseError {
+    TestCaseError::fail(format!("log refused a unit motor: {e}"))
 }
 
 fn exp_log_at<A: MotorAlgebra<Scalar = f64>>(m: A, g: Generator<f64>) -> Result<(), TestCaseError> {
@@ -79,7 +83,11 @@ fn exp_log_at<A: MotorAlgebra<Scalar = f64>>(m: A, g: Generator<f64>) -> Result<
         let back = A::exp(&g, c).log(c).map_err(|e| TestCaseError::fail(format!("{c:?} log of exp refused: {e}")))?;
         within(&format!("{c:?} log(exp g) - g"), (back - g).amax(), 1e-12)?;
         within(&format!("{c:?} exp Jacobian (relative, central differences)"), exp_jacobian_error::<A>(&g, c), 1e-7)?;
-        within(&format!("{c:?} log Jacobian (relative, central differences)"), log_jacobian_error(&m, c)?, 1e-6)?;
+        within(
+            &format!("{c:?} log Jacobian (relative, central differences)"),
+            log_jacobian_error(&m, c).map_err(log_refused)?,
+            1e-6,
+        )?;
     }
     let half = m.sqrt(LogConvention::Screw).map_err(|e| TestCaseError::fail(format!("sqrt refused: {e}")))?;
     within("sqrt(m)² - m", (half.compose(&half).coefficients() - m.coefficients()).amax(), 1e-12)
@@ -111,7 +119,7 @@ pub fn exp_log_edges<A: MotorAlgebra<Scalar = f64>>() -> Result<(), Failure> {
     let at = |c: LogConvention, g: &Generator<f64>| -> Result<(), TestCaseError> {
         within("exp Jacobian (relative, central differences)", exp_jacobian_error::<A>(g, c), 1e-7)?;
         let m = A::exp(g, c);
-        within("log Jacobian (relative, central differences)", log_jacobian_error(&m, c)?, 1e-7)?;
+        within("log Jacobian (relative, central differences)", log_jacobian_error(&m, c).map_err(log_refused)?, 1e-7)?;
         let back = m.log(c).map_err(|e| TestCaseError::fail(format!("log refused exp(g): {e}")))?;
         within("log(exp g) - g", (back - g).amax(), 1e-14 * (1.0 + g.amax()))
     };

@@ -149,9 +149,10 @@ fn twists<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     [j1, j2, s.relative_twist_jacobian(frame), s.absolute_twist_jacobian(frame)]
 }
 
-/// Relative errors of J1, J2, Jr and Ja (the algebra's own coefficients) against central
-/// differences of M1, M2, Mr and Ma.
-fn analytic_errors<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+/// Relative errors of J1, J2, Jr and Ja (the algebra's own coefficients, J1 and J2 padded to both
+/// arms' columns) in the evaluated state `s` at `q`, against central differences of M1, M2, Mr and
+/// Ma.
+pub fn analytic_jacobian_errors<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     arms: &DualArm<A, B>,
     s: &CdtsState<A, B>,
     q: &[f64],
@@ -307,7 +308,7 @@ fn dual_arm_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
             )?;
         }
     }
-    for (k, e) in analytic_errors(&arms, &s, &d.q).into_iter().enumerate() {
+    for (k, e) in analytic_jacobian_errors(&arms, &s, &d.q).into_iter().enumerate() {
         within(&format!("{b} {c:?} analytic Jacobian of {} (relative, central differences)", names[k]), e, 1e-6)?;
     }
     within(

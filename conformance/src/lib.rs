@@ -139,6 +139,8 @@ macro_rules! conformance_tests {
             fn config() -> $crate::Config {
                 $config
             }
+            // Expands only into `#[test]` functions: a failed check fails its test, by panicking
+            // with the failure's message, which is how the test harness reports one.
             fn check(result: Result<(), $crate::Failure>) {
                 if let Err(failure) = result {
                     panic!("{failure}");

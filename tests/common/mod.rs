@@ -29,9 +29,7 @@ impl Drop for TempDir {
     }
 }
 
-use cdts_algebra::finite_difference::{central_jacobian, relative_error};
 use cdts_algebra::{LogConvention, MotorAlgebra};
-use cdts_core::kinematics::AnalyticJacobian;
 use cdts_core::space::{CdtsBackend, DualArm};
 use nalgebra::{DMatrix, DVector};
 
@@ -62,18 +60,9 @@ pub fn to_d<const N: usize>(v: &nalgebra::SVector<f64, N>) -> DVector<f64> {
     DVector::from_iterator(N, v.iter().copied())
 }
 
-/// Relative error of the trait's log Jacobian against central differences.
+/// Relative error of the trait's log Jacobian against central differences (the suite's).
 pub fn log_jacobian_error<A: MotorAlgebra<Scalar = f64>>(m: &A, c: LogConvention) -> f64 {
-    let (_, j) = m.log_with_jacobian(c).expect("unit motor");
-    let f = |x: &DVector<f64>| {
-        to_d(
-            &A::from_coefficients(&nalgebra::SVector::<f64, 8>::from_iterator(x.iter().copied()))
-                .log_with_jacobian_unchecked(c)
-                .0,
-        )
-    };
-    let fd = central_jacobian(f, &to_d(&m.coefficients()), 1e-7);
-    relative_error(&DMatrix::from_iterator(6, 8, j.iter().copied()), &fd)
+    cdts_conformance::algebra::log_jacobian_error(m, c).expect("unit motor")
 }
 
 /// `|a - b|` up to the double-cover sign.
@@ -81,33 +70,10 @@ pub fn pose_distance(a: &nalgebra::SVector<f64, 8>, b: &nalgebra::SVector<f64, 8
     (a - b).amax().min((a + b).amax())
 }
 
-/// Relative errors of J1, J2 (padded to 8 x 2n), Jr and Ja against central differences at `q`.
+/// Relative errors of J1, J2 (padded to 8 x 2n), Jr and Ja against central differences at `q`
+/// (the suite's).
 pub fn cdts_fd_errors<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(arms: &DualArm<A, B>, q: &[f64]) -> [f64; 4] {
     let mut s = arms.state();
     arms.evaluate(q, &mut s).unwrap();
-    let eval = |which: usize| {
-        move |x: &DVector<f64>| {
-            let mut t = arms.state();
-            arms.evaluate(x.as_slice(), &mut t).unwrap();
-            let m = [t.arm1.ee, t.arm2.ee, t.relative, t.absolute][which];
-            let ref_m = [s.arm1.ee, s.arm2.ee, s.relative, s.absolute][which];
-            // Keep the branch of the double cover continuous.
-            let c = m.coefficients();
-            let c = if (c - ref_m.coefficients()).amax() > 1.0 { -c } else { c };
-            DVector::from_iterator(8, c.iter().copied())
-        }
-    };
-    let x = DVector::from_column_slice(q);
-    let n1 = arms.arm1.dof();
-    let dense = |j: &AnalyticJacobian<f64>| DMatrix::from_iterator(8, j.ncols(), j.iter().copied());
-    let mut j1 = DMatrix::zeros(8, q.len());
-    j1.columns_mut(0, n1).copy_from(&dense(&s.arm1.jacobian));
-    let mut j2 = DMatrix::zeros(8, q.len());
-    j2.columns_mut(n1, arms.arm2.dof()).copy_from(&dense(&s.arm2.jacobian));
-    [
-        relative_error(&j1, &central_jacobian(eval(0), &x, 1e-6)),
-        relative_error(&j2, &central_jacobian(eval(1), &x, 1e-6)),
-        relative_error(&dense(&s.relative_jacobian), &central_jacobian(eval(2), &x, 1e-6)),
-        relative_error(&dense(&s.absolute_jacobian), &central_jacobian(eval(3), &x, 1e-6)),
-    ]
+    cdts_conformance::kinematics::analytic_jacobian_errors(arms, &s, q)
 }
