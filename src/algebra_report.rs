@@ -1,7 +1,7 @@
 //! `cdts algebra`: a self-check of the motor algebras (CGA, DQ, PGA) and of their isomorphisms.
 
 use crate::rng::SplitMix;
-use cdts_algebra::{check_isomorphism, Isomorphism, LogConvention, MotorAlgebra};
+use cdts_algebra::{check_isomorphism, Isomorphism, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_cga::Motor;
 use cdts_dq::DualQuaternion;
 

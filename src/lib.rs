@@ -17,3 +17,6 @@ pub use cdts_api::dynamics as dynamics_cli;
 pub use cdts_api::{batch, eval, registry, schema, with_algebra};
 /// The experiments, from their own crate.
 pub use cdts_experiments as experiments;
+
+/// The most random configurations a report takes (`--samples`).
+pub const MAX_SAMPLES: u64 = 100_000;

@@ -69,23 +69,7 @@ enum Command {
     /// mpc_step), algebra and backend, the operations counted by running the code, the median
     /// time, the largest relative error against double-double (random and hard configurations)
     /// and of f32 against f64; then the expressiveness table of `cdts tasks`.
-    Compare {
-        /// Print one JSON object `{kernel: {algebra: {backend: {"mul", "add", "div", "sqrt",
-        /// "trig", "ns", "max_rel_error", ...}}}}` (`null` where an algebra lacks the kernel).
-        #[arg(long)]
-        json: bool,
-        /// Measurement time per kernel, algebra and backend, in milliseconds (1 to 60000).
-        #[arg(long, default_value_t = 100, value_parser = clap::value_parser!(u64).range(1..=60_000))]
-        millis: u64,
-        /// Random configurations for the precision (and the expressiveness table), besides the
-        /// hard cases (1 to 100000).
-        #[arg(long, default_value_t = 32, value_parser = samples_range())]
-        samples: usize,
-        /// Also write `compare.json` (the report) and `compare.svg` (the chart of the operation
-        /// counts) into this directory, from the same run.
-        #[arg(long)]
-        out: Option<std::path::PathBuf>,
-    },
+    Compare(cdts::compare::command::CompareArgs),
     /// Rigid-body dynamics as a batch: reads {"robot", "gravity", "samples": [{"q", "v", "a",
     /// "tau"}]} on stdin and writes RNEA torques, mass matrices, gravity torques and forward
     /// dynamics accelerations as JSON on stdout.
@@ -137,7 +121,7 @@ enum Command {
 
 /// The bound of every `--samples`: a report over more random configurations says nothing more,
 /// and the run's time and memory stay bounded.
-const MAX_SAMPLES: u64 = 100_000;
+use cdts::MAX_SAMPLES;
 
 fn samples_range() -> clap::builder::RangedU64ValueParser<usize> {
     clap::builder::RangedU64ValueParser::<usize>::new().range(1..=MAX_SAMPLES)
@@ -244,34 +228,6 @@ fn emit(out: &mut dyn std::io::Write, text: &str) -> Result<(), String> {
     out.write_all(text.as_bytes()).and_then(|_| out.flush()).map_err(|e| format!("cannot write the response: {e}"))
 }
 
-/// `cdts compare`: the report to `out` (JSON or text), and its files into `dir`.
-fn compare(
-    out: &mut dyn std::io::Write,
-    json: bool,
-    millis: u64,
-    samples: usize,
-    dir: Option<&std::path::Path>,
-) -> Result<(), String> {
-    if let Some(dir) = dir {
-        cdts::files::check_output_dir(dir)?;
-    }
-    let options = cdts::compare::Options { budget: std::time::Duration::from_millis(millis), samples };
-    let report = cdts::compare::run(options, |k| eprintln!("cdts compare: {k}"))?;
-    let json_text = serde_json::to_string(&report).map_err(|e| e.to_string())? + "\n";
-    if let Some(dir) = dir {
-        let write = |name: &str, text: &str| {
-            let path = dir.join(name);
-            std::fs::create_dir_all(dir)
-                .and_then(|_| std::fs::write(&path, text))
-                .map_err(|e| format!("cannot write {}: {e}", path.display()))
-        };
-        write("compare.json", &json_text)?;
-        write("compare.svg", &cdts::compare::chart::svg(&report))?;
-    }
-    let text = if json { json_text } else { cdts::compare::text(&report, samples)? };
-    emit(out, &text)
-}
-
 /// `cdts view`: the result's 3-D page, next to it (`.html`), at `out`, or to standard output.
 fn view(
     stdout: &mut dyn std::io::Write,
@@ -350,8 +306,8 @@ fn main() -> ExitCode {
             };
             emit(out, &text)
         }),
-        Command::Compare { json, millis, samples, out: dir } => {
-            report("compare", |out| compare(out, json, millis, samples, dir.as_deref()))
+        Command::Compare(args) => {
+            report("compare", |out| cdts::compare::command::command(out, &args, &cdts::compare::builtin()))
         }
         Command::Dynamics { backend } => report("dynamics", |out| {
             cdts::dynamics_cli::run(std::io::stdin().lock(), out, backend.map(Into::into)).map_err(|e| e.to_string())

@@ -6,7 +6,7 @@
 //! the same iterates.
 
 use crate::rng::SplitMix;
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, RigidMotion};
 use cdts_api::tasks::{expression, TaskBuilder, TaskKind, TaskSpec};
 use cdts_cga::Motor;
 use cdts_conformal::{ConformalDualArm, ConformalState};

@@ -6,7 +6,7 @@ use cdts_algebra::MotorChart;
 mod common;
 
 use cdts_algebra::finite_difference::relative_error;
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, MotorAlgebra, RigidMotion};
 use cdts_api::each_backend;
 use cdts_cga::Motor;
 use cdts_core::kinematics::{Chain, TwistFrame};

@@ -2,7 +2,7 @@
 
 mod common;
 
-use cdts_algebra::{Isomorphism, LogConvention, MotorAlgebra};
+use cdts_algebra::{Isomorphism, LogConvention, RigidMotion};
 use cdts_cga::Motor;
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};

@@ -4,7 +4,7 @@
 use cdts_algebra::MotorChart;
 mod common;
 
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, RigidMotion};
 use cdts_cga::Motor;
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};
@@ -193,7 +193,10 @@ fn the_response_is_written_as_it_is_computed_and_equals_the_library() {
     let library = cdts::eval::evaluate(&parsed, cdts::eval::Overrides::default()).unwrap();
     assert_eq!(streamed, serde_json::to_value(&library).unwrap());
     assert_eq!(library.log, LogConvention::Screw.name());
-    assert_eq!(library.motor_basis, cdts_dq::DualQuaternion::<f64>::BASIS.map(String::from).to_vec());
+    assert_eq!(
+        library.motor_basis,
+        cdts_dq::DualQuaternion::<f64>::BASIS.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    );
 }
 
 #[test]

@@ -5,7 +5,7 @@
 use cdts::compare::kernels::KINEMATIC_KERNELS;
 use cdts::compare::{self, entry, Report, ALGEBRAS, SOLVE_KERNELS};
 use cdts_algebra::counted::Counted;
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra, Scalar};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra, RigidMotion, Scalar};
 use cdts_api::registry::Algebra;
 use cdts_api::tasks::{motor_expression, motor_task, MotorTasks, TaskBuildError, TaskKind, TaskSpec};
 use cdts_conformal::ConformalBackend;
@@ -22,14 +22,13 @@ struct Wrapped<T: Scalar>(cdts_dq::DualQuaternion<T>);
 
 type Dq<T> = cdts_dq::DualQuaternion<T>;
 
-impl<T: Scalar> MotorAlgebra for Wrapped<T> {
+impl<T: Scalar> RigidMotion for Wrapped<T> {
     type Scalar = T;
+    type Coefficients = cdts_algebra::Coefficients<T>;
     const NAME: &'static str = "twin";
-    const BASIS: [&'static str; 8] = Dq::<T>::BASIS;
+    const BASIS: &'static [&'static str] = Dq::<T>::BASIS;
     const GENERATOR_BASIS: [&'static str; 6] = Dq::<T>::GENERATOR_BASIS;
-    const CHART: cdts_algebra::Chart<8> = Dq::<T>::CHART;
     const GENERATOR_CHART: cdts_algebra::Chart<6> = Dq::<T>::GENERATOR_CHART;
-    const PRODUCTS: cdts_algebra::sparse::BladeProducts = Dq::<T>::PRODUCTS;
     fn from_coefficients(c: &cdts_algebra::Coefficients<T>) -> Self {
         Wrapped(Dq::from_coefficients(c))
     }
@@ -48,9 +47,6 @@ impl<T: Scalar> MotorAlgebra for Wrapped<T> {
     fn translation_rate(&self, rate: &Self) -> nalgebra::Vector3<T> {
         self.0.translation_rate(&rate.0)
     }
-    fn twist_of(line: &Self) -> nalgebra::SVector<T, 6> {
-        Dq::twist_of(&line.0)
-    }
     fn hemisphere(&self) -> T {
         self.0.hemisphere()
     }
@@ -66,6 +62,15 @@ impl<T: Scalar> MotorAlgebra for Wrapped<T> {
     }
     fn log_with_jacobian_unchecked(&self, c: LogConvention) -> cdts_algebra::LogWithJacobian<T> {
         self.0.log_with_jacobian_unchecked(c)
+    }
+    cdts_algebra::blade_motion!(T);
+}
+
+impl<T: Scalar> MotorAlgebra for Wrapped<T> {
+    const CHART: cdts_algebra::Chart<8> = Dq::<T>::CHART;
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = Dq::<T>::PRODUCTS;
+    fn twist_of(line: &Self) -> nalgebra::SVector<T, 6> {
+        Dq::twist_of(&line.0)
     }
 }
 

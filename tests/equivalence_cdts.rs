@@ -15,7 +15,7 @@ use cdts_core::space::CdtsBackend;
 mod common;
 
 use cdts_algebra::{
-    Backend, Chart, Coefficients, ExpJacobian, Generator, LogConvention, LogWithJacobian, MotorAlgebra,
+    Backend, Chart, Coefficients, ExpJacobian, Generator, LogConvention, LogWithJacobian, MotorAlgebra, RigidMotion,
 };
 use cdts_cga::Motor;
 use cdts_cga::{Line, Plane, Point, Sphere};
@@ -344,14 +344,13 @@ fn off<const N: usize>(mut x: nalgebra::SVector<f64, N>, i: usize, on: bool) -> 
     x
 }
 
-impl<const K: u8> MotorAlgebra for Mutant<K> {
+impl<const K: u8> RigidMotion for Mutant<K> {
     type Scalar = f64;
+    type Coefficients = cdts_algebra::Coefficients<f64>;
     const NAME: &'static str = "mutant";
-    const BASIS: [&'static str; 8] = Cga::BASIS;
+    const BASIS: &'static [&'static str] = Cga::BASIS;
     const GENERATOR_BASIS: [&'static str; 6] = Cga::GENERATOR_BASIS;
-    const CHART: Chart<8> = if K == 0 { flipped_chart() } else { Cga::CHART };
     const GENERATOR_CHART: Chart<6> = Cga::GENERATOR_CHART;
-    const PRODUCTS: cdts_algebra::sparse::BladeProducts = if K == 10 { flipped_table() } else { Cga::PRODUCTS };
     fn from_coefficients(c: &Coefficients<f64>) -> Self {
         Mutant(Cga::from_coefficients(c))
     }
@@ -394,11 +393,17 @@ impl<const K: u8> MotorAlgebra for Mutant<K> {
     fn translation_rate(&self, rate: &Self) -> Vector3<f64> {
         self.0.translation_rate(&rate.0) * if K == 7 { 2.001 } else { 1.0 }
     }
-    fn twist_of(line: &Self) -> nalgebra::SVector<f64, 6> {
-        off(Cga::twist_of(&line.0), 0, K == 9)
-    }
     fn hemisphere(&self) -> f64 {
         self.0.hemisphere()
+    }
+    cdts_algebra::blade_motion!(f64);
+}
+
+impl<const K: u8> MotorAlgebra for Mutant<K> {
+    const CHART: Chart<8> = if K == 0 { flipped_chart() } else { Cga::CHART };
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = if K == 10 { flipped_table() } else { Cga::PRODUCTS };
+    fn twist_of(line: &Self) -> nalgebra::SVector<f64, 6> {
+        off(Cga::twist_of(&line.0), 0, K == 9)
     }
 }
 

@@ -4,9 +4,9 @@
 
 use cdts::experiments::{run_experiment, Experiment, Solve};
 use cdts_algebra::LogConvention;
-use cdts_algebra::MotorAlgebra as _;
 use cdts_algebra::MotorChart;
 use cdts_algebra::Native;
+use cdts_algebra::RigidMotion as _;
 use cdts_core::space::CdtsState;
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;

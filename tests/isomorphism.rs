@@ -5,7 +5,7 @@
 use cdts_algebra::MotorChart;
 mod common;
 
-use cdts_algebra::{check_isomorphism, Isomorphism, LogConvention, MotorAlgebra};
+use cdts_algebra::{check_isomorphism, Isomorphism, LogConvention, RigidMotion};
 use cdts_cga::Motor;
 use cdts_dq::DualQuaternion;
 use common::*;

@@ -6,7 +6,7 @@ use cdts_algebra::finite_difference::central_jacobian;
 use cdts_algebra::MotorBackend;
 use cdts_algebra::MotorChart;
 use cdts_algebra::Native;
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_api::each_backend;
 use cdts_conformal::ConformalBackend;
 use cdts_core::kinematics::Chain;

@@ -3,7 +3,7 @@
 //! generated kernel says it costs, and the counts of each algebra's own exp and log are reported.
 
 use cdts_algebra::counted::{count, Counted, Ops};
-use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
+use cdts_algebra::{Generator, LogConvention, MotorAlgebra, RigidMotion};
 
 type Cga = cdts_cga::Motor<Counted>;
 type Dq = cdts_dq::DualQuaternion<Counted>;

@@ -6,7 +6,7 @@ mod common;
 
 use cdts_algebra::conformance::own_readings_disagreement;
 use cdts_algebra::own::chart_conversions;
-use cdts_algebra::{Canonical, Generator, LogConvention, MotorAlgebra, Native};
+use cdts_algebra::{Canonical, Generator, LogConvention, MotorAlgebra, Native, RigidMotion};
 use cdts_core::kinematics::{Chain, TwistFrame};
 use cdts_core::robot::Pose;
 use cdts_core::space::CdtsBackend;

@@ -6,7 +6,8 @@
 use cdts_algebra::MotorChart;
 mod common;
 
-use cdts_algebra::{AlgebraError, Coefficients, Generator, LogConvention, MotorAlgebra};
+use cdts_algebra::BladeMatrices;
+use cdts_algebra::{AlgebraError, Coefficients, Generator, LogConvention, RigidMotion};
 use cdts_cga::Motor;
 use cdts_dq::DualQuaternion;
 use common::*;

@@ -6,7 +6,7 @@ use cdts_api::each_backend;
 use cdts_core::space::CdtsBackend;
 mod common;
 
-use cdts_algebra::{Isomorphism, LogConvention, MotorAlgebra};
+use cdts_algebra::{Isomorphism, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_cga::Motor;
 use cdts_core::kinematics::{AnalyticJacobian, Chain};
 use cdts_core::robot::{panda, Pose};
@@ -27,7 +27,9 @@ fn dq_robotics_pair<A: MotorAlgebra<Scalar = f64>>(c: LogConvention) -> DualArm<
 }
 
 fn mapped<A: MotorAlgebra<Scalar = f64>>(j: &AnalyticJacobian<f64>, sign: f64) -> DMatrix<f64> {
-    DMatrix::from_fn(8, j.ncols(), |r, k| Isomorphism::<A, Dq>::map_coefficients(&j.column(k).into_owned())[r] * sign)
+    DMatrix::from_fn(8, j.ncols(), |r, k| {
+        Isomorphism::<A, Dq>::map_coefficients(&j.fixed_view::<8, 1>(0, k).into_owned())[r] * sign
+    })
 }
 
 fn against_dq_robotics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() -> f64 {

@@ -7,7 +7,7 @@ use cdts_api::each_backend;
 use cdts_core::space::CdtsBackend;
 mod common;
 
-use cdts_algebra::{Isomorphism, MotorAlgebra};
+use cdts_algebra::{Isomorphism, MotorAlgebra, RigidMotion};
 use cdts_cga::Motor;
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};
@@ -37,7 +37,8 @@ fn gafro_and_pinocchio<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() {
         assert!(pose_distance(&ours, &theirs) < 1e-12, "{}: ee motor", A::NAME);
         // The analytic Jacobian, mapped to CGA, with the same sign as the motor.
         let sign = if (ours - theirs).amax() < 1e-9 { 1.0 } else { -1.0 };
-        let jac = DMatrix::from_fn(8, 7, |r, k| to_cga(&state.jacobian.column(k).into_owned())[r] * sign);
+        let jac =
+            DMatrix::from_fn(8, 7, |r, k| to_cga(&state.jacobian.fixed_view::<8, 1>(0, k).into_owned())[r] * sign);
         assert!(max_diff(&jac, &matrix(&g["analytic_jacobian"])) < 1e-12, "{}: analytic Jacobian", A::NAME);
         assert!(
             max_diff(&DMatrix::from_iterator(4, 4, state.ee.to_homogeneous().iter().copied()), &matrix(&g["ee_T"]))
@@ -77,7 +78,7 @@ fn dq_robotics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() {
         let theirs = nalgebra::SVector::<f64, 8>::from_iterator(numbers(&d["fkm"]));
         assert!(pose_distance(&ours, &theirs) < 1e-12, "{}: fkm", A::NAME);
         let sign = if (ours - theirs).amax() < 1e-9 { 1.0 } else { -1.0 };
-        let jac = DMatrix::from_fn(8, 7, |r, k| to_dq(&state.jacobian.column(k).into_owned())[r] * sign);
+        let jac = DMatrix::from_fn(8, 7, |r, k| to_dq(&state.jacobian.fixed_view::<8, 1>(0, k).into_owned())[r] * sign);
         assert!(max_diff(&jac, &matrix(&d["pose_jacobian"])) < 1e-12, "{}: pose_jacobian", A::NAME);
         for (name, frame) in [("panda_link8", "panda_link8"), ("panda_hand", "panda_hand")] {
             let c = Chain::<A>::new(panda(frame).unwrap(), &Pose::identity()).with_backend::<B>();

@@ -10,7 +10,7 @@ use cdts_api::each_backend;
 use cdts_conformal::ConformalBackend;
 mod common;
 
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, RigidMotion};
 use cdts_cga::Motor;
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, Pose};

@@ -6,7 +6,7 @@
 use cdts_algebra::Canonical;
 use cdts_algebra::MotorBackend;
 use cdts_algebra::Native;
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, MotorAlgebra, RigidMotion};
 use cdts_api::each_backend;
 use cdts_conformal::similarity::{CooperativeSimilarityState, SimilarityError};
 use cdts_core::dynamics::Dynamics;

@@ -7,7 +7,7 @@
 use cdts_algebra::finite_difference::central_jacobian;
 use cdts_algebra::MotorBackend;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{ConformalPrimitive, LogConvention, MotorAlgebra, Native, Similarity};
+use cdts_algebra::{ConformalPrimitive, LogConvention, Native, RigidMotion, Similarity};
 use cdts_api::each_backend;
 use cdts_conformal::cooperative_tasks::{circle_similarity, Containment, Coordinates, Radius, ReachSimilarity};
 use cdts_conformal::similarity::{CooperativeSimilarityState, SimilarityError};

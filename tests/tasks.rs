@@ -11,7 +11,7 @@ mod common;
 
 use cdts::tasks_report::NormalEquations;
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, MotorAlgebra, RigidMotion};
 use cdts_cga::{Circle, Line, Motor, Plane, Point, PointPair, Primitive, Sphere};
 use cdts_conformal::tasks::{self as conformal, axis_line};
 use cdts_conformal::ConformalDualArm;

@@ -10,10 +10,8 @@
 //! same numbers for every algebra up to that permutation.
 
 use crate::canonical::{self, LogConvention};
-use crate::chart::jacobian_to_own;
 use crate::error::AlgebraError;
-use crate::motor::{ExpJacobian, Generator, LogWithJacobian, MotorAlgebra};
-use crate::MotorChart;
+use crate::motor::{ExpJacobianOf, Generator, LogWithJacobianOf, RigidMotion};
 use std::fmt;
 use std::str::FromStr;
 
@@ -49,13 +47,13 @@ pub trait MotorBackend: Copy + Default + fmt::Debug + Send + Sync + 'static {
     const NAME: Backend;
 
     /// `exp(g)` and its Jacobian.
-    fn exp_with_jacobian<A: MotorAlgebra>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobian<A::Scalar>);
+    fn exp_with_jacobian<A: RigidMotion>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobianOf<A>);
 
     /// `log(m)` and its Jacobian, without the unit check.
-    fn log_with_jacobian_unchecked<A: MotorAlgebra>(m: &A, c: LogConvention) -> LogWithJacobian<A::Scalar>;
+    fn log_with_jacobian_unchecked<A: RigidMotion>(m: &A, c: LogConvention) -> LogWithJacobianOf<A>;
 
     /// `log(m)`: finite unit motors only.
-    fn log<A: MotorAlgebra>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError>;
+    fn log<A: RigidMotion>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError>;
 }
 
 /// Each algebra in its own terms: its product for every composition, its own exp and log.
@@ -70,17 +68,17 @@ impl MotorBackend for Native {
     const NAME: Backend = Backend::Native;
 
     #[inline]
-    fn exp_with_jacobian<A: MotorAlgebra>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobian<A::Scalar>) {
+    fn exp_with_jacobian<A: RigidMotion>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobianOf<A>) {
         A::exp_with_jacobian(g, c)
     }
 
     #[inline]
-    fn log_with_jacobian_unchecked<A: MotorAlgebra>(m: &A, c: LogConvention) -> LogWithJacobian<A::Scalar> {
+    fn log_with_jacobian_unchecked<A: RigidMotion>(m: &A, c: LogConvention) -> LogWithJacobianOf<A> {
         m.log_with_jacobian_unchecked(c)
     }
 
     #[inline]
-    fn log<A: MotorAlgebra>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
+    fn log<A: RigidMotion>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
         m.log(c)
     }
 }
@@ -89,17 +87,17 @@ impl MotorBackend for Canonical {
     const NAME: Backend = Backend::Canonical;
 
     #[inline]
-    fn exp_with_jacobian<A: MotorAlgebra>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobian<A::Scalar>) {
+    fn exp_with_jacobian<A: RigidMotion>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobianOf<A>) {
         chart_exp_with_jacobian(g, c)
     }
 
     #[inline]
-    fn log_with_jacobian_unchecked<A: MotorAlgebra>(m: &A, c: LogConvention) -> LogWithJacobian<A::Scalar> {
+    fn log_with_jacobian_unchecked<A: RigidMotion>(m: &A, c: LogConvention) -> LogWithJacobianOf<A> {
         chart_log_with_jacobian_unchecked(m, c)
     }
 
     #[inline]
-    fn log<A: MotorAlgebra>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
+    fn log<A: RigidMotion>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
         chart_log(m, c)
     }
 }
@@ -123,7 +121,7 @@ impl FromStr for Backend {
 
 /// `log(m)` through the chart: finite unit motors only.
 #[inline]
-pub fn chart_log<A: MotorAlgebra>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
+pub fn chart_log<A: RigidMotion>(m: &A, c: LogConvention) -> Result<Generator<A::Scalar>, AlgebraError> {
     let x = m.to_canonical();
     canonical::check_loggable(&x, "log")?;
     Ok(A::GENERATOR_CHART.from_canonical(&canonical::log_unchecked(&x, c)))
@@ -131,23 +129,21 @@ pub fn chart_log<A: MotorAlgebra>(m: &A, c: LogConvention) -> Result<Generator<A
 
 /// `exp(g)` through the chart.
 #[inline]
-pub fn chart_exp<A: MotorAlgebra>(g: &Generator<A::Scalar>, c: LogConvention) -> A {
+pub fn chart_exp<A: RigidMotion>(g: &Generator<A::Scalar>, c: LogConvention) -> A {
     A::from_canonical(&canonical::exp(&A::GENERATOR_CHART.to_canonical(g), c))
 }
 
 /// `exp(g)` and its Jacobian through the chart (own coordinates on both sides).
 #[inline]
-pub fn chart_exp_with_jacobian<A: MotorAlgebra>(
-    g: &Generator<A::Scalar>,
-    c: LogConvention,
-) -> (A, ExpJacobian<A::Scalar>) {
+pub fn chart_exp_with_jacobian<A: RigidMotion>(g: &Generator<A::Scalar>, c: LogConvention) -> (A, ExpJacobianOf<A>) {
     let (m, j) = canonical::exp_with_jacobian(&A::GENERATOR_CHART.to_canonical(g), c);
-    (A::from_canonical(&m), jacobian_to_own(&j, &A::CHART, &A::GENERATOR_CHART))
+    let own = A::from_canonical(&m);
+    (own, own.exp_jacobian_to_own(&j))
 }
 
 /// `log(m)` and its Jacobian through the chart, without the unit check.
 #[inline]
-pub fn chart_log_with_jacobian_unchecked<A: MotorAlgebra>(m: &A, c: LogConvention) -> LogWithJacobian<A::Scalar> {
+pub fn chart_log_with_jacobian_unchecked<A: RigidMotion>(m: &A, c: LogConvention) -> LogWithJacobianOf<A> {
     let (g, j) = canonical::log_with_jacobian_unchecked(&m.to_canonical(), c);
-    (A::GENERATOR_CHART.from_canonical(&g), jacobian_to_own(&j, &A::GENERATOR_CHART, &A::CHART))
+    (A::GENERATOR_CHART.from_canonical(&g), m.log_jacobian_to_own(&j))
 }

@@ -60,7 +60,7 @@ impl LogConvention {
 }
 
 /// `+1` or `-1`: the sign that puts the canonical motor `x` in the identity's hemisphere (rotation
-/// angle in `[0, π]`; see [`crate::MotorAlgebra::hemisphere`]). The scalar part decides; on the
+/// angle in `[0, π]`; see [`crate::RigidMotion::hemisphere`]). The scalar part decides; on the
 /// equator the first non-zero rotation coefficient does, so that `x` and `-x` always get
 /// opposite signs.
 #[inline]

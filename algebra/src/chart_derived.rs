@@ -1,39 +1,29 @@
-//! [`MotorChart`]: what every [`MotorAlgebra`] gets through its chart, written once for all of
-//! them — the identity, conversions from and to rotations, translations and homogeneous matrices,
-//! the multiplication matrices, powers, the hemisphere, normalization and the twists of a motion.
-//! None of it is an algebra's own operation: each reads or writes the canonical coefficients
-//! (`MotorAlgebra::CHART`) or composes the algebra's own product, exp and log. The blanket
-//! implementation below is the only one, so no algebra can replace these with its own.
+//! [`MotorChart`]: what every [`RigidMotion`] gets through its chart, written once for all of
+//! them — the identity, conversions from and to rotations, translations and homogeneous
+//! matrices, powers, the hemisphere and normalization; and [`BladeMatrices`]: the multiplication
+//! matrices of an 8-blade [`MotorAlgebra`] and the rate of a twist. None of it is a
+//! representation's own operation: each reads or writes the canonical coefficients
+//! ([`RigidMotion::to_canonical`]) or composes the representation's own product, exp and log.
+//! The blanket implementations below are the only ones, so no representation can replace these
+//! with its own.
 
 use crate::canonical;
 use crate::error::AlgebraError;
-use crate::motor::{Coefficients, MotorAlgebra};
+use crate::motor::{Coefficients, MotorAlgebra, RigidMotion};
 use crate::scalar::lit;
 use crate::LogConvention;
 use nalgebra::ComplexField;
 use nalgebra::{Matrix3, Matrix4, Quaternion, SMatrix, SVector, Unit, UnitQuaternion, Vector3, Vector4};
 use num_traits::{One, Zero};
 
-/// The chart-derived operations of every [`MotorAlgebra`] (module documentation).
-pub trait MotorChart: MotorAlgebra {
+/// The chart-derived operations of every [`RigidMotion`] (module documentation).
+pub trait MotorChart: RigidMotion {
     /// The identity motor.
     #[inline]
     fn identity() -> Self {
         let mut c = SVector::<Self::Scalar, 8>::zeros();
         c[0] = Self::Scalar::one();
         Self::from_canonical(&c)
-    }
-
-    /// The element with these canonical (dual-quaternion `vec8`) coefficients.
-    #[inline]
-    fn from_canonical(c: &Coefficients<Self::Scalar>) -> Self {
-        Self::from_coefficients(&Self::CHART.from_canonical(c))
-    }
-
-    /// The canonical (dual-quaternion `vec8`) coefficients.
-    #[inline]
-    fn to_canonical(&self) -> Coefficients<Self::Scalar> {
-        Self::CHART.to_canonical(&self.coefficients())
     }
 
     /// The motor that rotates by `rotation` and then translates by `translation`.
@@ -83,25 +73,6 @@ pub trait MotorChart: MotorAlgebra {
         h
     }
 
-    /// `H⁺(self)`: `coefficients(self * b) = H⁺ coefficients(b)` (DQ Robotics' `hamiplus8`),
-    /// from the algebra's own blade table.
-    fn left_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
-        crate::own::left_matrix(self)
-    }
-
-    /// `H⁻(self)`: `coefficients(a * self) = H⁻ coefficients(a)` (DQ Robotics' `haminus8`), from
-    /// the algebra's own blade table.
-    fn right_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
-        crate::own::right_matrix(self)
-    }
-
-    /// The matrix of the reverse: `coefficients(reverse(a)) = R coefficients(a)`.
-    fn reverse_matrix() -> SMatrix<Self::Scalar, 8, 8> {
-        SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
-            Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one())).reverse().coefficients()
-        }))
-    }
-
     /// `self^p = exp(p log self)`.
     #[inline]
     fn pow(&self, p: Self::Scalar, convention: LogConvention) -> Result<Self, AlgebraError> {
@@ -115,12 +86,12 @@ pub trait MotorChart: MotorAlgebra {
         self.pow(lit(0.5), convention)
     }
 
-    /// `M` or `-M`, whichever lies in the identity's hemisphere ([`MotorAlgebra::hemisphere`]):
+    /// `M` or `-M`, whichever lies in the identity's hemisphere ([`RigidMotion::hemisphere`]):
     /// the same pose, with a rotation angle in `[0, π]` (the shortest path).
     #[inline]
     fn with_positive_scalar(&self) -> Self {
         if self.hemisphere() < Self::Scalar::zero() {
-            Self::from_coefficients(&(-self.coefficients()))
+            self.antipode()
         } else {
             *self
         }
@@ -149,8 +120,33 @@ pub trait MotorChart: MotorAlgebra {
         let (rot, t) = self.to_rotation_translation();
         rot * x + t
     }
+}
 
-    /// The inverse of [`MotorAlgebra::spatial_twist`]: the rate `Ṁ = ½ ξ M` of the motion with
+impl<A: RigidMotion> MotorChart for A {}
+
+/// The multiplication matrices of an 8-blade [`MotorAlgebra`], from its blade table, and the rate
+/// of a twist through its chart (module documentation).
+pub trait BladeMatrices: MotorAlgebra {
+    /// `H⁺(self)`: `coefficients(self * b) = H⁺ coefficients(b)` (DQ Robotics' `hamiplus8`),
+    /// from the algebra's own blade table.
+    fn left_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
+        crate::own::left_matrix(self)
+    }
+
+    /// `H⁻(self)`: `coefficients(a * self) = H⁻ coefficients(a)` (DQ Robotics' `haminus8`), from
+    /// the algebra's own blade table.
+    fn right_matrix(&self) -> SMatrix<Self::Scalar, 8, 8> {
+        crate::own::right_matrix(self)
+    }
+
+    /// The matrix of the reverse: `coefficients(reverse(a)) = R coefficients(a)`.
+    fn reverse_matrix() -> SMatrix<Self::Scalar, 8, 8> {
+        SMatrix::from_columns(&core::array::from_fn::<_, 8, _>(|j| {
+            Self::from_coefficients(&Coefficients::ith(j, Self::Scalar::one())).reverse().coefficients()
+        }))
+    }
+
+    /// The inverse of [`RigidMotion::spatial_twist`]: the rate `Ṁ = ½ ξ M` of the motion with
     /// spatial twist `[v; ω]` (`ξ = ω + ε v` in the canonical chart).
     #[inline]
     fn rate_from_spatial_twist(&self, twist: &SVector<Self::Scalar, 6>) -> Self {
@@ -161,4 +157,4 @@ pub trait MotorChart: MotorAlgebra {
     }
 }
 
-impl<A: MotorAlgebra> MotorChart for A {}
+impl<A: MotorAlgebra> BladeMatrices for A {}

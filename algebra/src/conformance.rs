@@ -92,7 +92,7 @@ pub fn own_readings_disagreement<A: MotorAlgebra<Scalar = f64>>(m: &A, rate: &A)
 /// The largest difference between the factored kernels ([`crate::factored`]) and the algebra's
 /// full product at the unit motor `m = (1 + τ) R`: the split and its composition, the rotor
 /// sandwich of every blade (`R e_k R̃`), a rotor product, and a line moved by the translator
-/// (`T L T̃`), each against [`MotorAlgebra::compose`] of the whole elements.
+/// (`T L T̃`), each against [`RigidMotion::compose`](crate::RigidMotion::compose) of the whole elements.
 pub fn factored_disagreement<A: MotorAlgebra<Scalar = f64>>(m: &A, line: &A) -> f64 {
     use crate::factored::{compose, rotor_product, rotor_sandwich, split, translate_line};
     let c = |x: &A| -> [f64; 8] { x.coefficients().into() };

@@ -1,12 +1,17 @@
 //! # cdts-algebra: the motor-algebra trait layer
 //!
 //! Everything above this crate (kinematics, the cooperative dual-task space, tasks, optimal
-//! control) is written once against [`MotorAlgebra`] and instantiated for each algebra: dual
-//! quaternions (`cdts-dq`) and conformal geometric algebra motors (`cdts-cga`).
+//! control) is written once against [`RigidMotion`] and instantiated for each representation:
+//! dual quaternions (`cdts-dq`), conformal and projective geometric algebra motors (`cdts-cga`,
+//! `cdts-pga`), or one brought from outside (a unit quaternion and a translation, in
+//! `examples/pose-algebra`).
 //!
-//! - [`MotorAlgebra`]: identity, composition, reverse, rotation/translation conversions,
-//!   homogeneous matrices, left/right multiplication matrices, `exp`/`log`/`pow` and the
-//!   Jacobians of exp (8x6) and log (6x8) under either [`LogConvention`].
+//! - [`RigidMotion`]: composition, reverse, `exp`/`log` and their Jacobians in the
+//!   representation's own coefficients ([`CoefficientVector`]: any count), the rates of its
+//!   product, its readings of translation and twists, and its chart onto the unit dual
+//!   quaternion (a smooth map with its differential).
+//! - [`MotorAlgebra`]: an 8-blade motor of a Clifford algebra, with its blade table and a
+//!   constant signed-permutation chart: the sparse kernels and lines as elements.
 //! - [`canonical`]: the exp/log formulas themselves, written once on the unit dual quaternion.
 //! - [`Isomorphism`] and [`check_isomorphism`]: linear maps between algebras and their proof.
 //! - [`finite_difference`]: central differences for the test suites.
@@ -39,11 +44,14 @@ pub mod trig;
 pub use backend::{Backend, Canonical, MotorBackend, Native};
 pub use canonical::{LogConvention, UNIT_TOLERANCE};
 pub use chart::Chart;
-pub use chart_derived::MotorChart;
+pub use chart_derived::{BladeMatrices, MotorChart};
 pub use conformal::{ConformalAlgebra, ConformalPrimitive, RoundReading};
 pub use error::AlgebraError;
 pub use isomorphism::{check_isomorphism, Isomorphism, IsomorphismReport};
-pub use motor::{inverse_of, Coefficients, ExpJacobian, Generator, LogJacobian, LogWithJacobian, MotorAlgebra};
+pub use motor::{
+    inverse_of, CoefficientVector, Coefficients, CoefficientsOf, ExpJacobian, ExpJacobianOf, Generator, LogJacobian,
+    LogJacobianOf, LogWithJacobian, LogWithJacobianOf, MotorAlgebra, RigidMotion, ScalarOf,
+};
 pub use projective::ProjectiveAlgebra;
 pub use scalar::{lit, to_f64, Scalar};
 pub use similarity::{Similarity, SimilarityAlgebra, SimilarityLog};

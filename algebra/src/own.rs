@@ -2,7 +2,7 @@
 //! its product, and the chart readings an algebra without its own falls back on.
 //!
 //! The unit check, the multiplication matrices and the twists of a motion need nothing but the
-//! algebra's product ([`MotorAlgebra::compose`], [`MotorAlgebra::PRODUCTS`]) and its own reading
+//! algebra's product ([`RigidMotion::compose`], [`MotorAlgebra::PRODUCTS`]) and its own reading
 //! of a line ([`MotorAlgebra::twist_of`]). The `chart_*` functions are the defaults of the
 //! readings an algebra is expected to override (translation, its rate, the twist of a line, the
 //! hemisphere); each conversion they make is counted ([`chart_conversions`]), so that a test can
@@ -10,7 +10,9 @@
 
 use crate::canonical::{self, unit_tolerance};
 use crate::error::AlgebraError;
-use crate::motor::{Coefficients, MotorAlgebra};
+use crate::motor::{
+    CoefficientVector, Coefficients, ExpJacobian, ExpJacobianOf, LogJacobian, LogJacobianOf, MotorAlgebra, RigidMotion,
+};
 use crate::scalar::{lit, Scalar};
 use crate::sparse::{central_slots, null_slots, product_on, BladeProducts, SlotMask};
 use nalgebra::{ComplexField, SMatrix, SVector, Vector3};
@@ -134,20 +136,125 @@ pub fn check_loggable<A: MotorAlgebra>(m: &A, operation: &'static str) -> Result
     Ok(())
 }
 
-/// The translation read through the chart (the default of [`MotorAlgebra::translation`]).
-pub fn chart_translation<A: MotorAlgebra>(m: &A) -> Vector3<A::Scalar> {
-    canonical::rotation_translation(&A::CHART.to_canonical(&m.coefficients())).1
+/// Whether `M M̃ = 1` within `tolerance` (and finite), in the algebra's own product.
+#[inline]
+pub fn is_unit<A: MotorAlgebra>(m: &A, tolerance: A::Scalar) -> bool {
+    m.coefficients().iter().all(|x| x.is_finite()) && unit_deviation(m) <= tolerance
+}
+
+/// [`MotorAlgebra::twist_of`] the product `a b` restricted to the line slots: the twist of
+/// `Ṁ M̃` (`a = Ṁ`, `b = M̃`) or `M̃ Ṁ`, in the algebra's own reading of its line.
+#[inline]
+pub fn line_twist<A: MotorAlgebra>(a: &A, b: &A) -> SVector<A::Scalar, 6> {
+    let line = const { crate::sparse::line_slots(&A::PRODUCTS) };
+    let xi = product_on::<A>(&coefficients_of(a), &coefficients_of(b), !0, !0, line);
+    A::twist_of(&A::from_coefficients(&xi.into()))
+}
+
+type Canonical<T> = Coefficients<T>;
+
+fn quaternion_at<T: Scalar>(c: &Canonical<T>, i: usize) -> nalgebra::Vector4<T> {
+    nalgebra::Vector4::new(c[i], c[i + 1], c[i + 2], c[i + 3])
+}
+
+fn conjugate<T: Scalar>(v: nalgebra::Vector4<T>) -> nalgebra::Vector4<T> {
+    nalgebra::Vector4::new(v[0], -v[1], -v[2], -v[3])
+}
+
+/// The canonical product `x y` of two dual quaternions (`vec8`).
+fn canonical_product<T: Scalar>(x: &Canonical<T>, y: &Canonical<T>) -> Canonical<T> {
+    let x: [T; 8] = (*x).into();
+    let y: [T; 8] = (*y).into();
+    crate::quaternion::dual_hamilton(&x, &y).into()
+}
+
+/// The canonical conjugate `r* + ε d*`.
+fn canonical_conjugate<T: Scalar>(x: &Canonical<T>) -> Canonical<T> {
+    Canonical::from_fn(|i, _| if i % 4 == 0 { x[i] } else { -x[i] })
+}
+
+/// The translation read through the chart (the default of [`RigidMotion::translation`]).
+pub fn chart_translation<A: RigidMotion>(m: &A) -> Vector3<A::Scalar> {
+    canonical::rotation_translation(&m.to_canonical()).1
 }
 
 /// `ṫ` through the chart: with `x = r + ε d`, `t = 2 d r̄`, so `ṫ = 2 (ḋ r̄ + d ṙ̄)` (the default
-/// of [`MotorAlgebra::translation_rate`]).
-pub fn chart_translation_rate<A: MotorAlgebra>(m: &A, rate: &A) -> Vector3<A::Scalar> {
-    let (x, dx) = (A::CHART.to_canonical(&m.coefficients()), A::CHART.to_canonical(&rate.coefficients()));
-    let q = |c: &Coefficients<A::Scalar>, i: usize| nalgebra::Vector4::new(c[i], c[i + 1], c[i + 2], c[i + 3]);
-    let conj = |v: nalgebra::Vector4<A::Scalar>| nalgebra::Vector4::new(v[0], -v[1], -v[2], -v[3]);
-    let (r, d, dr, dd) = (q(&x, 0), q(&x, 4), q(&dx, 0), q(&dx, 4));
-    let v = (canonical::quat_mul(&dd, &conj(r)) + canonical::quat_mul(&d, &conj(dr))) * lit::<A::Scalar>(2.0);
+/// of [`RigidMotion::translation_rate`]).
+pub fn chart_translation_rate<A: RigidMotion>(m: &A, rate: &A) -> Vector3<A::Scalar> {
+    let (x, dx) = (m.to_canonical(), m.canonical_rate(rate));
+    let (r, d, dr, dd) = (quaternion_at(&x, 0), quaternion_at(&x, 4), quaternion_at(&dx, 0), quaternion_at(&dx, 4));
+    let v = (canonical::quat_mul(&dd, &conjugate(r)) + canonical::quat_mul(&d, &conjugate(dr))) * lit::<A::Scalar>(2.0);
     Vector3::new(v[1], v[2], v[3])
+}
+
+/// The hemisphere sign read through the chart (the default of [`RigidMotion::hemisphere`]).
+pub fn chart_hemisphere<A: RigidMotion>(m: &A) -> A::Scalar {
+    canonical::hemisphere(&m.to_canonical())
+}
+
+/// The canonical unit check through the chart (the default of [`RigidMotion::check_loggable`]).
+pub fn chart_check_loggable<A: RigidMotion>(m: &A, operation: &'static str) -> Result<(), AlgebraError> {
+    if m.coefficients().as_slice().iter().any(|x| !x.is_finite()) {
+        return Err(AlgebraError::NonFinite { operation });
+    }
+    canonical::check_loggable(&m.to_canonical(), operation)
+}
+
+/// The canonical unit deviation `max(| |r|² - 1 |, |r·d|)` within `tolerance`, through the
+/// chart (the default of [`RigidMotion::is_unit`]).
+pub fn chart_is_unit<A: RigidMotion>(m: &A, tolerance: A::Scalar) -> bool {
+    if m.coefficients().as_slice().iter().any(|x| !x.is_finite()) {
+        return false;
+    }
+    let x = m.to_canonical();
+    let (r, d) = (quaternion_at(&x, 0), quaternion_at(&x, 4));
+    nalgebra::RealField::max((r.norm_squared() - A::Scalar::one()).abs(), r.dot(&d).abs()) <= tolerance
+}
+
+/// The rate of a product through the chart: `product` is `A B`, `(left, right)` are
+/// `(Ẋ_A, X_B)` or `(X_A, Ẋ_B)`, and the canonical rate `left · right` is read back at the
+/// product (the default of [`RigidMotion::compose_moving_left`] and `_right`).
+pub fn chart_compose_rate<A: RigidMotion>(product: &A, left: &Canonical<A::Scalar>, right: &Canonical<A::Scalar>) -> A {
+    product.own_rate(&canonical_product(left, right))
+}
+
+/// The rate of the inverse through the chart: `(X̃)˙ = Ẋ*` (the default of
+/// [`RigidMotion::reverse_rate`]).
+pub fn chart_reverse_rate<A: RigidMotion>(m: &A, rate: &A) -> A {
+    m.reverse().own_rate(&canonical_conjugate(&m.canonical_rate(rate)))
+}
+
+/// A twist through the chart: `2 Ẋ X*` (`spatial`) or `2 X* Ẋ`, read as `[v; ω]` (the defaults
+/// of [`RigidMotion::spatial_twist`] and [`RigidMotion::body_twist`]).
+pub fn chart_twist<A: RigidMotion>(m: &A, rate: &A, spatial: bool) -> SVector<A::Scalar, 6> {
+    let (x, dx) = (canonical_conjugate(&m.to_canonical()), m.canonical_rate(rate));
+    let xi = if spatial { canonical_product(&dx, &x) } else { canonical_product(&x, &dx) };
+    SVector::<A::Scalar, 6>::from([xi[5], xi[6], xi[7], xi[1], xi[2], xi[3]]) * lit::<A::Scalar>(2.0)
+}
+
+/// A canonical exp Jacobian in own coefficients through the chart's differential at `m`
+/// (the default of [`RigidMotion::exp_jacobian_to_own`]): own column `index[i]` is the own rate
+/// of canonical column `i`, times the generator chart's `factor[i]`.
+pub fn chart_exp_jacobian_to_own<A: RigidMotion>(m: &A, canonical: &ExpJacobian<A::Scalar>) -> ExpJacobianOf<A> {
+    let chart = A::GENERATOR_CHART;
+    let mut columns = [<A::Coefficients as CoefficientVector<A::Scalar>>::zeros(); 6];
+    for i in 0..6 {
+        let column: Canonical<A::Scalar> = canonical.column(i).into_owned();
+        columns[chart.index[i]] = m.own_rate(&column).coefficients() * lit::<A::Scalar>(chart.factor[i]);
+    }
+    <A::Coefficients as CoefficientVector<A::Scalar>>::exp_jacobian(columns)
+}
+
+/// A canonical log Jacobian in own coefficients through the chart's differential at `m` (the
+/// default of [`RigidMotion::log_jacobian_to_own`]): column `c` is the canonical Jacobian
+/// applied to the canonical rate of the own direction `e_c`, in own generator coordinates.
+pub fn chart_log_jacobian_to_own<A: RigidMotion>(m: &A, canonical: &LogJacobian<A::Scalar>) -> LogJacobianOf<A> {
+    <A::Coefficients as CoefficientVector<A::Scalar>>::log_jacobian(|c| {
+        let mut direction = <A::Coefficients as CoefficientVector<A::Scalar>>::zeros();
+        direction[c] = A::Scalar::one();
+        let rate = m.canonical_rate(&A::from_coefficients(&direction));
+        A::GENERATOR_CHART.from_canonical(&(canonical * rate))
+    })
 }
 
 /// The twist of a line read through the chart: `Ṁ M̃ = ½(ω + ε v)` (the default of
@@ -155,11 +262,6 @@ pub fn chart_translation_rate<A: MotorAlgebra>(m: &A, rate: &A) -> Vector3<A::Sc
 pub fn chart_twist_of<A: MotorAlgebra>(line: &A) -> SVector<A::Scalar, 6> {
     let xi = A::CHART.to_canonical(&line.coefficients());
     SVector::<A::Scalar, 6>::from([xi[5], xi[6], xi[7], xi[1], xi[2], xi[3]]) * lit::<A::Scalar>(2.0)
-}
-
-/// The hemisphere sign read through the chart (the default of [`MotorAlgebra::hemisphere`]).
-pub fn chart_hemisphere<A: MotorAlgebra>(m: &A) -> A::Scalar {
-    canonical::hemisphere(&A::CHART.to_canonical(&m.coefficients()))
 }
 
 /// The hemisphere rule on the rotation's coefficients as an algebra reads them: `w` the scalar

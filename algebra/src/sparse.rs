@@ -208,7 +208,7 @@ pub fn product_on<A: MotorAlgebra>(
 }
 
 /// The generator coordinates of rotations (bit p: coordinate p), by the algebra's generator
-/// basis ([`MotorAlgebra::GENERATOR_CHART`] says which three coordinates rotate).
+/// basis ([`RigidMotion::GENERATOR_CHART`](crate::RigidMotion::GENERATOR_CHART) says which three coordinates rotate).
 pub const fn rotation_generators(chart: &crate::Chart<6>) -> u8 {
     (1 << chart.index[0]) | (1 << chart.index[1]) | (1 << chart.index[2])
 }

@@ -3,7 +3,7 @@
 //! which runs code written once over `MotorAlgebra` for the algebra a user named. Adding an
 //! algebra to the program is a variant here and an arm in the macro.
 
-use cdts_algebra::MotorAlgebra;
+use cdts_algebra::RigidMotion;
 
 /// A motor algebra of the program (`--algebra`, a request's `"algebra"`, Python's `algebra=`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -36,7 +36,7 @@ impl Algebra {
 
     /// The name on the command line, in JSON and in Python (the motor type's `NAME`).
     pub fn name(self) -> &'static str {
-        crate::with_algebra!(self, A => <A as MotorAlgebra>::NAME)
+        crate::with_algebra!(self, A => <A as RigidMotion>::NAME)
     }
 
     /// Parses a [`name`](Algebra::name).
@@ -52,8 +52,8 @@ impl Algebra {
     }
 
     /// The names of the 8 motor coefficients, in the algebra's order.
-    pub fn motor_basis(self) -> [&'static str; 8] {
-        crate::with_algebra!(self, A => <A as MotorAlgebra>::BASIS)
+    pub fn motor_basis(self) -> &'static [&'static str] {
+        crate::with_algebra!(self, A => <A as RigidMotion>::BASIS)
     }
 }
 

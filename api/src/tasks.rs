@@ -20,14 +20,15 @@
 //! ```
 
 use crate::registry::Algebra;
-use cdts_algebra::{lit, LogConvention, MotorAlgebra, MotorChart, Scalar};
+use cdts_algebra::{lit, CoefficientVector, LogConvention, MotorAlgebra, MotorChart, RigidMotion, Scalar};
 use cdts_conformal::tasks::{self as conformal, axis_line, Containment, CooperativePointReach, PrimitiveReach};
 use cdts_conformal::{ConformalBackend, ConformalState};
+use cdts_core::kinematics::OwnKinematics;
 use cdts_core::space::{CdtsBackend, CdtsState};
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::joint::{JointLimits, JointTarget};
 use cdts_core::tasks::projective::{PlaneIncidence, PointDistance};
-use cdts_core::tasks::{BoxedResidual, CdtsView, MotorSource};
+use cdts_core::tasks::{pose, BoxedResidual, CdtsView, MotorSource};
 use nalgebra::{UnitQuaternion, Vector3};
 use std::fmt;
 
@@ -340,21 +341,26 @@ fn vector<T: Scalar>(v: &Vector3<f64>) -> Vector3<T> {
     v.map(lit)
 }
 
-fn motor_of<A: MotorAlgebra>(r: &UnitQuaternion<f64>, t: &Vector3<f64>) -> A {
+fn motor_of<A: RigidMotion>(r: &UnitQuaternion<f64>, t: &Vector3<f64>) -> A {
     let q = r.quaternion();
     let r = UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(lit(q.w), lit(q.i), lit(q.j), lit(q.k)));
     A::from_rotation_translation(&r, &vector(t))
 }
 
-/// The formulations every motor algebra has (DQ-CDTS's, written against `MotorAlgebra` alone):
-/// what an algebra from another crate builds its tasks with.
-pub fn motor_task<A: MotorAlgebra, S: CdtsView<Algebra = A> + 'static>(
+/// The tasks every representation of rigid motions has, written against its poses alone (the
+/// motor target of eq. 15, positions, distances, points on planes, lines as a point and a
+/// direction, joint terms); `Ok(None)` for a task that needs more (primitives, the point pair). What a representation from another crate builds
+/// its tasks with ([`MotorTasks::own`]).
+pub fn pose_task<A: OwnKinematics, S: CdtsView<Algebra = A> + 'static>(
     spec: &TaskSpec,
 ) -> Result<Option<BoxedResidual<S>>, TaskBuildError> {
     let d = LogConvention::Decoupled;
     Ok(Some(match spec {
         TaskSpec::ReachMotor { source, motor } => {
-            let c = nalgebra::SVector::<A::Scalar, 8>::from_iterator(motor.iter().map(|&x| lit(x)));
+            let values: Vec<A::Scalar> = motor.iter().map(|&x| lit(x)).collect();
+            let c = <A::Coefficients as CoefficientVector<A::Scalar>>::from_slice(&values).ok_or_else(|| {
+                invalid(format!("a {} motor has {} coefficients, not {}", A::NAME, A::BASIS.len(), motor.len()))
+            })?;
             Box::new(generic::MotorTarget::new(*source, &A::from_coefficients(&c), d))
         }
         TaskSpec::ReachPose { source, rotation, translation } => {
@@ -365,6 +371,22 @@ pub fn motor_task<A: MotorAlgebra, S: CdtsView<Algebra = A> + 'static>(
         TaskSpec::PointOnPlane { source, normal, offset } => {
             Box::new(generic::PointOnPlane::new(*source, normal, *offset).map_err(invalid)?)
         }
+        TaskSpec::LineAlignment { lines: [(p1, u1), (p2, u2)] } => {
+            Box::new(pose::LineAlignment::new((p1, u1), (p2, u2)).map_err(invalid)?)
+        }
+        TaskSpec::AbsoluteAxis(axis) => Box::new(pose::AbsoluteAxis::new(axis).map_err(invalid)?),
+        TaskSpec::JointTarget(q0) => Box::new(JointTarget { reference: q0.clone() }),
+        TaskSpec::JointLimits { lower, upper } => Box::new(JointLimits { lower: lower.clone(), upper: upper.clone() }),
+        _ => return Ok(None),
+    }))
+}
+
+/// The formulations every 8-blade motor algebra has (DQ-CDTS's, written against `MotorAlgebra`
+/// alone): [`pose_task`] and the tasks of lines as elements (line alignment, the absolute axis).
+pub fn motor_task<A: MotorAlgebra, S: CdtsView<Algebra = A> + 'static>(
+    spec: &TaskSpec,
+) -> Result<Option<BoxedResidual<S>>, TaskBuildError> {
+    Ok(Some(match spec {
         TaskSpec::LineAlignment { lines: [(p1, u1), (p2, u2)] } => Box::new(generic::LineAlignment {
             line1: line_element::<A>(p1, u1).map_err(invalid)?,
             line2: line_element::<A>(p2, u2).map_err(invalid)?,
@@ -372,15 +394,13 @@ pub fn motor_task<A: MotorAlgebra, S: CdtsView<Algebra = A> + 'static>(
         TaskSpec::AbsoluteAxis(axis) => {
             Box::new(generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), axis).map_err(invalid)? })
         }
-        TaskSpec::JointTarget(q0) => Box::new(JointTarget { reference: q0.clone() }),
-        TaskSpec::JointLimits { lower, upper } => Box::new(JointLimits { lower: lower.clone(), upper: upper.clone() }),
-        _ => return Ok(None),
+        other => return pose_task::<A, S>(other),
     }))
 }
 
 /// CGA: its conformal primitives and point pair wherever it has them.
 impl<T: Scalar, B: ConformalBackend> TaskBuilder for ConformalState<cdts_cga::Motor<T>, B> {
-    const NAME: &'static str = <cdts_cga::Motor<T> as MotorAlgebra>::NAME;
+    const NAME: &'static str = <cdts_cga::Motor<T> as RigidMotion>::NAME;
 
     fn expression(kind: TaskKind) -> Result<&'static str, &'static str> {
         expression(kind).of(Algebra::Cga)
@@ -424,14 +444,15 @@ impl<T: Scalar, B: ConformalBackend> TaskBuilder for ConformalState<cdts_cga::Mo
     }
 }
 
-/// The tasks of a motor algebra's CDTS states, by the algebra: the dual quaternions, PGA, and any
-/// algebra from another crate (which implements this for its own type; the states' builder
-/// [`TaskBuilder`] follows for every backend).
-pub trait MotorTasks: MotorAlgebra {
-    /// The algebra's formula for a task kind, or why it has none ([`motor_expression`] for the
-    /// formulations every motor algebra has).
+/// The tasks of a representation's CDTS states, by the representation: the dual quaternions,
+/// PGA, and any representation from another crate (which implements this for its own type; the
+/// states' builder [`TaskBuilder`] follows for every backend).
+pub trait MotorTasks: OwnKinematics {
+    /// The representation's formula for a task kind, or why it has none ([`motor_expression`]
+    /// for the formulations every motor algebra has).
     fn expression(kind: TaskKind) -> Result<&'static str, &'static str>;
-    /// The algebra's own formulation of a task it expresses ([`motor_task`] for the generic ones).
+    /// The representation's own formulation of a task it expresses ([`motor_task`] or
+    /// [`pose_task`] for the generic ones).
     fn own<B: CdtsBackend>(spec: &TaskSpec) -> Result<Option<BoxedResidual<CdtsState<Self, B>>>, TaskBuildError>;
 }
 

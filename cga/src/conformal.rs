@@ -5,7 +5,7 @@ use crate::generated::{vector_op_bivector, vector_op_trivector, BLADE_NAMES, OUT
 use crate::motor::Motor;
 use crate::multivector::Multivector;
 use crate::primitives::{Circle, Line, Plane, Point, PointPair, Sphere};
-use cdts_algebra::MotorAlgebra as _;
+use cdts_algebra::RigidMotion as _;
 use cdts_algebra::{lit, AlgebraError, ConformalAlgebra, RoundReading, Scalar, SimilarityAlgebra};
 use nalgebra::Vector3;
 

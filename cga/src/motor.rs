@@ -5,7 +5,7 @@ use crate::generated::{
 };
 use crate::multivector::Multivector;
 use cdts_algebra::rotor::rotor_part_reverse;
-use cdts_algebra::{lit, Chart, Coefficients, MotorAlgebra, Scalar};
+use cdts_algebra::{lit, Chart, Coefficients, MotorAlgebra, RigidMotion, Scalar};
 use nalgebra::{SVector, Vector3};
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -13,12 +13,12 @@ use std::ops::{Add, Mul, Neg, Sub};
 /// order). It moves any primitive by the sandwich `M X M̃`. The product touches only the 48
 /// non-zero terms of the even subalgebra (a kernel generated from the metric).
 ///
-/// The generator of [`MotorAlgebra::exp`] is the bivector `B = b12 e12 + b13 e13 + b23 e23 +
+/// The generator of [`RigidMotion::exp`] is the bivector `B = b12 e12 + b13 e13 + b23 e23 +
 /// t1 e1i + t2 e2i + t3 e3i` with `M = exp(-½ B)` (gafro's `MotorGenerator`): a rotation by θ
 /// about the unit axis n has `(b23, -b13, b12) = θ n`, a translation has `(t1, t2, t3) = t`.
 ///
 /// ```
-/// use cdts_algebra::{LogConvention, MotorAlgebra, MotorChart};
+/// use cdts_algebra::{LogConvention, MotorAlgebra, MotorChart, RigidMotion};
 /// use cdts_cga::{Motor, Point};
 /// use nalgebra::{UnitQuaternion, Vector3};
 ///
@@ -125,18 +125,14 @@ impl<T: Scalar> Motor<T> {
 
 const CGA_BASIS: [&str; 8] = ["1", "e12", "e13", "e23", "e1i", "e2i", "e3i", "e123i"];
 
-impl<T: Scalar> MotorAlgebra for Motor<T> {
+impl<T: Scalar> RigidMotion for Motor<T> {
     type Scalar = T;
+    type Coefficients = Coefficients<T>;
     const NAME: &'static str = "cga";
-    const BASIS: [&'static str; 8] = CGA_BASIS;
+    const BASIS: &'static [&'static str] = &CGA_BASIS;
     const GENERATOR_BASIS: [&'static str; 6] = ["e12", "e13", "e23", "e1i", "e2i", "e3i"];
-    /// `vec8 = [s, -e23, e13, -e12, -e123i, -e1i, -e2i, -e3i]` (CONVENTIONS.md).
-    const CHART: Chart<8> =
-        Chart { index: [0, 3, 2, 1, 7, 4, 5, 6], factor: [1.0, -1.0, 1.0, -1.0, -1.0, -1.0, -1.0, -1.0] };
     /// `-½ B` maps to the pure dual quaternion `a + ε b`: `a = ½(b23, -b13, b12)`, `b = ½ t`.
     const GENERATOR_CHART: Chart<6> = Chart { index: [2, 1, 0, 3, 4, 5], factor: [0.5, -0.5, 0.5, 0.5, 0.5, 0.5] };
-    /// Generated from the metric (`build.rs`).
-    const PRODUCTS: cdts_algebra::sparse::BladeProducts = crate::generated::MOTOR_PRODUCTS;
 
     #[inline(always)]
     fn from_coefficients(c: &Coefficients<T>) -> Self {
@@ -166,20 +162,12 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
         crate::log::decoupled_translation(&self.c)
     }
 
-    /// `ṫ = -2 (⟨Ṁ R̃⟩ + ⟨M Ṙ̃⟩)_{e∞}`, the derivative of [`MotorAlgebra::translation`].
+    /// `ṫ = -2 (⟨Ṁ R̃⟩ + ⟨M Ṙ̃⟩)_{e∞}`, the derivative of [`RigidMotion::translation`].
     #[inline]
     fn translation_rate(&self, rate: &Self) -> Vector3<T> {
         let moving = motor_gp_rotor_to_translation(&rate.c, &rotor_part_reverse(&self.c));
         let turning = motor_gp_rotor_to_translation(&self.c, &rotor_part_reverse(&rate.c));
         Vector3::new(moving[0] + turning[0], moving[1] + turning[1], moving[2] + turning[2]) * lit::<T>(-2.0)
-    }
-
-    /// With `M = exp(-½ B)`, `Ṁ M̃ = -½ (Φ̇ + v e∞)`: `ω = (b23, -b13, b12)` of `-2 Ṁ M̃`'s rotation
-    /// bivector and `v` of its `e1∞, e2∞, e3∞` part.
-    #[inline]
-    fn twist_of(line: &Self) -> SVector<T, 6> {
-        let (x, m2) = (&line.c, lit::<T>(-2.0));
-        SVector::<T, 6>::from([m2 * x[4], m2 * x[5], m2 * x[6], m2 * x[3], -(m2 * x[2]), m2 * x[1]])
     }
 
     /// The rotor `cos ½θ - sin ½θ (n1 e23 - n2 e13 + n3 e12)` rotates about `n`: the quaternion
@@ -196,6 +184,24 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
         crate::log::log,
         crate::log::log_with_jacobian
     );
+
+    cdts_algebra::blade_motion!(T);
+}
+
+impl<T: Scalar> MotorAlgebra for Motor<T> {
+    /// `vec8 = [s, -e23, e13, -e12, -e123i, -e1i, -e2i, -e3i]` (CONVENTIONS.md).
+    const CHART: Chart<8> =
+        Chart { index: [0, 3, 2, 1, 7, 4, 5, 6], factor: [1.0, -1.0, 1.0, -1.0, -1.0, -1.0, -1.0, -1.0] };
+    /// Generated from the metric (`build.rs`).
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = crate::generated::MOTOR_PRODUCTS;
+
+    /// With `M = exp(-½ B)`, `Ṁ M̃ = -½ (Φ̇ + v e∞)`: `ω = (b23, -b13, b12)` of `-2 Ṁ M̃`'s rotation
+    /// bivector and `v` of its `e1∞, e2∞, e3∞` part.
+    #[inline]
+    fn twist_of(line: &Self) -> SVector<T, 6> {
+        let (x, m2) = (&line.c, lit::<T>(-2.0));
+        SVector::<T, 6>::from([m2 * x[4], m2 * x[5], m2 * x[6], m2 * x[3], -(m2 * x[2]), m2 * x[1]])
+    }
 }
 
 impl<T: Scalar> Mul for Motor<T> {

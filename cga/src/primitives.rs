@@ -4,7 +4,7 @@
 use crate::generated::*;
 use crate::motor::Motor;
 use crate::multivector::Multivector;
-use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, MotorAlgebra, Scalar};
+use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, RigidMotion, Scalar};
 use nalgebra::Vector3;
 
 /// What CGA's primitives offer beyond [`ConformalPrimitive`] (coefficients, the motion

@@ -2,7 +2,7 @@
 //! primitives' incidence and extraction, and the covariance of the motor sandwich.
 
 use cdts_algebra::MotorChart;
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, RigidMotion};
 use cdts_cga::kernels;
 use cdts_cga::{Circle, Line, Motor, Multivector, Plane, Point, PointPair, Primitive, Sphere, MOTOR_GP_MOTOR_TERMS};
 use nalgebra::{UnitQuaternion, Vector3};

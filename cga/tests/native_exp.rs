@@ -3,7 +3,7 @@
 //! rounding, not bit for bit; and a deliberately wrong exp that the comparison catches.
 
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::{ExpJacobian, Generator, LogConvention, MotorAlgebra};
+use cdts_algebra::{ExpJacobian, Generator, LogConvention, RigidMotion};
 use cdts_cga::Motor;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;

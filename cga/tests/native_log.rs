@@ -3,7 +3,7 @@
 //! near-half-turn rotations; and a deliberately wrong log that the comparison catches.
 
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::{Generator, LogConvention, LogJacobian, MotorAlgebra};
+use cdts_algebra::{Generator, LogConvention, LogJacobian, RigidMotion};
 use cdts_cga::Motor;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;

@@ -4,6 +4,7 @@
 //! and, for rates, with central differences.
 
 use cdts_algebra::MotorChart;
+use cdts_algebra::RigidMotion;
 use cdts_algebra::{ConformalAlgebra, ConformalPrimitive, LogConvention, Similarity, SimilarityAlgebra};
 use cdts_cga::{Circle, Line, Motor, Multivector, Plane, Point, PointPair, Sphere};
 use nalgebra::{UnitQuaternion, Vector3};

@@ -170,7 +170,7 @@ impl<A: ConformalAlgebra> PointPairState<A> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cdts_algebra::{Coefficients, Generator, LogConvention, MotorAlgebra};
+    use cdts_algebra::{Coefficients, Generator, LogConvention, MotorAlgebra, RigidMotion};
     use cdts_cga::Motor;
 
     /// Pseudo-random numbers in [-1, 1] (a fixed sequence: the identity is linear in `X`).

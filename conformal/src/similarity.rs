@@ -34,6 +34,7 @@
 
 use crate::point_pair::ConformalBackend;
 use crate::primitive::{CoincidentEndEffectors, CooperativePrimitiveState, UnsupportedCount};
+use cdts_algebra::BladeMatrices;
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, AlgebraError, ConformalPrimitive, LogConvention, MotorAlgebra, Similarity, SimilarityAlgebra};
 use cdts_algebra::{ConformalAlgebra, RoundReading, Scalar, SimilarityLog};

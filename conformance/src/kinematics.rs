@@ -1,15 +1,21 @@
 //! Kinematics and the two-arm CDTS on random robots, against independent computations:
-//! nalgebra isometries, central differences, and the dual-quaternion reference.
+//! nalgebra isometries, central differences, and the dual-quaternion reference. Every check runs
+//! on any representation the kinematics runs on ([`OwnKinematics`]), through quantities that do
+//! not depend on it (poses, twists, residuals) or against central differences in its own
+//! coefficients.
 
+use crate::algebra::dense;
 use crate::strategies::{arm, placed_arm, pose};
 use crate::{run_cases, within, Config, Failure};
 use cdts_algebra::finite_difference::{central_jacobian, relative_error};
-use cdts_algebra::{Canonical, LogConvention, MotorAlgebra, MotorChart, Native};
-use cdts_core::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, TwistFrame};
+use cdts_algebra::{Canonical, LogConvention, MotorChart, Native, RigidMotion};
+use cdts_core::kinematics::{
+    coefficient_count, twist_jacobian_into, AnalyticJacobian, Chain, OwnKinematics, TwistFrame,
+};
 use cdts_core::robot::{ArmModel, JointKind, Pose};
 use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
 use cdts_core::tasks::generic::{Distance, PointOnPlane, Position};
-use cdts_core::tasks::{MotorSource, Residual};
+use cdts_core::tasks::{pose, MotorSource, Residual};
 use cdts_dq::DualQuaternion;
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix6xX, Translation3, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -47,7 +53,7 @@ fn refused(what: &str, e: impl std::fmt::Display) -> TestCaseError {
     TestCaseError::fail(format!("{what} refused a configuration within the limits: {e}"))
 }
 
-fn chain_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn chain_at<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     model: &ArmModel,
     base: &Pose,
     q: &[f64],
@@ -57,7 +63,7 @@ fn chain_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     chain.evaluate(q, &mut state).map_err(|e| refused("evaluate", e))?;
     let b = B::NAME;
     let forward = chain.forward(q).map_err(|e| refused("forward", e))?;
-    within(&format!("{b} forward - evaluate"), (forward.coefficients() - state.ee.coefficients()).amax(), 1e-15)?;
+    within(&format!("{b} forward - evaluate"), (dense(&forward) - dense(&state.ee)).amax(), 1e-15)?;
     let (frames, ee) = isometries(model, base, q);
     within(
         &format!("{b} end effector (homogeneous)"),
@@ -78,7 +84,7 @@ fn chain_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
             chain.forward(&plus).map_err(|e| refused("forward", e))?,
             chain.forward(&minus).map_err(|e| refused("forward", e))?,
         );
-        let fd = (p.coefficients() - m.coefficients()) / (2.0 * h);
+        let fd = (dense(&p) - dense(&m)) / (2.0 * h);
         within(
             &format!("{b} analytic Jacobian column {k} (central differences)"),
             (fd - state.jacobian.column(k)).amax(),
@@ -90,7 +96,7 @@ fn chain_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 
 /// [`random_chains`]'s check of one arm, base and configuration by the backend `B`: what differs,
 /// and by how much, as `Err`.
-pub fn chain_agreement<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+pub fn chain_agreement<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     model: &ArmModel,
     base: &Pose,
     q: &[f64],
@@ -101,7 +107,7 @@ pub fn chain_agreement<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 /// Forward kinematics, every joint frame and the analytic Jacobian of random arms (up to 10
 /// joints, every class of placement and joint) by both backends, against nalgebra isometries and
 /// central differences.
-pub fn random_chains<A: MotorAlgebra<Scalar = f64>>(config: &Config) -> Result<(), Failure> {
+pub fn random_chains<A: OwnKinematics<Scalar = f64>>(config: &Config) -> Result<(), Failure> {
     run_cases::<A, _>("random_chains", config, placed_arm(10), |(model, base, q)| {
         chain_at::<A, Native>(&model, &base, &q)?;
         chain_at::<A, Canonical>(&model, &base, &q)
@@ -127,13 +133,13 @@ fn two_arms() -> impl Strategy<Value = TwoArms> {
     })
 }
 
-fn dual_arm_of<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(d: &TwoArms, c: LogConvention) -> DualArm<A, B> {
+fn dual_arm_of<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(d: &TwoArms, c: LogConvention) -> DualArm<A, B> {
     let chain = |(m, b): &(ArmModel, Pose)| Chain::<A>::new(m.clone(), b).with_backend::<B>();
     DualArm::new(chain(&d.arm1), chain(&d.arm2), c)
 }
 
 /// The 6 x n geometric Jacobians of M1 and M2 (padded to both arms' columns), Mr and Ma in `frame`.
-fn twists<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn twists<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     s: &CdtsState<A, B>,
     frame: TwistFrame,
 ) -> [Matrix6xX<f64>; 4] {
@@ -152,7 +158,7 @@ fn twists<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 /// Relative errors of J1, J2, Jr and Ja (the algebra's own coefficients, J1 and J2 padded to both
 /// arms' columns) in the evaluated state `s` at `q`, against central differences of M1, M2, Mr and
 /// Ma.
-pub fn analytic_jacobian_errors<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+pub fn analytic_jacobian_errors<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     arms: &DualArm<A, B>,
     s: &CdtsState<A, B>,
     q: &[f64],
@@ -164,29 +170,29 @@ pub fn analytic_jacobian_errors<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
         move |x: &DVector<f64>| {
             let mut t = arms.state();
             if arms.evaluate(x.as_slice(), &mut t).is_err() {
-                return DVector::from_element(8, f64::NAN);
+                return DVector::from_element(coefficient_count::<A>(), f64::NAN);
             }
             // The branch of the double cover that continues the motor at q.
-            let c = motors(&t)[which].coefficients();
-            let c = if (c - at[which].coefficients()).amax() > 1.0 { -c } else { c };
-            DVector::from_iterator(8, c.iter().copied())
+            let m = motors(&t)[which];
+            let m = if (dense(&m) - dense(&at[which])).amax() > 1.0 { m.antipode() } else { m };
+            dense(&m)
         }
     };
     let n1 = s.arm1.jacobian.ncols();
-    let dense = |j: &AnalyticJacobian<f64>| DMatrix::from_iterator(8, j.ncols(), j.iter().copied());
-    let mut j1 = DMatrix::zeros(8, q.len());
-    j1.columns_mut(0, n1).copy_from(&dense(&s.arm1.jacobian));
-    let mut j2 = DMatrix::zeros(8, q.len());
-    j2.columns_mut(n1, q.len() - n1).copy_from(&dense(&s.arm2.jacobian));
+    let rows = coefficient_count::<A>();
+    let mut j1 = DMatrix::zeros(rows, q.len());
+    j1.columns_mut(0, n1).copy_from(&s.arm1.jacobian);
+    let mut j2 = DMatrix::zeros(rows, q.len());
+    j2.columns_mut(n1, q.len() - n1).copy_from(&s.arm2.jacobian);
     let x = DVector::from_column_slice(q);
-    let analytic = [j1, j2, dense(&s.relative_jacobian), dense(&s.absolute_jacobian)];
+    let analytic = [j1, j2, s.relative_jacobian.clone(), s.absolute_jacobian.clone()];
     core::array::from_fn(|k| relative_error(&analytic[k], &central_jacobian(eval(k), &x, 1e-6)))
 }
 
 /// The largest error of the LOCAL_WORLD_ALIGNED geometric Jacobians of M1, M2, Mr and Ma
 /// against central differences of their poses: `ṫ`, and `ω` from the skew part of
 /// `R(q + h) R(q - h)ᵀ = exp([ω] 2h)`.
-fn twist_fd_error<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn twist_fd_error<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     arms: &DualArm<A, B>,
     s: &CdtsState<A, B>,
     q: &[f64],
@@ -217,7 +223,7 @@ fn twist_fd_error<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 }
 
 /// The residual and Jacobian of a generic task.
-fn task<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn task<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     r: &dyn Residual<CdtsState<A, B>>,
     s: &CdtsState<A, B>,
 ) -> Result<(DVector<f64>, DMatrix<f64>), TestCaseError> {
@@ -230,25 +236,31 @@ fn task<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 /// A task's name, residual and Jacobian.
 type TaskReading = (&'static str, DVector<f64>, DMatrix<f64>);
 
-fn tasks<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn tasks<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     s: &CdtsState<A, B>,
 ) -> Result<Vec<TaskReading>, TestCaseError> {
     let plane = PointOnPlane::new(MotorSource::Absolute, &Vector3::new(0.2, 0.1, 1.0), 0.4)
         .map_err(|e| TestCaseError::fail(e.to_string()))?;
     let relative = Position { source: MotorSource::Relative, target: Vector3::new(0.1, -0.2, 0.3) };
     let arm2 = Position { source: MotorSource::Arm2, target: Vector3::new(0.4, 0.0, 0.5) };
-    let residuals: [(&'static str, &dyn Residual<CdtsState<A, B>>); 4] = [
+    let (p1, u1, p2, u2) =
+        (Vector3::new(0.1, 0.0, 0.05), Vector3::new(1.0, 0.2, 0.0), Vector3::zeros(), Vector3::new(0.0, 1.0, -0.3));
+    let lines = pose::LineAlignment::new((&p1, &u1), (&p2, &u2)).map_err(|e| TestCaseError::fail(e.to_string()))?;
+    let axis = pose::AbsoluteAxis::new(&Vector3::new(0.1, 0.2, 1.0)).map_err(|e| TestCaseError::fail(e.to_string()))?;
+    let residuals: [(&'static str, &dyn Residual<CdtsState<A, B>>); 6] = [
         ("distance", &Distance { distance: 0.3 }),
         ("absolute point on a plane", &plane),
         ("relative position", &relative),
         ("arm 2 position", &arm2),
+        ("line alignment (vectors)", &lines),
+        ("absolute axis (vectors)", &axis),
     ];
     residuals.into_iter().map(|(name, r)| task(r, s).map(|(v, j)| (name, v, j))).collect()
 }
 
 /// The largest relative error of the tasks' Jacobians against central differences of their
 /// residuals.
-fn task_fd_error<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn task_fd_error<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     arms: &DualArm<A, B>,
     readings: &[TaskReading],
     q: &[f64],
@@ -274,7 +286,7 @@ fn task_fd_error<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     Ok(worst)
 }
 
-fn dual_arm_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn dual_arm_at<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     d: &TwoArms,
     c: LogConvention,
 ) -> Result<(), TestCaseError> {
@@ -331,10 +343,10 @@ fn dual_arm_at<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 
 /// The two-arm CDTS of two random arms on random bases, by both backends and under both exp/log
 /// conventions: M1, M2, Mr and Ma as poses, their geometric Jacobians in the three frames and
-/// the generic tasks' residuals and Jacobians (distance, point on a plane, positions) against the
+/// the pose tasks' residuals and Jacobians (distance, point on a plane, positions, line alignment, absolute axis) against the
 /// dual-quaternion reference; the analytic Jacobians (in the algebra's own coefficients), the
 /// geometric ones and the tasks' against central differences.
-pub fn dual_arm<A: MotorAlgebra<Scalar = f64>>(config: &Config) -> Result<(), Failure> {
+pub fn dual_arm<A: OwnKinematics<Scalar = f64>>(config: &Config) -> Result<(), Failure> {
     run_cases::<A, _>("dual_arm", config, two_arms(), |d| {
         for c in LogConvention::ALL {
             dual_arm_at::<A, Native>(&d, c)?;

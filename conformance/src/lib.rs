@@ -1,12 +1,16 @@
-//! # cdts-conformance: the equivalence suite, for any motor algebra
+//! # cdts-conformance: the equivalence suite, for any representation of rigid motions
 //!
-//! Everything the workspace writes once (kinematics, the CDTS eq. 4-10, the generic tasks) runs on
-//! any [`MotorAlgebra`]; this crate checks that an algebra plugged into it computes what the
-//! others do. It is the suite the workspace runs on its own DQ, CGA and PGA, exported so that an
-//! algebra written in another crate runs the same checks:
+//! Everything the workspace writes once (kinematics, the CDTS eq. 4-10, the pose tasks) runs on
+//! any [`RigidMotion`] the kinematics runs on ([`OwnKinematics`]); this crate checks that a
+//! representation plugged into it computes what the others do. It is the suite the workspace
+//! runs on its own DQ, CGA and PGA, exported so that a representation written in another crate
+//! (a unit quaternion and a translation, in `examples/pose-algebra`) runs the same checks:
 //!
 //! - [`algebra::group_laws`]: associativity, the reverse as an anti-automorphism and as the
-//!   inverse, and the product agreeing with the composition of poses (homogeneous matrices);
+//!   inverse, the antipode as the same pose, the chart there and back, and the product agreeing
+//!   with the composition of poses (homogeneous matrices);
+//! - [`algebra::rates`]: the rates of the product, the reverse, the antipode, the chart and the
+//!   translation against central differences, and the twists against the chart's reading;
 //! - [`algebra::exp_log`]: exp/log round trips under both conventions, and both Jacobians against
 //!   central differences, at random generators and at the edge cases (small angles, π, beyond);
 //! - [`kinematics::random_chains`]: forward kinematics of random robots (every class of placement
@@ -14,7 +18,7 @@
 //!   central differences;
 //! - [`kinematics::dual_arm`]: the two-arm CDTS (M1 M2 Mr Ma, their analytic Jacobians against
 //!   central differences, their geometric Jacobians in the three frames, both exp/log
-//!   conventions, the generic tasks' residuals and Jacobians) on random robots, bases and
+//!   conventions, the pose tasks' residuals and Jacobians) on random robots, bases and
 //!   configurations, against the dual-quaternion reference of `cdts-dq`.
 //!
 //! Comparisons between algebras go through quantities that do not depend on the representation:
@@ -34,7 +38,8 @@ pub mod algebra;
 pub mod kinematics;
 pub mod strategies;
 
-use cdts_algebra::MotorAlgebra;
+use cdts_algebra::RigidMotion;
+use cdts_core::kinematics::OwnKinematics;
 use proptest::strategy::Strategy;
 use proptest::test_runner::{Config as RunnerConfig, TestCaseError, TestError, TestRng, TestRunner};
 use std::fmt;
@@ -57,7 +62,7 @@ impl Default for Config {
 pub struct Failure {
     /// The check (`group_laws`, `exp_log`, ...).
     pub check: &'static str,
-    /// The algebra's [`MotorAlgebra::NAME`].
+    /// The representation's [`RigidMotion::NAME`].
     pub algebra: &'static str,
     /// What differed, by how much, and the (shrunk) draw at which it did.
     pub message: String,
@@ -83,7 +88,7 @@ pub(crate) fn within(quantity: &str, difference: f64, tolerance: f64) -> Result<
 
 /// Runs `test` on `config.cases` draws of `strategy` from a fixed seed (the same cases on every
 /// run and machine), shrinking a failure to its smallest draw.
-pub(crate) fn run_cases<A: MotorAlgebra, S: Strategy>(
+pub(crate) fn run_cases<A: RigidMotion, S: Strategy>(
     check: &'static str,
     config: &Config,
     strategy: S,
@@ -106,9 +111,10 @@ where
 }
 
 /// Every check of the suite on `A`; all failures, not only the first.
-pub fn run_all<A: MotorAlgebra<Scalar = f64>>(config: &Config) -> Result<(), Vec<Failure>> {
+pub fn run_all<A: OwnKinematics<Scalar = f64>>(config: &Config) -> Result<(), Vec<Failure>> {
     let results = [
         algebra::group_laws::<A>(config),
+        algebra::rates::<A>(config),
         algebra::exp_log::<A>(config),
         algebra::exp_log_edges::<A>(),
         kinematics::random_chains::<A>(config),
@@ -122,7 +128,7 @@ pub fn run_all<A: MotorAlgebra<Scalar = f64>>(config: &Config) -> Result<(), Vec
     }
 }
 
-/// One `#[test]` per check of the suite for the algebra `$algebra`, in a module `$name`:
+/// One `#[test]` per check of the suite for the representation `$algebra`, in a module `$name`:
 ///
 /// ```ignore
 /// cdts_conformance::conformance_tests!(pose_suite, my_crate::Pose<f64>);
@@ -149,6 +155,10 @@ macro_rules! conformance_tests {
             #[test]
             fn group_laws() {
                 check($crate::algebra::group_laws::<$algebra>(&config()));
+            }
+            #[test]
+            fn rates() {
+                check($crate::algebra::rates::<$algebra>(&config()));
             }
             #[test]
             fn exp_log() {

@@ -1,7 +1,7 @@
 //! Random draws of the suite: motors, generators, and robots with every class of placement and
 //! joint the kinematics pass distinguishes.
 
-use cdts_algebra::{Generator, MotorAlgebra, MotorChart};
+use cdts_algebra::{Generator, MotorChart, RigidMotion};
 use cdts_core::robot::{ArmModel, Joint, JointKind, Pose};
 use nalgebra::{Quaternion, Unit, UnitQuaternion, Vector3};
 use proptest::prelude::*;
@@ -13,13 +13,13 @@ pub fn vec3() -> impl Strategy<Value = Vector3<f64>> {
 }
 
 /// A unit motor of `A` (rotation vector up to about 3.5 rad, translation up to 2 m per axis).
-pub fn motor<A: MotorAlgebra<Scalar = f64>>() -> impl Strategy<Value = A> {
+pub fn motor<A: RigidMotion<Scalar = f64>>() -> impl Strategy<Value = A> {
     (vec3(), vec3()).prop_map(|(r, t)| A::from_rotation_translation(&UnitQuaternion::from_scaled_axis(r), &t))
 }
 
 /// A generator of `A` in the principal range (rotation angle below π), built from the canonical
 /// one by the algebra's generator chart.
-pub fn principal_generator<A: MotorAlgebra<Scalar = f64>>() -> impl Strategy<Value = Generator<f64>> {
+pub fn principal_generator<A: RigidMotion<Scalar = f64>>() -> impl Strategy<Value = Generator<f64>> {
     (vec3(), vec3()).prop_map(|(r, t)| {
         let r = if r.norm() > 3.0 { r * (3.0 / r.norm()) } else { r };
         let canonical = Generator::from([0.5 * r.x, 0.5 * r.y, 0.5 * r.z, 0.5 * t.x, 0.5 * t.y, 0.5 * t.z]);

@@ -2,7 +2,7 @@
 //! second translation, `(r1 r2, t1 + t2)`, fail it, and so do they with one sign of their blade
 //! table flipped (which the native kinematics pass reads); the failure names the quantity.
 
-use cdts_algebra::{Chart, Coefficients, MotorAlgebra, MotorChart};
+use cdts_algebra::{Chart, Coefficients, MotorAlgebra, MotorChart, RigidMotion};
 use cdts_conformance::{algebra, kinematics, Config};
 use cdts_dq::DualQuaternion;
 use nalgebra::UnitQuaternion;
@@ -13,14 +13,13 @@ type Dq = DualQuaternion<f64>;
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Unrotated(Dq);
 
-impl MotorAlgebra for Unrotated {
+impl RigidMotion for Unrotated {
     type Scalar = f64;
+    type Coefficients = cdts_algebra::Coefficients<f64>;
     const NAME: &'static str = "unrotated";
-    const BASIS: [&'static str; 8] = Dq::BASIS;
+    const BASIS: &'static [&'static str] = Dq::BASIS;
     const GENERATOR_BASIS: [&'static str; 6] = Dq::GENERATOR_BASIS;
-    const CHART: Chart<8> = Dq::CHART;
     const GENERATOR_CHART: Chart<6> = Dq::GENERATOR_CHART;
-    const PRODUCTS: cdts_algebra::sparse::BladeProducts = Dq::PRODUCTS;
     fn from_coefficients(c: &Coefficients<f64>) -> Self {
         Unrotated(Dq::from_coefficients(c))
     }
@@ -35,6 +34,12 @@ impl MotorAlgebra for Unrotated {
     fn reverse(&self) -> Self {
         Unrotated(self.0.reverse())
     }
+    cdts_algebra::blade_motion!(f64);
+}
+
+impl MotorAlgebra for Unrotated {
+    const CHART: Chart<8> = Dq::CHART;
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = Dq::PRODUCTS;
 }
 
 #[test]
@@ -58,14 +63,13 @@ const fn flipped() -> cdts_algebra::sparse::BladeProducts {
     table
 }
 
-impl MotorAlgebra for FlippedTable {
+impl RigidMotion for FlippedTable {
     type Scalar = f64;
+    type Coefficients = cdts_algebra::Coefficients<f64>;
     const NAME: &'static str = "flipped table";
-    const BASIS: [&'static str; 8] = Dq::BASIS;
+    const BASIS: &'static [&'static str] = Dq::BASIS;
     const GENERATOR_BASIS: [&'static str; 6] = Dq::GENERATOR_BASIS;
-    const CHART: Chart<8> = Dq::CHART;
     const GENERATOR_CHART: Chart<6> = Dq::GENERATOR_CHART;
-    const PRODUCTS: cdts_algebra::sparse::BladeProducts = flipped();
     fn from_coefficients(c: &Coefficients<f64>) -> Self {
         FlippedTable(Dq::from_coefficients(c))
     }
@@ -78,6 +82,12 @@ impl MotorAlgebra for FlippedTable {
     fn reverse(&self) -> Self {
         FlippedTable(self.0.reverse())
     }
+    cdts_algebra::blade_motion!(f64);
+}
+
+impl MotorAlgebra for FlippedTable {
+    const CHART: Chart<8> = Dq::CHART;
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = flipped();
 }
 
 #[test]

@@ -15,9 +15,10 @@
 //!
 //! Everything runs on a reusable [`DynamicsState`]: no allocation.
 
+use crate::kinematics::OwnKinematics;
 use crate::kinematics::{Chain, ChainState, KinematicsBackend, KinematicsError};
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::{MotorAlgebra, Native};
+use cdts_algebra::Native;
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::fmt;
 
@@ -111,7 +112,7 @@ impl SpatialInertia {
 
 /// A chain with its mass properties and gravity.
 #[derive(Clone, Debug)]
-pub struct Dynamics<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Native> {
+pub struct Dynamics<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend = Native> {
     chain: Chain<A, B>,
     /// Gravity in the world (default [`GRAVITY`]).
     pub gravity: Vector3<f64>,
@@ -119,7 +120,7 @@ pub struct Dynamics<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Native
 
 /// The reusable workspace of [`Dynamics`].
 #[derive(Clone, Debug)]
-pub struct DynamicsState<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend = Native> {
+pub struct DynamicsState<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend = Native> {
     /// The kinematics pass (frames, end effector, analytic Jacobian).
     pub kinematics: ChainState<A, B>,
     axes: Vec<(Vector3<f64>, Vector3<f64>)>,
@@ -172,7 +173,7 @@ fn cholesky_solve_upper(m: &mut DMatrix<f64>, b: &mut [f64]) -> Result<(), Dynam
     Ok(())
 }
 
-impl<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend> Dynamics<A, B> {
+impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> Dynamics<A, B> {
     /// The dynamics of `model` with its root at `base`, under [`GRAVITY`] (in world axes).
     ///
     /// The chain is placed with its first joint's frame at the origin, keeping every rotation:

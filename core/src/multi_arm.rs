@@ -30,7 +30,9 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use crate::kinematics::{AnalyticJacobian, Chain, ChainState, KinematicsBackend, KinematicsError};
+use crate::kinematics::{
+    column_rate, set_column_rate, AnalyticJacobian, Chain, ChainState, KinematicsBackend, KinematicsError,
+};
 use crate::space::CdtsError;
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, Backend, LogConvention, LogJacobian, MotorAlgebra, Native};
@@ -132,7 +134,7 @@ impl<A: MotorAlgebra, B: KinematicsBackend> CooperativeTaskSpace<A, B> {
             configuration: vec![nalgebra::zero(); self.dof()],
             chains: self.chains.iter().map(Chain::state).collect(),
             mean: A::identity(),
-            mean_jacobian: AnalyticJacobian::zeros(self.dof()),
+            mean_jacobian: crate::kinematics::zero_jacobian::<A>(self.dof()),
             log_jacobians: vec![LogJacobian::zeros(); self.chains.len()],
         }
     }
@@ -171,8 +173,8 @@ impl<A: MotorAlgebra, B: KinematicsBackend> CooperativeTaskSpace<A, B> {
         for ((s, log_jacobian), &first) in state.chains.iter().zip(&state.log_jacobians).zip(&self.offsets) {
             let chain = exp_jacobian * log_jacobian;
             for k in 0..s.jacobian.ncols() {
-                let column = chain * s.jacobian.fixed_view::<8, 1>(0, k);
-                state.mean_jacobian.fixed_view_mut::<8, 1>(0, first + k).copy_from(&column);
+                let column = chain * column_rate::<A>(&s.jacobian, k).coefficients();
+                set_column_rate(&mut state.mean_jacobian, first + k, &A::from_coefficients(&column));
             }
         }
         Ok(())

@@ -6,9 +6,10 @@
 //! at `y = -0.4`. Their common workspace is the region `x ∈ [0.3, 0.7]` in front of both.
 
 use crate::kinematics::Chain;
+use crate::kinematics::OwnKinematics;
 use crate::robot::{panda, ModelError, Pose};
 use crate::space::DualArm;
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::LogConvention;
 use nalgebra::Vector3;
 
 /// The Panda's "ready" configuration (franka_ros' default pose).
@@ -42,7 +43,7 @@ pub fn ready_configuration() -> [f64; 14] {
 }
 
 /// Two Pandas on [`default_bases`] with the end-effector frame `ee_frame`.
-pub fn two_pandas<A: MotorAlgebra>(ee_frame: &str, convention: LogConvention) -> Result<DualArm<A>, ModelError> {
+pub fn two_pandas<A: OwnKinematics>(ee_frame: &str, convention: LogConvention) -> Result<DualArm<A>, ModelError> {
     let model = panda(ee_frame)?;
     let [left, right] = default_bases();
     Ok(DualArm::new(Chain::new(model.clone(), &left), Chain::new(model, &right), convention))

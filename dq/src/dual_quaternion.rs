@@ -1,8 +1,8 @@
 //! The dual quaternion `x = r + ε d`, with DQ Robotics' conventions.
 
 use cdts_algebra::quaternion;
-use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, AlgebraError, Chart, Coefficients, LogConvention, MotorAlgebra, Scalar};
+use cdts_algebra::BladeMatrices;
+use cdts_algebra::{lit, AlgebraError, Chart, Coefficients, LogConvention, MotorAlgebra, RigidMotion, Scalar};
 use nalgebra::{SMatrix, SVector, Vector3, Vector4};
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -11,7 +11,7 @@ use std::ops::{Add, Mul, Neg, Sub};
 /// the unit quaternion `r` and then translates by `t`.
 ///
 /// ```
-/// use cdts_algebra::{LogConvention, MotorAlgebra, MotorChart};
+/// use cdts_algebra::{LogConvention, MotorAlgebra, MotorChart, RigidMotion};
 /// use cdts_dq::DualQuaternion;
 /// use nalgebra::{UnitQuaternion, Vector3};
 ///
@@ -133,7 +133,7 @@ impl<T: Scalar> DualQuaternion<T> {
     /// The translation `t = 2 d r*` of a unit dual quaternion, as a vector.
     #[inline]
     pub fn translation_vector(&self) -> Vector3<T> {
-        MotorAlgebra::translation(self)
+        RigidMotion::translation(self)
     }
 
     /// The rotation (primary part) as a dual quaternion with zero dual part.
@@ -173,15 +173,15 @@ impl<T: Scalar> DualQuaternion<T> {
         self.right_matrix()
     }
 
-    /// `exp` of a pure dual quaternion under `convention` (see [`MotorAlgebra::exp`]).
+    /// `exp` of a pure dual quaternion under `convention` (see [`RigidMotion::exp`]).
     pub fn exp_pure(g: &Self, convention: LogConvention) -> Self {
         let g6 = cdts_algebra::Generator::from([g.c[1], g.c[2], g.c[3], g.c[5], g.c[6], g.c[7]]);
-        <Self as MotorAlgebra>::exp(&g6, convention)
+        <Self as RigidMotion>::exp(&g6, convention)
     }
 
     /// `log` as a pure dual quaternion (DQ Robotics' `log` returns this form).
     pub fn log_pure(&self, convention: LogConvention) -> Result<Self, AlgebraError> {
-        let g = MotorAlgebra::log(self, convention)?;
+        let g = RigidMotion::log(self, convention)?;
         Ok(Self::pure(&Vector3::new(g[0], g[1], g[2]), &Vector3::new(g[3], g[4], g[5])))
     }
 }
@@ -216,15 +216,13 @@ const HAMILTON_PRODUCTS: cdts_algebra::sparse::BladeProducts = {
     table
 };
 
-impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
+impl<T: Scalar> RigidMotion for DualQuaternion<T> {
     type Scalar = T;
+    type Coefficients = Coefficients<T>;
     const NAME: &'static str = "dq";
-    const BASIS: [&'static str; 8] = ["1", "i", "j", "k", "E", "Ei", "Ej", "Ek"];
+    const BASIS: &'static [&'static str] = &["1", "i", "j", "k", "E", "Ei", "Ej", "Ek"];
     const GENERATOR_BASIS: [&'static str; 6] = ["i", "j", "k", "Ei", "Ej", "Ek"];
-    const CHART: Chart<8> = Chart::identity();
     const GENERATOR_CHART: Chart<6> = Chart::identity();
-    /// Hamilton's rules with `ε² = 0` and `ε` central.
-    const PRODUCTS: cdts_algebra::sparse::BladeProducts = HAMILTON_PRODUCTS;
 
     #[inline(always)]
     fn from_coefficients(c: &Coefficients<T>) -> Self {
@@ -254,19 +252,12 @@ impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
         Vector3::new(t[1], t[2], t[3]) * lit::<T>(2.0)
     }
 
-    /// `ṫ = 2 (ḋ r* + d ṙ*)`, the derivative of [`MotorAlgebra::translation`].
+    /// `ṫ = 2 (ḋ r* + d ṙ*)`, the derivative of [`RigidMotion::translation`].
     #[inline]
     fn translation_rate(&self, rate: &Self) -> Vector3<T> {
         let a = quaternion::hamilton(&rate.dual_array(), &conjugate(&self.primary_array()));
         let b = quaternion::hamilton(&self.dual_array(), &conjugate(&rate.primary_array()));
         Vector3::new(a[1] + b[1], a[2] + b[2], a[3] + b[3]) * lit::<T>(2.0)
-    }
-
-    /// `ẋ x* = ½ (ω + ε v)`: the twist is twice its vector parts.
-    #[inline]
-    fn twist_of(line: &Self) -> SVector<T, 6> {
-        let (x, two) = (&line.c, lit::<T>(2.0));
-        SVector::<T, 6>::from([x[5], x[6], x[7], x[1], x[2], x[3]]) * two
     }
 
     /// The primary part is the rotation quaternion itself.
@@ -282,6 +273,21 @@ impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
         crate::exp_log::log,
         crate::exp_log::log_with_jacobian
     );
+
+    cdts_algebra::blade_motion!(T);
+}
+
+impl<T: Scalar> MotorAlgebra for DualQuaternion<T> {
+    const CHART: Chart<8> = Chart::identity();
+    /// Hamilton's rules with `ε² = 0` and `ε` central.
+    const PRODUCTS: cdts_algebra::sparse::BladeProducts = HAMILTON_PRODUCTS;
+
+    /// `ẋ x* = ½ (ω + ε v)`: the twist is twice its vector parts.
+    #[inline]
+    fn twist_of(line: &Self) -> SVector<T, 6> {
+        let (x, two) = (&line.c, lit::<T>(2.0));
+        SVector::<T, 6>::from([x[5], x[6], x[7], x[1], x[2], x[3]]) * two
+    }
 }
 
 impl<T: Scalar> Mul for DualQuaternion<T> {

@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 ///
 /// ```
 /// use cdts_dq::{DualQuaternion, PluckerLine};
-/// use cdts_algebra::{MotorAlgebra, MotorChart};
+/// use cdts_algebra::{MotorAlgebra, MotorChart, RigidMotion};
 /// use nalgebra::Vector3;
 ///
 /// let x_axis = PluckerLine::<f64>::new(&Vector3::zeros(), &Vector3::x()).unwrap();

@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 ///
 /// ```
 /// use cdts_dq::{DualQuaternion, DqPlane};
-/// use cdts_algebra::{MotorAlgebra, MotorChart};
+/// use cdts_algebra::{MotorAlgebra, MotorChart, RigidMotion};
 /// use nalgebra::Vector3;
 ///
 /// let floor = DqPlane::<f64>::new(&Vector3::z(), 0.0).unwrap();

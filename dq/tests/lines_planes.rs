@@ -1,7 +1,7 @@
 //! Plücker lines and planes move with their points under a unit dual quaternion; f32 works.
 
 use cdts_algebra::MotorChart;
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, RigidMotion};
 use cdts_dq::{DqPlane, DualQuaternion, PluckerLine};
 use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;

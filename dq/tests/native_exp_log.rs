@@ -3,7 +3,7 @@
 //! formulas and central differences, at ordinary, small and near-limit rotations.
 
 use cdts_algebra::conformance::exp_log_report;
-use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
+use cdts_algebra::{Generator, LogConvention, RigidMotion};
 use cdts_dq::DualQuaternion;
 use proptest::prelude::*;
 

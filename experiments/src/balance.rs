@@ -14,16 +14,17 @@ use super::figure::{plot, Curve, Panel};
 use super::{Check, Experiment};
 use crate::error::ExperimentError;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, to_f64, ConformalAlgebra, LogConvention, MotorAlgebra};
+use cdts_algebra::{lit, to_f64, ConformalAlgebra, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_cga::Motor;
 use cdts_conformal::tasks as conformal;
 use cdts_conformal::ConformalBackend;
 use cdts_conformal::ConformalDualArm;
+use cdts_core::kinematics::OwnKinematics;
 use cdts_core::space::CdtsBackend;
 use cdts_core::space::{CdtsState, DualArm};
 use cdts_core::tasks::control::TaskCost;
 use cdts_core::tasks::generic::{self, line_element};
-use cdts_core::tasks::{CdtsView, Evaluator, F64Evaluator, MotorSource, Residual, TaskStack};
+use cdts_core::tasks::{pose, CdtsView, Evaluator, F64Evaluator, MotorSource, Residual, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use cdts_solvers::{DoubleIntegrator, Dynamics, IlqrOptions, Mpc};
@@ -420,7 +421,7 @@ where
     Ok(series)
 }
 
-fn lift_target<A: MotorAlgebra, B: CdtsBackend>(arms: &DualArm<A, B>, q0: &[f64]) -> Result<A, ExperimentError> {
+fn lift_target<A: OwnKinematics, B: CdtsBackend>(arms: &DualArm<A, B>, q0: &[f64]) -> Result<A, ExperimentError> {
     let mut s = arms.state();
     let q0: Vec<A::Scalar> = q0.iter().map(|&q| lit(q)).collect();
     arms.evaluate(&q0, &mut s)?;
@@ -429,7 +430,7 @@ fn lift_target<A: MotorAlgebra, B: CdtsBackend>(arms: &DualArm<A, B>, q0: &[f64]
 
 /// The weight that makes an algebra's motor-target residual the canonical (DQ Robotics) log:
 /// gafro's CGA generator is twice it.
-fn generator_scale<A: MotorAlgebra>() -> f64 {
+fn generator_scale<A: RigidMotion>() -> f64 {
     A::GENERATOR_CHART.factor[0].abs()
 }
 
@@ -444,7 +445,7 @@ fn grasp_of_workcell(q0: &[f64]) -> Result<Grasp, ExperimentError> {
 /// written once for both formulations.
 fn phases<A, S, L, X, D>(target: &A, lines: L, axis: X, distance: D) -> Phases<S>
 where
-    A: MotorAlgebra,
+    A: OwnKinematics,
     S: CdtsView<Algebra = A> + 'static,
     L: Residual<S> + Copy + Send + Sync + 'static,
     X: Residual<S> + Send + Sync + 'static,
@@ -502,6 +503,22 @@ pub fn motor_phases<A: MotorAlgebra, B: CdtsBackend>(
         line2: line_element::<A>(&Vector3::zeros(), &grasp.direction2)?,
     };
     let axis = generic::AbsoluteAxis { line: line_element::<A>(&Vector3::zeros(), &Vector3::z())? };
+    let distance = generic::Distance { distance: grasp.distance };
+    Ok((arms, phases(&target, lines, axis, distance)))
+}
+
+/// The pose formulation (lines as a point and a direction, moved by the rotation and
+/// translation: [`cdts_core::tasks::pose`]), for any representation of rigid motions (a unit
+/// quaternion and a translation, from another crate).
+pub fn pose_phases<A: OwnKinematics, B: CdtsBackend>(
+    q0: &[f64],
+) -> Result<Formulation<DualArm<A, B>>, ExperimentError> {
+    let grasp = grasp_of_workcell(q0)?;
+    let arms = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?.with_backend::<B>();
+    let target = lift_target(&arms, q0)?;
+    let origin = Vector3::zeros();
+    let lines = pose::LineAlignment::new((&origin, &grasp.direction1), (&origin, &grasp.direction2))?;
+    let axis = pose::AbsoluteAxis::new(&Vector3::z())?;
     let distance = generic::Distance { distance: grasp.distance };
     Ok((arms, phases(&target, lines, axis, distance)))
 }

@@ -18,7 +18,8 @@ pub mod multi;
 mod scenarios;
 pub mod view;
 
-use cdts_algebra::MotorAlgebra;
+use cdts_algebra::RigidMotion;
+use cdts_core::kinematics::OwnKinematics;
 use cdts_core::space::CdtsState;
 use cdts_core::tasks::problem::TaskProblem;
 use cdts_core::tasks::{CdtsView, F64Evaluator, TaskStack};
@@ -40,7 +41,7 @@ pub struct PoseRecord {
 }
 
 impl PoseRecord {
-    fn of<A: MotorAlgebra<Scalar = f64>>(m: &A) -> Self {
+    fn of<A: OwnKinematics<Scalar = f64>>(m: &A) -> Self {
         let (r, t) = m.to_rotation_translation();
         PoseRecord { position: [t.x, t.y, t.z], rotation: [0, 1, 2].map(|i| [r[(i, 0)], r[(i, 1)], r[(i, 2)]]) }
     }
@@ -152,7 +153,7 @@ impl Experiment {
 }
 
 /// Joint positions of both arms: base, every joint frame, end effector.
-pub fn chains<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+pub fn chains<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     s: &CdtsState<A, B>,
     bases: [Vector3<f64>; 2],
 ) -> [Vec<Vector3<f64>>; 2] {
@@ -165,7 +166,7 @@ pub fn chains<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     [chain(&s.arm1, bases[0]), chain(&s.arm2, bases[1])]
 }
 
-fn bases<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(s: &CdtsState<A, B>) -> [Vector3<f64>; 2] {
+fn bases<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(s: &CdtsState<A, B>) -> [Vector3<f64>; 2] {
     // The first joint frame sits on the base's z-axis; the base itself is below it at z = 0.
     let below = |v: Vector3<f64>| Vector3::new(v.x, v.y, 0.0);
     [below(s.arm1.frame_rotation_translation(0).1), below(s.arm2.frame_rotation_translation(0).1)]
@@ -186,7 +187,7 @@ fn median_time_us(mut f: impl FnMut()) -> f64 {
 
 /// The algebra's name from its state type.
 fn algebra_of<S: CdtsView>() -> &'static str {
-    <S::Algebra as MotorAlgebra>::NAME
+    <S::Algebra as RigidMotion>::NAME
 }
 
 /// Initial and final end-effector poses, and both arms' chains at both ends.

@@ -19,6 +19,7 @@ use super::figure::{render, Figure, Scene, Shape};
 use super::view;
 use super::{Check, Experiment};
 use crate::error::ExperimentError;
+use cdts_algebra::BladeMatrices;
 use cdts_algebra::MotorChart;
 use cdts_algebra::Native;
 use cdts_algebra::{LogConvention, MotorAlgebra};

@@ -8,7 +8,7 @@ use super::{
 use crate::error::ExperimentError;
 use cdts_algebra::Backend;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{LogConvention, MotorAlgebra};
+use cdts_algebra::{LogConvention, MotorAlgebra, RigidMotion};
 use cdts_cga::{Circle, Motor, Plane};
 use cdts_conformal::tasks::{self as conformal, axis_line};
 use cdts_conformal::ConformalBackend;

@@ -6,7 +6,7 @@ use super::balance::{pushes, PUSH_DURATION};
 use super::{bases, chains, Experiment};
 use crate::error::ExperimentError;
 use cdts_algebra::LogConvention;
-use cdts_algebra::MotorAlgebra as _;
+use cdts_algebra::RigidMotion as _;
 use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_view::{rounded, Frame, Marker, Shape, View, ViewScene};
 use nalgebra::Vector3;

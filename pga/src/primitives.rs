@@ -14,7 +14,7 @@ use crate::generated::{
 };
 use crate::motor::Motor;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, AlgebraError, MotorAlgebra, ProjectiveAlgebra, Scalar};
+use cdts_algebra::{lit, AlgebraError, ProjectiveAlgebra, RigidMotion, Scalar};
 use nalgebra::Vector3;
 
 /// A plane, coefficients `[e0, e1, e2, e3]`.

@@ -2,7 +2,7 @@
 //! dual quaternions through the constant chart: the even subalgebra of G(3,0,1) is the algebra of
 //! dual quaternions, with `ε` the pseudoscalar.
 
-use cdts_algebra::{check_isomorphism, Coefficients, Isomorphism, LogConvention, MotorAlgebra};
+use cdts_algebra::{check_isomorphism, Coefficients, Isomorphism, LogConvention, RigidMotion};
 use cdts_dq::DualQuaternion;
 use cdts_pga::Motor;
 use proptest::prelude::*;

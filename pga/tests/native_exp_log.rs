@@ -3,7 +3,7 @@
 //! near-limit rotations; independent computations that agree to rounding, not bit for bit.
 
 use cdts_algebra::conformance::exp_log_report;
-use cdts_algebra::{Generator, LogConvention, MotorAlgebra};
+use cdts_algebra::{Generator, LogConvention, RigidMotion};
 use cdts_pga::Motor;
 use proptest::prelude::*;
 

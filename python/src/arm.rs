@@ -5,7 +5,7 @@ use crate::instances::{for_each_instance, for_each_pair, instance_enum, instance
 use crate::kernel::{batch, batch_into, single, Kernel};
 use crate::kernels::{CdtsKernel, ConformalKernel};
 use crate::options::{parse_algebra, parse_backend, parse_bases, parse_convention, Algebra};
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::kinematics::Chain;
 use cdts_core::robot::{panda, ArmModel, Pose};

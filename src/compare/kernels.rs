@@ -8,11 +8,12 @@
 //! instance for it.
 
 use cdts_algebra::MotorChart;
-use cdts_algebra::{ConformalAlgebra, ConformalPrimitive, LogConvention, MotorAlgebra, Scalar};
+use cdts_algebra::{CoefficientVector, ConformalAlgebra, ConformalPrimitive, LogConvention, Scalar};
 use cdts_api::tasks::{TaskBuilder, TaskSpec};
 use cdts_conformal::ConformalBackend;
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::kinematics::Chain;
+use cdts_core::kinematics::OwnKinematics;
 use cdts_core::robot::{ArmModel, Pose};
 use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
 use cdts_core::tasks::{CdtsView, Evaluator, MotorSource, Residual, ScalarOf};
@@ -59,7 +60,7 @@ pub struct Workcell {
 }
 
 impl Workcell {
-    fn arms<A: MotorAlgebra, B: CdtsBackend>(&self, convention: LogConvention) -> DualArm<A, B> {
+    fn arms<A: OwnKinematics, B: CdtsBackend>(&self, convention: LogConvention) -> DualArm<A, B> {
         let [b1, b2] = &self.bases;
         DualArm::new(Chain::new(self.model.clone(), b1), Chain::new(self.model.clone(), b2), convention)
     }
@@ -70,51 +71,51 @@ fn err(e: impl std::fmt::Display) -> String {
 }
 
 /// Forward kinematics of arm 1: its end-effector motor.
-struct Fk<A: MotorAlgebra, B: CdtsBackend> {
+struct Fk<A: OwnKinematics, B: CdtsBackend> {
     arms: DualArm<A, B>,
     ee: A,
 }
 
-impl<A: MotorAlgebra, B: CdtsBackend> Instance<A::Scalar> for Fk<A, B> {
+impl<A: OwnKinematics, B: CdtsBackend> Instance<A::Scalar> for Fk<A, B> {
     fn run(&mut self, q: &[A::Scalar]) -> Result<(), String> {
         self.ee = self.arms.arm1.forward(&q[..self.arms.arm1.dof()]).map_err(err)?;
         Ok(())
     }
     fn outputs(&self) -> Vec<A::Scalar> {
-        self.ee.coefficients().iter().copied().collect()
+        self.ee.coefficients().as_slice().to_vec()
     }
 }
 
 /// Arm 1's kinematics pass: its motor and analytic Jacobian (eq. 4-5).
-struct Jacobian<A: MotorAlgebra, B: CdtsBackend> {
+struct Jacobian<A: OwnKinematics, B: CdtsBackend> {
     arms: DualArm<A, B>,
     state: CdtsState<A, B>,
 }
 
-impl<A: MotorAlgebra, B: CdtsBackend> Instance<A::Scalar> for Jacobian<A, B> {
+impl<A: OwnKinematics, B: CdtsBackend> Instance<A::Scalar> for Jacobian<A, B> {
     fn run(&mut self, q: &[A::Scalar]) -> Result<(), String> {
         self.arms.arm1.evaluate(&q[..self.arms.arm1.dof()], &mut self.state.arm1).map_err(err)
     }
     fn outputs(&self) -> Vec<A::Scalar> {
         let a = &self.state.arm1;
-        a.ee.coefficients().iter().chain(a.jacobian.iter()).copied().collect()
+        a.ee.coefficients().as_slice().iter().chain(a.jacobian.iter()).copied().collect()
     }
 }
 
 /// The CDTS: both arms, `Mr`, `Jr`, `Ma`, `Ja` (eq. 6-10).
-struct Cdts<A: MotorAlgebra, B: CdtsBackend> {
+struct Cdts<A: OwnKinematics, B: CdtsBackend> {
     arms: DualArm<A, B>,
     state: CdtsState<A, B>,
 }
 
-impl<A: MotorAlgebra, B: CdtsBackend> Instance<A::Scalar> for Cdts<A, B> {
+impl<A: OwnKinematics, B: CdtsBackend> Instance<A::Scalar> for Cdts<A, B> {
     fn run(&mut self, q: &[A::Scalar]) -> Result<(), String> {
         self.arms.evaluate(q, &mut self.state).map_err(err)
     }
     fn outputs(&self) -> Vec<A::Scalar> {
         let s = &self.state;
         let (relative, absolute) = (s.relative.coefficients(), s.absolute.coefficients());
-        let motors = relative.iter().chain(absolute.iter());
+        let motors = relative.as_slice().iter().chain(absolute.as_slice());
         motors.chain(s.relative_jacobian.iter()).chain(s.absolute_jacobian.iter()).copied().collect()
     }
 }
@@ -202,7 +203,7 @@ fn task_spec(kernel: &str) -> Option<TaskSpec> {
 /// does not express it).
 fn kernel<A, B, E>(name: &str, cell: &Workcell, evaluator: impl Fn() -> E) -> Option<Box<dyn Instance<A::Scalar>>>
 where
-    A: MotorAlgebra,
+    A: OwnKinematics,
     B: CdtsBackend,
     E: Evaluator<State: TaskBuilder + CdtsView<Algebra = A>> + 'static,
 {
@@ -232,9 +233,10 @@ pub fn conformal_kernel<T: Scalar, B: ConformalBackend>(name: &str, cell: &Workc
     kernel::<A<T>, B, _>(name, cell, arms)
 }
 
-/// The kernels of any motor algebra whose CDTS states build their tasks
-/// ([`cdts_api::tasks::MotorTasks`]): the dual quaternions, PGA, and an algebra from another crate.
-pub fn motor_kernel<A: MotorAlgebra, B: CdtsBackend>(
+/// The kernels of any representation whose CDTS states build their tasks
+/// ([`cdts_api::tasks::MotorTasks`]): the dual quaternions, PGA, and a representation from
+/// another crate.
+pub fn motor_kernel<A: OwnKinematics, B: CdtsBackend>(
     name: &str,
     cell: &Workcell,
 ) -> Option<Box<dyn Instance<A::Scalar>>>

@@ -18,6 +18,7 @@
 
 pub mod cases;
 pub mod chart;
+pub mod command;
 pub mod kernels;
 pub mod solves;
 
@@ -95,7 +96,7 @@ pub struct Options {
 /// their low-precision twin) and its solves. [`run_with`] measures any list of them through the
 /// same code; the three of the workspace are [`DqCompared`], [`CgaCompared`], [`PgaCompared`].
 pub trait Compared {
-    /// The algebra's key in the report (`MotorAlgebra::NAME`).
+    /// The algebra's key in the report (`RigidMotion::NAME`).
     const NAME: &'static str;
     /// `kernel` in the scalar `T` by the backend `B`, on `cell` (`None`: not expressed).
     fn instance<T: Scalar, B: ConformalBackend>(kernel: &str, cell: &Workcell) -> Option<Box<dyn Instance<T>>>;

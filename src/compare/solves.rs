@@ -7,12 +7,13 @@
 //! for every algebra) is not in the counts.
 
 use crate::bench::{median_ns, MpcFixture};
-use crate::experiments::balance::{conformal_phases, motor_phases};
+use crate::experiments::balance::{conformal_phases, motor_phases, pose_phases};
 use cdts_algebra::counted::{count, Counted, Ops};
 use cdts_algebra::{lit, LogConvention, MotorAlgebra};
 use cdts_conformal::tasks::CooperativePointReach;
 use cdts_conformal::ConformalBackend;
 use cdts_conformal::ConformalDualArm;
+use cdts_core::kinematics::OwnKinematics;
 use cdts_core::space::CdtsBackend;
 use cdts_core::space::DualArm;
 use cdts_core::tasks::generic::MotorTarget;
@@ -89,7 +90,7 @@ fn ik_options() -> Options {
 type Problem<E> = (E, TaskStack<<E as Evaluator>::State>);
 
 /// The absolute motor at a configuration away from the ready pose: the IK target.
-fn reach_pose_problem<A: MotorAlgebra, B: CdtsBackend>() -> Result<Problem<DualArm<A, B>>, String> {
+fn reach_pose_problem<A: OwnKinematics, B: CdtsBackend>() -> Result<Problem<DualArm<A, B>>, String> {
     let arms =
         two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
     let mut q = ready_configuration();
@@ -126,7 +127,7 @@ fn ik<E: F64Evaluator, C: Evaluator>(
 }
 
 /// `ik_reach_pose`: the absolute motor to a target motor (every algebra).
-pub fn ik_reach_pose<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Counted>, B: CdtsBackend>(
+pub fn ik_reach_pose<A: OwnKinematics<Scalar = f64>, C: OwnKinematics<Scalar = Counted>, B: CdtsBackend>(
     budget: Duration,
 ) -> Result<SolveMeasure, String> {
     let (arms, stack) = reach_pose_problem::<A, B>()?;
@@ -143,6 +144,24 @@ pub fn motor_solve<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Count
     match kernel {
         "ik_reach_pose" => ik_reach_pose::<A, C, B>(budget).map(Some),
         "mpc_step" => mpc_step_motor::<A, C, B>(budget).map(Some),
+        _ => Ok(None),
+    }
+}
+
+/// The solves every representation of rigid motions expresses (`ik_reach_pose`, `mpc_step` in
+/// the pose formulation of [`cdts_core::tasks::pose`]), by name; `Ok(None)` for another.
+pub fn pose_solve<A: OwnKinematics<Scalar = f64>, C: OwnKinematics<Scalar = Counted>, B: CdtsBackend>(
+    kernel: &str,
+    budget: Duration,
+) -> Result<Option<SolveMeasure>, String> {
+    match kernel {
+        "ik_reach_pose" => ik_reach_pose::<A, C, B>(budget).map(Some),
+        "mpc_step" => {
+            let q0 = ready_configuration();
+            let (arms, phases) = pose_phases::<A, B>(&q0)?;
+            let (counted_arms, counted) = pose_phases::<C, B>(&q0)?;
+            mpc(budget, (&arms, &phases.hold, phases.rows(14)), (&counted_arms, &counted.hold)).map(Some)
+        }
         _ => Ok(None),
     }
 }

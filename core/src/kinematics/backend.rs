@@ -1,10 +1,11 @@
 //! What a kinematics backend brings: its own model data per arm and its own joint frames, with
 //! eq. 4 (the end-effector motor) and eq. 5 (its analytic Jacobian) computed from them, for every
-//! motor algebra.
+//! representation of rigid motions.
 
 use super::AnalyticJacobian;
+use super::OwnKinematics;
 use crate::robot::{ArmModel, Pose};
-use cdts_algebra::{MotorAlgebra, MotorBackend};
+use cdts_algebra::MotorBackend;
 use nalgebra::{Matrix3, Vector3};
 use std::fmt::Debug;
 
@@ -13,22 +14,22 @@ use std::fmt::Debug;
 /// [`super::NativeArm`]); [`super::Chain`] calls it on checked configurations.
 pub trait KinematicsBackend: MotorBackend {
     /// The constant data of one arm in the algebra `A`, as this backend evaluates it.
-    type Arm<A: MotorAlgebra>: Clone + Debug + Send + Sync;
+    type Arm<A: OwnKinematics>: Clone + Debug + Send + Sync;
     /// A joint frame, as this backend computes it.
-    type Frame<A: MotorAlgebra>: Copy + Debug + Send + Sync;
+    type Frame<A: OwnKinematics>: Copy + Debug + Send + Sync;
 
     /// Instantiates `model` with its root link at `base`.
-    fn arm<A: MotorAlgebra>(model: &ArmModel, base: &Pose) -> Self::Arm<A>;
+    fn arm<A: OwnKinematics>(model: &ArmModel, base: &Pose) -> Self::Arm<A>;
 
     /// The base frame (what a state's frames hold before the first pass).
-    fn base_frame<A: MotorAlgebra>(arm: &Self::Arm<A>) -> Self::Frame<A>;
+    fn base_frame<A: OwnKinematics>(arm: &Self::Arm<A>) -> Self::Frame<A>;
 
     /// The end-effector motor `M(q)` (eq. 4) of a checked configuration.
-    fn forward<A: MotorAlgebra>(arm: &Self::Arm<A>, q: &[A::Scalar]) -> A;
+    fn forward<A: OwnKinematics>(arm: &Self::Arm<A>, q: &[A::Scalar]) -> A;
 
     /// Every joint frame (into `frames`), the analytic Jacobian `∂M/∂q` (eq. 5, into
     /// `jacobian`) and the end-effector motor (returned), of a checked configuration.
-    fn evaluate<A: MotorAlgebra>(
+    fn evaluate<A: OwnKinematics>(
         arm: &Self::Arm<A>,
         q: &[A::Scalar],
         frames: &mut [Self::Frame<A>],
@@ -36,8 +37,8 @@ pub trait KinematicsBackend: MotorBackend {
     ) -> A;
 
     /// A joint frame as a motor of the algebra.
-    fn motor<A: MotorAlgebra>(frame: &Self::Frame<A>) -> A;
+    fn motor<A: OwnKinematics>(frame: &Self::Frame<A>) -> A;
 
     /// A joint frame's rotation matrix and position.
-    fn rotation_translation<A: MotorAlgebra>(frame: &Self::Frame<A>) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>);
+    fn rotation_translation<A: OwnKinematics>(frame: &Self::Frame<A>) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>);
 }

@@ -10,9 +10,9 @@
 //! multiplications its non-zero terms need, with the same result as the dense product.
 
 use super::frame::{self, Axis, Frame, Placement};
-use super::{AnalyticJacobian, KinematicsBackend};
+use super::{set_column_rate, AnalyticJacobian, KinematicsBackend, OwnKinematics};
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::{lit, Canonical, MotorAlgebra, MotorChart, Scalar};
+use cdts_algebra::{lit, Canonical, RigidMotion, Scalar};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 /// Joints processed together: the half angles' sines and cosines, and the Jacobian columns.
@@ -93,7 +93,7 @@ impl<T: Scalar> CanonicalArm<T> {
 /// returns the last. The half angles' sines and cosines are taken eight joints at a time
 /// (independent of the chain of products, and vectorised).
 #[inline(always)]
-fn pass<A: MotorAlgebra>(
+fn pass<A: RigidMotion>(
     arm: &CanonicalArm<A::Scalar>,
     q: &[A::Scalar],
     mut visit: impl FnMut(usize, &Frame<A::Scalar>),
@@ -115,25 +115,25 @@ fn pass<A: MotorAlgebra>(
 }
 
 impl KinematicsBackend for Canonical {
-    type Arm<A: MotorAlgebra> = CanonicalArm<A::Scalar>;
-    type Frame<A: MotorAlgebra> = Frame<A::Scalar>;
+    type Arm<A: OwnKinematics> = CanonicalArm<A::Scalar>;
+    type Frame<A: OwnKinematics> = Frame<A::Scalar>;
 
-    fn arm<A: MotorAlgebra>(model: &ArmModel, base: &Pose) -> Self::Arm<A> {
+    fn arm<A: OwnKinematics>(model: &ArmModel, base: &Pose) -> Self::Arm<A> {
         CanonicalArm::new(model, base)
     }
 
-    fn base_frame<A: MotorAlgebra>(arm: &Self::Arm<A>) -> Self::Frame<A> {
+    fn base_frame<A: OwnKinematics>(arm: &Self::Arm<A>) -> Self::Frame<A> {
         arm.base
     }
 
     #[inline]
-    fn forward<A: MotorAlgebra>(arm: &Self::Arm<A>, q: &[A::Scalar]) -> A {
+    fn forward<A: OwnKinematics>(arm: &Self::Arm<A>, q: &[A::Scalar]) -> A {
         let last = pass::<A>(arm, q, |_, _| ());
         A::from_canonical(&arm.tip.after(&last).canonical())
     }
 
     #[inline]
-    fn evaluate<A: MotorAlgebra>(
+    fn evaluate<A: OwnKinematics>(
         arm: &Self::Arm<A>,
         q: &[A::Scalar],
         frames: &mut [Self::Frame<A>],
@@ -146,7 +146,7 @@ impl KinematicsBackend for Canonical {
 
         let mr = [ee[0], ee[1], ee[2], ee[3]];
         let half_ee = tip.t.map(|v| one_half * v);
-        let columns = jacobian.as_mut_slice();
+        let own = A::from_canonical(&ee);
         for (i, joint) in arm.joints.iter().enumerate() {
             let f = &frames[i];
             let c = joint_column(&joint.axis.half_moved(&f.r), &f.t, &half_ee, &mr);
@@ -157,19 +157,16 @@ impl KinematicsBackend for Canonical {
             };
             // The chart map (as in space.rs) written in place: moved into a shared helper, the
             // compiler schedules this loop worse (CGA FK + Jacobian 151 -> 164 ns, measured).
-            let out = &mut columns[8 * i..8 * (i + 1)];
-            for r in 0..8 {
-                out[A::CHART.index[r]] = cdts_algebra::chart::scale(1.0 / A::CHART.factor[r], c[r]);
-            }
+            set_column_rate(jacobian, i, &own.own_rate(&c.into()));
         }
-        A::from_canonical(&ee)
+        own
     }
 
-    fn motor<A: MotorAlgebra>(frame: &Self::Frame<A>) -> A {
+    fn motor<A: OwnKinematics>(frame: &Self::Frame<A>) -> A {
         A::from_canonical(&frame.canonical())
     }
 
-    fn rotation_translation<A: MotorAlgebra>(f: &Self::Frame<A>) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>) {
+    fn rotation_translation<A: OwnKinematics>(f: &Self::Frame<A>) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>) {
         let q = UnitQuaternion::new_unchecked(Quaternion::new(f.r[0], f.r[1], f.r[2], f.r[3]));
         (q.to_rotation_matrix().into_inner(), Vector3::new(f.t[0], f.t[1], f.t[2]))
     }

@@ -12,22 +12,53 @@
 
 use crate::robot::{ArmModel, JointKind, Pose, LENGTH_LIMIT};
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, Backend, MotorAlgebra, Native};
+use cdts_algebra::{lit, Backend, CoefficientVector, Native, RigidMotion};
 use nalgebra::ComplexField;
-use nalgebra::{Dyn, Matrix3, Matrix6xX, OMatrix, Quaternion, UnitQuaternion, Vector3, U8};
+use nalgebra::{DMatrix, Matrix3, Matrix6xX, Quaternion, UnitQuaternion, Vector3};
 use std::fmt;
 
 mod backend;
 mod canonical;
+mod composed;
 pub(crate) mod frame;
 mod native;
+mod own;
 pub use backend::KinematicsBackend;
 pub use canonical::CanonicalArm;
+pub use composed::ComposedArm;
 pub use frame::Frame as CanonicalFrame;
 pub use native::NativeArm;
+pub use own::{OwnArm, OwnKinematics};
 
-/// An 8 x n analytic Jacobian: column i is `∂M/∂q_i` as motor coefficients.
-pub type AnalyticJacobian<T> = OMatrix<T, U8, Dyn>;
+/// An analytic Jacobian, `N x n` for a representation of `N` coefficients: column i is
+/// `∂M/∂q_i`, the rate of the motor in the representation's own coefficients.
+pub type AnalyticJacobian<T> = DMatrix<T>;
+
+/// The number of coefficients of the representation `A` (the rows of its analytic Jacobians).
+pub const fn coefficient_count<A: RigidMotion>() -> usize {
+    <A::Coefficients as CoefficientVector<A::Scalar>>::LEN
+}
+
+/// An analytic Jacobian of `A` for `n` joints, all zero.
+pub fn zero_jacobian<A: RigidMotion>(n: usize) -> AnalyticJacobian<A::Scalar> {
+    AnalyticJacobian::zeros(coefficient_count::<A>(), n)
+}
+
+/// Column `k` of an analytic Jacobian as a rate `Ṁ` of the representation.
+#[inline(always)]
+pub fn column_rate<A: RigidMotion>(jacobian: &AnalyticJacobian<A::Scalar>, k: usize) -> A {
+    let n = coefficient_count::<A>();
+    let mut c = <A::Coefficients as CoefficientVector<A::Scalar>>::zeros();
+    c.as_mut_slice().copy_from_slice(&jacobian.as_slice()[n * k..n * (k + 1)]);
+    A::from_coefficients(&c)
+}
+
+/// Writes the rate `rate` into column `k` of an analytic Jacobian.
+#[inline(always)]
+pub fn set_column_rate<A: RigidMotion>(jacobian: &mut AnalyticJacobian<A::Scalar>, k: usize, rate: &A) {
+    let n = coefficient_count::<A>();
+    jacobian.as_mut_slice()[n * k..n * (k + 1)].copy_from_slice(rate.coefficients().as_slice());
+}
 
 /// Why a configuration was refused.
 #[derive(Clone, Debug, PartialEq)]
@@ -90,12 +121,12 @@ impl std::error::Error for KinematicsError {}
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TwistFrame {
     /// Spatial twist in the reference frame: `ω`, and the velocity of the point at the
-    /// reference origin (`2 Ṁ M̃`, [`MotorAlgebra::spatial_twist`]).
+    /// reference origin (`2 Ṁ M̃`, [`RigidMotion::spatial_twist`]).
     World,
     /// Velocity of the moving frame's origin and `ω`, in the reference frame's axes
-    /// ([`MotorAlgebra::aligned_twist`]).
+    /// ([`RigidMotion::aligned_twist`]).
     LocalWorldAligned,
-    /// Body twist in the moving frame's axes (`2 M̃ Ṁ`, [`MotorAlgebra::body_twist`]).
+    /// Body twist in the moving frame's axes (`2 M̃ Ṁ`, [`RigidMotion::body_twist`]).
     Local,
 }
 
@@ -104,32 +135,28 @@ pub enum TwistFrame {
 /// in (the world for an arm or the absolute motor, arm 2's end effector for `Mr = M̃2 M1`).
 /// Writes into `out` (resized only if its width differs).
 ///
-/// In the algebra's own terms: each column is [`MotorAlgebra::twist_of`] the line `∂M/∂q_k M̃`
-/// (or `M̃ ∂M/∂q_k` in the moving frame), its product restricted to the line slots; the shift to
-/// the moving origin uses the algebra's own translation, once for all columns.
-pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
+/// In the representation's own terms: each column is [`RigidMotion::spatial_twist`] (or
+/// [`RigidMotion::body_twist`] in the moving frame) of the column's rate; the shift to the moving
+/// origin uses the representation's own translation, once for all columns.
+pub fn twist_jacobian_into<A: RigidMotion<Scalar = f64>>(
     motor: &A,
     jacobian: &AnalyticJacobian<f64>,
     frame: TwistFrame,
     out: &mut Matrix6xX<f64>,
 ) {
-    use cdts_algebra::sparse::{line_slots, product_on};
     if out.ncols() != jacobian.ncols() {
         *out = Matrix6xX::zeros(jacobian.ncols());
     }
-    let line = const { line_slots(&A::PRODUCTS) };
-    let m_rev: [f64; 8] = motor.reverse().coefficients().into();
     let t = match frame {
         TwistFrame::LocalWorldAligned => motor.translation(),
         _ => Vector3::zeros(),
     };
-    for (k, column) in jacobian.as_slice().chunks_exact(8).enumerate() {
-        let rate: [f64; 8] = core::array::from_fn(|i| column[i]);
-        let xi = match frame {
-            TwistFrame::World | TwistFrame::LocalWorldAligned => product_on::<A>(&rate, &m_rev, !0, !0, line),
-            TwistFrame::Local => product_on::<A>(&m_rev, &rate, !0, !0, line),
+    for k in 0..jacobian.ncols() {
+        let rate = column_rate::<A>(jacobian, k);
+        let mut twist = match frame {
+            TwistFrame::World | TwistFrame::LocalWorldAligned => motor.spatial_twist(&rate),
+            TwistFrame::Local => motor.body_twist(&rate),
         };
-        let mut twist = A::twist_of(&A::from_coefficients(&xi.into()));
         if frame == TwistFrame::LocalWorldAligned {
             let w = Vector3::new(twist[3], twist[4], twist[5]);
             let v = Vector3::new(twist[0], twist[1], twist[2]) + w.cross(&t);
@@ -140,7 +167,7 @@ pub fn twist_jacobian_into<A: MotorAlgebra<Scalar = f64>>(
 }
 
 /// [`twist_jacobian_into`], allocating the result.
-pub fn twist_jacobian<A: MotorAlgebra<Scalar = f64>>(
+pub fn twist_jacobian<A: RigidMotion<Scalar = f64>>(
     motor: &A,
     jacobian: &AnalyticJacobian<f64>,
     frame: TwistFrame,
@@ -151,7 +178,7 @@ pub fn twist_jacobian<A: MotorAlgebra<Scalar = f64>>(
 }
 
 /// A motor of the algebra from an `f64` pose (converted into the algebra's scalar).
-pub fn motor_of<A: MotorAlgebra>(pose: &Pose) -> A {
+pub fn motor_of<A: RigidMotion>(pose: &Pose) -> A {
     let q = pose.rotation.quaternion();
     let rotation = UnitQuaternion::new_unchecked(Quaternion::new(lit(q.w), lit(q.i), lit(q.j), lit(q.k)));
     A::from_rotation_translation(&rotation, &pose.translation.map(lit))
@@ -168,7 +195,7 @@ pub fn motor_of<A: MotorAlgebra>(pose: &Pose) -> A {
 /// (`Chain::<A, Canonical>::new`, or [`Chain::with_backend`]).
 ///
 /// ```
-/// use cdts_algebra::MotorAlgebra;
+/// use cdts_algebra::RigidMotion;
 /// use cdts_core::kinematics::Chain;
 /// use cdts_core::robot::{panda, Pose};
 /// use cdts_core::workcell::{DEFAULT_EE_FRAME, PANDA_READY};
@@ -188,7 +215,7 @@ pub fn motor_of<A: MotorAlgebra>(pose: &Pose) -> A {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Clone, Debug)]
-pub struct Chain<A: MotorAlgebra, B: KinematicsBackend = Native> {
+pub struct Chain<A: OwnKinematics, B: KinematicsBackend = Native> {
     model: ArmModel,
     base_pose: Pose,
     base: A,
@@ -197,16 +224,16 @@ pub struct Chain<A: MotorAlgebra, B: KinematicsBackend = Native> {
 
 /// Everything one kinematics pass computes; reuse it across calls (no allocation).
 #[derive(Clone, Debug)]
-pub struct ChainState<A: MotorAlgebra, B: KinematicsBackend = Native> {
+pub struct ChainState<A: OwnKinematics, B: KinematicsBackend = Native> {
     /// The end-effector motor `M`.
     pub ee: A,
-    /// The analytic Jacobian `∂M/∂q` (8 x n).
+    /// The analytic Jacobian `∂M/∂q` (N x n, N the representation's coefficient count).
     pub jacobian: AnalyticJacobian<A::Scalar>,
     /// The joint frames `F_i`, as the backend keeps them.
     frames: Vec<B::Frame<A>>,
 }
 
-impl<A: MotorAlgebra, B: KinematicsBackend> ChainState<A, B> {
+impl<A: OwnKinematics, B: KinematicsBackend> ChainState<A, B> {
     /// `F_i`: the world frame of joint i after its motion, as a motor of the algebra.
     pub fn frame(&self, i: usize) -> A {
         B::motor::<A>(&self.frames[i])
@@ -233,7 +260,7 @@ impl<A: MotorAlgebra, B: KinematicsBackend> ChainState<A, B> {
     }
 }
 
-impl<A: MotorAlgebra, B: KinematicsBackend> Chain<A, B> {
+impl<A: OwnKinematics, B: KinematicsBackend> Chain<A, B> {
     /// Instantiates `model` for the algebra and the backend, with its root link at `base` in the
     /// world.
     pub fn new(model: ArmModel, base: &Pose) -> Self {
@@ -276,7 +303,7 @@ impl<A: MotorAlgebra, B: KinematicsBackend> Chain<A, B> {
         let n = self.dof();
         ChainState {
             ee: A::identity(),
-            jacobian: AnalyticJacobian::zeros(n),
+            jacobian: zero_jacobian::<A>(n),
             frames: vec![B::base_frame::<A>(&self.arm); n],
         }
     }
@@ -319,7 +346,7 @@ impl<A: MotorAlgebra, B: KinematicsBackend> Chain<A, B> {
     /// ([`twist_jacobian_into`] in the algebra's own terms).
     pub fn geometric_jacobian_world(&self, state: &ChainState<A, B>) -> Matrix6xX<A::Scalar>
     where
-        A: MotorAlgebra<Scalar = f64>,
+        A: RigidMotion<Scalar = f64>,
     {
         twist_jacobian(&state.ee, &state.jacobian, TwistFrame::World)
     }
@@ -328,7 +355,7 @@ impl<A: MotorAlgebra, B: KinematicsBackend> Chain<A, B> {
     /// linear velocity of the end-effector point and the angular velocity, in world axes.
     pub fn geometric_jacobian_local_world_aligned(&self, state: &ChainState<A, B>) -> Matrix6xX<A::Scalar>
     where
-        A: MotorAlgebra<Scalar = f64>,
+        A: RigidMotion<Scalar = f64>,
     {
         twist_jacobian(&state.ee, &state.jacobian, TwistFrame::LocalWorldAligned)
     }

@@ -19,17 +19,18 @@
 //! `W_i = T_i (R_i Ġ_i R̃_i) T̃_i` (the rate's blade turned by the rotor, then moved by the
 //! translator) times the end effector. A skew joint axis takes the algebra's exp, factored.
 
-use super::{AnalyticJacobian, KinematicsBackend};
+use super::composed::joint_generator;
+use super::{AnalyticJacobian, OwnArm};
 use crate::robot::{ArmModel, JointKind, Pose};
 use cdts_algebra::factored;
 use cdts_algebra::sparse::{self, line_slots};
-use cdts_algebra::{lit, Coefficients, Generator, LogConvention, MotorAlgebra, MotorChart, Native, Scalar};
+use cdts_algebra::{lit, Coefficients, Generator, LogConvention, MotorAlgebra, MotorChart, RigidMotion, Scalar};
 use nalgebra::{one, zero, ComplexField, Matrix3, Vector3};
 
 /// Joints processed together: the half angles' sines and cosines.
 const LANES: usize = 8;
 
-type Coeffs<A> = [<A as MotorAlgebra>::Scalar; 8];
+type Coeffs<A> = [<A as RigidMotion>::Scalar; 8];
 
 /// A joint frame `F = (1 + τ) R` of the native pass, in the algebra's own blades: the rotor
 /// `R` (rotor slots) and the translator's bivector `τ` (translation slots)
@@ -225,19 +226,6 @@ pub struct NativeArm<A: MotorAlgebra> {
     tip: Placement<A::Scalar>,
 }
 
-/// The unit joint generator in the algebra's coordinates: a rotation about the joint axis
-/// through the joint frame's origin (`a = ½ axis` in the canonical chart) or a translation
-/// along it (`b = ½ axis`).
-fn joint_generator<A: MotorAlgebra>(kind: JointKind, axis: &Vector3<f64>) -> Generator<A::Scalar> {
-    let h = (axis * 0.5).map(lit::<A::Scalar>);
-    let z = lit(0.0);
-    let canonical = match kind {
-        JointKind::Revolute => Generator::from([h.x, h.y, h.z, z, z, z]),
-        JointKind::Prismatic => Generator::from([z, z, z, h.x, h.y, h.z]),
-    };
-    A::GENERATOR_CHART.from_canonical(&canonical)
-}
-
 impl<A: MotorAlgebra> Motion<A> {
     /// The closed form for a one-blade rate, if the algebra's exp agrees with it at a test
     /// angle (else the exp itself).
@@ -321,7 +309,7 @@ impl<A: MotorAlgebra> NativeJoint<A> {
 }
 
 impl<A: MotorAlgebra> NativeArm<A> {
-    fn new(model: &ArmModel, base: &Pose) -> Self {
+    fn build(model: &ArmModel, base: &Pose) -> Self {
         let (_, at_identity) = A::exp_with_jacobian(&Generator::zeros(), LogConvention::Decoupled);
         let joints = model.joints.iter().map(|j| NativeJoint::new(j, &at_identity)).collect();
         let (t, r) = factors_of::<A>(base);
@@ -359,30 +347,25 @@ impl<A: MotorAlgebra> NativeArm<A> {
     }
 }
 
-impl KinematicsBackend for Native {
-    type Arm<A: MotorAlgebra> = NativeArm<A>;
-    type Frame<A: MotorAlgebra> = NativeFrame<A::Scalar>;
+impl<A: MotorAlgebra> OwnArm<A> for NativeArm<A> {
+    type Frame = NativeFrame<A::Scalar>;
 
-    fn arm<A: MotorAlgebra>(model: &ArmModel, base: &Pose) -> Self::Arm<A> {
-        NativeArm::new(model, base)
+    fn new(model: &ArmModel, base: &Pose) -> Self {
+        NativeArm::build(model, base)
     }
 
-    fn base_frame<A: MotorAlgebra>(arm: &Self::Arm<A>) -> Self::Frame<A> {
-        arm.base
-    }
-
-    #[inline]
-    fn forward<A: MotorAlgebra>(arm: &Self::Arm<A>, q: &[A::Scalar]) -> A {
-        arm.pass(q, |_, _| ()).motor()
+    fn base_frame(&self) -> Self::Frame {
+        self.base
     }
 
     #[inline]
-    fn evaluate<A: MotorAlgebra>(
-        arm: &Self::Arm<A>,
-        q: &[A::Scalar],
-        frames: &mut [Self::Frame<A>],
-        jacobian: &mut AnalyticJacobian<A::Scalar>,
-    ) -> A {
+    fn forward(&self, q: &[A::Scalar]) -> A {
+        self.pass(q, |_, _| ()).motor()
+    }
+
+    #[inline]
+    fn evaluate(&self, q: &[A::Scalar], frames: &mut [Self::Frame], jacobian: &mut AnalyticJacobian<A::Scalar>) -> A {
+        let arm = self;
         let ee = coeffs(&arm.pass(q, |i, f| frames[i] = *f).motor::<A>());
         let columns = jacobian.as_mut_slice();
         for (i, joint) in arm.joints.iter().enumerate() {
@@ -393,11 +376,11 @@ impl KinematicsBackend for Native {
         from_coeffs(&ee)
     }
 
-    fn motor<A: MotorAlgebra>(frame: &Self::Frame<A>) -> A {
+    fn motor(frame: &Self::Frame) -> A {
         frame.motor()
     }
 
-    fn rotation_translation<A: MotorAlgebra>(frame: &Self::Frame<A>) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>) {
+    fn rotation_translation(frame: &Self::Frame) -> (Matrix3<A::Scalar>, Vector3<A::Scalar>) {
         frame.motor::<A>().to_rotation_translation()
     }
 }

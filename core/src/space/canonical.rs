@@ -5,28 +5,22 @@
 
 use super::{CdtsBackend, CdtsError, CdtsState, DualArm};
 use crate::kinematics::frame::{dq_mul, dq_reverse, qmul, Canonical as Dq};
-use crate::kinematics::AnalyticJacobian;
-use cdts_algebra::{lit, Canonical, MotorAlgebra, MotorChart, Scalar};
+use crate::kinematics::{column_rate, set_column_rate, AnalyticJacobian, OwnKinematics};
+use cdts_algebra::{lit, Canonical, RigidMotion, Scalar};
 use nalgebra::SMatrix;
 
-/// Column k of an analytic Jacobian in the canonical chart.
+/// Column k of an analytic Jacobian in the canonical chart: the chart's differential at the
+/// motor `at` applied to the column's rate.
 #[inline(always)]
-fn canonical_column<A: MotorAlgebra>(j: &AnalyticJacobian<A::Scalar>, k: usize) -> Dq<A::Scalar> {
-    let own = &j.as_slice()[8 * k..8 * k + 8];
-    let mut out = [nalgebra::zero::<A::Scalar>(); 8];
-    for (i, o) in out.iter_mut().enumerate() {
-        *o = cdts_algebra::chart::scale(A::CHART.factor[i], own[A::CHART.index[i]]);
-    }
-    out
+fn canonical_column<A: RigidMotion>(at: &A, j: &AnalyticJacobian<A::Scalar>, k: usize) -> Dq<A::Scalar> {
+    at.canonical_rate(&column_rate::<A>(j, k)).into()
 }
 
-/// Writes a canonical column into column k of an analytic Jacobian in the algebra's chart.
+/// Writes a canonical rate at the motor `at` into column k of an analytic Jacobian in the
+/// representation's own coefficients.
 #[inline(always)]
-fn set_canonical_column<A: MotorAlgebra>(j: &mut AnalyticJacobian<A::Scalar>, k: usize, c: &Dq<A::Scalar>) {
-    let own = &mut j.as_mut_slice()[8 * k..8 * k + 8];
-    for i in 0..8 {
-        own[A::CHART.index[i]] = cdts_algebra::chart::scale(1.0 / A::CHART.factor[i], c[i]);
-    }
+fn set_canonical_column<A: RigidMotion>(at: &A, j: &mut AnalyticJacobian<A::Scalar>, k: usize, c: &Dq<A::Scalar>) {
+    set_column_rate(j, k, &at.own_rate(&(*c).into()));
 }
 
 /// The linear map `δMr ↦ M2 · ½ J_exp(½ log Mr) J_log(Mr) · δMr` of eq. 9-10 (the absolute
@@ -87,14 +81,14 @@ impl<T: Scalar> AbsoluteChain<T> {
 }
 
 impl CdtsBackend for Canonical {
-    fn relative_absolute<A: MotorAlgebra>(
+    fn relative_absolute<A: OwnKinematics>(
         arms: &DualArm<A, Self>,
         state: &mut CdtsState<A, Self>,
     ) -> Result<(), CdtsError> {
         let n1 = arms.arm1.dof();
         // Everything below runs in the canonical chart, where the algebra's products are three
         // quaternion products and the exp/log Jacobians have their zero blocks in known places;
-        // the chart is a signed permutation, so the results are the algebra's own numbers.
+        // for a signed-permutation chart the results are the algebra's own numbers.
         let (m1, m2): (Dq<A::Scalar>, Dq<A::Scalar>) =
             (state.arm1.ee.to_canonical().into(), state.arm2.ee.to_canonical().into());
         // The double cover: M̃2 M1 and -M̃2 M1 are one relative pose but their halves are two
@@ -121,16 +115,16 @@ impl CdtsBackend for Canonical {
         for k in 0..arms.dof() {
             // Jr (eq. 7): M̃2 J1 for arm 1, J̃2 M1 for arm 2; Ja = M2 J_half + [0, J2 Mr^½].
             let (jr, ja) = if k < n1 {
-                let jr = dq_mul(&m2_rev, &canonical_column::<A>(&state.arm1.jacobian, k));
+                let jr = dq_mul(&m2_rev, &canonical_column::<A>(&state.arm1.ee, &state.arm1.jacobian, k));
                 (jr, absolute.apply(&jr))
             } else {
-                let j2 = canonical_column::<A>(&state.arm2.jacobian, k - n1);
+                let j2 = canonical_column::<A>(&state.arm2.ee, &state.arm2.jacobian, k - n1);
                 let jr = dq_mul(&dq_reverse(&j2), &m1);
                 let (ja, tail) = (absolute.apply(&jr), dq_mul(&j2, &half));
                 (jr, core::array::from_fn(|i| ja[i] + tail[i]))
             };
-            set_canonical_column::<A>(&mut state.relative_jacobian, k, &jr);
-            set_canonical_column::<A>(&mut state.absolute_jacobian, k, &ja);
+            set_canonical_column::<A>(&state.relative, &mut state.relative_jacobian, k, &jr);
+            set_canonical_column::<A>(&state.absolute, &mut state.absolute_jacobian, k, &ja);
         }
         Ok(())
     }

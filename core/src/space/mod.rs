@@ -11,20 +11,22 @@
 //! [`cdts_algebra::Native`] in the algebra's own product, exp and log (`native.rs`).
 
 use crate::kinematics::{
-    twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsBackend, KinematicsError, TwistFrame,
+    twist_jacobian_into, zero_jacobian, AnalyticJacobian, Chain, ChainState, KinematicsBackend, KinematicsError,
+    OwnKinematics, TwistFrame,
 };
-use cdts_algebra::{AlgebraError, Backend, LogConvention, MotorAlgebra, MotorChart, Native};
+use cdts_algebra::{AlgebraError, Backend, LogConvention, MotorChart, Native};
 use nalgebra::Matrix6xX;
 use std::fmt;
 
 mod canonical;
 mod native;
+pub use native::{blade_relative_absolute, composed_relative_absolute};
 
 /// The CDTS products of a backend: eq. 6-10 from both arms' kinematics.
 pub trait CdtsBackend: KinematicsBackend {
     /// `Mr`, `Jr`, `Mr^½`, `Ma` and `Ja` into `state`, whose arm kinematics and configuration
     /// are already evaluated.
-    fn relative_absolute<A: MotorAlgebra>(
+    fn relative_absolute<A: OwnKinematics>(
         arms: &DualArm<A, Self>,
         state: &mut CdtsState<A, Self>,
     ) -> Result<(), CdtsError>;
@@ -72,7 +74,7 @@ impl From<KinematicsError> for CdtsError {
 
 /// Two arms and the exp/log convention of the absolute motor.
 #[derive(Clone, Debug)]
-pub struct DualArm<A: MotorAlgebra, B: CdtsBackend = Native> {
+pub struct DualArm<A: OwnKinematics, B: CdtsBackend = Native> {
     /// Arm 1 (its joints come first in the configuration).
     pub arm1: Chain<A, B>,
     /// Arm 2.
@@ -83,7 +85,7 @@ pub struct DualArm<A: MotorAlgebra, B: CdtsBackend = Native> {
 
 /// Everything the CDTS computes for one configuration.
 #[derive(Clone, Debug)]
-pub struct CdtsState<A: MotorAlgebra, B: CdtsBackend = Native> {
+pub struct CdtsState<A: OwnKinematics, B: CdtsBackend = Native> {
     /// The configuration `[q1; q2]` this state was evaluated at.
     pub configuration: Vec<A::Scalar>,
     /// Arm 1's kinematics (M1, J1).
@@ -92,24 +94,24 @@ pub struct CdtsState<A: MotorAlgebra, B: CdtsBackend = Native> {
     pub arm2: ChainState<A, B>,
     /// `Mr = M̃2 M1`.
     pub relative: A,
-    /// `Jr` (8 x (n1 + n2)).
+    /// `Jr` (N x (n1 + n2), N the representation's coefficient count).
     pub relative_jacobian: AnalyticJacobian<A::Scalar>,
     /// `Mr^½ = exp(½ log Mr)`.
     pub half_relative: A,
     /// `Ma = M2 Mr^½`.
     pub absolute: A,
-    /// `Ja` (8 x (n1 + n2)).
+    /// `Ja` (N x (n1 + n2)).
     pub absolute_jacobian: AnalyticJacobian<A::Scalar>,
 }
 
-impl<A: MotorAlgebra, B: CdtsBackend> CdtsState<A, B> {
+impl<A: OwnKinematics, B: CdtsBackend> CdtsState<A, B> {
     /// The backend that computed this state (tasks take their logarithms from the same one).
     pub fn backend(&self) -> Backend {
         B::NAME
     }
 }
 
-impl<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend> CdtsState<A, B> {
+impl<A: OwnKinematics<Scalar = f64>, B: CdtsBackend> CdtsState<A, B> {
     /// The geometric Jacobian of the relative motion (6 x (n1 + n2), rows `[v; ω]`): the twist of
     /// end effector 1 relative to end effector 2, expressed in end effector 2's frame
     /// (`frame` as for any motor, with end effector 2 as the reference).
@@ -137,7 +139,7 @@ impl<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend> CdtsState<A, B> {
     }
 }
 
-impl<A: MotorAlgebra, B: CdtsBackend> DualArm<A, B> {
+impl<A: OwnKinematics, B: CdtsBackend> DualArm<A, B> {
     /// Two arms with the given convention.
     pub fn new(arm1: Chain<A, B>, arm2: Chain<A, B>, convention: LogConvention) -> Self {
         DualArm { arm1, arm2, convention }
@@ -156,10 +158,10 @@ impl<A: MotorAlgebra, B: CdtsBackend> DualArm<A, B> {
             arm1: self.arm1.state(),
             arm2: self.arm2.state(),
             relative: A::identity(),
-            relative_jacobian: AnalyticJacobian::zeros(n),
+            relative_jacobian: zero_jacobian::<A>(n),
             half_relative: A::identity(),
             absolute: A::identity(),
-            absolute_jacobian: AnalyticJacobian::zeros(n),
+            absolute_jacobian: zero_jacobian::<A>(n),
         }
     }
 

@@ -6,9 +6,10 @@
 //! the commutator `a × b = ½(ab - ba)`, which vanishes iff the lines are collinear.
 
 use super::{rate, unit_direction, CdtsView, MotorSource, Residual, Rows, ScalarOf, TaskError};
+use crate::kinematics::OwnKinematics;
 use cdts_algebra::MotorChart;
-use cdts_algebra::{lit, Coefficients, LogConvention, MotorAlgebra, MotorBackend};
-use nalgebra::{SMatrix, Vector3};
+use cdts_algebra::{lit, CoefficientVector, Coefficients, LogConvention, MotorAlgebra, MotorBackend, RigidMotion};
+use nalgebra::Vector3;
 
 /// The positions, in an algebra's own coefficient order, of the six pure (bivector)
 /// coefficients, listed in the canonical order `[i, j, k, εi, εj, εk]` so that every algebra
@@ -66,21 +67,21 @@ pub(crate) fn check_dim(task: &str, expected: usize, found: usize) -> Result<(),
 /// Reach a target motor (paper eq. 15): `E = log(M̃_target M)`, 6 generator coefficients, for
 /// `M` any of the CDTS motors.
 #[derive(Clone, Debug)]
-pub struct MotorTarget<A: MotorAlgebra> {
+pub struct MotorTarget<A: RigidMotion> {
     /// The motor driven to the target.
     pub source: MotorSource,
     target_reverse: A,
     convention: LogConvention,
 }
 
-impl<A: MotorAlgebra> MotorTarget<A> {
+impl<A: RigidMotion> MotorTarget<A> {
     /// `source` to reach `target`, with the logarithm of `convention`.
     pub fn new(source: MotorSource, target: &A, convention: LogConvention) -> Self {
         MotorTarget { source, target_reverse: target.reverse(), convention }
     }
 }
 
-impl<A: MotorAlgebra, S: CdtsView<Algebra = A>> Residual<S> for MotorTarget<A> {
+impl<A: OwnKinematics, S: CdtsView<Algebra = A>> Residual<S> for MotorTarget<A> {
     fn name(&self) -> String {
         format!("log(M̃t {})", self.source.name())
     }
@@ -94,18 +95,21 @@ impl<A: MotorAlgebra, S: CdtsView<Algebra = A>> Residual<S> for MotorTarget<A> {
         let (m, j, offset) = self.source.of(state.cdts());
         // The error motor in the identity's hemisphere (±M̃t M, one pose): the residual is the
         // shorter way to the target, the same whichever sign M and the target carry.
-        let error = self.target_reverse.compose(m);
-        let sign = error.hemisphere();
-        let error = error.with_positive_scalar();
+        let raw = self.target_reverse.compose(m);
+        let flip = raw.hemisphere() < nalgebra::zero::<A::Scalar>();
+        let error = if flip { raw.antipode() } else { raw };
         cdts_algebra::canonical::check_loggable(&error.to_canonical(), "log").map_err(TaskError::Algebra)?;
         // The logarithm of the backend that computed the state: the algebra's own, or the chart's.
         let (log, log_jacobian) = <S::Backend as MotorBackend>::log_with_jacobian_unchecked(&error, self.convention);
         value.copy_from_slice(log.as_slice());
-        // ∂/∂q log(s M̃t M) = s J_log · H⁺(M̃t) · ∂M/∂q.
-        let chain: SMatrix<A::Scalar, 6, 8> = log_jacobian * self.target_reverse.left_matrix() * sign;
+        // ∂/∂q log(±M̃t M) = J_log · (±M̃t M)˙, the rate of the product with M moving.
         jacobian.fill(nalgebra::zero::<A::Scalar>());
         for k in 0..j.ncols() {
-            jacobian.column_mut(offset + k).copy_from(&(chain * j.fixed_view::<8, 1>(0, k)));
+            let moved = self.target_reverse.compose_moving_right(m, &rate::<A>(j, k));
+            let moved = if flip { raw.antipode_rate(&moved) } else { moved };
+            let column =
+                <A::Coefficients as CoefficientVector<A::Scalar>>::log_apply(&log_jacobian, &moved.coefficients());
+            jacobian.column_mut(offset + k).copy_from(&column);
         }
         Ok(())
     }

@@ -4,9 +4,12 @@
 //! [`TaskStack`], usable as objective or constraint by the solvers (which see only vectors and
 //! matrices).
 //!
-//! - [`generic`]: tasks written against [`MotorAlgebra`] alone — they run on dual quaternions and
-//!   CGA motors alike (motor reaching, eq. 15; end-effector distance; point on plane; Plücker line
-//!   alignment and the absolute axis with lines as pure motor-algebra elements).
+//! - [`generic`]: the DQ-CDTS tasks — motor reaching (eq. 15), end-effector distance, point on
+//!   plane, written against [`RigidMotion`] alone (any representation has them); Plücker line
+//!   alignment and the absolute axis with lines as pure elements of an 8-blade
+//!   [`MotorAlgebra`](cdts_algebra::MotorAlgebra).
+//! - [`pose`]: the line tasks for any representation (a line as a point and a direction moved by
+//!   the pose).
 //! - the tasks on conformal primitives (eq. 16-25) are in `cdts-conformal`, over states that carry
 //!   the cooperative point pair; they use this module's [`Residual`] and [`TaskStack`].
 //! - [`projective`]: tasks in an algebra's own points and planes (PGA's incidence).
@@ -17,12 +20,13 @@
 pub mod control;
 pub mod generic;
 pub mod joint;
+pub mod pose;
 pub mod problem;
 pub mod projective;
 
-use crate::kinematics::AnalyticJacobian;
+use crate::kinematics::{AnalyticJacobian, OwnKinematics};
 use crate::space::{CdtsBackend, CdtsError, CdtsState, DualArm};
-use cdts_algebra::{lit, AlgebraError, MotorAlgebra};
+use cdts_algebra::{lit, AlgebraError, RigidMotion};
 use nalgebra::{DMatrix, DMatrixViewMut, DVector, Vector3};
 use std::fmt;
 
@@ -136,7 +140,7 @@ pub type JacobianBlock<'a, T = f64> = DMatrixViewMut<'a, T>;
 
 /// The scalar of a state's algebra: what its residuals and Jacobians are made of (`f64` for the
 /// solvers; the instrumented or double-double scalar for `cdts compare`).
-pub type ScalarOf<S> = <<S as CdtsView>::Algebra as MotorAlgebra>::Scalar;
+pub type ScalarOf<S> = <<S as CdtsView>::Algebra as RigidMotion>::Scalar;
 
 /// The Jacobian block a residual over states `S` writes: rows of `∂E/∂q` in the state's scalar.
 pub type Rows<'a, S> = JacobianBlock<'a, ScalarOf<S>>;
@@ -167,7 +171,10 @@ impl MotorSource {
 
     /// The motor, its analytic Jacobian and the first configuration column the Jacobian's
     /// columns belong to.
-    pub fn of<A: MotorAlgebra, B: CdtsBackend>(self, s: &CdtsState<A, B>) -> (&A, &AnalyticJacobian<A::Scalar>, usize) {
+    pub fn of<A: OwnKinematics, B: CdtsBackend>(
+        self,
+        s: &CdtsState<A, B>,
+    ) -> (&A, &AnalyticJacobian<A::Scalar>, usize) {
         match self {
             MotorSource::Arm1 => (&s.arm1.ee, &s.arm1.jacobian, 0),
             MotorSource::Arm2 => (&s.arm2.ee, &s.arm2.jacobian, s.arm1.jacobian.ncols()),
@@ -177,23 +184,23 @@ impl MotorSource {
     }
 }
 
-/// Column `k` of an analytic Jacobian as a (non-unit) motor-shaped element.
+/// Column `k` of an analytic Jacobian as a rate `Ṁ` in the representation's own coefficients.
 #[inline]
-pub fn rate<A: MotorAlgebra>(j: &AnalyticJacobian<A::Scalar>, k: usize) -> A {
-    A::from_coefficients(&j.fixed_view::<8, 1>(0, k).into_owned())
+pub fn rate<A: RigidMotion>(j: &AnalyticJacobian<A::Scalar>, k: usize) -> A {
+    crate::kinematics::column_rate(j, k)
 }
 
 /// What every task can read: the CDTS quantities of one configuration.
 pub trait CdtsView {
-    /// The motor algebra.
-    type Algebra: MotorAlgebra;
+    /// The representation of rigid motions.
+    type Algebra: OwnKinematics;
     /// The backend that computed the state (tasks take their logarithms from the same one).
     type Backend: CdtsBackend;
     /// The CDTS state.
     fn cdts(&self) -> &CdtsState<Self::Algebra, Self::Backend>;
 }
 
-impl<A: MotorAlgebra, B: CdtsBackend> CdtsView for CdtsState<A, B> {
+impl<A: OwnKinematics, B: CdtsBackend> CdtsView for CdtsState<A, B> {
     type Algebra = A;
     type Backend = B;
     fn cdts(&self) -> &CdtsState<A, B> {
@@ -271,16 +278,16 @@ pub trait Evaluator {
 
 /// An [`Evaluator`] whose states are made of `f64`: what the solvers, the optimal control and the
 /// experiments take (the generic [`Evaluator`] also runs on the counted and double-double scalars).
-pub trait F64Evaluator: Evaluator<State: CdtsView<Algebra: MotorAlgebra<Scalar = f64>>> {}
+pub trait F64Evaluator: Evaluator<State: CdtsView<Algebra: RigidMotion<Scalar = f64>>> {}
 
-impl<E: Evaluator<State: CdtsView<Algebra: MotorAlgebra<Scalar = f64>>>> F64Evaluator for E {}
+impl<E: Evaluator<State: CdtsView<Algebra: RigidMotion<Scalar = f64>>>> F64Evaluator for E {}
 
-fn limits<A: MotorAlgebra, B: CdtsBackend>(arms: &DualArm<A, B>, upper: bool) -> Vec<f64> {
+fn limits<A: OwnKinematics, B: CdtsBackend>(arms: &DualArm<A, B>, upper: bool) -> Vec<f64> {
     let pick = |m: &crate::robot::ArmModel| if upper { m.upper_limits() } else { m.lower_limits() };
     pick(arms.arm1.model()).into_iter().chain(pick(arms.arm2.model())).collect()
 }
 
-impl<A: MotorAlgebra, B: CdtsBackend> Evaluator for DualArm<A, B> {
+impl<A: OwnKinematics, B: CdtsBackend> Evaluator for DualArm<A, B> {
     type State = CdtsState<A, B>;
     fn dof(&self) -> usize {
         DualArm::dof(self)

@@ -2,7 +2,6 @@
 //! the constraint stacks alike.
 
 use super::{CdtsView, Evaluator, F64Evaluator, Residual, TaskStack};
-use cdts_algebra::MotorAlgebra;
 use cdts_solvers::{Constrained, LeastSquares, ProblemError};
 use nalgebra::{DMatrix, DVector};
 
@@ -43,7 +42,7 @@ impl<'a, E: F64Evaluator> TaskProblem<'a, E> {
     }
 }
 
-fn stack_into<S: CdtsView<Algebra: MotorAlgebra<Scalar = f64>>>(
+fn stack_into<S: CdtsView<Algebra: cdts_algebra::RigidMotion<Scalar = f64>>>(
     stack: &TaskStack<S>,
     state: &S,
     r: &mut DVector<f64>,
