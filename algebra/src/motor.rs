@@ -202,6 +202,20 @@ pub trait RigidMotion: Copy + Debug + PartialEq + Send + Sync + 'static {
         crate::own::chart_compose_rate(&self.compose(rhs), &self.to_canonical(), &rhs.canonical_rate(rate))
     }
 
+    /// `J_log · D(self · X)` at `X = rhs`: the Jacobian of `log(self · X)` with respect to `X`'s
+    /// coefficients, from the log's Jacobian at the product (the motor target of eq. 15). Default:
+    /// column by column, the log Jacobian applied to [`RigidMotion::compose_moving_right`] of
+    /// each coefficient direction.
+    #[inline]
+    fn log_jacobian_of_product(&self, rhs: &Self, log_jacobian: &LogJacobianOf<Self>) -> LogJacobianOf<Self> {
+        <Self::Coefficients as CoefficientVector<Self::Scalar>>::log_jacobian(|i| {
+            let mut e = <Self::Coefficients as CoefficientVector<Self::Scalar>>::zeros();
+            e[i] = num_traits::One::one();
+            let moved = self.compose_moving_right(rhs, &Self::from_coefficients(&e));
+            <Self::Coefficients as CoefficientVector<Self::Scalar>>::log_apply(log_jacobian, &moved.coefficients())
+        })
+    }
+
     /// The rate of `self⁻¹` when `self` moves at `rate`. Default: through the chart.
     #[inline]
     fn reverse_rate(&self, rate: &Self) -> Self {
@@ -467,6 +481,16 @@ macro_rules! blade_motion {
         #[inline(always)]
         fn compose_moving_right(&self, _rhs: &Self, rate: &Self) -> Self {
             $crate::RigidMotion::compose(self, rate)
+        }
+
+        /// `J_log H⁺(self)`: the left product's matrix from the blade table.
+        #[inline]
+        fn log_jacobian_of_product(
+            &self,
+            _rhs: &Self,
+            log_jacobian: &$crate::LogJacobian<$scalar>,
+        ) -> $crate::LogJacobian<$scalar> {
+            log_jacobian * $crate::BladeMatrices::left_matrix(self)
         }
 
         /// The reverse is linear.

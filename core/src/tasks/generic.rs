@@ -94,21 +94,22 @@ impl<A: OwnKinematics, S: CdtsView<Algebra = A>> Residual<S> for MotorTarget<A> 
     fn write(&self, state: &S, value: &mut [ScalarOf<S>], mut jacobian: Rows<'_, S>) -> Result<(), TaskError> {
         let (m, j, offset) = self.source.of(state.cdts());
         // The error motor in the identity's hemisphere (±M̃t M, one pose): the residual is the
-        // shorter way to the target, the same whichever sign M and the target carry.
+        // shorter way to the target, the same whichever sign M and the target carry. The other
+        // sheet is the antipode of M̃t: (antipode M̃t) M = antipode(M̃t M).
         let raw = self.target_reverse.compose(m);
         let flip = raw.hemisphere() < nalgebra::zero::<A::Scalar>();
-        let error = if flip { raw.antipode() } else { raw };
+        let (target_reverse, error) =
+            if flip { (self.target_reverse.antipode(), raw.antipode()) } else { (self.target_reverse, raw) };
         cdts_algebra::canonical::check_loggable(&error.to_canonical(), "log").map_err(TaskError::Algebra)?;
         // The logarithm of the backend that computed the state: the algebra's own, or the chart's.
         let (log, log_jacobian) = <S::Backend as MotorBackend>::log_with_jacobian_unchecked(&error, self.convention);
         value.copy_from_slice(log.as_slice());
-        // ∂/∂q log(±M̃t M) = J_log · (±M̃t M)˙, the rate of the product with M moving.
+        // ∂/∂q log(±M̃t M) = J_log · D(±M̃t M) · ∂M/∂q.
+        let chain = target_reverse.log_jacobian_of_product(m, &log_jacobian);
         jacobian.fill(nalgebra::zero::<A::Scalar>());
         for k in 0..j.ncols() {
-            let moved = self.target_reverse.compose_moving_right(m, &rate::<A>(j, k));
-            let moved = if flip { raw.antipode_rate(&moved) } else { moved };
             let column =
-                <A::Coefficients as CoefficientVector<A::Scalar>>::log_apply(&log_jacobian, &moved.coefficients());
+                <A::Coefficients as CoefficientVector<A::Scalar>>::log_apply(&chain, &rate::<A>(j, k).coefficients());
             jacobian.column_mut(offset + k).copy_from(&column);
         }
         Ok(())
