@@ -59,6 +59,23 @@ impl<const N: usize> Chart<N> {
         own
     }
 
+    /// Own coefficients to canonical ones with the ±1 factors as sign changes
+    /// ([`scale`]): how a rate (a Jacobian column) crosses the chart in the kinematics passes.
+    #[inline(always)]
+    pub fn rate_to_canonical<T: Scalar>(&self, own: &SVector<T, N>) -> SVector<T, N> {
+        SVector::from_fn(|i, _| scale(self.factor[i], own[self.index[i]]))
+    }
+
+    /// Canonical coefficients to own ones with the ±1 factors as sign changes ([`scale`]).
+    #[inline(always)]
+    pub fn rate_from_canonical<T: Scalar>(&self, canonical: &SVector<T, N>) -> SVector<T, N> {
+        let mut own = SVector::<T, N>::zeros();
+        for i in 0..N {
+            own[self.index[i]] = scale(1.0 / self.factor[i], canonical[i]);
+        }
+        own
+    }
+
     /// The map as a matrix `C` with `canonical = C own`.
     pub fn matrix<T: Scalar>(&self) -> SMatrix<T, N, N> {
         let mut m = SMatrix::<T, N, N>::zeros();

@@ -441,16 +441,16 @@ macro_rules! blade_motion {
             $crate::RigidMotion::from_coefficients(&<Self as $crate::MotorAlgebra>::CHART.from_canonical(c))
         }
 
-        /// The chart is linear: its differential is itself.
+        /// The chart is linear: its differential is itself (sign changes, no multiplications).
         #[inline(always)]
         fn canonical_rate(&self, rate: &Self) -> $crate::Coefficients<$scalar> {
-            $crate::RigidMotion::to_canonical(rate)
+            <Self as $crate::MotorAlgebra>::CHART.rate_to_canonical(&$crate::RigidMotion::coefficients(rate))
         }
 
         /// The chart is linear: its inverse's differential is the inverse chart.
         #[inline(always)]
         fn own_rate(&self, rate: &$crate::Coefficients<$scalar>) -> Self {
-            <Self as $crate::RigidMotion>::from_canonical(rate)
+            $crate::RigidMotion::from_coefficients(&<Self as $crate::MotorAlgebra>::CHART.rate_from_canonical(rate))
         }
 
         #[inline]
