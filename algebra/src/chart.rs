@@ -63,7 +63,11 @@ impl<const N: usize> Chart<N> {
     /// ([`scale`]): how a rate (a Jacobian column) crosses the chart in the kinematics passes.
     #[inline(always)]
     pub fn rate_to_canonical<T: Scalar>(&self, own: &SVector<T, N>) -> SVector<T, N> {
-        SVector::from_fn(|i, _| scale(self.factor[i], own[self.index[i]]))
+        let mut canonical = SVector::<T, N>::zeros();
+        for i in 0..N {
+            canonical[i] = scale(self.factor[i], own[self.index[i]]);
+        }
+        canonical
     }
 
     /// Canonical coefficients to own ones with the ±1 factors as sign changes ([`scale`]).
