@@ -85,8 +85,9 @@ pub fn unit_tolerance<T: Scalar>() -> f64 {
     UNIT_TOLERANCE.max(1e3 * crate::to_f64(T::default_epsilon()))
 }
 
+/// The rotation and dual parts `(r, d)` of `x = r + ε d`.
 #[inline(always)]
-fn quat_split<T: Scalar>(x: &SVector<T, 8>) -> (Vector4<T>, Vector4<T>) {
+pub(crate) fn quat_split<T: Scalar>(x: &SVector<T, 8>) -> (Vector4<T>, Vector4<T>) {
     (Vector4::new(x[0], x[1], x[2], x[3]), Vector4::new(x[4], x[5], x[6], x[7]))
 }
 

@@ -153,10 +153,6 @@ pub fn line_twist<A: MotorAlgebra>(a: &A, b: &A) -> SVector<A::Scalar, 6> {
 
 type Canonical<T> = Coefficients<T>;
 
-fn quaternion_at<T: Scalar>(c: &Canonical<T>, i: usize) -> nalgebra::Vector4<T> {
-    nalgebra::Vector4::new(c[i], c[i + 1], c[i + 2], c[i + 3])
-}
-
 fn conjugate<T: Scalar>(v: nalgebra::Vector4<T>) -> nalgebra::Vector4<T> {
     nalgebra::Vector4::new(v[0], -v[1], -v[2], -v[3])
 }
@@ -182,7 +178,7 @@ pub fn chart_translation<A: RigidMotion>(m: &A) -> Vector3<A::Scalar> {
 /// of [`RigidMotion::translation_rate`]).
 pub fn chart_translation_rate<A: RigidMotion>(m: &A, rate: &A) -> Vector3<A::Scalar> {
     let (x, dx) = (m.to_canonical(), m.canonical_rate(rate));
-    let (r, d, dr, dd) = (quaternion_at(&x, 0), quaternion_at(&x, 4), quaternion_at(&dx, 0), quaternion_at(&dx, 4));
+    let ((r, d), (dr, dd)) = (canonical::quat_split(&x), canonical::quat_split(&dx));
     let v = (canonical::quat_mul(&dd, &conjugate(r)) + canonical::quat_mul(&d, &conjugate(dr))) * lit::<A::Scalar>(2.0);
     Vector3::new(v[1], v[2], v[3])
 }
@@ -207,7 +203,7 @@ pub fn chart_is_unit<A: RigidMotion>(m: &A, tolerance: A::Scalar) -> bool {
         return false;
     }
     let x = m.to_canonical();
-    let (r, d) = (quaternion_at(&x, 0), quaternion_at(&x, 4));
+    let (r, d) = canonical::quat_split(&x);
     nalgebra::RealField::max((r.norm_squared() - A::Scalar::one()).abs(), r.dot(&d).abs()) <= tolerance
 }
 

@@ -135,16 +135,15 @@ pub fn ik_reach_pose<A: OwnKinematics<Scalar = f64>, C: OwnKinematics<Scalar = C
     ik(budget, (&arms, &stack), (&counted_arms, &counted_stack))
 }
 
-/// The solves every motor algebra expresses (`ik_reach_pose`, `mpc_step` in its motor
-/// formulation), by name; `Ok(None)` for another.
+/// The solves every motor algebra expresses: [`pose_solve`]'s, with `mpc_step` in its motor
+/// formulation (lines as elements); `Ok(None)` for another.
 pub fn motor_solve<A: MotorAlgebra<Scalar = f64>, C: MotorAlgebra<Scalar = Counted>, B: CdtsBackend>(
     kernel: &str,
     budget: Duration,
 ) -> Result<Option<SolveMeasure>, String> {
     match kernel {
-        "ik_reach_pose" => ik_reach_pose::<A, C, B>(budget).map(Some),
         "mpc_step" => mpc_step_motor::<A, C, B>(budget).map(Some),
-        _ => Ok(None),
+        other => pose_solve::<A, C, B>(other, budget),
     }
 }
 

@@ -49,21 +49,6 @@ fn exp_rate<A: RigidMotion>(jacobian: &cdts_algebra::ExpJacobianOf<A>, g: &Gener
     A::from_coefficients(&rate)
 }
 
-impl<A: RigidMotion> ComposedArm<A> {
-    /// `F_i` for every joint (into `visit`, with the placed frame `F_{i-1} P_i` and the joint's
-    /// motor) and the end effector.
-    fn pass(&self, q: &[A::Scalar], mut visit: impl FnMut(usize, &A, &A, &A)) -> A {
-        let mut frame = self.base;
-        for (i, (joint, &qi)) in self.joints.iter().zip(q).enumerate() {
-            let placed = frame.compose(&joint.placement);
-            let motion = A::exp(&(joint.generator * qi), LogConvention::Decoupled);
-            frame = placed.compose(&motion);
-            visit(i, &placed, &motion, &frame);
-        }
-        frame.compose(&self.tip)
-    }
-}
-
 impl<A: RigidMotion> OwnArm<A> for ComposedArm<A> {
     type Frame = A;
 
@@ -83,20 +68,27 @@ impl<A: RigidMotion> OwnArm<A> for ComposedArm<A> {
         self.base
     }
 
+    /// `F_i = F_{i-1} P_i exp(q_i G_i)` for every joint, and the end effector.
     fn forward(&self, q: &[A::Scalar]) -> A {
-        self.pass(q, |_, _, _, _| ())
+        let frame = self.joints.iter().zip(q).fold(self.base, |frame, (joint, &qi)| {
+            frame.compose(&joint.placement).compose(&A::exp(&(joint.generator * qi), LogConvention::Decoupled))
+        });
+        frame.compose(&self.tip)
     }
 
     fn evaluate(&self, q: &[A::Scalar], frames: &mut [A], jacobian: &mut AnalyticJacobian<A::Scalar>) -> A {
-        // Each joint's frame rate Ḟ_i = (F_{i-1} P_i J_i)˙, kept in the Jacobian's column until
-        // the end effector is known.
-        let ee = self.pass(q, |i, placed, motion, frame| {
-            frames[i] = *frame;
-            let (_, exp_jacobian) = A::exp_with_jacobian(&(self.joints[i].generator * q[i]), LogConvention::Decoupled);
-            let frame_rate =
-                placed.compose_moving_right(motion, &exp_rate::<A>(&exp_jacobian, &self.joints[i].generator));
+        // The pass with each joint's exp and its Jacobian taken once; the frame rate
+        // Ḟ_i = (F_{i-1} P_i J_i)˙ waits in the Jacobian's column until the end effector is known.
+        let mut frame = self.base;
+        for (i, (joint, &qi)) in self.joints.iter().zip(q).enumerate() {
+            let placed = frame.compose(&joint.placement);
+            let (motion, exp_jacobian) = A::exp_with_jacobian(&(joint.generator * qi), LogConvention::Decoupled);
+            frame = placed.compose(&motion);
+            frames[i] = frame;
+            let frame_rate = placed.compose_moving_right(&motion, &exp_rate::<A>(&exp_jacobian, &joint.generator));
             set_column_rate(jacobian, i, &frame_rate);
-        });
+        }
+        let ee = frame.compose(&self.tip);
         for (i, frame) in frames.iter().enumerate() {
             // eq. 5: ∂M/∂q_i = (F_i S_i)˙ with F_i moving, S_i = F_i⁻¹ M.
             let rest = frame.reverse().compose(&ee);
