@@ -22,7 +22,7 @@ fn configuration() -> [f64; 14] {
     q
 }
 
-fn bench_kinematics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(c: &mut Criterion) {
+fn bench_kinematics<A: MotorAlgebra<Scalar = f64> + cdts_core::kinematics::Rates, B: CdtsBackend>(c: &mut Criterion) {
     let backend = B::NAME;
     let name = format!("{}-{backend}", A::NAME);
     let q = configuration();
@@ -51,6 +51,14 @@ fn bench_kinematics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(c: &mut Crite
         }
         c.bench_function(&format!("{name}/cdts/{}", convention.name()), |b| {
             b.iter(|| arms.evaluate(black_box(&q), &mut s))
+        });
+        // The CDTS with every time derivative (J̇1, J̇2, J̇r, J̇a): the same pass over dual
+        // numbers. The target: at most 2x the CDTS alone.
+        let rates = arms.rates();
+        let mut r = rates.state();
+        let dq: Vec<f64> = (0..14).map(|k| 0.3 * (k as f64 * 0.7).cos()).collect();
+        c.bench_function(&format!("{name}/cdts_with_rates/{}", convention.name()), |b| {
+            b.iter(|| rates.evaluate(black_box(&q), &dq, &mut r))
         });
     }
 }

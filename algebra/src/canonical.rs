@@ -130,7 +130,7 @@ struct QuatExp<T: Scalar> {
 
 #[inline(always)]
 fn quat_exp<T: Scalar>(a: &Vector3<T>) -> QuatExp<T> {
-    let alpha = a.norm();
+    let alpha = crate::scalar::norm(a);
     let s = sinc(alpha);
     QuatExp { r: Vector4::new(alpha.cos(), s * a.x, s * a.y, s * a.z), sinc: s, sinc_d1: sinc_d1(alpha), alpha }
 }
@@ -229,7 +229,7 @@ pub fn check_loggable<T: Scalar>(x: &SVector<T, 8>, operation: &'static str) -> 
         let deviation = deviation.to_subset().unwrap_or(f64::NAN);
         return Err(AlgebraError::NotUnit { operation, deviation, tolerance });
     }
-    let n = Vector3::new(r[1], r[2], r[3]).norm();
+    let n = crate::scalar::norm(&Vector3::new(r[1], r[2], r[3]));
     if r[0] < T::zero() && n <= lit::<T>(1e-12) * (-r[0]) {
         return Err(AlgebraError::FullTurn { operation });
     }
@@ -243,14 +243,14 @@ pub fn check_loggable<T: Scalar>(x: &SVector<T, 8>, operation: &'static str) -> 
 pub fn log_unchecked<T: Scalar>(x: &SVector<T, 8>, convention: LogConvention) -> SVector<T, 6> {
     let (r, d) = quat_split(x);
     let v = Vector3::new(r[1], r[2], r[3]);
-    let (p, _) = atan_terms(r[0], v.norm());
+    let (p, _) = atan_terms(r[0], crate::scalar::norm(&v));
     let a = v * p;
     let u = half_translation(&r, &d);
     let b = match convention {
         LogConvention::Decoupled => u,
         LogConvention::Screw => {
             let axu = a.cross(&u);
-            u - axu + a.cross(&axu) * cot_term(a.norm())
+            u - axu + a.cross(&axu) * cot_term(crate::scalar::norm(&a))
         }
     };
     SVector::<T, 6>::from([a.x, a.y, a.z, b.x, b.y, b.z])
@@ -265,7 +265,7 @@ pub fn log_with_jacobian_unchecked<T: Scalar>(
     let (r, d) = quat_split(x);
     let w = r[0];
     let v = Vector3::new(r[1], r[2], r[3]);
-    let n = v.norm();
+    let n = crate::scalar::norm(&v);
     let (p, q) = atan_terms(w, n);
     let a = v * p;
     // ∂a/∂[w, v]
@@ -303,7 +303,7 @@ pub fn log_with_jacobian_unchecked<T: Scalar>(
         }
         LogConvention::Screw => {
             // b = V⁻¹(a) u = u - a×u + F(α) a×(a×u), α = |a|.
-            let alpha = a.norm();
+            let alpha = crate::scalar::norm(&a);
             let f = cot_term(alpha);
             let g = cot_term_d1(alpha);
             let ka = skew(&a);

@@ -26,6 +26,7 @@ pub mod conformal;
 pub mod conformance;
 pub mod counted;
 pub mod double_double;
+pub mod dual;
 pub mod error;
 pub mod factored;
 pub mod finite_difference;
@@ -46,6 +47,7 @@ pub use canonical::{LogConvention, UNIT_TOLERANCE};
 pub use chart::Chart;
 pub use chart_derived::{BladeMatrices, MotorChart};
 pub use conformal::{ConformalAlgebra, ConformalPrimitive, RoundReading};
+pub use dual::{Differentiable, Dual};
 pub use error::AlgebraError;
 pub use isomorphism::{check_isomorphism, Isomorphism, IsomorphismReport};
 pub use motor::{

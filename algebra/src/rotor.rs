@@ -29,7 +29,7 @@ impl<T: Scalar> RotorLog<T> {
     /// The log of the rotor part `s + r`.
     #[inline]
     pub fn of(s: T, r: Vector3<T>) -> Self {
-        let n = r.norm();
+        let n = crate::scalar::norm(&r);
         let (p, q) = atan_terms(s, n);
         RotorLog { s, r, p, q, norm2: s * s + n * n, half_angle: p * n }
     }

@@ -89,3 +89,27 @@ macro_rules! single_lane_scalar {
     };
 }
 pub(crate) use single_lane_scalar;
+
+/// `|v|`, with `|0| = 0` taken without a square root: the same value, and over dual numbers
+/// ([`crate::dual`]) a zero rate where `√` has an infinite slope (`0 · ∞` would be NaN). The
+/// exp and log formulas take their angles with it, so that a motor at the identity (every
+/// model constant without a rotation) has a finite time derivative.
+#[inline(always)]
+pub fn norm<T: Scalar, const N: usize>(v: &nalgebra::SVector<T, N>) -> T {
+    let squared = v.norm_squared();
+    if squared == T::zero() {
+        T::zero()
+    } else {
+        squared.sqrt()
+    }
+}
+
+/// `√x` for `x ≥ 0`, with `√0 = 0` taken without a square root (as [`norm`]).
+#[inline(always)]
+pub fn sqrt_or_zero<T: Scalar>(x: T) -> T {
+    if x == T::zero() {
+        T::zero()
+    } else {
+        x.sqrt()
+    }
+}

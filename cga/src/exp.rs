@@ -48,7 +48,7 @@ impl<T: Scalar> Parts<T> {
         let b = [g[0], g[1], g[2]];
         let t = Vector3::new(g[3], g[4], g[5]);
         let phi2 = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
-        let h = phi2.sqrt() * lit(0.5);
+        let h = cdts_algebra::scalar::sqrt_or_zero(phi2) * lit(0.5);
         let (s, s1) = (sinc(h), sinc_d1(h));
         let half = lit::<T>(-0.5) * s;
         let m_half = lit::<T>(-0.5);
@@ -123,7 +123,7 @@ pub fn exp_with_jacobian<T: Scalar>(g: &Generator<T>, convention: LogConvention)
     // The screw correction C(b, t), linear in t.
     let (t, w) = (&p.t, &p.omega);
     let tw = t.dot(w);
-    let h = p.phi2.sqrt() * lit(0.5);
+    let h = cdts_algebra::scalar::sqrt_or_zero(p.phi2) * lit(0.5);
     let s2 = sinc_d2(h);
     // ∂ω/∂(b12, b13, b23): the columns of ω = (b23, -b13, b12).
     let dw = [Vector3::z(), -Vector3::y(), Vector3::x()];

@@ -243,3 +243,8 @@ impl<T: Scalar> Neg for Motor<T> {
         Motor { c: self.c.map(|x| -x) }
     }
 }
+
+/// Time derivatives by dual numbers: the same motor over `a + ε b` scalars.
+impl cdts_algebra::Differentiable for Motor<f64> {
+    type Dual = Motor<cdts_algebra::Dual>;
+}

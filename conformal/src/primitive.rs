@@ -138,7 +138,7 @@ impl<A: ConformalAlgebra> CooperativePrimitiveState<A> {
             }
         }
         let last = n - 1;
-        let sign = if last % 2 == 0 { one } else { minus };
+        let sign = if last.is_multiple_of(2) { one } else { minus };
         let mut put = |c: &[A::Scalar]| c.iter().zip(self.value.iter_mut()).for_each(|(v, o)| *o = sign * *v);
         match n {
             2 => put(A::wedge(&x[1], &x[0]).coefficients()),

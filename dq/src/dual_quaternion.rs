@@ -146,14 +146,14 @@ impl<T: Scalar> DualQuaternion<T> {
     /// The rotation angle `θ = 2 atan2(|r_v|, r_w)` in `[0, 2π]` (not wrapped).
     pub fn rotation_angle(&self) -> T {
         let r = self.primary();
-        lit::<T>(2.0) * Vector3::new(r[1], r[2], r[3]).norm().atan2(r[0])
+        lit::<T>(2.0) * cdts_algebra::scalar::norm(&Vector3::new(r[1], r[2], r[3])).atan2(r[0])
     }
 
     /// The unit rotation axis (`x` axis for the identity, a convention of ours).
     pub fn rotation_axis(&self) -> Vector3<T> {
         let r = self.primary();
         let v = Vector3::new(r[1], r[2], r[3]);
-        let n = v.norm();
+        let n = cdts_algebra::scalar::norm(&v);
         if n > T::zero() {
             v / n
         } else {
@@ -328,4 +328,9 @@ impl<T: Scalar> Neg for DualQuaternion<T> {
     fn neg(self) -> Self {
         DualQuaternion { c: self.c.map(|x| -x) }
     }
+}
+
+/// Time derivatives by dual numbers: the same dual quaternion over `a + ε b` scalars.
+impl cdts_algebra::Differentiable for DualQuaternion<f64> {
+    type Dual = DualQuaternion<cdts_algebra::Dual>;
 }

@@ -57,7 +57,7 @@ struct QuaternionExp<T: Scalar> {
 
 impl<T: Scalar> QuaternionExp<T> {
     fn of(a: &Vector3<T>) -> Self {
-        let alpha = a.norm();
+        let alpha = cdts_algebra::scalar::norm(a);
         let s = sinc(alpha);
         QuaternionExp {
             value: Vector4::new(alpha.cos(), s * a.x, s * a.y, s * a.z),
@@ -113,7 +113,7 @@ impl<T: Scalar> QuaternionLog<T> {
         let (w, v, dw, dv) = (r[0], vector(r), d[0], vector(d));
         let (s, two, q) = (self.rotor.norm2, lit::<T>(2.0), self.rotor.q);
         let vdv = v.dot(&dv);
-        let r3 = atan_terms_d1(w, v.norm());
+        let r3 = atan_terms_d1(w, cdts_algebra::scalar::norm(&v));
         let mut m = SMatrix::<T, 3, 4>::zeros();
         let d_w = v * (two * w * dw / (s * s)) - dv / s + v * (two * vdv / (s * s));
         let d_v = (Matrix3::identity() / s - v * v.transpose() * (two / (s * s))) * -dw

@@ -54,7 +54,7 @@ fn split<T: Scalar>(g: &Generator<T>) -> (Vector3<T>, Vector3<T>) {
 /// `M = exp(B)` under `convention`.
 pub fn exp<T: Scalar>(g: &Generator<T>, convention: LogConvention) -> Motor<T> {
     let (e, i) = split(g);
-    let u = e.norm();
+    let u = cdts_algebra::scalar::norm(&e);
     let (s, s1) = (sinc(u), sinc_d1(u));
     match convention {
         LogConvention::Decoupled => {
@@ -72,7 +72,7 @@ pub fn exp<T: Scalar>(g: &Generator<T>, convention: LogConvention) -> Motor<T> {
 /// `M = exp(B)` and `∂M/∂B` (8 x 6).
 pub fn exp_with_jacobian<T: Scalar>(g: &Generator<T>, convention: LogConvention) -> (Motor<T>, ExpJacobian<T>) {
     let (e, i) = split(g);
-    let u = e.norm();
+    let u = cdts_algebra::scalar::norm(&e);
     let (s, s1) = (sinc(u), sinc_d1(u));
     let mut jac = ExpJacobian::<T>::zeros();
     // The rotor part: ∂cos u/∂Bᴱ = -sinc Bᴱ, ∂(sinc Bᴱ)/∂Bᴱ = sinc I + sinc_d1 Bᴱ Bᴱᵀ.

@@ -116,3 +116,8 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
         SVector::<T, 6>::from([two * x[4], two * x[5], two * x[6], -(two * x[3]), two * x[2], -(two * x[1])])
     }
 }
+
+/// Time derivatives by dual numbers: the same motor over `a + ε b` scalars.
+impl cdts_algebra::Differentiable for Motor<f64> {
+    type Dual = Motor<cdts_algebra::Dual>;
+}

@@ -23,12 +23,14 @@ mod composed;
 pub(crate) mod frame;
 mod native;
 mod own;
+pub(crate) mod rates;
 pub use backend::KinematicsBackend;
 pub use canonical::CanonicalArm;
 pub use composed::ComposedArm;
 pub use frame::Frame as CanonicalFrame;
 pub use native::NativeArm;
 pub use own::{OwnArm, OwnKinematics};
+pub use rates::{split_dual, ChainRateState, ChainRates, Rates};
 
 /// An analytic Jacobian, `N x n` for a representation of `N` coefficients: column i is
 /// `∂M/∂q_i`, the rate of the motor in the representation's own coefficients.
@@ -75,6 +77,18 @@ pub enum KinematicsError {
         /// Index of the joint.
         joint: usize,
     },
+    /// Wrong number of joint velocities (a time derivative's `q̇`).
+    VelocityDimension {
+        /// Expected number.
+        expected: usize,
+        /// Number given.
+        found: usize,
+    },
+    /// A joint velocity is NaN or infinite.
+    NonFiniteVelocity {
+        /// Index of the joint.
+        joint: usize,
+    },
     /// A prismatic joint value lies outside the validity range of lengths, ±[`LENGTH_LIMIT`]
     /// metres (revolute angles have no range: any finite angle is reduced keeping the double
     /// cover).
@@ -92,6 +106,7 @@ impl KinematicsError {
     pub fn offset(self, first: usize) -> Self {
         match self {
             KinematicsError::NonFinite { joint } => KinematicsError::NonFinite { joint: joint + first },
+            KinematicsError::NonFiniteVelocity { joint } => KinematicsError::NonFiniteVelocity { joint: joint + first },
             KinematicsError::OutOfRange { joint, value } => KinematicsError::OutOfRange { joint: joint + first, value },
             other => other,
         }
@@ -105,6 +120,12 @@ impl fmt::Display for KinematicsError {
                 write!(f, "expected {expected} joint values, found {found}")
             }
             KinematicsError::NonFinite { joint } => write!(f, "joint {joint} is NaN or infinite"),
+            KinematicsError::VelocityDimension { expected, found } => {
+                write!(f, "expected {expected} joint velocities, found {found}")
+            }
+            KinematicsError::NonFiniteVelocity { joint } => {
+                write!(f, "the velocity of joint {joint} is NaN or infinite")
+            }
             KinematicsError::OutOfRange { joint, value } => write!(
                 f,
                 "joint {joint} (prismatic) at {} m is outside the validity range of ±{LENGTH_LIMIT:e} m",
@@ -138,11 +159,11 @@ pub enum TwistFrame {
 /// In the representation's own terms: each column is [`RigidMotion::spatial_twist`] (or
 /// [`RigidMotion::body_twist`] in the moving frame) of the column's rate; the shift to the moving
 /// origin uses the representation's own translation, once for all columns.
-pub fn twist_jacobian_into<A: RigidMotion<Scalar = f64>>(
+pub fn twist_jacobian_into<A: RigidMotion>(
     motor: &A,
-    jacobian: &AnalyticJacobian<f64>,
+    jacobian: &AnalyticJacobian<A::Scalar>,
     frame: TwistFrame,
-    out: &mut Matrix6xX<f64>,
+    out: &mut Matrix6xX<A::Scalar>,
 ) {
     if out.ncols() != jacobian.ncols() {
         *out = Matrix6xX::zeros(jacobian.ncols());

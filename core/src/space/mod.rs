@@ -20,7 +20,9 @@ use std::fmt;
 
 mod canonical;
 mod native;
+mod rates;
 pub use native::{blade_relative_absolute, composed_relative_absolute};
+pub use rates::{CdtsRateState, CdtsRates};
 
 /// The CDTS products of a backend: eq. 6-10 from both arms' kinematics.
 pub trait CdtsBackend: KinematicsBackend {

@@ -1,0 +1,321 @@
+//! Time derivatives along a motion (`J̇ = Σ_k q̇_k ∂J/∂q_k`): the analytic FK Jacobian, the
+//! geometric Jacobians in the three frames, `Jr` and `Ja` (both conventions), in every algebra
+//! and backend, against central differences along the motion `(J(q + h q̇) - J(q - h q̇)) / 2h`
+//! at random configurations and velocities, at the Panda's stretched (singular) configuration
+//! and where the relative motor is the identity (the log's small-angle branch). The value parts
+//! of the dual pass are the `f64` pass's results.
+
+use cdts_algebra::{Canonical, LogConvention, Native};
+use cdts_core::kinematics::{Chain, KinematicsError, Rates, TwistFrame};
+use cdts_core::robot::{panda, Pose};
+use cdts_core::space::{CdtsBackend, DualArm};
+use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
+use nalgebra::{DMatrix, Matrix6xX, UnitQuaternion, Vector3};
+use proptest::prelude::*;
+
+type Dq = cdts_dq::DualQuaternion<f64>;
+type Cga = cdts_cga::Motor<f64>;
+type Pga = cdts_pga::Motor<f64>;
+
+/// Central-difference step along the motion, and the tolerance relative to the largest entry.
+const STEP: f64 = 1e-5;
+const RELATIVE: f64 = 1e-7;
+
+fn assert_close(name: &str, analytic: &DMatrix<f64>, fd: &DMatrix<f64>) {
+    let scale = fd.amax().max(analytic.amax()).max(1.0);
+    let err = (analytic - fd).amax();
+    assert!(err <= RELATIVE * scale, "{name}: |J̇ - FD| = {err:e} (scale {scale:e})");
+}
+
+fn moved(q: &[f64], dq: &[f64], h: f64) -> Vec<f64> {
+    q.iter().zip(dq).map(|(x, v)| x + h * v).collect()
+}
+
+fn central<F: Fn(&[f64]) -> DMatrix<f64>>(f: F, q: &[f64], dq: &[f64]) -> DMatrix<f64> {
+    (f(&moved(q, dq, STEP)) - f(&moved(q, dq, -STEP))) / (2.0 * STEP)
+}
+
+const FRAMES: [TwistFrame; 3] = [TwistFrame::World, TwistFrame::LocalWorldAligned, TwistFrame::Local];
+
+fn twist_of<A: Rates>(m: &A, j: &DMatrix<f64>, frame: TwistFrame) -> DMatrix<f64> {
+    let t = cdts_core::kinematics::twist_jacobian(m, j, frame);
+    DMatrix::from_column_slice(6, t.ncols(), t.as_slice())
+}
+
+fn check_chain<A: Rates, B: CdtsBackend>(q: &[f64], dq: &[f64]) {
+    let base =
+        Pose { rotation: UnitQuaternion::from_euler_angles(0.3, -0.2, 0.7), translation: Vector3::new(0.2, -0.4, 0.1) };
+    let chain = Chain::<A, B>::new(panda(DEFAULT_EE_FRAME).unwrap(), &base);
+    let rates = chain.rates();
+    let mut s = rates.state();
+    rates.evaluate(q, dq, &mut s).unwrap();
+    let mut plain = chain.state();
+    chain.evaluate(q, &mut plain).unwrap();
+    assert_eq!(s.jacobian, plain.jacobian, "the dual pass's values are the f64 pass's");
+    assert_eq!(s.ee, plain.ee);
+    let j = |x: &[f64]| {
+        let mut st = chain.state();
+        chain.evaluate(x, &mut st).unwrap();
+        (st.ee, st.jacobian)
+    };
+    let name = format!("{} {:?}", A::NAME, B::NAME);
+    assert_close(&format!("{name} J̇"), &s.jacobian_dot, &central(|x| j(x).1, q, dq));
+    for frame in FRAMES {
+        let analytic = s.twist_jacobian_derivative(frame);
+        let analytic = DMatrix::from_column_slice(6, analytic.ncols(), analytic.as_slice());
+        let fd = central(
+            |x| {
+                let (m, jj) = j(x);
+                twist_of(&m, &jj, frame)
+            },
+            q,
+            dq,
+        );
+        assert_close(&format!("{name} {frame:?} J̇"), &analytic, &fd);
+    }
+}
+
+fn check_cdts<A: Rates, B: CdtsBackend>(arms: &DualArm<A, B>, q: &[f64], dq: &[f64]) {
+    let rates = arms.rates();
+    let mut s = rates.state();
+    rates.evaluate(q, dq, &mut s).unwrap();
+    let mut plain = arms.state();
+    arms.evaluate(q, &mut plain).unwrap();
+    assert_eq!(s.relative.0, plain.relative_jacobian);
+    let d = (&s.absolute.0 - &plain.absolute_jacobian).amax();
+    assert!(d <= 1e-15, "{} {:?}: Ja value differs by {d:e}", A::NAME, B::NAME);
+    let eval = |x: &[f64]| {
+        let mut st = arms.state();
+        arms.evaluate(x, &mut st).unwrap();
+        st
+    };
+    let name = format!("{} {:?} {:?}", A::NAME, B::NAME, arms.convention);
+    assert_close(&format!("{name} J̇1"), &s.arm1.1, &central(|x| eval(x).arm1.jacobian, q, dq));
+    assert_close(&format!("{name} J̇2"), &s.arm2.1, &central(|x| eval(x).arm2.jacobian, q, dq));
+    assert_close(&format!("{name} J̇r"), &s.relative.1, &central(|x| eval(x).relative_jacobian, q, dq));
+    assert_close(&format!("{name} J̇a"), &s.absolute.1, &central(|x| eval(x).absolute_jacobian, q, dq));
+    let n = arms.dof();
+    for frame in FRAMES {
+        let mut out = Matrix6xX::zeros(n);
+        s.relative_twist_jacobian_derivative_into(frame, &mut out);
+        let fd = central(
+            |x| {
+                let t = eval(x).relative_twist_jacobian(frame);
+                DMatrix::from_column_slice(6, n, t.as_slice())
+            },
+            q,
+            dq,
+        );
+        assert_close(
+            &format!("{name} {frame:?} relative twist J̇"),
+            &DMatrix::from_column_slice(6, n, out.as_slice()),
+            &fd,
+        );
+        s.absolute_twist_jacobian_derivative_into(frame, &mut out);
+        let fd = central(
+            |x| {
+                let t = eval(x).absolute_twist_jacobian(frame);
+                DMatrix::from_column_slice(6, n, t.as_slice())
+            },
+            q,
+            dq,
+        );
+        assert_close(
+            &format!("{name} {frame:?} absolute twist J̇"),
+            &DMatrix::from_column_slice(6, n, out.as_slice()),
+            &fd,
+        );
+    }
+}
+
+fn two<A: Rates, B: CdtsBackend>(bases: &[Pose; 2], convention: LogConvention) -> DualArm<A, B> {
+    let model = panda(DEFAULT_EE_FRAME).unwrap();
+    DualArm::new(Chain::new(model.clone(), &bases[0]), Chain::new(model, &bases[1]), convention)
+}
+
+fn every_cdts(bases: &[Pose; 2], q: &[f64], dq: &[f64]) {
+    for c in LogConvention::ALL {
+        check_cdts(&two::<Dq, Native>(bases, c), q, dq);
+        check_cdts(&two::<Cga, Native>(bases, c), q, dq);
+        check_cdts(&two::<Pga, Native>(bases, c), q, dq);
+        check_cdts(&two::<Dq, Canonical>(bases, c), q, dq);
+        check_cdts(&two::<Cga, Canonical>(bases, c), q, dq);
+        check_cdts(&two::<Pga, Canonical>(bases, c), q, dq);
+    }
+}
+
+fn every_chain(q: &[f64], dq: &[f64]) {
+    check_chain::<Dq, Native>(q, dq);
+    check_chain::<Cga, Native>(q, dq);
+    check_chain::<Pga, Native>(q, dq);
+    check_chain::<Dq, Canonical>(q, dq);
+    check_chain::<Cga, Canonical>(q, dq);
+    check_chain::<Pga, Canonical>(q, dq);
+}
+
+fn joints(n: usize, scale: f64) -> impl Strategy<Value = Vec<f64>> {
+    proptest::collection::vec(-scale..scale, n)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn chain_rates_match_central_differences(q in joints(7, 2.5), dq in joints(7, 2.0)) {
+        every_chain(&q, &dq);
+    }
+
+    #[test]
+    fn cdts_rates_match_central_differences(q in joints(14, 2.5), dq in joints(14, 2.0)) {
+        every_cdts(&default_bases(), &q, &dq);
+    }
+}
+
+/// The Panda stretched upright (joints 1, 3, 5 and 7 on one line: the Jacobian loses rank).
+#[test]
+fn rates_at_the_stretched_singularity() {
+    let dq = [0.3, -0.5, 0.2, 0.7, -0.4, 0.6, -0.1];
+    every_chain(&[0.0; 7], &dq);
+    let q = [0.0; 14];
+    let dq2: Vec<f64> = dq.iter().chain(&dq).map(|v| v * 0.9).collect();
+    every_cdts(&default_bases(), &q, &dq2);
+}
+
+/// Both arms on one base in one configuration: `Mr` is the identity, its log in the series
+/// branch, while the arms move apart.
+#[test]
+fn rates_where_the_relative_motor_is_the_identity() {
+    let q7 = [0.1, -0.4, 0.2, -2.0, 0.1, 1.7, 0.6];
+    let q: Vec<f64> = q7.iter().chain(&q7).copied().collect();
+    let dq = [0.2, -0.1, 0.3, 0.1, -0.2, 0.4, 0.1, -0.3, 0.2, 0.1, 0.3, -0.1, 0.2, 0.5];
+    let base = Pose::identity();
+    every_cdts(&[base, base], &q, &dq);
+}
+
+/// Velocities of the wrong length or not finite are typed errors.
+#[test]
+fn bad_velocities_are_refused() {
+    let chain = Chain::<Dq>::new(panda(DEFAULT_EE_FRAME).unwrap(), &Pose::identity());
+    let rates = chain.rates();
+    let mut s = rates.state();
+    assert_eq!(
+        rates.evaluate(&[0.0; 7], &[0.0; 6], &mut s),
+        Err(KinematicsError::VelocityDimension { expected: 7, found: 6 })
+    );
+    let mut dq = [0.0; 7];
+    dq[3] = f64::NAN;
+    assert_eq!(rates.evaluate(&[0.0; 7], &dq, &mut s), Err(KinematicsError::NonFiniteVelocity { joint: 3 }));
+    let arms = two::<Dq, Native>(&default_bases(), LogConvention::Decoupled);
+    let rates = arms.rates();
+    let mut s = rates.state();
+    let mut dq = [0.0; 14];
+    dq[9] = f64::INFINITY;
+    assert!(rates.evaluate(&[0.0; 14], &dq, &mut s).is_err());
+}
+
+/// The time derivative of every task's Jacobian: the task built for the dual-number state
+/// ([`TaskBuilder`], the same spec), evaluated on the CDTS at `q + ε q̇`.
+mod tasks {
+    use super::*;
+    use cdts_algebra::dual::{along_into, Dual};
+    use cdts_api::tasks::{TaskBuilder, TaskSpec};
+    use cdts_conformal::point_pair::PointPairState;
+    use cdts_conformal::state::ConformalDualArm;
+    use cdts_core::tasks::{Evaluator, MotorSource, Residual};
+
+    fn specs() -> Vec<TaskSpec> {
+        let (x, z) = (Vector3::x(), Vector3::z());
+        let p = Vector3::new(0.4, 0.1, 0.3);
+        let (rotation, translation) = (UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -1.2, 0.4)), p);
+        vec![
+            TaskSpec::ReachPose { source: MotorSource::Relative, rotation, translation },
+            TaskSpec::ReachPose { source: MotorSource::Absolute, rotation, translation },
+            TaskSpec::Position { source: MotorSource::Arm1, target: p },
+            TaskSpec::Distance(0.3),
+            TaskSpec::PointOnPlane { source: MotorSource::Arm2, normal: z, offset: 0.4 },
+            TaskSpec::PointOnSphere { source: MotorSource::Arm1, center: p, radius: 0.2 },
+            TaskSpec::LineAlignment { lines: [(Vector3::zeros(), x), (Vector3::new(0.1, 0.0, -0.03), z)] },
+            TaskSpec::AbsoluteAxis(z),
+            TaskSpec::CooperativePoint(p),
+            TaskSpec::PointPairInCircle { center: p, normal: z, radius: 0.2 },
+            TaskSpec::PointPairInSphere { center: p, radius: 0.2 },
+            TaskSpec::PointPairInPlane { normal: z, offset: 0.4 },
+            TaskSpec::JointTarget(vec![0.1; 14]),
+        ]
+    }
+
+    fn jacobian<E: Evaluator>(
+        e: &E,
+        task: &dyn Residual<E::State>,
+        q: &[cdts_core::tasks::ScalarOf<E::State>],
+    ) -> DMatrix<cdts_core::tasks::ScalarOf<E::State>>
+    where
+        E::State: cdts_core::tasks::CdtsView,
+    {
+        let mut s = e.new_state();
+        e.evaluate(q, &mut s).unwrap();
+        let (mut v, mut j) = (vec![nalgebra::zero(); task.dim()], DMatrix::zeros(task.dim(), q.len()));
+        task.evaluate(&s, &mut v, (&mut j).into()).unwrap();
+        j
+    }
+
+    fn check<E: Evaluator, F: Evaluator>(name: &str, e: &E, f: &F, q: &[f64], dq: &[f64])
+    where
+        E::State: TaskBuilder + cdts_core::tasks::CdtsView<Algebra: cdts_algebra::RigidMotion<Scalar = f64>>,
+        F::State: TaskBuilder + cdts_core::tasks::CdtsView<Algebra: cdts_algebra::RigidMotion<Scalar = Dual>>,
+    {
+        let mut qd = vec![Dual::from(0.0); q.len()];
+        along_into(q, dq, &mut qd);
+        let mut count = 0;
+        for spec in specs() {
+            let (Ok(plain), Ok(dual)) = (E::State::task(&spec), F::State::task(&spec)) else { continue };
+            let jd = jacobian(f, dual.as_ref(), &qd);
+            let rate = jd.map(|d| d.eps);
+            let fd = central(|x| jacobian(e, plain.as_ref(), x), q, dq);
+            assert_close(&format!("{name} {spec:?} J̇"), &rate, &fd);
+            let values = (jd.map(|d| d.re) - jacobian(e, plain.as_ref(), q)).amax();
+            assert!(values <= 1e-14, "{name} {spec:?}: values differ by {values:e}");
+            count += 1;
+        }
+        assert!(count >= 8, "{name}: only {count} tasks expressed");
+    }
+
+    fn every<B: cdts_conformal::ConformalBackend>(q: &[f64], dq: &[f64]) {
+        let c = LogConvention::Decoupled;
+        let cga = two::<Cga, B>(&default_bases(), c);
+        check("cga", &ConformalDualArm(cga.clone()), &ConformalDualArm(cga.rates().arms().clone()), q, dq);
+        let dq_arms = two::<Dq, B>(&default_bases(), c);
+        check("dq", &dq_arms, dq_arms.rates().arms(), q, dq);
+        let pga = two::<Pga, B>(&default_bases(), c);
+        check("pga", &pga, pga.rates().arms(), q, dq);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
+
+        #[test]
+        fn task_rates_match_central_differences(q in joints(14, 2.5), dq in joints(14, 2.0)) {
+            every::<Native>(&q, &dq);
+            every::<Canonical>(&q, &dq);
+        }
+
+        /// The cooperative point pair (CGA): `Ṗ_cdts` and the time derivative of its Jacobian.
+        #[test]
+        fn point_pair_rates_match_central_differences(q in joints(14, 2.5), dq in joints(14, 2.0)) {
+            let arms = two::<Cga, Native>(&default_bases(), LogConvention::Decoupled);
+            let rates = arms.rates();
+            let mut s = rates.state();
+            rates.evaluate(&q, &dq, &mut s).unwrap();
+            let mut pair = PointPairState::<cdts_cga::Motor<Dual>>::new(7, 7);
+            pair.evaluate(&s.dual);
+            let jac = |x: &[f64]| {
+                let mut st = arms.state();
+                arms.evaluate(x, &mut st).unwrap();
+                let mut p = PointPairState::new(7, 7);
+                p.evaluate(&st);
+                p.jacobian
+            };
+            assert_close("point pair J̇", &pair.jacobian.map(|d| d.eps), &central(jac, &q, &dq));
+        }
+    }
+}
