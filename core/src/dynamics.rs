@@ -22,6 +22,9 @@ use cdts_algebra::Native;
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::fmt;
 
+mod closed_chain;
+pub use closed_chain::{Baumgarte, ClosedChain, ClosedChainError, ClosedChainState, Plate, PlateState};
+
 /// Why a dynamics computation failed.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DynamicsError {
@@ -130,6 +133,9 @@ pub struct DynamicsState<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend = 
     force: Vec<(Vector3<f64>, Vector3<f64>)>,
     mass: DMatrix<f64>,
     bias: Vec<f64>,
+    /// The last body's spatial acceleration `[α; a_O]` of the last RNEA pass (gravity included
+    /// as the base's acceleration).
+    tip_acceleration: (Vector3<f64>, Vector3<f64>),
 }
 
 /// `[ω1; v1] ×m [ω2; v2] = [ω1 × ω2; ω1 × v2 + v1 × ω2]`.
@@ -216,6 +222,7 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> Dynamics<A, B> {
             force: vec![(Vector3::zeros(), Vector3::zeros()); n],
             mass: DMatrix::zeros(n, n),
             bias: vec![0.0; n],
+            tip_acceleration: (Vector3::zeros(), Vector3::zeros()),
         }
     }
 
@@ -284,6 +291,7 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> Dynamics<A, B> {
             let gyro = cross_force(&vel, &iv);
             s.force[i] = (ia.0 + gyro.0, ia.1 + gyro.1);
         }
+        s.tip_acceleration = acc;
         for i in (0..n).rev() {
             tau[i] = dot(&s.axes[i], &s.force[i]);
             if i > 0 {
