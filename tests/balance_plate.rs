@@ -24,7 +24,7 @@ type Dq = DualQuaternion<f64>;
 #[test]
 fn the_plate_stays_level_and_the_grasp_holds_on_the_rigid_body_plant() {
     let e = run_experiment("balance-plate").unwrap();
-    check_outcome(&e);
+    check_welded_outcome(&e);
     for series in &e.series {
         assert_eq!(series.plant, "rigid-body");
         let worst = series.torque_ratio.iter().fold(0.0_f64, |m, v| m.max(*v));
@@ -42,6 +42,71 @@ fn the_plate_stays_level_and_the_grasp_holds_on_the_double_integrator() {
     .unwrap();
     assert!(e.series.iter().all(|s| s.plant == "double-integrator"));
     check_outcome(&e);
+}
+
+/// The welded plant, from its own series over the whole run: each hand (re-evaluated by native
+/// DQ kinematics) stays on its grasp of the simulated plate (the grasp taken at t = 0), the plate
+/// stays level and at its height, and recovers after each push.
+fn check_welded_outcome(e: &cdts::experiments::Experiment) {
+    use nalgebra::{Quaternion, UnitQuaternion};
+    assert_eq!(e.series.len(), 3);
+    assert!(e.extra.contains_key("workcell"));
+    let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap().with_backend::<Native>();
+    let mut s = arms.state();
+    for series in &e.series {
+        let n = series.time.len();
+        assert!(
+            series.plate_position.len() == n && series.plate_quaternion.len() == n && series.weld_force_n.len() == n
+        );
+        let plate = |k: usize| {
+            let [w, x, y, z] = series.plate_quaternion[k];
+            (UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z)), Vector3::from(series.plate_position[k]))
+        };
+        let hands = |s: &cdts_core::space::CdtsState<Dq, Native>| {
+            [&s.arm1.ee, &s.arm2.ee].map(|m| {
+                let (r, t) = m.to_rotation_translation();
+                (UnitQuaternion::from_matrix(&r), t)
+            })
+        };
+        arms.evaluate(&series.q[0], &mut s).unwrap();
+        let (r0, c0) = plate(0);
+        let grasps = hands(&s).map(|(r, t)| (r0.inverse() * r, r0.inverse() * (t - c0)));
+        let (mut drift, mut turn, mut tilt_max, mut loss_max) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+        for k in 0..n {
+            arms.evaluate(&series.q[k], &mut s).unwrap();
+            let (r, c) = plate(k);
+            for ((rh, th), (rg, tg)) in hands(&s).into_iter().zip(&grasps) {
+                drift = drift.max((th - (c + r * tg)).norm());
+                turn = turn.max((r * rg).angle_to(&rh).to_degrees());
+            }
+            let tilt = (r * Vector3::z()).z.min(1.0).acos().to_degrees();
+            assert!((tilt - series.tilt_deg[k]).abs() < 1e-9, "{}: tilt series", series.algebra);
+            tilt_max = tilt_max.max(tilt);
+            if series.time[k] >= LIFT_END {
+                loss_max = loss_max.max(LIFT - (c.z - c0.z));
+            }
+        }
+        let a = &series.algebra;
+        assert!(drift < 1e-3 && turn < 0.1, "{a}: hands off their grasp by {drift} m, {turn} deg");
+        assert!(tilt_max <= 3.0, "{a}: tilt {tilt_max} deg");
+        assert!(loss_max <= 0.03, "{a}: the plate sank {loss_max} m");
+        let pushes = balance::pushes();
+        for (i, push) in pushes.iter().enumerate() {
+            let end = pushes.get(i + 1).map_or(balance::DURATION, |p| p.time);
+            for k in (0..n).filter(|&k| series.time[k] >= push.time + 1.0 && series.time[k] < end) {
+                assert!(series.tilt_deg[k] < 0.1, "{a}: tilt {} deg at {} s", series.tilt_deg[k], series.time[k]);
+                assert!((series.height_m[k] - LIFT).abs() < 2e-3, "{a}: height at {} s", series.time[k]);
+            }
+            // The push really moved the plate.
+            let moved = (0..n)
+                .filter(|&k| series.time[k] >= push.time && series.time[k] < push.time + 0.5)
+                .fold(0.0_f64, |m, k| m.max((series.height_m[k] - LIFT).abs()));
+            assert!(moved > 2e-3, "{a}: the push at {} s moved the plate by only {moved} m", push.time);
+        }
+        let force = series.weld_force_n.iter().fold(0.0_f64, |m, f| m.max(f[0]).max(f[1]));
+        assert!(force > 4.0 && force < balance::WELD_FORCE_BOUND_N, "{a}: weld force {force} N");
+    }
+    assert!(e.checks.iter().all(|c| c.passed));
 }
 
 fn check_outcome(e: &cdts::experiments::Experiment) {

@@ -424,4 +424,23 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> Dynamics<A, B> {
         }
         all_finite(tau, "external torque")
     }
+
+    /// The joint torques of an external wrench (`force` in N and `moment` in N m, world axes)
+    /// applied at the end-effector point of the last evaluated state: `τ = J_vᵀ f + J_ωᵀ n`.
+    pub fn external_wrench_torque(
+        &self,
+        s: &DynamicsState<A, B>,
+        force: &Vector3<f64>,
+        moment: &Vector3<f64>,
+        tau: &mut [f64],
+    ) -> Result<(), DynamicsError> {
+        if !moment.iter().all(|f| f.is_finite()) {
+            return Err(DynamicsError::NotFinite { quantity: "moment" });
+        }
+        self.external_torque(s, force, tau)?;
+        for (t, axis) in tau.iter_mut().zip(&s.axes) {
+            *t += axis.0.dot(moment);
+        }
+        all_finite(tau, "external torque")
+    }
 }

@@ -2,10 +2,11 @@
 //! iteration budget per step, warm-started) lifts a plate held by both arms 20 cm, then holds
 //! it level with the grasp kept while one arm and then the other is pushed. The state cost is
 //! built from the CDTS tasks, written once and instantiated for CGA (conformal lines) and DQ
-//! (Plücker lines). The plant (simulated at 1 kHz) is by default both arms' rigid-body dynamics
-//! under a computed-torque controller (`τ = RNEA(q, q̇, q̈_mpc + Kp e + Kd ė)`, clamped to the
-//! effort limits) with pushes as end-effector forces, or the joint-space double integrator the
-//! MPC plans with, with pushes as joint displacements and velocity impulses.
+//! (Plücker lines). The plant (simulated at 1 kHz) is by default both arms and the plate welded
+//! to both hands, one closed chain ([`crate::welded`]), under a computed-torque controller
+//! (`τ = RNEA(q, q̇, q̈_mpc + Kp e + Kd ė) + Jᵀ F_plate`, clamped to the effort limits) with
+//! pushes as end-effector forces, and checked over the whole run; or the joint-space double
+//! integrator the MPC plans with, with pushes as joint displacements and velocity impulses.
 //!
 //! Weights were tuned on this machine; stiffer grasp weights (100) make the 0.1 s-horizon MPC
 //! oscillate and lose the plate under the rigid-body pushes (measured), softer ones keep it.
@@ -13,6 +14,7 @@
 use super::figure::{plot, Curve, Panel};
 use super::{Check, Experiment};
 use crate::error::ExperimentError;
+use crate::welded::WeldedPlant;
 use cdts_algebra::MotorChart;
 use cdts_algebra::{lit, to_f64, ConformalAlgebra, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_cga::Motor;
@@ -51,8 +53,9 @@ pub const LIFT: f64 = 0.2;
 /// The simulated robots.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub enum PlantKind {
-    /// Both arms' rigid-body dynamics (URDF inertias) under gravity, driven by a computed-torque
-    /// controller at 1 kHz that tracks the MPC's accelerations (the default).
+    /// Both arms' rigid-body dynamics (URDF inertias) and the plate welded to both hands, one
+    /// closed chain under gravity ([`crate::welded`]), driven by a computed-torque controller at
+    /// 1 kHz that tracks the MPC's accelerations and carries the plate (the default).
     RigidBody,
     /// The joint-space double integrator the MPC plans with.
     DoubleIntegrator,
@@ -76,79 +79,6 @@ pub const KD: f64 = 40.0;
 pub const PUSH_FORCE: f64 = 20.0;
 /// How long a push force lasts (s).
 pub const PUSH_DURATION: f64 = 0.1;
-
-/// Both arms' rigid-body dynamics with a computed-torque controller, simulated at 1 kHz
-/// (semi-implicit Euler), with pushes as end-effector forces.
-struct RigidBodyPlant {
-    arms: [cdts_core::dynamics::Dynamics<Dq>; 2],
-    states: [cdts_core::dynamics::DynamicsState<Dq>; 2],
-    effort: Vec<f64>,
-    /// The state at the start of the control period (the computed-torque reference starts there).
-    start: DVector<f64>,
-}
-
-impl RigidBodyPlant {
-    fn new() -> Result<Self, ExperimentError> {
-        let model = cdts_core::robot::panda(DEFAULT_EE_FRAME)?;
-        let [b1, b2] = cdts_core::workcell::default_bases();
-        let arms = [
-            cdts_core::dynamics::Dynamics::new(model.clone(), &b1),
-            cdts_core::dynamics::Dynamics::new(model.clone(), &b2),
-        ];
-        let states = [arms[0].state(), arms[1].state()];
-        let effort: Vec<f64> =
-            model.joints.iter().map(|j| j.effort).chain(model.joints.iter().map(|j| j.effort)).collect();
-        Ok(RigidBodyPlant { arms, states, effort, start: DVector::zeros(28) })
-    }
-
-    /// One control period: track `q̈ = u` from the period's start state `start` for `DT`,
-    /// applying `force` (per arm, N) at the end effectors; returns the largest commanded
-    /// torque relative to the effort limit.
-    fn period(
-        &mut self,
-        x: &mut DVector<f64>,
-        u: &DVector<f64>,
-        forces: [Vector3<f64>; 2],
-    ) -> Result<f64, ExperimentError> {
-        let n = 7;
-        self.start.copy_from(x);
-        let start = &self.start;
-        let substeps = (DT / PLANT_DT).round() as usize;
-        let mut worst = 0.0_f64;
-        let (mut reference, mut tau, mut external, mut ddq) = ([0.0; 7], [0.0; 7], [0.0; 7], [0.0; 7]);
-        for j in 0..substeps {
-            let t = j as f64 * PLANT_DT;
-            for arm in 0..2 {
-                let (qs, vs) = (arm * n, 2 * n + arm * n);
-                let q: [f64; 7] = std::array::from_fn(|i| x[qs + i]);
-                let v: [f64; 7] = std::array::from_fn(|i| x[vs + i]);
-                for i in 0..n {
-                    let a = u[arm * n + i];
-                    let q_des = start[qs + i] + start[vs + i] * t + 0.5 * a * t * t;
-                    let v_des = start[vs + i] + a * t;
-                    reference[i] = a + KP * (q_des - q[i]) + KD * (v_des - v[i]);
-                }
-                let (dynamics, state) = (&self.arms[arm], &mut self.states[arm]);
-                dynamics.rnea(&q, &v, &reference, state, &mut tau)?;
-                for (t, &limit) in tau.iter_mut().zip(&self.effort[arm * n..arm * n + n]) {
-                    worst = worst.max(t.abs() / limit);
-                    *t = t.clamp(-limit, limit);
-                }
-                // The push: τ_ext = J_vᵀ f at the end effector (the state holds this q's kinematics).
-                dynamics.external_torque(state, &forces[arm], &mut external)?;
-                for i in 0..n {
-                    tau[i] += external[i];
-                }
-                dynamics.forward(&q, &v, &tau, state, &mut ddq)?;
-                for i in 0..n {
-                    x[vs + i] += PLANT_DT * ddq[i];
-                    x[qs + i] += PLANT_DT * x[vs + i];
-                }
-            }
-        }
-        Ok(worst)
-    }
-}
 
 /// The direction of each push force: up and sideways, so that it tilts the plate.
 fn push_force(push: &Push) -> Vector3<f64> {
@@ -216,6 +146,16 @@ pub struct TimeSeries {
     pub iterations: Vec<usize>,
     /// The configuration at each step.
     pub q: Vec<Vec<f64>>,
+    /// The plate's centre of mass at each step (m, world; the welded plant only).
+    pub plate_position: Vec<[f64; 3]>,
+    /// The plate's orientation at each step (wxyz; the welded plant only).
+    pub plate_quaternion: Vec<[f64; 4]>,
+    /// The largest force each weld carried over the period (N, per hand; the welded plant only).
+    pub weld_force_n: Vec<[f64; 2]>,
+    /// The largest distance of a hand from its grasp on the plate over the period (m).
+    pub weld_position_m: Vec<f64>,
+    /// The largest angle of a hand from its grasp on the plate over the period (degrees).
+    pub weld_angle_deg: Vec<f64>,
 }
 
 /// Geometry of the grasp at the start: the line through both end effectors, in each frame.
@@ -257,12 +197,13 @@ struct Weights {
     distance: f64,
     velocity: f64,
     terminal_velocity: f64,
-    /// A weak pull of the plate toward its lifted position while holding (compliant).
+    /// The pull of the plate toward its lifted position while holding: as strong as the grasp
+    /// terms (2 let the welded plate sink 20 cm under the pushes, measured).
     hold: f64,
 }
 
 const WEIGHTS: Weights =
-    Weights { lift: 60.0, grasp: 30.0, axis: 30.0, distance: 30.0, velocity: 0.1, terminal_velocity: 0.3, hold: 2.0 };
+    Weights { lift: 60.0, grasp: 30.0, axis: 30.0, distance: 30.0, velocity: 0.1, terminal_velocity: 0.3, hold: 30.0 };
 
 /// The two phases' task stacks for one algebra.
 pub struct Phases<S: CdtsView> {
@@ -316,6 +257,11 @@ impl TimeSeries {
             status: Vec::with_capacity(steps),
             iterations: Vec::with_capacity(steps),
             q: Vec::with_capacity(steps),
+            plate_position: Vec::with_capacity(steps),
+            plate_quaternion: Vec::with_capacity(steps),
+            weld_force_n: Vec::with_capacity(steps),
+            weld_position_m: Vec::with_capacity(steps),
+            weld_angle_deg: Vec::with_capacity(steps),
         }
     }
 }
@@ -366,9 +312,10 @@ where
     let mut series = TimeSeries::with_capacity(<E::State as CdtsView>::Algebra::NAME, kind, steps);
     let pushes = pushes();
     let mut rigid = match kind {
-        PlantKind::RigidBody => Some(RigidBodyPlant::new()?),
+        PlantKind::RigidBody => Some(WeldedPlant::new(q0)?),
         PlantKind::DoubleIntegrator => None,
     };
+    let plate_z0 = rigid.as_ref().map_or(0.0, |p| p.plate.position.z);
     let mut stack_value = DVector::zeros(phases.lift.dim().max(phases.hold.dim()));
     let mut state = evaluator.new_state();
     // Resized by evaluate_into at the phase change only.
@@ -386,7 +333,16 @@ where
         let elapsed = start.elapsed().as_secs_f64() * 1e6;
         let q: Vec<f64> = x.rows(0, n).iter().copied().collect();
         dq.evaluate(&q, &mut dq_state).map_err(|e| format!("t = {t:.2} s: {e}"))?;
-        let (tilt, error, height) = metrics(&dq_state, &grasp, z0);
+        let (mut tilt, error, mut height) = metrics(&dq_state, &grasp, z0);
+        if let Some(plant) = rigid.as_ref() {
+            // The welded plant: the plate itself.
+            let plate = plant.plate_pose();
+            tilt = crate::welded::tilt_deg(&plate.rotation);
+            height = plate.translation.z - plate_z0;
+            let r = plate.rotation.quaternion();
+            series.plate_position.push(plate.translation.into());
+            series.plate_quaternion.push([r.w, r.i, r.j, r.k]);
+        }
         let active = if t >= LIFT_END { &phases.hold } else { &phases.lift };
         evaluator.evaluate(&q, &mut state)?;
         let m = active.dim();
@@ -404,7 +360,13 @@ where
             return Err(ExperimentError::Failed(format!("t = {t:.2} s: non-finite control ({})", report.status)));
         }
         let torque_ratio = match rigid.as_mut() {
-            Some(plant) => plant.period(&mut x, &u, push_forces(&pushes, t))?,
+            Some(plant) => {
+                let report = plant.period(&mut x, &u, push_forces(&pushes, t))?;
+                series.weld_force_n.push(report.weld_force);
+                series.weld_position_m.push(report.weld_position);
+                series.weld_angle_deg.push(report.weld_angle_deg);
+                report.torque_ratio
+            }
             None => {
                 for _ in 0..substeps {
                     plant.step(&x, &u, &mut next);
@@ -544,8 +506,11 @@ pub fn balance_plate<B: ConformalBackend>(kind: PlantKind) -> Result<Experiment,
     let pga = run(&pga_arms, &pga, &q0, kind)?;
     let checks = outcome_checks(&[&cga, &dq, &pga], kind);
     let figure = plate_figure(&cga, &dq, kind);
+    let mut extra = serde_json::Map::new();
+    let bases = cdts_core::workcell::default_bases();
+    extra.insert("workcell".into(), serde_json::to_value(crate::multi::workcell(&bases)).unwrap_or_default());
     Ok(Experiment {
-        extra: Default::default(),
+        extra,
         backend: B::NAME.name().into(),
         name: "balance-plate".into(),
         description: format!(
@@ -585,6 +550,78 @@ fn window_max(series: &[f64], time: &[f64], from: f64, to: f64) -> f64 {
     })
 }
 
+/// The welded plant's bounds: the closure's drift, the tilt and the height loss over the whole
+/// run, the recovery 1 s after each push, and the welds' force.
+pub const WELD_DRIFT_M: f64 = 1e-3;
+/// The welds' angular drift bound (degrees).
+pub const WELD_DRIFT_DEG: f64 = 0.1;
+/// Largest tilt at any step (degrees).
+pub const TILT_BOUND_DEG: f64 = 3.0;
+/// Tilt 1 s after a push (degrees).
+pub const TILT_RECOVERED_DEG: f64 = 0.1;
+/// Largest height loss below the lifted height after the lift (m).
+pub const HEIGHT_LOSS_M: f64 = 0.03;
+/// Height error 1 s after a push (m).
+pub const HEIGHT_RECOVERED_M: f64 = 2e-3;
+/// Largest force a weld may carry (N): the plate's weight is 9.8 N, a push 20 N.
+pub const WELD_FORCE_BOUND_N: f64 = 100.0;
+
+/// The largest value over every sample at or after `from` (NaN if any is NaN).
+fn max_from(series: &[f64], time: &[f64], from: f64) -> f64 {
+    window_max(series, time, from, f64::INFINITY)
+}
+
+fn welded_checks(s: &TimeSeries) -> Vec<Check> {
+    let a = &s.algebra;
+    let all = -1.0;
+    let mut checks = vec![
+        Check::at_most(
+            format!("{a}: hands' distance from their grasp, every step (m)"),
+            max_from(&s.weld_position_m, &s.time, all),
+            WELD_DRIFT_M,
+        ),
+        Check::at_most(
+            format!("{a}: hands' angle from their grasp, every step (deg)"),
+            max_from(&s.weld_angle_deg, &s.time, all),
+            WELD_DRIFT_DEG,
+        ),
+        Check::at_most(
+            format!("{a}: plate tilt, every step (deg)"),
+            max_from(&s.tilt_deg, &s.time, all),
+            TILT_BOUND_DEG,
+        ),
+    ];
+    let loss: Vec<f64> = s.height_m.iter().map(|h| LIFT - h).collect();
+    checks.push(Check::at_most(
+        format!("{a}: plate below its lifted height after {LIFT_END} s, every step (m)"),
+        max_from(&loss, &s.time, LIFT_END),
+        HEIGHT_LOSS_M,
+    ));
+    let forces: Vec<f64> = s.weld_force_n.iter().map(|f| f[0].max(f[1])).collect();
+    checks.push(Check::at_most(
+        format!("{a}: weld force, every step (N)"),
+        max_from(&forces, &s.time, all),
+        WELD_FORCE_BOUND_N,
+    ));
+    let p = pushes();
+    for (i, push) in p.iter().enumerate() {
+        let end = p.get(i + 1).map_or(DURATION, |n| n.time);
+        let what = format!("from 1 s after the push at {} s to {end} s", push.time);
+        let error: Vec<f64> = s.height_m.iter().map(|h| (h - LIFT).abs()).collect();
+        checks.push(Check::at_most(
+            format!("{a}: tilt {what} (deg)"),
+            window_max(&s.tilt_deg, &s.time, push.time + 1.0, end),
+            TILT_RECOVERED_DEG,
+        ));
+        checks.push(Check::at_most(
+            format!("{a}: height error {what} (m)"),
+            window_max(&error, &s.time, push.time + 1.0, end),
+            HEIGHT_RECOVERED_M,
+        ));
+    }
+    checks
+}
+
 fn outcome_checks(series: &[&TimeSeries], kind: PlantKind) -> Vec<Check> {
     let mut checks = Vec::new();
     for &s in series {
@@ -595,17 +632,22 @@ fn outcome_checks(series: &[&TimeSeries], kind: PlantKind) -> Vec<Check> {
             (s.height_m[lift_index] - LIFT).abs(),
             5e-3,
         ));
-        for (from, to, what) in windows() {
-            checks.push(Check::at_most(
-                format!("{a}: tilt {what} (deg)"),
-                window_max(&s.tilt_deg, &s.time, from, to),
-                1.0,
-            ));
-            checks.push(Check::at_most(
-                format!("{a}: grasp error {what} (m)"),
-                window_max(&s.grasp_error_m, &s.time, from, to),
-                1e-3,
-            ));
+        match kind {
+            PlantKind::RigidBody => checks.extend(welded_checks(s)),
+            PlantKind::DoubleIntegrator => {
+                for (from, to, what) in windows() {
+                    checks.push(Check::at_most(
+                        format!("{a}: tilt {what} (deg)"),
+                        window_max(&s.tilt_deg, &s.time, from, to),
+                        1.0,
+                    ));
+                    checks.push(Check::at_most(
+                        format!("{a}: grasp error {what} (m)"),
+                        window_max(&s.grasp_error_m, &s.time, from, to),
+                        1e-3,
+                    ));
+                }
+            }
         }
         let finite = s.q.iter().flatten().all(|v| v.is_finite()) && s.tilt_deg.iter().all(|v| v.is_finite());
         checks.push(Check::at_least(format!("{a}: no NaN (1 = none)"), if finite { 1.0 } else { 0.0 }, 1.0));

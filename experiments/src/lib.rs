@@ -17,6 +17,7 @@ pub mod figure;
 pub mod multi;
 mod scenarios;
 pub mod view;
+pub mod welded;
 
 use cdts_algebra::RigidMotion;
 use cdts_core::kinematics::OwnKinematics;

@@ -112,7 +112,7 @@ pub struct Workcell {
     bases: Vec<BaseRecord>,
 }
 
-fn workcell(bases: &[Pose]) -> Workcell {
+pub(crate) fn workcell(bases: &[Pose]) -> Workcell {
     let bases = bases
         .iter()
         .map(|p| {

@@ -21,7 +21,7 @@ import cdts
 from example_checks import failed_steps, report
 
 DT, PLANT_DT, DURATION, LIFT_END, LIFT = 0.01, 0.001, 5.0, 1.5, 0.2
-WEIGHTS = dict(lift=60.0, grasp=30.0, axis=30.0, distance=30.0, hold=2.0)
+WEIGHTS = dict(lift=60.0, grasp=30.0, axis=30.0, distance=30.0, hold=30.0)
 PUSHES = [
     (2.0, 1, [0.06, -0.05, 0.04, 0.05, 0.0, 0.03, 0.0], [0.5, -0.4, 0.0, 0.3, 0.0, 0.2, 0.0]),
     (3.5, 0, [-0.05, 0.04, 0.0, -0.04, 0.05, 0.0, 0.0], [-0.4, 0.3, 0.2, 0.0, -0.3, 0.0, 0.0]),
