@@ -391,3 +391,55 @@ fn three_or_more_bases_give_every_arm_the_mean_and_the_cooperative_primitive() {
     let two = ok(&[], &request("cga", "decoupled"));
     assert!(two["results"][0].get("arms").is_none() && two["results"][0]["Mr"].is_array());
 }
+
+/// `"velocities"`: the response adds `J1_dot`, `J2_dot`, `Jr_dot`, `Ja_dot` (and the point pair's
+/// `jacobian_dot` in CGA), equal to the library's `DualArm::rates`; one arm adds `J1_dot` only.
+#[test]
+fn velocities_add_the_jacobians_time_derivatives() {
+    let q = configuration(0.0);
+    let dq: Vec<f64> = (0..14).map(|k| 0.2 * (k as f64).cos()).collect();
+    for algebra in ["cga", "dq", "pga"] {
+        let mut r = request(algebra, "screw");
+        r["velocities"] = json!([dq.clone(), dq.clone(), dq.clone()]);
+        let out = ok(&[], &r);
+        let result = &out["results"][0];
+        for key in ["J1_dot", "J2_dot", "Jr_dot", "Ja_dot"] {
+            assert!(result[key].is_array(), "{algebra}: {key} missing");
+        }
+        assert_eq!(result["pointpair"]["jacobian_dot"].is_array(), algebra == "cga", "{algebra}");
+        if algebra == "dq" {
+            let model = panda("panda_hand_tcp").unwrap();
+            let b = bases();
+            let pose = |k: usize| {
+                let t: Vec<f64> = b[k]["translation"].as_array().unwrap().iter().map(num).collect();
+                let q: Vec<f64> = b[k]["quaternion"].as_array().unwrap().iter().map(num).collect();
+                Pose {
+                    rotation: UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3])),
+                    translation: Vector3::new(t[0], t[1], t[2]),
+                }
+            };
+            let arms = DualArm::<Dq>::new(
+                Chain::new(model.clone(), &pose(0)),
+                Chain::new(model, &pose(1)),
+                LogConvention::Screw,
+            );
+            let rates = arms.rates();
+            let mut s = rates.state();
+            rates.evaluate(&q, &dq, &mut s).unwrap();
+            for (row, expected) in result["Ja_dot"].as_array().unwrap().iter().zip(s.absolute.1.row_iter()) {
+                for (x, y) in row.as_array().unwrap().iter().zip(expected.iter()) {
+                    assert_eq!(num(x), *y);
+                }
+            }
+        }
+    }
+    let (v7, z14, z13) = (vec![0.1; 7], vec![0.0; 14], vec![0.0; 13]);
+    let one = json!({"algebra": "dq", "bases": [bases()[0].clone()], "configurations": [Q1], "velocities": [v7]});
+    let out = ok(&[], &one);
+    assert!(out["results"][0]["J1_dot"].is_array() && out["results"][0].get("Jr_dot").is_none());
+    let mut bad = request("dq", "decoupled");
+    bad["velocities"] = json!([z14.clone(), z13, z14]);
+    refused(&[], &bad.to_string(), "velocities[1] has 13 values");
+    bad["velocities"] = json!([]);
+    refused(&[], &bad.to_string(), "one velocity per configuration");
+}

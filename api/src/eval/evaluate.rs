@@ -4,12 +4,12 @@
 use super::*;
 use crate::batch::{self, ResultsWriter, REQUEST_LIMIT};
 use cdts_algebra::MotorChart;
-use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
+use cdts_algebra::{Backend, Differentiable, Dual, LogConvention, MotorAlgebra};
 use cdts_cga::{Motor, PointPair};
 use cdts_conformal::point_pair::PointPairState;
 use cdts_conformal::similarity::{log_basis, CooperativeSimilarityState, SimilarityError};
 use cdts_conformal::ConformalBackend;
-use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError};
+use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError, Rates};
 use cdts_core::multi_arm::{CooperativeState, CooperativeTaskSpace};
 use cdts_core::robot::{panda, ArmModel, Pose};
 use cdts_core::space::{CdtsBackend, CdtsError, CdtsState, DualArm};
@@ -119,7 +119,17 @@ fn point_pair_result<B: ConformalBackend>(
         jacobian: pair.jacobian.row_iter().map(|r| r.iter().copied().collect()).collect(),
         distance: pair.distance,
         degenerate: pair.check().is_err(),
+        jacobian_dot: None,
     }
+}
+
+/// The point pair's Jacobian's time derivative from the CDTS over dual numbers.
+fn point_pair_rate<B: ConformalBackend>(
+    s: &CdtsState<Motor<Dual>, B>,
+    pair: &mut PointPairState<Motor<Dual>>,
+) -> Vec<Vec<f64>> {
+    pair.evaluate(s);
+    pair.jacobian.row_iter().map(|r| r.iter().map(|d| d.eps).collect()).collect()
 }
 
 fn motor_row<A: MotorAlgebra<Scalar = f64>>(m: &A) -> Vec<f64> {
@@ -147,6 +157,8 @@ pub fn load_model(robot: &str, ee_frame: Option<&str>) -> Result<ArmModel, EvalE
 
 /// What an algebra adds to a two-arm result (the CGA point pair).
 type Extras<'a, A, B> = &'a mut dyn FnMut(&CdtsState<A, B>) -> Option<PointPairResult>;
+/// What an algebra adds to the time derivatives (CGA: the point pair's), from the dual state.
+type RateExtras<'a, A, B> = &'a mut dyn FnMut(&CdtsState<<A as Differentiable>::Dual, B>) -> Option<Vec<Vec<f64>>>;
 
 /// A validated request: the robot, the arms' bases, and how to evaluate.
 struct Batch<'a> {
@@ -155,10 +167,12 @@ struct Batch<'a> {
     convention: LogConvention,
     backend: Backend,
     configurations: &'a [Vec<f64>],
+    /// The request's joint velocities, checked against `configurations`.
+    velocities: Option<&'a [Vec<f64>]>,
 }
 
 /// One base: the arm's motor, Jacobian and homogeneous matrix at every configuration.
-fn evaluate_one<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn evaluate_one<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(
     batch: &Batch<'_>,
     base: &Pose,
     sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
@@ -167,8 +181,19 @@ fn evaluate_one<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 ) -> Result<(), EvalError> {
     let chain = Chain::<A, B>::new(batch.model.clone(), base);
     let mut s = chain.state();
+    let rates = chain.rates();
+    let mut r = rates.state();
     for (index, q) in batch.configurations.iter().enumerate() {
         chain.evaluate(q, &mut s).map_err(|e| EvalError::Configuration { index, error: CdtsError::Kinematics(e) })?;
+        let j1_dot = match batch.velocities {
+            Some(v) => {
+                rates
+                    .evaluate(q, &v[index], &mut r)
+                    .map_err(|e| EvalError::Configuration { index, error: e.into() })?;
+                Some(rows(&r.jacobian_dot))
+            }
+            None => None,
+        };
         sink(checked(
             index,
             EvalResult {
@@ -185,6 +210,7 @@ fn evaluate_one<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
                 Tr: None,
                 Ta: None,
                 pointpair: None,
+                J1_dot: j1_dot,
                 outside_limits: limits(q),
                 ..EvalResult::default()
             },
@@ -194,9 +220,10 @@ fn evaluate_one<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 }
 
 /// Evaluates every configuration of `batch` in order and hands each result to `sink`.
-fn evaluate_with<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn evaluate_with<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(
     batch: &Batch<'_>,
     extras: Extras<'_, A, B>,
+    rate_extras: RateExtras<'_, A, B>,
     multi_extras: MultiExtras<'_, A, B>,
     sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
 ) -> Result<(), EvalError> {
@@ -230,11 +257,29 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
         batch.convention,
     );
     let mut s = arms.state();
+    let rates = arms.rates();
+    let mut r = rates.state();
     for (index, q) in batch.configurations.iter().enumerate() {
         arms.evaluate(q, &mut s).map_err(|error| EvalError::Configuration { index, error })?;
+        let mut pointpair = extras(&s);
+        let dots = match batch.velocities {
+            Some(v) => {
+                rates.evaluate(q, &v[index], &mut r).map_err(|error| EvalError::Configuration { index, error })?;
+                if let Some(p) = pointpair.as_mut() {
+                    p.jacobian_dot = rate_extras(&r.dual);
+                }
+                [&r.arm1.1, &r.arm2.1, &r.relative.1, &r.absolute.1].map(|j| Some(rows(j)))
+            }
+            None => [None, None, None, None],
+        };
+        let [j1_dot, j2_dot, jr_dot, ja_dot] = dots;
         sink(checked(
             index,
             EvalResult {
+                J1_dot: j1_dot,
+                J2_dot: j2_dot,
+                Jr_dot: jr_dot,
+                Ja_dot: ja_dot,
                 M1: motor_row(&s.arm1.ee),
                 M2: Some(motor_row(&s.arm2.ee)),
                 Mr: Some(motor_row(&s.relative)),
@@ -247,7 +292,7 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
                 T2: Some(homogeneous(&s.arm2.ee)),
                 Tr: Some(homogeneous(&s.relative)),
                 Ta: Some(homogeneous(&s.absolute)),
-                pointpair: extras(&s),
+                pointpair,
                 outside_limits: limits(q),
                 ..EvalResult::default()
             },
@@ -276,7 +321,39 @@ fn prepare<'a>(request: &'a Request, overrides: Overrides) -> Result<(AlgebraNam
         Some(specs) => specs.iter().enumerate().map(|(i, b)| b.pose(i)).collect::<Result<_, _>>()?,
     };
     let model = load_model(request.robot.as_deref().unwrap_or("panda"), request.ee_frame.as_deref())?;
-    Ok((algebra, Batch { model, bases, convention, backend, configurations: &request.configurations }))
+    let velocities = request.velocities.as_deref();
+    if let Some(v) = velocities {
+        check_velocities(v, &request.configurations, bases.len())?;
+    }
+    let configurations = &request.configurations;
+    Ok((algebra, Batch { model, bases, convention, backend, configurations, velocities }))
+}
+
+/// `"velocities"`: one row per configuration, each of its length and finite, for one or two arms.
+fn check_velocities(v: &[Vec<f64>], configurations: &[Vec<f64>], arms: usize) -> Result<(), EvalError> {
+    if arms > 2 {
+        return Err(EvalError::Request(format!("\"velocities\" are for one or two arms, not {arms}")));
+    }
+    if v.len() != configurations.len() {
+        return Err(EvalError::Request(format!(
+            "\"velocities\" has {} rows, \"configurations\" {}: one velocity per configuration",
+            v.len(),
+            configurations.len()
+        )));
+    }
+    for (index, (dq, q)) in v.iter().zip(configurations).enumerate() {
+        if dq.len() != q.len() {
+            return Err(EvalError::Request(format!(
+                "velocities[{index}] has {} values, configurations[{index}] {}",
+                dq.len(),
+                q.len()
+            )));
+        }
+        if let Some(joint) = dq.iter().position(|x| !x.is_finite()) {
+            return Err(EvalError::Request(format!("velocities[{index}][{joint}] is NaN or infinite")));
+        }
+    }
+    Ok(())
 }
 
 /// Runs `batch` in `algebra`, handing each result to `sink`.
@@ -289,18 +366,20 @@ fn dispatch(
         AlgebraName::Cga => {
             let n = batch.model.dof();
             let (mut pair, mut primitive) = (PointPairState::new(n, n), None);
+            let mut dual_pair = PointPairState::new(n, n);
             evaluate_with::<Motor<f64>, B>(
                 batch,
                 &mut |s| Some(point_pair_result(s, &mut pair)),
+                &mut |s| Some(point_pair_rate(s, &mut dual_pair)),
                 &mut |s| conformal_result(s, batch.convention, &mut primitive),
                 sink,
             )
         }
         AlgebraName::Dq => {
-            evaluate_with::<DualQuaternion<f64>, B>(batch, &mut |_| None, &mut |_| MultiExtra::default(), sink)
+            evaluate_with::<DualQuaternion<f64>, B>(batch, &mut |_| None, &mut |_| None, &mut |_| MultiExtra::default(), sink)
         }
         AlgebraName::Pga => {
-            evaluate_with::<cdts_pga::Motor<f64>, B>(batch, &mut |_| None, &mut |_| MultiExtra::default(), sink)
+            evaluate_with::<cdts_pga::Motor<f64>, B>(batch, &mut |_| None, &mut |_| None, &mut |_| MultiExtra::default(), sink)
         }
     })
 }

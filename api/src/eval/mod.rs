@@ -6,12 +6,15 @@
 //!            "robot": "panda" | "<path to a URDF>", "ee_frame": "...",  (defaults: panda, panda_hand_tcp)
 //!            "bases": [{"translation": [x,y,z], "quaternion": [w,x,y,z]}, ...],  (1 or 2 arms;
 //!                                                    default: the built-in two-Panda workcell)
-//!            "configurations": [[q_1 ... q_2n], ...]}
+//!            "configurations": [[q_1 ... q_2n], ...],
+//!            "velocities": [[q̇_1 ... q̇_2n], ...]}         (optional; 1 or 2 arms)
 //! response: {"algebra", "log", "backend", "motor_basis": [8 names],
 //!            "results": [{"M1","M2","Mr","Ma": [8], "J1","J2": 8 x n, "Jr","Ja": 8 x 2n,
 //!                         "T1","T2","Tr","Ta": 4 x 4,          (matrices are lists of rows)
 //!                         "pointpair": {"basis": [10], "value": [10], "jacobian": 10 x 2n,
 //!                                       "distance", "degenerate"},   (CGA only)
+//!                         "J1_dot","J2_dot","Jr_dot","Ja_dot",   (with "velocities": J̇ along q̇;
+//!                                                                 "pointpair" adds "jacobian_dot")
 //!                         "outside_limits": [joint indices]}]}      (only when some are)
 //! ```
 //!

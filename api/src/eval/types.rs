@@ -80,6 +80,11 @@ pub struct Request {
     pub bases: Option<Vec<BaseSpec>>,
     /// Joint values, arm 1's then arm 2's.
     pub configurations: Vec<Vec<f64>>,
+    /// Joint velocities, the same shape as `configurations` (one or two arms): the response then
+    /// adds the time derivatives `J1_dot`, `J2_dot`, `Jr_dot`, `Ja_dot` (and
+    /// `pointpair.jacobian_dot` in CGA) along them.
+    #[serde(default)]
+    pub velocities: Option<Vec<Vec<f64>>>,
 }
 
 /// The results of one configuration; arm 2 and the cooperative quantities are absent for a
@@ -109,6 +114,18 @@ pub struct EvalResult {
     /// `∂Ma/∂q`, 8 x 2n.
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub Ja: Option<Vec<Vec<f64>>>,
+    /// `J̇1 = d(∂M1/∂q1)/dt` along the request's velocities, 8 x n.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub J1_dot: Option<Vec<Vec<f64>>>,
+    /// `J̇2`, 8 x n.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub J2_dot: Option<Vec<Vec<f64>>>,
+    /// `J̇r`, 8 x 2n.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub Jr_dot: Option<Vec<Vec<f64>>>,
+    /// `J̇a`, 8 x 2n.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub Ja_dot: Option<Vec<Vec<f64>>>,
     /// Homogeneous matrix of M1.
     pub T1: Vec<Vec<f64>>,
     /// Homogeneous matrix of M2.
@@ -157,9 +174,18 @@ impl EvalResult {
         }
         finite("J1", self.J1.iter().flatten())?;
         finite("T1", self.T1.iter().flatten())?;
-        for (name, m) in
-            [("J2", &self.J2), ("Jr", &self.Jr), ("Ja", &self.Ja), ("T2", &self.T2), ("Tr", &self.Tr), ("Ta", &self.Ta)]
-        {
+        for (name, m) in [
+            ("J2", &self.J2),
+            ("Jr", &self.Jr),
+            ("Ja", &self.Ja),
+            ("T2", &self.T2),
+            ("Tr", &self.Tr),
+            ("Ta", &self.Ta),
+            ("J1_dot", &self.J1_dot),
+            ("J2_dot", &self.J2_dot),
+            ("Jr_dot", &self.Jr_dot),
+            ("Ja_dot", &self.Ja_dot),
+        ] {
             finite(name, m.iter().flatten().flatten())?;
         }
         if let Some(v) = &self.similarity {
@@ -170,6 +196,7 @@ impl EvalResult {
             finite("pointpair.value", &p.value)?;
             finite("pointpair.jacobian", p.jacobian.iter().flatten())?;
             finite("pointpair.distance", [&p.distance])?;
+            finite("pointpair.jacobian_dot", p.jacobian_dot.iter().flatten().flatten())?;
         }
         Ok(())
     }
@@ -184,6 +211,9 @@ pub struct PointPairResult {
     pub value: Vec<f64>,
     /// `∂(X1 ∧ X2)/∂q`, 10 x 2n.
     pub jacobian: Vec<Vec<f64>>,
+    /// Its time derivative along the request's velocities (when it has them).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub jacobian_dot: Option<Vec<Vec<f64>>>,
     /// The end-effector distance (metres).
     pub distance: f64,
     /// Whether the end effectors coincide (distance below
