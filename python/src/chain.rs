@@ -7,7 +7,7 @@ use crate::kernels::{ChainKernel, ChainOutput};
 use crate::options::{parse_algebra, parse_backend, parse_base, Algebra};
 use cdts_algebra::{Backend, Canonical, MotorAlgebra};
 use cdts_core::kinematics::{Chain as RustChain, TwistFrame};
-use cdts_core::kinematics::{ChainState, KinematicsBackend};
+use cdts_core::kinematics::{ChainRateState, ChainRates, ChainState, KinematicsBackend, Rates};
 use cdts_core::robot::{panda, ArmModel, Pose};
 use cdts_core::workcell::DEFAULT_EE_FRAME;
 use nalgebra::Matrix6xX;
@@ -33,6 +33,8 @@ pub struct Chain {
     dof: usize,
     /// The workspace of single calls (batches make one per parallel task).
     state: Mutex<AnyChainState>,
+    /// The time derivatives' chain and workspace.
+    rates: Mutex<AnyChainRates>,
 }
 
 /// A chain's state and its twist buffer.
@@ -40,6 +42,39 @@ type Workspace<A, B> = (ChainState<A, B>, Matrix6xX<f64>);
 
 instance_enum! {
     enum AnyChainState { cga: Workspace, motor: Workspace }
+}
+
+/// The chain over dual numbers, its state and a twist buffer: the time derivatives.
+type RatesWorkspace<A, B> = (ChainRates<A, B>, ChainRateState<A, B>, Matrix6xX<f64>);
+
+instance_enum! {
+    enum AnyChainRates { cga: RatesWorkspace, motor: RatesWorkspace }
+}
+
+/// `J̇` (analytic, `frame = None`) or the geometric Jacobian's derivative in `frame`, row-major,
+/// with its shape.
+fn derivative<A: MotorAlgebra<Scalar = f64> + Rates, B: KinematicsBackend>(
+    (rates, state, twist): &mut RatesWorkspace<A, B>,
+    q: &[f64],
+    dq: &[f64],
+    frame: Option<TwistFrame>,
+) -> Result<(Vec<f64>, [usize; 2]), String> {
+    rates.evaluate(q, dq, state).map_err(|e| e.to_string())?;
+    let row_major = |m: &nalgebra::DMatrix<f64>| m.transpose().as_slice().to_vec();
+    let out = match frame {
+        None => (row_major(&state.jacobian_dot), [state.jacobian_dot.nrows(), rates.dof()]),
+        Some(frame) => {
+            state.twist_jacobian_derivative_into(frame, twist);
+            let t = nalgebra::DMatrix::from_column_slice(6, twist.ncols(), twist.as_slice());
+            (row_major(&t), [6, rates.dof()])
+        }
+    };
+    match out.0.iter().all(|x| x.is_finite()) {
+        true => Ok(out),
+        false => {
+            Err("the time derivative is not finite: the velocities are beyond what double precision can answer".into())
+        }
+    }
 }
 
 fn frame_of(name: &str) -> PyResult<TwistFrame> {
@@ -70,7 +105,37 @@ impl Chain {
             AnyChain::PgaCanonical(c) => AnyChainState::PgaCanonical(state(c)),
             AnyChain::PgaNative(c) => AnyChainState::PgaNative(state(c)),
         };
-        Chain { chain, algebra, dof, state: Mutex::new(s) }
+        fn rates_of<A: MotorAlgebra<Scalar = f64> + Rates, B: KinematicsBackend>(
+            c: &RustChain<A, B>,
+        ) -> RatesWorkspace<A, B> {
+            let rates = c.rates();
+            let state = rates.state();
+            (rates, state, Matrix6xX::zeros(c.dof()))
+        }
+        let rates = match &chain {
+            AnyChain::CgaCanonical(c) => AnyChainRates::CgaCanonical(rates_of(c)),
+            AnyChain::CgaNative(c) => AnyChainRates::CgaNative(rates_of(c)),
+            AnyChain::DqCanonical(c) => AnyChainRates::DqCanonical(rates_of(c)),
+            AnyChain::DqNative(c) => AnyChainRates::DqNative(rates_of(c)),
+            AnyChain::PgaCanonical(c) => AnyChainRates::PgaCanonical(rates_of(c)),
+            AnyChain::PgaNative(c) => AnyChainRates::PgaNative(rates_of(c)),
+        };
+        Chain { chain, algebra, dof, state: Mutex::new(s), rates: Mutex::new(rates) }
+    }
+
+    /// [`derivative`] of this chain at `q` moving at `dq`, as a numpy array.
+    fn rate<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'_, PyAny>,
+        dq: &Bound<'_, PyAny>,
+        frame: Option<TwistFrame>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (q, dq) = (vector(q, "q")?, vector(dq, "dq")?);
+        let mut guard = self.rates.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
+        let (data, shape) =
+            for_each_instance!(&mut *guard, AnyChainRates, w => derivative(w, &q, &dq, frame)).map_err(value_error)?;
+        array(py, &data, &shape)
     }
 
     /// `output` of one configuration, into a numpy array made once (the workspace is reused).
@@ -221,6 +286,30 @@ impl Chain {
         frame: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
         self.one(py, q, ChainOutput::Geometric(frame_of(frame)?), false)
+    }
+
+    /// The time derivative of the analytic Jacobian along the joint velocities `dq`,
+    /// `J̇ = Σ_k dq_k ∂J/∂q_k` (8, n): the same pass over dual numbers, exact to rounding.
+    fn jacobian_derivative<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'_, PyAny>,
+        dq: &Bound<'_, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.rate(py, q, dq, None)
+    }
+
+    /// The time derivative of the geometric Jacobian in `frame` along `dq` (6, n): Pinocchio's
+    /// `getFrameJacobianTimeVariation`.
+    #[pyo3(signature = (q, dq, frame = "local_world_aligned"))]
+    fn geometric_jacobian_derivative<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'_, PyAny>,
+        dq: &Bound<'_, PyAny>,
+        frame: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.rate(py, q, dq, Some(frame_of(frame)?))
     }
 
     /// [`fk`] of every row of `Q` (N, n): (N, 8).

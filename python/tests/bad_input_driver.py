@@ -117,12 +117,20 @@ def dual_arm(algebra, q, many, none):
 
 @target
 @RUNS
-@given(st.integers(0, 2), joint_vectors(7), batches(7), st.sampled_from(["world", "local", "LOCAL_WORLD_ALIGNED", "x"]))
-def chain(k, q, many, frame):
+@given(
+    st.integers(0, 2),
+    joint_vectors(7),
+    batches(7),
+    st.sampled_from(["world", "local", "LOCAL_WORLD_ALIGNED", "x"]),
+    joint_vectors(7),
+)
+def chain(k, q, many, frame, dq):
     c = CHAINS[k]
     for f in (c.fk, c.fk_matrix, c.jacobian):
         call(f, q)
     call(c.geometric_jacobian, q, frame=frame)
+    call(c.jacobian_derivative, q, dq)
+    call(c.geometric_jacobian_derivative, q, dq, frame=frame)
     for f in (c.fk_batch, c.fk_matrix_batch, c.jacobian_batch):
         call(f, many)
     call(c.geometric_jacobian_batch, many)

@@ -93,6 +93,25 @@ def test_dynamics_match_pinocchio(robots, rng, urdf, frame):
         assert np.abs(dyn.aba(q, v, tau) - ddq).max() < 1e-9 * scale(ddq)
 
 
+@pytest.mark.parametrize("urdf,frame", ARMS)
+@pytest.mark.parametrize("algebra", ["cga", "dq", "pga"])
+def test_jacobian_time_variation_matches_pinocchio(robots, rng, urdf, frame, algebra):
+    """`geometric_jacobian_derivative` against `getFrameJacobianTimeVariation` in the three
+    frames, at random states and at the zero configuration (the Panda stretched: singular)."""
+    path = os.path.join(robots, urdf)
+    model, data, fid = pinocchio_chain(path, frame)
+    chain = cdts.Chain.from_urdf(path, frame, algebra=algebra)
+    states = samples(model, rng, 6) + [(np.zeros(model.nv), pin.neutral(model))]
+    for q, qp in states:
+        v = rng.uniform(-1.5, 1.5, model.nv)
+        pin.computeJointJacobiansTimeVariation(model, data, qp, v)
+        pin.updateFramePlacements(model, data)
+        for name, ref in [("local_world_aligned", pin.LOCAL_WORLD_ALIGNED), ("world", pin.WORLD), ("local", pin.LOCAL)]:
+            expected = pin.getFrameJacobianTimeVariation(model, data, fid, ref)
+            ours = chain.geometric_jacobian_derivative(q, v, frame=name)
+            assert np.abs(ours - expected).max() < 1e-12 * (1.0 + np.abs(expected).max()), name
+
+
 dq = pytest.importorskip("dqrobotics")
 
 
@@ -123,6 +142,18 @@ def test_fkm_and_pose_jacobian_match_dqrobotics(rng):
         s = np.sign(x @ chain.fk(q))
         assert np.abs(chain.fk(q) - s * x).max() < 1e-12
         assert np.abs(chain.jacobian(q) - s * J).max() < 1e-12
+
+
+def test_pose_jacobian_derivative_matches_dqrobotics(rng):
+    """`Chain.jacobian_derivative` (DQ) against DQ Robotics' `pose_jacobian_derivative`."""
+    from dqrobotics import vec8
+
+    robot = dqrobotics_panda()
+    chain = cdts.Chain.panda(ee_frame="panda_link8", algebra="dq")
+    for q, dq_ in zip(rng.uniform(-1.5, 1.5, (20, 7)), rng.uniform(-1.0, 1.0, (20, 7))):
+        s = np.sign(vec8(robot.fkm(q)) @ chain.fk(q))
+        theirs = robot.pose_jacobian_derivative(q, dq_)
+        assert np.abs(chain.jacobian_derivative(q, dq_) - s * theirs).max() < 1e-12
 
 
 def test_the_cooperative_dual_task_space_matches_dqrobotics(rng):
