@@ -45,6 +45,8 @@ pub struct WeldedPlant {
     arm_states: [DynamicsState<Dq>; 2],
     effort: Vec<f64>,
     start: DVector<f64>,
+    /// `[q1; q2]` and `[v1; v2]` of the current substep.
+    joints: (Vec<f64>, Vec<f64>),
 }
 
 /// A level frame at the hands' midpoint, its x-axis along the horizontal line between them.
@@ -92,6 +94,7 @@ impl WeldedPlant {
             chain,
             effort,
             start: DVector::zeros(28),
+            joints: (vec![0.0; 14], vec![0.0; 14]),
         })
     }
 
@@ -152,8 +155,10 @@ impl WeldedPlant {
                 dynamics.external_torque(state, &forces[arm], &mut extra)?;
                 tau_arm.iter_mut().zip(&extra).for_each(|(t, e)| *t += e);
             }
-            let (q, v): (Vec<f64>, Vec<f64>) = ((0..14).map(|i| x[i]).collect(), (14..28).map(|i| x[i]).collect());
-            self.chain.forward(&q, &v, &tau, &self.plate, &mut self.state).map_err(fail)?;
+            let (q, v) = &mut self.joints;
+            q.copy_from_slice(&x.as_slice()[..14]);
+            v.copy_from_slice(&x.as_slice()[14..28]);
+            self.chain.forward(q, v, &tau, &self.plate, &mut self.state).map_err(fail)?;
             self.measure(&mut report);
             self.integrate(x);
         }

@@ -195,6 +195,11 @@ fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
     }
 }
 
+/// `[a; b]` as one 6-vector.
+fn stack(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
+    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
+}
+
 /// `G = [[1, -[r]×], [0, 1]]`: the plate's `[a_c; α]` to the weld point's `[a; α]`.
 fn weld_map(r: &Vector3<f64>) -> Matrix6<f64> {
     let mut g = Matrix6::identity();
@@ -330,6 +335,75 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
         Ok(())
     }
 
+    /// The plate's `M_p⁻¹ = diag(1/m, I_w⁻¹)` and free acceleration `[g; -I_w⁻¹ (ω × I_w ω)]`.
+    fn plate_terms(&self, plate: &PlateState) -> Result<(Matrix6<f64>, Vector6<f64>), ClosedChainError> {
+        let r = plate.rotation.to_rotation_matrix().into_inner();
+        let inertia = r * self.plate.inertia * r.transpose();
+        let inverse = inertia.try_inverse().ok_or(ClosedChainError::Plate("inertia is singular"))?;
+        let omega = plate.angular_velocity;
+        let mut plate_inverse = Matrix6::zeros();
+        plate_inverse.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() / self.plate.mass));
+        plate_inverse.fixed_view_mut::<3, 3>(3, 3).copy_from(&inverse);
+        let alpha = -(inverse * omega.cross(&(inertia * omega)));
+        Ok((plate_inverse, stack(&self.gravity(), &alpha)))
+    }
+
+    /// Weld k's map `G_k`, its errors `e_k`, `ė_k` (into `s`) and its row of `γ - J_c a_free`.
+    fn weld_row(
+        &self,
+        k: usize,
+        plate: &PlateState,
+        plate_free: &Vector6<f64>,
+        s: &mut ClosedChainState<A, B>,
+    ) -> (Matrix6<f64>, Vector6<f64>) {
+        let (part, grasp, omega) = (&s.parts[k], &self.grasps[k], plate.angular_velocity);
+        let r = plate.rotation * grasp.translation;
+        let weld_rotation = (plate.rotation * grasp.rotation).to_rotation_matrix().into_inner();
+        let e = stack(
+            &(part.position - (plate.position + r)),
+            &rotation_vector(&(part.rotation * weld_rotation.transpose())),
+        );
+        let e_rate = part.velocity - stack(&(plate.velocity + omega.cross(&r)), &omega);
+        // γ_k = [ω × (ω × r_k); 0] - J̇_k q̇_k - K_d ė - K_p e.
+        let gamma = stack(&omega.cross(&omega.cross(&r)), &Vector3::zeros())
+            - part.drift
+            - e_rate * self.baumgarte.velocity
+            - e * self.baumgarte.position;
+        let mut j_free = Vector6::zeros();
+        for (column, a) in part.jacobian.column_iter().zip(&part.ddq) {
+            j_free += column * *a;
+        }
+        let map = weld_map(&r);
+        (s.weld_error[k], s.weld_rate_error[k]) = (e, e_rate);
+        (map, gamma - j_free + map * plate_free)
+    }
+
+    /// `λ = S⁻¹ (γ - J_c a_free)` with `S = J_c M⁻¹ J_cᵀ`: `S_kk = J_k M_k⁻¹ J_kᵀ + G_k M_p⁻¹ G_kᵀ`,
+    /// `S_kl = G_k M_p⁻¹ G_lᵀ`, into `s.multipliers`.
+    fn multipliers(
+        s: &mut ClosedChainState<A, B>,
+        maps: &[Matrix6<f64>; 2],
+        rhs: &[Vector6<f64>; 2],
+        plate_inverse: &Matrix6<f64>,
+    ) -> Result<(), ClosedChainError> {
+        for k in 0..2 {
+            for l in 0..2 {
+                let mut block: Matrix6<f64> = maps[k] * plate_inverse * maps[l].transpose();
+                if k == l {
+                    block += &s.parts[k].jacobian * &s.parts[k].coupling;
+                }
+                s.schur.view_mut((6 * k, 6 * l), (6, 6)).copy_from(&block);
+            }
+            s.multipliers[6 * k..6 * k + 6].copy_from_slice(rhs[k].as_slice());
+        }
+        let largest = (0..12).map(|i| s.schur[(i, i)]).fold(0.0_f64, f64::max);
+        let threshold = (12.0 * f64::EPSILON * largest).max(f64::MIN_POSITIVE);
+        cdts_solvers::linalg::cholesky_upper(&mut s.schur, threshold)
+            .map_err(|e| ClosedChainError::Constraints { index: e.index })?;
+        cdts_solvers::linalg::cholesky_upper_solve(&s.schur, &mut s.multipliers);
+        Ok(())
+    }
+
     /// Forward dynamics of the closed chain at joint positions `q = [q1; q2]`, velocities `v`,
     /// torques `tau` and the plate's state: `q̈`, the plate's accelerations and the weld
     /// wrenches into `s` (module documentation).
@@ -342,99 +416,37 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
         s: &mut ClosedChainState<A, B>,
     ) -> Result<(), ClosedChainError> {
         self.check_plate(plate)?;
-        let n1 = self.arms[0].dof();
-        let n = self.dof();
+        let (n1, n) = (self.arms[0].dof(), self.dof());
         for (quantity, x) in [("q", q), ("v", v), ("tau", tau)] {
             if x.len() != n {
                 return Err(ClosedChainError::Dimension { quantity, expected: n, found: x.len() });
             }
         }
-        for k in 0..2 {
-            let range = if k == 0 { 0..n1 } else { n1..n };
+        for (k, range) in [(0, 0..n1), (1, n1..n)] {
             self.arm_part(k, &q[range.clone()], &v[range.clone()], &tau[range], &mut s.parts[k])
                 .map_err(|error| ClosedChainError::Arm { arm: k, error })?;
         }
-        // The plate: M_p = diag(m 1, I_w), its free acceleration [g; -I_w⁻¹ (ω × I_w ω)].
-        let r = plate.rotation.to_rotation_matrix().into_inner();
-        let inertia = r * self.plate.inertia * r.transpose();
-        let inverse = inertia.try_inverse().ok_or(ClosedChainError::Plate("inertia is singular"))?;
-        let omega = plate.angular_velocity;
-        let mut plate_inverse = Matrix6::zeros();
-        plate_inverse.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() / self.plate.mass));
-        plate_inverse.fixed_view_mut::<3, 3>(3, 3).copy_from(&inverse);
-        let alpha_free = -(inverse * omega.cross(&(inertia * omega)));
-        let plate_free = Vector6::new(0.0, 0.0, 0.0, alpha_free.x, alpha_free.y, alpha_free.z)
-            + Vector6::new(self.gravity().x, self.gravity().y, self.gravity().z, 0.0, 0.0, 0.0);
-        let mut maps = [Matrix6::zeros(); 2];
-        let mut rhs = [Vector6::zeros(); 2];
-        for k in 0..2 {
-            let (part, grasp) = (&s.parts[k], &self.grasps[k]);
-            let arm_r = r * grasp.translation;
-            maps[k] = weld_map(&arm_r);
-            // The closure's errors at the weld point.
-            let weld_point = plate.position + arm_r;
-            let weld_rotation = (plate.rotation * grasp.rotation).to_rotation_matrix().into_inner();
-            let turn = rotation_vector(&(part.rotation * weld_rotation.transpose()));
-            let e = Vector6::new(0.0, 0.0, 0.0, turn.x, turn.y, turn.z)
-                + Vector6::new(
-                    part.position.x - weld_point.x,
-                    part.position.y - weld_point.y,
-                    part.position.z - weld_point.z,
-                    0.0,
-                    0.0,
-                    0.0,
-                );
-            let plate_point = plate.velocity + omega.cross(&arm_r);
-            let e_rate =
-                part.velocity - Vector6::new(plate_point.x, plate_point.y, plate_point.z, omega.x, omega.y, omega.z);
-            s.weld_error[k] = e;
-            s.weld_rate_error[k] = e_rate;
-            // γ_k = [ω × (ω × r_k); 0] - J̇_k q̇_k - K_d ė - K_p e.
-            let centripetal = omega.cross(&omega.cross(&arm_r));
-            let gamma = Vector6::new(centripetal.x, centripetal.y, centripetal.z, 0.0, 0.0, 0.0)
-                - part.drift
-                - e_rate * self.baumgarte.velocity
-                - e * self.baumgarte.position;
-            // γ_k - J_c a_free.
-            rhs[k] = gamma - (&part.jacobian * nalgebra::DVector::from_column_slice(&part.ddq)) + maps[k] * plate_free;
-        }
-        // S = J_c M⁻¹ J_cᵀ: S_kk = J_k M_k⁻¹ J_kᵀ + G_k M_p⁻¹ G_kᵀ, S_kl = G_k M_p⁻¹ G_lᵀ.
-        for k in 0..2 {
-            for l in 0..2 {
-                let mut block: Matrix6<f64> = maps[k] * plate_inverse * maps[l].transpose();
-                if k == l {
-                    block += &s.parts[k].jacobian * &s.parts[k].coupling;
-                }
-                s.schur.view_mut((6 * k, 6 * l), (6, 6)).copy_from(&block);
-            }
-        }
-        for (k, r) in rhs.iter().enumerate() {
-            s.multipliers[6 * k..6 * k + 6].copy_from_slice(r.as_slice());
-        }
-        let largest = (0..12).map(|i| s.schur[(i, i)]).fold(0.0_f64, f64::max);
-        let threshold = (12.0 * f64::EPSILON * largest).max(f64::MIN_POSITIVE);
-        cdts_solvers::linalg::cholesky_upper(&mut s.schur, threshold)
-            .map_err(|e| ClosedChainError::Constraints { index: e.index })?;
-        cdts_solvers::linalg::cholesky_upper_solve(&s.schur, &mut s.multipliers);
+        let (plate_inverse, plate_free) = self.plate_terms(plate)?;
+        let (row0, row1) = (self.weld_row(0, plate, &plate_free, s), self.weld_row(1, plate, &plate_free, s));
+        let (maps, rhs) = ([row0.0, row1.0], [row0.1, row1.1]);
+        Self::multipliers(s, &maps, &rhs, &plate_inverse)?;
         // a = a_free + M⁻¹ J_cᵀ λ.
         let mut plate_force = Vector6::zeros();
         for (k, map) in maps.iter().enumerate() {
             let lambda = Vector6::from_column_slice(&s.multipliers[6 * k..6 * k + 6]);
             s.weld_wrench[k] = lambda;
-            let part = &mut s.parts[k];
-            let offset = if k == 0 { 0 } else { n1 };
+            let (part, offset) = (&s.parts[k], if k == 0 { 0 } else { n1 });
             for (i, x) in part.ddq.iter().enumerate() {
-                s.ddq[offset + i] = x + (part.coupling.row(i) * lambda)[0];
+                s.ddq[offset + i] = x + part.coupling.row(i).dot(&lambda.transpose());
             }
             plate_force += map.transpose() * lambda;
         }
         let plate_a = plate_free - plate_inverse * plate_force;
         s.plate_acceleration = plate_a.fixed_rows::<3>(0).into();
         s.plate_angular_acceleration = plate_a.fixed_rows::<3>(3).into();
-        let finite = s.ddq.iter().chain(plate_a.iter()).chain(s.multipliers.iter()).all(|x| x.is_finite());
-        if !finite {
-            return Err(ClosedChainError::NotFinite);
+        match s.ddq.iter().chain(plate_a.iter()).chain(s.multipliers.iter()).all(|x| x.is_finite()) {
+            true => Ok(()),
+            false => Err(ClosedChainError::NotFinite),
         }
-        Ok(())
     }
 }
