@@ -319,3 +319,65 @@ mod tasks {
         }
     }
 }
+
+/// N arms: the mean motor's Jacobian and the cooperative circle's and sphere's (CGA) time
+/// derivatives, by the same N-arm code over dual numbers, against central differences.
+mod cooperative {
+    use super::*;
+    use cdts_algebra::dual::{along_into, Dual};
+    use cdts_conformal::primitive::CooperativePrimitiveState;
+    use cdts_core::multi_arm::CooperativeTaskSpace;
+
+    fn bases(n: usize) -> Vec<Pose> {
+        (0..n)
+            .map(|k| {
+                let angle = k as f64 * std::f64::consts::TAU / n as f64;
+                Pose {
+                    rotation: UnitQuaternion::from_euler_angles(0.0, 0.0, angle + std::f64::consts::PI),
+                    translation: Vector3::new(0.7 * angle.cos(), 0.7 * angle.sin(), 0.0),
+                }
+            })
+            .collect()
+    }
+
+    fn space<A: cdts_algebra::MotorAlgebra>(n: usize) -> CooperativeTaskSpace<A> {
+        let model = panda(DEFAULT_EE_FRAME).unwrap();
+        CooperativeTaskSpace::new(
+            bases(n).iter().map(|b| Chain::new(model.clone(), b)).collect(),
+            LogConvention::Decoupled,
+        )
+        .unwrap()
+    }
+
+    fn check(n: usize, q: &[f64], dq: &[f64]) {
+        let plain = space::<Cga>(n);
+        let dual = space::<cdts_cga::Motor<Dual>>(n);
+        let mut qd = vec![Dual::from(0.0); q.len()];
+        along_into(q, dq, &mut qd);
+        let mut s = dual.state();
+        dual.evaluate(&qd, &mut s).unwrap();
+        let mut primitive = CooperativePrimitiveState::<cdts_cga::Motor<Dual>>::new(&vec![7; n]).unwrap();
+        primitive.evaluate(&s).unwrap();
+        let evaluate = |x: &[f64]| {
+            let mut st = plain.state();
+            plain.evaluate(x, &mut st).unwrap();
+            let mut p = CooperativePrimitiveState::<Cga>::new(&vec![7; n]).unwrap();
+            p.evaluate(&st).unwrap();
+            (st.mean_jacobian, p.jacobian)
+        };
+        let mean = s.mean_jacobian.map(|d| d.eps);
+        assert_close(&format!("{n} arms: mean motor J̇"), &mean, &central(|x| evaluate(x).0, q, dq));
+        let rate = primitive.jacobian.map(|d| d.eps);
+        assert_close(&format!("{n} arms: cooperative primitive J̇"), &rate, &central(|x| evaluate(x).1, q, dq));
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 8, ..ProptestConfig::default() })]
+
+        #[test]
+        fn mean_and_primitive_rates_match_central_differences(q in joints(28, 1.5), dq in joints(28, 1.0)) {
+            check(3, &q[..21], &dq[..21]);
+            check(4, &q, &dq);
+        }
+    }
+}
