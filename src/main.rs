@@ -158,7 +158,7 @@ enum BenchBackendArg {
 
 #[derive(Clone, Copy, ValueEnum)]
 enum PlantArg {
-    /// Rigid-body dynamics with computed-torque control at 1 kHz.
+    /// Both arms and the plate welded to their hands, one closed chain under computed torque at 1 kHz.
     RigidBody,
     /// The joint-space double integrator.
     DoubleIntegrator,
