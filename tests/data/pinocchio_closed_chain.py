@@ -13,30 +13,12 @@ acceleration), converted from Pinocchio's LOCAL free-flyer acceleration.
 """
 
 import json
-import os
-import site
 
 import numpy as np
 import pinocchio as pin
 
+from peer_models import panda_chain
 
-def robots_dir():
-    for base in site.getsitepackages():
-        path = os.path.join(base, "cmeel.prefix", "share", "example-robot-data", "robots")
-        if os.path.isdir(path):
-            return path
-    raise SystemExit("example-robot-data is not installed")
-
-
-def panda_chain():
-    model = pin.buildModelFromUrdf(os.path.join(robots_dir(), "panda_description/urdf/panda.urdf"))
-    fid = model.getFrameId("panda_hand_tcp")
-    on_path, j = set(), model.frames[fid].parentJoint
-    while j > 0:
-        on_path.add(j)
-        j = model.parents[j]
-    locked = [j for j in range(1, model.njoints) if j not in on_path]
-    return pin.buildReducedModel(model, locked, pin.neutral(model))
 
 
 def pose(se3):
