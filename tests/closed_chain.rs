@@ -113,3 +113,24 @@ fn bad_closed_chain_input_is_a_typed_error() {
     massless.plate.mass = 0.0;
     assert!(matches!(massless.forward(&q, &v, &tau, &plate, &mut s), Err(ClosedChainError::Plate(_))));
 }
+
+#[test]
+fn the_plate_a_hand_holds_is_the_reference_plate_and_closes_its_weld() {
+    let data = reference("pinocchio_closed_chain.json");
+    let mut cc = chain::<cdts_cga::Motor<f64>, Native>(&data);
+    for sample in data["samples"].as_array().unwrap() {
+        cc.grasps = [pose(&sample["grasps"][0]), pose(&sample["grasps"][1])];
+        let (q, v) = (numbers(&sample["q"]), numbers(&sample["v"]));
+        let expected = plate_state(&sample["plate"]);
+        for (arm, range) in [(0, 0..7), (1, 7..14)] {
+            let held = cc.plate_state(arm, &q[range.clone()], &v[range]).unwrap();
+            let velocity = (held.velocity - expected.velocity).amax();
+            let angular = (held.angular_velocity - expected.angular_velocity).amax();
+            assert!((held.position - expected.position).amax() < 1e-12, "arm {arm}");
+            assert!(held.rotation.angle_to(&expected.rotation) < 1e-12, "arm {arm}");
+            assert!(velocity.max(angular) < 1e-12, "arm {arm}: {velocity:e} {angular:e}");
+        }
+    }
+    let q = numbers(&data["samples"][0]["q"]);
+    assert!(matches!(cc.plate_state(0, &q[..7], &[0.0; 6]), Err(ClosedChainError::Arm { arm: 0, .. })));
+}

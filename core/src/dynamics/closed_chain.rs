@@ -280,6 +280,33 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
         Ok(Pose { rotation, translation: hand.translation - rotation * g.translation })
     }
 
+    /// The plate's state that hand `arm` (0 or 1) holds at `q_arm`, moving with it at `v_arm`:
+    /// [`plate_pose`](Self::plate_pose), the hand's angular velocity, and its centre's velocity
+    /// `v_c = v_hand + ω × (c - p_hand)`. This is a state that satisfies that hand's weld.
+    pub fn plate_state(&self, arm: usize, q_arm: &[f64], v_arm: &[f64]) -> Result<PlateState, ClosedChainError> {
+        let k = arm.min(1);
+        let fail = |e: crate::kinematics::KinematicsError| ClosedChainError::Arm { arm: k, error: e.into() };
+        let chain = self.arms[k].chain();
+        crate::kinematics::check_velocity(v_arm, q_arm.len()).map_err(fail)?;
+        let mut state = chain.state();
+        chain.evaluate(q_arm, &mut state).map_err(fail)?;
+        let twist = crate::kinematics::twist_jacobian(
+            &state.ee,
+            &state.jacobian,
+            crate::kinematics::TwistFrame::LocalWorldAligned,
+        ) * nalgebra::DVector::from_column_slice(v_arm);
+        let pose = self.plate_pose(k, q_arm)?;
+        let hand = state.ee.translation() + self.origins[k];
+        let (v_hand, omega) = (twist.fixed_rows::<3>(0).into_owned(), twist.fixed_rows::<3>(3).into_owned());
+        let velocity = v_hand + omega.cross(&(pose.translation - hand));
+        let plate =
+            PlateState { position: pose.translation, rotation: pose.rotation, velocity, angular_velocity: omega };
+        match plate.velocity.iter().chain(plate.angular_velocity.iter()).all(|x| x.is_finite()) {
+            true => Ok(plate),
+            false => Err(ClosedChainError::NotFinite),
+        }
+    }
+
     /// Arm `k`'s free acceleration, Jacobian at the weld point, `M⁻¹ Jᵀ` and the weld point's
     /// drift acceleration and velocity.
     fn arm_part(

@@ -30,6 +30,7 @@ pub use composed::ComposedArm;
 pub use frame::Frame as CanonicalFrame;
 pub use native::NativeArm;
 pub use own::{OwnArm, OwnKinematics};
+pub(crate) use rates::check_velocity;
 pub use rates::{split_dual, ChainRateState, ChainRates, Rates};
 
 /// An analytic Jacobian, `N x n` for a representation of `N` coefficients: column i is
