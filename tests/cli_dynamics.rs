@@ -189,3 +189,126 @@ fn inertias_no_body_has_load_with_a_warning() {
     // The clean built-in Panda has none, and the field is absent.
     assert!(accepted(&json!({"samples": [{"q": [0, 0, 0, -1, 0, 1, 0]}]}).to_string()).get("warnings").is_none());
 }
+
+/// A closed-chain request from Pinocchio's closed reference states (one grasp pair per request).
+fn closed_chain_request(sample: &Value, data: &Value, backend: &str, with_plate: bool) -> Value {
+    let mut s = json!({"q": sample["q"], "v": sample["v"], "tau": sample["tau"]});
+    if with_plate {
+        s["plate"] = sample["plate"].clone();
+    }
+    json!({
+        "ee_frame": data["ee_frame"], "backend": backend,
+        "closed_chain": {"bases": data["bases"], "plate": {"mass": data["plate"]["mass"], "size": data["plate"]["size"]},
+                         "grasps": sample["grasps"]},
+        "samples": [s],
+    })
+}
+
+#[test]
+fn closed_chain_requests_match_pinocchio_constraint_dynamics() {
+    let data = common::reference("pinocchio_closed_chain.json");
+    let close = |a: &[f64], b: &[f64]| {
+        let scale = b.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+        a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-9 * scale)
+    };
+    for backend in ["native", "canonical"] {
+        for (i, sample) in data["samples"].as_array().unwrap().iter().enumerate() {
+            // The plate as given, and by default where hand 1 holds it: the same answer.
+            for with_plate in [true, false] {
+                let response = accepted(&closed_chain_request(sample, &data, backend, with_plate).to_string());
+                assert_eq!(response["dof"], 14);
+                assert_eq!(response["closed_chain"]["baumgarte"], json!({"position": 0.0, "velocity": 0.0}));
+                let r = &response["results"][0];
+                let c = &r["closed_chain"];
+                assert!(close(&common::numbers(&c["ddq"]), &common::numbers(&sample["ddq"])), "{backend} sample {i}");
+                for key in ["plate_acceleration", "plate_angular_acceleration"] {
+                    assert!(close(&common::numbers(&c[key]), &common::numbers(&sample[key])), "{key}");
+                }
+                assert_eq!(c["weld_wrench"].as_array().map(Vec::len), Some(2));
+                let error: Vec<f64> = c["weld_error"].as_array().unwrap().iter().flat_map(common::numbers).collect();
+                assert!(error.iter().all(|e| e.abs() < 1e-12), "the reference states are closed");
+                assert_eq!(common::matrix(&r["mass_matrix"]).shape(), (14, 14));
+                assert_eq!(common::matrix(&r["mass_matrix"])[(0, 7)], 0.0, "block diagonal");
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_closed_chain_requests_are_refused() {
+    let data = common::reference("pinocchio_closed_chain.json");
+    let sample = &data["samples"][0];
+    let good = closed_chain_request(sample, &data, "native", true);
+    let with = |path: &[&str], value: Value| {
+        let mut r = good.clone();
+        let mut at = &mut r;
+        for key in &path[..path.len() - 1] {
+            at = if let Ok(i) = key.parse::<usize>() { &mut at[i] } else { &mut at[*key] };
+        }
+        at[path[path.len() - 1]] = value;
+        r.to_string()
+    };
+    let q7 = [0.1, -0.3, 0.2, -1.5, 0.0, 1.2, 0.3];
+    refused(&with(&["closed_chain", "plate", "mass"], json!(0.0)), &["plate.mass", "(0, 1e9] kg"]);
+    refused(&with(&["closed_chain", "plate", "mass"], json!(-1.0)), &["plate.mass"]);
+    refused(&with(&["closed_chain", "plate", "size"], json!([0.8, 0.2])), &["plate.size", "expected 3"]);
+    refused(&with(&["closed_chain", "plate", "size"], json!([0.8, 0.0, 0.1])), &["plate.size", "is not in"]);
+    refused(
+        &with(&["closed_chain", "plate", "inertia"], json!([[1, 0, 0], [0, 1, 0], [0, 0, 1]])),
+        &["exactly one of \"size\" and \"inertia\""],
+    );
+    let mut no_size = good.clone();
+    no_size["closed_chain"]["plate"] = json!({"mass": 1.0, "inertia": [[1, 2, 0], [0, 1, 0], [0, 0, 1]]});
+    refused(&no_size.to_string(), &["inertia: not symmetric"]);
+    no_size["closed_chain"]["plate"] = json!({"mass": 1.0, "inertia": [[1, 0, 0], [0, -1, 0], [0, 0, 1]]});
+    refused(&no_size.to_string(), &["inertia: not positive definite"]);
+    no_size["closed_chain"]["plate"] = json!({"mass": 1.0, "inertia": [[1, 0], [0, 1]]});
+    refused(&no_size.to_string(), &["inertia: expected 3 rows"]);
+    refused(&with(&["closed_chain", "grasps"], json!([sample["grasps"][0]])), &["\"grasps\" must hold 2 poses"]);
+    refused(
+        &with(&["closed_chain", "grasps", "1", "quaternion"], json!([1.0, 1.0, 0.0, 0.0])),
+        &["grasps", "norm", "is not 1"],
+    );
+    refused(&with(&["closed_chain", "baumgarte"], json!({"position": -1.0})), &["baumgarte.position"]);
+    refused(&with(&["closed_chain", "baumgarte"], json!({"velocity": 1e300})), &["baumgarte.velocity"]);
+    refused(&with(&["closed_chain", "typo"], json!(1)), &["typo"]);
+    refused(&with(&["samples", "0", "q"], json!(q7)), &["sample 0", "expected 14 values, found 7"]);
+    refused(&with(&["samples", "0", "plate", "velocity"], json!([0.0, 1.0])), &["plate.velocity", "expected 3"]);
+    refused(&with(&["samples", "0", "plate", "quaternion"], json!([2.0, 0.0, 0.0, 0.0])), &["plate", "norm"]);
+    refused(&with(&["samples", "0", "plate", "translation"], json!([1e300, 0.0, 0.0])), &["plate", "validity range"]);
+    refused(
+        &with(&["samples", "0", "plate", "angular_velocity"], json!([1e200, 0.0, 0.0])),
+        &["sample 0", "closed_chain", "not finite"],
+    );
+    refused(&with(&["samples", "0", "tau"], json!(vec![1e308; 14])), &["sample 0", "aba_ddq", "not finite"]);
+    // A plate needs a closed chain.
+    refused(
+        &json!({"samples": [{"q": q7, "plate": sample["plate"]}]}).to_string(),
+        &["\"plate\" needs a \"closed_chain\""],
+    );
+}
+
+#[test]
+fn a_closed_chain_without_a_solution_keeps_the_batch_and_says_why() {
+    // Two 2-joint arms cannot hold a plate in 6-D: 12 weld rows, 10 freedoms, the welds' Schur
+    // complement is singular at every state. With a massless joint the arms' own mass matrices
+    // are singular too. RNEA, M and g are answered all the same.
+    let dir = common::TempDir::new("closed-singular");
+    let grasps = json!([{"translation": [-0.3, 0, 0]}, {"translation": [0.3, 0, 0]}]);
+    for (mass, needles) in
+        [(2.0, ["Schur complement is singular", "pivot"]), (0.0, ["arm 1", "singular to working precision"])]
+    {
+        let path = dir.write("slider.urdf", &common::urdf::slider_arm(mass));
+        let request = json!({"robot": path, "ee_frame": "tip",
+            "closed_chain": {"plate": {"mass": 1.0, "size": [0.6, 0.1, 0.01]}, "grasps": grasps},
+            "samples": [{"q": [0.3, 0.1, 0.2, 0.1]}, {"q": [0.1, 0.2, 0.3, 0.4], "v": [1, 0, 0, 1]}]});
+        let r = accepted(&request.to_string());
+        for result in r["results"].as_array().unwrap() {
+            assert!(result["closed_chain"].is_null(), "{result}");
+            let why = result["closed_chain_error"].as_str().unwrap();
+            assert!(needles.iter().all(|n| why.contains(n)), "{why}");
+            assert_eq!(common::matrix(&result["mass_matrix"]).shape(), (4, 4));
+            assert_eq!(result["aba_error"].is_string(), mass == 0.0, "{result}");
+        }
+    }
+}

@@ -13,6 +13,11 @@
 //!                         "outside_limits": [joint indices]}]}   (only when some are)
 //! ```
 //!
+//! With `"closed_chain"` ([`closed_chain`]), the request models two arms welded to one plate:
+//! each sample holds both arms' joints, the per-arm results are stacked (the mass matrix block
+//! diagonal, `aba_ddq` the arms without the plate), and each result adds the closed chain's
+//! accelerations and the two weld wrenches.
+//!
 //! The same bad-input rules as `cdts eval`: one message on stderr, nothing on stdout, a non-zero
 //! exit, all or nothing, the results streamed ([`crate::batch`]), and the samples read one at a
 //! time, so that memory stays flat in their number ([`run`]). One exception keeps a batch
@@ -20,14 +25,17 @@
 //! singular to working precision, as where a chain ends in massless fingers); that sample then
 //! carries `aba_error` with the reason instead of `aba_ddq`, and the batch goes on.
 
+pub mod closed_chain;
+
 use crate::batch::{self, fixed, ResultsWriter, REQUEST_LIMIT};
 use crate::eval::{load_model, parse_backend, EvalError};
 use cdts_algebra::Backend;
 use cdts_cga::Motor;
-use cdts_core::dynamics::DynamicsState;
+use cdts_core::dynamics::{ClosedChain, ClosedChainState, DynamicsState};
 use cdts_core::dynamics::{Dynamics, DynamicsError, GRAVITY};
 use cdts_core::kinematics::KinematicsBackend;
 use cdts_core::robot::Pose;
+use closed_chain::{ClosedChainResult, ClosedChainSpec, PlateStateSpec};
 use nalgebra::{DMatrix, Vector3};
 use schemars::JsonSchema;
 use serde::de::IgnoredAny;
@@ -50,6 +58,10 @@ pub struct Sample {
     /// Joint torques for forward dynamics (default zeros).
     #[serde(default)]
     pub tau: Option<Vec<f64>>,
+    /// The plate's state, in a closed-chain request only (default: where hand 1 holds it,
+    /// moving with hand 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plate: Option<PlateStateSpec>,
 }
 
 /// A `cdts dynamics` request.
@@ -69,6 +81,9 @@ pub struct Request {
     /// products) or `"canonical"` (the canonical chart, the cross-check).
     #[serde(default)]
     pub backend: Option<String>,
+    /// Two arms of `robot` welded to one plate ([`closed_chain`]); absent: one arm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closed_chain: Option<ClosedChainSpec>,
     /// The samples.
     pub samples: Vec<Sample>,
 }
@@ -91,6 +106,13 @@ pub struct SampleResult {
     /// Indices of the joints of `q` outside their URDF position limits (evaluated all the same).
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub outside_limits: Option<Vec<usize>>,
+    /// In a closed-chain request: the accelerations under the welds and the weld wrenches.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub closed_chain: Option<ClosedChainResult>,
+    /// Why the closed chain has no answer at this sample (present exactly when a closed-chain
+    /// request's `closed_chain` is not).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub closed_chain_error: Option<String>,
 }
 
 /// A `cdts dynamics` response.
@@ -98,12 +120,15 @@ pub struct SampleResult {
 pub struct Response {
     /// The robot.
     pub robot: String,
-    /// Number of joints.
+    /// Number of joints (of both arms in a closed-chain request).
     pub dof: usize,
     /// Gravity used.
     pub gravity: [f64; 3],
     /// The backend that answered.
     pub backend: String,
+    /// The closed chain's setting, its defaults written out (a closed-chain request only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closed_chain: Option<ClosedChainSpec>,
     /// One per sample.
     pub results: Vec<SampleResult>,
     /// What the URDF reader noticed without refusing the file ([`cdts_core::robot::ArmModel::warnings`]);
@@ -124,16 +149,20 @@ struct Settings {
     gravity: Option<Vec<f64>>,
     #[serde(default)]
     backend: Option<String>,
+    #[serde(default)]
+    closed_chain: Option<ClosedChainSpec>,
     /// Required, skipped here.
     #[allow(dead_code)]
     samples: IgnoredAny,
 }
 
-/// A validated request: the model, its dynamics and gravity.
+/// A validated request: the model, each arm's dynamics (one, or the closed chain's two) and
+/// gravity.
 struct Batch<B: KinematicsBackend> {
     robot: String,
-    dynamics: Dynamics<Motor<f64>, B>,
+    arms: Vec<Dynamics<Motor<f64>, B>>,
     gravity: [f64; 3],
+    closed: Option<(ClosedChainSpec, ClosedChain<Motor<f64>, B>)>,
 }
 
 /// The backend a request names (`"canonical"` unless given), or the override.
@@ -146,6 +175,7 @@ fn prepare<B: KinematicsBackend>(
     robot: Option<&str>,
     ee_frame: Option<&str>,
     gravity: Option<&[f64]>,
+    closed_chain: Option<&ClosedChainSpec>,
 ) -> Result<Batch<B>, EvalError> {
     let robot = robot.unwrap_or("panda").to_string();
     let gravity = match gravity {
@@ -153,9 +183,13 @@ fn prepare<B: KinematicsBackend>(
         Some(g) => fixed::<3>("\"gravity\"", g).map_err(EvalError::Request)?,
     };
     let model = load_model(&robot, ee_frame)?;
+    if let Some(spec) = closed_chain {
+        let chain = spec.build::<B>(&model, Vector3::from(gravity))?;
+        return Ok(Batch { robot, arms: chain.arms().to_vec(), gravity, closed: Some((spec.resolved(), chain)) });
+    }
     let mut dynamics = Dynamics::<Motor<f64>, B>::new(model, &Pose::identity());
     dynamics.gravity = Vector3::from(gravity);
-    Ok(Batch { robot, dynamics, gravity })
+    Ok(Batch { robot, arms: vec![dynamics], gravity, closed: None })
 }
 
 /// A sample's joint vector (`zeros` where the field is absent), of length `n`.
@@ -176,66 +210,112 @@ fn joint_field<'a>(
 /// The per-sample evaluation with its reused buffers.
 struct SampleEvaluator<'a, B: KinematicsBackend> {
     batch: &'a Batch<B>,
-    state: DynamicsState<Motor<f64>, B>,
+    states: Vec<DynamicsState<Motor<f64>, B>>,
+    closed: Option<ClosedChainState<Motor<f64>, B>>,
     lower: Vec<f64>,
     upper: Vec<f64>,
     zeros: Vec<f64>,
     rnea: Vec<f64>,
     g: Vec<f64>,
     ddq: Vec<f64>,
-    m: DMatrix<f64>,
+    /// Each arm's mass matrix.
+    arm_mass: Vec<DMatrix<f64>>,
 }
 
 impl<'a, B: KinematicsBackend> SampleEvaluator<'a, B> {
     fn new(batch: &'a Batch<B>) -> Self {
-        let dynamics = &batch.dynamics;
-        let model = dynamics.chain().model();
-        let n = dynamics.dof();
+        let models = batch.arms.iter().map(|d| d.chain().model());
+        let n: usize = batch.arms.iter().map(Dynamics::dof).sum();
         SampleEvaluator {
             batch,
-            state: dynamics.state(),
-            lower: model.lower_limits(),
-            upper: model.upper_limits(),
+            states: batch.arms.iter().map(Dynamics::state).collect(),
+            closed: batch.closed.as_ref().map(|(_, chain)| chain.state()),
+            lower: models.clone().flat_map(|m| m.lower_limits()).collect(),
+            upper: models.flat_map(|m| m.upper_limits()).collect(),
             zeros: vec![0.0; n],
             rnea: vec![0.0; n],
             g: vec![0.0; n],
             ddq: vec![0.0; n],
-            m: DMatrix::zeros(n, n),
+            arm_mass: batch.arms.iter().map(|d| DMatrix::zeros(d.dof(), d.dof())).collect(),
         }
     }
 
     /// The result of sample `index`, or why it has none.
     fn evaluate(&mut self, index: usize, sample: &Sample) -> Result<SampleResult, EvalError> {
-        let dynamics = &self.batch.dynamics;
         let fail = |message: String| EvalError::Sample { index, message };
         let zeros = &self.zeros;
         let q = joint_field(index, "q", Some(&sample.q), zeros)?;
         let v = joint_field(index, "v", sample.v.as_ref(), zeros)?;
         let a = joint_field(index, "a", sample.a.as_ref(), zeros)?;
         let tau = joint_field(index, "tau", sample.tau.as_ref(), zeros)?;
-        if let Some(message) = batch::prismatic_out_of_range(dynamics.chain().model(), q) {
-            return Err(fail(format!("\"q\": {message}")));
+        if self.batch.closed.is_none() {
+            closed_chain::refuse_plate(index, sample.plate.as_ref())?;
         }
         // Overflow anywhere is a refusal naming the quantity; only a singular mass matrix, a
         // property of the robot at q, leaves the sample's other results standing.
         let named = |quantity: &'static str| move |e: DynamicsError| fail(format!("{quantity}: {e}"));
-        let s = &mut self.state;
-        dynamics.rnea(q, v, a, s, &mut self.rnea).map_err(named("rnea_tau"))?;
-        dynamics.gravity_torque(q, s, &mut self.g).map_err(named("gravity_tau"))?;
-        dynamics.mass_matrix(q, s, &mut self.m).map_err(named("mass_matrix"))?;
-        let (aba_ddq, aba_error) = match dynamics.forward(q, v, tau, s, &mut self.ddq) {
-            Ok(()) => (Some(self.ddq.clone()), None),
-            Err(e @ DynamicsError::MassMatrix { .. }) => (None, Some(e.to_string())),
-            Err(e) => return Err(named("aba_ddq")(e)),
+        let mut aba_error = None;
+        let mut offset = 0;
+        for (k, dynamics) in self.batch.arms.iter().enumerate() {
+            let r = offset..offset + dynamics.dof();
+            offset = r.end;
+            let (q, v, a, tau) = (&q[r.clone()], &v[r.clone()], &a[r.clone()], &tau[r.clone()]);
+            if let Some(message) = batch::prismatic_out_of_range(dynamics.chain().model(), q) {
+                return Err(fail(format!("\"q\": {message}")));
+            }
+            let s = &mut self.states[k];
+            dynamics.rnea(q, v, a, s, &mut self.rnea[r.clone()]).map_err(named("rnea_tau"))?;
+            dynamics.gravity_torque(q, s, &mut self.g[r.clone()]).map_err(named("gravity_tau"))?;
+            dynamics.mass_matrix(q, s, &mut self.arm_mass[k]).map_err(named("mass_matrix"))?;
+            match dynamics.forward(q, v, tau, s, &mut self.ddq[r]) {
+                Ok(()) => {}
+                Err(e @ DynamicsError::MassMatrix { .. }) => aba_error = aba_error.or(Some(self.arm_error(k, e))),
+                Err(e) => return Err(named("aba_ddq")(e)),
+            }
+        }
+        let (closed_chain, closed_chain_error) = match (&self.batch.closed, &mut self.closed) {
+            (Some((_, chain)), Some(state)) => {
+                match closed_chain::evaluate(chain, state, index, q, v, tau, sample.plate.as_ref())? {
+                    Ok(result) => (Some(result), None),
+                    Err(why) => (None, Some(why)),
+                }
+            }
+            _ => (None, None),
         };
         Ok(SampleResult {
             rnea_tau: self.rnea.clone(),
-            mass_matrix: self.m.row_iter().map(|r| r.iter().copied().collect()).collect(),
+            mass_matrix: self.mass_matrix_rows(),
             gravity_tau: self.g.clone(),
-            aba_ddq,
+            aba_ddq: Some(self.ddq.clone()).filter(|_| aba_error.is_none()),
             aba_error,
             outside_limits: Some(batch::outside_limits(q, &self.lower, &self.upper)).filter(|v| !v.is_empty()),
+            closed_chain,
+            closed_chain_error,
         })
+    }
+
+    /// A singular mass matrix's message, naming the arm when there are two.
+    fn arm_error(&self, k: usize, e: DynamicsError) -> String {
+        match self.batch.arms.len() {
+            1 => e.to_string(),
+            _ => format!("arm {}: {e}", k + 1),
+        }
+    }
+
+    /// The arms' mass matrices as one block-diagonal matrix, by rows.
+    fn mass_matrix_rows(&self) -> Vec<Vec<f64>> {
+        let n = self.zeros.len();
+        let mut rows = Vec::with_capacity(n);
+        let mut offset = 0;
+        for m in &self.arm_mass {
+            for row in m.row_iter() {
+                let mut full = vec![0.0; n];
+                full[offset..offset + m.ncols()].iter_mut().zip(row.iter()).for_each(|(x, y)| *x = *y);
+                rows.push(full);
+            }
+            offset += m.ncols();
+        }
+        rows
     }
 }
 
@@ -244,8 +324,12 @@ impl<'a, B: KinematicsBackend> SampleEvaluator<'a, B> {
 pub fn evaluate(request: &Request, backend: Option<Backend>) -> Result<Response, EvalError> {
     let backend = backend_of(request.backend.as_deref(), backend)?;
     crate::with_backend!(backend, B => {
-        let batch =
-            prepare::<B>(request.robot.as_deref(), request.ee_frame.as_deref(), request.gravity.as_deref())?;
+        let batch = prepare::<B>(
+            request.robot.as_deref(),
+            request.ee_frame.as_deref(),
+            request.gravity.as_deref(),
+            request.closed_chain.as_ref(),
+        )?;
         let mut evaluator = SampleEvaluator::new(&batch);
         let samples = request.samples.iter().enumerate();
         let results = samples.map(|(i, s)| evaluator.evaluate(i, s)).collect::<Result<Vec<_>, _>>()?;
@@ -255,13 +339,15 @@ pub fn evaluate(request: &Request, backend: Option<Backend>) -> Result<Response,
 
 /// The response without its results.
 fn header<B: KinematicsBackend>(batch: &Batch<B>) -> Response {
+    let first = &batch.arms[0];
     Response {
         robot: batch.robot.clone(),
-        dof: batch.dynamics.dof(),
+        dof: batch.arms.iter().map(Dynamics::dof).sum(),
         gravity: batch.gravity,
-        backend: batch.dynamics.chain().backend().name().to_string(),
+        backend: first.chain().backend().name().to_string(),
+        closed_chain: batch.closed.as_ref().map(|(spec, _)| spec.clone()),
         results: vec![],
-        warnings: batch.dynamics.chain().model().warnings.clone(),
+        warnings: first.chain().model().warnings.clone(),
     }
 }
 
@@ -278,8 +364,12 @@ pub fn run(input: impl Read, output: impl Write, backend: Option<Backend>) -> Re
     let settings: Settings = batch::read_object(spool.reader()?, REQUEST_LIMIT)?;
     let backend = backend_of(settings.backend.as_deref(), backend)?;
     crate::with_backend!(backend, B => {
-        let batch =
-            prepare::<B>(settings.robot.as_deref(), settings.ee_frame.as_deref(), settings.gravity.as_deref())?;
+        let batch = prepare::<B>(
+            settings.robot.as_deref(),
+            settings.ee_frame.as_deref(),
+            settings.gravity.as_deref(),
+            settings.closed_chain.as_ref(),
+        )?;
         let mut evaluator = SampleEvaluator::new(&batch);
         for_each_sample(spool.reader()?, |index, sample| evaluator.evaluate(index, &sample).map(drop))?;
         let mut writer = ResultsWriter::begin(output, &header(&batch))?;
