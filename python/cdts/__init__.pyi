@@ -28,6 +28,12 @@ class Result:
     Ta: npt.NDArray[np.float64]
     pointpair: npt.NDArray[np.float64]
     pointpair_jacobian: npt.NDArray[np.float64]
+    # With `evaluate(q, dq)`: the Jacobians' time derivatives along dq.
+    J1_dot: npt.NDArray[np.float64]
+    J2_dot: npt.NDArray[np.float64]
+    Jr_dot: npt.NDArray[np.float64]
+    Ja_dot: npt.NDArray[np.float64]
+    pointpair_jacobian_dot: npt.NDArray[np.float64]
     def __getitem__(self, name: str) -> npt.NDArray[np.float64]: ...
     def keys(self) -> list[str]: ...
     def to_dict(self) -> dict[str, npt.NDArray[np.float64]]: ...
@@ -62,7 +68,7 @@ class DualArm:
     def motor_basis(self) -> list[str]: ...
     @property
     def generator_scale(self) -> float: ...
-    def evaluate(self, q: ArrayLike) -> Result: ...
+    def evaluate(self, q: ArrayLike, dq: Optional[ArrayLike] = None) -> Result: ...
     def evaluate_batch(self, configurations: npt.NDArray[np.float64], out: Optional[Result] = None) -> Result: ...
 
 class Chain:
@@ -106,6 +112,38 @@ class Dynamics:
     def mass_matrix(self, q: ArrayLike) -> npt.NDArray[np.float64]: ...
     def gravity(self, q: ArrayLike) -> npt.NDArray[np.float64]: ...
     def aba(self, q: ArrayLike, v: ArrayLike, tau: ArrayLike) -> npt.NDArray[np.float64]: ...
+
+class ClosedChain:
+    """Two arms welded to one plate: forward dynamics with the weld wrenches."""
+    @staticmethod
+    def panda(
+        grasps: Sequence[Base],
+        plate_mass: float,
+        plate_size: Optional[Sequence[float]] = None,
+        plate_inertia: Optional[Sequence[Sequence[float]]] = None,
+        bases: Optional[Sequence[Base]] = None,
+        baumgarte: Tuple[float, float] = (0.0, 0.0),
+        ee_frame: str = "panda_hand_tcp",
+        backend: str = "native",
+    ) -> "ClosedChain": ...
+    @staticmethod
+    def from_urdf(
+        path: str,
+        ee_frame: str,
+        bases: Sequence[Base],
+        grasps: Sequence[Base],
+        plate_mass: float,
+        plate_size: Optional[Sequence[float]] = None,
+        plate_inertia: Optional[Sequence[Sequence[float]]] = None,
+        baumgarte: Tuple[float, float] = (0.0, 0.0),
+        backend: str = "native",
+    ) -> "ClosedChain": ...
+    @property
+    def dof(self) -> int: ...
+    def plate_state(self, q: ArrayLike, v: ArrayLike, arm: int = 0) -> dict[str, npt.NDArray[np.float64]]: ...
+    def forward(
+        self, q: ArrayLike, v: ArrayLike, tau: ArrayLike, plate: Optional[dict[str, ArrayLike]] = None
+    ) -> dict[str, npt.NDArray[np.float64]]: ...
 
 TaskList = Sequence[Union["Task", Tuple["Task", float]]]
 

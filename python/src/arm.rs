@@ -1,9 +1,9 @@
 //! `cdts.DualArm`: two arms in the cooperative dual-task space, in CGA, DQ or PGA.
 
-use crate::convert::{rows, value_error, with_vector, Evaluation};
+use crate::convert::{rows, value_error, vector, with_vector, Evaluation};
 use crate::instances::{for_each_instance, for_each_pair, instance_enum, instance_of, Cga, Dq, Pga};
 use crate::kernel::{batch, batch_into, single, Kernel};
-use crate::kernels::{CdtsKernel, ConformalKernel};
+use crate::kernels::{CdtsKernel, CdtsRatesKernel, ConformalKernel, ConformalRatesKernel};
 use crate::options::{parse_algebra, parse_backend, parse_bases, parse_convention, Algebra};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_conformal::{ConformalDualArm, ConformalState};
@@ -24,6 +24,37 @@ instance_enum! {
     // One per arm object, never moved: the variants' sizes do not matter.
     #[allow(clippy::large_enum_variant)]
     enum AnyState { cga: ConformalState, motor: CdtsState }
+}
+
+/// A kernel with its own workspace.
+pub struct WithState<K: Kernel>(K, K::State);
+
+impl<K: Kernel> WithState<K> {
+    fn new(kernel: K) -> Self {
+        let state = kernel.new_state();
+        WithState(kernel, state)
+    }
+}
+
+type CdtsRates<A, B> = WithState<CdtsRatesKernel<A, B>>;
+type ConformalRates<A, B> = WithState<ConformalRatesKernel<A, B>>;
+
+instance_enum! {
+    /// The arms over dual numbers with a workspace: the CDTS and its time derivatives.
+    #[allow(clippy::large_enum_variant)]
+    enum AnyRates { cga: ConformalRates, motor: CdtsRates }
+}
+
+/// The time-derivative kernel of `arms`, of the same instance.
+fn rates_of(arms: &AnyArms) -> AnyRates {
+    match arms {
+        AnyArms::CgaCanonical(k) => AnyRates::CgaCanonical(WithState::new(ConformalRatesKernel::new(&k.0))),
+        AnyArms::CgaNative(k) => AnyRates::CgaNative(WithState::new(ConformalRatesKernel::new(&k.0))),
+        AnyArms::DqCanonical(k) => AnyRates::DqCanonical(WithState::new(CdtsRatesKernel::new(&k.0))),
+        AnyArms::DqNative(k) => AnyRates::DqNative(WithState::new(CdtsRatesKernel::new(&k.0))),
+        AnyArms::PgaCanonical(k) => AnyRates::PgaCanonical(WithState::new(CdtsRatesKernel::new(&k.0))),
+        AnyArms::PgaNative(k) => AnyRates::PgaNative(WithState::new(CdtsRatesKernel::new(&k.0))),
+    }
 }
 
 fn arms_of<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
@@ -47,18 +78,35 @@ fn arms_of<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
 pub struct DualArm {
     pub arms: AnyArms,
     state: Mutex<AnyState>,
+    /// Built at the first `evaluate(q, dq)`.
+    rates: Mutex<Option<AnyRates>>,
     algebra: Algebra,
     convention: LogConvention,
     backend: Backend,
 }
 
 impl DualArm {
+    fn evaluate_rates(&self, q: &Bound<'_, PyAny>, dq: &Bound<'_, PyAny>) -> PyResult<Evaluation> {
+        let (mut q, dq) = (vector(q, "q")?, vector(dq, "dq")?);
+        let n = self.input_len();
+        for (name, x) in [("q", &q), ("dq", &dq)] {
+            if x.len() != n {
+                return Err(value_error(format!("{name}: expected {n} joint values, found {}", x.len())));
+            }
+        }
+        q.extend_from_slice(&dq);
+        let mut guard = self.rates.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
+        let rates = guard.get_or_insert_with(|| rates_of(&self.arms));
+        let outputs = for_each_instance!(rates, AnyRates, w => single(&w.0, &mut w.1, &q)).map_err(value_error)?;
+        Ok(Evaluation::new(outputs, None))
+    }
+
     pub fn build(model: ArmModel, bases: [Pose; 2], algebra: Algebra, c: LogConvention, b: Backend) -> Self {
         let arms = instance_of!(algebra, b, AnyArms, |A, B|
             cga: ConformalKernel(ConformalDualArm(arms_of::<A, B>(&model, &bases, c))),
             motor: CdtsKernel(arms_of::<A, B>(&model, &bases, c)));
         let state = state_of(&arms);
-        DualArm { arms, state: Mutex::new(state), algebra, convention: c, backend: b }
+        DualArm { arms, state: Mutex::new(state), rates: Mutex::new(None), algebra, convention: c, backend: b }
     }
 
     pub(crate) fn input_len(&self) -> usize {
@@ -166,7 +214,14 @@ impl DualArm {
 
     /// The CDTS at `q = [q1; q2]`: `M1 M2 Mr Ma` (8,), `J1 J2` (8, n), `Jr Ja` (8, 2n),
     /// `T1 T2 Tr Ta` (4, 4), and for CGA `pointpair` (10,) and `pointpair_jacobian` (10, 2n).
-    fn evaluate(&self, q: &Bound<'_, PyAny>) -> PyResult<Evaluation> {
+    /// With the joint velocities `dq`, also the Jacobians' time derivatives along them, `J1_dot
+    /// J2_dot Jr_dot Ja_dot` (and for CGA `pointpair_jacobian_dot`): the same pass over dual
+    /// numbers, exact to rounding.
+    #[pyo3(signature = (q, dq = None))]
+    fn evaluate(&self, q: &Bound<'_, PyAny>, dq: Option<&Bound<'_, PyAny>>) -> PyResult<Evaluation> {
+        if let Some(dq) = dq {
+            return self.evaluate_rates(q, dq);
+        }
         let mut guard = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
         let outputs = with_vector(q, "q", |q| {
             for_each_pair!(&self.arms, &mut *guard, AnyArms, AnyState, (k, s) => single(k, s, q),

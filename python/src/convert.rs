@@ -233,4 +233,24 @@ macro_rules! evaluation_methods {
         }
     };
 }
-evaluation_methods!(M1, M2, Mr, Ma, J1, J2, Jr, Ja, T1, T2, Tr, Ta, pointpair, pointpair_jacobian);
+evaluation_methods!(
+    M1,
+    M2,
+    Mr,
+    Ma,
+    J1,
+    J2,
+    Jr,
+    Ja,
+    T1,
+    T2,
+    Tr,
+    Ta,
+    pointpair,
+    pointpair_jacobian,
+    J1_dot,
+    J2_dot,
+    Jr_dot,
+    Ja_dot,
+    pointpair_jacobian_dot
+);

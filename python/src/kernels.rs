@@ -4,9 +4,11 @@
 use crate::kernel::{Field, Kernel};
 use cdts_algebra::MotorChart;
 use cdts_algebra::{ConformalAlgebra, ConformalPrimitive, MotorAlgebra};
+use cdts_conformal::point_pair::PointPairState;
 use cdts_conformal::{ConformalBackend, ConformalDualArm, ConformalState};
+use cdts_core::kinematics::Rates;
 use cdts_core::kinematics::{twist_jacobian_into, AnalyticJacobian, Chain, ChainState, KinematicsBackend, TwistFrame};
-use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
+use cdts_core::space::{CdtsBackend, CdtsRateState, CdtsRates, CdtsState, DualArm};
 use cdts_core::tasks::Evaluator;
 use nalgebra::{DMatrix, Matrix6xX};
 
@@ -176,5 +178,132 @@ impl<A: MotorAlgebra<Scalar = f64>, B: KinematicsBackend> Kernel for ChainKernel
             }
         }
         Ok(())
+    }
+}
+
+/// The names of the time-derivative fields, in order (after the CDTS's, and the point pair's).
+const RATE_FIELDS: [&str; 4] = ["J1_dot", "J2_dot", "Jr_dot", "Ja_dot"];
+
+fn rate_fields(n1: usize, n2: usize) -> Vec<Field> {
+    let n = n1 + n2;
+    let shapes: [[usize; 2]; 4] = [[8, n1], [8, n2], [8, n], [8, n]];
+    RATE_FIELDS.iter().zip(shapes).map(|(name, shape)| Field::new(name, &shape)).collect()
+}
+
+fn write_rates<A: Rates, B: CdtsBackend>(r: &CdtsRateState<A, B>, out: &mut [&mut [f64]]) -> Result<(), String> {
+    let dots = [&r.arm1.1, &r.arm2.1, &r.relative.1, &r.absolute.1];
+    for (k, j) in dots.iter().enumerate() {
+        copy_jacobian(j, out[k]);
+    }
+    match out.iter().all(|o| o.iter().all(|x| x.is_finite())) {
+        true => Ok(()),
+        false => Err(NOT_FINITE.into()),
+    }
+}
+
+const NOT_FINITE: &str =
+    "the time derivatives are not finite: the velocities are beyond what double precision can answer";
+
+/// `input = [q; dq]` split in half, `dq` checked by the rates pass.
+fn halves(input: &[f64]) -> (&[f64], &[f64]) {
+    input.split_at(input.len() / 2)
+}
+
+/// The two-arm CDTS and its time derivatives along `dq`: input `[q; dq]`, the CDTS's fields
+/// then [`RATE_FIELDS`].
+pub struct CdtsRatesKernel<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend> {
+    arms: DualArm<A, B>,
+    rates: CdtsRates<A, B>,
+}
+
+impl<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend> CdtsRatesKernel<A, B> {
+    pub fn new(arms: &DualArm<A, B>) -> Self {
+        CdtsRatesKernel { arms: arms.clone(), rates: arms.rates() }
+    }
+}
+
+impl<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend> Kernel for CdtsRatesKernel<A, B> {
+    type State = (CdtsState<A, B>, CdtsRateState<A, B>);
+    fn new_state(&self) -> Self::State {
+        (self.arms.state(), self.rates.state())
+    }
+    fn input_len(&self) -> usize {
+        2 * self.arms.dof()
+    }
+    fn fields(&self) -> Vec<Field> {
+        let (n1, n2) = (self.arms.arm1.dof(), self.arms.arm2.dof());
+        let mut f = cdts_fields(n1, n2);
+        f.extend(rate_fields(n1, n2));
+        f
+    }
+    fn write(&self, (s, r): &mut Self::State, input: &[f64], out: &mut [&mut [f64]]) -> Result<(), String> {
+        let (q, dq) = halves(input);
+        self.arms.evaluate(q, s).map_err(|e| e.to_string())?;
+        self.rates.evaluate(q, dq, r).map_err(|e| e.to_string())?;
+        write_cdts(s, out);
+        write_rates(r, &mut out[12..])
+    }
+}
+
+/// [`CdtsRatesKernel`] of a conformal algebra: the point pair and its Jacobian after the CDTS's
+/// fields, and `pointpair_jacobian_dot` after the rates.
+pub struct ConformalRatesKernel<A: ConformalAlgebra<Scalar = f64> + Rates, B: ConformalBackend>
+where
+    A::Dual: ConformalAlgebra,
+{
+    arms: ConformalDualArm<A, B>,
+    rates: CdtsRates<A, B>,
+}
+
+impl<A: ConformalAlgebra<Scalar = f64> + Rates, B: ConformalBackend> ConformalRatesKernel<A, B>
+where
+    A::Dual: ConformalAlgebra,
+{
+    pub fn new(arms: &ConformalDualArm<A, B>) -> Self {
+        ConformalRatesKernel { arms: ConformalDualArm(arms.0.clone()), rates: arms.0.rates() }
+    }
+}
+
+impl<A: ConformalAlgebra<Scalar = f64> + Rates, B: ConformalBackend> Kernel for ConformalRatesKernel<A, B>
+where
+    A::Dual: ConformalAlgebra,
+    CdtsRateState<A, B>: Send,
+{
+    type State = (ConformalState<A, B>, CdtsRateState<A, B>, PointPairState<A::Dual>);
+    fn new_state(&self) -> Self::State {
+        let (n1, n2) = (self.arms.0.arm1.dof(), self.arms.0.arm2.dof());
+        (self.arms.new_state(), self.rates.state(), PointPairState::new(n1, n2))
+    }
+    fn input_len(&self) -> usize {
+        2 * self.arms.dof()
+    }
+    fn fields(&self) -> Vec<Field> {
+        let (n1, n2) = (self.arms.0.arm1.dof(), self.arms.0.arm2.dof());
+        let plain = ConformalKernel(ConformalDualArm(self.arms.0.clone()));
+        let mut f = plain.fields();
+        let rows = A::PointPair::zero().coefficients().len();
+        f.extend(rate_fields(n1, n2));
+        f.push(Field::new("pointpair_jacobian_dot", &[rows, n1 + n2]));
+        f
+    }
+    fn write(&self, (s, r, pair): &mut Self::State, input: &[f64], out: &mut [&mut [f64]]) -> Result<(), String> {
+        let (q, dq) = halves(input);
+        self.arms.evaluate(q, s).map_err(|e| e.to_string())?;
+        self.rates.evaluate(q, dq, r).map_err(|e| e.to_string())?;
+        write_cdts(&s.cdts, out);
+        out[12].copy_from_slice(s.point_pair.value.coefficients());
+        copy_rows(&s.point_pair.jacobian, out[13]);
+        write_rates(r, &mut out[14..18])?;
+        pair.evaluate(&r.dual);
+        let cols = pair.jacobian.ncols();
+        for (j, column) in pair.jacobian.column_iter().enumerate() {
+            for (i, x) in column.iter().enumerate() {
+                out[18][i * cols + j] = x.eps;
+            }
+        }
+        match out[18].iter().all(|x| x.is_finite()) {
+            true => Ok(()),
+            false => Err(NOT_FINITE.into()),
+        }
     }
 }

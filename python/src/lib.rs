@@ -4,6 +4,7 @@
 
 mod arm;
 mod chain;
+mod closed_chain;
 mod convert;
 mod dynamics;
 mod instances;
@@ -107,6 +108,7 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<arm::DualArm>()?;
     m.add_class::<chain::Chain>()?;
     m.add_class::<dynamics::Dynamics>()?;
+    m.add_class::<closed_chain::ClosedChain>()?;
     m.add_class::<convert::Evaluation>()?;
     m.add_class::<tasks::Task>()?;
     m.add_class::<solve::Mpc>()?;

@@ -34,13 +34,23 @@ pub fn parse_base(obj: &Bound<'_, PyAny>, arm: usize) -> PyResult<Pose> {
 
 /// Two bases, or the default workcell's.
 pub fn parse_bases(bases: Option<&Bound<'_, PyAny>>) -> PyResult<[Pose; 2]> {
-    let Some(bases) = bases.filter(|b| !b.is_none()) else {
-        return Ok(default_bases());
-    };
-    let list: Vec<Bound<'_, PyAny>> =
-        bases.extract().map_err(|_| value_error("bases: expected a list of two (translation, quaternion) pairs"))?;
-    if list.len() != 2 {
-        return Err(value_error(format!("bases: expected 2 bases, found {}", list.len())));
+    match bases.filter(|b| !b.is_none()) {
+        None => Ok(default_bases()),
+        Some(bases) => parse_pose_pair(bases, "bases"),
     }
-    Ok([parse_base(&list[0], 0)?, parse_base(&list[1], 1)?])
+}
+
+/// Two poses `(translation (3,), quaternion wxyz (4,))`, named `name` in messages.
+pub fn parse_pose_pair(poses: &Bound<'_, PyAny>, name: &str) -> PyResult<[Pose; 2]> {
+    let list: Vec<Bound<'_, PyAny>> = poses
+        .extract()
+        .map_err(|_| value_error(format!("{name}: expected a list of two (translation, quaternion) pairs")))?;
+    if list.len() != 2 {
+        return Err(value_error(format!("{name}: expected 2 {name}, found {}", list.len())));
+    }
+    let renamed = |e: PyErr| match name {
+        "bases" => e,
+        _ => value_error(e.to_string().replace("ValueError: ", "").replace("bases[", &format!("{name}["))),
+    };
+    Ok([parse_base(&list[0], 0).map_err(renamed)?, parse_base(&list[1], 1).map_err(renamed)?])
 }

@@ -64,6 +64,12 @@ anything = (
 )
 
 
+#: The numeric entries of the dicts the package returns (solver reports, closed-chain results,
+#: plate states).
+CHECKED_KEYS = {"q", "residual_norm", "constraint_norm", "cost", "ddq", "plate_acceleration", "plate_angular_acceleration",
+                "weld_wrench", "weld_error", "translation", "quaternion", "velocity", "angular_velocity"}
+
+
 def check(value):
     """Every number of a result is finite."""
     if isinstance(value, np.ndarray):
@@ -73,7 +79,7 @@ def check(value):
             check(v)
     elif isinstance(value, dict):
         for k, v in value.items():
-            if k in ("q", "residual_norm", "constraint_norm", "cost") and v is not None:
+            if k in CHECKED_KEYS and v is not None:
                 check(np.asarray(v, dtype=float))
     elif isinstance(value, (tuple, list)):
         for v in value:
@@ -93,6 +99,8 @@ ARMS = {a: cdts.DualArm.panda(algebra=a, backend=b) for a, b in [("cga", "native
 BARE = cdts.DualArm.panda(ee_frame="panda_link0", algebra="dq")
 CHAINS = [cdts.Chain.panda(algebra="cga", backend="native"), cdts.Chain.panda(algebra="dq"), cdts.Chain.panda(ee_frame="panda_link0")]
 DYNAMICS = cdts.Dynamics.panda()
+GRASPS = [([-0.3, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]), ([0.3, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])]
+CLOSED = cdts.ClosedChain.panda(grasps=GRASPS, plate_mass=1.0, plate_size=[0.8, 0.2, 0.02], baumgarte=(2500.0, 100.0))
 TASK = cdts.Task.distance(0.3)
 MPC = cdts.Mpc(ARMS["dq"], [TASK], horizon=3)
 
@@ -107,9 +115,10 @@ def target(f):
 
 @target
 @RUNS
-@given(st.sampled_from(sorted(ARMS)), joint_vectors(14), batches(14), batches(0))
-def dual_arm(algebra, q, many, none):
+@given(st.sampled_from(sorted(ARMS)), joint_vectors(14), batches(14), batches(0), joint_vectors(14))
+def dual_arm(algebra, q, many, none, dq):
     call(ARMS[algebra].evaluate, q)
+    call(ARMS[algebra].evaluate, q, dq)
     call(ARMS[algebra].evaluate_batch, many)
     call(BARE.evaluate, none)
     call(BARE.evaluate_batch, none)
@@ -144,6 +153,18 @@ def dynamics(q, v, a):
     call(DYNAMICS.mass_matrix, q)
     call(DYNAMICS.gravity, q)
     call(DYNAMICS.aba, q, v, a)
+
+
+@target
+@RUNS
+@given(joint_vectors(14), joint_vectors(14), joint_vectors(14), anything, floats, anything, st.integers(-1, 2))
+def closed_chain(q, v, tau, plate, mass, size, arm):
+    call(CLOSED.forward, q, v, tau)
+    call(CLOSED.forward, q, v, tau, plate=plate)
+    call(CLOSED.forward, q, v, tau, plate={"translation": size, "quaternion": plate, "velocity": plate})
+    call(CLOSED.plate_state, q, v, arm=arm)
+    call(cdts.ClosedChain.panda, grasps=GRASPS, plate_mass=mass, plate_size=size)
+    call(cdts.ClosedChain.panda, grasps=plate, plate_mass=1.0, plate_inertia=size)
 
 
 SOURCES = st.sampled_from(["M1", "M2", "Mr", "Ma", "x"])

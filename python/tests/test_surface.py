@@ -138,3 +138,37 @@ def test_bases_move_the_arms():
     # Arm 2's base at y = -0.5 turned by π about z: its end effector's offset from the base flips.
     local = b.T2[:2, 3] - [0.0, -0.4]
     assert np.allclose(a.T2[:2, 3], [0.0, -0.5] - local, atol=1e-12)
+
+
+@pytest.mark.parametrize("algebra", ["cga", "dq", "pga"])
+@pytest.mark.parametrize("backend", ["native", "canonical"])
+def test_evaluate_with_dq_adds_the_time_derivatives(algebra, backend, rng):
+    """`evaluate(q, dq)`: the same values as `evaluate(q)`, and each `*_dot` the central
+    difference of its Jacobian along dq (1e-7 relative); at the stretched Panda too."""
+    arm = cdts.DualArm.panda(algebra=algebra, backend=backend)
+    names = ["J1", "J2", "Jr", "Ja"] + (["pointpair_jacobian"] if algebra == "cga" else [])
+    for q in [rng.uniform(-1.5, 1.5, 14), np.zeros(14)]:
+        dq = rng.uniform(-1.0, 1.0, 14)
+        plain, moving = arm.evaluate(q), arm.evaluate(q, dq)
+        assert set(moving.keys()) == set(plain.keys()) | {n + "_dot" for n in names}
+        for k in plain.keys():
+            assert np.array_equal(plain[k], moving[k]) or np.abs(plain[k] - moving[k]).max() < 1e-14, k
+        h = 1e-5
+        ahead, behind = arm.evaluate(q + h * dq), arm.evaluate(q - h * dq)
+        for n in names:
+            fd = (ahead[n] - behind[n]) / (2 * h)
+            scale = max(1.0, np.abs(fd).max())
+            assert np.abs(moving[n + "_dot"] - fd).max() < 1e-7 * scale, n
+    # Zero velocity: no change.
+    assert np.abs(arm.evaluate(np.zeros(14), np.zeros(14)).Jr_dot).max() == 0.0
+    with pytest.raises(ValueError, match="dq: expected 14 joint values, found 3"):
+        arm.evaluate(np.zeros(14), np.zeros(3))
+    with pytest.raises(ValueError, match="velocity of joint 0 is NaN or infinite"):
+        arm.evaluate(np.zeros(14), np.full(14, np.nan))
+    # Near the end of double precision: finite numbers or a ValueError, never an infinity.
+    for scale in [1e300, 1e308]:
+        try:
+            r = arm.evaluate(np.full(14, 0.3), np.full(14, scale) * np.linspace(-1, 1, 14))
+            assert all(np.isfinite(r[k]).all() for k in r.keys())
+        except ValueError as e:
+            assert "not finite" in str(e)

@@ -168,7 +168,8 @@ fn inertia(rows: &[Vec<f64>]) -> Result<Matrix3<f64>, String> {
 }
 
 impl BaumgarteSpec {
-    fn gains(&self) -> Result<Baumgarte, EvalError> {
+    /// The gains, refusing negative, non-finite and too large ones.
+    pub fn gains(&self) -> Result<Baumgarte, EvalError> {
         for (name, x) in [("position", self.position), ("velocity", self.velocity)] {
             if !(x.is_finite() && (0.0..=GAIN_LIMIT).contains(&x)) {
                 return Err(request_error(format!(
