@@ -134,3 +134,37 @@ fn the_plate_a_hand_holds_is_the_reference_plate_and_closes_its_weld() {
     let q = numbers(&data["samples"][0]["q"]);
     assert!(matches!(cc.plate_state(0, &q[..7], &[0.0; 6]), Err(ClosedChainError::Arm { arm: 0, .. })));
 }
+
+#[test]
+fn a_load_on_the_plate_enters_its_newton_and_euler_equations() {
+    use nalgebra::Vector6;
+    let data = reference("pinocchio_closed_chain.json");
+    let mut cc = chain::<cdts_dq::DualQuaternion<f64>, Native>(&data);
+    let mut s = cc.state();
+    let load = Vector6::new(8.0, 0.0, -10.0, 0.3, -0.2, 0.5);
+    for sample in data["samples"].as_array().unwrap() {
+        cc.grasps = [pose(&sample["grasps"][0]), pose(&sample["grasps"][1])];
+        let plate = plate_state(&sample["plate"]);
+        let (q, v, tau) = (numbers(&sample["q"]), numbers(&sample["v"]), numbers(&sample["tau"]));
+        cc.forward_loaded(&q, &v, &tau, &plate, &load, &mut s).unwrap();
+        let (f, n) = (load.fixed_rows::<3>(0).into_owned(), load.fixed_rows::<3>(3).into_owned());
+        // m a_c = m g + f - Σ f_k.
+        let welds: Vector3<f64> = s.weld_wrench.iter().map(|w| w.fixed_rows::<3>(0).into_owned()).sum();
+        let newton = cc.plate.mass * (s.plate_acceleration - cc.gravity()) - f + welds;
+        // I α + ω × I ω = n - Σ (r_k × f_k + n_k), r_k = R t_k.
+        let r = plate.rotation.to_rotation_matrix().into_inner();
+        let inertia = r * cc.plate.inertia * r.transpose();
+        let w = plate.angular_velocity;
+        let mut moment = n;
+        for (k, wrench) in s.weld_wrench.iter().enumerate() {
+            let arm = plate.rotation * cc.grasps[k].translation;
+            moment -= arm.cross(&wrench.fixed_rows::<3>(0).into_owned()) + wrench.fixed_rows::<3>(3);
+        }
+        let euler = inertia * s.plate_angular_acceleration + w.cross(&(inertia * w)) - moment;
+        assert!(newton.amax() < 1e-9 && euler.amax() < 1e-9, "Newton {newton}, Euler {euler}");
+    }
+    let plate = plate_state(&data["samples"][0]["plate"]);
+    let q = numbers(&data["samples"][0]["q"]);
+    let bad = Vector6::new(f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0);
+    assert!(matches!(cc.forward_loaded(&q, &q, &q, &plate, &bad, &mut s), Err(ClosedChainError::Plate(_))));
+}

@@ -181,3 +181,48 @@ fn bad_input_is_a_typed_error() {
     ));
     assert!(matches!(dynamics.gravity_torque(&[0.0; 7], &mut s, &mut [0.0; 3]), Err(DynamicsError::Output { .. })));
 }
+
+/// `body_force_torque` is the transposed point Jacobian: `τ_i = ∂p/∂q_i · f` for the body's
+/// centre of mass `p`, by central differences of its position, at every body of the Panda; on
+/// the last body at the end effector's point it is `external_torque`.
+#[test]
+fn a_force_on_a_body_is_its_point_jacobian_transposed() {
+    use cdts_algebra::MotorChart;
+    let base = Pose { translation: Vector3::new(0.1, -0.4, 0.2), ..Pose::identity() };
+    let dynamics = Dynamics::<DualQuaternion<f64>>::new(panda("panda_hand_tcp").unwrap(), &base);
+    let mut s = dynamics.state();
+    let (q, force) = ([0.3, -0.5, 0.2, -2.0, 0.4, 1.6, -0.3], Vector3::new(10.0, -20.0, 10.0));
+    let (mut tau, zeros) = ([0.0; 7], [0.0; 7]);
+    let point_at = |s: &mut cdts_core::dynamics::DynamicsState<DualQuaternion<f64>>,
+                    q: &[f64],
+                    body: usize,
+                    com: &Vector3<f64>| {
+        dynamics.rnea(q, &zeros, &zeros, s, &mut [0.0; 7]).unwrap();
+        let (r, t) = s.kinematics.frame(body).to_rotation_translation();
+        t + r * com
+    };
+    for body in 0..7 {
+        let com = dynamics.chain().model().joints[body].inertial.unwrap().com;
+        dynamics.rnea(&q, &zeros, &zeros, &mut s, &mut [0.0; 7]).unwrap();
+        dynamics.body_force_torque(&s, body, &com, &force, &mut tau).unwrap();
+        for i in 0..7 {
+            let h = 1e-6;
+            let (mut plus, mut minus) = (q, q);
+            plus[i] += h;
+            minus[i] -= h;
+            let mut scratch = dynamics.state();
+            let fd =
+                (point_at(&mut scratch, &plus, body, &com) - point_at(&mut scratch, &minus, body, &com)) / (2.0 * h);
+            assert!((fd.dot(&force) - tau[i]).abs() < 1e-6, "body {body} joint {i}: {} vs {}", fd.dot(&force), tau[i]);
+        }
+    }
+    let tip = dynamics.chain().model().tip.translation;
+    dynamics.body_force_torque(&s, 6, &tip, &force, &mut tau).unwrap();
+    let mut at_ee = [0.0; 7];
+    dynamics.external_torque(&s, &force, &mut at_ee).unwrap();
+    assert!(tau.iter().zip(&at_ee).all(|(a, b)| (a - b).abs() < 1e-12), "{tau:?} {at_ee:?}");
+    assert!(matches!(
+        dynamics.body_force_torque(&s, 7, &Vector3::zeros(), &force, &mut tau),
+        Err(DynamicsError::Body { .. })
+    ));
+}

@@ -18,7 +18,7 @@
 use crate::kinematics::OwnKinematics;
 use crate::kinematics::{Chain, ChainState, KinematicsBackend, KinematicsError};
 use crate::robot::{ArmModel, JointKind, Pose};
-use cdts_algebra::Native;
+use cdts_algebra::{MotorChart, Native};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use std::fmt;
 
@@ -54,6 +54,13 @@ pub enum DynamicsError {
         /// `"tau"`, `"mass matrix"`, `"ddq"`.
         quantity: &'static str,
     },
+    /// A body index beyond the chain's bodies.
+    Body {
+        /// The index asked for.
+        body: usize,
+        /// How many bodies the chain has (one per joint).
+        bodies: usize,
+    },
 }
 
 impl fmt::Display for DynamicsError {
@@ -61,6 +68,9 @@ impl fmt::Display for DynamicsError {
         match self {
             DynamicsError::Kinematics(e) => write!(f, "{e}"),
             DynamicsError::Output { expected, found } => write!(f, "output of size {found}, expected {expected}"),
+            DynamicsError::Body { body, bodies } => {
+                write!(f, "body {body} does not exist: the chain has {bodies} bodies")
+            }
             DynamicsError::MassMatrix { joint, pivot, largest } => write!(
                 f,
                 "the mass matrix is singular to working precision at joint {joint} (Cholesky pivot {pivot:e}, \
@@ -421,6 +431,33 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> Dynamics<A, B> {
             // Velocity of the point p for S_i: v_o + ω × p.
             let vp = axis.1 + axis.0.cross(&p);
             tau[i] = vp.dot(force);
+        }
+        all_finite(tau, "external torque")
+    }
+
+    /// The joint torques of an external force `force` (N, world axes) applied at `point` of
+    /// body `body` (the body moved by joint `body`, `point` in that joint's frame) of the last
+    /// evaluated state: `τ_i = (v_o,i + ω_i × p)·f` for the joints `i ≤ body`, zero after it
+    /// (MuJoCo's `xfrc_applied` at a body's centre of mass, for `point` its `com`).
+    pub fn body_force_torque(
+        &self,
+        s: &DynamicsState<A, B>,
+        body: usize,
+        point: &Vector3<f64>,
+        force: &Vector3<f64>,
+        tau: &mut [f64],
+    ) -> Result<(), DynamicsError> {
+        self.check_output(tau.len())?;
+        if body >= self.dof() {
+            return Err(DynamicsError::Body { body, bodies: self.dof() });
+        }
+        if !force.iter().chain(point.iter()).all(|f| f.is_finite()) {
+            return Err(DynamicsError::NotFinite { quantity: "force" });
+        }
+        let (rotation, origin) = s.kinematics.frame(body).to_rotation_translation();
+        let p = origin + rotation * point;
+        for (i, (t, axis)) in tau.iter_mut().zip(&s.axes).enumerate() {
+            *t = if i <= body { (axis.1 + axis.0.cross(&p)).dot(force) } else { 0.0 };
         }
         all_finite(tau, "external torque")
     }

@@ -362,8 +362,13 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
         Ok(())
     }
 
-    /// The plate's `M_p⁻¹ = diag(1/m, I_w⁻¹)` and free acceleration `[g; -I_w⁻¹ (ω × I_w ω)]`.
-    fn plate_terms(&self, plate: &PlateState) -> Result<(Matrix6<f64>, Vector6<f64>), ClosedChainError> {
+    /// The plate's `M_p⁻¹ = diag(1/m, I_w⁻¹)` and free acceleration under an external wrench
+    /// `[f; n]` at its centre, `[g + f/m; I_w⁻¹ (n - ω × I_w ω)]`.
+    fn plate_terms(
+        &self,
+        plate: &PlateState,
+        load: &Vector6<f64>,
+    ) -> Result<(Matrix6<f64>, Vector6<f64>), ClosedChainError> {
         let r = plate.rotation.to_rotation_matrix().into_inner();
         let inertia = r * self.plate.inertia * r.transpose();
         let inverse = inertia.try_inverse().ok_or(ClosedChainError::Plate("inertia is singular"))?;
@@ -371,8 +376,9 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
         let mut plate_inverse = Matrix6::zeros();
         plate_inverse.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() / self.plate.mass));
         plate_inverse.fixed_view_mut::<3, 3>(3, 3).copy_from(&inverse);
-        let alpha = -(inverse * omega.cross(&(inertia * omega)));
-        Ok((plate_inverse, stack(&self.gravity(), &alpha)))
+        let (force, moment) = (load.fixed_rows::<3>(0), load.fixed_rows::<3>(3));
+        let alpha = inverse * (moment - omega.cross(&(inertia * omega)));
+        Ok((plate_inverse, stack(&(self.gravity() + force / self.plate.mass), &alpha)))
     }
 
     /// Weld k's map `G_k`, its errors `e_k`, `ė_k` (into `s`) and its row of `γ - J_c a_free`.
@@ -442,7 +448,24 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
         plate: &PlateState,
         s: &mut ClosedChainState<A, B>,
     ) -> Result<(), ClosedChainError> {
+        self.forward_loaded(q, v, tau, plate, &Vector6::zeros(), s)
+    }
+
+    /// [`forward`](Self::forward) with an external wrench `load = [f; n]` (N, N m, world axes)
+    /// on the plate at its centre of mass (a push; MuJoCo's `xfrc_applied`).
+    pub fn forward_loaded(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        tau: &[f64],
+        plate: &PlateState,
+        load: &Vector6<f64>,
+        s: &mut ClosedChainState<A, B>,
+    ) -> Result<(), ClosedChainError> {
         self.check_plate(plate)?;
+        if !load.iter().all(|x| x.is_finite()) {
+            return Err(ClosedChainError::Plate("load is not finite"));
+        }
         let (n1, n) = (self.arms[0].dof(), self.dof());
         for (quantity, x) in [("q", q), ("v", v), ("tau", tau)] {
             if x.len() != n {
@@ -453,7 +476,7 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
             self.arm_part(k, &q[range.clone()], &v[range.clone()], &tau[range], &mut s.parts[k])
                 .map_err(|error| ClosedChainError::Arm { arm: k, error })?;
         }
-        let (plate_inverse, plate_free) = self.plate_terms(plate)?;
+        let (plate_inverse, plate_free) = self.plate_terms(plate, load)?;
         let (row0, row1) = (self.weld_row(0, plate, &plate_free, s), self.weld_row(1, plate, &plate_free, s));
         let (maps, rhs) = ([row0.0, row1.0], [row0.1, row1.1]);
         Self::multipliers(s, &maps, &rhs, &plate_inverse)?;
