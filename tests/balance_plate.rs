@@ -97,11 +97,13 @@ fn check_welded_outcome(e: &cdts::experiments::Experiment) {
                 assert!(series.tilt_deg[k] < 0.1, "{a}: tilt {} deg at {} s", series.tilt_deg[k], series.time[k]);
                 assert!((series.height_m[k] - LIFT).abs() < 2e-3, "{a}: height at {} s", series.time[k]);
             }
-            // The push really moved the plate.
+            // The push really moved the plate (measured: 2.3, 5.1 and 14 mm within 0.5 s).
+            let start = series.time.iter().position(|t| *t >= push.time).unwrap();
+            let at = |k: usize| Vector3::from(series.plate_position[k]);
             let moved = (0..n)
                 .filter(|&k| series.time[k] >= push.time && series.time[k] < push.time + 0.5)
-                .fold(0.0_f64, |m, k| m.max((series.height_m[k] - LIFT).abs()));
-            assert!(moved > 2e-3, "{a}: the push at {} s moved the plate by only {moved} m", push.time);
+                .fold(0.0_f64, |m, k| m.max((at(k) - at(start)).norm()));
+            assert!(moved > 1e-3, "{a}: the push at {} s moved the plate by only {moved} m", push.time);
         }
         let force = series.weld_force_n.iter().fold(0.0_f64, |m, f| m.max(f[0]).max(f[1]));
         assert!(force > 4.0 && force < balance::WELD_FORCE_BOUND_N, "{a}: weld force {force} N");
@@ -158,7 +160,7 @@ fn check_outcome(e: &cdts::experiments::Experiment) {
         .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
         .fold(0.0_f64, f64::max);
     assert!(diff < 1e-6, "DQ vs CGA trajectories: {diff}");
-    assert!(e.figure.svg.contains("push arm 2"));
+    assert!(e.figure.svg.contains("push on a2_panda_link4") && e.figure.svg.contains("push on plate"));
 }
 
 #[test]

@@ -43,8 +43,8 @@ pub const DT: f64 = 0.01;
 pub const HORIZON: usize = 10;
 /// Plant integration step (s).
 pub const PLANT_DT: f64 = 0.001;
-/// Simulated duration (s).
-pub const DURATION: f64 = 5.0;
+/// Simulated duration (s), as the MuJoCo run's.
+pub const DURATION: f64 = 7.0;
 /// End of the lifting phase (s).
 pub const LIFT_END: f64 = 1.5;
 /// Height of the lift (m).
@@ -75,45 +75,99 @@ impl PlantKind {
 pub const KP: f64 = 400.0;
 /// Derivative gain (critically damped with [`KP`]).
 pub const KD: f64 = 40.0;
-/// The external force of a push on the rigid-body plant (N), held for [`PUSH_DURATION`].
-pub const PUSH_FORCE: f64 = 20.0;
 /// How long a push force lasts (s).
 pub const PUSH_DURATION: f64 = 0.1;
 
-/// The direction of each push force: up and sideways, so that it tilts the plate.
-fn push_force(push: &Push) -> Vector3<f64> {
-    let side = if push.arm == 0 { 1.0 } else { -1.0 };
-    Vector3::new(0.3, 0.6 * side, 1.0).normalize() * PUSH_FORCE
+/// The body a push acts on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PushedBody {
+    /// Link `link` (1 to 7: the body that joint `link` moves) of arm `arm` (0 or 1).
+    Link {
+        /// 0 = left, 1 = right.
+        arm: usize,
+        /// 1 to 7.
+        link: usize,
+    },
+    /// The plate.
+    Plate,
 }
 
-/// A push: at `time`, one arm's joints are displaced and given a velocity impulse.
+impl PushedBody {
+    /// The body's name in the MuJoCo scene (`a2_panda_link4`, `plate`).
+    pub fn name(self) -> String {
+        match self {
+            PushedBody::Link { arm, link } => format!("a{}_panda_link{link}", arm + 1),
+            PushedBody::Plate => "plate".into(),
+        }
+    }
+}
+
+/// A push: from `time`, for [`PUSH_DURATION`], a force on one body at its centre of mass (the
+/// rigid-body plant; the MuJoCo run's `xfrc_applied`), or on the double integrator, which has no
+/// bodies, a joint displacement and velocity impulse of both arms.
 #[derive(Clone, Debug, Serialize)]
 pub struct Push {
     /// When (s).
     pub time: f64,
-    /// Which arm (0 = left, 1 = right).
-    pub arm: usize,
-    /// Joint displacement (rad).
-    pub displacement: [f64; 7],
-    /// Joint velocity impulse (rad/s).
-    pub impulse: [f64; 7],
+    /// How long the force acts (s).
+    pub duration: f64,
+    /// The pushed body, named as in the MuJoCo scene.
+    pub body: String,
+    /// The body, typed.
+    #[serde(skip)]
+    pub target: PushedBody,
+    /// The force (N, world axes).
+    pub force: [f64; 3],
+    /// The double integrator's stand-in: a displacement of `[q1; q2]` (rad).
+    pub joint_displacement: [f64; 14],
+    /// And a velocity impulse (rad/s).
+    pub joint_impulse: [f64; 14],
 }
 
-/// The pushes of the experiment.
+fn push(time: f64, target: PushedBody, force: [f64; 3], displacement: [f64; 14], impulse: [f64; 14]) -> Push {
+    let body = target.name();
+    Push {
+        time,
+        duration: PUSH_DURATION,
+        body,
+        target,
+        force,
+        joint_displacement: displacement,
+        joint_impulse: impulse,
+    }
+}
+
+/// `[a; b]` of two arms' joint vectors.
+fn both(a: [f64; 7], b: [f64; 7]) -> [f64; 14] {
+    std::array::from_fn(|i| if i < 7 { a[i] } else { b[i - 7] })
+}
+
+/// The pushes of the experiment, the MuJoCo run's (`python/examples/balance_plate_mujoco.py`):
+/// at 2 s on the right arm's link 4, at 3.5 s on the left arm's link 5, at 5 s on the plate.
 pub fn pushes() -> Vec<Push> {
+    let z = [0.0; 7];
     vec![
-        Push {
-            time: 2.0,
-            arm: 1,
-            displacement: [0.06, -0.05, 0.04, 0.05, 0.0, 0.03, 0.0],
-            impulse: [0.5, -0.4, 0.0, 0.3, 0.0, 0.2, 0.0],
-        },
-        Push {
-            time: 3.5,
-            arm: 0,
-            displacement: [-0.05, 0.04, 0.0, -0.04, 0.05, 0.0, 0.0],
-            impulse: [-0.4, 0.3, 0.2, 0.0, -0.3, 0.0, 0.0],
-        },
+        push(
+            2.0,
+            PushedBody::Link { arm: 1, link: 4 },
+            [0.0, 30.0, 0.0],
+            both(z, [0.06, -0.05, 0.04, 0.05, 0.0, 0.03, 0.0]),
+            both(z, [0.5, -0.4, 0.0, 0.3, 0.0, 0.2, 0.0]),
+        ),
+        push(
+            3.5,
+            PushedBody::Link { arm: 0, link: 5 },
+            [10.0, -20.0, 10.0],
+            both([-0.05, 0.04, 0.0, -0.04, 0.05, 0.0, 0.0], z),
+            both([-0.4, 0.3, 0.2, 0.0, -0.3, 0.0, 0.0], z),
+        ),
+        push(
+            5.0,
+            PushedBody::Plate,
+            [8.0, 0.0, -10.0],
+            both([0.04, 0.05, 0.0, 0.04, 0.0, -0.03, 0.0], [-0.04, -0.03, 0.03, 0.0, 0.04, 0.0, 0.0]),
+            both([0.3, 0.3, 0.0, 0.2, 0.0, -0.2, 0.0], [-0.3, -0.2, 0.2, 0.0, 0.3, 0.0, 0.0]),
+        ),
     ]
 }
 
@@ -266,23 +320,21 @@ impl TimeSeries {
     }
 }
 
-/// The double integrator's pushes at `t`: each a displacement and a velocity impulse of its arm.
+/// The double integrator's pushes at `t`: each a displacement and a velocity impulse.
 fn apply_impulses(x: &mut DVector<f64>, pushes: &[Push], t: f64, n: usize) {
     for p in pushes.iter().filter(|p| (p.time - t).abs() < 0.5 * DT) {
-        for j in 0..7 {
-            x[p.arm * 7 + j] += p.displacement[j];
-            x[n + p.arm * 7 + j] += p.impulse[j];
+        for j in 0..n.min(14) {
+            x[j] += p.joint_displacement[j];
+            x[n + j] += p.joint_impulse[j];
         }
     }
 }
 
-/// The rigid-body plant's push forces on each hand over the control period starting at `t`.
-fn push_forces(pushes: &[Push], t: f64) -> [Vector3<f64>; 2] {
-    let mut forces = [Vector3::zeros(); 2];
-    for p in pushes.iter().filter(|p| t + 0.5 * DT >= p.time && t + 0.5 * DT < p.time + PUSH_DURATION) {
-        forces[p.arm] = push_force(p);
-    }
-    forces
+/// The pushes acting over the control period starting at `t`: each body with its force.
+pub fn active_pushes(pushes: &[Push], t: f64) -> Vec<(PushedBody, Vector3<f64>)> {
+    let mid = t + 0.5 * DT;
+    let on = |p: &&Push| mid >= p.time && mid < p.time + p.duration;
+    pushes.iter().filter(on).map(|p| (p.target, Vector3::from(p.force))).collect()
 }
 
 fn run<E: F64Evaluator>(
@@ -361,7 +413,7 @@ where
         }
         let torque_ratio = match rigid.as_mut() {
             Some(plant) => {
-                let report = plant.period(&mut x, &u, push_forces(&pushes, t))?;
+                let report = plant.period(&mut x, &u, &active_pushes(&pushes, t))?;
                 series.weld_force_n.push(report.weld_force);
                 series.weld_position_m.push(report.weld_position);
                 series.weld_angle_deg.push(report.weld_angle_deg);
@@ -508,6 +560,7 @@ pub fn balance_plate<B: ConformalBackend>(kind: PlantKind) -> Result<Experiment,
     let figure = plate_figure(&cga, &dq, kind);
     let mut extra = serde_json::Map::new();
     let bases = cdts_core::workcell::default_bases();
+    extra.insert("pushes".into(), serde_json::to_value(pushes()).unwrap_or_default());
     extra.insert("workcell".into(), serde_json::to_value(crate::multi::workcell(&bases)).unwrap_or_default());
     Ok(Experiment {
         extra,
@@ -563,8 +616,11 @@ pub const TILT_RECOVERED_DEG: f64 = 0.1;
 pub const HEIGHT_LOSS_M: f64 = 0.03;
 /// Height error 1 s after a push (m).
 pub const HEIGHT_RECOVERED_M: f64 = 2e-3;
-/// Largest force a weld may carry (N): the plate's weight is 9.8 N, a push 20 N.
-pub const WELD_FORCE_BOUND_N: f64 = 100.0;
+/// The largest push force (N).
+pub const LARGEST_PUSH_N: f64 = 30.0;
+/// Largest force a weld may carry (N): the plate's weight plus the largest push, twice (the
+/// MuJoCo run's bound).
+pub const WELD_FORCE_BOUND_N: f64 = 2.0 * (crate::welded::PLATE_MASS * 9.81 + LARGEST_PUSH_N);
 
 /// The largest value over every sample at or after `from` (NaN if any is NaN).
 fn max_from(series: &[f64], time: &[f64], from: f64) -> f64 {
@@ -731,7 +787,7 @@ fn plate_figure(cga: &TimeSeries, dq: &TimeSeries, kind: PlantKind) -> String {
         );
     }
     let mut markers = vec![(LIFT_END, "hold".to_string())];
-    markers.extend(pushes().iter().map(|p| (p.time, format!("push arm {}", p.arm + 1))));
+    markers.extend(pushes().iter().map(|p| (p.time, format!("push on {}", p.body))));
     plot(
         &format!("balance-plate: MPC holding a plate level through pushes (eq. 26), {} plant", kind.name()),
         &panels,

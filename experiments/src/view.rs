@@ -2,7 +2,7 @@
 //! its iterations, or per time series, animated over time with the plate between the hands and
 //! the pushes marked; the figure's targets in every frame.
 
-use super::balance::{pushes, PUSH_DURATION};
+use super::balance::{pushes, PushedBody, PUSH_DURATION};
 use super::{bases, chains, Experiment};
 use crate::error::ExperimentError;
 use cdts_algebra::LogConvention;
@@ -67,14 +67,23 @@ fn series_scene(s: &super::balance::TimeSeries) -> Result<ViewScene, ExperimentE
         let (p1, p2) = (state.arm1.ee.translation(), state.arm2.ee.translation());
         let mut shapes = vec![plate(&p1, &p2)];
         for p in pushes.iter().filter(|p| p.time <= *t && *t < p.time + PUSH_DURATION) {
-            let at = if p.arm == 0 { p1 } else { p2 };
-            let side = if p.arm == 0 { 1.0 } else { -1.0 };
-            let force = Vector3::new(0.3, 0.6 * side, 1.0).normalize() * 0.25;
+            let at = match p.target {
+                PushedBody::Link { arm: k, link } => {
+                    let chain = if k == 0 { &arm.arm1 } else { &arm.arm2 };
+                    let com = chain.model().joints[link - 1].inertial.map_or(Vector3::zeros(), |i| i.com);
+                    let frame = if k == 0 { &state.arm1 } else { &state.arm2 }.frame(link - 1);
+                    let (rotation, origin) = cdts_algebra::MotorChart::to_rotation_translation(&frame);
+                    origin + rotation * com
+                }
+                PushedBody::Plate => (p1 + p2) * 0.5,
+            };
+            // An arrow 1 cm per newton, ending where the force acts.
+            let force = Vector3::from(p.force) * 0.01;
             shapes.push(Shape::arrow(point(&(at - force)), point(&at), "#d62728"));
         }
         frames.push(frame(*t, &arms, shapes));
     }
-    let markers = pushes.iter().map(|p| Marker { at: p.time, label: format!("push arm {}", p.arm + 1) }).collect();
+    let markers = pushes.iter().map(|p| Marker { at: p.time, label: format!("push on {}", p.body) }).collect();
     Ok(ViewScene {
         name: format!("{} plant ({})", s.plant, s.algebra),
         axis: "time".into(),

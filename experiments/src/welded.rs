@@ -3,15 +3,16 @@
 //! (semi-implicit Euler; the plate's rotation by its exp), with Baumgarte stabilisation of the
 //! welds. Each arm runs computed torque on its own dynamics, `τ_k = RNEA_k(q, q̇, q̈_ref) + J_kᵀ F_k`,
 //! where `F_k` is hand k's half of the wrench the plate needs (its weight and inertia at its last
-//! acceleration, the moment shared about the two weld points); pushes are end-effector forces.
+//! acceleration, the moment shared about the two weld points); pushes are forces at a link's or
+//! the plate's centre of mass, as the MuJoCo run's `xfrc_applied`.
 
-use crate::balance::{DT, KD, KP, PLANT_DT};
+use crate::balance::{PushedBody, DT, KD, KP, PLANT_DT};
 use crate::error::ExperimentError;
 use cdts_core::dynamics::{Baumgarte, ClosedChain, ClosedChainState, Dynamics, DynamicsState, Plate, PlateState};
 use cdts_core::robot::Pose;
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
-use nalgebra::{DVector, Matrix3, Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{DVector, Matrix3, Rotation3, UnitQuaternion, Vector3, Vector6};
 
 type Dq = DualQuaternion<f64>;
 
@@ -119,13 +120,15 @@ impl WeldedPlant {
     }
 
     /// One control period: track `q̈ = u` from the period's start state for `DT` under the push
-    /// forces (per hand, N).
+    /// forces (N, world, each at its body's centre of mass).
     pub fn period(
         &mut self,
         x: &mut DVector<f64>,
         u: &DVector<f64>,
-        forces: [Vector3<f64>; 2],
+        pushes: &[(PushedBody, Vector3<f64>)],
     ) -> Result<PeriodReport, ExperimentError> {
+        let plate_force: Vector3<f64> = pushes.iter().filter(|(b, _)| *b == PushedBody::Plate).map(|(_, f)| f).sum();
+        let plate_load = Vector6::new(plate_force.x, plate_force.y, plate_force.z, 0.0, 0.0, 0.0);
         let n = 7;
         self.start.copy_from(x);
         let substeps = (DT / PLANT_DT).round() as usize;
@@ -152,13 +155,21 @@ impl WeldedPlant {
                     report.torque_ratio = report.torque_ratio.max(t.abs() / limit);
                     *t = t.clamp(-limit, limit);
                 }
-                dynamics.external_torque(state, &forces[arm], &mut extra)?;
-                tau_arm.iter_mut().zip(&extra).for_each(|(t, e)| *t += e);
+                for (body, force) in pushes {
+                    let PushedBody::Link { arm: pushed, link } = *body else { continue };
+                    if pushed != arm {
+                        continue;
+                    }
+                    let joint = link.checked_sub(1).and_then(|j| dynamics.chain().model().joints.get(j));
+                    let com = joint.and_then(|j| j.inertial).map_or(Vector3::zeros(), |i| i.com);
+                    dynamics.body_force_torque(state, link.saturating_sub(1), &com, force, &mut extra)?;
+                    tau_arm.iter_mut().zip(&extra).for_each(|(t, e)| *t += e);
+                }
             }
             let (q, v) = &mut self.joints;
             q.copy_from_slice(&x.as_slice()[..14]);
             v.copy_from_slice(&x.as_slice()[14..28]);
-            self.chain.forward(q, v, &tau, &self.plate, &mut self.state).map_err(fail)?;
+            self.chain.forward_loaded(q, v, &tau, &self.plate, &plate_load, &mut self.state).map_err(fail)?;
             self.measure(&mut report);
             self.integrate(x);
         }

@@ -1,4 +1,4 @@
-"""Paper Section IV-D in Python: both hands lift a plate 0.2 m and hold it level through two
+"""Paper Section IV-D in Python: both hands lift a plate 0.2 m and hold it level through three
 pushes, by MPC (iLQR over the joint-space double integrator, horizon 10 x 0.01 s, eq. 26), as
 `cdts experiments --plant double-integrator balance-plate` does — the same tasks, weights,
 phases and pushes, for CGA (its conformal lines) and DQ (Plücker lines). Checks, by
@@ -20,11 +20,20 @@ import numpy as np
 import cdts
 from example_checks import failed_steps, report
 
-DT, PLANT_DT, DURATION, LIFT_END, LIFT = 0.01, 0.001, 5.0, 1.5, 0.2
+DT, PLANT_DT, DURATION, LIFT_END, LIFT = 0.01, 0.001, 7.0, 1.5, 0.2
 WEIGHTS = dict(lift=60.0, grasp=30.0, axis=30.0, distance=30.0, hold=30.0)
+# The Rust experiment's pushes on the double integrator (experiments/src/balance.rs, `pushes`):
+# at 2 s (arm 2's link 4 in the rigid-body plants), 3.5 s (arm 1's link 5) and 5 s (the plate),
+# each a displacement and a velocity impulse of [q1; q2].
+Z = [0.0] * 7
 PUSHES = [
-    (2.0, 1, [0.06, -0.05, 0.04, 0.05, 0.0, 0.03, 0.0], [0.5, -0.4, 0.0, 0.3, 0.0, 0.2, 0.0]),
-    (3.5, 0, [-0.05, 0.04, 0.0, -0.04, 0.05, 0.0, 0.0], [-0.4, 0.3, 0.2, 0.0, -0.3, 0.0, 0.0]),
+    (2.0, Z + [0.06, -0.05, 0.04, 0.05, 0.0, 0.03, 0.0], Z + [0.5, -0.4, 0.0, 0.3, 0.0, 0.2, 0.0]),
+    (3.5, [-0.05, 0.04, 0.0, -0.04, 0.05, 0.0, 0.0] + Z, [-0.4, 0.3, 0.2, 0.0, -0.3, 0.0, 0.0] + Z),
+    (
+        5.0,
+        [0.04, 0.05, 0.0, 0.04, 0.0, -0.03, 0.0, -0.04, -0.03, 0.03, 0.0, 0.04, 0.0, 0.0],
+        [0.3, 0.3, 0.0, 0.2, 0.0, -0.2, 0.0, -0.3, -0.2, 0.2, 0.0, 0.3, 0.0, 0.0],
+    ),
 ]
 
 
@@ -77,10 +86,10 @@ def run(algebra, q0):
     series = dict(time=[], tilt_deg=[], grasp_error_m=[], height_m=[], status=[], q=[], step_us=[])
     for step in range(int(round(DURATION / DT))):
         t = step * DT
-        for time_, which, displacement, impulse in PUSHES:
+        for time_, displacement, impulse in PUSHES:
             if abs(time_ - t) < 0.5 * DT:
-                x[which * 7 : which * 7 + 7] += displacement
-                x[n + which * 7 : n + which * 7 + 7] += impulse
+                x[:n] += displacement
+                x[n:] += impulse
         if abs(t - LIFT_END) < 0.5 * DT:
             mpc.set_tasks(hold)
         start = time.perf_counter()

@@ -1,26 +1,31 @@
 """balance-plate on a closed chain: two Pandas hold one rigid plate in MuJoCo, are pushed, and
-the project's MPC keeps the plate level.
+the project's MPC keeps the plate level: the scenario of ``cdts experiments balance-plate``,
+whose default plant is the Rust closed chain.
 
 The scene (``cdts.mujoco_scene``, from the project's URDF): both Pandas at the built-in workcell's
 bases, a 1 kg plate (0.02 m thick, 0.2 m wide, as long as the hands are apart) welded to both hand
-TCPs by MuJoCo weld constraints (``solref 0.004 1``), gravity, 1 kHz, no contacts.
+TCPs by MuJoCo weld constraints (``solref 0.002 1``: a time constant of two steps, the stiffest
+MuJoCo advises), gravity, 1 kHz, no contacts.
 
-The loop: the MPC of ``balance_plate.py`` (iLQR over the joint-space double integrator, horizon
-10 x 0.01 s, the same code for CGA and DQ) at 100 Hz, its state cost holding the whole relative
-pose of the hands (rotation too) instead of the grasp lines and distance; between its steps, at
-1 kHz, computed torque about its plan with the project's RNEA, ``tau = RNEA(q, v, u + Kp (q_plan -
-q) + Kd (v_plan - v)) + J^T w``, where ``w`` carries half the plate's weight at the plate's centre
-for each hand (the plate's load as a feed-forward; the welds take the rest), and the motors clip at
-the URDF's effort limits. Pushes are external forces (``xfrc_applied``): two on the arms, one on
-the plate.
+The loop is the Rust experiment's: the MPC (iLQR over the joint-space double integrator, horizon
+10 x 0.01 s, the same code for CGA and DQ) at 100 Hz with the same tasks and weights (lift the
+absolute pose 0.2 m keeping the grasp lines and distance; then hold them, the absolute z-axis
+vertical and the lifted position); between its steps, at 1 kHz, computed torque about its plan
+with the project's RNEA, ``tau = RNEA(q, v, u + Kp (q_plan - q) + Kd (v_plan - v)) + J^T w``,
+where ``w`` is the hand's share of the wrench the plate needs at its last acceleration (as
+``experiments/src/welded.rs``), and the motors clip at the URDF's effort limits. Pushes are
+external forces (``xfrc_applied``) for 0.1 s: at 2 s on arm 2's link 4, at 3.5 s on arm 1's link
+5, at 5 s on the plate.
 
 Measured from MuJoCo's state per control step: the plate's position and quaternion, its tilt and
 height, each weld's force and the squeeze along the grasp line, the hands' drift relative to the
 plate, the demanded torque against the limits, the MPC step time. Checks: tilt at most 1 deg and
-the height within 5 mm of the lifted one from 1 s after each push, hand-to-plate drift at most 5 mm, weld force under its bound, torques within
-the limits, no NaN, CGA and DQ agreeing.
+the height within 5 mm of the lifted one from 1 s after each push, hand-to-plate drift at most
+5 mm, weld force under its bound, torques within the limits, no NaN, CGA and DQ agreeing; with
+``--compare`` the Rust run's JSON, its plate trajectory within ``AGREEMENT_M`` and
+``AGREEMENT_DEG`` of this one at every step.
 
-    python python/examples/balance_plate_mujoco.py [--out DIR]
+    python python/examples/balance_plate_mujoco.py [--out DIR] [--compare results/balance-plate.json]
 """
 
 import argparse
@@ -33,17 +38,14 @@ import mujoco
 import numpy as np
 
 import cdts
+from balance_plate import WEIGHTS, grasp  # the Rust experiment's weights and grasp geometry
 from example_checks import failed_steps, report
 from cdts import mujoco_scene
 
 DT, PLANT_DT, DURATION, LIFT_END, LIFT = 0.01, 0.001, 7.0, 1.5, 0.2
-# The pull to the lifted position is 15x the double-integrator example's (2): there the pushes
-# only kick the arms, here they move the whole closed chain, which the weak pull lets drift (the
-# push on the plate lowered it by 0.11 m, still 0.08 m low 2 s later).
-WEIGHTS = dict(lift=60.0, grasp=30.0, axis=30.0, hold=30.0)
 KP, KD = 400.0, 40.0
 PLATE_MASS, PLATE_HALF_WIDTH, PLATE_HALF_THICKNESS = 1.0, 0.1, 0.01
-WELD_SOLREF = (0.004, 1.0)
+WELD_SOLREF = (0.002, 1.0)
 BASES = [([0.0, 0.4, 0.0], [1.0, 0.0, 0.0, 0.0]), ([0.0, -0.4, 0.0], [1.0, 0.0, 0.0, 0.0])]
 PUSHES = [
     dict(time=2.0, duration=0.1, body="a2_panda_link4", force=[0.0, 30.0, 0.0]),
@@ -90,6 +92,35 @@ def build(q0):
     return model, spec, s0
 
 
+def plate_inertia(spec):
+    """The plate's inertia about its centre in its axes: a uniform box."""
+    a, b, c = (2.0 * h for h in spec["half_size"])
+    return PLATE_MASS / 12.0 * np.diag([b * b + c * c, a * a + c * c, a * a + b * b])
+
+
+def hand_loads(model, data, chains, q, plate_body, tcp, inertia, acceleration):
+    """The Rust plant's feed-forward (experiments/src/welded.rs): hand k's share of the wrench the
+    plate needs, `[m (a - g); I α + ω × I ω]` at its last acceleration, half the force and half
+    of the moment left after both forces' moments about the centre, as joint torques
+    `J_kᵀ [f; n]` at the hand."""
+    r = data.xmat[plate_body].reshape(3, 3)
+    world_inertia = r @ inertia @ r.T
+    omega = np.zeros(6)
+    mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, plate_body, omega, 0)
+    w = omega[:3]
+    alpha, a = acceleration[:3], acceleration[3:]
+    half = 0.5 * PLATE_MASS * (a - np.array([0.0, 0.0, -9.81]))
+    moment = world_inertia @ alpha + np.cross(w, world_inertia @ w)
+    centre = data.xpos[plate_body]
+    arms = [data.xpos[b] - centre for b in tcp]
+    left = 0.5 * (moment - np.cross(arms[0], half) - np.cross(arms[1], half))
+    loads = []
+    for i in range(2):
+        j = chains[i].geometric_jacobian(q[7 * i : 7 * i + 7], frame="local_world_aligned")
+        loads.append(j.T @ np.concatenate([half, left]))
+    return loads
+
+
 def weld_rows(model, data):
     """The rows of each weld in the constraint arrays (3 translational, then 3 rotational)."""
     rows = []
@@ -105,7 +136,8 @@ def run(algebra, q0):
     n = 14
     plate_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "plate")
     tcp = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, b) for b in TCP]
-    plate_q = model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "plate")]
+    plate_joint = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "plate")
+    plate_q = model.jnt_qposadr[plate_joint]
     data.qpos[:n] = q0
     data.qpos[plate_q : plate_q + 3] = spec["position"]
     data.qpos[plate_q + 3 : plate_q + 7] = spec["quaternion"]
@@ -120,11 +152,14 @@ def run(algebra, q0):
     target = s0.Ta.copy()
     target[2, 3] += LIFT
     w, scale = WEIGHTS, arm.generator_scale
-    relative = cdts.Task.reach_pose("Mr", s0.Tr)
-    lift = [(cdts.Task.reach_pose("Ma", target), w["lift"] * scale), (relative, w["grasp"] * scale)]
+    g = grasp(s0)
+    lines = cdts.Task.line_alignment(([0, 0, 0], g[0]), ([0, 0, 0], g[1]))
+    distance = cdts.Task.distance(g[2])
+    lift = [(cdts.Task.reach_pose("Ma", target), w["lift"] * scale), (lines, w["grasp"]), (distance, w["distance"])]
     hold = [
-        (relative, w["grasp"] * scale),
+        (lines, w["grasp"]),
         (cdts.Task.absolute_axis([0, 0, 1]), w["axis"]),
+        (distance, w["distance"]),
         (cdts.Task.position("Ma", target[:3, 3]), w["hold"]),
     ]
     rows = max(cdts.residual(arm, tasks, q0)[0].size for tasks in [lift, hold])
@@ -141,7 +176,8 @@ def run(algebra, q0):
     keys = ["time", "q", "plate_position", "plate_quaternion", "tilt_deg", "height_m", "weld_force_n"]
     keys += ["squeeze_n", "hand_drift_m", "hand_turn_deg", "torque_ratio", "status", "step_us"]
     series = {k: [] for k in keys}
-    half_weight = np.array([0.0, 0.0, 0.5 * PLATE_MASS * 9.81])
+    inertia = plate_inertia(spec)
+    acceleration = np.zeros(6)  # the plate's [α; a] over the last substep (world)
     for step in range(int(round(DURATION / DT))):
         t = step * DT
         q, v = data.qpos[:n].copy(), data.qvel[:n].copy()
@@ -151,19 +187,13 @@ def run(algebra, q0):
         u = mpc.step(np.concatenate([q, v]))
         series["step_us"].append((time.perf_counter() - start) * 1e6)
         series["status"].append(mpc.report["status"])
-        # The plate's load on each hand, at the plate's centre: w = [f; (c - p) x f].
-        centre = data.xpos[plate_body].copy()
-        load = []
-        for i in range(2):
-            j = chains[i].geometric_jacobian(q[7 * i : 7 * i + 7], frame="local_world_aligned")
-            moment = np.cross(centre - data.xpos[tcp[i]], half_weight)
-            load.append(j.T @ np.concatenate([half_weight, moment]))
         ratio = 0.0
         for k in range(int(round(DT / PLANT_DT))):
             elapsed = k * PLANT_DT  # since the MPC step: the plan is its double integrator
             q_plan, v_plan = q + v * elapsed + 0.5 * u * elapsed**2, v + u * elapsed
             qm, vm = data.qpos[:n], data.qvel[:n]
             command = u + KP * (q_plan - qm) + KD * (v_plan - vm)
+            load = hand_loads(model, data, chains, qm, plate_body, tcp, inertia, acceleration)
             torque = np.concatenate(
                 [dynamics[i].rnea(qm[7 * i : 7 * i + 7], vm[7 * i : 7 * i + 7], command[7 * i : 7 * i + 7]) + load[i] for i in range(2)]
             )
@@ -175,6 +205,11 @@ def run(algebra, q0):
                 if p["time"] <= now < p["time"] + p["duration"]:
                     data.xfrc_applied[body, :3] = p["force"]
             mujoco.mj_step(model, data)
+            # The plate's acceleration over the step (its free joint's: linear in world axes,
+            # angular in its own), as the Rust plant's feed-forward takes the last substep's.
+            r = data.xmat[plate_body].reshape(3, 3)
+            dv = model.jnt_dofadr[plate_joint]
+            acceleration = np.concatenate([r @ data.qacc[dv + 3 : dv + 6], data.qacc[dv : dv + 3]])
         # Measured after the 10 ms.
         position, quaternion = data.xpos[plate_body].copy(), data.xquat[plate_body].copy()
         normal = mujoco_scene.pose_matrix(position, quaternion)[:3, 2]
@@ -224,6 +259,33 @@ def view_frame(t, data, links, plate_body, spec, model):
 def view_scene(algebra, frames):
     markers = [{"at": p["time"], "label": f"push on {p['body']}"} for p in PUSHES]
     return {"name": f"MuJoCo ({algebra})", "axis": "time", "frames": frames, "shapes": [], "markers": markers}
+
+
+#: How far the MuJoCo run's plate may be from the Rust closed chain's at any step: position (m)
+#: and tilt (deg). The plants differ in the welds (MuJoCo's soft constraints, which let the
+#: hands drift about 0.5 mm from their grasp, against the Rust chain's exact closure with
+#: Baumgarte stabilisation) and the integrators; controller, scenario and robot are the same.
+AGREEMENT_M, AGREEMENT_DEG = 5e-3, 0.2
+
+
+def agreement_with_rust(runs, rust):
+    """Per algebra, the largest distance between the two runs' plate centres and the largest
+    difference of their tilts, over every step both have (the Rust series is sampled at the start
+    of each control step, MuJoCo's at its end: the same instants, shifted by one step)."""
+    ours = [(p["time"], p["body"], list(p["force"])) for p in PUSHES]
+    if [(p["time"], p["body"], list(p["force"])) for p in rust.get("pushes", [])] != ours:
+        raise SystemExit("--compare: the Rust run's pushes are not this scenario's")
+    out = {}
+    for a, s in runs.items():
+        theirs = next(r for r in rust["series"] if r["algebra"] == a)
+        at = {round(t, 6): k for k, t in enumerate(theirs["time"])}
+        pairs = [(k, at[round(t, 6)]) for k, t in enumerate(s["time"]) if round(t, 6) in at]
+        if len(pairs) < 0.99 * len(s["time"]):
+            raise SystemExit(f"--compare: the Rust run covers {len(pairs)} of {len(s['time'])} steps")
+        position = max(np.linalg.norm(np.array(s["plate_position"][i]) - theirs["plate_position"][j]) for i, j in pairs)
+        tilt = max(abs(s["tilt_deg"][i] - theirs["tilt_deg"][j]) for i, j in pairs)
+        out[a] = (float(position), float(tilt))
+    return out
 
 
 def window_max(series, key, lo, hi, reduce=max):
@@ -278,6 +340,12 @@ def figure(runs, path):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--out", help="write balance-plate-mujoco.{json,svg} here")
+    parser.add_argument(
+        "--compare",
+        metavar="RUST_JSON",
+        help="the Rust run of the same scenario (cdts experiments balance-plate: results/balance-plate.json): "
+        "check that the plate's trajectories agree",
+    )
     args = parser.parse_args()
     q0 = ready()
     results = {a: run(a, q0) for a in ["cga", "dq"]}
@@ -307,6 +375,13 @@ def main():
         checks.append((f"{a}: MPC steps with a failed solve", failed_steps(s["status"]), 0.0))
     difference = float(np.abs(np.array(runs["cga"]["plate_position"]) - np.array(runs["dq"]["plate_position"])).max())
     checks.append(("CGA and DQ plate trajectories agree (m)", difference, 1e-6))
+    agreement = None
+    if args.compare:
+        with open(args.compare) as f:
+            agreement = agreement_with_rust(runs, json.load(f))
+        for a, (position, tilt) in agreement.items():
+            checks.append((f"{a}: plate position, MuJoCo vs the Rust closed chain, whole run (m)", position, AGREEMENT_M))
+            checks.append((f"{a}: plate tilt, MuJoCo vs the Rust closed chain, whole run (deg)", tilt, AGREEMENT_DEG))
     passed = report(checks)
     for a, s in runs.items():
         squeeze = max(abs(v) for v in s["squeeze_n"])
@@ -321,6 +396,7 @@ def main():
             "plate": {"mass_kg": PLATE_MASS, "half_size_m": list(spec["half_size"]), "welds": [b for b, _ in spec["welds"]], "solref": list(WELD_SOLREF)},
             "controller": {"mpc_dt": DT, "horizon": 10, "plant_dt": PLANT_DT, "kp": KP, "kd": KD, "law": "computed torque (project RNEA) about the MPC plan + half the plate's weight per hand"},
             "pushes": PUSHES,
+            "agreement_with_rust": None if agreement is None else {a: {"plate_position_m": p, "tilt_deg": t} for a, (p, t) in agreement.items()},
             "series": [{"algebra": a, "plant": "mujoco", **s} for a, s in runs.items()],
             "view": {"title": "balance-plate-mujoco: two Pandas hold a welded plate through three pushes (MuJoCo 3.17)", "scenes": scenes},
             "checks": [{"name": n, "value": float(v), "bound": float(b), "passed": bool(v <= b)} for n, v, b in checks],

@@ -134,4 +134,4 @@ def test_reach_circle_reproduces_the_rust_experiment(tmp_path):
 
 def test_balance_plate_passes_its_checks(tmp_path):
     stdout = run_example("balance_plate.py", tmp_path)
-    assert "FAIL" not in stdout and stdout.count("pass") == 19
+    assert "FAIL" not in stdout and stdout.count("pass") == 23
