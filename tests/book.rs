@@ -20,7 +20,7 @@ fn the_expressiveness_table_is_what_cdts_tasks_prints() {
 #[test]
 fn the_book_includes_every_result_table() {
     let results = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/src/results.md")).unwrap();
-    for table in ["experiments.md", "tasks.md", "bench.md", "compare.md", "compare-pose.md"] {
+    for table in ["experiments.md", "tasks.md", "bench.md", "compare.md", "compare-pose.md", "mujoco.md"] {
         assert!(results.contains(&format!("{{{{#include results/{table}}}}}")), "{table}");
         assert!(!book_table(table).trim().is_empty(), "{table} is empty");
     }

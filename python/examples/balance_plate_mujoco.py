@@ -25,7 +25,7 @@ the height within 5 mm of the lifted one from 1 s after each push, hand-to-plate
 ``--compare`` the Rust run's JSON, its plate trajectory within ``AGREEMENT_M`` and
 ``AGREEMENT_DEG`` of this one at every step.
 
-    python python/examples/balance_plate_mujoco.py [--out DIR] [--compare results/balance-plate.json]
+    python python/examples/balance_plate_mujoco.py [--out DIR] [--compare results/balance-plate.json] [--markdown FILE]
 """
 
 import argparse
@@ -39,7 +39,7 @@ import numpy as np
 
 import cdts
 from balance_plate import WEIGHTS, grasp  # the Rust experiment's weights and grasp geometry
-from example_checks import failed_steps, report
+from example_checks import failed_steps, markdown, report
 from cdts import mujoco_scene
 
 DT, PLANT_DT, DURATION, LIFT_END, LIFT = 0.01, 0.001, 7.0, 1.5, 0.2
@@ -346,6 +346,7 @@ def main():
         help="the Rust run of the same scenario (cdts experiments balance-plate: results/balance-plate.json): "
         "check that the plate's trajectories agree",
     )
+    parser.add_argument("--markdown", metavar="FILE", help="write the checks as a Markdown table (the book's)")
     args = parser.parse_args()
     q0 = ready()
     results = {a: run(a, q0) for a in ["cga", "dq"]}
@@ -383,6 +384,9 @@ def main():
             checks.append((f"{a}: plate position, MuJoCo vs the Rust closed chain, whole run (m)", position, AGREEMENT_M))
             checks.append((f"{a}: plate tilt, MuJoCo vs the Rust closed chain, whole run (deg)", tilt, AGREEMENT_DEG))
     passed = report(checks)
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write(markdown(checks))
     for a, s in runs.items():
         squeeze = max(abs(v) for v in s["squeeze_n"])
         print(f"{a}: max tilt after the lift {window_max(s, 'tilt_deg', LIFT_END, DURATION + DT):.3f} deg, max squeeze {squeeze:.2f} N, MPC step median {np.median(s['step_us']):.0f} µs")

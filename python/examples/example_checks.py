@@ -14,3 +14,11 @@ def report(checks):
         passed &= ok
         print(f"{'pass' if ok else 'FAIL'}  {name}: {value:.3e} <= {bound:g}")
     return passed
+
+
+def markdown(checks):
+    """The checks as a Markdown table (check, measured, bound, pass/FAIL), as the book shows them."""
+    rows = ["| check | measured | bound | |", "|---|---|---|---|"]
+    for name, value, bound in checks:
+        rows.append(f"| {name} | {value:.3e} | ≤ {bound:g} | {'pass' if value <= bound else 'FAIL'} |")
+    return "\n".join(rows) + "\n"
