@@ -37,6 +37,7 @@ rows = [
     ("FK + geometric Jacobian (LWA)", "geometric_jacobian", "frame Jacobian LWA", pin(kin, "frame_jacobian_tcp_LWA_ns")),
     ("RNEA", "rnea", "rnea", pin(dyn, next(k for k in dyn_keys if k.startswith("rnea")))),
     ("forward dynamics", "forward_dynamics", "aba", pin(dyn, next(k for k in dyn_keys if k.startswith("aba")))),
+    ("closed chain: 2 Pandas + plate, forward dynamics", "closed_chain_forward_dynamics", "constraintDynamics", pin(dyn, "constraint_dynamics_ns")),
 ]
 print(f"best of {rounds} rounds (ns)\n")
 print("| kernel | canonical dq / cga (ns) | native dq / cga (ns) | Pinocchio (same rounds) | canonical / Pinocchio | native / Pinocchio |")

@@ -25,31 +25,14 @@ fn bench<A: MotorAlgebra<Scalar = f64>>(c: &mut Criterion) {
     });
 }
 
-/// Two Pandas welded to one plate (1 kg, 0.8 x 0.2 x 0.02 m) at a closed state: the plate where
-/// hand 1 holds it, hand 2's grasp where it is. The target: at most 5 µs.
+/// Two Pandas welded to one plate at a moving closed state (`cdts bench`'s fixture). The issue's
+/// target: at most 5 µs, and at most half Pinocchio's `constraintDynamics`
+/// (benches/pinocchio_dynamics.sh).
 fn closed_chain<A: MotorAlgebra<Scalar = f64>>(c: &mut Criterion) {
-    use cdts_core::dynamics::{ClosedChain, Plate, PlateState};
-    let Ok(model) = panda("panda_hand_tcp") else { return };
-    let [left, right] = cdts_core::workcell::default_bases();
-    let plate = Plate::cuboid(1.0, nalgebra::Vector3::new(0.8, 0.2, 0.02));
-    let mut cc = ClosedChain::<A>::new([(model.clone(), left), (model, right)], plate, [Pose::identity(); 2]);
-    let q = cdts_core::workcell::ready_configuration();
-    let (Ok(x1), Ok(x2)) = (cc.plate_pose(0, &q[..7]), cc.plate_pose(1, &q[7..])) else { return };
-    let grasp2 = Pose {
-        rotation: x1.rotation.inverse() * x2.rotation,
-        translation: x1.rotation.inverse() * (x2.translation - x1.translation),
-    };
-    cc.grasps = [Pose::identity(), grasp2];
-    let state = PlateState {
-        position: x1.translation,
-        rotation: x1.rotation,
-        velocity: nalgebra::Vector3::zeros(),
-        angular_velocity: nalgebra::Vector3::zeros(),
-    };
-    let (v, tau) = ([0.0; 14], [1.0; 14]);
+    let Ok((cc, q, v, tau, plate)) = cdts::bench::closed_chain_fixture::<A, cdts_algebra::Native>() else { return };
     let mut s = cc.state();
     c.bench_function(&format!("{}/closed_chain_forward_dynamics", A::NAME), |b| {
-        b.iter(|| cc.forward(black_box(&q), &v, &tau, &state, &mut s))
+        b.iter(|| cc.forward(black_box(&q), &v, &tau, &plate, &mut s))
     });
 }
 

@@ -70,7 +70,7 @@ fn configuration() -> [f64; 14] {
     q
 }
 
-fn kinematics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+fn kinematics<A: MotorAlgebra<Scalar = f64> + cdts_core::kinematics::Rates, B: CdtsBackend>(
     budget: Duration,
     out: &mut BenchReport,
 ) -> Result<(), String> {
@@ -93,6 +93,11 @@ fn kinematics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
         }),
     );
     put(out, "cdts", median_ns(budget, || drop(black_box(arms.evaluate(black_box(&q), &mut s)))));
+    // The CDTS with J̇1, J̇2, J̇r and J̇a along a motion (issue target: at most 2x `cdts`).
+    let rates = arms.rates();
+    let mut r = rates.state();
+    let dq: [f64; 14] = std::array::from_fn(|k| 0.3 * (k as f64 * 0.7).cos());
+    put(out, "cdts_with_rates", median_ns(budget, || drop(black_box(rates.evaluate(black_box(&q), &dq, &mut r)))));
     let screw = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Screw).map_err(|e| e.to_string())?.with_backend::<B>();
     put(out, "cdts_screw", median_ns(budget, || drop(black_box(screw.evaluate(black_box(&q), &mut s)))));
     let dynamics =
@@ -110,7 +115,42 @@ fn kinematics<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
         "forward_dynamics",
         median_ns(budget, || drop(black_box(dynamics.forward(black_box(&q[..7]), &v, &a, &mut ds, &mut tau)))),
     );
+    let (cc, q2, v2, tau2, plate) = closed_chain_fixture::<A, B>()?;
+    let mut cs = cc.state();
+    put(
+        out,
+        "closed_chain_forward_dynamics",
+        median_ns(budget, || drop(black_box(cc.forward(black_box(&q2), &v2, &tau2, &plate, &mut cs)))),
+    );
     Ok(())
+}
+
+/// Two Pandas on the default bases welded to one plate (1 kg, 0.8 x 0.2 x 0.02 m) at a closed
+/// state near the ready pose, moving: the `closed_chain_forward_dynamics` kernel's fixture (also
+/// run by the criterion bench `dynamics`), as `(chain, q, v, tau, plate)`.
+pub type ClosedChainFixture<A, B> =
+    (cdts_core::dynamics::ClosedChain<A, B>, [f64; 14], [f64; 14], [f64; 14], cdts_core::dynamics::PlateState);
+
+/// See [`ClosedChainFixture`].
+pub fn closed_chain_fixture<A: MotorAlgebra<Scalar = f64>, B: cdts_core::kinematics::KinematicsBackend>(
+) -> Result<ClosedChainFixture<A, B>, String> {
+    use cdts_core::dynamics::{ClosedChain, Plate};
+    let model = panda(DEFAULT_EE_FRAME).map_err(|e| e.to_string())?;
+    let [left, right] = cdts_core::workcell::default_bases();
+    let plate = Plate::cuboid(1.0, Vector3::new(0.8, 0.2, 0.02));
+    let mut cc = ClosedChain::<A, B>::new([(model.clone(), left), (model, right)], plate, [Pose::identity(); 2]);
+    let q = configuration();
+    let (x1, x2) = (cc.plate_pose(0, &q[..7]), cc.plate_pose(1, &q[7..]));
+    let (x1, x2) = (x1.map_err(|e| e.to_string())?, x2.map_err(|e| e.to_string())?);
+    let inverse = x1.rotation.inverse();
+    cc.grasps = [
+        Pose::identity(),
+        Pose { rotation: inverse * x2.rotation, translation: inverse * (x2.translation - x1.translation) },
+    ];
+    let v: [f64; 14] = std::array::from_fn(|k| 0.3 * (k as f64 * 0.7).cos());
+    let tau: [f64; 14] = std::array::from_fn(|k| 5.0 * (k as f64 * 1.3).sin());
+    let plate = cc.plate_state(0, &q[..7], &v[..7]).map_err(|e| e.to_string())?;
+    Ok((cc, q, v, tau, plate))
 }
 
 /// One warm-started step of the plate-balancing MPC from a fixed state near the ready pose:

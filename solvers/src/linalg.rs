@@ -100,7 +100,10 @@ pub fn cholesky_upper(m: &mut DMatrix<f64>, threshold: f64) -> Result<(), NotPos
             let column_i = &mut rest[..n];
             for k in k0..k1.min(i) {
                 let column_k = &done[k * n..k * n + n];
-                column_i[k] = (column_i[k] - dot_of_any_length(&column_k[..k], &column_i[..k])) / column_k[k];
+                // The reciprocal does not wait on column i's dot products: its division overlaps
+                // them, and the chain of entries waits only on a multiplication.
+                let reciprocal = 1.0 / column_k[k];
+                column_i[k] = (column_i[k] - dot_of_any_length(&column_k[..k], &column_i[..k])) * reciprocal;
             }
             if i < k1 {
                 let pivot = column_i[i] - dot_of_any_length(&column_i[..i], &column_i[..i]);
@@ -134,6 +137,37 @@ pub fn cholesky_upper_solve(u: &DMatrix<f64>, b: &mut [f64]) {
             s -= u[p * n + i] * b[p];
         }
         b[i] = s / u[i * n + i];
+    }
+}
+
+/// [`cholesky_upper_solve`] for every column of `b` (n x k) at once: each column's result is
+/// the single solve's bit for bit (the same operations in the same order), the columns
+/// interleaved so that their divisions overlap instead of waiting on each other.
+pub fn cholesky_upper_solve_columns(u: &DMatrix<f64>, b: &mut DMatrix<f64>) {
+    let (n, k) = (u.nrows(), b.ncols());
+    debug_assert_eq!(b.nrows(), n);
+    let u = u.as_slice();
+    let b = b.as_mut_slice();
+    for i in 0..n {
+        let column = &u[i * n..i * n + i];
+        for c in 0..k {
+            let x = &mut b[c * n..c * n + n];
+            let mut s = x[i];
+            for (upi, bp) in column.iter().zip(&x[..i]) {
+                s -= upi * bp;
+            }
+            x[i] = s / u[i * n + i];
+        }
+    }
+    for i in (0..n).rev() {
+        for c in 0..k {
+            let x = &mut b[c * n..c * n + n];
+            let mut s = x[i];
+            for p in i + 1..n {
+                s -= u[p * n + i] * x[p];
+            }
+            x[i] = s / u[i * n + i];
+        }
     }
 }
 

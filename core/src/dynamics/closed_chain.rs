@@ -185,7 +185,8 @@ fn skew(r: &Vector3<f64>) -> Matrix3<f64> {
 /// The rotation vector of a rotation matrix near the identity (`2 atan2(|v|, w) v / |v|` of its
 /// quaternion, in the hemisphere `w ≥ 0`; `2 v` below rounding), finite at the identity.
 fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
-    let q = UnitQuaternion::from_matrix_eps(r, 1e-15, 16, UnitQuaternion::identity());
+    // A product of rotation matrices: orthonormal to rounding, so the closed form suffices.
+    let q = UnitQuaternion::from_rotation_matrix(&nalgebra::Rotation3::from_matrix_unchecked(*r));
     let (w, v) = if q.w < 0.0 { (-q.w, -q.imag()) } else { (q.w, q.imag()) };
     let n = v.norm();
     if n < 1e-150 {
@@ -336,14 +337,13 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
         p.velocity = Vector6::new(v_point.x, v_point.y, v_point.z, omega.x, omega.y, omega.z);
         p.position = point + self.origins[k];
         p.rotation = rotation;
-        // M⁻¹ Jᵀ with the factored mass matrix, one row of J at a time.
+        // M⁻¹ Jᵀ with the factored mass matrix, the six rows of J solved together.
         for row in 0..6 {
-            let mut column = p.coupling.column_mut(row);
-            for (c, j) in column.iter_mut().zip(p.jacobian.row(row).iter()) {
+            for (c, j) in p.coupling.column_mut(row).iter_mut().zip(p.jacobian.row(row).iter()) {
                 *c = *j;
             }
-            cdts_solvers::linalg::cholesky_upper_solve(&s.mass, column.as_mut_slice());
         }
+        cdts_solvers::linalg::cholesky_upper_solve_columns(&s.mass, &mut p.coupling);
         Ok(())
     }
 
@@ -423,7 +423,15 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
             for l in 0..2 {
                 let mut block: Matrix6<f64> = maps[k] * plate_inverse * maps[l].transpose();
                 if k == l {
-                    block += &s.parts[k].jacobian * &s.parts[k].coupling;
+                    // J_k M_k⁻¹ J_kᵀ, without a dynamic product's allocation.
+                    let (j, coupling) = (&s.parts[k].jacobian, &s.parts[k].coupling);
+                    for (c, column) in coupling.column_iter().enumerate() {
+                        for (joint, x) in column.iter().enumerate() {
+                            for r in 0..6 {
+                                block[(r, c)] += j[(r, joint)] * x;
+                            }
+                        }
+                    }
                 }
                 s.schur.view_mut((6 * k, 6 * l), (6, 6)).copy_from(&block);
             }
