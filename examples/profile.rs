@@ -1,20 +1,25 @@
 //! A fixed workload per kernel for instruction counting (valgrind's callgrind counts
 //! repeatably on a noisy machine): `valgrind --tool=callgrind target/release/examples/profile
-//! <kernel> <algebra> <iterations> [native|canonical]` (or `x mpc <iterations>`,
-//! `x pointpair <iterations>`); instructions per call = (total - setup) / iterations.
+//! <kernel> <algebra> <iterations> [native|canonical]` (kernel `fk`, `jacobian`, `cdts`,
+//! `cdts_with_rates` or `cdts_with_rates_dual`, the same over dual numbers), or `x mpc
+//! <iterations>`, `x pointpair <iterations>`; instructions per call = (total - setup) /
+//! iterations.
 
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_conformal::point_pair::PointPairState;
+use cdts_core::kinematics::Rates;
 use cdts_core::space::CdtsBackend;
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use std::hint::black_box;
 
-fn run<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(kernel: &str, iterations: usize) -> Result<(), String> {
+fn run<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(kernel: &str, iterations: usize) -> Result<(), String> {
     let arms =
         two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
     let mut s = arms.state();
+    let (rates, mut r) = (arms.rates(), arms.rates().state());
+    let dq: [f64; 14] = std::array::from_fn(|k| 0.3 * (k as f64 * 0.7).cos());
     let mut q = ready_configuration();
     for k in 0..iterations {
         q[k % 14] += 1e-3;
@@ -22,6 +27,8 @@ fn run<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(kernel: &str, iterations: 
             "fk" => drop(black_box(arms.arm1.forward(black_box(&q[..7])))),
             "jacobian" => drop(black_box(arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1))),
             "cdts" => drop(black_box(arms.evaluate(black_box(&q), &mut s))),
+            "cdts_with_rates" => drop(black_box(rates.evaluate(black_box(&q), &dq, &mut r))),
+            "cdts_with_rates_dual" => drop(black_box(rates.evaluate_dual(black_box(&q), &dq, &mut r))),
             other => return Err(format!("unknown kernel {other}")),
         }
     }

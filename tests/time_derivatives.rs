@@ -5,7 +5,7 @@
 //! and where the relative motor is the identity (the log's small-angle branch). The value parts
 //! of the dual pass are the `f64` pass's results.
 
-use cdts_algebra::{Canonical, LogConvention, Native};
+use cdts_algebra::{Canonical, CoefficientVector, LogConvention, Native};
 use cdts_core::kinematics::{Chain, KinematicsError, Rates, TwistFrame};
 use cdts_core::robot::{panda, Pose};
 use cdts_core::space::{CdtsBackend, DualArm};
@@ -171,6 +171,100 @@ proptest! {
     }
 }
 
+/// `a` equals `b` to `1e-12` relative to the larger entry (at least 1).
+fn assert_same(name: &str, a: &DMatrix<f64>, b: &DMatrix<f64>) {
+    let scale = a.amax().max(b.amax()).max(1.0);
+    let err = (a - b).amax();
+    assert!(err <= 1e-12 * scale, "{name}: own rates and the dual pass differ by {err:e} (scale {scale:e})");
+}
+
+fn coefficients<A: Rates>(m: &A) -> DMatrix<f64> {
+    let c = m.coefficients();
+    DMatrix::from_column_slice(c.as_slice().len(), 1, c.as_slice())
+}
+
+/// The native backend's own rates (`blade_rates.rs`: `J̇_i = V_{<i} J_i + W_i U_i` in the
+/// chain, the products' rates and the exp-log chain's rate in the CDTS) are the pass over dual
+/// numbers, to rounding, for every algebra and convention.
+fn own_rates_match_the_dual_pass<A: Rates>(bases: &[Pose; 2], q: &[f64], dq: &[f64]) -> bool {
+    let chain = Chain::<A, Native>::new(panda(DEFAULT_EE_FRAME).unwrap(), &bases[0]);
+    let rates = chain.rates();
+    let (mut own, mut dual) = (rates.state(), rates.state());
+    rates.evaluate(&q[..7], &dq[..7], &mut own).unwrap();
+    rates.evaluate_dual(&q[..7], &dq[..7], &mut dual).unwrap();
+    let name = A::NAME;
+    assert_same(&format!("{name} J"), &own.jacobian, &dual.jacobian);
+    assert_same(&format!("{name} J̇"), &own.jacobian_dot, &dual.jacobian_dot);
+    assert_same(&format!("{name} Ṁ"), &coefficients(&own.ee_rate), &coefficients(&dual.ee_rate));
+    let mut flipped = false;
+    for convention in LogConvention::ALL {
+        let arms = two::<A, Native>(bases, convention);
+        let rates = arms.rates();
+        let (mut own, mut dual) = (rates.state(), rates.state());
+        rates.evaluate(q, dq, &mut own).unwrap();
+        rates.evaluate_dual(q, dq, &mut dual).unwrap();
+        let name = format!("{name} {convention:?}");
+        for (part, a, b) in [
+            ("J1", &own.arm1, &dual.arm1),
+            ("J2", &own.arm2, &dual.arm2),
+            ("Jr", &own.relative, &dual.relative),
+            ("Ja", &own.absolute, &dual.absolute),
+        ] {
+            assert_same(&format!("{name} {part}"), &a.0, &b.0);
+            assert_same(&format!("{name} {part} rate"), &a.1, &b.1);
+        }
+        for (part, a, b) in [
+            ("Mr", own.relative_motor(), dual.relative_motor()),
+            ("Ṁr", own.relative_rate(), dual.relative_rate()),
+            ("Ma", own.absolute_motor(), dual.absolute_motor()),
+            ("Ṁa", own.absolute_rate(), dual.absolute_rate()),
+        ] {
+            assert_same(&format!("{name} {part}"), &coefficients(&a), &coefficients(&b));
+        }
+        let mut plain = arms.state();
+        arms.evaluate(q, &mut plain).unwrap();
+        let raw = plain.arm2.ee.reverse().compose(&plain.arm1.ee);
+        flipped |= (coefficients(&plain.relative) + coefficients(&raw)).amax() < 1e-12;
+    }
+    flipped
+}
+
+fn own_rates_in_every_algebra(bases: &[Pose; 2], q: &[f64], dq: &[f64]) -> bool {
+    let flips = [
+        own_rates_match_the_dual_pass::<Dq>(bases, q, dq),
+        own_rates_match_the_dual_pass::<Cga>(bases, q, dq),
+        own_rates_match_the_dual_pass::<Pga>(bases, q, dq),
+    ];
+    assert!(flips.iter().all(|&f| f == flips[0]), "the algebras disagree on the sheet of Mr");
+    flips[0]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn own_rates_are_the_dual_pass(q in joints(14, 2.5), dq in joints(14, 2.0)) {
+        own_rates_in_every_algebra(&default_bases(), &q, &dq);
+    }
+}
+
+/// The own rates at the stretched singularity, where `Mr` is the identity, and on the other
+/// sheet of the double cover (arm 2's base turned by 300° about z: `M̃2 M1` has a negative
+/// scalar part, and `Mr` is its antipode).
+#[test]
+fn own_rates_at_the_special_configurations() {
+    let dq: Vec<f64> = (0..14).map(|k| 0.4 * (k as f64 * 1.3).sin()).collect();
+    own_rates_in_every_algebra(&default_bases(), &[0.0; 14], &dq);
+    let q7 = [0.1, -0.4, 0.2, -2.0, 0.1, 1.7, 0.6];
+    let q: Vec<f64> = q7.iter().chain(&q7).copied().collect();
+    own_rates_in_every_algebra(&[Pose::identity(), Pose::identity()], &q, &dq);
+    let half = 150f64.to_radians();
+    let rotation = UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(half.cos(), 0.0, 0.0, half.sin()));
+    let turned = Pose { rotation, translation: Vector3::x() };
+    assert!(own_rates_in_every_algebra(&[Pose::identity(), turned], &q, &dq), "Mr is not on the other sheet");
+    every_cdts(&[Pose::identity(), turned], &q, &dq);
+}
+
 /// The Panda stretched upright (joints 1, 3, 5 and 7 on one line: the Jacobian loses rank).
 #[test]
 fn rates_at_the_stretched_singularity() {
@@ -305,7 +399,7 @@ mod tasks {
             let arms = two::<Cga, Native>(&default_bases(), LogConvention::Decoupled);
             let rates = arms.rates();
             let mut s = rates.state();
-            rates.evaluate(&q, &dq, &mut s).unwrap();
+            rates.evaluate_dual(&q, &dq, &mut s).unwrap();
             let mut pair = PointPairState::<cdts_cga::Motor<Dual>>::new(7, 7);
             pair.evaluate(&s.dual);
             let jac = |x: &[f64]| {

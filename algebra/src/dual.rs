@@ -72,4 +72,46 @@ pub trait Differentiable: crate::RigidMotion<Scalar = f64> {
         }
         Self::from_coefficients(&out)
     }
+
+    /// The dual element `value + ε rate`, coefficient by coefficient.
+    fn dual_of(value: &Self, rate: &Self) -> Self::Dual {
+        use crate::{CoefficientVector, RigidMotion};
+        let mut out = <<Self::Dual as RigidMotion>::Coefficients as CoefficientVector<Dual>>::zeros();
+        let (v, r) = (value.coefficients(), rate.coefficients());
+        for ((o, &a), &b) in out.as_mut_slice().iter_mut().zip(v.as_slice()).zip(r.as_slice()) {
+            *o = Dual::new(a, b);
+        }
+        Self::Dual::from_coefficients(&out)
+    }
+
+    /// The absolute-motor chain of eq. 9-10, `δMr ↦ M2 · ½ J_exp J_log · δMr`, and its time
+    /// derivative, from `M2 + ε Ṁ2` and the exp and log Jacobians over dual numbers, when `Self`
+    /// is an 8-blade motor algebra: the blade-sparse [`ExpLogChain`](crate::sparse::ExpLogChain)
+    /// over dual numbers, split. `None` (the default) for any other representation, whose CDTS
+    /// rates then run over dual numbers throughout. An 8-blade algebra opts in with
+    /// [`blade_rates!`](crate::blade_rates).
+    fn exp_log_chain_rate(
+        _m2: &Self::Dual,
+        _exp_jacobian: &crate::ExpJacobianOf<Self::Dual>,
+        _log_jacobian: &crate::LogJacobianOf<Self::Dual>,
+    ) -> Option<[crate::sparse::ExpLogChain<f64>; 2]> {
+        None
+    }
+}
+
+/// The [`Differentiable::exp_log_chain_rate`] of an 8-blade motor algebra whose dual instance
+/// is one too (inside `impl Differentiable for ...`).
+#[macro_export]
+macro_rules! blade_rates {
+    () => {
+        #[inline]
+        fn exp_log_chain_rate(
+            m2: &Self::Dual,
+            exp_jacobian: &$crate::ExpJacobianOf<Self::Dual>,
+            log_jacobian: &$crate::LogJacobianOf<Self::Dual>,
+        ) -> Option<[$crate::sparse::ExpLogChain<f64>; 2]> {
+            let m2 = $crate::RigidMotion::coefficients(m2).into();
+            Some($crate::sparse::ExpLogChain::with_rate::<Self>(&m2, exp_jacobian, log_jacobian))
+        }
+    };
 }

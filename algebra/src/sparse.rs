@@ -234,31 +234,7 @@ impl<T: Scalar> ExpLogChain<T> {
         exp_jacobian: &crate::ExpJacobian<T>,
         log_jacobian: &crate::LogJacobian<T>,
     ) -> Self {
-        let null = const { null_slots(&A::PRODUCTS) };
-        let rotation = const { rotation_generators(&A::GENERATOR_CHART) };
-        let half = crate::lit::<T>(0.5);
-        let mut columns = [[T::zero(); 8]; 8];
-        for (j, column) in columns.iter_mut().enumerate() {
-            let null_column = null & (1 << j) != 0;
-            let mut c = [T::zero(); 8];
-            for (i, ci) in c.iter_mut().enumerate() {
-                let rotor_row = null & (1 << i) == 0;
-                if rotor_row && null_column {
-                    continue; // a rotor slot does not move with a null one
-                }
-                let mut sum = T::zero();
-                for p in 0..6 {
-                    let rotation_coordinate = rotation & (1 << p) != 0;
-                    if (rotor_row && !rotation_coordinate) || (rotation_coordinate && null_column) {
-                        continue;
-                    }
-                    sum += exp_jacobian[(i, p)] * log_jacobian[(p, j)];
-                }
-                *ci = half * sum;
-            }
-            *column =
-                if null_column { product_on::<A>(m2, &c, !0, null, !0) } else { product_on::<A>(m2, &c, !0, !0, !0) };
-        }
+        let columns = core::array::from_fn(|j| outer::<A>(m2, &inner::<A>(exp_jacobian, log_jacobian, j), j));
         ExpLogChain { columns }
     }
 
@@ -277,5 +253,93 @@ impl<T: Scalar> ExpLogChain<T> {
             }
         }
         out
+    }
+}
+
+/// Column `j` of `½ J_exp J_log`, skipping the terms every motor algebra's Jacobians have zero
+/// (a rotor slot does not move with a null one; a log's rotation coordinates do not depend on
+/// the null slots, an exp's rotor slots not on the translation coordinates).
+#[inline(always)]
+fn inner<A: MotorAlgebra>(
+    exp_jacobian: &crate::ExpJacobian<A::Scalar>,
+    log_jacobian: &crate::LogJacobian<A::Scalar>,
+    j: usize,
+) -> [A::Scalar; 8] {
+    let null = const { null_slots(&A::PRODUCTS) };
+    let rotation = const { rotation_generators(&A::GENERATOR_CHART) };
+    let null_column = null & (1 << j) != 0;
+    core::array::from_fn(|i| {
+        let rotor_row = null & (1 << i) == 0;
+        let mut sum = nalgebra::zero::<A::Scalar>();
+        if rotor_row && null_column {
+            return sum;
+        }
+        for p in 0..6 {
+            let rotation_coordinate = rotation & (1 << p) != 0;
+            if (rotor_row && !rotation_coordinate) || (rotation_coordinate && null_column) {
+                continue;
+            }
+            sum += exp_jacobian[(i, p)] * log_jacobian[(p, j)];
+        }
+        crate::lit::<A::Scalar>(0.5) * sum
+    })
+}
+
+/// `M2 c` for column `j` of the chain (a null column's `c` has null slots only).
+#[inline(always)]
+fn outer<A: MotorAlgebra>(m2: &[A::Scalar; 8], c: &[A::Scalar; 8], j: usize) -> [A::Scalar; 8] {
+    let null = const { null_slots(&A::PRODUCTS) };
+    if null & (1 << j) != 0 {
+        product_on::<A>(m2, c, !0, null, !0)
+    } else {
+        product_on::<A>(m2, c, !0, !0, !0)
+    }
+}
+
+impl<T: Scalar> ExpLogChain<T> {
+    /// `(C x, Ċ x + C ẋ)` for the chain `C` (`self`) and its rate `Ċ`: a column of `Ja` and its
+    /// time derivative from one of `Jr` and its.
+    #[inline(always)]
+    pub fn apply_moving<A: MotorAlgebra<Scalar = T>>(&self, rate: &Self, x: &[T; 8], x_dot: &[T; 8]) -> [[T; 8]; 2] {
+        let null = const { null_slots(&A::PRODUCTS) };
+        let (mut out, mut out_dot) = ([T::zero(); 8], [T::zero(); 8]);
+        for (j, (column, column_dot)) in self.columns.iter().zip(&rate.columns).enumerate() {
+            for i in 0..8 {
+                if null & (1 << j) != 0 && null & (1 << i) == 0 {
+                    continue;
+                }
+                out[i] += column[i] * x[j];
+                out_dot[i] += column_dot[i] * x[j] + column[i] * x_dot[j];
+            }
+        }
+        [out, out_dot]
+    }
+}
+
+impl ExpLogChain<f64> {
+    /// The chain and its time derivative `[C, Ċ]` from `M2 + ε Ṁ2` and the exp and log
+    /// Jacobians over dual numbers (coefficients in `A`'s slots): `C` as [`ExpLogChain::new`]
+    /// builds it from the values, `Ċ = Ṁ2 · ½ J_exp J_log + M2 · ½ (J̇_exp J_log + J_exp J̇_log)`
+    /// with the same zeros.
+    #[inline(always)]
+    pub fn with_rate<A: MotorAlgebra<Scalar = f64>>(
+        m2: &[crate::Dual; 8],
+        exp_jacobian: &crate::ExpJacobian<crate::Dual>,
+        log_jacobian: &crate::LogJacobian<crate::Dual>,
+    ) -> [Self; 2] {
+        let (m, m_dot) = (m2.map(|x| x.re), m2.map(|x| x.eps));
+        let (e, e_dot) = (exp_jacobian.map(|x| x.re), exp_jacobian.map(|x| x.eps));
+        let (l, l_dot) = (log_jacobian.map(|x| x.re), log_jacobian.map(|x| x.eps));
+        let mut chain = [[0.0; 8]; 8];
+        let mut rate = [[0.0; 8]; 8];
+        for j in 0..8 {
+            let c = inner::<A>(&e, &l, j);
+            let (c_e, c_l) = (inner::<A>(&e_dot, &l, j), inner::<A>(&e, &l_dot, j));
+            let c_dot = core::array::from_fn(|i| c_e[i] + c_l[i]);
+            chain[j] = outer::<A>(&m, &c, j);
+            let (moving, turning) = (outer::<A>(&m_dot, &c, j), outer::<A>(&m, &c_dot, j));
+            rate[j] = core::array::from_fn(|i| moving[i] + turning[i]);
+        }
+        [ExpLogChain { columns: chain }, ExpLogChain { columns: rate }]
     }
 }

@@ -333,4 +333,5 @@ impl<T: Scalar> Neg for DualQuaternion<T> {
 /// Time derivatives by dual numbers: the same dual quaternion over `a + ε b` scalars.
 impl cdts_algebra::Differentiable for DualQuaternion<f64> {
     type Dual = DualQuaternion<cdts_algebra::Dual>;
+    cdts_algebra::blade_rates!();
 }

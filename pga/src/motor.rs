@@ -120,4 +120,5 @@ impl<T: Scalar> MotorAlgebra for Motor<T> {
 /// Time derivatives by dual numbers: the same motor over `a + ε b` scalars.
 impl cdts_algebra::Differentiable for Motor<f64> {
     type Dual = Motor<cdts_algebra::Dual>;
+    cdts_algebra::blade_rates!();
 }

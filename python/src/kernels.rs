@@ -289,7 +289,7 @@ where
     fn write(&self, (s, r, pair): &mut Self::State, input: &[f64], out: &mut [&mut [f64]]) -> Result<(), String> {
         let (q, dq) = halves(input);
         self.arms.evaluate(q, s).map_err(|e| e.to_string())?;
-        self.rates.evaluate(q, dq, r).map_err(|e| e.to_string())?;
+        self.rates.evaluate_dual(q, dq, r).map_err(|e| e.to_string())?;
         write_cdts(&s.cdts, out);
         out[12].copy_from_slice(s.point_pair.value.coefficients());
         copy_rows(&s.point_pair.jacobian, out[13]);

@@ -12,7 +12,7 @@ use cdts_conformal::ConformalBackend;
 use cdts_core::kinematics::{AnalyticJacobian, Chain, KinematicsError, Rates};
 use cdts_core::multi_arm::{CooperativeState, CooperativeTaskSpace};
 use cdts_core::robot::{panda, ArmModel, Pose};
-use cdts_core::space::{CdtsBackend, CdtsError, CdtsState, DualArm};
+use cdts_core::space::{CdtsBackend, CdtsError, CdtsRates, CdtsState, DualArm};
 use cdts_core::workcell::{default_bases, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use nalgebra::Matrix4;
@@ -264,7 +264,9 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(
         let mut pointpair = extras(&s);
         let dots = match batch.velocities {
             Some(v) => {
-                rates.evaluate(q, &v[index], &mut r).map_err(|error| EvalError::Configuration { index, error })?;
+                // The point pair's J̇ is its pass over the CDTS over dual numbers.
+                let evaluate = if pointpair.is_some() { CdtsRates::evaluate_dual } else { CdtsRates::evaluate };
+                evaluate(&rates, q, &v[index], &mut r).map_err(|error| EvalError::Configuration { index, error })?;
                 if let Some(p) = pointpair.as_mut() {
                     p.jacobian_dot = rate_extras(&r.dual);
                 }

@@ -36,6 +36,21 @@ pub trait KinematicsBackend: MotorBackend {
         jacobian: &mut AnalyticJacobian<A::Scalar>,
     ) -> A;
 
+    /// [`KinematicsBackend::evaluate`] with `J̇` along the joint velocities `dq` (into
+    /// `jacobian_dot`), returning `M` and `Ṁ`, by this backend's own formula. `None` (the
+    /// default): it has none, and its pass runs over dual numbers
+    /// ([`super::ChainRates::evaluate_dual`]).
+    fn evaluate_rates<A: OwnKinematics>(
+        _arm: &Self::Arm<A>,
+        _q: &[A::Scalar],
+        _dq: &[A::Scalar],
+        _frames: &mut [Self::Frame<A>],
+        _jacobian: &mut AnalyticJacobian<A::Scalar>,
+        _jacobian_dot: &mut AnalyticJacobian<A::Scalar>,
+    ) -> Option<(A, A)> {
+        None
+    }
+
     /// A joint frame as a motor of the algebra.
     fn motor<A: OwnKinematics>(frame: &Self::Frame<A>) -> A;
 

@@ -18,6 +18,7 @@ use nalgebra::{DMatrix, Matrix3, Matrix6xX, Quaternion, UnitQuaternion, Vector3}
 use std::fmt;
 
 mod backend;
+mod blade_rates;
 mod canonical;
 mod composed;
 pub(crate) mod frame;
@@ -361,6 +362,24 @@ impl<A: OwnKinematics, B: KinematicsBackend> Chain<A, B> {
         self.check(q)?;
         state.ee = B::evaluate::<A>(&self.arm, q, &mut state.frames, &mut state.jacobian);
         Ok(())
+    }
+
+    /// [`Chain::evaluate`] with `J̇` along the (checked) joint velocities `dq` into
+    /// `jacobian_dot`, returning `Ṁ`, by the backend's own formula
+    /// ([`KinematicsBackend::evaluate_rates`]); `Ok(None)` if it has none (nothing evaluated).
+    pub(crate) fn evaluate_rates(
+        &self,
+        q: &[A::Scalar],
+        dq: &[A::Scalar],
+        state: &mut ChainState<A, B>,
+        jacobian_dot: &mut AnalyticJacobian<A::Scalar>,
+    ) -> Result<Option<A>, KinematicsError> {
+        self.check(q)?;
+        let rates = B::evaluate_rates::<A>(&self.arm, q, dq, &mut state.frames, &mut state.jacobian, jacobian_dot);
+        Ok(rates.map(|(ee, rate)| {
+            state.ee = ee;
+            rate
+        }))
     }
 
     /// The spatial geometric Jacobian (Pinocchio's WORLD frame), rows `[v; w]`: the twist of

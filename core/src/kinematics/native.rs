@@ -287,11 +287,10 @@ impl<A: MotorAlgebra> NativeJoint<A> {
         }
     }
 
-    /// eq. 5's column `W M`, with `W = F Ġ F̃` the joint's world line: `Ġ`'s blades moved by
-    /// the rotor (`R e_k R̃`), then by the translator.
+    /// The joint's world line `W = F Ġ F̃`: `Ġ`'s blades moved by the rotor (`R e_k R̃`), then
+    /// by the translator.
     #[inline(always)]
-    fn column(&self, frame: &NativeFrame<A::Scalar>, ee: &Coeffs<A>) -> Coeffs<A> {
-        let line = const { line_slots(&A::PRODUCTS) };
+    fn world_line(&self, frame: &NativeFrame<A::Scalar>) -> Coeffs<A> {
         let turned = match self.rate.single() {
             Some((slot, beta)) => factored::rotor_sandwich::<A>(&frame.rotor, slot, beta),
             None => {
@@ -303,8 +302,13 @@ impl<A: MotorAlgebra> NativeJoint<A> {
                 sum
             }
         };
-        let world_line = factored::translate_line::<A>(&frame.tau, &turned);
-        sparse::product_on::<A>(&world_line, ee, line, !0, !0)
+        factored::translate_line::<A>(&frame.tau, &turned)
+    }
+
+    /// eq. 5's column `W M`.
+    #[inline(always)]
+    fn column(world_line: &Coeffs<A>, ee: &Coeffs<A>) -> Coeffs<A> {
+        sparse::product_on::<A>(world_line, ee, const { line_slots(&A::PRODUCTS) }, !0, !0)
     }
 }
 
@@ -370,10 +374,34 @@ impl<A: MotorAlgebra> OwnArm<A> for NativeArm<A> {
         let columns = jacobian.as_mut_slice();
         for (i, joint) in arm.joints.iter().enumerate() {
             // eq. 5: ∂M/∂q_i = F_i Ġ_i F̃_i M.
-            let column = joint.column(&frames[i], &ee);
+            let column = NativeJoint::<A>::column(&joint.world_line(&frames[i]), &ee);
             columns[8 * i..8 * (i + 1)].copy_from_slice(&column);
         }
         from_coeffs(&ee)
+    }
+
+    /// The pass with `J̇` (`super::blade_rates`): each world line parked in `J̇`'s column on the
+    /// way up, the rates on the way down.
+    fn evaluate_rates(
+        &self,
+        q: &[A::Scalar],
+        dq: &[A::Scalar],
+        frames: &mut [Self::Frame],
+        jacobian: &mut AnalyticJacobian<A::Scalar>,
+        jacobian_dot: &mut AnalyticJacobian<A::Scalar>,
+    ) -> Option<(A, A)> {
+        let ee = coeffs(&self.pass(q, |i, f| frames[i] = *f).motor::<A>());
+        let mut v = [zero::<A::Scalar>(); 8];
+        for (i, joint) in self.joints.iter().enumerate() {
+            let world_line = joint.world_line(&frames[i]);
+            jacobian.as_mut_slice()[8 * i..8 * (i + 1)].copy_from_slice(&NativeJoint::<A>::column(&world_line, &ee));
+            jacobian_dot.as_mut_slice()[8 * i..8 * (i + 1)].copy_from_slice(&world_line);
+            for (v, w) in v.iter_mut().zip(world_line) {
+                *v += dq[i] * w;
+            }
+        }
+        let rate = super::blade_rates::rates_from_lines::<A>(jacobian, dq, &v, jacobian_dot);
+        Some((from_coeffs(&ee), rate))
     }
 
     fn motor(frame: &Self::Frame) -> A {

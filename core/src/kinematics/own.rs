@@ -11,10 +11,10 @@
 //! }
 //! ```
 
-use super::{AnalyticJacobian, NativeArm};
+use super::{AnalyticJacobian, NativeArm, Rates};
 use crate::robot::{ArmModel, Pose};
-use crate::space::{CdtsError, CdtsState, DualArm};
-use cdts_algebra::{MotorAlgebra, Native, RigidMotion};
+use crate::space::{CdtsError, CdtsRateState, CdtsState, DualArm};
+use cdts_algebra::{LogConvention, MotorAlgebra, Native, RigidMotion};
 use nalgebra::{Matrix3, Vector3};
 use std::fmt::Debug;
 
@@ -34,6 +34,19 @@ pub trait OwnArm<A: RigidMotion>: Clone + Debug + Send + Sync {
     /// Every joint frame, the analytic Jacobian and the end-effector motor of a checked
     /// configuration.
     fn evaluate(&self, q: &[A::Scalar], frames: &mut [Self::Frame], jacobian: &mut AnalyticJacobian<A::Scalar>) -> A;
+    /// [`OwnArm::evaluate`] with `J̇` along the joint velocities `dq` (into `jacobian_dot`),
+    /// returning `M` and `Ṁ`, by the representation's own formula. `None` (the default): it has
+    /// none, and the pass runs over dual numbers instead ([`super::ChainRates::evaluate_dual`]).
+    fn evaluate_rates(
+        &self,
+        _q: &[A::Scalar],
+        _dq: &[A::Scalar],
+        _frames: &mut [Self::Frame],
+        _jacobian: &mut AnalyticJacobian<A::Scalar>,
+        _jacobian_dot: &mut AnalyticJacobian<A::Scalar>,
+    ) -> Option<(A, A)> {
+        None
+    }
     /// A joint frame as an element of `A`.
     fn motor(frame: &Self::Frame) -> A;
     /// A joint frame's rotation matrix and position.
@@ -53,6 +66,19 @@ pub trait OwnKinematics: RigidMotion {
     fn relative_absolute(arms: &DualArm<Self, Native>, state: &mut CdtsState<Self, Native>) -> Result<(), CdtsError> {
         crate::space::composed_relative_absolute(arms, state)
     }
+
+    /// eq. 6-10 differentiated for the native backend: `Jr`, `J̇r`, `Ja`, `J̇a` and the motors'
+    /// rates from both arms' `M`, `Ṁ`, `J`, `J̇` in `state`. `None` (the default): the CDTS runs
+    /// over dual numbers instead ([`crate::space::CdtsRates::evaluate_dual`]).
+    fn relative_absolute_rates(
+        _convention: LogConvention,
+        _state: &mut CdtsRateState<Self, Native>,
+    ) -> Option<Result<(), CdtsError>>
+    where
+        Self: Rates,
+    {
+        None
+    }
 }
 
 /// Every 8-blade motor algebra runs its own blade-sparse kernels.
@@ -62,6 +88,17 @@ impl<A: MotorAlgebra> OwnKinematics for A {
     #[inline]
     fn relative_absolute(arms: &DualArm<A, Native>, state: &mut CdtsState<A, Native>) -> Result<(), CdtsError> {
         crate::space::blade_relative_absolute(arms, state)
+    }
+
+    #[inline]
+    fn relative_absolute_rates(
+        convention: LogConvention,
+        state: &mut CdtsRateState<A, Native>,
+    ) -> Option<Result<(), CdtsError>>
+    where
+        A: Rates,
+    {
+        crate::space::blade_relative_absolute_rates(convention, state)
     }
 }
 
@@ -91,6 +128,18 @@ impl super::KinematicsBackend for Native {
         jacobian: &mut AnalyticJacobian<A::Scalar>,
     ) -> A {
         arm.evaluate(q, frames, jacobian)
+    }
+
+    #[inline]
+    fn evaluate_rates<A: OwnKinematics>(
+        arm: &Self::Arm<A>,
+        q: &[A::Scalar],
+        dq: &[A::Scalar],
+        frames: &mut [Self::Frame<A>],
+        jacobian: &mut AnalyticJacobian<A::Scalar>,
+        jacobian_dot: &mut AnalyticJacobian<A::Scalar>,
+    ) -> Option<(A, A)> {
+        arm.evaluate_rates(q, dq, frames, jacobian, jacobian_dot)
     }
 
     fn motor<A: OwnKinematics>(frame: &Self::Frame<A>) -> A {

@@ -1,10 +1,14 @@
 //! Time derivatives of the kinematics along a motion: `J̇ = Σ_k q̇_k ∂J/∂q_k` of the analytic
 //! Jacobian (eq. 5) and of the geometric Jacobians in the three frames.
 //!
-//! The pass is the chain's own, written once over [`RigidMotion`](cdts_algebra::RigidMotion),
-//! run over dual numbers at `q + ε q̇` ([`cdts_algebra::dual`]): each algebra's own product, exp
-//! and chart, each backend's own pass, and the derivative exact to rounding (no step size). The
-//! value parts are the `f64` pass's results to the last bit.
+//! Two ways, each checking the other:
+//! - the backend's own formula where it has one ([`KinematicsBackend::evaluate_rates`]): the
+//!   native backend of every 8-blade motor algebra runs `J̇_i = V_{<i} J_i + W_i U_i` in the
+//!   algebra's own products, fused with its pass (`blade_rates.rs`);
+//! - the chain's own pass, written once over [`RigidMotion`](cdts_algebra::RigidMotion), run over
+//!   dual numbers at `q + ε q̇` ([`cdts_algebra::dual`], [`ChainRates::evaluate_dual`]): each
+//!   algebra's own product, exp and chart, each backend's own pass, and the derivative exact to
+//!   rounding (no step size). Any other representation, and the canonical backend, take it.
 //!
 //! ```
 //! use cdts_algebra::RigidMotion;
@@ -80,9 +84,12 @@ pub(crate) fn check_velocity(dq: &[f64], dof: usize) -> Result<(), KinematicsErr
     }
 }
 
-/// A chain evaluated along a motion: its pass over dual numbers ([`Chain::rates`]).
+/// A chain evaluated along a motion: its backend's own `J̇` where it has one (the native
+/// backend of an 8-blade motor algebra: `blade_rates.rs`), else its pass over dual
+/// numbers ([`Chain::rates`]).
 #[derive(Clone, Debug)]
 pub struct ChainRates<A: Rates, B: KinematicsBackend = Native> {
+    plain: Chain<A, B>,
     chain: Chain<A::Dual, B>,
 }
 
@@ -90,8 +97,11 @@ pub struct ChainRates<A: Rates, B: KinematicsBackend = Native> {
 /// derivatives. Reuse it across calls (no allocation).
 #[derive(Clone, Debug)]
 pub struct ChainRateState<A: Rates, B: KinematicsBackend = Native> {
-    /// The pass over dual numbers (frames, `M + ε Ṁ`, `J + ε J̇`).
+    /// The pass over dual numbers (frames, `M + ε Ṁ`, `J + ε J̇`), filled by
+    /// [`ChainRates::evaluate_dual`] (and by [`ChainRates::evaluate`] when the backend has no
+    /// `J̇` of its own).
     pub dual: ChainState<A::Dual, B>,
+    plain: ChainState<A, B>,
     q: Vec<Dual>,
     /// The end-effector motor `M`.
     pub ee: A,
@@ -101,13 +111,14 @@ pub struct ChainRateState<A: Rates, B: KinematicsBackend = Native> {
     pub jacobian: AnalyticJacobian<f64>,
     /// Its time derivative `J̇`.
     pub jacobian_dot: AnalyticJacobian<f64>,
+    along: AnalyticJacobian<Dual>,
     twist: Matrix6xX<Dual>,
 }
 
 impl<A: Rates, B: KinematicsBackend> Chain<A, B> {
-    /// The same arm and backend over dual numbers, for time derivatives ([`ChainRates`]).
+    /// The same arm and backend along a motion, for time derivatives ([`ChainRates`]).
     pub fn rates(&self) -> ChainRates<A, B> {
-        ChainRates { chain: Chain::new(self.model().clone(), self.base_pose()) }
+        ChainRates { plain: self.clone(), chain: Chain::new(self.model().clone(), self.base_pose()) }
     }
 }
 
@@ -127,21 +138,49 @@ impl<A: Rates, B: KinematicsBackend> ChainRates<A, B> {
         let n = self.dof();
         ChainRateState {
             dual: self.chain.state(),
+            plain: self.plain.state(),
             q: vec![Dual::from(0.0); n],
             ee: A::identity(),
             ee_rate: A::identity(),
             jacobian: zero_jacobian::<A>(n),
             jacobian_dot: zero_jacobian::<A>(n),
+            along: zero_jacobian::<A::Dual>(n),
             twist: Matrix6xX::zeros(n),
         }
     }
 
-    /// The kinematics at `q` moving at `dq`: `M`, `Ṁ`, `J` and `J̇` into `state`.
-    pub fn evaluate(&self, q: &[f64], dq: &[f64], state: &mut ChainRateState<A, B>) -> Result<(), KinematicsError> {
+    fn check(&self, q: &[f64], dq: &[f64]) -> Result<(), KinematicsError> {
         check_velocity(dq, self.dof())?;
         if q.len() != self.dof() {
             return Err(KinematicsError::Dimension { expected: self.dof(), found: q.len() });
         }
+        Ok(())
+    }
+
+    /// The kinematics at `q` moving at `dq`: `M`, `Ṁ`, `J` and `J̇` into `state`, by the
+    /// backend's own `J̇` where it has one ([`KinematicsBackend::evaluate_rates`]), else over dual
+    /// numbers.
+    pub fn evaluate(&self, q: &[f64], dq: &[f64], state: &mut ChainRateState<A, B>) -> Result<(), KinematicsError> {
+        self.check(q, dq)?;
+        match self.plain.evaluate_rates(q, dq, &mut state.plain, &mut state.jacobian_dot)? {
+            Some(rate) => {
+                (state.ee, state.ee_rate) = (state.plain.ee, rate);
+                state.jacobian.copy_from(&state.plain.jacobian);
+                Ok(())
+            }
+            None => self.evaluate_dual(q, dq, state),
+        }
+    }
+
+    /// [`ChainRates::evaluate`] by the pass over dual numbers, whatever the backend, filling
+    /// [`ChainRateState::dual`] too (every frame with its rate).
+    pub fn evaluate_dual(
+        &self,
+        q: &[f64],
+        dq: &[f64],
+        state: &mut ChainRateState<A, B>,
+    ) -> Result<(), KinematicsError> {
+        self.check(q, dq)?;
         along_into(q, dq, &mut state.q);
         self.chain.evaluate(&state.q, &mut state.dual)?;
         state.ee = A::value_of(&state.dual.ee);
@@ -151,11 +190,19 @@ impl<A: Rates, B: KinematicsBackend> ChainRates<A, B> {
     }
 }
 
+/// `x + ε ẋ` of an analytic Jacobian, into `out` (same shape).
+pub(crate) fn join_dual(value: &AnalyticJacobian<f64>, rate: &AnalyticJacobian<f64>, out: &mut AnalyticJacobian<Dual>) {
+    for ((o, &v), &r) in out.iter_mut().zip(value.iter()).zip(rate.iter()) {
+        *o = Dual::new(v, r);
+    }
+}
+
 impl<A: Rates, B: KinematicsBackend> ChainRateState<A, B> {
     /// The time derivative of the geometric Jacobian in `frame` (6 x n, rows `[v; ω]`, as
     /// [`twist_jacobian_into`]) into `out`: Pinocchio's `getFrameJacobianTimeVariation`.
     pub fn twist_jacobian_derivative_into(&mut self, frame: TwistFrame, out: &mut Matrix6xX<f64>) {
-        twist_jacobian_into(&self.dual.ee, &self.dual.jacobian, frame, &mut self.twist);
+        join_dual(&self.jacobian, &self.jacobian_dot, &mut self.along);
+        twist_jacobian_into(&A::dual_of(&self.ee, &self.ee_rate), &self.along, frame, &mut self.twist);
         if out.ncols() != self.twist.ncols() {
             *out = Matrix6xX::zeros(self.twist.ncols());
         }

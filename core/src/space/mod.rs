@@ -12,15 +12,17 @@
 
 use crate::kinematics::{
     twist_jacobian_into, zero_jacobian, AnalyticJacobian, Chain, ChainState, KinematicsBackend, KinematicsError,
-    OwnKinematics, TwistFrame,
+    OwnKinematics, Rates, TwistFrame,
 };
 use cdts_algebra::{AlgebraError, Backend, LogConvention, MotorChart, Native};
 use nalgebra::Matrix6xX;
 use std::fmt;
 
+mod blade_rates;
 mod canonical;
 mod native;
 mod rates;
+pub use blade_rates::blade_relative_absolute_rates;
 pub use native::{blade_relative_absolute, composed_relative_absolute};
 pub use rates::{CdtsRateState, CdtsRates};
 
@@ -32,6 +34,17 @@ pub trait CdtsBackend: KinematicsBackend {
         arms: &DualArm<A, Self>,
         state: &mut CdtsState<A, Self>,
     ) -> Result<(), CdtsError>;
+
+    /// eq. 6-10 differentiated by this backend's own formula: `Jr`, `J̇r`, `Ja`, `J̇a` and the
+    /// motors' rates into `state`, whose arms' `M`, `Ṁ`, `J` and `J̇` are evaluated. `None` (the
+    /// default): the backend has none, and the CDTS runs over dual numbers
+    /// ([`CdtsRates::evaluate_dual`]).
+    fn relative_absolute_rates<A: Rates>(
+        _convention: LogConvention,
+        _state: &mut CdtsRateState<A, Self>,
+    ) -> Option<Result<(), CdtsError>> {
+        None
+    }
 }
 
 /// Why a CDTS evaluation failed.

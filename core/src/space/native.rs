@@ -3,10 +3,10 @@
 //! below for any representation, the same step with the blade-sparse absolute chain for an
 //! 8-blade motor algebra.
 
-use super::{CdtsBackend, CdtsError, CdtsState, DualArm};
-use crate::kinematics::{column_rate, set_column_rate, OwnKinematics};
+use super::{CdtsBackend, CdtsError, CdtsRateState, CdtsState, DualArm};
+use crate::kinematics::{column_rate, set_column_rate, OwnKinematics, Rates};
 use cdts_algebra::sparse::ExpLogChain;
-use cdts_algebra::{lit, Coefficients, MotorAlgebra, Native};
+use cdts_algebra::{lit, Coefficients, LogConvention, MotorAlgebra, Native};
 use cdts_algebra::{CoefficientVector, ExpJacobianOf, LogJacobianOf};
 
 impl CdtsBackend for Native {
@@ -17,27 +17,50 @@ impl CdtsBackend for Native {
     ) -> Result<(), CdtsError> {
         A::relative_absolute(arms, state)
     }
+
+    #[inline]
+    fn relative_absolute_rates<A: Rates>(
+        convention: LogConvention,
+        state: &mut CdtsRateState<A, Self>,
+    ) -> Option<Result<(), CdtsError>> {
+        A::relative_absolute_rates(convention, state)
+    }
 }
 
-/// The motors of eq. 6 and 8 into `state` — `Mr = ±M̃2 M1` in the identity's hemisphere (the
-/// other sheet of the double cover when the relative rotation exceeds π), `Mr^½`, `Ma` — and
-/// what their Jacobians need: whether `Mr` is the antipode of `M̃2 M1`, and the Jacobians of the
-/// log at `Mr` and of the exp at `½ log Mr`.
+/// The motors of eq. 6 and 8 — `Mr = ±M̃2 M1` in the identity's hemisphere (the other sheet of
+/// the double cover when the relative rotation exceeds π), `Mr^½`, `Ma` — and what their
+/// Jacobians need: whether `Mr` is the antipode of `M̃2 M1`, and the Jacobians of the log at `Mr`
+/// and of the exp at `½ log Mr`.
+pub(crate) struct RelativeMotors<A: OwnKinematics> {
+    pub relative: A,
+    pub half: A,
+    pub absolute: A,
+    pub flip: bool,
+    pub log_jacobian: LogJacobianOf<A>,
+    pub exp_jacobian: ExpJacobianOf<A>,
+}
+
+impl<A: OwnKinematics> RelativeMotors<A> {
+    /// eq. 6 and 8 for the end-effector motors `m1` and `m2`.
+    pub(crate) fn of(m1: &A, m2: &A, convention: LogConvention) -> Result<Self, CdtsError> {
+        let raw = m2.reverse().compose(m1);
+        let flip = raw.hemisphere() < nalgebra::zero::<A::Scalar>();
+        let relative = if flip { raw.antipode() } else { raw };
+        relative.check_loggable("log").map_err(CdtsError::relative)?;
+        let (log, log_jacobian) = relative.log_with_jacobian_unchecked(convention);
+        let (half, exp_jacobian) = A::exp_with_jacobian(&(log * lit::<A::Scalar>(0.5)), convention);
+        Ok(RelativeMotors { relative, half, absolute: m2.compose(&half), flip, log_jacobian, exp_jacobian })
+    }
+}
+
+/// [`RelativeMotors::of`] the state's arms, its motors stored.
 fn relative_motors<A: OwnKinematics>(
     arms: &DualArm<A, Native>,
     state: &mut CdtsState<A, Native>,
 ) -> Result<(bool, LogJacobianOf<A>, ExpJacobianOf<A>), CdtsError> {
-    let (m1, m2) = (state.arm1.ee, state.arm2.ee);
-    let raw = m2.reverse().compose(&m1);
-    let flip = raw.hemisphere() < nalgebra::zero::<A::Scalar>();
-    let relative = if flip { raw.antipode() } else { raw };
-    state.relative = relative;
-    relative.check_loggable("log").map_err(CdtsError::relative)?;
-    let (log, log_jacobian) = relative.log_with_jacobian_unchecked(arms.convention);
-    let (half, exp_jacobian) = A::exp_with_jacobian(&(log * lit::<A::Scalar>(0.5)), arms.convention);
-    state.half_relative = half;
-    state.absolute = m2.compose(&half);
-    Ok((flip, log_jacobian, exp_jacobian))
+    let r = RelativeMotors::of(&state.arm1.ee, &state.arm2.ee, arms.convention)?;
+    (state.relative, state.half_relative, state.absolute) = (r.relative, r.half, r.absolute);
+    Ok((r.flip, r.log_jacobian, r.exp_jacobian))
 }
 
 /// eq. 6-10 composed from the representation's own operations and their rates, for any
