@@ -133,6 +133,8 @@ fn the_plate_a_hand_holds_is_the_reference_plate_and_closes_its_weld() {
     }
     let q = numbers(&data["samples"][0]["q"]);
     assert!(matches!(cc.plate_state(0, &q[..7], &[0.0; 6]), Err(ClosedChainError::Arm { arm: 0, .. })));
+    assert_eq!(cc.plate_state(2, &q[..7], &[0.0; 7]), Err(ClosedChainError::ArmIndex { found: 2 }));
+    assert_eq!(cc.plate_pose(7, &q[..7]).map(|_| ()), Err(ClosedChainError::ArmIndex { found: 7 }));
 }
 
 #[test]

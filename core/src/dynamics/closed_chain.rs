@@ -104,6 +104,11 @@ pub enum ClosedChainError {
         /// The Cholesky pivot that vanished (0..12).
         index: usize,
     },
+    /// An arm index other than 0 or 1.
+    ArmIndex {
+        /// The index given.
+        found: usize,
+    },
 }
 
 impl fmt::Display for ClosedChainError {
@@ -119,11 +124,20 @@ impl fmt::Display for ClosedChainError {
                 f,
                 "the welds' Schur complement is singular (pivot {index}): an arm is at a singularity and cannot follow the plate"
             ),
+            ClosedChainError::ArmIndex { found } => write!(f, "arm: expected 0 or 1, found {found}"),
         }
     }
 }
 
 impl std::error::Error for ClosedChainError {}
+
+/// `arm` if it names one of the two arms.
+fn arm_index(arm: usize) -> Result<usize, ClosedChainError> {
+    match arm {
+        0 | 1 => Ok(arm),
+        found => Err(ClosedChainError::ArmIndex { found }),
+    }
+}
 
 /// Two arms and a plate welded to both end effectors.
 #[derive(Clone, Debug)]
@@ -269,7 +283,7 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
 
     /// The plate's pose that hand `arm` (0 or 1) holds at `q` (the closure: `X = H_k G_k⁻¹`).
     pub fn plate_pose(&self, arm: usize, q_arm: &[f64]) -> Result<Pose, ClosedChainError> {
-        let k = arm.min(1);
+        let k = arm_index(arm)?;
         let m = self.arms[k].chain().forward(q_arm).map_err(|e| ClosedChainError::Arm { arm: k, error: e.into() })?;
         let (r, t) = m.to_rotation_translation();
         let hand = Pose {
@@ -285,7 +299,7 @@ impl<A: OwnKinematics<Scalar = f64>, B: KinematicsBackend> ClosedChain<A, B> {
     /// [`plate_pose`](Self::plate_pose), the hand's angular velocity, and its centre's velocity
     /// `v_c = v_hand + ω × (c - p_hand)`. This is a state that satisfies that hand's weld.
     pub fn plate_state(&self, arm: usize, q_arm: &[f64], v_arm: &[f64]) -> Result<PlateState, ClosedChainError> {
-        let k = arm.min(1);
+        let k = arm_index(arm)?;
         let fail = |e: crate::kinematics::KinematicsError| ClosedChainError::Arm { arm: k, error: e.into() };
         let chain = self.arms[k].chain();
         crate::kinematics::check_velocity(v_arm, q_arm.len()).map_err(fail)?;
