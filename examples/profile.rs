@@ -2,8 +2,8 @@
 //! repeatably on a noisy machine): `valgrind --tool=callgrind target/release/examples/profile
 //! <kernel> <algebra> <iterations> [native|canonical]` (kernel `fk`, `jacobian`, `cdts`,
 //! `cdts_with_rates` or `cdts_with_rates_dual`, the same over dual numbers), or `x mpc
-//! <iterations>`, `x pointpair <iterations>`; instructions per call = (total - setup) /
-//! iterations.
+//! <iterations>`, `x pointpair <iterations>`, `x closed_chain <iterations>` (DQ); instructions
+//! per call = (total - setup) / iterations.
 
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
@@ -51,6 +51,16 @@ fn main() -> Result<(), String> {
             let mut fixture = cdts::bench::MpcFixture::new(&arms, &phases.hold, phases.rows(14));
             for _ in 0..iterations {
                 black_box(fixture.step());
+            }
+            Ok(())
+        }
+        "closed_chain" => {
+            // Closed-chain forward dynamics of two Pandas and the plate (the
+            // `closed_chain_forward_dynamics` kernel).
+            let (cc, q, v, tau, plate) = cdts::bench::closed_chain_fixture::<DualQuaternion<f64>, B>()?;
+            let mut s = cc.state();
+            for _ in 0..iterations {
+                drop(black_box(cc.forward(black_box(&q), &v, &tau, &plate, &mut s)));
             }
             Ok(())
         }

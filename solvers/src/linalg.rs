@@ -3,6 +3,25 @@
 
 use nalgebra::{DMatrix, DVector};
 
+/// Runs `$body` with the size `$n` as the constant `$N` when it is one of the small sizes of a
+/// robot's matrices (1 to 16: an arm's joints, two 6-D welds), and returns its value: the same
+/// code, its loops' bounds known, unrolled and without bounds checks by the compiler (the results
+/// bit for bit the general size's).
+macro_rules! small_sizes {
+    ($n:expr, $N:ident => $body:expr) => {
+        small_sizes!(@arms $n, $N => $body; 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
+    };
+    (@arms $n:expr, $N:ident => $body:expr; $($k:literal)*) => {
+        match $n {
+            $($k => {
+                const $N: usize = $k;
+                return $body;
+            })*
+            _ => {}
+        }
+    };
+}
+
 /// `aᵀ b` with four partial sums: the additions of one long chain wait on each other, four
 /// independent chains keep the adder busy (and map onto packed instructions).
 #[inline]
@@ -91,15 +110,21 @@ pub struct NotPositiveDefinite {
 /// matrix a few times rather than once per pivot.
 pub fn cholesky_upper(m: &mut DMatrix<f64>, threshold: f64) -> Result<(), NotPositiveDefinite> {
     let n = m.nrows();
+    small_sizes!(n, N => factor_blocks(m.as_mut_slice(), N, threshold));
+    factor_blocks(m.as_mut_slice(), n, threshold)
+}
+
+/// [`cholesky_upper`] of the `n x n` column-major `m`.
+#[inline(always)]
+fn factor_blocks(m: &mut [f64], n: usize, threshold: f64) -> Result<(), NotPositiveDefinite> {
     // U_ki = (M_ki - Σ_{p<k} U_pk U_pi) / U_kk for k < i, U_ii = sqrt(M_ii - Σ_{p<i} U_pi²): the
     // same dot products in any order of (block, column, pivot) that has U_pk before U_ki.
     for k0 in (0..n).step_by(CHOLESKY_BLOCK) {
         let k1 = (k0 + CHOLESKY_BLOCK).min(n);
         for i in k0..n {
-            let (done, rest) = m.as_mut_slice().split_at_mut(i * n);
+            let (done, rest) = m.split_at_mut(i * n);
             let column_i = &mut rest[..n];
-            for k in k0..k1.min(i) {
-                let column_k = &done[k * n..k * n + n];
+            for (k, column_k) in (k0..k1.min(i)).zip(done.chunks_exact(n).skip(k0)) {
                 // The reciprocal does not wait on column i's dot products: its division overlaps
                 // them, and the chain of entries waits only on a multiplication.
                 let reciprocal = 1.0 / column_k[k];
@@ -120,7 +145,13 @@ pub fn cholesky_upper(m: &mut DMatrix<f64>, threshold: f64) -> Result<(), NotPos
 /// Solves `Uᵀ U x = b` in place (`b` becomes `x`) with the factor of [`cholesky_upper`].
 pub fn cholesky_upper_solve(u: &DMatrix<f64>, b: &mut [f64]) {
     let n = u.nrows();
-    let u = u.as_slice();
+    small_sizes!(n, N => solve(u.as_slice(), N, b));
+    solve(u.as_slice(), n, b)
+}
+
+/// [`cholesky_upper_solve`] with the `n x n` factor `u`.
+#[inline(always)]
+fn solve(u: &[f64], n: usize, b: &mut [f64]) {
     // Uᵀ y = b: y_i = (b_i - Σ_{p<i} U_pi y_p) / U_ii, column i of U.
     for i in 0..n {
         let mut s = b[i];
@@ -146,12 +177,17 @@ pub fn cholesky_upper_solve(u: &DMatrix<f64>, b: &mut [f64]) {
 pub fn cholesky_upper_solve_columns(u: &DMatrix<f64>, b: &mut DMatrix<f64>) {
     let (n, k) = (u.nrows(), b.ncols());
     debug_assert_eq!(b.nrows(), n);
-    let u = u.as_slice();
-    let b = b.as_mut_slice();
+    small_sizes!(n, N => solve_columns(u.as_slice(), N, k, b.as_mut_slice()));
+    solve_columns(u.as_slice(), n, k, b.as_mut_slice())
+}
+
+/// [`cholesky_upper_solve_columns`] with the `n x n` factor `u` and `k` columns in `b`.
+#[inline(always)]
+fn solve_columns(u: &[f64], n: usize, k: usize, b: &mut [f64]) {
+    let (u, b) = (&u[..n * n], &mut b[..n * k]);
     for i in 0..n {
         let column = &u[i * n..i * n + i];
-        for c in 0..k {
-            let x = &mut b[c * n..c * n + n];
+        for x in b.chunks_exact_mut(n) {
             let mut s = x[i];
             for (upi, bp) in column.iter().zip(&x[..i]) {
                 s -= upi * bp;
@@ -160,8 +196,7 @@ pub fn cholesky_upper_solve_columns(u: &DMatrix<f64>, b: &mut DMatrix<f64>) {
         }
     }
     for i in (0..n).rev() {
-        for c in 0..k {
-            let x = &mut b[c * n..c * n + n];
+        for x in b.chunks_exact_mut(n) {
             let mut s = x[i];
             for p in i + 1..n {
                 s -= u[p * n + i] * x[p];
@@ -261,6 +296,33 @@ mod tests {
                 cholesky_solve(&a, &mut single);
                 assert!((0..n).all(|i| single[i].to_bits() == many[i * 3 + c].to_bits()), "n = {n}, system {c}");
             }
+        }
+    }
+
+    /// The small sizes' unrolled code (1 to 16) computes what the general code does, bit for bit:
+    /// the factor, one solve and a solve of several columns.
+    #[test]
+    fn small_sizes_are_the_general_code() {
+        for n in 1..=18 {
+            let j = DMatrix::from_fn(n + 2, n, |i, k| ((i * 5 + k * 11) as f64 * 0.29).cos() + (i == k) as u8 as f64);
+            let mut a = DMatrix::zeros(n, n);
+            normal_matrix(&j, &mut a);
+            let mut general = a.clone();
+            factor_blocks(general.as_mut_slice(), std::hint::black_box(n), 0.0).unwrap();
+            cholesky_upper(&mut a, 0.0).unwrap();
+            let bits = |m: &[f64]| m.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(a.as_slice()), bits(general.as_slice()), "factor, n = {n}");
+            let b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+            let (mut x, mut y) = (b.clone(), b.clone());
+            cholesky_upper_solve(&a, &mut x);
+            solve(a.as_slice(), std::hint::black_box(n), &mut y);
+            assert_eq!(bits(&x), bits(&y), "solve, n = {n}");
+            let columns = DMatrix::from_fn(n, 4, |i, c| ((i + 3 * c) as f64).cos());
+            let mut many = columns.clone();
+            let mut reference = columns.clone();
+            cholesky_upper_solve_columns(&a, &mut many);
+            solve_columns(a.as_slice(), std::hint::black_box(n), 4, reference.as_mut_slice());
+            assert_eq!(bits(many.as_slice()), bits(reference.as_slice()), "columns, n = {n}");
         }
     }
 }
