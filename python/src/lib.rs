@@ -2,6 +2,7 @@
 //! arrays (see python/README.md). The classes are thin: each call parses its arguments as
 //! `cdts eval` does, runs the Rust kernel, and hands its buffers to numpy without a copy.
 
+mod algebras;
 mod arm;
 mod chain;
 mod closed_chain;
@@ -11,6 +12,7 @@ mod instances;
 mod kernel;
 mod kernels;
 mod options;
+mod poses;
 mod solve;
 mod tasks;
 
@@ -117,6 +119,17 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(view_page, m)?)?;
     m.add_function(wrap_pyfunction!(schema, m)?)?;
     m.add_function(wrap_pyfunction!(urdf_tree, m)?)?;
+    m.add_class::<algebras::dq::Dq>()?;
+    for f in [
+        wrap_pyfunction!(algebras::dq::cross, m)?,
+        wrap_pyfunction!(algebras::dq::dot, m)?,
+        wrap_pyfunction!(algebras::dq::is_unit, m)?,
+        wrap_pyfunction!(algebras::dq::is_pure, m)?,
+        wrap_pyfunction!(algebras::dq::is_quaternion, m)?,
+    ] {
+        m.add_function(f)?;
+    }
+    m.add("DQ_threshold", algebras::dq::THRESHOLD)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The built-in Panda's URDF, for scenes built around the same model (the MuJoCo example).
     m.add("PANDA_URDF", cdts_core::robot::PANDA_URDF)?;

@@ -1,0 +1,38 @@
+//! The algebras as Python objects (`cdts.dq`, `cdts.cga`, `cdts.pga`), each over the project's
+//! own implementation of its products, exp and log.
+
+pub mod dq;
+
+use nalgebra::{Dim, Matrix, RawStorage};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyFloat, PyInt};
+
+pub use crate::poses::homogeneous;
+
+/// A real number: a Python `int` or `float`, or a numpy integer or floating scalar (`None` for
+/// a bool, a sequence, or anything else).
+pub fn number(obj: &Bound<'_, PyAny>) -> Option<f64> {
+    if obj.is_instance_of::<PyBool>() {
+        return None;
+    }
+    if obj.is_instance_of::<PyFloat>() || obj.is_instance_of::<PyInt>() {
+        return obj.extract().ok();
+    }
+    // numpy's scalars (np.float32, np.int64, ...): zero-dimensional, of a real kind.
+    let kind: Option<String> = obj.getattr("dtype").and_then(|d| d.getattr("kind")).and_then(|k| k.extract()).ok();
+    let scalar = obj.getattr("ndim").and_then(|n| n.extract::<usize>()).ok() == Some(0);
+    match (kind.as_deref(), scalar) {
+        (Some("f" | "i" | "u"), true) => obj.call_method0("__float__").and_then(|f| f.extract()).ok(),
+        _ => None,
+    }
+}
+
+/// A matrix as a numpy array of its shape (row-major).
+pub fn matrix<'py, R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
+    py: Python<'py>,
+    m: &Matrix<f64, R, C, S>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let (rows, cols) = m.shape();
+    let data: Vec<f64> = (0..rows).flat_map(|i| (0..cols).map(move |j| m[(i, j)])).collect();
+    crate::convert::array(py, &data, &[rows, cols])
+}
