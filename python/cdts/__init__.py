@@ -12,7 +12,7 @@ command line. Names follow ``cdts eval`` and the Rust API (``M1 M2 Mr Ma``, ``J1
 ((8,), (8, 14), (10,))
 """
 
-from . import dq
+from . import cga, dq, pga
 from ._cdts import PANDA_URDF, Chain, ClosedChain, DualArm, Dynamics, Mpc, Result, Task, __version__, residual, schema, solve, urdf_tree, view_page
 
-__all__ = ["dq", "PANDA_URDF", "Chain", "ClosedChain", "DualArm", "Dynamics", "Mpc", "Result", "Task", "__version__", "residual", "schema", "solve", "urdf_tree", "view_page"]
+__all__ = ["cga", "dq", "pga", "PANDA_URDF", "Chain", "ClosedChain", "DualArm", "Dynamics", "Mpc", "Result", "Task", "__version__", "residual", "schema", "solve", "urdf_tree", "view_page"]

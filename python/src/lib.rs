@@ -129,6 +129,8 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     ] {
         m.add_function(f)?;
     }
+    algebras::cga::register(m)?;
+    algebras::pga::register(m)?;
     m.add("DQ_threshold", algebras::dq::THRESHOLD)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The built-in Panda's URDF, for scenes built around the same model (the MuJoCo example).

@@ -456,11 +456,19 @@ impl Dq {
     }
 
     /// The 4 x 4 homogeneous matrix of a unit dual quaternion (numpy).
-    // A Python method takes `&self`, whatever clippy expects of a `to_*` on a `Copy` type.
-    #[allow(clippy::wrong_self_convention)]
     fn to_matrix<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         self.require_unit("to_matrix")?;
         super::homogeneous(py, &self.0)
+    }
+
+    /// The same element as a CGA motor (`cdts.cga.Motor`, the isomorphism).
+    fn to_cga(&self) -> super::cga::CgaMotor {
+        super::cga::CgaMotor(super::motor::mapped(&self.0))
+    }
+
+    /// The same element as a PGA motor (`cdts.pga.Motor`, the isomorphism).
+    fn to_pga(&self) -> super::pga::PgaMotor {
+        super::pga::PgaMotor(super::motor::mapped(&self.0))
     }
 
     fn __getnewargs__(&self) -> (Vec<f64>,) {

@@ -1,7 +1,13 @@
 //! The algebras as Python objects (`cdts.dq`, `cdts.cga`, `cdts.pga`), each over the project's
 //! own implementation of its products, exp and log.
 
+// A Python method takes `&self`: the `to_*` conversions of these `Copy` classes too.
+#![allow(clippy::wrong_self_convention)]
+
+pub mod cga;
 pub mod dq;
+pub mod motor;
+pub mod pga;
 
 use nalgebra::{Dim, Matrix, RawStorage};
 use pyo3::prelude::*;
