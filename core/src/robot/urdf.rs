@@ -316,6 +316,39 @@ fn merge(a: Option<Inertial>, b: Option<Inertial>) -> Option<Inertial> {
     }
 }
 
+/// Where a chain starts in its URDF: the joints from the URDF's root link down to the link
+/// `root` are held still (a bimanual robot's torso, shared by its two arms) and folded into the
+/// first actuated joint's placement, so that the chain's frame stays the URDF root's (its base
+/// pose places that link).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ChainCut {
+    /// The link the chain's actuated joints start below (`None`: the URDF's root, no joint held).
+    pub root: Option<String>,
+    /// Values of joints above `root` (others are held at the URDF's zero), by name.
+    pub locked: Vec<(String, f64)>,
+}
+
+/// A joint a cut chain holds still, and its value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LockedJoint {
+    /// The joint's name in the URDF.
+    pub name: String,
+    /// Its value (rad or m).
+    pub value: f64,
+}
+
+/// The rigid motion of a joint of `kind` about or along `axis` at `value`.
+fn joint_motion(kind: JointKind, axis: &Unit<Vector3<f64>>, value: f64) -> Pose {
+    match kind {
+        JointKind::Revolute => {
+            Pose { rotation: nalgebra::UnitQuaternion::from_axis_angle(axis, value), translation: Vector3::zeros() }
+        }
+        JointKind::Prismatic => {
+            Pose { rotation: nalgebra::UnitQuaternion::identity(), translation: axis.into_inner() * value }
+        }
+    }
+}
+
 impl ArmModel {
     /// The chain of `urdf` from its root link to the link `ee_frame`. Fixed joints are folded
     /// into the next joint's placement (or the tip); every link rigidly attached to a joint's
@@ -323,7 +356,20 @@ impl ArmModel {
     /// the Panda's fingers) is merged into that joint's body.
     pub fn from_urdf_str(urdf: &str, ee_frame: &str) -> Result<Self, ModelError> {
         let description = urdf_xml::parse(urdf)?;
-        Self::from_description(&description, ee_frame)
+        Ok(Self::from_description(&description, ee_frame, &ChainCut::default())?.0)
+    }
+
+    /// The chain of `urdf` from `cut.root` to `ee_frame`, the joints above `cut.root` held at
+    /// `cut.locked`'s values (the URDF's zero otherwise), which are returned in order from the
+    /// URDF's root. Refused: a `cut.root` not on the path to `ee_frame`, a locked joint not above
+    /// it, a value that is not finite or outside the joint's limits.
+    pub fn cut_from_urdf_str(
+        urdf: &str,
+        ee_frame: &str,
+        cut: &ChainCut,
+    ) -> Result<(Self, Vec<LockedJoint>), ModelError> {
+        let description = urdf_xml::parse(urdf)?;
+        Self::from_description(&description, ee_frame, cut)
     }
 
     /// As [`ArmModel::from_urdf_str`], reading a file of at most [`URDF_SIZE_LIMIT`] bytes.
@@ -341,7 +387,11 @@ impl ArmModel {
         Self::from_urdf_str(&text, ee_frame)
     }
 
-    fn from_description(d: &Description, ee_frame: &str) -> Result<Self, ModelError> {
+    fn from_description(
+        d: &Description,
+        ee_frame: &str,
+        cut: &ChainCut,
+    ) -> Result<(Self, Vec<LockedJoint>), ModelError> {
         let tree = Tree::new(d)?;
         if !tree.link.contains_key(ee_frame) {
             return Err(ModelError::UnknownFrame {
@@ -358,6 +408,8 @@ impl ArmModel {
         }
         path.reverse();
         let root = link.to_string();
+        let held = held_prefix(&path, &root, ee_frame, cut)?;
+        let mut locked = vec![];
 
         let mut joints: Vec<Joint> = vec![];
         // Pose of the current link in the current joint frame (or the root frame).
@@ -371,6 +423,11 @@ impl ArmModel {
             };
             match kind {
                 None => pending = pending.compose(&j.origin),
+                Some(kind) if locked.len() < held.len() && held[locked.len()].0 == j.name => {
+                    let value = held[locked.len()].1;
+                    pending = pending.compose(&j.origin).compose(&joint_motion(kind, &unit_axis(j.axis), value));
+                    locked.push(LockedJoint { name: j.name.clone(), value });
+                }
                 Some(kind) => {
                     let axis = unit_axis(j.axis);
                     let limit = j.limit.unwrap_or(urdf_xml::LimitElement {
@@ -401,14 +458,66 @@ impl ArmModel {
         // Each joint's body: its child link and everything rigidly attached to it, on the path to
         // the end effector or off it (the Panda's hand and fingers, finger joints locked at 0),
         // up to the next actuated joint of the chain.
-        let actuated: Vec<&JointElement> = path.iter().copied().filter(|j| j.kind != "fixed").collect();
+        let is_held = |j: &JointElement| held.iter().any(|(name, _)| *name == j.name);
+        let actuated: Vec<&JointElement> = path.iter().copied().filter(|j| j.kind != "fixed" && !is_held(j)).collect();
         let mut warnings = vec![];
         for (i, joint) in joints.iter_mut().enumerate() {
             let next = actuated.get(i + 1).map(|j| j.name.as_str());
             joint.inertial = tree.subtree_inertial(&actuated[i].child, next, &Pose::identity(), &mut warnings);
         }
-        Ok(ArmModel { name: d.name.clone(), root, ee_frame: ee_frame.to_string(), joints, tip: pending, warnings })
+        let model =
+            ArmModel { name: d.name.clone(), root, ee_frame: ee_frame.to_string(), joints, tip: pending, warnings };
+        Ok((model, locked))
     }
+}
+
+/// The movable joints of `path` above `cut.root`, in order, with the values they are held at.
+fn held_prefix(
+    path: &[&JointElement],
+    urdf_root: &str,
+    ee_frame: &str,
+    cut: &ChainCut,
+) -> Result<Vec<(String, f64)>, ModelError> {
+    let end = match cut.root.as_deref() {
+        None => 0,
+        Some(r) if r == urdf_root => 0,
+        Some(r) => match path.iter().position(|j| j.child == r) {
+            Some(k) => k + 1,
+            None => {
+                let on_path: Vec<&str> =
+                    std::iter::once(urdf_root).chain(path.iter().map(|j| j.child.as_str())).collect();
+                return Err(ModelError::Invalid(format!(
+                    "root '{r}' is not on the path from '{urdf_root}' to '{ee_frame}' (its links: {})",
+                    on_path.join(", ")
+                )));
+            }
+        },
+    };
+    let movable: Vec<&JointElement> = path[..end].iter().copied().filter(|j| j.kind != "fixed").collect();
+    for (name, _) in &cut.locked {
+        if !movable.iter().any(|j| j.name == *name) {
+            let names: Vec<&str> = movable.iter().map(|j| j.name.as_str()).collect();
+            return Err(ModelError::Invalid(format!(
+                "locked joint '{name}' is not a movable joint above the chain's root (those are: {})",
+                if names.is_empty() { "none".to_string() } else { names.join(", ") }
+            )));
+        }
+    }
+    movable
+        .iter()
+        .map(|j| {
+            let value = cut.locked.iter().find(|(n, _)| *n == j.name).map_or(0.0, |(_, v)| *v);
+            let (lower, upper) = j.limit.map_or((f64::NEG_INFINITY, f64::INFINITY), |l| (l.lower, l.upper));
+            let bounded = j.kind != "continuous" && lower < upper;
+            if !value.is_finite() || (bounded && !(lower..=upper).contains(&value)) {
+                return Err(ModelError::Invalid(format!(
+                    "locked joint '{}': value {value} is not finite or outside its limits [{lower}, {upper}]",
+                    j.name
+                )));
+            }
+            Ok((j.name.clone(), value))
+        })
+        .collect()
 }
 
 /// The built-in Panda with end effector `ee_frame` (`panda_link8`, `panda_hand` or
