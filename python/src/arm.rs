@@ -1,18 +1,20 @@
 //! `cdts.DualArm`: two arms in the cooperative dual-task space, in CGA, DQ or PGA.
 
+use crate::chain::{Chain as PyChain, Source};
 use crate::convert::{rows, value_error, vector, with_vector, Evaluation};
 use crate::instances::{for_each_instance, for_each_pair, instance_enum, instance_of, Cga, Dq, Pga};
 use crate::kernel::{batch, batch_into, single, Kernel};
 use crate::kernels::{CdtsKernel, CdtsRatesKernel, ConformalKernel, ConformalRatesKernel};
-use crate::options::{parse_algebra, parse_backend, parse_bases, parse_convention, Algebra};
+use crate::options::{parse_algebra, parse_backend, parse_bases, parse_convention, parse_order, Algebra};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::kinematics::Chain;
-use cdts_core::robot::{panda, ArmModel, Pose};
+use cdts_core::robot::{panda, ArmModel, ChainCut, LockedJoint, Pose};
 use cdts_core::space::{CdtsBackend, CdtsState, DualArm as Arms};
 use cdts_core::workcell::DEFAULT_EE_FRAME;
 use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
+use std::collections::BTreeMap;
 use std::sync::Mutex;
 
 instance_enum! {
@@ -58,11 +60,11 @@ fn rates_of(arms: &AnyArms) -> AnyRates {
 }
 
 fn arms_of<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
-    model: &ArmModel,
+    models: &[ArmModel; 2],
     bases: &[Pose; 2],
     c: LogConvention,
 ) -> Arms<A, B> {
-    Arms::new(Chain::new(model.clone(), &bases[0]), Chain::new(model.clone(), &bases[1]), c)
+    Arms::new(Chain::new(models[0].clone(), &bases[0]), Chain::new(models[1].clone(), &bases[1]), c)
 }
 
 /// Two arms of one model, their bases, the exp/log convention of the absolute motor and the
@@ -83,6 +85,10 @@ pub struct DualArm {
     algebra: Algebra,
     convention: LogConvention,
     backend: Backend,
+    /// Both arms' joint names, arm 1's first.
+    joint_names: Vec<String>,
+    /// The joints held still (shared by the two arms, or above a chain's root).
+    locked: Vec<LockedJoint>,
 }
 
 impl DualArm {
@@ -101,12 +107,14 @@ impl DualArm {
         Ok(Evaluation::new(outputs, None))
     }
 
-    pub fn build(model: ArmModel, bases: [Pose; 2], algebra: Algebra, c: LogConvention, b: Backend) -> Self {
+    pub fn build(models: [ArmModel; 2], bases: [Pose; 2], algebra: Algebra, c: LogConvention, b: Backend) -> Self {
         let arms = instance_of!(algebra, b, AnyArms, |A, B|
-            cga: ConformalKernel(ConformalDualArm(arms_of::<A, B>(&model, &bases, c))),
-            motor: CdtsKernel(arms_of::<A, B>(&model, &bases, c)));
+            cga: ConformalKernel(ConformalDualArm(arms_of::<A, B>(&models, &bases, c))),
+            motor: CdtsKernel(arms_of::<A, B>(&models, &bases, c)));
         let state = state_of(&arms);
-        DualArm { arms, state: Mutex::new(state), rates: Mutex::new(None), algebra, convention: c, backend: b }
+        let joint_names = models.iter().flat_map(|m| m.joints.iter().map(|j| j.name.clone())).collect();
+        let (rates, locked) = (Mutex::new(None), vec![]);
+        DualArm { arms, state: Mutex::new(state), rates, algebra, convention: c, backend: b, joint_names, locked }
     }
 
     pub(crate) fn input_len(&self) -> usize {
@@ -132,32 +140,117 @@ fn new_arm(
     algebra: &str,
     log: &str,
     backend: &str,
+    quaternion_order: &str,
 ) -> PyResult<DualArm> {
     let algebra = parse_algebra(algebra)?;
     let (c, b) = (parse_convention(log)?, parse_backend(backend)?);
-    Ok(DualArm::build(model, parse_bases(bases)?, algebra, c, b))
+    let bases = parse_bases(bases, parse_order(quaternion_order)?)?;
+    Ok(DualArm::build([model.clone(), model], bases, algebra, c, b))
+}
+
+/// The two chains' sources, with the joints both actuate (a torso: the same URDF text, base and
+/// leading joints) held at `locked`'s values (the URDF's zero otherwise) in both: each re-cut
+/// below the last shared joint.
+fn without_shared_joints(
+    a: &Source,
+    b: &Source,
+    locked: &BTreeMap<String, f64>,
+) -> PyResult<(Source, Source, Vec<LockedJoint>)> {
+    let same_robot = a.urdf == b.urdf && a.base == b.base;
+    let names = |s: &Source| s.model.joints.iter().map(|j| j.name.clone()).collect::<Vec<_>>();
+    let (na, nb) = (names(a), names(b));
+    let shared: Vec<&String> = na.iter().filter(|n| same_robot && nb.contains(n)).collect();
+    if shared.is_empty() {
+        if let Some(name) = locked.keys().next() {
+            return Err(value_error(format!("locked: joint '{name}' is not shared by the two chains")));
+        }
+        let held = a.locked.iter().chain(&b.locked).cloned().collect();
+        return Ok((a.clone(), b.clone(), held));
+    }
+    let k = shared.len();
+    if na[..k].iter().collect::<Vec<_>>() != shared || nb[..k].iter().collect::<Vec<_>>() != shared {
+        return Err(value_error(format!(
+            "the chains share the joints {shared:?} but not as the leading joints of both (a torso); cut them with root="
+        )));
+    }
+    if let Some(name) = locked.keys().find(|n| !shared.contains(n)) {
+        return Err(value_error(format!("locked: joint '{name}' is not one of the shared joints {shared:?}")));
+    }
+    let tree = cdts_core::robot::urdf_xml::parse(&a.urdf).map_err(|e| value_error(e.to_string()))?;
+    let last = tree.joints.iter().find(|j| j.name == *shared[k - 1]).map(|j| j.child.clone());
+    let recut = |s: &Source| -> PyResult<Source> {
+        let mut cut = ChainCut { root: last.clone(), locked: s.cut.locked.clone() };
+        cut.locked.extend(shared.iter().map(|n| ((*n).clone(), locked.get(*n).copied().unwrap_or(0.0))));
+        Source::new(s.urdf.clone(), &s.model.ee_frame, cut, s.base)
+    };
+    let (a, b) = (recut(a)?, recut(b)?);
+    let held = a.locked.clone();
+    Ok((a, b, held))
 }
 
 #[pymethods]
 impl DualArm {
+    /// Two arms from two `cdts.Chain` objects of the same algebra and backend, each with its
+    /// own URDF, end effector and base (a Panda and a UR5, or two chains of one bimanual URDF).
+    /// Joints both chains actuate (a torso: one URDF, one base, the same leading joints) are held
+    /// at `locked`'s values (the URDF's zero otherwise), since the CDTS stacks `[q1; q2]`; they
+    /// are reported by `locked_joints`.
+    #[new]
+    #[pyo3(signature = (chain1, chain2, log = "decoupled", locked = None))]
+    fn new(chain1: &PyChain, chain2: &PyChain, log: &str, locked: Option<BTreeMap<String, f64>>) -> PyResult<Self> {
+        if chain1.algebra_of() != chain2.algebra_of() || chain1.backend_of() != chain2.backend_of() {
+            return Err(value_error(format!(
+                "the chains are in {}/{} and {}/{}: build both in the same algebra and backend",
+                chain1.algebra_of().name(),
+                chain1.backend_of().name(),
+                chain2.algebra_of().name(),
+                chain2.backend_of().name()
+            )));
+        }
+        let (a, b, held) = without_shared_joints(&chain1.source, &chain2.source, &locked.unwrap_or_default())?;
+        let mut arm = DualArm::build(
+            [a.model, b.model],
+            [a.base, b.base],
+            chain1.algebra_of(),
+            parse_convention(log)?,
+            chain1.backend_of(),
+        );
+        arm.locked = held;
+        Ok(arm)
+    }
+
+    /// Both arms' joint names (the order of `q`).
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.joint_names.clone()
+    }
+
+    /// The joints held still, by name, with their values (shared by the chains, or above a
+    /// chain's root).
+    #[getter]
+    fn locked_joints(&self) -> BTreeMap<String, f64> {
+        self.locked.iter().map(|j| (j.name.clone(), j.value)).collect()
+    }
+
     /// Two built-in Pandas (the default workcell: bases at y = ±0.4 m, facing +x) or at `bases`,
     /// a list of two `(translation (3,), quaternion wxyz (4,))`.
     #[staticmethod]
-    #[pyo3(signature = (algebra = "cga", log = "decoupled", backend = "native", ee_frame = DEFAULT_EE_FRAME, bases = None))]
+    #[pyo3(signature = (algebra = "cga", log = "decoupled", backend = "native", ee_frame = DEFAULT_EE_FRAME, bases = None, quaternion_order = "wxyz"))]
     fn panda(
         algebra: &str,
         log: &str,
         backend: &str,
         ee_frame: &str,
         bases: Option<&Bound<'_, PyAny>>,
+        quaternion_order: &str,
     ) -> PyResult<Self> {
         let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
-        new_arm(model, bases, algebra, log, backend)
+        new_arm(model, bases, algebra, log, backend, quaternion_order)
     }
 
     /// Two copies of the arm of a URDF file, from its root to `ee_frame`, at `bases`.
     #[staticmethod]
-    #[pyo3(signature = (path, ee_frame, bases, algebra = "cga", log = "decoupled", backend = "native"))]
+    #[pyo3(signature = (path, ee_frame, bases, algebra = "cga", log = "decoupled", backend = "native", quaternion_order = "wxyz"))]
     fn from_urdf(
         path: &str,
         ee_frame: &str,
@@ -165,10 +258,11 @@ impl DualArm {
         algebra: &str,
         log: &str,
         backend: &str,
+        quaternion_order: &str,
     ) -> PyResult<Self> {
         let model =
             ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
-        new_arm(model, Some(bases), algebra, log, backend)
+        new_arm(model, Some(bases), algebra, log, backend, quaternion_order)
     }
 
     /// `"cga"`, `"dq"` or `"pga"`.

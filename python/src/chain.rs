@@ -4,14 +4,16 @@ use crate::convert::{array, rows, value_error, vector, with_vector};
 use crate::instances::{for_each_instance, for_each_pair, instance_enum, instance_of, Dq};
 use crate::kernel::{batch, single, Failure, Kernel, Outputs};
 use crate::kernels::{ChainKernel, ChainOutput};
-use crate::options::{parse_algebra, parse_backend, parse_base, Algebra};
+use crate::options::{parse_algebra, parse_backend, parse_base, parse_order, Algebra};
+use cdts_algebra::MotorChart;
 use cdts_algebra::{Backend, Canonical, MotorAlgebra};
 use cdts_core::kinematics::{Chain as RustChain, TwistFrame};
 use cdts_core::kinematics::{ChainRateState, ChainRates, ChainState, KinematicsBackend, Rates};
-use cdts_core::robot::{panda, ArmModel, Pose};
+use cdts_core::robot::{ArmModel, ChainCut, LockedJoint, Pose, PANDA_URDF};
 use cdts_core::workcell::DEFAULT_EE_FRAME;
 use nalgebra::Matrix6xX;
 use pyo3::prelude::*;
+use std::sync::Arc;
 use std::sync::Mutex;
 
 instance_enum! {
@@ -30,7 +32,11 @@ instance_enum! {
 pub struct Chain {
     chain: AnyChain,
     algebra: Algebra,
+    backend: Backend,
     dof: usize,
+    /// Where it comes from: the model, its base, its URDF text and cut (for a `DualArm` of two
+    /// chains and for pickling).
+    pub source: Source,
     /// The workspace of single calls (batches make one per parallel task).
     state: Mutex<AnyChainState>,
     /// The time derivatives' chain and workspace.
@@ -77,8 +83,15 @@ fn derivative<A: MotorAlgebra<Scalar = f64> + Rates, B: KinematicsBackend>(
     }
 }
 
-fn frame_of(name: &str) -> PyResult<TwistFrame> {
-    match name {
+/// An optional base pose (default the world origin).
+pub fn parse_optional_base(base: Option<&Bound<'_, PyAny>>, quaternion_order: &str) -> PyResult<Pose> {
+    let order = parse_order(quaternion_order)?;
+    Ok(base.filter(|b| !b.is_none()).map(|b| parse_base(b, 0, order)).transpose()?.unwrap_or_else(Pose::identity))
+}
+
+/// A frame name, Pinocchio's (`"WORLD"`, `"LOCAL_WORLD_ALIGNED"`, `"LOCAL"`) in any case.
+pub fn frame_of(name: &str) -> PyResult<TwistFrame> {
+    match name.to_ascii_lowercase().as_str() {
         "world" => Ok(TwistFrame::World),
         "local_world_aligned" => Ok(TwistFrame::LocalWorldAligned),
         "local" => Ok(TwistFrame::Local),
@@ -88,8 +101,61 @@ fn frame_of(name: &str) -> PyResult<TwistFrame> {
     }
 }
 
+/// What a chain was built from.
+#[derive(Clone, Debug)]
+pub struct Source {
+    /// The model (the URDF's chain, cut).
+    pub model: ArmModel,
+    /// The world pose of the URDF's root.
+    pub base: Pose,
+    /// The URDF text.
+    pub urdf: Arc<str>,
+    /// Where the chain starts in it, and the joints held above.
+    pub cut: ChainCut,
+    /// The joints held, with their values.
+    pub locked: Vec<LockedJoint>,
+}
+
+impl Source {
+    /// The chain of `urdf` to `ee_frame`, cut at `root` with `locked` values (see [`ChainCut`]).
+    pub fn new(urdf: Arc<str>, ee_frame: &str, cut: ChainCut, base: Pose) -> PyResult<Self> {
+        let (model, locked) =
+            ArmModel::cut_from_urdf_str(&urdf, ee_frame, &cut).map_err(|e| value_error(e.to_string()))?;
+        Ok(Source { model, base, urdf, cut, locked })
+    }
+}
+
+/// The text of a URDF file of at most the reader's size limit.
+pub fn read_urdf(path: &str) -> PyResult<Arc<str>> {
+    use std::io::Read as _;
+    let io = |e: std::io::Error| value_error(format!("cannot read URDF: {path}: {e}"));
+    let mut text = String::new();
+    let limit = cdts_core::robot::URDF_SIZE_LIMIT;
+    std::fs::File::open(path).map_err(io)?.take(limit + 1).read_to_string(&mut text).map_err(io)?;
+    if text.len() as u64 > limit {
+        return Err(value_error(format!("cannot read URDF: {path}: larger than the limit of {limit} bytes")));
+    }
+    Ok(text.into())
+}
+
+/// `root=` and `locked=` as a cut.
+fn cut_of(root: Option<String>, locked: Option<std::collections::BTreeMap<String, f64>>) -> ChainCut {
+    ChainCut { root, locked: locked.unwrap_or_default().into_iter().collect() }
+}
+
 impl Chain {
-    fn build(model: ArmModel, base: &Pose, algebra: Algebra, backend: Backend) -> Self {
+    /// The algebra (for a `DualArm` of two chains).
+    pub fn algebra_of(&self) -> Algebra {
+        self.algebra
+    }
+
+    /// The backend.
+    pub fn backend_of(&self) -> Backend {
+        self.backend
+    }
+
+    pub fn build(source: Source, algebra: Algebra, backend: Backend) -> Self {
+        let (model, base) = (source.model.clone(), &source.base);
         let dof = model.dof();
         let chain = instance_of!(algebra, backend, AnyChain, |A, B|
             cga: RustChain::<A, B>::new(model, base),
@@ -120,7 +186,7 @@ impl Chain {
             AnyChain::PgaCanonical(c) => AnyChainRates::PgaCanonical(rates_of(c)),
             AnyChain::PgaNative(c) => AnyChainRates::PgaNative(rates_of(c)),
         };
-        Chain { chain, algebra, dof, state: Mutex::new(s), rates: Mutex::new(rates) }
+        Chain { chain, algebra, backend, dof, source, state: Mutex::new(s), rates: Mutex::new(rates) }
     }
 
     /// [`derivative`] of this chain at `q` moving at `dq`, as a numpy array.
@@ -217,30 +283,99 @@ impl Chain {
 
 #[pymethods]
 impl Chain {
-    /// The built-in Panda from its root at `base` (`(translation, quaternion wxyz)`, default the
-    /// world origin) to `ee_frame`.
+    /// The built-in Panda from its root at `base` (a 4 x 4 matrix, a `pinocchio.SE3` or
+    /// `(translation, quaternion)` in `quaternion_order`; default the world origin) to `ee_frame`.
     #[staticmethod]
-    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, algebra = "cga", backend = "native", base = None))]
-    fn panda(ee_frame: &str, algebra: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
-        let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
-        Ok(Chain::build(model, &base, parse_algebra(algebra)?, parse_backend(backend)?))
+    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, algebra = "cga", backend = "native", base = None, quaternion_order = "wxyz"))]
+    fn panda(
+        ee_frame: &str,
+        algebra: &str,
+        backend: &str,
+        base: Option<&Bound<'_, PyAny>>,
+        quaternion_order: &str,
+    ) -> PyResult<Self> {
+        let base = parse_optional_base(base, quaternion_order)?;
+        let source = Source::new(PANDA_URDF.into(), ee_frame, ChainCut::default(), base)?;
+        Ok(Chain::build(source, parse_algebra(algebra)?, parse_backend(backend)?))
     }
 
-    /// The arm of a URDF file from its root to `ee_frame`.
+    /// The chain of a URDF file from `root` (default: the URDF's root link) to `ee_frame`, the
+    /// URDF's root placed at `base`. The joints above `root` (a bimanual robot's torso) are held
+    /// at `locked`'s values (a dict by joint name; the URDF's zero otherwise) and reported by
+    /// `locked_joints`; so two chains can be cut from one bimanual URDF.
     #[staticmethod]
-    #[pyo3(signature = (path, ee_frame, algebra = "cga", backend = "native", base = None))]
+    #[pyo3(signature = (path, ee_frame, algebra = "cga", backend = "native", base = None, root = None, locked = None, quaternion_order = "wxyz"))]
+    #[allow(clippy::too_many_arguments)]
     fn from_urdf(
         path: &str,
         ee_frame: &str,
         algebra: &str,
         backend: &str,
         base: Option<&Bound<'_, PyAny>>,
+        root: Option<String>,
+        locked: Option<std::collections::BTreeMap<String, f64>>,
+        quaternion_order: &str,
     ) -> PyResult<Self> {
-        let model =
-            ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
-        let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
-        Ok(Chain::build(model, &base, parse_algebra(algebra)?, parse_backend(backend)?))
+        let base = parse_optional_base(base, quaternion_order)?;
+        let source = Source::new(read_urdf(path)?, ee_frame, cut_of(root, locked), base)?;
+        Ok(Chain::build(source, parse_algebra(algebra)?, parse_backend(backend)?))
+    }
+
+    /// The names of the actuated joints, root first.
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.source.model.joints.iter().map(|j| j.name.clone()).collect()
+    }
+
+    /// Lower position limits (numpy, n; `-inf` for a continuous joint).
+    #[getter]
+    fn lower<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        array(py, &self.source.model.lower_limits(), &[self.dof])
+    }
+
+    /// Upper position limits (numpy, n; `inf` for a continuous joint).
+    #[getter]
+    fn upper<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        array(py, &self.source.model.upper_limits(), &[self.dof])
+    }
+
+    /// Velocity limits (numpy, n), as the URDF states them.
+    #[getter]
+    fn velocity_limit<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let v: Vec<f64> = self.source.model.joints.iter().map(|j| j.velocity).collect();
+        array(py, &v, &[self.dof])
+    }
+
+    /// Effort limits (numpy, n), as the URDF states them.
+    #[getter]
+    fn effort_limit<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let v: Vec<f64> = self.source.model.joints.iter().map(|j| j.effort).collect();
+        array(py, &v, &[self.dof])
+    }
+
+    /// The joints held still above the chain's root, by name, with their values.
+    #[getter]
+    fn locked_joints(&self) -> std::collections::BTreeMap<String, f64> {
+        self.source.locked.iter().map(|j| (j.name.clone(), j.value)).collect()
+    }
+
+    /// The end-effector frame (a link of the URDF).
+    #[getter]
+    fn ee_frame(&self) -> &str {
+        &self.source.model.ee_frame
+    }
+
+    /// `"canonical"` or `"native"`.
+    #[getter]
+    fn backend(&self) -> &'static str {
+        self.backend.name()
+    }
+
+    /// The world pose of the URDF's root (numpy, 4 x 4).
+    #[getter]
+    fn base<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let p = &self.source.base;
+        crate::poses::homogeneous(py, &cdts_dq::DualQuaternion::from_rotation_translation(&p.rotation, &p.translation))
     }
 
     /// Number of joints.
@@ -339,6 +474,13 @@ impl Chain {
     }
 
     fn __repr__(&self) -> String {
-        format!("cdts.Chain(algebra={:?}, dof={})", self.algebra.name(), self.dof)
+        format!(
+            "cdts.Chain(robot={:?}, ee_frame={:?}, dof={}, algebra={:?}, backend={:?})",
+            self.source.model.name,
+            self.source.model.ee_frame,
+            self.dof,
+            self.algebra.name(),
+            self.backend.name()
+        )
     }
 }

@@ -2,7 +2,7 @@
 //! (Pinocchio's `constraintDynamics` on two 6-D welds).
 
 use crate::convert::{value_error, vector};
-use crate::options::{parse_backend, parse_bases, parse_pose_pair};
+use crate::options::{parse_backend, parse_bases, parse_order, parse_pose_pair};
 use cdts_algebra::{Backend, Canonical, Native};
 use cdts_api::dynamics::closed_chain::{BaumgarteSpec, PlateSpec};
 use cdts_core::dynamics::{ClosedChain as RustClosedChain, ClosedChainState, PlateState};
@@ -126,9 +126,11 @@ impl ClosedChain {
         plate_inertia: Option<Vec<Vec<f64>>>,
         baumgarte: (f64, f64),
         backend: &str,
+        quaternion_order: &str,
     ) -> PyResult<Self> {
-        let bases = parse_bases(bases)?;
-        let grasps = parse_pose_pair(grasps, "grasps")?;
+        let order = parse_order(quaternion_order)?;
+        let bases = parse_bases(bases, order)?;
+        let grasps = parse_pose_pair(grasps, "grasps", order)?;
         let plate = plate_spec(plate_mass, plate_size, plate_inertia)?;
         let gains = BaumgarteSpec { position: baumgarte.0, velocity: baumgarte.1 }
             .gains()
@@ -173,7 +175,7 @@ impl ClosedChain {
     /// Two built-in Pandas (default: the workcell's bases) welded to one plate.
     #[staticmethod]
     #[pyo3(signature = (grasps, plate_mass, plate_size = None, plate_inertia = None, bases = None,
-                        baumgarte = (0.0, 0.0), ee_frame = DEFAULT_EE_FRAME, backend = "native"))]
+                        baumgarte = (0.0, 0.0), ee_frame = DEFAULT_EE_FRAME, backend = "native", quaternion_order = "wxyz"))]
     #[allow(clippy::too_many_arguments)]
     fn panda(
         grasps: &Bound<'_, PyAny>,
@@ -184,16 +186,27 @@ impl ClosedChain {
         baumgarte: (f64, f64),
         ee_frame: &str,
         backend: &str,
+        quaternion_order: &str,
     ) -> PyResult<Self> {
         let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
-        ClosedChain::build(model, bases, grasps, plate_mass, plate_size, plate_inertia, baumgarte, backend)
+        ClosedChain::build(
+            model,
+            bases,
+            grasps,
+            plate_mass,
+            plate_size,
+            plate_inertia,
+            baumgarte,
+            backend,
+            quaternion_order,
+        )
     }
 
     /// Two copies of a URDF file's arm (from its root to `ee_frame`) at `bases`, welded to one
     /// plate.
     #[staticmethod]
     #[pyo3(signature = (path, ee_frame, bases, grasps, plate_mass, plate_size = None, plate_inertia = None,
-                        baumgarte = (0.0, 0.0), backend = "native"))]
+                        baumgarte = (0.0, 0.0), backend = "native", quaternion_order = "wxyz"))]
     #[allow(clippy::too_many_arguments)]
     fn from_urdf(
         path: &str,
@@ -205,10 +218,21 @@ impl ClosedChain {
         plate_inertia: Option<Vec<Vec<f64>>>,
         baumgarte: (f64, f64),
         backend: &str,
+        quaternion_order: &str,
     ) -> PyResult<Self> {
         let model =
             ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
-        ClosedChain::build(model, Some(bases), grasps, plate_mass, plate_size, plate_inertia, baumgarte, backend)
+        ClosedChain::build(
+            model,
+            Some(bases),
+            grasps,
+            plate_mass,
+            plate_size,
+            plate_inertia,
+            baumgarte,
+            backend,
+            quaternion_order,
+        )
     }
 
     /// Joints of both arms (the length of `q`).

@@ -3,7 +3,7 @@
 
 use crate::convert::{value_error, vector};
 use crate::kernels::copy_rows;
-use crate::options::{parse_backend, parse_base};
+use crate::options::{parse_backend, parse_base, parse_order};
 use cdts_algebra::{Backend, Canonical, Native};
 use cdts_core::dynamics::{Dynamics as RustDynamics, DynamicsState};
 use cdts_core::robot::{panda, ArmModel, Pose};
@@ -72,20 +72,28 @@ impl Dynamics {
 impl Dynamics {
     /// The built-in Panda (its root at `base`, default the world origin).
     #[staticmethod]
-    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, backend = "native", base = None))]
-    fn panda(ee_frame: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, backend = "native", base = None, quaternion_order = "wxyz"))]
+    fn panda(ee_frame: &str, backend: &str, base: Option<&Bound<'_, PyAny>>, quaternion_order: &str) -> PyResult<Self> {
         let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
-        let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
+        let order = parse_order(quaternion_order)?;
+        let base = base.map(|b| parse_base(b, 0, order)).transpose()?.unwrap_or_else(Pose::identity);
         Dynamics::build(model, &base, backend)
     }
 
     /// The arm of a URDF file from its root to `ee_frame`, with the file's inertias.
     #[staticmethod]
-    #[pyo3(signature = (path, ee_frame, backend = "native", base = None))]
-    fn from_urdf(path: &str, ee_frame: &str, backend: &str, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+    #[pyo3(signature = (path, ee_frame, backend = "native", base = None, quaternion_order = "wxyz"))]
+    fn from_urdf(
+        path: &str,
+        ee_frame: &str,
+        backend: &str,
+        base: Option<&Bound<'_, PyAny>>,
+        quaternion_order: &str,
+    ) -> PyResult<Self> {
         let model =
             ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
-        let base = base.map(|b| parse_base(b, 0)).transpose()?.unwrap_or_else(Pose::identity);
+        let order = parse_order(quaternion_order)?;
+        let base = base.map(|b| parse_base(b, 0, order)).transpose()?.unwrap_or_else(Pose::identity);
         Dynamics::build(model, &base, backend)
     }
 

@@ -1,8 +1,10 @@
 //! The options every constructor takes, parsed as `cdts eval` parses them (same messages).
 
-use crate::convert::{value_error, vector};
+use crate::convert::value_error;
+use crate::poses::pose;
+pub use crate::poses::QuaternionOrder;
 use cdts_algebra::{Backend, LogConvention};
-use cdts_api::eval::{self, BaseSpec};
+use cdts_api::eval;
 use cdts_core::robot::Pose;
 use cdts_core::workcell::default_bases;
 use pyo3::prelude::*;
@@ -23,34 +25,32 @@ pub fn parse_backend(s: &str) -> PyResult<Backend> {
     eval::parse_backend(s).map_err(|e| value_error(e.to_string()))
 }
 
-/// One base `(translation (3,), quaternion wxyz (4,))`, checked as `cdts eval` checks a base.
-pub fn parse_base(obj: &Bound<'_, PyAny>, arm: usize) -> PyResult<Pose> {
-    let (t, q): (Bound<'_, PyAny>, Bound<'_, PyAny>) = obj
-        .extract()
-        .map_err(|_| value_error(format!("bases[{arm}]: expected a pair (translation (3,), quaternion wxyz (4,))")))?;
-    let spec = BaseSpec { translation: vector(&t, "translation")?, quaternion: vector(&q, "quaternion")? };
-    spec.pose(arm).map_err(|e| value_error(e.to_string()))
+/// One base: a 4 x 4 matrix, a `pinocchio.SE3`, or `(translation (3,), quaternion (4,))` in
+/// `order`, checked as `cdts eval` checks a base (messages name `bases[arm]`).
+pub fn parse_base(obj: &Bound<'_, PyAny>, arm: usize, order: QuaternionOrder) -> PyResult<Pose> {
+    pose(obj, &format!("bases[{arm}]"), order)
 }
 
 /// Two bases, or the default workcell's.
-pub fn parse_bases(bases: Option<&Bound<'_, PyAny>>) -> PyResult<[Pose; 2]> {
+pub fn parse_bases(bases: Option<&Bound<'_, PyAny>>, order: QuaternionOrder) -> PyResult<[Pose; 2]> {
     match bases.filter(|b| !b.is_none()) {
         None => Ok(default_bases()),
-        Some(bases) => parse_pose_pair(bases, "bases"),
+        Some(bases) => parse_pose_pair(bases, "bases", order),
     }
 }
 
-/// Two poses `(translation (3,), quaternion wxyz (4,))`, named `name` in messages.
-pub fn parse_pose_pair(poses: &Bound<'_, PyAny>, name: &str) -> PyResult<[Pose; 2]> {
-    let list: Vec<Bound<'_, PyAny>> = poses
-        .extract()
-        .map_err(|_| value_error(format!("{name}: expected a list of two (translation, quaternion) pairs")))?;
+/// Two poses (each as [`parse_base`] reads one), named `name` in messages.
+pub fn parse_pose_pair(poses: &Bound<'_, PyAny>, name: &str, order: QuaternionOrder) -> PyResult<[Pose; 2]> {
+    let list: Vec<Bound<'_, PyAny>> = poses.extract().map_err(|_| {
+        value_error(format!("{name}: expected a list of two poses (4 x 4, SE3 or (translation, quaternion))"))
+    })?;
     if list.len() != 2 {
         return Err(value_error(format!("{name}: expected 2 {name}, found {}", list.len())));
     }
-    let renamed = |e: PyErr| match name {
-        "bases" => e,
-        _ => value_error(e.to_string().replace("ValueError: ", "").replace("bases[", &format!("{name}["))),
-    };
-    Ok([parse_base(&list[0], 0).map_err(renamed)?, parse_base(&list[1], 1).map_err(renamed)?])
+    Ok([pose(&list[0], &format!("{name}[0]"), order)?, pose(&list[1], &format!("{name}[1]"), order)?])
+}
+
+/// `quaternion_order=`.
+pub fn parse_order(s: &str) -> PyResult<QuaternionOrder> {
+    QuaternionOrder::parse(s)
 }
