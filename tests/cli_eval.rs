@@ -443,3 +443,56 @@ fn velocities_add_the_jacobians_time_derivatives() {
     bad["velocities"] = json!([]);
     refused(&[], &bad.to_string(), "one velocity per configuration");
 }
+
+#[test]
+fn each_arm_its_own_robot() {
+    let bimanual = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/bimanual.urdf");
+    let b = bases();
+    let q: Vec<f64> = Q1.iter().copied().chain([0.2, 0.3, -0.04, 0.5]).collect();
+    let arms = json!([{"robot": "panda", "base": b[0]}, {"robot": bimanual, "ee_frame": "right_tool", "base": b[1]}]);
+    for algebra in ["dq", "cga", "pga"] {
+        let response = ok(&[], &json!({"algebra": algebra, "arms": arms, "configurations": [q]}));
+        let r = &response["results"][0];
+        assert_eq!(common::matrix(&r["Jr"]).shape(), (8, 11), "{algebra}");
+        assert_eq!(common::matrix(&r["J2"]).shape(), (8, 4));
+        if algebra != "dq" {
+            continue;
+        }
+        let pose = |v: &Value| {
+            let (t, w) = (common::numbers(&v["translation"]), common::numbers(&v["quaternion"]));
+            Pose {
+                translation: Vector3::new(t[0], t[1], t[2]),
+                rotation: UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(w[0], w[1], w[2], w[3])),
+            }
+        };
+        let right = cdts_core::robot::ArmModel::from_urdf_file(std::path::Path::new(bimanual), "right_tool").unwrap();
+        let library = DualArm::<Dq>::new(
+            Chain::new(panda("panda_hand_tcp").unwrap(), &pose(&b[0])),
+            Chain::new(right, &pose(&b[1])),
+            LogConvention::Decoupled,
+        );
+        let mut s = library.state();
+        library.evaluate(&q, &mut s).unwrap();
+        assert!((motor(&r["Mr"]) - s.relative.coefficients()).amax() < 1e-15);
+        assert!((motor(&r["Ma"]) - s.absolute.coefficients()).amax() < 1e-15);
+        assert!((common::matrix(&r["Jr"]) - &s.relative_jacobian).amax() < 1e-15);
+        assert!((common::matrix(&r["Ja"]) - &s.absolute_jacobian).amax() < 1e-15);
+    }
+    // Three arms of two robots: the mean motor over 7 + 4 + 7 joints.
+    let three = json!([{"robot": "panda", "base": b[0]}, {"robot": bimanual, "ee_frame": "left_tool"}, {"base": b[1]}]);
+    let q3: Vec<f64> = q.iter().copied().chain(Q2).collect();
+    let response = ok(&[], &json!({"arms": three, "configurations": [q3]}));
+    let r = &response["results"][0];
+    assert_eq!(r["arms"].as_array().unwrap().len(), 3);
+    assert_eq!(common::matrix(&r["mean"]["J"]).shape(), (8, 18));
+    let config = json!([q]).to_string();
+    for (arms, needle) in [
+        (json!([{"robot": bimanual}]), "arms[0]: \"ee_frame\" is required"),
+        (json!([{"base": {"quaternion": [2, 0, 0, 0]}}]), "arms[0].base.quaternion: norm"),
+        (json!([{"robot": "/no/such.urdf", "ee_frame": "x"}]), "arms[0].robot: cannot read URDF"),
+        (json!([]), "\"arms\" must hold 1 to 16 arms"),
+    ] {
+        refused(&[], &format!("{{\"arms\": {arms}, \"configurations\": {config}}}"), needle);
+    }
+    refused(&[], &format!("{{\"arms\": {arms}, \"robot\": \"panda\", \"configurations\": {config}}}"), "leave out");
+}

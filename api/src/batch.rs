@@ -34,6 +34,15 @@ pub fn prismatic_out_of_range(model: &cdts_core::robot::ArmModel, q: &[f64]) -> 
     Some(cdts_core::kinematics::KinematicsError::OutOfRange { joint: k, value: q[k] }.to_string())
 }
 
+/// [`prismatic_out_of_range`] for arms of different models, `q` their stacked joints (the index
+/// counts from the first arm's first joint).
+pub fn prismatic_out_of_range_of_arms(models: &[cdts_core::robot::ArmModel], q: &[f64]) -> Option<String> {
+    let kinds = models.iter().flat_map(|m| m.joints.iter().map(|j| j.kind));
+    let k =
+        kinds.zip(q).position(|(kind, x)| kind == cdts_core::robot::JointKind::Prismatic && !length_in_range(*x))?;
+    Some(cdts_core::kinematics::KinematicsError::OutOfRange { joint: k, value: q[k] }.to_string())
+}
+
 /// Why a batch could not be read or written.
 #[derive(Debug, Clone, PartialEq)]
 pub enum BatchError {

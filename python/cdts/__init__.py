@@ -13,6 +13,7 @@ command line. Names follow ``cdts eval`` and the Rust API (``M1 M2 Mr Ma``, ``J1
 """
 
 from . import cga, dq, pga
+from .cooperative import CooperativeArms
 from ._cdts import PANDA_URDF, Chain, ClosedChain, DualArm, Dynamics, Mpc, Result, Task, __version__, residual, schema, solve, urdf_tree, view_page
 
-__all__ = ["cga", "dq", "pga", "PANDA_URDF", "Chain", "ClosedChain", "DualArm", "Dynamics", "Mpc", "Result", "Task", "__version__", "residual", "schema", "solve", "urdf_tree", "view_page"]
+__all__ = ["cga", "dq", "pga", "CooperativeArms", "PANDA_URDF", "Chain", "ClosedChain", "DualArm", "Dynamics", "Mpc", "Result", "Task", "__version__", "residual", "schema", "solve", "urdf_tree", "view_page"]

@@ -7,6 +7,7 @@ mod arm;
 mod chain;
 mod closed_chain;
 mod convert;
+mod cooperative;
 mod dynamics;
 mod instances;
 mod kernel;
@@ -119,6 +120,7 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(view_page, m)?)?;
     m.add_function(wrap_pyfunction!(schema, m)?)?;
     m.add_function(wrap_pyfunction!(urdf_tree, m)?)?;
+    m.add_function(wrap_pyfunction!(cooperative::cooperative_evaluate, m)?)?;
     m.add_class::<algebras::dq::Dq>()?;
     for f in [
         wrap_pyfunction!(algebras::dq::cross, m)?,

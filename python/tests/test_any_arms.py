@@ -136,3 +136,34 @@ def test_frame_names_are_case_insensitive():
     q = np.linspace(-1, 1, 7)
     assert np.array_equal(chain.geometric_jacobian(q, frame="LOCAL_WORLD_ALIGNED"), chain.geometric_jacobian(q))
     assert np.array_equal(chain.geometric_jacobian(q, frame="World"), chain.geometric_jacobian(q, frame="world"))
+
+
+def test_n_arms_of_different_robots_in_one_cooperative_task_space(robots):
+    ur5_path = os.path.join(robots, "ur_description/urdf/ur5_robot.urdf")
+    bases = [pose([0, 0, 1], a, [0.8 * np.cos(a), 0.8 * np.sin(a), 0.0]) for a in (0.0, 2.1, 4.2)]
+    for algebra in ("cga", "dq", "pga"):
+        chains = [
+            cdts.Chain.panda(algebra=algebra, base=bases[0]),
+            cdts.Chain.from_urdf(ur5_path, "tool0", algebra=algebra, base=bases[1]),
+            cdts.Chain.from_urdf(BIMANUAL, "left_tool", algebra=algebra, base=bases[2], root="torso"),
+        ]
+        space = cdts.CooperativeArms(chains)
+        assert space.dof == 7 + 6 + 3 and len(space.joint_names) == 16 and "arms=3" in repr(space)
+        q = np.linspace(-0.8, 0.9, 16) * np.r_[np.ones(15), 0.1]
+        r = space.evaluate(q)
+        start = 0
+        for chain, arm in zip(chains, r["arms"]):
+            assert np.abs(arm["M"] - chain.fk(q[start:start + chain.dof])).max() < 1e-15
+            start += chain.dof
+        mean = central_difference(lambda x: space.evaluate(x)["mean"]["M"], q)
+        assert r["mean"]["J"].shape == (8, 16) and np.abs(r["mean"]["J"] - mean).max() < 1e-7
+        assert ("primitive" in r) == (algebra == "cga")
+    # Two arms: the cooperative dual-task space, as DualArm answers it.
+    two = cdts.CooperativeArms(chains[:2]).evaluate(q[:13])
+    assert np.abs(two["Mr"] - cdts.DualArm(*chains[:2]).evaluate(q[:13]).Mr).max() < 1e-15
+    with pytest.raises(ValueError, match="belongs to two chains"):
+        cdts.CooperativeArms([cdts.Chain.from_urdf(BIMANUAL, e) for e in ("left_tool", "right_tool", "left_tool")])
+    with pytest.raises(ValueError, match="same algebra"):
+        cdts.CooperativeArms([cdts.Chain.panda(algebra="dq"), cdts.Chain.panda()])
+    with pytest.raises(ValueError, match="expected 16 joint values|16"):
+        cdts.CooperativeArms(chains).evaluate(np.zeros(3))

@@ -81,7 +81,7 @@ fn evaluate_many<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     checked: &dyn Fn(usize, EvalResult) -> Result<EvalResult, EvalError>,
     limits: &dyn Fn(&[f64]) -> Option<Vec<usize>>,
 ) -> Result<(), EvalError> {
-    let chains = batch.bases.iter().map(|b| Chain::<A, B>::new(batch.model.clone(), b)).collect();
+    let chains = batch.models.iter().zip(&batch.bases).map(|(m, b)| Chain::<A, B>::new(m.clone(), b)).collect();
     let space = CooperativeTaskSpace::new(chains, batch.convention).map_err(|e| EvalError::Request(e.to_string()))?;
     let mut s = space.state();
     for (index, q) in batch.configurations.iter().enumerate() {
@@ -162,7 +162,8 @@ type RateExtras<'a, A, B> = &'a mut dyn FnMut(&CdtsState<<A as Differentiable>::
 
 /// A validated request: the robot, the arms' bases, and how to evaluate.
 struct Batch<'a> {
-    model: ArmModel,
+    /// One model per arm.
+    models: Vec<ArmModel>,
     bases: Vec<Pose>,
     convention: LogConvention,
     backend: Backend,
@@ -179,7 +180,7 @@ fn evaluate_one<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(
     checked: &dyn Fn(usize, EvalResult) -> Result<EvalResult, EvalError>,
     limits: &dyn Fn(&[f64]) -> Option<Vec<usize>>,
 ) -> Result<(), EvalError> {
-    let chain = Chain::<A, B>::new(batch.model.clone(), base);
+    let chain = Chain::<A, B>::new(batch.models[0].clone(), base);
     let mut s = chain.state();
     let rates = chain.rates();
     let mut r = rates.state();
@@ -227,17 +228,16 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(
     multi_extras: MultiExtras<'_, A, B>,
     sink: &mut dyn FnMut(EvalResult) -> Result<(), EvalError>,
 ) -> Result<(), EvalError> {
-    let model = &batch.model;
-    let n = model.dof();
-    let (lower, upper) =
-        (model.lower_limits().repeat(batch.bases.len()), model.upper_limits().repeat(batch.bases.len()));
-    let expected = n * batch.bases.len();
+    let models = &batch.models;
+    let lower: Vec<f64> = models.iter().flat_map(|m| m.lower_limits()).collect();
+    let upper: Vec<f64> = models.iter().flat_map(|m| m.upper_limits()).collect();
+    let expected = lower.len();
     for (index, q) in batch.configurations.iter().enumerate() {
         if q.len() != expected {
             let error = CdtsError::Kinematics(KinematicsError::Dimension { expected, found: q.len() });
             return Err(EvalError::Configuration { index, error });
         }
-        if let Some(message) = batch::prismatic_out_of_range(model, q) {
+        if let Some(message) = batch::prismatic_out_of_range_of_arms(models, q) {
             return Err(EvalError::Unanswerable { index, message });
         }
     }
@@ -252,8 +252,8 @@ fn evaluate_with<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(
         return evaluate_one::<A, B>(batch, &base, sink, &checked, &limits);
     }
     let arms = DualArm::<A, B>::new(
-        Chain::new(model.clone(), &batch.bases[0]),
-        Chain::new(model.clone(), &batch.bases[1]),
+        Chain::new(models[0].clone(), &batch.bases[0]),
+        Chain::new(models[1].clone(), &batch.bases[1]),
         batch.convention,
     );
     let mut s = arms.state();
@@ -312,23 +312,66 @@ fn prepare<'a>(request: &'a Request, overrides: Overrides) -> Result<(AlgebraNam
     let algebra = overrides.algebra.unwrap_or(requested_algebra);
     let convention = overrides.log.unwrap_or(requested_convention);
     let backend = overrides.backend.unwrap_or(requested_backend);
-    let bases: Vec<Pose> = match &request.bases {
-        None => default_bases().to_vec(),
-        Some(specs) if specs.is_empty() || specs.len() > MAX_BASES => {
-            return Err(EvalError::Request(format!(
-                "\"bases\" must hold 1 to {MAX_BASES} poses, found {}",
-                specs.len()
-            )));
+    let (models, bases) = match &request.arms {
+        Some(arms) => models_of_arms(request, arms)?,
+        None => {
+            let bases: Vec<Pose> = match &request.bases {
+                None => default_bases().to_vec(),
+                Some(specs) if specs.is_empty() || specs.len() > MAX_BASES => {
+                    return Err(EvalError::Request(format!(
+                        "\"bases\" must hold 1 to {MAX_BASES} poses, found {}",
+                        specs.len()
+                    )));
+                }
+                Some(specs) => specs.iter().enumerate().map(|(i, b)| b.pose(i)).collect::<Result<_, _>>()?,
+            };
+            let model = load_model(request.robot.as_deref().unwrap_or("panda"), request.ee_frame.as_deref())?;
+            (vec![model; bases.len()], bases)
         }
-        Some(specs) => specs.iter().enumerate().map(|(i, b)| b.pose(i)).collect::<Result<_, _>>()?,
     };
-    let model = load_model(request.robot.as_deref().unwrap_or("panda"), request.ee_frame.as_deref())?;
     let velocities = request.velocities.as_deref();
     if let Some(v) = velocities {
         check_velocities(v, &request.configurations, bases.len())?;
     }
     let configurations = &request.configurations;
-    Ok((algebra, Batch { model, bases, convention, backend, configurations, velocities }))
+    Ok((algebra, Batch { models, bases, convention, backend, configurations, velocities }))
+}
+
+/// The models and bases of a request's `"arms"` (which excludes `"robot"`, `"ee_frame"` and
+/// `"bases"`).
+fn models_of_arms(request: &Request, arms: &[ArmSpec]) -> Result<(Vec<ArmModel>, Vec<Pose>), EvalError> {
+    if request.robot.is_some() || request.ee_frame.is_some() || request.bases.is_some() {
+        return Err(EvalError::Request(
+            "\"arms\" gives each arm its robot, ee_frame and base: leave out \"robot\", \"ee_frame\" and \"bases\""
+                .into(),
+        ));
+    }
+    if arms.is_empty() || arms.len() > MAX_BASES {
+        return Err(EvalError::Request(format!("\"arms\" must hold 1 to {MAX_BASES} arms, found {}", arms.len())));
+    }
+    let mut models = Vec::with_capacity(arms.len());
+    let mut bases = Vec::with_capacity(arms.len());
+    for (i, arm) in arms.iter().enumerate() {
+        let in_arm = |e: EvalError| match e {
+            EvalError::Request(m) => EvalError::Request(format!("arms[{i}]: {m}")),
+            EvalError::Model(m) => EvalError::Request(format!("arms[{i}].robot: {m}")),
+            other => other,
+        };
+        let model = load_model(arm.robot.as_deref().unwrap_or("panda"), arm.ee_frame.as_deref()).map_err(in_arm)?;
+        let base = match &arm.base {
+            None => Pose::identity(),
+            // BaseSpec names its field `bases[i].…`: here it is the arm's `base`.
+            Some(b) => b.pose(i).map_err(|e| match e {
+                EvalError::Request(m) => {
+                    EvalError::Request(m.replacen(&format!("bases[{i}]"), &format!("arms[{i}].base"), 1))
+                }
+                other => other,
+            })?,
+        };
+        models.push(model);
+        bases.push(base);
+    }
+    Ok((models, bases))
 }
 
 /// `"velocities"`: one row per configuration, each of its length and finite, for one or two arms.
@@ -366,9 +409,9 @@ fn dispatch(
 ) -> Result<(), EvalError> {
     crate::with_backend!(batch.backend, B => match algebra {
         AlgebraName::Cga => {
-            let n = batch.model.dof();
-            let (mut pair, mut primitive) = (PointPairState::new(n, n), None);
-            let mut dual_pair = PointPairState::new(n, n);
+            let (n1, n2) = (batch.models[0].dof(), batch.models.get(1).map_or(0, ArmModel::dof));
+            let (mut pair, mut primitive) = (PointPairState::new(n1, n2), None);
+            let mut dual_pair = PointPairState::new(n1, n2);
             evaluate_with::<Motor<f64>, B>(
                 batch,
                 &mut |s| Some(point_pair_result(s, &mut pair)),
@@ -395,7 +438,7 @@ fn header(algebra: AlgebraName, batch: &Batch<'_>) -> Response {
         backend: batch.backend.name().to_string(),
         motor_basis: basis.iter().map(|s| s.to_string()).collect(),
         results: vec![],
-        warnings: batch.model.warnings.clone(),
+        warnings: batch.models.iter().flat_map(|m| m.warnings.iter().cloned()).collect(),
     }
 }
 
@@ -404,6 +447,29 @@ fn header(algebra: AlgebraName, batch: &Batch<'_>) -> Response {
 pub fn evaluate(request: &Request, overrides: Overrides) -> Result<Response, EvalError> {
     let (algebra, batch) = prepare(request, overrides)?;
     let mut results = Vec::with_capacity(batch.configurations.len());
+    dispatch(algebra, &batch, &mut |r| {
+        results.push(r);
+        Ok(())
+    })?;
+    Ok(Response { results, ..header(algebra, &batch) })
+}
+
+/// Evaluates `configurations` on arms of the given models at the given bases (1 to
+/// [`MAX_BASES`]), exactly as `cdts eval` evaluates an `"arms"` request: the library entry for
+/// models built otherwise (a chain cut from a bimanual URDF, say).
+pub fn evaluate_models(
+    algebra: AlgebraName,
+    convention: LogConvention,
+    backend: Backend,
+    arms: Vec<(ArmModel, Pose)>,
+    configurations: &[Vec<f64>],
+) -> Result<Response, EvalError> {
+    if arms.is_empty() || arms.len() > MAX_BASES {
+        return Err(EvalError::Request(format!("1 to {MAX_BASES} arms, not {}", arms.len())));
+    }
+    let (models, bases) = arms.into_iter().unzip();
+    let batch = Batch { models, bases, convention, backend, configurations, velocities: None };
+    let mut results = Vec::with_capacity(configurations.len());
     dispatch(algebra, &batch, &mut |r| {
         results.push(r);
         Ok(())

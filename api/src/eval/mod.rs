@@ -7,7 +7,9 @@
 //!            "bases": [{"translation": [x,y,z], "quaternion": [w,x,y,z]}, ...],  (1 or 2 arms;
 //!                                                    default: the built-in two-Panda workcell)
 //!            "configurations": [[q_1 ... q_2n], ...],
-//!            "velocities": [[q̇_1 ... q̇_2n], ...]}         (optional; 1 or 2 arms)
+//!            "velocities": [[q̇_1 ... q̇_2n], ...],        (optional; 1 or 2 arms)
+//!            "arms": [{"robot", "ee_frame", "base"}, ...]}  (instead of robot, ee_frame, bases:
+//!                                                    each arm its own; 1 to 16 arms)
 //! response: {"algebra", "log", "backend", "motor_basis": [8 names],
 //!            "results": [{"M1","M2","Mr","Ma": [8], "J1","J2": 8 x n, "Jr","Ja": 8 x 2n,
 //!                         "T1","T2","Tr","Ta": 4 x 4,          (matrices are lists of rows)
@@ -114,8 +116,8 @@ impl std::error::Error for EvalError {}
 mod evaluate;
 mod types;
 
-pub use evaluate::{evaluate, load_model, run};
+pub use evaluate::{evaluate, evaluate_models, load_model, run};
 pub use types::{
-    BaseSpec, EvalResult, MotorResult, Overrides, PointPairResult, PrimitiveResult, Request, Response,
+    ArmSpec, BaseSpec, EvalResult, MotorResult, Overrides, PointPairResult, PrimitiveResult, Request, Response,
     SimilarityResult, MAX_BASES,
 };

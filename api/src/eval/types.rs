@@ -85,6 +85,26 @@ pub struct Request {
     /// `pointpair.jacobian_dot` in CGA) along them.
     #[serde(default)]
     pub velocities: Option<Vec<Vec<f64>>>,
+    /// Each arm its own robot, end effector and base (1 to [`MAX_BASES`] entries), instead of
+    /// one `"robot"`, `"ee_frame"` and `"bases"` for all: two different robots (a Panda and a
+    /// UR5) in one task space.
+    #[serde(default)]
+    pub arms: Option<Vec<ArmSpec>>,
+}
+
+/// One arm of a request's `"arms"`.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ArmSpec {
+    /// `"panda"` (default) or a URDF path.
+    #[serde(default)]
+    pub robot: Option<String>,
+    /// End-effector link (default `panda_hand_tcp` for the Panda; required for a URDF file).
+    #[serde(default)]
+    pub ee_frame: Option<String>,
+    /// The world pose of the arm's root (default: the identity).
+    #[serde(default)]
+    pub base: Option<BaseSpec>,
 }
 
 /// The results of one configuration; arm 2 and the cooperative quantities are absent for a
