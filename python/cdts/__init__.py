@@ -16,4 +16,6 @@ from . import cga, dq, pga
 from .cooperative import CooperativeArms
 from ._cdts import PANDA_URDF, Chain, ClosedChain, DualArm, Dynamics, Mpc, Result, Task, __version__, residual, schema, solve, urdf_tree, view_page
 
-__all__ = ["cga", "dq", "pga", "CooperativeArms", "PANDA_URDF", "Chain", "ClosedChain", "DualArm", "Dynamics", "Mpc", "Result", "Task", "__version__", "residual", "schema", "solve", "urdf_tree", "view_page"]
+__all__ = ["cga", "dq", "pga", "mujoco_scene", "CooperativeArms", "PANDA_URDF", "Chain", "ClosedChain", "DualArm", "Dynamics", "Mpc", "Result", "Task", "__version__", "residual", "schema", "solve", "urdf_tree", "view_page"]
+
+from . import mujoco_scene  # noqa: E402 (it reads PANDA_URDF and urdf_tree above)

@@ -34,6 +34,9 @@ class Result:
     Jr_dot: npt.NDArray[np.float64]
     Ja_dot: npt.NDArray[np.float64]
     pointpair_jacobian_dot: npt.NDArray[np.float64]
+    # With `evaluate(q, frame=...)`: the twist Jacobians of Mr and Ma (6, 2n), rows [v; ω].
+    Jr_twist: npt.NDArray[np.float64]
+    Ja_twist: npt.NDArray[np.float64]
     def __getitem__(self, name: str) -> npt.NDArray[np.float64]: ...
     def keys(self) -> list[str]: ...
     def to_dict(self) -> dict[str, npt.NDArray[np.float64]]: ...

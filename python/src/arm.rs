@@ -1,17 +1,17 @@
 //! `cdts.DualArm`: two arms in the cooperative dual-task space, in CGA, DQ or PGA.
 
+use crate::chain::frame_of;
 use crate::chain::{Chain as PyChain, Source};
 use crate::convert::{rows, value_error, vector, with_vector, Evaluation};
 use crate::instances::{for_each_instance, for_each_pair, instance_enum, instance_of, Cga, Dq, Pga};
-use crate::kernel::{batch, batch_into, single, Kernel};
+use crate::kernel::{batch, batch_into, single, Field, Kernel, Outputs};
 use crate::kernels::{CdtsKernel, CdtsRatesKernel, ConformalKernel, ConformalRatesKernel};
 use crate::options::{parse_algebra, parse_backend, parse_bases, parse_convention, parse_order, Algebra};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_conformal::{ConformalDualArm, ConformalState};
-use cdts_core::kinematics::Chain;
+use cdts_core::kinematics::{Chain, TwistFrame};
 use cdts_core::robot::{panda, ArmModel, ChainCut, LockedJoint, Pose};
 use cdts_core::space::{CdtsBackend, CdtsState, DualArm as Arms};
-use cdts_core::workcell::DEFAULT_EE_FRAME;
 use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use std::collections::BTreeMap;
@@ -92,7 +92,7 @@ pub struct DualArm {
 }
 
 impl DualArm {
-    fn evaluate_rates(&self, q: &Bound<'_, PyAny>, dq: &Bound<'_, PyAny>) -> PyResult<Evaluation> {
+    fn evaluate_rates(&self, q: &Bound<'_, PyAny>, dq: &Bound<'_, PyAny>) -> PyResult<Outputs> {
         let (mut q, dq) = (vector(q, "q")?, vector(dq, "dq")?);
         let n = self.input_len();
         for (name, x) in [("q", &q), ("dq", &dq)] {
@@ -103,8 +103,7 @@ impl DualArm {
         q.extend_from_slice(&dq);
         let mut guard = self.rates.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
         let rates = guard.get_or_insert_with(|| rates_of(&self.arms));
-        let outputs = for_each_instance!(rates, AnyRates, w => single(&w.0, &mut w.1, &q)).map_err(value_error)?;
-        Ok(Evaluation::new(outputs, None))
+        for_each_instance!(rates, AnyRates, w => single(&w.0, &mut w.1, &q)).map_err(value_error)
     }
 
     pub fn build(models: [ArmModel; 2], bases: [Pose; 2], algebra: Algebra, c: LogConvention, b: Backend) -> Self {
@@ -117,9 +116,45 @@ impl DualArm {
         DualArm { arms, state: Mutex::new(state), rates, algebra, convention: c, backend: b, joint_names, locked }
     }
 
+    /// `"cga"`, `"dq"` or `"pga"`.
+    pub(crate) fn algebra_name(&self) -> &'static str {
+        self.algebra.name()
+    }
+
     pub(crate) fn input_len(&self) -> usize {
         for_each_instance!(&self.arms, AnyArms, k => k.input_len())
     }
+}
+
+/// `Jr_twist` and `Ja_twist` (6 x 2n, rows `[v; ω]`, in `frame`) appended to an evaluation's
+/// packed fields, from its `Mr`, `Jr`, `Ma`, `Ja` in algebra `A` (the reference frame of `Mr`
+/// is arm 2's end effector, of `Ma` the world).
+fn with_twists<A: MotorAlgebra<Scalar = f64>>(mut outputs: Outputs, frame: TwistFrame) -> PyResult<Outputs> {
+    let field = |name: &str| -> PyResult<(usize, usize, usize)> {
+        let mut start = 0;
+        for f in &outputs.fields {
+            if f.name == name {
+                let shape = f.shape();
+                return Ok((start, shape[0], shape.get(1).copied().unwrap_or(1)));
+            }
+            start += f.len();
+        }
+        Err(value_error(format!("internal: no field {name}")))
+    };
+    let data = outputs.buffers.first().ok_or_else(|| value_error("internal: no buffer"))?;
+    let mut appended = vec![];
+    for (motor, jacobian) in [("Mr", "Jr"), ("Ma", "Ja")] {
+        let ((m, _, _), (j, rows, cols)) = (field(motor)?, field(jacobian)?);
+        let motor = A::from_coefficients(&cdts_algebra::Coefficients::from_column_slice(&data[m..m + 8]));
+        let analytic = nalgebra::DMatrix::from_row_slice(rows, cols, &data[j..j + rows * cols]);
+        let twist = cdts_core::kinematics::twist_jacobian(&motor, &analytic, frame);
+        appended.extend(twist.transpose().iter().copied());
+    }
+    let n = outputs.fields.iter().find(|f| f.name == "Jr").map_or(0, |f| f.shape()[1]);
+    outputs.buffers[0].extend_from_slice(&appended);
+    outputs.fields.push(Field::new("Jr_twist", &[6, n]));
+    outputs.fields.push(Field::new("Ja_twist", &[6, n]));
+    Ok(outputs)
 }
 
 /// A state buffer for `arms`, of the same instance.
@@ -168,6 +203,11 @@ fn without_shared_joints(
         return Ok((a.clone(), b.clone(), held));
     }
     let k = shared.len();
+    if k == na.len() || k == nb.len() {
+        return Err(value_error(
+            "the two chains are one arm (one URDF, one base, every joint of one in the other): place them at different bases",
+        ));
+    }
     if na[..k].iter().collect::<Vec<_>>() != shared || nb[..k].iter().collect::<Vec<_>>() != shared {
         return Err(value_error(format!(
             "the chains share the joints {shared:?} but not as the leading joints of both (a torso); cut them with root="
@@ -235,7 +275,7 @@ impl DualArm {
     /// Two built-in Pandas (the default workcell: bases at y = ±0.4 m, facing +x) or at `bases`,
     /// a list of two `(translation (3,), quaternion wxyz (4,))`.
     #[staticmethod]
-    #[pyo3(signature = (algebra = "cga", log = "decoupled", backend = "native", ee_frame = DEFAULT_EE_FRAME, bases = None, quaternion_order = "wxyz"))]
+    #[pyo3(signature = (algebra = "cga", log = "decoupled", backend = "native", ee_frame = "panda_hand_tcp", bases = None, quaternion_order = "wxyz"))]
     fn panda(
         algebra: &str,
         log: &str,
@@ -310,18 +350,34 @@ impl DualArm {
     /// `T1 T2 Tr Ta` (4, 4), and for CGA `pointpair` (10,) and `pointpair_jacobian` (10, 2n).
     /// With the joint velocities `dq`, also the Jacobians' time derivatives along them, `J1_dot
     /// J2_dot Jr_dot Ja_dot` (and for CGA `pointpair_jacobian_dot`): the same pass over dual
-    /// numbers, exact to rounding.
-    #[pyo3(signature = (q, dq = None))]
-    fn evaluate(&self, q: &Bound<'_, PyAny>, dq: Option<&Bound<'_, PyAny>>) -> PyResult<Evaluation> {
-        if let Some(dq) = dq {
-            return self.evaluate_rates(q, dq);
-        }
-        let mut guard = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
-        let outputs = with_vector(q, "q", |q| {
-            for_each_pair!(&self.arms, &mut *guard, AnyArms, AnyState, (k, s) => single(k, s, q),
-                else Err("internal: state of another algebra".into()))
-        })?
-        .map_err(value_error)?;
+    /// numbers, exact to rounding. With a `frame` (Pinocchio's names, any case), also
+    /// `Jr_twist` and `Ja_twist` (6, 2n): the twist Jacobians of `Mr` (in arm 2's end-effector
+    /// frame) and of `Ma` (in the world), rows `[v; ω]`.
+    #[pyo3(signature = (q, dq = None, frame = None))]
+    fn evaluate(
+        &self,
+        q: &Bound<'_, PyAny>,
+        dq: Option<&Bound<'_, PyAny>>,
+        frame: Option<&str>,
+    ) -> PyResult<Evaluation> {
+        let frame = frame.map(frame_of).transpose()?;
+        let outputs = match dq {
+            Some(dq) => self.evaluate_rates(q, dq)?,
+            None => {
+                let mut guard = self.state.lock().map_err(|_| value_error("a previous evaluation panicked"))?;
+                with_vector(q, "q", |q| {
+                    for_each_pair!(&self.arms, &mut *guard, AnyArms, AnyState, (k, s) => single(k, s, q),
+                        else Err("internal: state of another algebra".into()))
+                })?
+                .map_err(value_error)?
+            }
+        };
+        let outputs = match (frame, self.algebra) {
+            (None, _) => outputs,
+            (Some(f), Algebra::Cga) => with_twists::<Cga>(outputs, f)?,
+            (Some(f), Algebra::Dq) => with_twists::<Dq>(outputs, f)?,
+            (Some(f), Algebra::Pga) => with_twists::<Pga>(outputs, f)?,
+        };
         Ok(Evaluation::new(outputs, None))
     }
 

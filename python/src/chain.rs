@@ -10,7 +10,6 @@ use cdts_algebra::{Backend, Canonical, MotorAlgebra};
 use cdts_core::kinematics::{Chain as RustChain, TwistFrame};
 use cdts_core::kinematics::{ChainRateState, ChainRates, ChainState, KinematicsBackend, Rates};
 use cdts_core::robot::{ArmModel, ChainCut, LockedJoint, Pose, PANDA_URDF};
-use cdts_core::workcell::DEFAULT_EE_FRAME;
 use nalgebra::Matrix6xX;
 use pyo3::prelude::*;
 use std::sync::Arc;
@@ -286,7 +285,7 @@ impl Chain {
     /// The built-in Panda from its root at `base` (a 4 x 4 matrix, a `pinocchio.SE3` or
     /// `(translation, quaternion)` in `quaternion_order`; default the world origin) to `ee_frame`.
     #[staticmethod]
-    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, algebra = "cga", backend = "native", base = None, quaternion_order = "wxyz"))]
+    #[pyo3(signature = (ee_frame = "panda_hand_tcp", algebra = "cga", backend = "native", base = None, quaternion_order = "wxyz"))]
     fn panda(
         ee_frame: &str,
         algebra: &str,

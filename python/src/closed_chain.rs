@@ -7,7 +7,6 @@ use cdts_algebra::{Backend, Canonical, Native};
 use cdts_api::dynamics::closed_chain::{BaumgarteSpec, PlateSpec};
 use cdts_core::dynamics::{ClosedChain as RustClosedChain, ClosedChainState, PlateState};
 use cdts_core::robot::{panda, ArmModel, Pose};
-use cdts_core::workcell::DEFAULT_EE_FRAME;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -175,7 +174,8 @@ impl ClosedChain {
     /// Two built-in Pandas (default: the workcell's bases) welded to one plate.
     #[staticmethod]
     #[pyo3(signature = (grasps, plate_mass, plate_size = None, plate_inertia = None, bases = None,
-                        baumgarte = (0.0, 0.0), ee_frame = DEFAULT_EE_FRAME, backend = "native", quaternion_order = "wxyz"))]
+                        baumgarte = (0.0, 0.0), ee_frame = "panda_hand_tcp", backend = "native", quaternion_order = "wxyz"),
+           text_signature = "(grasps, plate_mass, plate_size=None, plate_inertia=None, bases=None, baumgarte=(0.0, 0.0), ee_frame=\"panda_hand_tcp\", backend=\"native\", quaternion_order=\"wxyz\")")]
     #[allow(clippy::too_many_arguments)]
     fn panda(
         grasps: &Bound<'_, PyAny>,
@@ -206,7 +206,8 @@ impl ClosedChain {
     /// plate.
     #[staticmethod]
     #[pyo3(signature = (path, ee_frame, bases, grasps, plate_mass, plate_size = None, plate_inertia = None,
-                        baumgarte = (0.0, 0.0), backend = "native", quaternion_order = "wxyz"))]
+                        baumgarte = (0.0, 0.0), backend = "native", quaternion_order = "wxyz"),
+           text_signature = "(path, ee_frame, bases, grasps, plate_mass, plate_size=None, plate_inertia=None, baumgarte=(0.0, 0.0), backend=\"native\", quaternion_order=\"wxyz\")")]
     #[allow(clippy::too_many_arguments)]
     fn from_urdf(
         path: &str,

@@ -252,5 +252,7 @@ evaluation_methods!(
     J2_dot,
     Jr_dot,
     Ja_dot,
-    pointpair_jacobian_dot
+    pointpair_jacobian_dot,
+    Jr_twist,
+    Ja_twist
 );

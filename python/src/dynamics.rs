@@ -7,7 +7,6 @@ use crate::options::{parse_backend, parse_base, parse_order};
 use cdts_algebra::{Backend, Canonical, Native};
 use cdts_core::dynamics::{Dynamics as RustDynamics, DynamicsState};
 use cdts_core::robot::{panda, ArmModel, Pose};
-use cdts_core::workcell::DEFAULT_EE_FRAME;
 use nalgebra::DMatrix;
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
@@ -70,9 +69,17 @@ impl Dynamics {
 
 #[pymethods]
 impl Dynamics {
+    fn __repr__(&self) -> String {
+        let backend = match self.dynamics {
+            AnyDynamics::Canonical(..) => "canonical",
+            AnyDynamics::Native(..) => "native",
+        };
+        format!("cdts.Dynamics(dof={}, backend={backend:?})", self.dof)
+    }
+
     /// The built-in Panda (its root at `base`, default the world origin).
     #[staticmethod]
-    #[pyo3(signature = (ee_frame = DEFAULT_EE_FRAME, backend = "native", base = None, quaternion_order = "wxyz"))]
+    #[pyo3(signature = (ee_frame = "panda_hand_tcp", backend = "native", base = None, quaternion_order = "wxyz"))]
     fn panda(ee_frame: &str, backend: &str, base: Option<&Bound<'_, PyAny>>, quaternion_order: &str) -> PyResult<Self> {
         let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
         let order = parse_order(quaternion_order)?;

@@ -322,6 +322,18 @@ where
 
 #[pymethods]
 impl Mpc {
+    fn __repr__(&self, py: Python<'_>) -> String {
+        let arm = self.arm.bind(py).get();
+        format!(
+            "cdts.Mpc(algebra={:?}, dof={}, horizon={}, dt={}, rows={})",
+            arm.algebra_name(),
+            arm.input_len(),
+            self.horizon,
+            self.dt,
+            self.rows
+        )
+    }
+
     /// `stage` and `terminal` (default: the stage tasks) are lists of tasks or `(task, weight)`;
     /// `control_weight` the diagonal of `R`, `bound` the control bound (rad/s²), `iterations` the
     /// iLQR iterations per step.

@@ -71,20 +71,16 @@ impl Task {
         Ok(Task { spec: Spec::ReachMotor { source: source(source_name)?, motor } })
     }
 
-    /// `log(M̃_target M)` (eq. 15) with the target a pose: a 4 x 4 homogeneous matrix.
+    /// `log(M̃_target M)` (eq. 15) with the target a pose: a 4 x 4 homogeneous matrix, a
+    /// `pinocchio.SE3`, or `(translation, quaternion)` in `quaternion_order`.
     #[staticmethod]
-    fn reach_pose(source_name: &str, pose: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let (values, rows) = crate::convert::rows(pose, 4, "pose")?;
-        if rows != 4 || !values.iter().all(|v| v.is_finite()) {
-            return Err(value_error("pose: expected a finite 4 x 4 homogeneous matrix"));
-        }
-        let r = nalgebra::Matrix3::from_fn(|i, j| values[4 * i + j]);
-        if (r.transpose() * r - nalgebra::Matrix3::identity()).amax() > 1e-9 || r.determinant() < 0.0 {
-            return Err(value_error("pose: its upper-left 3 x 3 block is not a rotation"));
-        }
-        let rotation = nalgebra::UnitQuaternion::from_matrix(&r);
-        let translation = Vector3::new(values[3], values[7], values[11]);
-        Ok(Task { spec: Spec::ReachPose { source: source(source_name)?, rotation, translation } })
+    #[pyo3(signature = (source_name, pose, quaternion_order = "wxyz"))]
+    fn reach_pose(source_name: &str, pose: &Bound<'_, PyAny>, quaternion_order: &str) -> PyResult<Self> {
+        let order = crate::poses::QuaternionOrder::parse(quaternion_order)?;
+        let p = crate::poses::pose(pose, "pose", order)?;
+        Ok(Task {
+            spec: Spec::ReachPose { source: source(source_name)?, rotation: p.rotation, translation: p.translation },
+        })
     }
 
     /// The origin of `source` at `target` (3 coordinates).

@@ -88,6 +88,8 @@ def test_two_chains_of_one_bimanual_urdf_share_the_held_torso(rng):
         cdts.DualArm(left, right, locked={"left_elbow": 0.1})
     with pytest.raises(ValueError, match="same algebra"):
         cdts.DualArm(cdts.Chain.from_urdf(BIMANUAL, "left_tool", algebra="dq"), right)
+    with pytest.raises(ValueError, match="place them at different bases"):
+        cdts.DualArm(cdts.Chain.panda(), cdts.Chain.panda())
 
 
 def test_a_chain_cut_at_a_root_reports_what_it_holds():
@@ -167,3 +169,52 @@ def test_n_arms_of_different_robots_in_one_cooperative_task_space(robots):
         cdts.CooperativeArms([cdts.Chain.panda(algebra="dq"), cdts.Chain.panda()])
     with pytest.raises(ValueError, match="expected 16 joint values|16"):
         cdts.CooperativeArms(chains).evaluate(np.zeros(3))
+
+
+def twist_of(f, q, dq, h=1e-6):
+    """The twist [v; ω] of the pose f(q) along dq, in LOCAL_WORLD_ALIGNED, by central differences."""
+    a, b, m = f(q - h * dq), f(q + h * dq), f(q)
+    dt = (b[:3, 3] - a[:3, 3]) / (2 * h)
+    w = (b[:3, :3] - a[:3, :3]) / (2 * h) @ m[:3, :3].T
+    return np.r_[dt, w[2, 1], w[0, 2], w[1, 0]]
+
+
+@pytest.mark.parametrize("algebra", ["cga", "dq", "pga"])
+def test_twist_jacobians_of_the_relative_and_absolute_motors(algebra, rng):
+    arm = cdts.DualArm.panda(algebra=algebra)
+    q = rng.uniform(-1.5, 1.5, 14)
+    s = arm.evaluate(q, frame="LOCAL_WORLD_ALIGNED")
+    assert s.Jr_twist.shape == s.Ja_twist.shape == (6, 14)
+    for k in range(14):
+        e = np.eye(14)[k]
+        assert np.abs(s.Jr_twist[:, k] - twist_of(lambda x: arm.evaluate(x).Tr, q, e)).max() < 1e-7
+        assert np.abs(s.Ja_twist[:, k] - twist_of(lambda x: arm.evaluate(x).Ta, q, e)).max() < 1e-7
+    world, local = arm.evaluate(q, frame="world"), arm.evaluate(q, frame="local")
+    for twist, pose, w, l in [(s.Jr_twist, s.Tr, world.Jr_twist, local.Jr_twist), (s.Ja_twist, s.Ta, world.Ja_twist, local.Ja_twist)]:
+        t, r = pose[:3, 3], pose[:3, :3]
+        assert np.abs(w[:3] - (twist[:3] - np.cross(twist[3:].T, t).T)).max() < 1e-12
+        assert np.abs(l - np.r_[r.T @ twist[:3], r.T @ twist[3:]]).max() < 1e-12
+    assert "Jr_twist" not in arm.evaluate(q).keys()
+    assert arm.evaluate(q, np.ones(14), frame="local").Ja_twist.shape == (6, 14)
+    with pytest.raises(ValueError, match="unknown frame"):
+        arm.evaluate(q, frame="base")
+
+
+def test_every_signature_shows_its_real_defaults():
+    import inspect
+
+    import cdts.cga
+    import cdts.dq
+    import cdts.pga
+
+    seen = 0
+    for module in (cdts, cdts.dq, cdts.cga, cdts.pga):
+        for name in dir(module):
+            obj = getattr(module, name)
+            for f in [obj] + [getattr(obj, m) for m in dir(obj) if not m.startswith("_")] if inspect.isclass(obj) else [obj]:
+                sig = getattr(f, "__text_signature__", None)
+                if sig:
+                    seen += 1
+                    assert "..." not in sig and "Ellipsis" not in sig, (name, getattr(f, "__name__", f), sig)
+    assert seen > 100
+    assert 'ee_frame="panda_hand_tcp"' in cdts.DualArm.panda.__text_signature__

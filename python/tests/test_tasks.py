@@ -98,8 +98,10 @@ def test_bad_task_and_solver_input():
         T.position("M3", [0, 0, 0])
     with pytest.raises(ValueError, match="positive"):
         T.distance(-1.0)
-    with pytest.raises(ValueError, match="rotation"):
+    with pytest.raises(ValueError, match="last row of a homogeneous matrix"):
         T.reach_pose("Ma", np.ones((4, 4)))
+    with pytest.raises(ValueError, match="not a rotation"):
+        T.reach_pose("Ma", np.diag([1.0, 2.0, 1.0, 1.0]))
     with pytest.raises(ValueError, match="method"):
         cdts.solve(arm, [T.distance(0.3)], ready(), method="sqp")
     with pytest.raises(ValueError, match="q0"):
