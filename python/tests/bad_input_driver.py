@@ -86,6 +86,10 @@ def check(value):
             check(v)
     elif isinstance(value, float):
         assert math.isfinite(value), value
+    elif isinstance(value, cdts.dq.DQ):
+        check(value.vec8())
+    elif hasattr(value, "coefficients") and type(value).__module__ in ("cdts.cga", "cdts.pga"):
+        check(value.coefficients)
 
 
 def call(f, *args, **kwargs):
@@ -230,6 +234,72 @@ def constructors(bases, algebra, backend):
     call(lambda: cdts.DualArm.panda(algebra=algebra, backend=backend, bases=bases).dof)
     call(lambda: cdts.Chain.panda(algebra=algebra, backend=backend, base=bases).dof)
     call(lambda: cdts.Dynamics.panda(backend=backend, base=bases).dof)
+
+
+@target
+@RUNS
+@given(anything, anything, floats)
+def dual_quaternions(x, y, a):
+    from cdts import dq
+
+    for v in (x, y):
+        call(dq.DQ, v)
+    try:
+        u, w = dq.DQ(x), dq.DQ(y)
+    except ALLOWED:
+        u, w = dq.DQ(np.resize(np.nan_to_num(np.asarray(1.0)), 8) * 1e300), dq.DQ([1, 2, 3, 4, 5, 6, 7, 8])
+    for name in ("P", "D", "Re", "Im", "conj", "sharp", "norm", "inv", "normalize", "translation", "rotation",
+                 "rotation_axis", "rotation_angle", "log", "exp", "tplus", "vec3", "vec4", "vec6", "vec8",
+                 "hamiplus4", "haminus4", "hamiplus8", "haminus8", "Q4", "Q8", "to_matrix", "to_cga", "to_pga"):
+        call(getattr(u, name))
+    for f in (lambda: u * w, lambda: u + w, lambda: u - w, lambda: a * u, lambda: u * x, lambda: x + u,
+              lambda: u.pow(a), lambda: u.Ad(w), lambda: u.Adsharp(y), lambda: dq.cross(u, x), lambda: dq.dot(x, w),
+              lambda: dq.DQ.from_pose(x), lambda: dq.DQ.from_pose((x, y), quaternion_order="xyzw")):
+        call(f)
+
+
+@target
+@RUNS
+@given(anything, anything, anything, st.sampled_from(["decoupled", "screw", "x"]), st.integers(-2, 7))
+def geometric_algebras(x, y, z, log, k):
+    from cdts import cga, pga
+
+    for module in (cga, pga):
+        call(module.Motor, x)
+        call(module.Motor.exp, x, log=log)
+        call(module.Motor.exp_with_jacobian, y, log=log)
+        call(module.Motor.from_pose, x)
+        m = module.Motor.exp([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])
+        for f in (m.log, m.log_with_jacobian):
+            call(f, log=log)
+        call(lambda: module.Motor(x).log(log=log))
+        call(lambda: module.Motor(x).to_matrix())
+        call(lambda: module.Point(x).position())
+        call(lambda: m.apply(module.Point(y)).position())
+    call(cga.Multivector, x)
+    call(lambda: cga.Multivector(x) * cga.Multivector(y))
+    call(lambda: cga.Multivector.blade(z))
+    call(lambda: cga.Multivector(y).grade(k))
+    for cls, args in [(cga.PointPair, (x, y)), (cga.Line, (x, y)), (cga.Circle, (x, y, z)), (cga.Plane, (x, y, z)),
+                      (cga.Sphere, (x, y, z, x)), (pga.Line, (x, y)), (pga.Plane, (x, 1.0))]:
+        call(cls, *args)
+        call(cls.from_coefficients, x)
+    for f in (lambda: cga.Sphere.from_center_radius(x, 0.5).center_radius(), lambda: cga.PointPair(x, y).points(),
+              lambda: cga.Circle(x, y, z).radius(), lambda: cga.Plane.from_normal_distance(x, 1.0).normal_distance()):
+        call(f)
+
+
+UR5_LIKE = cdts.Chain.panda(base=([0.0, 0.8, 0.0], [1.0, 0.0, 0.0, 0.0]))
+
+
+@target
+@RUNS
+@given(joint_vectors(14), anything, st.sampled_from(["world", "LOCAL", "local_world_aligned", "x"]), anything)
+def any_arms(q, locked, frame, root):
+    call(lambda: cdts.DualArm(CHAINS[0], CHAINS[0], locked=locked))
+    call(lambda: cdts.DualArm(CHAINS[0], UR5_LIKE).evaluate(q, frame=frame))
+    call(lambda: cdts.CooperativeArms([CHAINS[0], UR5_LIKE]).evaluate(q))
+    call(lambda: cdts.Chain.from_urdf("/nonexistent.urdf", "x", root=root, locked=locked))
 
 
 if __name__ == "__main__":

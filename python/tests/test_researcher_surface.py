@@ -66,3 +66,11 @@ def test_the_readme_says_where_example_robot_data_puts_its_urdfs():
     found = [p for p in site.getsitepackages() if os.path.isfile(p + where + "/ur_description/urdf/ur5_robot.urdf")]
     if not found:
         pytest.skip("example-robot-data is not installed")
+
+
+def test_numpy_does_not_make_arrays_of_algebra_objects():
+    for x in (dq.DQ(1), cga.Motor(), pga.Motor(), cga.Multivector()):
+        with pytest.raises(TypeError):
+            np.ones(3) * x
+        with pytest.raises(TypeError):
+            x * np.ones(3)

@@ -281,6 +281,12 @@ impl CgaMultivector {
     fn __getnewargs__(&self) -> (Vec<f64>,) {
         (self.0.c.to_vec(),)
     }
+
+    /// numpy defers to the class (`array * x` raises `TypeError`).
+    #[classattr]
+    fn __array_ufunc__(py: Python<'_>) -> Py<PyAny> {
+        py.None()
+    }
 }
 
 /// A Python class per CGA primitive: coefficients, basis, the multivector, `M X M̃`, then

@@ -195,6 +195,13 @@ impl Dq {
         format!("DQ({:?})", self.c())
     }
 
+    /// numpy defers to the class (`array * x` raises `TypeError` rather than making an array
+    /// of objects): a dual quaternion is not an array element.
+    #[classattr]
+    fn __array_ufunc__(py: Python<'_>) -> Py<PyAny> {
+        py.None()
+    }
+
     fn __str__(&self) -> String {
         let c = self.c();
         let (p, d) = (quaternion_text(&c[..4]), quaternion_text(&c[4..]));

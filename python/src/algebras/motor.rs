@@ -205,6 +205,12 @@ macro_rules! motor_class {
                 format!("{}.{}({:?})", $module, $name, c)
             }
 
+            /// numpy defers to the class (`array * m` raises `TypeError`).
+            #[classattr]
+            fn __array_ufunc__(py: Python<'_>) -> Py<PyAny> {
+                py.None()
+            }
+
             fn __getnewargs__(&self) -> (Vec<f64>,) {
                 let c: [f64; 8] = cdts_algebra::RigidMotion::coefficients(&self.0).into();
                 (c.to_vec(),)
