@@ -1,6 +1,6 @@
 """Type stubs of the cdts extension (cdts._cdts)."""
 
-from typing import Optional, Sequence, Tuple, Union
+from typing import Any, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -9,8 +9,13 @@ __version__: str
 #: The built-in Panda's URDF (the model behind ``DualArm.panda``, ``Chain.panda``, ``Dynamics.panda``).
 PANDA_URDF: str
 
+from . import cga as cga, dq as dq, mujoco_scene as mujoco_scene, pga as pga
+from .cooperative import CooperativeArms as CooperativeArms
+
 ArrayLike = Union[npt.NDArray[np.float64], Sequence[float]]
-Base = Tuple[ArrayLike, ArrayLike]
+# A pose: a 4 x 4 homogeneous matrix, a pinocchio.SE3, or (translation, quaternion) in the call's
+# quaternion_order ("wxyz" or "xyzw").
+Base = Union[npt.NDArray[np.float64], Any, Tuple[ArrayLike, ArrayLike]]
 
 class Result:
     """A CDTS evaluation: numpy float64 arrays as attributes (a leading N axis for a batch)."""
@@ -42,6 +47,9 @@ class Result:
     def to_dict(self) -> dict[str, npt.NDArray[np.float64]]: ...
 
 class DualArm:
+    def __init__(
+        self, chain1: "Chain", chain2: "Chain", log: str = "decoupled", locked: Optional[Mapping[str, float]] = None
+    ) -> None: ...
     @staticmethod
     def panda(
         algebra: str = "cga",
@@ -49,6 +57,7 @@ class DualArm:
         backend: str = "native",
         ee_frame: str = "panda_hand_tcp",
         bases: Optional[Sequence[Base]] = None,
+        quaternion_order: str = "wxyz",
     ) -> "DualArm": ...
     @staticmethod
     def from_urdf(
@@ -58,7 +67,12 @@ class DualArm:
         algebra: str = "cga",
         log: str = "decoupled",
         backend: str = "native",
+        quaternion_order: str = "wxyz",
     ) -> "DualArm": ...
+    @property
+    def joint_names(self) -> list[str]: ...
+    @property
+    def locked_joints(self) -> dict[str, float]: ...
     @property
     def algebra(self) -> str: ...
     @property
@@ -71,18 +85,47 @@ class DualArm:
     def motor_basis(self) -> list[str]: ...
     @property
     def generator_scale(self) -> float: ...
-    def evaluate(self, q: ArrayLike, dq: Optional[ArrayLike] = None) -> Result: ...
+    def evaluate(self, q: ArrayLike, dq: Optional[ArrayLike] = None, frame: Optional[str] = None) -> Result: ...
     def evaluate_batch(self, configurations: npt.NDArray[np.float64], out: Optional[Result] = None) -> Result: ...
 
 class Chain:
     @staticmethod
     def panda(
-        ee_frame: str = "panda_hand_tcp", algebra: str = "cga", backend: str = "native", base: Optional[Base] = None
+        ee_frame: str = "panda_hand_tcp",
+        algebra: str = "cga",
+        backend: str = "native",
+        base: Optional[Base] = None,
+        quaternion_order: str = "wxyz",
     ) -> "Chain": ...
     @staticmethod
     def from_urdf(
-        path: str, ee_frame: str, algebra: str = "cga", backend: str = "native", base: Optional[Base] = None
+        path: str,
+        ee_frame: str,
+        algebra: str = "cga",
+        backend: str = "native",
+        base: Optional[Base] = None,
+        root: Optional[str] = None,
+        locked: Optional[Mapping[str, float]] = None,
+        quaternion_order: str = "wxyz",
     ) -> "Chain": ...
+    @property
+    def joint_names(self) -> list[str]: ...
+    @property
+    def lower(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def upper(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def velocity_limit(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def effort_limit(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def locked_joints(self) -> dict[str, float]: ...
+    @property
+    def ee_frame(self) -> str: ...
+    @property
+    def backend(self) -> str: ...
+    @property
+    def base(self) -> npt.NDArray[np.float64]: ...
     @property
     def dof(self) -> int: ...
     @property
@@ -106,9 +149,13 @@ class Chain:
 
 class Dynamics:
     @staticmethod
-    def panda(ee_frame: str = "panda_hand_tcp", backend: str = "native", base: Optional[Base] = None) -> "Dynamics": ...
+    def panda(
+        ee_frame: str = "panda_hand_tcp", backend: str = "native", base: Optional[Base] = None, quaternion_order: str = "wxyz"
+    ) -> "Dynamics": ...
     @staticmethod
-    def from_urdf(path: str, ee_frame: str, backend: str = "native", base: Optional[Base] = None) -> "Dynamics": ...
+    def from_urdf(
+        path: str, ee_frame: str, backend: str = "native", base: Optional[Base] = None, quaternion_order: str = "wxyz"
+    ) -> "Dynamics": ...
     @property
     def dof(self) -> int: ...
     def rnea(self, q: ArrayLike, v: ArrayLike, a: ArrayLike) -> npt.NDArray[np.float64]: ...
@@ -128,6 +175,7 @@ class ClosedChain:
         baumgarte: Tuple[float, float] = (0.0, 0.0),
         ee_frame: str = "panda_hand_tcp",
         backend: str = "native",
+        quaternion_order: str = "wxyz",
     ) -> "ClosedChain": ...
     @staticmethod
     def from_urdf(
@@ -140,6 +188,7 @@ class ClosedChain:
         plate_inertia: Optional[Sequence[Sequence[float]]] = None,
         baumgarte: Tuple[float, float] = (0.0, 0.0),
         backend: str = "native",
+        quaternion_order: str = "wxyz",
     ) -> "ClosedChain": ...
     @property
     def dof(self) -> int: ...
@@ -155,7 +204,7 @@ class Task:
     @staticmethod
     def reach_motor(source_name: str, motor: ArrayLike) -> "Task": ...
     @staticmethod
-    def reach_pose(source_name: str, pose: npt.NDArray[np.float64]) -> "Task": ...
+    def reach_pose(source_name: str, pose: Base, quaternion_order: str = "wxyz") -> "Task": ...
     @staticmethod
     def position(source_name: str, target: ArrayLike) -> "Task": ...
     @staticmethod

@@ -73,6 +73,7 @@ def hamiplus8(x): return _dq(x).hamiplus8()
 def haminus8(x): return _dq(x).haminus8()
 def Q4(x): return _dq(x).Q4()
 def Q8(x): return _dq(x).Q8()
+def to_se3(x): return _dq(x).to_se3()
 
 
 for _f in list(globals().values()):
@@ -107,8 +108,3 @@ def is_plane(x):
     return is_unit(x) and Im(D(x)) == 0
 
 
-def to_se3(x):
-    """The ``pinocchio.SE3`` of a unit dual quaternion (needs pinocchio)."""
-    import pinocchio
-
-    return pinocchio.SE3(_dq(x).to_matrix())

@@ -116,3 +116,9 @@ pub fn homogeneous<'py, A: RigidMotion<Scalar = f64>>(py: Python<'py>, motion: &
     out[15] = 1.0;
     crate::convert::array(py, &out, &[4, 4])
 }
+
+/// The `pinocchio.SE3` of a rigid motion (`ImportError` without pinocchio).
+pub fn se3<'py, A: RigidMotion<Scalar = f64>>(py: Python<'py>, motion: &A) -> PyResult<Bound<'py, PyAny>> {
+    let matrix = homogeneous(py, motion)?;
+    py.import("pinocchio")?.getattr("SE3")?.call1((matrix,))
+}

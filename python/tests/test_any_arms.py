@@ -218,3 +218,15 @@ def test_every_signature_shows_its_real_defaults():
                     assert "..." not in sig and "Ellipsis" not in sig, (name, getattr(f, "__name__", f), sig)
     assert seen > 100
     assert 'ee_frame="panda_hand_tcp"' in cdts.DualArm.panda.__text_signature__
+
+
+def test_every_motion_goes_to_a_pinocchio_se3():
+    from cdts import cga, dq, pga
+
+    m = cga.Motor.exp([0.1, -0.2, 0.3, 0.4, 0.5, -0.6])
+    for x in (m, m.to_dq(), m.to_pga()):
+        se3 = x.to_se3()
+        assert isinstance(se3, pin.SE3) and np.abs(se3.homogeneous - m.to_matrix()).max() < 1e-15
+    assert np.abs(dq.to_se3(m.to_dq()).homogeneous - m.to_matrix()).max() < 1e-15
+    with pytest.raises(ValueError):
+        cga.Motor([2.0, 0, 0, 0, 0, 0, 0, 0]).to_se3()

@@ -144,6 +144,26 @@ def test_fkm_and_pose_jacobian_match_dqrobotics(rng):
         assert np.abs(chain.jacobian(q) - s * J).max() < 1e-12
 
 
+def test_the_serial_manipulator_facade_is_dq_roboticss(rng):
+    """`cdts.dqrobotics.DQ_SerialManipulator` answers DQ Robotics' calls with its names and types."""
+    from dqrobotics import vec8
+
+    from cdts.dqrobotics import DQ_SerialManipulator
+
+    robot = dqrobotics_panda()
+    ours = DQ_SerialManipulator(cdts.Chain.panda(ee_frame="panda_link8", algebra="dq"))
+    assert ours.get_dim_configuration_space() == robot.get_dim_configuration_space() == 7
+    for q, dq_ in zip(rng.uniform(-1.5, 1.5, (10, 7)), rng.uniform(-1.0, 1.0, (10, 7))):
+        x = ours.fkm(q)
+        assert isinstance(x, cdts.dq.DQ)
+        s = np.sign(vec8(robot.fkm(q)) @ x.vec8())
+        assert np.abs(x.vec8() - s * vec8(robot.fkm(q))).max() < 1e-12
+        assert np.abs(ours.pose_jacobian(q) - s * robot.pose_jacobian(q)).max() < 1e-12
+        assert np.abs(ours.pose_jacobian_derivative(q, dq_) - s * robot.pose_jacobian_derivative(q, dq_)).max() < 1e-12
+    with pytest.raises(ValueError, match="algebra=\"dq\""):
+        DQ_SerialManipulator(cdts.Chain.panda())
+
+
 def test_pose_jacobian_derivative_matches_dqrobotics(rng):
     """`Chain.jacobian_derivative` (DQ) against DQ Robotics' `pose_jacobian_derivative`."""
     from dqrobotics import vec8
@@ -173,8 +193,9 @@ def test_the_cooperative_dual_task_space_matches_dqrobotics(rng):
     for theta in rng.uniform(-1.2, 1.2, (20, 14)):
         xr, xa = vec8(theirs.relative_pose(theta)), vec8(theirs.absolute_pose(theta))
         # The relative pose is defined up to sign; the absolute pose then follows it.
-        s = np.sign(xr @ ours.relative_pose(theta))
-        assert np.abs(ours.relative_pose(theta) - s * xr).max() < 1e-12
+        r8, a8 = ours.relative_pose(theta).vec8(), ours.absolute_pose(theta).vec8()
+        s = np.sign(xr @ r8)
+        assert np.abs(r8 - s * xr).max() < 1e-12
         assert np.abs(ours.relative_pose_jacobian(theta) - s * theirs.relative_pose_jacobian(theta)).max() < 1e-12
         if xr[0] < 0:
             # DQ Robotics halves xr as it comes; we take the relative motor in the identity's
@@ -182,7 +203,7 @@ def test_the_cooperative_dual_task_space_matches_dqrobotics(rng):
             from dqrobotics import DQ, pow as dq_pow
 
             xa = vec8(robot2.fkm(theta[7:]) * dq_pow(-DQ(xr), 0.5))
-        assert same_up_to_sign(ours.absolute_pose(theta), xa) < 1e-12
+        assert same_up_to_sign(a8, xa) < 1e-12
         # Their absolute-pose Jacobian is not the derivative of their absolute pose; ours is.
         h = 1e-6
         fd = np.stack(
@@ -194,7 +215,7 @@ def test_the_cooperative_dual_task_space_matches_dqrobotics(rng):
         )
         if xr[0] < 0:
             continue  # their absolute pose is the other midpoint there: compare derivatives where it is ours
-        sa = np.sign(xa @ ours.absolute_pose(theta))
+        sa = np.sign(xa @ a8)
         assert np.abs(sa * ours.absolute_pose_jacobian(theta) - fd).max() < 1e-7
         worst_absolute_jacobian = max(worst_absolute_jacobian, np.abs(theirs.absolute_pose_jacobian(theta) - fd).max())
     assert worst_absolute_jacobian > 1e-3, worst_absolute_jacobian

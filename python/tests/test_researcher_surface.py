@@ -74,3 +74,26 @@ def test_numpy_does_not_make_arrays_of_algebra_objects():
             np.ones(3) * x
         with pytest.raises(TypeError):
             x * np.ones(3)
+
+
+def test_the_type_stubs_name_what_the_package_has():
+    import ast
+
+    stub = ast.parse(open(os.path.join(os.path.dirname(cdts.__file__), "__init__.pyi")).read())
+    stubbed = set()
+    for node in stub.body:
+        if isinstance(node, ast.ClassDef):
+            stubbed.add(node.name)
+            for item in node.body:
+                if isinstance(item, ast.FunctionDef) and item.name != "__init__":
+                    assert hasattr(getattr(cdts, node.name), item.name), f"{node.name}.{item.name}"
+        elif isinstance(node, (ast.FunctionDef, ast.AnnAssign)):
+            stubbed.add(node.name if isinstance(node, ast.FunctionDef) else node.target.id)
+        elif isinstance(node, ast.ImportFrom):
+            stubbed.update(a.asname or a.name for a in node.names)
+    missing = [name for name in cdts.__all__ if name not in stubbed]
+    assert not missing, missing
+    # The new parameters are in the stubs too.
+    text = open(os.path.join(os.path.dirname(cdts.__file__), "__init__.pyi")).read()
+    for needle in ("quaternion_order", "root: Optional[str]", "frame: Optional[str]", "joint_names", "Jr_twist"):
+        assert needle in text, needle

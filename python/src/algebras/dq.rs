@@ -468,6 +468,12 @@ impl Dq {
         super::homogeneous(py, &self.0)
     }
 
+    /// The `pinocchio.SE3` of a unit dual quaternion (needs pinocchio).
+    fn to_se3<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.require_unit("to_se3")?;
+        crate::poses::se3(py, &self.0)
+    }
+
     /// The same element as a CGA motor (`cdts.cga.Motor`, the isomorphism).
     fn to_cga(&self) -> super::cga::CgaMotor {
         super::cga::CgaMotor(super::motor::mapped(&self.0))

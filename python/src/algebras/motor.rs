@@ -179,6 +179,12 @@ macro_rules! motor_class {
                 $crate::poses::homogeneous(py, &self.0)
             }
 
+            /// The `pinocchio.SE3` of a unit motor (needs pinocchio).
+            fn to_se3<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                $crate::algebras::motor::require_unit(&self.0, "to_se3")?;
+                $crate::poses::se3(py, &self.0)
+            }
+
             /// The same motion as a dual quaternion (`cdts.dq.DQ`, the isomorphism).
             fn to_dq(&self) -> $crate::algebras::dq::Dq {
                 $crate::algebras::dq::Dq($crate::algebras::motor::mapped(&self.0))
