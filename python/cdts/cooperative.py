@@ -14,25 +14,9 @@ float64 numpy arrays, names as in ``cdts eval``'s response.
 ((8,), (8, 21), 3)
 """
 
-import json
-
 import numpy as np
 
 from ._cdts import cooperative_evaluate
-
-
-def _arrays(value):
-    """JSON numbers (and lists of them, at any depth) as numpy arrays; the rest as it is."""
-    if isinstance(value, dict):
-        return {k: _arrays(v) for k, v in value.items()}
-    if isinstance(value, list):
-        if value and all(isinstance(v, (dict, str)) for v in value):
-            return [_arrays(v) for v in value]
-        try:
-            return np.asarray(value, dtype=np.float64)
-        except (TypeError, ValueError):
-            return [_arrays(v) for v in value]
-    return value
 
 
 class CooperativeArms:
@@ -57,7 +41,7 @@ class CooperativeArms:
 
     def evaluate(self, q):
         """``cdts eval``'s result at ``q`` as a dict of numpy arrays (see the module's doc)."""
-        return _arrays(json.loads(cooperative_evaluate(self.chains, q, self.log)))
+        return cooperative_evaluate(self.chains, q, self.log)
 
     def __repr__(self):
         return f"cdts.CooperativeArms(arms={len(self.chains)}, dof={self.dof}, log={self.log!r})"
