@@ -191,10 +191,10 @@ fn without_shared_joints(
     b: &Source,
     locked: &BTreeMap<String, f64>,
 ) -> PyResult<(Source, Source, Vec<LockedJoint>)> {
-    let same_robot = a.urdf == b.urdf && a.base == b.base;
     let names = |s: &Source| s.model.joints.iter().map(|j| j.name.clone()).collect::<Vec<_>>();
     let (na, nb) = (names(a), names(b));
-    let shared: Vec<&String> = na.iter().filter(|n| same_robot && nb.contains(n)).collect();
+    let shared_names = a.shared_joints(b);
+    let shared: Vec<&String> = shared_names.iter().collect();
     if shared.is_empty() {
         if let Some(name) = locked.keys().next() {
             return Err(value_error(format!("locked: joint '{name}' is not shared by the two chains")));

@@ -122,19 +122,21 @@ impl Source {
             ArmModel::cut_from_urdf_str(&urdf, ee_frame, &cut).map_err(|e| value_error(e.to_string()))?;
         Ok(Source { model, base, urdf, cut, locked })
     }
+
+    /// The joints of this chain that `other` actuates too, when both are one robot (the same
+    /// URDF text at the same base): a torso two arms share. Empty for two robots.
+    pub fn shared_joints(&self, other: &Source) -> Vec<String> {
+        if self.urdf != other.urdf || self.base != other.base {
+            return vec![];
+        }
+        let theirs = &other.model.joints;
+        self.model.joints.iter().filter(|j| theirs.iter().any(|k| k.name == j.name)).map(|j| j.name.clone()).collect()
+    }
 }
 
-/// The text of a URDF file of at most the reader's size limit.
+/// The text of a URDF file (the core's reader and its size limit).
 pub fn read_urdf(path: &str) -> PyResult<Arc<str>> {
-    use std::io::Read as _;
-    let io = |e: std::io::Error| value_error(format!("cannot read URDF: {path}: {e}"));
-    let mut text = String::new();
-    let limit = cdts_core::robot::URDF_SIZE_LIMIT;
-    std::fs::File::open(path).map_err(io)?.take(limit + 1).read_to_string(&mut text).map_err(io)?;
-    if text.len() as u64 > limit {
-        return Err(value_error(format!("cannot read URDF: {path}: larger than the limit of {limit} bytes")));
-    }
-    Ok(text.into())
+    cdts_core::robot::read_urdf_file(std::path::Path::new(path)).map(Arc::from).map_err(|e| value_error(e.to_string()))
 }
 
 /// `root=` and `locked=` as a cut.

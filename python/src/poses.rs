@@ -4,7 +4,7 @@
 
 use crate::convert::{float64_array, value_error, vector};
 use cdts_algebra::RigidMotion;
-use cdts_api::eval::{BaseSpec, QUATERNION_TOLERANCE};
+use cdts_api::eval::BaseSpec;
 use cdts_core::robot::Pose;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use numpy::{PyArrayMethods, PyUntypedArrayMethods};
@@ -93,13 +93,10 @@ fn pose_of_matrix(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Pose> {
             r.determinant()
         )));
     }
-    let t = Vector3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]);
-    if let Some(x) = t.iter().find(|x| !cdts_api::batch::length_in_range(**x)) {
-        return Err(value_error(format!("{what}: translation {x} is outside the validity range of ±1e6 m")));
-    }
-    let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r));
-    debug_assert!((rotation.norm() - 1.0).abs() < QUATERNION_TOLERANCE);
-    Ok(Pose { rotation, translation: t })
+    // The translation and quaternion then take `cdts eval`'s checks of a base.
+    let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r));
+    let spec = BaseSpec { translation: vec![m[(0, 3)], m[(1, 3)], m[(2, 3)]], quaternion: vec![q.w, q.i, q.j, q.k] };
+    spec.pose(0).map_err(|e| value_error(e.to_string().replacen("bases[0]", what, 1)))
 }
 
 /// The 4 x 4 homogeneous matrix of a rigid motion (numpy).

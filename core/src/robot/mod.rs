@@ -19,7 +19,7 @@ pub const LENGTH_LIMIT: f64 = 1e6;
 /// The largest URDF file read, in bytes (64 MiB; each of `example-robot-data`'s 69 files is
 /// under 1 MiB): a larger file, or an endless one such as `/dev/zero`, is refused.
 pub const URDF_SIZE_LIMIT: u64 = 64 << 20;
-pub use urdf::{panda, ChainCut, LockedJoint, ModelError, PANDA_URDF};
+pub use urdf::{panda, read_urdf_file, ChainCut, LockedJoint, ModelError, PANDA_URDF};
 
 /// A number for a message: plain where it reads well (`0.3`, `1500`), in exponent notation
 /// otherwise (`1e7`, `2.5e-9`).

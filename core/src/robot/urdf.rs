@@ -337,6 +337,21 @@ pub struct LockedJoint {
     pub value: f64,
 }
 
+/// The text of a URDF file of at most [`URDF_SIZE_LIMIT`] bytes.
+pub fn read_urdf_file(path: &std::path::Path) -> Result<String, ModelError> {
+    use std::io::Read as _;
+    let io = |e: std::io::Error| ModelError::Io(format!("{}: {e}", path.display()));
+    let mut text = String::new();
+    std::fs::File::open(path).map_err(io)?.take(URDF_SIZE_LIMIT + 1).read_to_string(&mut text).map_err(io)?;
+    if text.len() as u64 > URDF_SIZE_LIMIT {
+        return Err(ModelError::Io(format!(
+            "{}: larger than the limit of {URDF_SIZE_LIMIT} bytes for a URDF file",
+            path.display()
+        )));
+    }
+    Ok(text)
+}
+
 /// The rigid motion of a joint of `kind` about or along `axis` at `value`.
 fn joint_motion(kind: JointKind, axis: &Unit<Vector3<f64>>, value: f64) -> Pose {
     match kind {
@@ -374,17 +389,7 @@ impl ArmModel {
 
     /// As [`ArmModel::from_urdf_str`], reading a file of at most [`URDF_SIZE_LIMIT`] bytes.
     pub fn from_urdf_file(path: &std::path::Path, ee_frame: &str) -> Result<Self, ModelError> {
-        use std::io::Read as _;
-        let io = |e: std::io::Error| ModelError::Io(format!("{}: {e}", path.display()));
-        let mut text = String::new();
-        std::fs::File::open(path).map_err(io)?.take(URDF_SIZE_LIMIT + 1).read_to_string(&mut text).map_err(io)?;
-        if text.len() as u64 > URDF_SIZE_LIMIT {
-            return Err(ModelError::Io(format!(
-                "{}: larger than the limit of {URDF_SIZE_LIMIT} bytes for a URDF file",
-                path.display()
-            )));
-        }
-        Self::from_urdf_str(&text, ee_frame)
+        Self::from_urdf_str(&read_urdf_file(path)?, ee_frame)
     }
 
     fn from_description(

@@ -5,7 +5,7 @@
 
 use super::motor::motor_class;
 use super::number;
-use crate::convert::{array, value_error, vector};
+use crate::convert::{array, value_error};
 use cdts_algebra::AlgebraError;
 use cdts_cga::{Circle, Line, Motor, Multivector, Plane, Point, PointPair, Primitive, Sphere};
 use nalgebra::Vector3;
@@ -20,20 +20,7 @@ fn point3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vector3<f64>> {
     if let Ok(p) = obj.cast::<CgaPoint>() {
         return p.get().0.try_position().map_err(algebra_error);
     }
-    let v = vector(obj, what)?;
-    match (v.len(), v.iter().all(|x| x.is_finite())) {
-        (3, true) => Ok(Vector3::new(v[0], v[1], v[2])),
-        _ => Err(value_error(format!("{what}: expected 3 finite numbers or a cdts.cga.Point"))),
-    }
-}
-
-/// `n` finite coefficients.
-fn coefficients<const N: usize>(obj: &Bound<'_, PyAny>, basis: &[&str]) -> PyResult<[f64; N]> {
-    let v = vector(obj, "coefficients")?;
-    match (v.len() == N, v.iter().all(|x| x.is_finite())) {
-        (true, true) => Ok(core::array::from_fn(|k| v[k])),
-        _ => Err(value_error(format!("coefficients: expected {N} finite numbers in the order {basis:?}"))),
-    }
+    Ok(Vector3::from(super::finite::<3>(obj, what, &[])?))
 }
 
 /// `name` terms `c*blade` joined by `+`, the zero terms left out.
@@ -162,9 +149,9 @@ impl CgaMultivector {
     fn new(coefficients: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         match coefficients.filter(|c| !c.is_none()) {
             None => Ok(CgaMultivector(Multivector::zero())),
-            Some(c) => {
-                Ok(CgaMultivector(Multivector { c: self::coefficients::<32>(c, &Multivector::<f64>::BLADE_NAMES)? }))
-            }
+            Some(c) => Ok(CgaMultivector(Multivector {
+                c: super::finite::<32>(c, "coefficients", &Multivector::<f64>::BLADE_NAMES)?,
+            })),
         }
     }
 
@@ -303,7 +290,7 @@ macro_rules! primitive_class {
             /// From its coefficients in `basis()`'s order.
             #[staticmethod]
             fn from_coefficients(coefficients: &Bound<'_, PyAny>) -> PyResult<Self> {
-                Ok($class($rust { c: self::coefficients::<$n>(coefficients, &$rust::<f64>::basis())? }))
+                Ok($class($rust { c: super::finite::<$n>(coefficients, "coefficients", &$rust::<f64>::basis())? }))
             }
 
             /// The coefficients (numpy).

@@ -214,7 +214,7 @@ impl Dq {
     }
 
     fn __add__(&self, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
-        binary(other, |o| Dq::made(self.0.add_coefficients(&o.0, 1.0), "+"))
+        binary(other, |o| Dq::made(sum(self, &o, 1.0), "+"))
     }
 
     fn __radd__(&self, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
@@ -222,11 +222,11 @@ impl Dq {
     }
 
     fn __sub__(&self, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
-        binary(other, |o| Dq::made(self.0.add_coefficients(&o.0, -1.0), "-"))
+        binary(other, |o| Dq::made(sum(self, &o, -1.0), "-"))
     }
 
     fn __rsub__(&self, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
-        binary(other, |o| Dq::made(o.0.add_coefficients(&self.0, -1.0), "-"))
+        binary(other, |o| Dq::made(sum(&o, self, -1.0), "-"))
     }
 
     fn __mul__(&self, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
@@ -499,16 +499,10 @@ fn binary(other: &Bound<'_, PyAny>, f: impl FnOnce(Dq) -> PyResult<Dq>) -> PyRes
     }
 }
 
-/// `a + s b` coefficient by coefficient.
-trait AddCoefficients {
-    fn add_coefficients(&self, other: &Self, s: f64) -> [f64; 8];
-}
-
-impl AddCoefficients for DualQuaternion<f64> {
-    fn add_coefficients(&self, other: &Self, s: f64) -> [f64; 8] {
-        let (a, b): ([f64; 8], [f64; 8]) = (self.vec8().into(), other.vec8().into());
-        core::array::from_fn(|k| a[k] + s * b[k])
-    }
+/// `a + s b`, coefficient by coefficient.
+fn sum(a: &Dq, b: &Dq, s: f64) -> [f64; 8] {
+    let (a, b) = (a.c(), b.c());
+    core::array::from_fn(|k| a[k] + s * b[k])
 }
 
 /// `a × b = ½ (a b − b a)`.

@@ -33,6 +33,17 @@ pub fn number(obj: &Bound<'_, PyAny>) -> Option<f64> {
     }
 }
 
+/// `N` finite numbers from a vector (the package's dtype rule), or `ValueError` naming `what`
+/// and, where given, the order of `basis`.
+pub fn finite<const N: usize>(obj: &Bound<'_, PyAny>, what: &str, basis: &[&str]) -> PyResult<[f64; N]> {
+    let v = crate::convert::vector(obj, what)?;
+    if v.len() == N && v.iter().all(|x| x.is_finite()) {
+        return Ok(core::array::from_fn(|k| v[k]));
+    }
+    let order = if basis.is_empty() { String::new() } else { format!(" in the order {basis:?}") };
+    Err(crate::convert::value_error(format!("{what}: expected {N} finite numbers{order}")))
+}
+
 /// A matrix as a numpy array of its shape (row-major).
 pub fn matrix<'py, R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
     py: Python<'py>,

@@ -2,7 +2,7 @@
 //! class per algebra by [`motor_class!`]: coefficients, compose, reverse, exp and log in both
 //! conventions with their Jacobians, poses, and the isomorphism to the other algebras.
 
-use crate::convert::{value_error, vector};
+use crate::convert::value_error;
 use crate::options::parse_convention;
 use crate::poses::QuaternionOrder;
 use cdts_algebra::{Generator, Isomorphism, MotorAlgebra, MotorChart};
@@ -15,20 +15,13 @@ pub fn from_coefficients<A: MotorAlgebra<Scalar = f64> + MotorChart>(
     let Some(c) = coefficients.filter(|c| !c.is_none()) else {
         return Ok(A::identity());
     };
-    let v = vector(c, "coefficients")?;
-    if v.len() != 8 || !v.iter().all(|x| x.is_finite()) {
-        return Err(value_error(format!("coefficients: expected 8 finite numbers in the order {:?}", A::BASIS)));
-    }
-    Ok(A::from_coefficients(&cdts_algebra::Coefficients::from_column_slice(&v)))
+    let c = super::finite::<8>(c, "coefficients", A::BASIS)?;
+    Ok(A::from_coefficients(&cdts_algebra::Coefficients::from(c)))
 }
 
 /// A generator of 6 finite numbers in the algebra's generator order.
 pub fn generator<A: MotorAlgebra<Scalar = f64>>(obj: &Bound<'_, PyAny>) -> PyResult<Generator<f64>> {
-    let v = vector(obj, "generator")?;
-    if v.len() != 6 || !v.iter().all(|x| x.is_finite()) {
-        return Err(value_error(format!("generator: expected 6 finite numbers in the order {:?}", A::GENERATOR_BASIS)));
-    }
-    Ok(Generator::from_column_slice(&v))
+    Ok(Generator::from(super::finite::<6>(obj, "generator", &A::GENERATOR_BASIS)?))
 }
 
 /// `exp(g)` and, when asked, its 8 x 6 Jacobian.

@@ -3,7 +3,7 @@
 //! each moved by `M X M̃`.
 
 use super::motor::motor_class;
-use crate::convert::{array, value_error, vector};
+use crate::convert::{array, value_error};
 use cdts_algebra::AlgebraError;
 use cdts_pga::{Line, Motor, Plane, Point};
 use nalgebra::Vector3;
@@ -14,11 +14,7 @@ fn algebra_error(e: AlgebraError) -> PyErr {
 }
 
 fn vector3(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vector3<f64>> {
-    let v = vector(obj, what)?;
-    match (v.len(), v.iter().all(|x| x.is_finite())) {
-        (3, true) => Ok(Vector3::new(v[0], v[1], v[2])),
-        _ => Err(value_error(format!("{what}: expected 3 finite numbers"))),
-    }
+    Ok(Vector3::from(super::finite::<3>(obj, what, &[])?))
 }
 
 motor_class!(
@@ -67,11 +63,7 @@ macro_rules! pga_primitive {
             /// From coefficients on `basis()`.
             #[staticmethod]
             fn from_coefficients(coefficients: &Bound<'_, PyAny>) -> PyResult<Self> {
-                let v = vector(coefficients, "coefficients")?;
-                match (v.len() == $n, v.iter().all(|x| x.is_finite())) {
-                    (true, true) => Ok($class($rust { c: core::array::from_fn(|k| v[k]) })),
-                    _ => Err(value_error(format!("coefficients: expected {} finite numbers in the order {:?}", $n, $basis))),
-                }
+                Ok($class($rust { c: super::finite::<$n>(coefficients, "coefficients", &$basis)? }))
             }
 
             /// `M X M̃`.
