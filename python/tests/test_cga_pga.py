@@ -131,6 +131,9 @@ def test_bad_motors_raise():
         cga.Motor([2.0, 0, 0, 0, 0, 0, 0, 0]).log()
     with pytest.raises(ValueError, match="log"):
         cga.Motor().log(log="neither")
+    for module in (cga, pga):
+        with pytest.raises(ValueError, match="too large"):
+            module.Motor.exp([0.0, 0.0, 1.3407807929942597e154, 0.0, 0.0, 0.0])
     with pytest.raises(TypeError):
         cga.Motor() * pga.Motor()
 

@@ -29,7 +29,12 @@ pub fn exp<A: MotorAlgebra<Scalar = f64>>(
     g: &Bound<'_, PyAny>,
     log: &str,
 ) -> PyResult<(A, cdts_algebra::ExpJacobian<f64>)> {
-    Ok(A::exp_with_jacobian(&generator::<A>(g)?, parse_convention(log)?))
+    let (m, j) = A::exp_with_jacobian(&generator::<A>(g)?, parse_convention(log)?);
+    let finite = m.coefficients().as_slice().iter().chain(j.iter()).all(|x| x.is_finite());
+    match finite {
+        true => Ok((m, j)),
+        false => Err(value_error("exp: the generator is too large for double precision (the motor is not finite)")),
+    }
 }
 
 /// `log m` and its 6 x 8 Jacobian; `ValueError` for a motor off the unit manifold or a full turn.
