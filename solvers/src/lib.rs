@@ -32,6 +32,7 @@ pub mod least_squares;
 pub mod linalg;
 pub mod mpc;
 pub mod problem;
+pub mod qp;
 pub mod sqp;
 
 pub use constrained::{solve_constrained, ConstrainedOptions, ConstrainedReport};
@@ -39,4 +40,5 @@ pub use ilqr::{DoubleIntegrator, Dynamics, Ilqr, IlqrOptions, IlqrReport, StageR
 pub use least_squares::{Iteration, Method, NullSpacePull, Options, Report, Status, Workspace};
 pub use mpc::Mpc;
 pub use problem::{Constrained, FnLeastSquares, LeastSquares, ProblemError};
+pub use qp::{QpProblem, QpReport, QpSolver, QpStatus};
 pub use sqp::{solve_sqp, SqpOptions, SqpReport};
