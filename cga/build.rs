@@ -35,6 +35,9 @@ const KERNELS: &[Kernel] = &[
     Kernel::new("trivector_cp_bivector", Kind::Commutator, "trivector", "bivector", "trivector", false),
     Kernel::new("quadvector_cp_bivector", Kind::Commutator, "quadvector", "bivector", "quadvector", false),
     Kernel::new("trivector_cp_trivector", Kind::Commutator, "trivector", "trivector", "bivector", false),
+    // Distances of lines: a line's dual (a bivector) and the outer product of two duals.
+    Kernel::new("trivector_gp_pseudoscalar", Kind::Geometric, "trivector", "pseudoscalar", "bivector", false),
+    Kernel::new("bivector_op_bivector", Kind::Outer, "bivector", "bivector", "quadvector", false),
 ];
 
 /// Sandwiches `M X M̃` of each grade, as (M X) then (· M̃) projected back onto the grade.

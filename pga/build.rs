@@ -26,6 +26,11 @@ const KERNELS: &[Kernel] = &[
     // Incidence: a point (trivector) on a plane (vector) is their outer product's vanishing.
     Kernel::new("vector_op_trivector", Kind::Outer, "vector", "trivector", "pseudoscalar", false),
     Kernel::new("bivector_cp_bivector", Kind::Commutator, "bivector", "bivector", "bivector", false),
+    // Distances: the commutators that move points and planes along a velocity bivector (and give
+    // a point's velocity about a line), and the outer product of two lines (d sin θ).
+    Kernel::new("bivector_cp_trivector", Kind::Commutator, "bivector", "trivector", "trivector", false),
+    Kernel::new("bivector_cp_vector", Kind::Commutator, "bivector", "vector", "vector", false),
+    Kernel::new("bivector_op_bivector", Kind::Outer, "bivector", "bivector", "pseudoscalar", false),
 ];
 
 fn main() -> GenResult<()> {

@@ -15,3 +15,25 @@ fn the_blade_matrices_are_the_product() {
     cdts_conformance::algebra::blade_matrices::<cdts_cga::Motor<f64>>(&config).unwrap();
     cdts_conformance::algebra::blade_matrices::<cdts_pga::Motor<f64>>(&config).unwrap();
 }
+
+/// The distances of each algebra that measures, against Euclidean geometry and central
+/// differences (`cdts_conformance::distance`).
+mod distances {
+    use cdts_conformance::{distance::distances, Config};
+    const CONFIG: Config = Config { cases: 256 };
+
+    #[test]
+    fn dual_quaternions() {
+        distances::<cdts_dq::DualQuaternion<f64>>(&CONFIG).unwrap();
+    }
+
+    #[test]
+    fn cga_motors() {
+        distances::<cdts_cga::Motor<f64>>(&CONFIG).unwrap();
+    }
+
+    #[test]
+    fn pga_motors() {
+        distances::<cdts_pga::Motor<f64>>(&CONFIG).unwrap();
+    }
+}

@@ -12,6 +12,7 @@
 //! `CONVENTIONS.md` of the project (pygafro's coefficient orders).
 
 mod conformal;
+mod distance;
 pub mod exp;
 mod generated;
 pub mod log;

@@ -19,7 +19,10 @@
 //! - [`kinematics::dual_arm`]: the two-arm CDTS (M1 M2 Mr Ma, their analytic Jacobians against
 //!   central differences, their geometric Jacobians in the three frames, both exp/log
 //!   conventions, the pose tasks' residuals and Jacobians) on random robots, bases and
-//!   configurations, against the dual-quaternion reference of `cdts-dq`.
+//!   configurations, against the dual-quaternion reference of `cdts-dq`;
+//! - [`distance::distances`], for an algebra that measures ([`DistanceAlgebra`](cdts_algebra::DistanceAlgebra)):
+//!   point-point, point-plane, point-line and line-line distances (parallel lines too) against
+//!   Euclidean geometry, and their rates against central differences along random motions.
 //!
 //! Comparisons between algebras go through quantities that do not depend on the representation:
 //! poses as homogeneous matrices, 6 x n geometric Jacobians, task residuals. Each check runs both
@@ -35,6 +38,7 @@
 //! In a crate's tests, [`conformance_tests!`] writes one `#[test]` per check.
 
 pub mod algebra;
+pub mod distance;
 pub mod kinematics;
 pub mod strategies;
 

@@ -8,6 +8,7 @@
 //! ([`cdts_algebra::AlgebraError::FullTurn`]) instead of `0` and `1` (which `exp` does not
 //! invert), and small rotations keep full precision (`atan2` and series, not `acos`).
 
+mod distance;
 mod dual_quaternion;
 pub mod exp_log;
 mod line;

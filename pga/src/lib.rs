@@ -5,6 +5,7 @@
 //! the same engine as CGA's (`cdts-gagen`). Conventions: coefficients
 //! `[1, e12, e13, e23, e01, e02, e03, e0123]`, the generator the bivector `B` with `M = exp(B)`.
 
+mod distance;
 pub mod exp_log;
 mod generated;
 mod motor;

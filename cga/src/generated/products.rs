@@ -2025,3 +2025,40 @@ pub fn trivector_cp_trivector<T: Scalar>(a: &[T; 10], b: &[T; 10]) -> [T; 10] {
 /// Number of multiplications of [`trivector_cp_trivector`].
 pub const TRIVECTOR_CP_TRIVECTOR_TERMS: usize = 60;
 
+/// `trivector * pseudoscalar -> bivector`: 10 multiplications (generated from the metric).
+#[inline(always)]
+#[allow(clippy::all)]
+pub fn trivector_gp_pseudoscalar<T: Scalar>(a: &[T; 10], b: &[T; 1]) -> [T; 10] {
+    [
+        a[2] * b[0],
+        -(a[1] * b[0]),
+        a[7] * b[0],
+        a[0] * b[0],
+        -(a[5] * b[0]),
+        a[4] * b[0],
+        a[3] * b[0],
+        a[9] * b[0],
+        -(a[8] * b[0]),
+        a[6] * b[0],
+    ]
+}
+
+/// Number of multiplications of [`trivector_gp_pseudoscalar`].
+pub const TRIVECTOR_GP_PSEUDOSCALAR_TERMS: usize = 10;
+
+/// `bivector ∧ bivector -> quadvector`: 30 multiplications (generated from the metric).
+#[inline(always)]
+#[allow(clippy::all)]
+pub fn bivector_op_bivector<T: Scalar>(a: &[T; 10], b: &[T; 10]) -> [T; 5] {
+    [
+        a[0] * b[5] - a[1] * b[4] + a[2] * b[3] + a[3] * b[2] - a[4] * b[1] + a[5] * b[0],
+        a[0] * b[8] - a[1] * b[7] + a[2] * b[6] + a[6] * b[2] - a[7] * b[1] + a[8] * b[0],
+        a[0] * b[9] - a[3] * b[7] + a[4] * b[6] + a[6] * b[4] - a[7] * b[3] + a[9] * b[0],
+        a[1] * b[9] - a[3] * b[8] + a[5] * b[6] + a[6] * b[5] - a[8] * b[3] + a[9] * b[1],
+        a[2] * b[9] - a[4] * b[8] + a[5] * b[7] + a[7] * b[5] - a[8] * b[4] + a[9] * b[2],
+    ]
+}
+
+/// Number of multiplications of [`bivector_op_bivector`].
+pub const BIVECTOR_OP_BIVECTOR_TERMS: usize = 30;
+

@@ -487,6 +487,48 @@ pub fn bivector_cp_bivector<T: Scalar>(a: &[T; 6], b: &[T; 6]) -> [T; 6] {
 /// Number of multiplications of [`bivector_cp_bivector`].
 pub const BIVECTOR_CP_BIVECTOR_TERMS: usize = 18;
 
+/// `bivector × trivector -> trivector`: 9 multiplications (generated from the metric).
+#[inline(always)]
+#[allow(clippy::all)]
+pub fn bivector_cp_trivector<T: Scalar>(a: &[T; 6], b: &[T; 4]) -> [T; 4] {
+    [
+        a[3] * b[3] - a[4] * b[2] + a[5] * b[1],
+        -(a[1] * b[3]) + a[2] * b[2] - a[5] * b[0],
+        a[0] * b[3] - a[2] * b[1] + a[4] * b[0],
+        T::zero(),
+    ]
+}
+
+/// Number of multiplications of [`bivector_cp_trivector`].
+pub const BIVECTOR_CP_TRIVECTOR_TERMS: usize = 9;
+
+/// `bivector × vector -> vector`: 9 multiplications (generated from the metric).
+#[inline(always)]
+#[allow(clippy::all)]
+pub fn bivector_cp_vector<T: Scalar>(a: &[T; 6], b: &[T; 4]) -> [T; 4] {
+    [
+        a[0] * b[1] + a[1] * b[2] + a[3] * b[3],
+        a[2] * b[2] + a[4] * b[3],
+        -(a[2] * b[1]) + a[5] * b[3],
+        -(a[4] * b[1]) - a[5] * b[2],
+    ]
+}
+
+/// Number of multiplications of [`bivector_cp_vector`].
+pub const BIVECTOR_CP_VECTOR_TERMS: usize = 9;
+
+/// `bivector ∧ bivector -> pseudoscalar`: 6 multiplications (generated from the metric).
+#[inline(always)]
+#[allow(clippy::all)]
+pub fn bivector_op_bivector<T: Scalar>(a: &[T; 6], b: &[T; 6]) -> [T; 1] {
+    [
+        a[0] * b[5] - a[1] * b[4] + a[2] * b[3] + a[3] * b[2] - a[4] * b[1] + a[5] * b[0],
+    ]
+}
+
+/// Number of multiplications of [`bivector_op_bivector`].
+pub const BIVECTOR_OP_BIVECTOR_TERMS: usize = 6;
+
 /// `motor * vector -> odd`: 28 multiplications (generated from the metric).
 #[inline(always)]
 #[allow(clippy::all)]
