@@ -4,6 +4,8 @@
 //! algebra (its tests instantiate dual quaternions).
 //!
 //! - [`robot`]: immutable arm models from URDF, the built-in Panda.
+//! - [`collision`]: capsules on the links, distances between links and the workcell with their
+//!   Jacobians, over any algebra that measures.
 //! - [`multi_arm`]: the task space of N ≥ 2 chains and their mean motor.
 //! - [`dynamics`]: inverse dynamics, mass matrix, gravity, forward dynamics of a chain.
 //! - [`kinematics`]: forward kinematics and Jacobians of a chain, generic over the algebra.
@@ -12,6 +14,7 @@
 //!   traits alone (the conformal ones, which need CGA's primitives, are in `cdts-conformal`).
 //! - [`workcell`]: the built-in default, two table-top Pandas side by side.
 
+pub mod collision;
 pub mod dynamics;
 pub mod kinematics;
 pub mod multi_arm;
