@@ -43,7 +43,7 @@ enum Command {
         algebra: Option<Algebra>,
         /// Experiments to run (default: all): reach-point, reach-circle, align-axes,
         /// absolute-axis, reach-plane, balance-plate, three-arm-circle, four-arm-sphere,
-        /// three-arm-mean.
+        /// three-arm-mean, cross-arms.
         names: Vec<String>,
     },
     /// Quick benchmark of every kernel for each algebra (cga, dq, pga; medians in ns): fk, jacobian,

@@ -26,8 +26,10 @@ fn experiment(name: &str) -> Experiment {
     // Solved in exactly the algebras the task catalogue says express its tasks.
     let mut solved: Vec<String> = e.solves.iter().map(|s| s.algebra.clone()).collect();
     solved.extend(e.series.iter().map(|s| s.algebra.clone()));
-    if let Some(multi) = e.extra.get("multi_solves").and_then(|m| m.as_array()) {
-        solved.extend(multi.iter().filter_map(|s| s["algebra"].as_str().map(str::to_string)));
+    for key in ["multi_solves", "runs"] {
+        if let Some(runs) = e.extra.get(key).and_then(|m| m.as_array()) {
+            solved.extend(runs.iter().filter_map(|s| s["algebra"].as_str().map(str::to_string)));
+        }
     }
     solved.sort();
     solved.dedup();
@@ -263,4 +265,29 @@ fn three_arm_mean() {
         e.extra["target"]["translation"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
     let mean = ring_positions(&e, 3, 1).iter().sum::<Vector3<f64>>() / 3.0;
     assert!((mean - Vector3::new(target[0], target[1], target[2])).norm() < 1e-6, "{mean}");
+}
+
+#[test]
+fn cross_arms() {
+    let e = experiment("cross-arms");
+    let runs = e.extra["runs"].as_array().unwrap();
+    let d_safe = e.extra["d_safe"].as_f64().unwrap();
+    assert_eq!(runs.len(), 6);
+    assert_eq!(e.extra["workcell"]["robot"], "panda");
+    for r in runs {
+        let steps = r["time"].as_array().unwrap().len();
+        for field in ["q", "min_distance", "closest_pair", "active_constraints", "task_error", "status"] {
+            assert_eq!(r[field].as_array().unwrap().len(), steps, "{field}");
+        }
+        let min =
+            r["min_distance"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).fold(f64::INFINITY, f64::min);
+        let active = r["active_constraints"].as_array().unwrap().iter().map(|a| a.as_array().unwrap().len()).max();
+        if r["vfi"].as_bool().unwrap() {
+            assert!(min >= d_safe - cdts::experiments::cross_arms::SAFE_TOLERANCE, "{min}");
+            assert!(active.unwrap_or(0) > 0, "the VFIs were never active");
+        } else {
+            assert!(min < 0.0, "without VFIs the links interpenetrate: {min}");
+            assert_eq!(active, Some(0));
+        }
+    }
 }

@@ -7,6 +7,7 @@ use cdts_conformal::similarity::SimilarityError;
 use cdts_core::dynamics::DynamicsError;
 use cdts_core::kinematics::KinematicsError;
 use cdts_core::multi_arm::TooFewChains;
+use cdts_core::qp_control::ControlError;
 use cdts_core::robot::ModelError;
 use cdts_core::space::CdtsError;
 use cdts_core::tasks::TaskError;
@@ -47,6 +48,9 @@ pub enum ExperimentError {
     Primitive(UnsupportedCount),
     /// A cooperative task space of fewer than two arms.
     Arms(TooFewChains),
+    /// The QP controller could not take a step (a task or a distance failed; a QP that fails
+    /// to solve is a status in the result instead).
+    Control(ControlError),
     /// A result could not be written.
     Output {
         /// The file or folder.
@@ -76,6 +80,7 @@ impl fmt::Display for ExperimentError {
             ExperimentError::Similarity(e) => write!(f, "{e}"),
             ExperimentError::Primitive(e) => write!(f, "{e}"),
             ExperimentError::Arms(e) => write!(f, "{e}"),
+            ExperimentError::Control(e) => write!(f, "{e}"),
             ExperimentError::Output { path, message } => write!(f, "{path}: {message}"),
             ExperimentError::Failed(message) => f.write_str(message),
         }
@@ -123,4 +128,5 @@ from!(
     SimilarityError => Similarity,
     UnsupportedCount => Primitive,
     TooFewChains => Arms,
+    ControlError => Control,
 );

@@ -13,6 +13,7 @@ use cdts_core::space::CdtsBackend;
 mod error;
 pub use error::ExperimentError;
 pub mod balance;
+pub mod cross_arms;
 pub mod figure;
 pub mod multi;
 mod scenarios;
@@ -439,6 +440,7 @@ pub fn tasks_of(name: &str) -> &'static [TaskKind] {
         "three-arm-circle" => &[CooperativeCircle],
         "four-arm-sphere" => &[CooperativeSphere],
         "three-arm-mean" => &[MeanMotor],
+        "cross-arms" => &[ReachMotor],
         _ => &[],
     }
 }

@@ -27,7 +27,7 @@ type Dq = DualQuaternion<f64>;
 type Pga = cdts_pga::Motor<f64>;
 
 /// The experiments, in order.
-pub const NAMES: [&str; 9] = [
+pub const NAMES: [&str; 10] = [
     "reach-point",
     "reach-circle",
     "align-axes",
@@ -37,6 +37,7 @@ pub const NAMES: [&str; 9] = [
     "three-arm-circle",
     "four-arm-sphere",
     "three-arm-mean",
+    "cross-arms",
 ];
 
 /// Runs one experiment by name (balance-plate on the rigid-body plant).
@@ -77,6 +78,7 @@ fn run_named<B: ConformalBackend>(name: &str, plant: super::balance::PlantKind) 
         "three-arm-circle" => super::multi::three_arm_circle::<B>(),
         "four-arm-sphere" => super::multi::four_arm_sphere::<B>(),
         "three-arm-mean" => super::multi::three_arm_mean::<B>(),
+        "cross-arms" => super::cross_arms::cross_arms::<B>(),
         other => Err(ExperimentError::Unknown { name: other.to_string() }),
     }
 }

@@ -245,45 +245,58 @@ impl QpSolver {
     /// Solves `problem` (its dimensions must be this solver's).
     pub fn solve(&mut self, problem: &QpProblem) -> QpReport {
         let (n, _, mi) = self.dimensions;
-        let failed = |status| QpReport {
-            status,
+        let mut report = QpReport {
+            status: QpStatus::NumericalError,
             x: DVector::zeros(n),
             inequality_multipliers: DVector::zeros(mi),
             iterations: 0,
         };
+        self.solve_into(problem, &mut report);
+        report
+    }
+
+    /// [`Self::solve`] into a report of this solver's sizes (reused: nothing is allocated once
+    /// Clarabel is set up).
+    pub fn solve_into(&mut self, problem: &QpProblem, report: &mut QpReport) {
+        let (n, _, mi) = self.dimensions;
+        report.iterations = 0;
+        if report.x.len() != n || report.inequality_multipliers.len() != mi {
+            report.x = DVector::zeros(n);
+            report.inequality_multipliers = DVector::zeros(mi);
+        }
+        report.x.fill(0.0);
+        report.inequality_multipliers.fill(0.0);
+        report.status = self.run(problem);
+        let Some(solver) = self.solver.as_ref().filter(|_| report.status.is_success()) else { return };
+        report.iterations = solver.solution.iterations;
+        report.x.as_mut_slice().copy_from_slice(&solver.solution.x);
+        let me = self.dimensions.1;
+        report.inequality_multipliers.as_mut_slice().copy_from_slice(&solver.solution.z[me..me + mi]);
+    }
+
+    /// Checks, loads and solves; the status (a success only with a finite solution).
+    fn run(&mut self, problem: &QpProblem) -> QpStatus {
         if problem.dimensions() != self.dimensions || problem.bounds.is_some() != self.bounded {
-            let why = format!(
+            return QpStatus::InvalidInput(format!(
                 "QP: dimensions {:?} (bounded: {}), the solver's are {:?} (bounded: {})",
                 problem.dimensions(),
                 problem.bounds.is_some(),
                 self.dimensions,
                 self.bounded
-            );
-            return failed(QpStatus::InvalidInput(why));
+            ));
         }
         if let Some(why) = problem.invalid() {
-            return failed(QpStatus::InvalidInput(why));
+            return QpStatus::InvalidInput(why);
         }
         self.pack(problem);
         if let Err(why) = self.load() {
-            return failed(QpStatus::InvalidInput(why));
+            return QpStatus::InvalidInput(why);
         }
-        let Some(solver) = self.solver.as_mut() else { return failed(QpStatus::NumericalError) };
+        let Some(solver) = self.solver.as_mut() else { return QpStatus::NumericalError };
         solver.solve();
-        let status = QpStatus::of(solver.solution.status);
-        let iterations = solver.solution.iterations;
-        if !status.is_success() || solver.solution.x.iter().any(|x| !x.is_finite()) {
-            return QpReport {
-                iterations,
-                ..failed(if status.is_success() { QpStatus::NumericalError } else { status })
-            };
-        }
-        let z = &solver.solution.z[self.dimensions.1..self.dimensions.1 + mi];
-        QpReport {
-            status,
-            x: DVector::from_column_slice(&solver.solution.x),
-            inequality_multipliers: DVector::from_column_slice(z),
-            iterations,
+        match QpStatus::of(solver.solution.status) {
+            s if s.is_success() && solver.solution.x.iter().any(|x| !x.is_finite()) => QpStatus::NumericalError,
+            s => s,
         }
     }
 
@@ -428,5 +441,30 @@ mod tests {
         p.gradient[0] = -1.0;
         p.inequality = DMatrix::from_row_slice(1, 1, &[-1.0]);
         assert_eq!(QpSolver::new(1, 0, 1, false).solve(&p).status, QpStatus::Unbounded);
+    }
+}
+
+#[cfg(test)]
+mod update_tests {
+    use super::*;
+
+    #[test]
+    fn an_active_row_with_bounds_after_an_update() {
+        // min ½|x - c|² s.t. x₁ + 2 x₂ ≤ 1, -5 ≤ x ≤ 5, for two c; the reused solver and fresh ones agree.
+        let problem = |c: [f64; 2]| {
+            let mut p =
+                QpProblem::new(2, 0, 1).with_bounds(DVector::from_element(2, -5.0), DVector::from_element(2, 5.0));
+            p.hessian = DMatrix::identity(2, 2);
+            p.gradient = DVector::from_column_slice(&[-c[0], -c[1]]);
+            p.inequality = DMatrix::from_row_slice(1, 2, &[1.0, 2.0]);
+            p.inequality_bound[0] = 1.0;
+            p
+        };
+        let mut reused = QpSolver::new(2, 0, 1, true);
+        for c in [[0.0, 0.0], [3.0, 3.0], [1.0, 4.0]] {
+            let (a, b) = (reused.solve(&problem(c)), QpSolver::new(2, 0, 1, true).solve(&problem(c)));
+            assert!((&a.x - &b.x).norm() < 1e-8, "{c:?}: {} vs {}", a.x, b.x);
+            assert!(a.x[0] + 2.0 * a.x[1] <= 1.0 + 1e-8, "{c:?}: {}", a.x);
+        }
     }
 }
