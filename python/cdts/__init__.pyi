@@ -1,6 +1,6 @@
 """Type stubs of the cdts extension (cdts._cdts)."""
 
-from typing import Any, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -86,6 +86,7 @@ class DualArm:
     @property
     def generator_scale(self) -> float: ...
     def evaluate(self, q: ArrayLike, dq: Optional[ArrayLike] = None, frame: Optional[str] = None) -> Result: ...
+    def distance(self, q: ArrayLike, a: dict, b: dict) -> Tuple[float, str, npt.NDArray[np.float64]]: ...
     def evaluate_batch(self, configurations: npt.NDArray[np.float64], out: Optional[Result] = None) -> Result: ...
 
 class Chain:
@@ -273,3 +274,33 @@ def urdf_tree(text: str) -> dict:
 def view_page(result_json: str) -> str:
     """The self-contained 3-D page (HTML) of a result file's JSON text (its ``"view"``)."""
     ...
+
+class QPController:
+    def __init__(
+        self,
+        arm: DualArm,
+        gain: float = 5.0,
+        damping: float = 1e-3,
+        vfi_gain: float = 2.0,
+        safe_distance: float = 0.02,
+        influence_distance: float = 0.25,
+        joint_limit_gain: float = 2.0,
+        collision_avoidance: bool = True,
+        monitored: Optional[Sequence[str]] = None,
+        obstacles: Optional[Sequence[dict]] = None,
+        radius: Optional[float] = None,
+    ) -> None: ...
+    @property
+    def pairs(self) -> List[Tuple[str, str]]: ...
+    def step(self, q: ArrayLike, tasks: TaskList, equalities: Optional[TaskList] = None) -> dict: ...
+
+def solve_qp(
+    H: ArrayLike,
+    f: ArrayLike,
+    A: Optional[ArrayLike] = None,
+    b: Optional[ArrayLike] = None,
+    Aeq: Optional[ArrayLike] = None,
+    beq: Optional[ArrayLike] = None,
+    lower: Optional[ArrayLike] = None,
+    upper: Optional[ArrayLike] = None,
+) -> Tuple[npt.NDArray[np.float64], str]: ...

@@ -18,12 +18,27 @@ one is the exact derivative, which central differences confirm (``python/tests``
 >>> robot = DQ_SerialManipulator(cdts.Chain.panda(algebra="dq", ee_frame="panda_link8"))
 >>> robot.get_dim_configuration_space(), type(robot.fkm(np.zeros(7))).__name__
 (7, 'DQ')
+
+``DQ_ClassicQPController`` is DQ Robotics' controller of the same name (``dqrobotics.robot_control``)
+for the pose objective: ``u = argmin ½ |J u + η vec8(x - xd)|² + ½ λ |u|²`` subject to the
+inequalities and equalities set on it, solved by Clarabel (``cdts.solve_qp``) where DQ Robotics
+asks its ``DQ_QuadprogSolver``. The two-arm controller with link VFIs is :class:`cdts.QPController`.
+
+>>> from cdts.dqrobotics import ControlObjective, DQ_ClassicQPController
+>>> controller = DQ_ClassicQPController(robot)
+>>> controller.set_control_objective(ControlObjective.Pose)
+>>> controller.set_gain(1.0); controller.set_damping(0.01)
+>>> u = controller.compute_setpoint_control_signal(np.zeros(7), robot.fkm(np.full(7, 0.1)).vec8())
+>>> u.shape
+(7,)
 """
 
-from ._cdts import Chain, DualArm
+import numpy as np
+
+from ._cdts import Chain, DualArm, solve_qp
 from .dq import DQ
 
-__all__ = ["DQ_CooperativeDualTaskSpace", "DQ_SerialManipulator"]
+__all__ = ["ControlObjective", "DQ_ClassicQPController", "DQ_CooperativeDualTaskSpace", "DQ_SerialManipulator"]
 
 
 def _require_dq(obj, what):
@@ -86,3 +101,81 @@ class DQ_CooperativeDualTaskSpace:
 
     def __repr__(self):
         return f"cdts.dqrobotics.DQ_CooperativeDualTaskSpace({self._arm!r})"
+
+
+class ControlObjective:
+    """DQ Robotics' control objectives (this facade controls ``Pose``)."""
+
+    Pose = "Pose"
+
+
+class DQ_ClassicQPController:
+    """DQ Robotics' ``DQ_ClassicQPController`` for the pose objective (see the module
+    documentation): its names, gain ``η`` and damping ``λ``; ``solver`` is accepted for the same
+    signature and ignored (Clarabel solves)."""
+
+    def __init__(self, robot: DQ_SerialManipulator, solver=None):
+        self._robot = robot
+        self._gain, self._damping = 0.0, 0.0
+        self._objective = None
+        self._inequality = (None, None)
+        self._equality = (None, None)
+        self._last_error = None
+        self.last_status = None
+
+    def set_control_objective(self, objective):
+        if objective != ControlObjective.Pose and getattr(objective, "name", None) != "Pose":
+            raise ValueError("this DQ_ClassicQPController controls the pose objective (ControlObjective.Pose)")
+        self._objective = ControlObjective.Pose
+
+    def get_control_objective(self):
+        return self._objective
+
+    def set_gain(self, gain):
+        self._gain = float(gain)
+
+    def get_gain(self):
+        return self._gain
+
+    def set_damping(self, damping):
+        self._damping = float(damping)
+
+    def get_damping(self):
+        return self._damping
+
+    def set_inequality_constraint(self, A, b):
+        """``A u ≤ b``."""
+        self._inequality = (np.asarray(A, float), np.asarray(b, float).ravel())
+
+    def set_equality_constraint(self, Aeq, beq):
+        """``Aeq u = beq``."""
+        self._equality = (np.asarray(Aeq, float), np.asarray(beq, float).ravel())
+
+    def get_last_error_signal(self):
+        return self._last_error
+
+    def compute_objective_function_symmetric_matrix(self, J, task_error):
+        """``Jᵀ J + λ I``."""
+        J = np.asarray(J, float)
+        return J.T @ J + self._damping * np.eye(J.shape[1])
+
+    def compute_objective_function_linear_component(self, J, task_error):
+        """``η Jᵀ e``."""
+        return self._gain * np.asarray(J, float).T @ np.asarray(task_error, float).ravel()
+
+    def compute_setpoint_control_signal(self, q, task_reference):
+        """The joint velocities toward the pose ``task_reference`` (``vec8``), or a
+        ``ValueError`` naming the QP's status when it has no solution."""
+        if self._objective is None:
+            raise ValueError("set_control_objective first")
+        q = np.asarray(q, float).ravel()
+        J = self._robot.pose_jacobian(q)
+        error = self._robot.fkm(q).vec8() - np.asarray(task_reference, float).ravel()
+        self._last_error = error
+        H = self.compute_objective_function_symmetric_matrix(J, error)
+        f = self.compute_objective_function_linear_component(J, error)
+        u, status = solve_qp(H, f, *self._inequality, *self._equality)
+        self.last_status = status
+        if status not in ("solved", "almost-solved"):
+            raise ValueError(f"the QP has no solution: {status}")
+        return u

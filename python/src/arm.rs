@@ -346,6 +346,25 @@ impl DualArm {
         }
     }
 
+    /// The distance between two placed primitives at `q` and its Jacobian row over all joints:
+    /// `(value, measure, row)`, `measure` `"squared"` (point-point, point-line, line-line,
+    /// point-segment, segment-segment: DQ Robotics' squared distances), `"signed"` (point-plane)
+    /// or `"surface"` (spheres and capsules: between their surfaces). `a` and `b` are dicts:
+    /// `{"body": "world" | (arm, joint), "point": [x, y, z]}`, or `"line": {"point", "direction"}`,
+    /// `"plane": {"normal", "offset"}`, `"segment": [p, q]`, `"sphere": {"center", "radius"}`,
+    /// `"capsule": {"a", "b", "radius"}`, coordinates in the body's frame (joint `joint` of arm
+    /// `arm`, 0-based, after its motion).
+    fn distance<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        a: &Bound<'py, PyAny>,
+        b: &Bound<'py, PyAny>,
+    ) -> PyResult<(f64, String, Bound<'py, numpy::PyArray1<f64>>)> {
+        let (value, measure, row) = crate::qp_control::dual_arm_distance(self, q, a, b)?;
+        Ok((value, measure, numpy::PyArray1::from_vec(py, row)))
+    }
+
     /// The CDTS at `q = [q1; q2]`: `M1 M2 Mr Ma` (8,), `J1 J2` (8, n), `Jr Ja` (8, 2n),
     /// `T1 T2 Tr Ta` (4, 4), and for CGA `pointpair` (10,) and `pointpair_jacobian` (10, 2n).
     /// With the joint velocities `dq`, also the Jacobians' time derivatives along them, `J1_dot

@@ -14,6 +14,7 @@ mod kernel;
 mod kernels;
 mod options;
 mod poses;
+mod qp_control;
 mod solve;
 mod tasks;
 
@@ -115,6 +116,8 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<convert::Evaluation>()?;
     m.add_class::<tasks::Task>()?;
     m.add_class::<solve::Mpc>()?;
+    m.add_class::<qp_control::QPController>()?;
+    m.add_function(wrap_pyfunction!(qp_control::solve_qp, m)?)?;
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
     m.add_function(wrap_pyfunction!(solve::residual, m)?)?;
     m.add_function(wrap_pyfunction!(view_page, m)?)?;
