@@ -26,6 +26,7 @@ use std::time::{Duration, Instant};
 
 type Dq = DualQuaternion<f64>;
 type Cga = Motor<f64>;
+type Pga = cdts_pga::Motor<f64>;
 
 /// Median nanoseconds per call of `f`: about `budget` of batches after a warm-up.
 pub fn median_ns(budget: Duration, mut f: impl FnMut()) -> f64 {
@@ -311,7 +312,53 @@ fn run_with<B: ConformalBackend>(budget: Duration) -> Result<BenchReport, String
     put("similarity_circle", Some(similarity.0), None, None);
     put("similarity_sphere", Some(similarity.1), None, None);
     put("cooperative_mean", Some(mean[0]), Some(mean[1]), Some(mean[2]));
+    let steps =
+        [qp_step::<Cga, B>(budget, false)?, qp_step::<Dq, B>(budget, false)?, qp_step::<Pga, B>(budget, false)?];
+    let all_rows =
+        [qp_step::<Cga, B>(budget, true)?, qp_step::<Dq, B>(budget, true)?, qp_step::<Pga, B>(budget, true)?];
+    for (k, name) in ["qp_control_step", "qp_step_kinematics", "qp_step_distances", "qp_step_qp"].iter().enumerate() {
+        put(name, Some(steps[0][k]), Some(steps[1][k]), Some(steps[2][k]));
+    }
+    put("qp_control_step_36_vfi_rows", Some(all_rows[0][0]), Some(all_rows[1][0]), Some(all_rows[2][0]));
     Ok(out)
+}
+
+/// One QP control step of `cross-arms` with the VFIs (14 joints, the relative and absolute
+/// tasks, the 36 monitored pairs measured, joint position and velocity limits), 1.5 s into the
+/// run where VFIs are active, the solver set up by the previous steps; with `all_rows`, every
+/// pair's VFI in the QP (an influence distance of 10 m). `[step, kinematics, distances, qp]`
+/// medians (ns).
+fn qp_step<A, B>(budget: Duration, all_rows: bool) -> Result<[f64; 4], String>
+where
+    A: cdts_core::collision::Measuring + MotorAlgebra<Scalar = f64>,
+    B: CdtsBackend,
+{
+    use crate::experiments::cross_arms::{controller, tasks};
+    let (mut c, stack) =
+        (controller::<A, B>(true).map_err(|e| e.to_string())?, tasks::<A, B>().map_err(|e| e.to_string())?);
+    if all_rows {
+        c.settings.influence_distance = 10.0;
+    }
+    let mut q = ready_configuration().to_vec();
+    let mut step = cdts_core::qp_control::ControlStep::default();
+    for _ in 0..150 {
+        c.step_into(&q, &stack, None, &mut step).map_err(|e| e.to_string())?;
+        q.iter_mut().zip(step.velocity.iter()).for_each(|(x, v)| *x += 0.01 * v);
+    }
+    let mut parts = [Vec::new(), Vec::new(), Vec::new()];
+    let total = median_ns(budget, || {
+        let _ = c.step_into(black_box(&q), &stack, None, &mut step);
+        let t = step.times;
+        for (p, v) in parts.iter_mut().zip([t.kinematics, t.distances, t.qp]) {
+            p.push(v * 1e9);
+        }
+    });
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let [a, b, d] = &mut parts;
+    Ok([total, median(a), median(b), median(d)])
 }
 
 /// Both backends measured in one process, in interleaved rounds.

@@ -15,7 +15,7 @@ use cdts_algebra::{LogConvention, MotorAlgebra, MotorChart};
 use cdts_core::collision::{ArmShapes, Measuring};
 use cdts_core::qp_control::{ControlStep, QpController, QpSettings, Workcell};
 use cdts_core::robot::panda;
-use cdts_core::space::{CdtsBackend, DualArm};
+use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
 use cdts_core::tasks::generic::MotorTarget;
 use cdts_core::tasks::{MotorSource, TaskStack};
 use cdts_core::workcell::{default_bases, ready_configuration, two_pandas, DEFAULT_EE_FRAME};
@@ -83,22 +83,34 @@ fn cdts_targets<A: MotorAlgebra<Scalar = f64>>(convention: LogConvention) -> Res
     Ok((relative, t2.compose(&half)))
 }
 
-fn run<A: Measuring + MotorAlgebra<Scalar = f64>, B: CdtsBackend>(vfi: bool) -> Result<Run, ExperimentError> {
+/// The task stack: the relative and absolute motors of the target hands.
+pub fn tasks<A: Measuring + MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+) -> Result<TaskStack<CdtsState<A, B>>, ExperimentError> {
     let convention = LogConvention::Decoupled;
-    let arms: DualArm<A, B> = two_pandas::<A>(DEFAULT_EE_FRAME, convention)?.with_backend::<B>();
     let (relative, absolute) = cdts_targets::<A>(convention)?;
     // The residuals in the same units in every algebra: a generator's coordinates are the dual
     // quaternion's times the chart's factor (CGA's bivector generator is twice the dual
     // quaternion's, `|factor| = ½`), which would otherwise weigh the tasks against the damping
     // and the bounds differently in each algebra.
     let unit = A::GENERATOR_CHART.factor[0].abs();
-    let tasks = TaskStack::new()
+    Ok(TaskStack::new()
         .with(MotorTarget::new(MotorSource::Relative, &relative, convention), unit)
-        .with(MotorTarget::new(MotorSource::Absolute, &absolute, convention), unit);
+        .with(MotorTarget::new(MotorSource::Absolute, &absolute, convention), unit))
+}
+
+/// The controller of the run, with or without the link VFIs.
+pub fn controller<A: Measuring + MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    vfi: bool,
+) -> Result<QpController<DualArm<A, B>>, ExperimentError> {
+    let arms: DualArm<A, B> = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?.with_backend::<B>();
     let settings = QpSettings { collision_avoidance: vfi, safe_distance: SAFE_DISTANCE, ..QpSettings::default() };
-    let workcell = workcell()?;
-    let pairs = workcell.pairs.clone();
-    let mut controller = QpController::for_dual_arm(arms, workcell, settings)?;
+    Ok(QpController::for_dual_arm(arms, workcell()?, settings)?)
+}
+
+fn run<A: Measuring + MotorAlgebra<Scalar = f64>, B: CdtsBackend>(vfi: bool) -> Result<Run, ExperimentError> {
+    let tasks = tasks::<A, B>()?;
+    let mut controller = controller::<A, B>(vfi)?;
+    let pairs = controller.workcell().pairs.clone();
     let name = |k: usize| {
         let w = controller.workcell();
         format!("{}-{}", w.name(pairs[k].first), w.name(pairs[k].second))
