@@ -252,3 +252,33 @@ fn bad_shapes_are_errors() {
         Err(CollisionError::RowLength { expected: 14, found: 3 })
     ));
 }
+
+#[test]
+fn a_urdfs_collision_cylinders_and_spheres_are_capsules() {
+    // Panda's link 4 gets a cylinder 0.2 m long centred 0.1 m below its origin, the hand a sphere
+    // (on the hand, rigidly below joint 7) and a mesh (skipped).
+    let cylinder = r#"<collision><origin xyz="0 0 -0.1" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.2"/></geometry></collision>"#;
+    let sphere = r#"<collision><origin xyz="0 0 0.05"/><geometry><sphere radius="0.04"/></geometry></collision><collision><geometry><mesh filename="hand.stl"/></geometry></collision>"#;
+    let urdf = cdts_core::robot::PANDA_URDF
+        .replacen(r#"<link name="panda_link4">"#, &format!(r#"<link name="panda_link4">{cylinder}"#), 1)
+        .replacen(r#"<link name="panda_hand">"#, &format!(r#"<link name="panda_hand">{sphere}"#), 1);
+    let model = cdts_core::robot::ArmModel::from_urdf_str(&urdf, DEFAULT_EE_FRAME).unwrap();
+    let shapes = ArmShapes::from_collisions(&model).unwrap();
+    let names: Vec<&str> = shapes.capsules.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["panda_link4", "panda_hand"]);
+    let (link4, hand) = (&shapes.capsules[0], &shapes.capsules[1]);
+    assert_eq!((link4.joint, link4.radius), (3, 0.06));
+    assert!((link4.a - Vector3::new(0.0, 0.0, -0.2)).norm() < 1e-15 && link4.b.norm() < 1e-15);
+    // The hand sits 0.107 m above joint 7, turned -45° about z: its sphere 0.157 m up.
+    assert_eq!((hand.joint, hand.radius), (6, 0.04));
+    assert!((hand.a - Vector3::new(0.0, 0.0, 0.157)).norm() < 1e-12 && hand.a == hand.b, "{:?}", hand.a);
+    assert!(ArmShapes::from_collisions(&panda(DEFAULT_EE_FRAME).unwrap()).is_none());
+    // A negative radius is refused with its line.
+    let bad = cdts_core::robot::PANDA_URDF.replacen(
+        r#"<link name="panda_link4">"#,
+        r#"<link name="panda_link4"><collision><geometry><sphere radius="-1"/></geometry></collision>"#,
+        1,
+    );
+    let e = cdts_core::robot::ArmModel::from_urdf_str(&bad, DEFAULT_EE_FRAME).unwrap_err();
+    assert!(e.to_string().contains("radius"), "{e}");
+}

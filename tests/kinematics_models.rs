@@ -32,6 +32,7 @@ fn chains_longer_than_one_batch_of_half_angles() {
         joints: (0..17).map(joint).collect(),
         tip: Pose::identity(),
         warnings: vec![],
+        collisions: vec![],
     };
     let q: Vec<f64> = (0..17).map(|k| 0.3 * (k as f64).cos()).collect();
     each_backend!(B => {

@@ -100,6 +100,7 @@ pub fn arm(max_joints: usize) -> impl Strategy<Value = ArmModel> {
         joints,
         tip,
         warnings: vec![],
+        collisions: vec![],
     })
 }
 

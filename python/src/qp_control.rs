@@ -163,7 +163,12 @@ pub fn dual_arm_distance(
     Ok((value, measure.into(), row))
 }
 
+/// The URDF's `<collision>` cylinders and spheres; without them the Panda's table, or capsules
+/// between the joint origins of `radius` (0.05 m); with `radius`, always the latter.
 fn shapes_of(model: &ArmModel, radius: Option<f64>) -> ArmShapes {
+    if let (None, Some(own)) = (radius, ArmShapes::from_collisions(model)) {
+        return own;
+    }
     match radius {
         None if model.joints.len() == 7 && model.name.to_lowercase().contains("panda") => ArmShapes::panda(model),
         r => ArmShapes::between_joints(model, &vec![r.unwrap_or(0.05); model.joints.len()]),

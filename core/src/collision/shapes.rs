@@ -77,6 +77,22 @@ impl ArmShapes {
         shapes
     }
 
+    /// The URDF's own `<collision>` cylinders and spheres as capsules (named by their links, with
+    /// `#2`, `#3` for a link's further ones), or `None` when the model has none.
+    pub fn from_collisions(model: &ArmModel) -> Option<Self> {
+        if model.collisions.is_empty() {
+            return None;
+        }
+        let mut capsules: Vec<LinkCapsule> = Vec::new();
+        for c in &model.collisions {
+            let seen =
+                capsules.iter().filter(|k| k.name == c.link || k.name.starts_with(&format!("{}#", c.link))).count();
+            let name = if seen == 0 { c.link.clone() } else { format!("{}#{}", c.link, seen + 1) };
+            capsules.push(LinkCapsule { name, joint: c.joint, a: c.a, b: c.b, radius: c.radius });
+        }
+        Some(ArmShapes { capsules })
+    }
+
     /// The index of the capsule named `name`.
     pub fn index(&self, name: &str) -> Option<usize> {
         self.capsules.iter().position(|c| c.name == name)

@@ -7,7 +7,7 @@ mod model;
 mod urdf;
 pub mod urdf_xml;
 
-pub use model::{ArmModel, Inertial, Joint, JointKind, Pose};
+pub use model::{ArmModel, CollisionShape, Inertial, Joint, JointKind, Pose};
 
 /// The validity range of lengths, in metres: a URDF origin (and, in the command-line program,
 /// a base translation or a prismatic joint value) beyond it in magnitude is refused. Double

@@ -78,6 +78,23 @@ pub struct Joint {
     pub inertial: Option<Inertial>,
 }
 
+/// A collision primitive of a body from its URDF `<collision>`: the points within `radius` of the
+/// segment `a`-`b` (a cylinder's axis, its ends; a sphere's centre twice), in the frame of the
+/// joint that moves the body.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CollisionShape {
+    /// The link it belongs to.
+    pub link: String,
+    /// The joint whose frame carries it (0-based).
+    pub joint: usize,
+    /// One end of the axis.
+    pub a: Vector3<f64>,
+    /// The other end.
+    pub b: Vector3<f64>,
+    /// The radius.
+    pub radius: f64,
+}
+
 /// An immutable serial chain from a root link to an end-effector frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArmModel {
@@ -94,6 +111,8 @@ pub struct ArmModel {
     /// What the URDF reader noticed in the chain's bodies without refusing it (an inertia that
     /// no rigid body has); empty for a clean file.
     pub warnings: Vec<String>,
+    /// The bodies' `<collision>` cylinders and spheres (empty when the URDF has none).
+    pub collisions: Vec<CollisionShape>,
 }
 
 impl ArmModel {

@@ -9,7 +9,7 @@
 //! line. Inertias no rigid body has (indefinite, or breaking the triangle inequality of
 //! principal moments), common in real files, load with a warning in [`ArmModel::warnings`].
 
-use super::model::{ArmModel, Inertial, Joint, JointKind, Pose};
+use super::model::{ArmModel, CollisionShape, Inertial, Joint, JointKind, Pose};
 use super::urdf_xml::{self, Description, InertialElement, JointElement};
 use super::{LENGTH_LIMIT, URDF_SIZE_LIMIT};
 use nalgebra::{Matrix3, Unit, Vector3};
@@ -265,6 +265,33 @@ impl<'a> Tree<'a> {
     /// Mass properties of `link` and of every link below it (reached through any joint at its
     /// zero position, except the joint `stop`), in the frame where `link` sits at `frame`; the
     /// warnings of the inertials used go to `warnings`.
+    /// The `<collision>` cylinders and spheres of `link` and of everything rigidly attached to it
+    /// (up to the joint `stop`), as capsules in the frame where `link` sits at `frame`.
+    fn subtree_collisions(
+        &self,
+        link: &str,
+        stop: Option<&str>,
+        frame: &Pose,
+        joint: usize,
+        out: &mut Vec<CollisionShape>,
+    ) {
+        for c in &self.d.links[self.link[link]].collisions {
+            let pose = frame.compose(&c.origin);
+            let (radius, length) = c.radius_length;
+            let at = |z: f64| pose.rotation * Vector3::new(0.0, 0.0, z) + pose.translation;
+            out.push(CollisionShape {
+                link: link.to_string(),
+                joint,
+                a: at(-0.5 * length),
+                b: at(0.5 * length),
+                radius,
+            });
+        }
+        for j in self.children_of(link).filter(|j| Some(j.name.as_str()) != stop) {
+            self.subtree_collisions(&j.child, stop, &frame.compose(&j.origin), joint, out);
+        }
+    }
+
     fn subtree_inertial(
         &self,
         link: &str,
@@ -470,8 +497,20 @@ impl ArmModel {
             let next = actuated.get(i + 1).map(|j| j.name.as_str());
             joint.inertial = tree.subtree_inertial(&actuated[i].child, next, &Pose::identity(), &mut warnings);
         }
-        let model =
-            ArmModel { name: d.name.clone(), root, ee_frame: ee_frame.to_string(), joints, tip: pending, warnings };
+        let mut collisions = vec![];
+        for i in 0..joints.len() {
+            let next = actuated.get(i + 1).map(|j| j.name.as_str());
+            tree.subtree_collisions(&actuated[i].child, next, &Pose::identity(), i, &mut collisions);
+        }
+        let model = ArmModel {
+            name: d.name.clone(),
+            root,
+            ee_frame: ee_frame.to_string(),
+            joints,
+            tip: pending,
+            warnings,
+            collisions,
+        };
         Ok((model, locked))
     }
 }

@@ -1,7 +1,8 @@
-//! URDF text to a [`Description`]: the elements that kinematics and dynamics need (links with
-//! their inertials, joints with origin, axis and limits), each with the line it starts on.
-//! Everything else (visuals, collisions, materials, textures, transmissions, plug-ins) is
-//! skipped unread, so that an unusual visual never stops a model from loading.
+//! URDF text to a [`Description`]: the elements that kinematics, dynamics and collision
+//! avoidance need (links with their inertials and their `<collision>` cylinders and spheres,
+//! joints with origin, axis and limits), each with the line it starts on. Everything else
+//! (visuals, meshes and boxes, materials, textures, transmissions, plug-ins) is skipped unread,
+//! so that an unusual visual never stops a model from loading.
 
 use super::model::Pose;
 use super::urdf::ModelError;
@@ -17,6 +18,17 @@ pub struct LinkElement {
     pub line: usize,
     /// Its `<inertial>`, if it has one.
     pub inertial: Option<InertialElement>,
+    /// Its `<collision>` cylinders and spheres (other geometry is not read).
+    pub collisions: Vec<CollisionElement>,
+}
+
+/// A `<collision>` whose geometry is a cylinder or a sphere.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CollisionElement {
+    /// The geometry's frame in the link's.
+    pub origin: Pose,
+    /// `(radius, length)` of a cylinder along the frame's z axis (length 0: a sphere).
+    pub radius_length: (f64, f64),
 }
 
 /// An `<inertial>`: mass, and the inertia about the centre of mass in the `origin` frame.
@@ -175,6 +187,7 @@ enum Open {
     Link(LinkElement),
     Inertial { link: LinkElement, inertial: InertialElement, mass: Option<f64>, inertia: Option<[f64; 6]> },
     Joint { joint: JointElement, parent: Option<String>, child: Option<String> },
+    Collision { link: LinkElement, origin: Pose, geometry: Option<(f64, f64)> },
 }
 
 /// Parses the URDF `text` into its links and joints.
@@ -256,7 +269,8 @@ fn open_element(
         }
         (1, other, _) => return Err(element.error(format_args!("the root element is <{other}>, not <robot>"))),
         (2, "link", None) => {
-            *open = Some(Open::Link(LinkElement { name: element.required("name")?.into(), line, inertial: None }));
+            let name = element.required("name")?.into();
+            *open = Some(Open::Link(LinkElement { name, line, inertial: None, collisions: vec![] }));
         }
         (2, "joint", None) => {
             let joint = JointElement {
@@ -288,6 +302,15 @@ fn open_element(
             }
             *inertia = Some(six);
         }
+        (3, "collision", Some(Open::Link(link))) => {
+            *open = Some(Open::Collision { link: link.clone(), origin: Pose::identity(), geometry: None });
+        }
+        (4, "origin", Some(Open::Collision { origin, .. })) => *origin = element.pose()?,
+        (4, "geometry", Some(Open::Collision { .. })) => {}
+        (5, "cylinder", Some(Open::Collision { geometry, .. })) => {
+            *geometry = Some((positive(element, "radius")?, positive(element, "length")?));
+        }
+        (5, "sphere", Some(Open::Collision { geometry, .. })) => *geometry = Some((positive(element, "radius")?, 0.0)),
         (3, "origin", Some(Open::Joint { joint, .. })) => joint.origin = element.pose()?,
         (3, "parent", Some(Open::Joint { parent, .. })) => *parent = Some(element.required("link")?.into()),
         (3, "child", Some(Open::Joint { child, .. })) => *child = Some(element.required("link")?.into()),
@@ -306,7 +329,17 @@ fn open_element(
     Ok(true)
 }
 
-/// Finishes the element at `depth` when it is a link, an inertial or a joint.
+/// A finite, non-negative number attribute.
+fn positive(element: &Element, key: &str) -> Result<f64, ModelError> {
+    let v = element.number(key, None)?;
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(element.error(format_args!("<{}> {key}=\"{v}\" must be finite and non-negative", element.tag)))
+    }
+}
+
+/// Finishes the element at `depth` when it is a link, an inertial, a collision or a joint.
 fn close(depth: usize, open: &mut Option<Open>, description: &mut Description) -> Result<(), ModelError> {
     match (depth, open.take()) {
         (2, Some(Open::Link(link))) => description.links.push(link),
@@ -315,6 +348,12 @@ fn close(depth: usize, open: &mut Option<Open>, description: &mut Description) -
             inertial.mass = mass.ok_or_else(|| what("<mass>"))?;
             inertial.inertia = inertia.ok_or_else(|| what("<inertia>"))?;
             link.inertial = Some(inertial);
+            *open = Some(Open::Link(link));
+        }
+        (3, Some(Open::Collision { mut link, origin, geometry })) => {
+            if let Some(radius_length) = geometry {
+                link.collisions.push(CollisionElement { origin, radius_length });
+            }
             *open = Some(Open::Link(link));
         }
         (2, Some(Open::Joint { mut joint, parent, child })) => {
