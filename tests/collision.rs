@@ -282,3 +282,13 @@ fn a_urdfs_collision_cylinders_and_spheres_are_capsules() {
     let e = cdts_core::robot::ArmModel::from_urdf_str(&bad, DEFAULT_EE_FRAME).unwrap_err();
     assert!(e.to_string().contains("radius"), "{e}");
 }
+
+#[test]
+fn distances_beyond_double_precision_are_errors() {
+    let arms = arms::<Dq>();
+    let frames = frames_at(&arms, &ready_configuration());
+    let huge = link(0, 6, Shape::Point(Vector3::new(1.3e154, 1.3e154, 0.0)));
+    let mut row = [0.0; 14];
+    let e = distance(&frames, &huge, &world(Shape::Point(Vector3::zeros())), Some(&mut row)).unwrap_err();
+    assert!(e.to_string().contains("beyond double precision"), "{e}");
+}

@@ -92,6 +92,8 @@ fn bad_input_is_a_typed_error() {
     let arms = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).unwrap();
     let e = QpController::for_dual_arm(arms, broken, QpSettings::default()).unwrap_err();
     assert!(e.to_string().contains("no capsule 99 on arm 1"), "{e}");
+    let huge = TaskStack::new().with(JointTarget { reference: vec![0.0; 14] }, 1e300);
+    assert!(matches!(c.step(&ready_configuration(), &huge, None), Err(ControlError::NonFinite(_))));
     let mut nan_gain = controller(QpSettings { gain: f64::NAN, ..QpSettings::default() }, workcell());
     let step = nan_gain.step(&ready_configuration(), &tasks, None).unwrap();
     assert!(matches!(step.status, QpStatus::InvalidInput(_)), "{:?}", step.status);

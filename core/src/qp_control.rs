@@ -169,6 +169,8 @@ pub enum ControlError {
     Collision(CollisionError),
     /// The workcell names a capsule that is not there, or the limits do not match the joints.
     Workcell(String),
+    /// A quantity of the step is NaN or infinite.
+    NonFinite(&'static str),
 }
 
 impl fmt::Display for ControlError {
@@ -177,6 +179,7 @@ impl fmt::Display for ControlError {
             ControlError::Task(e) => write!(f, "{e}"),
             ControlError::Collision(e) => write!(f, "{e}"),
             ControlError::Workcell(why) => write!(f, "workcell: {why}"),
+            ControlError::NonFinite(what) => write!(f, "not finite: {what}"),
         }
     }
 }
@@ -374,6 +377,11 @@ where
             Some(stack) => stack.evaluate_into(&self.state, &mut self.equality.0, &mut self.equality.1, n)?,
             None if !self.equality.0.is_empty() => self.equality = (DVector::zeros(0), DMatrix::zeros(0, n)),
             None => {}
+        }
+        // The norms, not only the entries: the QP squares them (`JᵀJ`, `|e|`).
+        let finite = |v: &DVector<f64>, j: &DMatrix<f64>| v.norm().is_finite() && j.norm().is_finite();
+        if !(finite(&self.task.0, &self.task.1) && finite(&self.equality.0, &self.equality.1)) {
+            return Err(ControlError::NonFinite("the task residuals or their Jacobians (a weight too large?)"));
         }
         let kinematics = start.elapsed().as_secs_f64();
 

@@ -66,7 +66,7 @@ anything = (
 
 #: The numeric entries of the dicts the package returns (solver reports, closed-chain results,
 #: plate states).
-CHECKED_KEYS = {"q", "residual_norm", "constraint_norm", "cost", "ddq", "plate_acceleration", "plate_angular_acceleration",
+CHECKED_KEYS = {"q", "residual_norm", "distances", "task_error", "constraint_norm", "cost", "ddq", "plate_acceleration", "plate_angular_acceleration",
                 "weld_wrench", "weld_error", "translation", "quaternion", "velocity", "angular_velocity"}
 
 
@@ -107,6 +107,7 @@ GRASPS = [([-0.3, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]), ([0.3, 0.0, 0.0], [1.0, 0.0,
 CLOSED = cdts.ClosedChain.panda(grasps=GRASPS, plate_mass=1.0, plate_size=[0.8, 0.2, 0.02], baumgarte=(2500.0, 100.0))
 TASK = cdts.Task.distance(0.3)
 MPC = cdts.Mpc(ARMS["dq"], [TASK], horizon=3)
+QP = {a: cdts.QPController(ARMS[a]) for a in ("cga", "pga")}
 
 RUNS = settings(max_examples=BATCH, deadline=None, database=None, suppress_health_check=list(HealthCheck))
 targets = []
@@ -214,6 +215,18 @@ def solving(q0, iterations, tolerance, weight, method):
 def mpc(horizon, dt, weight, bound, rows, x):
     call(MPC.step, x)
     call(cdts.Mpc, ARMS["cga"], [TASK], horizon=horizon, dt=dt, velocity_weight=weight, bound=bound, max_rows=rows)
+
+
+@target
+@RUNS
+@given(st.sampled_from(["cga", "pga"]), joint_vectors(14), floats, floats, anything, anything, arrays(), arrays())
+def constrained_control(algebra, q, weight, gain, a, b, h, f):
+    call(QP[algebra].step, q, [(TASK, weight)])
+    call(QP[algebra].step, q, [TASK], equalities=[(TASK, weight)])
+    call(cdts.QPController, ARMS[algebra], gain=gain, safe_distance=weight, monitored=a, obstacles=b)
+    call(ARMS[algebra].distance, q, a, b)
+    call(ARMS[algebra].distance, q, {"body": (0, 6), "point": [weight, gain, 0.0]}, {"body": "world", "capsule": {"a": [0, 0, 0], "b": [weight, 0, 0], "radius": gain}})
+    call(cdts.solve_qp, h, f, A=h, b=f)
 
 
 @target

@@ -288,6 +288,10 @@ impl QpSolver {
         if let Some(why) = problem.invalid() {
             return QpStatus::InvalidInput(why);
         }
+        // Clarabel's factorisation indexes past an empty system (a panic, measured).
+        if self.dimensions.0 == 0 {
+            return QpStatus::InvalidInput("QP: no unknowns".into());
+        }
         self.pack(problem);
         if let Err(why) = self.load() {
             return QpStatus::InvalidInput(why);
@@ -441,6 +445,9 @@ mod tests {
         p.gradient[0] = -1.0;
         p.inequality = DMatrix::from_row_slice(1, 1, &[-1.0]);
         assert_eq!(QpSolver::new(1, 0, 1, false).solve(&p).status, QpStatus::Unbounded);
+        // No unknowns (Clarabel would panic).
+        let r = QpSolver::new(0, 0, 0, false).solve(&QpProblem::new(0, 0, 0));
+        assert!(matches!(r.status, QpStatus::InvalidInput(ref m) if m.contains("no unknowns")), "{:?}", r.status);
     }
 }
 

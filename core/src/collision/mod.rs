@@ -226,6 +226,22 @@ pub fn distance<A: Measuring>(
     frames: &BodyFrames<A>,
     x: &Placed,
     y: &Placed,
+    mut row: Option<&mut [f64]>,
+) -> Result<Distance, CollisionError> {
+    let d = measure_pair(frames, x, y, row.as_deref_mut())?;
+    let finite = d.value.is_finite() && row.is_none_or(|r| r.iter().all(|v| v.is_finite()));
+    if !finite {
+        return Err(CollisionError::Degenerate(
+            "the distance or its Jacobian is beyond double precision (coordinates too large)".into(),
+        ));
+    }
+    Ok(d)
+}
+
+fn measure_pair<A: Measuring>(
+    frames: &BodyFrames<A>,
+    x: &Placed,
+    y: &Placed,
     row: Option<&mut [f64]>,
 ) -> Result<Distance, CollisionError> {
     frames.check(x.body)?;
@@ -244,7 +260,9 @@ pub fn distance<A: Measuring>(
         return rounded_pair(frames, x, y, row, measure);
     }
     match (&x.shape, &y.shape) {
-        (Shape::Line { .. }, Shape::Point(_)) | (Shape::Plane { .. }, Shape::Point(_)) => distance(frames, y, x, row),
+        (Shape::Line { .. }, Shape::Point(_)) | (Shape::Plane { .. }, Shape::Point(_)) => {
+            measure_pair(frames, y, x, row)
+        }
         (Shape::Point(p), Shape::Line { point, direction }) => {
             point_line(frames, (x.body, p), (y.body, point, direction), row)
         }
@@ -254,7 +272,7 @@ pub fn distance<A: Measuring>(
         (Shape::Line { point: p1, direction: u1 }, Shape::Line { point: p2, direction: u2 }) => {
             line_line(frames, (x.body, p1, u1), (y.body, p2, u2), row)
         }
-        (Shape::Plane { .. }, Shape::Sphere { .. } | Shape::Capsule { .. }) => distance(frames, y, x, row),
+        (Shape::Plane { .. }, Shape::Sphere { .. } | Shape::Capsule { .. }) => measure_pair(frames, y, x, row),
         (Shape::Sphere { .. } | Shape::Capsule { .. }, Shape::Plane { normal, offset }) => {
             let (a, b, r) = rounded(&x.shape).ok_or_else(unsupported)?;
             // The end nearer the plane (a capsule's distance is that of its nearer end).
