@@ -17,6 +17,7 @@ use cdts_core::tasks::problem::TaskProblem;
 use cdts_core::tasks::{Evaluator, F64Evaluator, TaskStack};
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
+use cdts_solvers::qp::QpMethod;
 use cdts_solvers::{least_squares, DoubleIntegrator, Method, Options};
 use nalgebra::{DVector, Matrix6xX, Vector3};
 use serde::Serialize;
@@ -312,23 +313,43 @@ fn run_with<B: ConformalBackend>(budget: Duration) -> Result<BenchReport, String
     put("similarity_circle", Some(similarity.0), None, None);
     put("similarity_sphere", Some(similarity.1), None, None);
     put("cooperative_mean", Some(mean[0]), Some(mean[1]), Some(mean[2]));
-    let steps =
-        [qp_step::<Cga, B>(budget, false)?, qp_step::<Dq, B>(budget, false)?, qp_step::<Pga, B>(budget, false)?];
-    let all_rows =
-        [qp_step::<Cga, B>(budget, true)?, qp_step::<Dq, B>(budget, true)?, qp_step::<Pga, B>(budget, true)?];
+    let ip = QpMethod::InteriorPoint;
+    let steps = [
+        qp_step::<Cga, B>(budget, false, ip)?,
+        qp_step::<Dq, B>(budget, false, ip)?,
+        qp_step::<Pga, B>(budget, false, ip)?,
+    ];
+    let all_rows = [
+        qp_step::<Cga, B>(budget, true, ip)?,
+        qp_step::<Dq, B>(budget, true, ip)?,
+        qp_step::<Pga, B>(budget, true, ip)?,
+    ];
     for (k, name) in ["qp_control_step", "qp_step_kinematics", "qp_step_distances", "qp_step_qp"].iter().enumerate() {
         put(name, Some(steps[0][k]), Some(steps[1][k]), Some(steps[2][k]));
     }
     put("qp_control_step_36_vfi_rows", Some(all_rows[0][0]), Some(all_rows[1][0]), Some(all_rows[2][0]));
+    let os = QpMethod::OperatorSplitting;
+    if os.is_available() {
+        let warm = [
+            qp_step::<Cga, B>(budget, false, os)?,
+            qp_step::<Dq, B>(budget, false, os)?,
+            qp_step::<Pga, B>(budget, false, os)?,
+        ];
+        for (k, name) in ["qp_control_step_osqp", "qp_step_qp_osqp"].iter().enumerate() {
+            let k = [0, 3][k];
+            put(name, Some(warm[0][k]), Some(warm[1][k]), Some(warm[2][k]));
+        }
+    }
     Ok(out)
 }
 
 /// One QP control step of `cross-arms` with the VFIs (14 joints, the relative and absolute
-/// tasks, the 36 monitored pairs measured, joint position and velocity limits), 1.5 s into the
-/// run where VFIs are active, the solver set up by the previous steps; with `all_rows`, every
-/// pair's VFI in the QP (an influence distance of 10 m). `[step, kinematics, distances, qp]`
-/// medians (ns).
-fn qp_step<A, B>(budget: Duration, all_rows: bool) -> Result<[f64; 4], String>
+/// tasks, the 36 monitored pairs measured, joint position and velocity limits), along the run
+/// from 1.5 s to 2.5 s where VFIs are active: each timed step is the next configuration of the
+/// run, the solver set up by the previous steps (OSQP warm-started from the previous step; one
+/// step in a hundred wraps around to 1.5 s). With `all_rows`, every pair's VFI is in the QP (an
+/// influence distance of 10 m). `[step, kinematics, distances, qp]` medians (ns).
+fn qp_step<A, B>(budget: Duration, all_rows: bool, method: QpMethod) -> Result<[f64; 4], String>
 where
     A: cdts_core::collision::Measuring + MotorAlgebra<Scalar = f64>,
     B: CdtsBackend,
@@ -336,18 +357,28 @@ where
     use crate::experiments::cross_arms::{controller, tasks};
     let (mut c, stack) =
         (controller::<A, B>(true).map_err(|e| e.to_string())?, tasks::<A, B>().map_err(|e| e.to_string())?);
+    c.settings.method = method;
     if all_rows {
         c.settings.influence_distance = 10.0;
     }
     let mut q = ready_configuration().to_vec();
     let mut step = cdts_core::qp_control::ControlStep::default();
-    for _ in 0..150 {
+    let mut run = Vec::with_capacity(100);
+    for k in 0..250 {
         c.step_into(&q, &stack, None, &mut step).map_err(|e| e.to_string())?;
+        if !step.status.is_success() {
+            return Err(format!("the QP by {method} failed at step {k}: {}", step.status));
+        }
         q.iter_mut().zip(step.velocity.iter()).for_each(|(x, v)| *x += 0.01 * v);
+        if k >= 150 {
+            run.push(q.clone());
+        }
     }
     let mut parts = [Vec::new(), Vec::new(), Vec::new()];
+    let mut next = 0;
     let total = median_ns(budget, || {
-        let _ = c.step_into(black_box(&q), &stack, None, &mut step);
+        let _ = c.step_into(black_box(&run[next]), &stack, None, &mut step);
+        next = (next + 1) % run.len();
         let t = step.times;
         for (p, v) in parts.iter_mut().zip([t.kinematics, t.distances, t.qp]) {
             p.push(v * 1e9);

@@ -10,7 +10,7 @@
 //! ```
 //!
 //! with one kinematics pass per arm: the tasks, the link frames and the joint axes all read the
-//! same evaluated state. The QP goes to Clarabel ([`cdts_solvers::qp`]); its status reaches the
+//! same evaluated state. The QP goes to Clarabel or OSQP ([`cdts_solvers::qp`], [`QpSettings::method`]); its status reaches the
 //! caller in [`ControlStep::status`] (a failed solve commands zero velocity). A VFI enters the QP
 //! when its pair is within the influence distance, so far pairs cost no rows; the distances of
 //! all monitored pairs are measured every step.
@@ -18,7 +18,7 @@
 use crate::collision::{distance, ArmShapes, Body, BodyFrames, CollisionError, Measuring, Placed, Shape};
 use crate::space::{CdtsBackend, DualArm};
 use crate::tasks::{CdtsView, Evaluator, TaskError, TaskStack};
-use cdts_solvers::qp::{QpProblem, QpReport, QpSolver, QpStatus};
+use cdts_solvers::qp::{QpMethod, QpProblem, QpReport, QpSolver, QpStatus};
 use nalgebra::{DMatrix, DVector, Vector3};
 use std::fmt;
 use std::time::Instant;
@@ -40,6 +40,10 @@ pub struct QpSettings {
     pub joint_limit_gain: f64,
     /// Whether the link and obstacle VFIs are imposed (the distances are measured either way).
     pub collision_avoidance: bool,
+    /// The QP solver. Clarabel's interior point solves only the rows within the influence
+    /// distance, cold; OSQP keeps every monitored pair's row (those out of influence without
+    /// bound) so that each step starts from the previous one.
+    pub method: QpMethod,
 }
 
 impl Default for QpSettings {
@@ -52,6 +56,7 @@ impl Default for QpSettings {
             influence_distance: 0.25,
             joint_limit_gain: 2.0,
             collision_avoidance: true,
+            method: QpMethod::InteriorPoint,
         }
     }
 }
@@ -398,7 +403,7 @@ where
         out.iterations = report.iterations;
         out.task_error = self.task.0.norm();
         out.distances.clone_from(&self.distances);
-        out.vfi_rows = self.selected.len();
+        out.vfi_rows = self.prepared[index].problem.inequality_bound.iter().filter(|b| b.is_finite()).count();
         out.active_constraints.clear();
         let multipliers = report.inequality_multipliers.iter();
         out.active_constraints
@@ -423,19 +428,19 @@ where
     /// prepared problem that holds the report.
     fn solve(&mut self, q: &[f64]) -> usize {
         let n = q.len();
-        let s = &self.settings;
+        let (avoid, influence) = (self.settings.collision_avoidance, self.settings.influence_distance);
+        let within = move |d: f64| avoid && d < influence;
         self.selected.clear();
-        let within = |(k, d): (usize, &f64)| (s.collision_avoidance && *d < s.influence_distance).then_some(k);
-        self.selected.extend(self.distances.iter().enumerate().filter_map(within));
-        let shape = (self.equality.0.len(), self.selected.len());
-        let index = self.prepared.iter().position(|p| p.rows == shape).unwrap_or_else(|| {
-            let problem = QpProblem::new(n, shape.0, shape.1).with_bounds(DVector::zeros(n), DVector::zeros(n));
-            let solver = QpSolver::new(n, shape.0, shape.1, true);
-            let report = solver_report(n, shape.1);
-            self.prepared.push(Prepared { rows: shape, problem, solver, report });
-            self.prepared.len() - 1
-        });
+        match self.settings.method {
+            // Every row, in place: a warm start needs the same problem shape every step.
+            QpMethod::OperatorSplitting => self.selected.extend(0..self.distances.len()),
+            QpMethod::InteriorPoint => {
+                self.selected.extend(self.distances.iter().enumerate().filter_map(|(k, d)| within(*d).then_some(k)))
+            }
+        }
+        let index = self.prepared_for((self.equality.0.len(), self.selected.len()), n);
         let (e, j) = (&self.task.0, &self.task.1);
+        let s = &self.settings;
         let p = &mut self.prepared[index];
         let problem = &mut p.problem;
         // H = JᵀJ + 2λ I, f = η Jᵀ e (the gradient of ½|J q̇ + η e|² + λ|q̇|²).
@@ -452,7 +457,8 @@ where
             for c in 0..n {
                 problem.inequality[(r, c)] = -self.rows[(k, c)];
             }
-            problem.inequality_bound[r] = s.vfi_gain * (self.distances[k] - s.safe_distance);
+            let d = self.distances[k];
+            problem.inequality_bound[r] = if within(d) { s.vfi_gain * (d - s.safe_distance) } else { f64::INFINITY };
         }
         if let Some((lower, upper)) = problem.bounds.as_mut() {
             let limits = (self.position_limits.0.as_slice(), self.position_limits.1.as_slice());
@@ -460,6 +466,20 @@ where
         }
         p.solver.solve_into(problem, &mut p.report);
         index
+    }
+
+    /// The index of the QP set up for `shape` (equality rows, VFI rows) by the settings' method,
+    /// set up now if the run has not met that shape yet.
+    fn prepared_for(&mut self, shape: (usize, usize), n: usize) -> usize {
+        let method = self.settings.method;
+        if let Some(index) = self.prepared.iter().position(|p| p.rows == shape && p.solver.method() == method) {
+            return index;
+        }
+        let problem = QpProblem::new(n, shape.0, shape.1).with_bounds(DVector::zeros(n), DVector::zeros(n));
+        let solver = QpSolver::with_method(method, n, shape.0, shape.1, true);
+        let report = solver_report(n, shape.1);
+        self.prepared.push(Prepared { rows: shape, problem, solver, report });
+        self.prepared.len() - 1
     }
 }
 

@@ -19,6 +19,7 @@ use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
 use cdts_core::tasks::generic::MotorTarget;
 use cdts_core::tasks::{MotorSource, TaskStack};
 use cdts_core::workcell::{default_bases, ready_configuration, two_pandas, DEFAULT_EE_FRAME};
+use cdts_solvers::qp::QpMethod;
 use cdts_view::{Shape, View, ViewScene};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::Serialize;
@@ -107,9 +108,40 @@ pub fn controller<A: Measuring + MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     Ok(QpController::for_dual_arm(arms, workcell()?, settings)?)
 }
 
-fn run<A: Measuring + MotorAlgebra<Scalar = f64>, B: CdtsBackend>(vfi: bool) -> Result<Run, ExperimentError> {
+/// The run with the VFIs solved by OSQP (warm-started) beside the experiment's own, by
+/// Clarabel, in algebra `A`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MethodComparison {
+    /// The largest joint difference between the two runs over all steps (rad).
+    pub joint_difference: f64,
+    /// OSQP's run: the minimum link distance (m).
+    pub min_distance: f64,
+    /// OSQP's run: steps not solved.
+    pub failed: usize,
+    /// OSQP's run: steps solved unpolished (to ADMM's tolerance only).
+    pub unpolished: usize,
+}
+
+/// [`MethodComparison`] of the whole run with the VFIs.
+pub fn compare_methods<A: Measuring + MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+) -> Result<MethodComparison, ExperimentError> {
+    let (ours, osqp) = (run::<A, B>(true, QpMethod::InteriorPoint)?, run::<A, B>(true, QpMethod::OperatorSplitting)?);
+    let count = |name: &str| osqp.status.iter().filter(|s| s.as_str() == name).count();
+    Ok(MethodComparison {
+        joint_difference: max_joint_difference(&ours, &osqp),
+        min_distance: minimum(&osqp.min_distance),
+        failed: osqp.status.len() - count("solved") - count("almost-solved"),
+        unpolished: count("almost-solved"),
+    })
+}
+
+fn run<A: Measuring + MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    vfi: bool,
+    method: QpMethod,
+) -> Result<Run, ExperimentError> {
     let tasks = tasks::<A, B>()?;
     let mut controller = controller::<A, B>(vfi)?;
+    controller.settings.method = method;
     let pairs = controller.workcell().pairs.clone();
     let name = |k: usize| {
         let w = controller.workcell();
@@ -279,9 +311,9 @@ fn view(runs: &[Run]) -> Result<View, ExperimentError> {
 pub fn cross_arms<B: CdtsBackend>() -> Result<Experiment, ExperimentError> {
     let mut runs = Vec::new();
     for vfi in [false, true] {
-        runs.push(run::<cdts_dq::DualQuaternion<f64>, B>(vfi)?);
-        runs.push(run::<cdts_cga::Motor<f64>, B>(vfi)?);
-        runs.push(run::<cdts_pga::Motor<f64>, B>(vfi)?);
+        runs.push(run::<cdts_dq::DualQuaternion<f64>, B>(vfi, QpMethod::InteriorPoint)?);
+        runs.push(run::<cdts_cga::Motor<f64>, B>(vfi, QpMethod::InteriorPoint)?);
+        runs.push(run::<cdts_pga::Motor<f64>, B>(vfi, QpMethod::InteriorPoint)?);
     }
     let checks = checks(&runs)?;
     let runs: Vec<Run> = runs.iter().map(|r| r.thinned(RECORD_EVERY)).collect();

@@ -11,8 +11,15 @@ DQ_QuadprogSolver (quadprog, an active-set solver), as DQ_ClassicQPController as
 step: cdts.QPController on the same two arms (the relative and absolute tasks, the 36 capsule
 pairs, joint position and velocity limits), from Python, at a configuration where VFIs are
 active. Best of five rounds of timed loops; the Rust step alone is `cdts bench`'s
-qp_control_step."""
+qp_control_step (Clarabel) and qp_control_step_osqp (OSQP, in a build with the `osqp` feature):
 
+    python python/bench/qp_anchor.py --cdts target/release/cdts
+
+runs that binary's `cdts bench --json` between the rounds and prints its steps over the anchor."""
+
+import argparse
+import json
+import subprocess
 import time
 
 import numpy as np
@@ -87,10 +94,28 @@ def cdts_step():
     return lambda: controller.step(q, tasks)
 
 
+def rust_steps(binary):
+    """The Rust steps (µs, per algebra) of `binary bench --json`."""
+    report = json.loads(subprocess.run([binary, "bench", "--json", "--millis", "300"], check=True, capture_output=True, text=True).stdout)
+    rows = ("qp_control_step", "qp_control_step_osqp")
+    return {row: {a: ns / 1e3 for a, ns in report[row].items() if ns is not None} for row in rows if row in report}
+
+
 if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cdts", help="a cdts binary whose `bench` steps are measured between the rounds")
+    args = parser.parse_args()
     theirs, ours = dqrobotics_step(), cdts_step()
-    rounds = [(best_us(theirs, 50, 1), best_us(ours, 200, 1)) for _ in range(3)]
+    rounds, rust = [], []
+    for _ in range(3):
+        rounds.append((best_us(theirs, 50, 1), best_us(ours, 200, 1)))
+        if args.cdts:
+            rust.append(rust_steps(args.cdts))
     t, o = min(r[0] for r in rounds), min(r[1] for r in rounds)
     print(f"DQ Robotics step (Python, quadprog): {t:.0f} µs")
     print(f"cdts.QPController.step (Python, Clarabel): {o:.0f} µs")
     print(f"cdts / DQ Robotics: {o / t:.3f}")
+    for row in rust[0] if rust else []:
+        for algebra in rust[0][row]:
+            best = min(r[row][algebra] for r in rust)
+            print(f"{row} {algebra} (Rust, best of 3): {best:.0f} µs, / DQ Robotics: {best / t:.3f}")

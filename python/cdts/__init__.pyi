@@ -289,6 +289,7 @@ class QPController:
         monitored: Optional[Sequence[str]] = None,
         obstacles: Optional[Sequence[dict]] = None,
         radius: Optional[float] = None,
+        method: str = "clarabel",
     ) -> None: ...
     @property
     def pairs(self) -> List[Tuple[str, str]]: ...
@@ -303,4 +304,5 @@ def solve_qp(
     beq: Optional[ArrayLike] = None,
     lower: Optional[ArrayLike] = None,
     upper: Optional[ArrayLike] = None,
+    method: str = "clarabel",
 ) -> Tuple[npt.NDArray[np.float64], str]: ...

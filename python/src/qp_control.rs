@@ -13,7 +13,7 @@ use cdts_core::qp_control::{ControlStep, Obstacle, QpController, QpSettings, Wor
 use cdts_core::robot::ArmModel;
 use cdts_core::space::{CdtsBackend, DualArm as Arms};
 use cdts_core::tasks::{CdtsView, Evaluator};
-use cdts_solvers::qp::{QpProblem, QpSolver};
+use cdts_solvers::qp::{QpMethod, QpProblem, QpSolver};
 use nalgebra::{DMatrix, DVector, Vector3};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -269,7 +269,7 @@ where
 #[pymethods]
 impl QPController {
     #[new]
-    #[pyo3(signature = (arm, gain = 5.0, damping = 1e-3, vfi_gain = 2.0, safe_distance = 0.02, influence_distance = 0.25, joint_limit_gain = 2.0, collision_avoidance = true, monitored = None, obstacles = None, radius = None))]
+    #[pyo3(signature = (arm, gain = 5.0, damping = 1e-3, vfi_gain = 2.0, safe_distance = 0.02, influence_distance = 0.25, joint_limit_gain = 2.0, collision_avoidance = true, monitored = None, obstacles = None, radius = None, method = "clarabel"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         arm: Bound<'_, DualArm>,
@@ -283,7 +283,9 @@ impl QPController {
         monitored: Option<Vec<String>>,
         obstacles: Option<&Bound<'_, PyAny>>,
         radius: Option<f64>,
+        method: &str,
     ) -> PyResult<Self> {
+        let method = qp_method(method)?;
         for (name, v) in
             [("gain", gain), ("damping", damping), ("vfi_gain", vfi_gain), ("joint_limit_gain", joint_limit_gain)]
         {
@@ -325,6 +327,7 @@ impl QPController {
             influence_distance,
             joint_limit_gain,
             collision_avoidance,
+            method,
         };
         let controller = controller_of(&a.arms, workcell, settings).map_err(value_error)?;
         Ok(QPController { arm: arm.unbind(), pairs, controller: Mutex::new((controller, ControlStep::default())) })
@@ -402,11 +405,22 @@ fn matrix(value: Option<&Bound<'_, PyAny>>, rows: Option<usize>, n: usize, what:
     Ok(DMatrix::from_fn(v.len(), n, |i, j| v[i][j]))
 }
 
-/// `solve_qp(H, f, A=None, b=None, Aeq=None, beq=None, lower=None, upper=None)`: minimises
-/// `½ xᵀ H x + fᵀ x` subject to `A x ≤ b`, `Aeq x = beq` and `lower ≤ x ≤ upper` (Clarabel);
-/// returns `(x, status)`, `x` zeros unless the status is `"solved"` or `"almost-solved"`.
+/// The QP method named `name` (`clarabel`, or `osqp` in a build with the `osqp` feature).
+fn qp_method(name: &str) -> PyResult<QpMethod> {
+    let names: Vec<&str> = QpMethod::ALL.iter().map(|m| m.name()).collect();
+    match QpMethod::from_name(name) {
+        Some(m) if m.is_available() => Ok(m),
+        Some(m) => Err(value_error(format!("method: {m} is not in this build (built without the `osqp` feature)"))),
+        None => Err(value_error(format!("method: '{name}' is none of {}", names.join(", ")))),
+    }
+}
+
+/// `solve_qp(H, f, A=None, b=None, Aeq=None, beq=None, lower=None, upper=None, method="clarabel")`:
+/// minimises `½ xᵀ H x + fᵀ x` subject to `A x ≤ b`, `Aeq x = beq` and `lower ≤ x ≤ upper`
+/// (Clarabel, or OSQP); returns `(x, status)`, `x` zeros unless the status is `"solved"` or
+/// `"almost-solved"`.
 #[pyfunction]
-#[pyo3(signature = (H, f, A = None, b = None, Aeq = None, beq = None, lower = None, upper = None))]
+#[pyo3(signature = (H, f, A = None, b = None, Aeq = None, beq = None, lower = None, upper = None, method = "clarabel"))]
 #[allow(non_snake_case, clippy::too_many_arguments)]
 pub fn solve_qp<'py>(
     py: Python<'py>,
@@ -418,7 +432,9 @@ pub fn solve_qp<'py>(
     beq: Option<&Bound<'py, PyAny>>,
     lower: Option<&Bound<'py, PyAny>>,
     upper: Option<&Bound<'py, PyAny>>,
+    method: &str,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, String)> {
+    let method = qp_method(method)?;
     let f = vector(f, "f")?;
     let n = f.len();
     let h = matrix(Some(H), Some(n), n, "H")?;
@@ -448,6 +464,6 @@ pub fn solve_qp<'py>(
         p.bounds = Some((side(lower, -1e9, "lower")?, side(upper, 1e9, "upper")?));
     }
     let (me, mi, bounded) = (p.equality.nrows(), p.inequality.nrows(), p.bounds.is_some());
-    let report = py.detach(|| QpSolver::new(n, me, mi, bounded).solve(&p));
+    let report = py.detach(|| QpSolver::with_method(method, n, me, mi, bounded).solve(&p));
     Ok((PyArray1::from_vec(py, report.x.iter().copied().collect()), report.status.to_string()))
 }

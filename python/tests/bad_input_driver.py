@@ -227,6 +227,8 @@ def constrained_control(algebra, q, weight, gain, a, b, h, f):
     call(ARMS[algebra].distance, q, a, b)
     call(ARMS[algebra].distance, q, {"body": (0, 6), "point": [weight, gain, 0.0]}, {"body": "world", "capsule": {"a": [0, 0, 0], "b": [weight, 0, 0], "radius": gain}})
     call(cdts.solve_qp, h, f, A=h, b=f)
+    call(cdts.solve_qp, h, f, lower=f, upper=f, method=a)
+    call(cdts.QPController, ARMS[algebra], method=a)
 
 
 @target

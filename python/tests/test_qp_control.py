@@ -151,6 +151,22 @@ def test_solve_qp_statuses():
     assert status.startswith("invalid-input")
     with pytest.raises(ValueError, match="rows"):
         cdts.solve_qp(np.eye(2), [0.0, 0.0], A=[[1.0]], b=[0.0])
+    _, status = cdts.solve_qp(np.diag([1.0, -1.0]), [0.0, 0.0], lower=[-1, -1], upper=[1, 1])
+    assert "semidefinite" in status
+    with pytest.raises(ValueError, match="none of clarabel, osqp"):
+        cdts.solve_qp(np.eye(1), [0.0], method="quadprog")
+
+
+def test_osqp_is_a_method_where_built(arms):
+    """The wheel CI builds has no OSQP (cmake): asking for it is a clear error, not a crash."""
+    try:
+        x, status = cdts.solve_qp(np.eye(2), [-2.0, -2.0], A=[[1.0, 1.0]], b=[2.0], method="osqp")
+    except ValueError as e:
+        assert "osqp" in str(e) and "feature" in str(e)
+        with pytest.raises(ValueError, match="feature"):
+            cdts.QPController(arms["dq"], method="osqp")
+    else:
+        assert status == "solved" and np.abs(x - 1.0).max() < 1e-6
 
 
 def test_the_classic_qp_controller_facade_matches_dqroboticss():
