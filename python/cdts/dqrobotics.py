@@ -20,7 +20,8 @@ one is the exact derivative, which central differences confirm (``python/tests``
 (7, 'DQ')
 
 ``DQ_ClassicQPController`` is DQ Robotics' controller of the same name (``dqrobotics.robot_control``)
-for the pose objective: ``u = argmin ½ |J u + η vec8(x - xd)|² + ½ λ |u|²`` subject to the
+for the pose, translation, rotation and distance objectives: ``u = argmin ½ |J u + η (x - xd)|² +
+½ λ |u|²`` (``x`` the objective's task variable, ``J`` its Jacobian) subject to the
 inequalities and equalities set on it, solved by Clarabel (``cdts.solve_qp``) where DQ Robotics
 asks its ``DQ_QuadprogSolver``. The two-arm controller with link VFIs is :class:`cdts.QPController`.
 
@@ -104,13 +105,36 @@ class DQ_CooperativeDualTaskSpace:
 
 
 class ControlObjective:
-    """DQ Robotics' control objectives (this facade controls ``Pose``)."""
+    """DQ Robotics' control objectives this facade controls: the pose (``vec8``), the translation
+    and the rotation (``vec4``), and the squared distance of the end effector from the
+    reference frame's origin."""
 
     Pose = "Pose"
+    Translation = "Translation"
+    Rotation = "Rotation"
+    Distance = "Distance"
+
+
+_OBJECTIVES = ("Pose", "Translation", "Rotation", "Distance")
+_C4 = np.diag([1.0, -1.0, -1.0, -1.0])
+
+
+def _task(objective, x, J):
+    """DQ Robotics' task variable and its Jacobian for ``objective`` at the pose ``x`` (a DQ) with
+    pose Jacobian ``J`` (``DQ_Kinematics``' translation, rotation and distance Jacobians)."""
+    if objective == "Pose":
+        return x.vec8(), J
+    if objective == "Rotation":
+        return x.P().vec4(), J[:4]
+    t = x.translation()
+    Jt = 2.0 * x.P().conj().haminus4() @ J[4:] + 2.0 * x.D().hamiplus4() @ _C4 @ J[:4]
+    if objective == "Translation":
+        return t.vec4(), Jt
+    return np.array([t.vec4() @ t.vec4()]), 2.0 * t.vec4()[None, :] @ Jt
 
 
 class DQ_ClassicQPController:
-    """DQ Robotics' ``DQ_ClassicQPController`` for the pose objective (see the module
+    """DQ Robotics' ``DQ_ClassicQPController`` for four of its objectives (see the module
     documentation): its names, gain ``η`` and damping ``λ``; ``solver`` is accepted for the same
     signature and ignored (Clarabel solves)."""
 
@@ -124,9 +148,10 @@ class DQ_ClassicQPController:
         self.last_status = None
 
     def set_control_objective(self, objective):
-        if objective != ControlObjective.Pose and getattr(objective, "name", None) != "Pose":
-            raise ValueError("this DQ_ClassicQPController controls the pose objective (ControlObjective.Pose)")
-        self._objective = ControlObjective.Pose
+        name = getattr(objective, "name", objective)
+        if name not in _OBJECTIVES:
+            raise ValueError(f"this DQ_ClassicQPController controls the objectives {', '.join(_OBJECTIVES)}, not {objective!r}")
+        self._objective = name
 
     def get_control_objective(self):
         return self._objective
@@ -164,13 +189,17 @@ class DQ_ClassicQPController:
         return self._gain * np.asarray(J, float).T @ np.asarray(task_error, float).ravel()
 
     def compute_setpoint_control_signal(self, q, task_reference):
-        """The joint velocities toward the pose ``task_reference`` (``vec8``), or a
+        """The joint velocities toward ``task_reference`` (the objective's task variable: a
+        ``vec8`` pose, a ``vec4`` translation or rotation, a squared distance), or a
         ``ValueError`` naming the QP's status when it has no solution."""
         if self._objective is None:
             raise ValueError("set_control_objective first")
         q = np.asarray(q, float).ravel()
-        J = self._robot.pose_jacobian(q)
-        error = self._robot.fkm(q).vec8() - np.asarray(task_reference, float).ravel()
+        x, J = _task(self._objective, self._robot.fkm(q), self._robot.pose_jacobian(q))
+        reference = np.asarray(task_reference, float).ravel()
+        if reference.shape != x.shape:
+            raise ValueError(f"task_reference: {self._objective} takes {x.size} numbers, found {reference.size}")
+        error = x - reference
         self._last_error = error
         H = self.compute_objective_function_symmetric_matrix(J, error)
         f = self.compute_objective_function_linear_component(J, error)

@@ -196,3 +196,35 @@ def test_the_classic_qp_controller_facade_matches_dqroboticss():
     ours.set_inequality_constraint(np.eye(7), np.full(7, 0.05))
     with pytest.raises(ValueError, match="infeasible"):
         ours.compute_setpoint_control_signal(q, xd)
+
+
+@pytest.mark.parametrize("objective", ["Translation", "Rotation", "Distance"])
+def test_the_facades_other_objectives_match_dqroboticss(objective):
+    from dqrobotics import vec4
+    from dqrobotics.robot_control import ControlObjective as Objective
+    from dqrobotics.robot_control import DQ_ClassicQPController as Theirs
+    from dqrobotics.solvers import DQ_QuadprogSolver
+
+    from cdts.dqrobotics import ControlObjective, DQ_ClassicQPController, DQ_SerialManipulator
+
+    robot, solver = dqrobotics_panda(), DQ_QuadprogSolver()  # DQ Robotics keeps no reference to its solver
+    theirs = Theirs(robot, solver)
+    ours = DQ_ClassicQPController(DQ_SerialManipulator(cdts.Chain.panda(algebra="dq", ee_frame="panda_link8")))
+    theirs.set_control_objective(getattr(Objective, objective))
+    ours.set_control_objective(getattr(ControlObjective, objective))
+    for c in (theirs, ours):
+        c.set_gain(2.0)
+        c.set_damping(0.01)
+    target = robot.fkm(np.full(7, 0.35))
+    reference = {
+        "Translation": vec4(target.translation()),
+        "Rotation": vec4(target.P()),
+        "Distance": np.array([np.sum(vec4(target.translation()) ** 2)]),
+    }[objective]
+    for q in (np.full(7, 0.2), np.linspace(-0.5, 0.5, 7)):
+        a, b = theirs.compute_setpoint_control_signal(q, reference), ours.compute_setpoint_control_signal(q, reference)
+        assert np.abs(a - b).max() < 1e-6, (objective, a, b)
+    with pytest.raises(ValueError, match="takes"):
+        ours.compute_setpoint_control_signal(q, np.zeros(9))
+    with pytest.raises(ValueError, match="objectives"):
+        ours.set_control_objective("Line")
