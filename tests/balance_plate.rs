@@ -21,9 +21,13 @@ use nalgebra::{DMatrix, DVector, Vector3};
 
 type Dq = DualQuaternion<f64>;
 
+#[path = "common/drawn.rs"]
+mod drawn;
+
 #[test]
 fn the_plate_stays_level_and_the_grasp_holds_on_the_rigid_body_plant() {
     let e = run_experiment("balance-plate").unwrap();
+    drawn::check_drawn_geometry(&e);
     check_welded_outcome(&e);
     for series in &e.series {
         assert_eq!(series.plant, "rigid-body");

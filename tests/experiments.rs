@@ -12,6 +12,9 @@ use cdts_core::workcell::{two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
 use nalgebra::Vector3;
 
+#[path = "common/drawn.rs"]
+mod drawn;
+
 type Dq = DualQuaternion<f64>;
 
 fn fk(q: &[f64]) -> CdtsState<Dq, Native> {
@@ -23,6 +26,7 @@ fn fk(q: &[f64]) -> CdtsState<Dq, Native> {
 
 fn experiment(name: &str) -> Experiment {
     let e = run_experiment(name).unwrap();
+    drawn::check_drawn_geometry(&e);
     // Solved in exactly the algebras the task catalogue says express its tasks.
     let mut solved: Vec<String> = e.solves.iter().map(|s| s.algebra.clone()).collect();
     solved.extend(e.series.iter().map(|s| s.algebra.clone()));

@@ -59,4 +59,7 @@ impl<A: ConformalAlgebra, B: ConformalBackend> Evaluator for ConformalDualArm<A,
     fn upper_limits(&self) -> Vec<f64> {
         self.0.upper_limits()
     }
+    fn base_poses(&self) -> [cdts_core::robot::Pose; 2] {
+        self.0.base_poses()
+    }
 }

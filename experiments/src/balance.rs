@@ -189,7 +189,8 @@ pub struct TimeSeries {
     pub height_m: Vec<f64>,
     /// Norm of the task residuals at the current state.
     pub residual_norm: Vec<f64>,
-    /// MPC solve time per step (µs).
+    /// MPC solve time per step (µs): in `<name>.timing.json`, not in the result file.
+    #[serde(skip)]
     pub solve_time_us: Vec<f64>,
     /// Largest commanded joint torque over the period relative to its effort limit (rigid-body
     /// plant; 0 for the double integrator).
@@ -557,7 +558,7 @@ pub fn balance_plate<B: ConformalBackend>(kind: PlantKind) -> Result<Experiment,
     let dq = run(&dq_arms, &dq, &q0, kind)?;
     let pga = run(&pga_arms, &pga, &q0, kind)?;
     let checks = outcome_checks(&[&cga, &dq, &pga], kind);
-    let figure = plate_figure(&cga, &dq, kind);
+    let (figure, timing_figure) = plate_figures(&[&cga, &dq, &pga], kind);
     let mut extra = serde_json::Map::new();
     let bases = cdts_core::workcell::default_bases();
     extra.insert("pushes".into(), serde_json::to_value(pushes()).unwrap_or_default());
@@ -577,6 +578,7 @@ pub fn balance_plate<B: ConformalBackend>(kind: PlantKind) -> Result<Experiment,
         checks,
         figure: figure.into(),
         view: None,
+        timing: crate::Timing { runs: Vec::new(), figure: Some(timing_figure) },
     })
 }
 
@@ -736,14 +738,20 @@ fn outcome_checks(series: &[&TimeSeries], kind: PlantKind) -> Vec<Check> {
     checks
 }
 
-fn plate_figure(cga: &TimeSeries, dq: &TimeSeries, kind: PlantKind) -> String {
+/// The figure of every algebra's run (CGA, DQ, PGA), and the figure of their MPC step times.
+fn plate_figures(series: &[&TimeSeries], kind: PlantKind) -> (String, String) {
+    let style = |algebra: &str| match algebra {
+        "cga" => ("#3a6fd8", false),
+        "dq" => ("#e08a1e", true),
+        _ => ("#2ca02c", true),
+    };
     let curves = |f: &dyn Fn(&TimeSeries) -> Vec<f64>, scale: f64| {
-        [(cga, "#3a6fd8", false), (dq, "#e08a1e", true)]
+        series
             .iter()
-            .map(|(s, color, dashed)| Curve {
+            .map(|s| Curve {
                 label: format!("{}-CDTS", s.algebra.to_uppercase()),
-                color: (*color).into(),
-                dashed: *dashed,
+                color: style(&s.algebra).0.into(),
+                dashed: style(&s.algebra).1,
                 points: s.time.iter().zip(f(s)).map(|(t, v)| (*t, v * scale)).collect(),
             })
             .collect::<Vec<_>>()
@@ -767,12 +775,6 @@ fn plate_figure(cga: &TimeSeries, dq: &TimeSeries, kind: PlantKind) -> String {
             limit: Some(LIFT),
             log: false,
         },
-        Panel {
-            label: "MPC step (µs, log; line: 1 ms)".into(),
-            curves: curves(&|s| s.solve_time_us.clone(), 1.0),
-            limit: Some(1000.0),
-            log: true,
-        },
     ];
     let mut panels = panels.to_vec();
     if kind == PlantKind::RigidBody {
@@ -788,10 +790,19 @@ fn plate_figure(cga: &TimeSeries, dq: &TimeSeries, kind: PlantKind) -> String {
     }
     let mut markers = vec![(LIFT_END, "hold".to_string())];
     markers.extend(pushes().iter().map(|p| (p.time, format!("push on {}", p.body))));
-    plot(
-        &format!("balance-plate: MPC holding a plate level through pushes (eq. 26), {} plant", kind.name()),
-        &panels,
-        &markers,
+    let timing = [Panel {
+        label: "MPC step (µs, log; line: 1 ms)".into(),
+        curves: curves(&|s| s.solve_time_us.clone(), 1.0),
+        limit: Some(1000.0),
+        log: true,
+    }];
+    (
+        plot(
+            &format!("balance-plate: MPC holding a plate level through pushes (eq. 26), {} plant", kind.name()),
+            &panels,
+            &markers,
+        ),
+        plot(&format!("balance-plate: MPC step times, {} plant (this machine)", kind.name()), &timing, &markers),
     )
 }
 

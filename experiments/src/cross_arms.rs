@@ -65,7 +65,8 @@ pub struct Run {
     pub task_error: Vec<f64>,
     /// The QP's status at each step.
     pub status: Vec<String>,
-    /// Wall time of each control step (µs).
+    /// Wall time of each control step (µs): in `cross-arms.timing.json`, not in the result file.
+    #[serde(skip)]
     pub step_time_us: Vec<f64>,
 }
 
@@ -255,7 +256,8 @@ fn checks(runs: &[Run]) -> Result<Vec<Check>, ExperimentError> {
     Ok(checks)
 }
 
-fn figure(runs: &[Run]) -> String {
+/// The figure of the runs, and the figure of their step times.
+fn figures(runs: &[Run]) -> (String, String) {
     let colors = [("dq", "#e08a1e"), ("cga", "#3a6fd8"), ("pga", "#2ca02c")];
     let curves = |f: &dyn Fn(&Run) -> &Vec<f64>, scale: f64| -> Vec<Curve> {
         runs.iter()
@@ -275,14 +277,17 @@ fn figure(runs: &[Run]) -> String {
             log: false,
         },
         Panel { label: "task error |e| (log)".into(), curves: curves(&|r| &r.task_error, 1.0), limit: None, log: true },
-        Panel {
-            label: "control step (µs, log)".into(),
-            curves: curves(&|r| &r.step_time_us, 1.0),
-            limit: None,
-            log: true,
-        },
     ];
-    plot("cross-arms: the hands swap sides, with and without link VFIs", &panels, &[])
+    let timing = [Panel {
+        label: "control step (µs, log)".into(),
+        curves: curves(&|r| &r.step_time_us, 1.0),
+        limit: None,
+        log: true,
+    }];
+    (
+        plot("cross-arms: the hands swap sides, with and without link VFIs", &panels, &[]),
+        plot("cross-arms: QP control step times (this machine)", &timing, &[]),
+    )
 }
 
 fn view(runs: &[Run]) -> Result<View, ExperimentError> {
@@ -295,7 +300,7 @@ fn view(runs: &[Run]) -> Result<View, ExperimentError> {
         let mut frames = Vec::with_capacity(r.q.len());
         for (t, q) in r.time.iter().zip(&r.q) {
             arms.evaluate(q, &mut state)?;
-            frames.push(frame(*t, &chains(&state, bases(&state)), Vec::new()));
+            frames.push(frame(*t, &chains(&state, bases(&arms)), Vec::new()));
         }
         let name = format!("{} {} VFIs", r.algebra, if r.vfi { "with" } else { "without" });
         scenes.push(
@@ -322,6 +327,18 @@ pub fn cross_arms<B: CdtsBackend>() -> Result<Experiment, ExperimentError> {
     extra.insert("d_safe".into(), SAFE_DISTANCE.into());
     extra.insert("recorded_every_steps".into(), RECORD_EVERY.into());
     extra.insert("runs".into(), serde_json::to_value(&runs).unwrap_or_default());
+    let (figure, timing_figure) = figures(&runs);
+    let timing = crate::Timing {
+        runs: runs
+            .iter()
+            .map(|r| crate::RunTiming {
+                label: format!("{} {} VFIs", r.algebra, if r.vfi { "with" } else { "without" }),
+                time: r.time.clone(),
+                step_time_us: r.step_time_us.clone(),
+            })
+            .collect(),
+        figure: Some(timing_figure),
+    };
     Ok(Experiment {
         name: "cross-arms".into(),
         description: format!(
@@ -335,8 +352,9 @@ pub fn cross_arms<B: CdtsBackend>() -> Result<Experiment, ExperimentError> {
         solves: Vec::new(),
         series: Vec::new(),
         checks,
-        figure: figure(&runs).into(),
+        figure: figure.into(),
         view: Some(view(&runs)?),
         extra,
+        timing,
     })
 }

@@ -24,7 +24,7 @@ use cdts_algebra::RigidMotion;
 use cdts_core::kinematics::OwnKinematics;
 use cdts_core::space::CdtsState;
 use cdts_core::tasks::problem::TaskProblem;
-use cdts_core::tasks::{CdtsView, F64Evaluator, TaskStack};
+use cdts_core::tasks::{CdtsView, Evaluator, F64Evaluator, TaskStack};
 use cdts_solvers::{least_squares, solve_constrained, solve_sqp, ConstrainedOptions, Options, SqpOptions};
 use figure::Scene;
 use nalgebra::Vector3;
@@ -65,7 +65,9 @@ pub struct Solve {
     pub status: String,
     /// Iterations (inner iterations, summed, for a constrained solve).
     pub iterations: usize,
-    /// Median wall time of one solve (µs), over repeated solves.
+    /// Median wall time of one solve (µs), over repeated solves: in `<name>.timing.json`, not in
+    /// the result file (which two runs write byte for byte the same).
+    #[serde(skip)]
     pub solve_time_us: f64,
     /// Final objective norm.
     pub residual_norm: f64,
@@ -90,6 +92,8 @@ pub struct Solve {
     /// constrained solve), for the 3-D page.
     #[serde(skip)]
     pub frames: Vec<[Vec<Vector3<f64>>; 2]>,
+    /// The configurations `frames` are drawn from (the page's frame `k` is `iterates[k]`).
+    pub iterates: Vec<Vec<f64>>,
 }
 
 /// A check of an experiment's outcome, computed from its result.
@@ -145,9 +149,55 @@ pub struct Experiment {
     /// and solves).
     #[serde(flatten)]
     pub extra: serde_json::Map<String, serde_json::Value>,
+    /// The wall times of runs in `extra` (cross-arms' control steps), and the figure of the time
+    /// series' step times: what depends on the machine, written apart (`<name>.timing.json`,
+    /// `<name>.timing.svg`).
+    #[serde(skip)]
+    pub timing: Timing,
+}
+
+/// What an experiment measured of the machine rather than of the robots.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Timing {
+    /// Per-step wall times of runs kept in the experiment's `extra` (label, times in µs).
+    pub runs: Vec<RunTiming>,
+    /// The figure of the step times (SVG), for experiments that step in time.
+    #[serde(skip)]
+    pub figure: Option<String>,
+}
+
+/// One run's wall time per step.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunTiming {
+    /// Which run (its algebra and variant).
+    pub label: String,
+    /// The step's time in the run (s).
+    pub time: Vec<f64>,
+    /// The step's wall time (µs).
+    pub step_time_us: Vec<f64>,
 }
 
 impl Experiment {
+    /// `<name>.timing.json`: each solve's median time, each time series' and run's step times.
+    pub fn timing_json(&self) -> serde_json::Value {
+        let solves: Vec<_> = self
+            .solves
+            .iter()
+            .map(|s| serde_json::json!({"variant": s.variant, "algebra": s.algebra, "solve_time_us": s.solve_time_us}))
+            .collect();
+        let mut runs: Vec<RunTiming> = self
+            .series
+            .iter()
+            .map(|s| RunTiming {
+                label: format!("{} plant ({})", s.plant, s.algebra),
+                time: s.time.clone(),
+                step_time_us: s.solve_time_us.clone(),
+            })
+            .collect();
+        runs.extend(self.timing.runs.iter().cloned());
+        serde_json::json!({"name": self.name, "solves": solves, "runs": runs})
+    }
+
     /// All checks passed and every solve ended with success.
     pub fn passed(&self) -> bool {
         self.checks.iter().all(|c| c.passed)
@@ -168,10 +218,9 @@ pub fn chains<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(
     [chain(&s.arm1, bases[0]), chain(&s.arm2, bases[1])]
 }
 
-fn bases<A: OwnKinematics<Scalar = f64>, B: CdtsBackend>(s: &CdtsState<A, B>) -> [Vector3<f64>; 2] {
-    // The first joint frame sits on the base's z-axis; the base itself is below it at z = 0.
-    let below = |v: Vector3<f64>| Vector3::new(v.x, v.y, 0.0);
-    [below(s.arm1.frame_rotation_translation(0).1), below(s.arm2.frame_rotation_translation(0).1)]
+/// Where the arms' bases are: the first point of each drawn chain.
+fn bases<E: Evaluator>(evaluator: &E) -> [Vector3<f64>; 2] {
+    evaluator.base_poses().map(|p| p.translation)
 }
 
 /// Median of repeated runs of `f` (at least 5, at most 200, about 30 ms in total).
@@ -202,7 +251,7 @@ where
     let mut s = evaluator.new_state();
     evaluator.evaluate(q0, &mut s)?;
     let c = s.cdts();
-    let b = bases(c);
+    let b = bases(evaluator);
     let initial = [PoseRecord::of(&c.arm1.ee), PoseRecord::of(&c.arm2.ee)];
     let chains_initial = chains(c, b);
     evaluator.evaluate(q, &mut s)?;
@@ -251,6 +300,7 @@ where
         constraint_history: Vec::new(),
         chains,
         frames: frames_of(evaluator, &report.iterates)?,
+        iterates: report.iterates,
     })
 }
 
@@ -261,10 +311,10 @@ where
 {
     let mut s = evaluator.new_state();
     let mut out = Vec::with_capacity(iterates.len());
+    let b = bases(evaluator);
     for q in iterates {
         evaluator.evaluate(q, &mut s)?;
-        let c = s.cdts();
-        out.push(chains(c, bases(c)));
+        out.push(chains(s.cdts(), b));
     }
     Ok(out)
 }
@@ -334,6 +384,7 @@ where
         constraint_history: history.iter().map(|h| h.1).collect(),
         chains,
         frames: frames_of(evaluator, &iterates)?,
+        iterates,
     })
 }
 
@@ -493,6 +544,12 @@ pub fn run(
         };
         write("json", &json)?;
         write("svg", &e.figure.svg)?;
+        let timing =
+            serde_json::to_string_pretty(&e.timing_json()).map_err(|e| ExperimentError::Failed(e.to_string()))?;
+        write("timing.json", &timing)?;
+        if let Some(svg) = &e.timing.figure {
+            write("timing.svg", svg)?;
+        }
         if let Some(v) = &e.view {
             write("html", &cdts_view::page(v))?;
         }

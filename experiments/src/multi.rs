@@ -137,6 +137,8 @@ pub struct MultiSolve {
     /// Every arm's joint positions at the start and after each iteration (the 3-D page).
     #[serde(skip)]
     frames: Vec<Vec<Vec<Vector3<f64>>>>,
+    /// The configurations `frames` are drawn from (the page's frame `k` is `iterates[k]`).
+    iterates: Vec<Vec<f64>>,
 }
 
 /// `x / |x|`, its Jacobian `(I - x̂ x̂ᵀ) J / |x|`, against `± y / |y|` (the sign of the nearer).
@@ -208,9 +210,10 @@ fn solve_pulled<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
     let report = least_squares::solve(problem, &q0, &Options { record_iterates: true, ..pulled(space, &q0) });
     let mut state = space.state();
     let mut frames = Vec::with_capacity(report.iterates.len());
+    let bases: Vec<Pose> = space.chains().iter().map(|c| *c.base_pose()).collect();
     for q in &report.iterates {
         space.evaluate(q, &mut state)?;
-        frames.push(arms(&state));
+        frames.push(arms(&state, &bases));
     }
     space.evaluate(&report.x, &mut state)?;
     let solve = MultiSolve {
@@ -222,6 +225,7 @@ fn solve_pulled<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
         q_initial: q0,
         q_final: report.x,
         frames,
+        iterates: report.iterates,
     };
     Ok((solve, state))
 }
@@ -300,13 +304,17 @@ fn primitive_through(arms: &[Vec<Vector3<f64>>]) -> Vec<ViewShape> {
     }
 }
 
-/// The arms as chains of joint positions (base, joints, end effector), for the figure.
-fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(s: &CooperativeState<A, B>) -> Vec<Vec<Vector3<f64>>> {
+/// The arms as chains of joint positions (base, joints, end effector), for the figure and the
+/// page: each chain starts at its base, wherever it is mounted (floor, ring, ceiling).
+fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    s: &CooperativeState<A, B>,
+    bases: &[Pose],
+) -> Vec<Vec<Vector3<f64>>> {
     s.chains
         .iter()
-        .map(|c| {
-            let first = c.frame_rotation_translation(0).1;
-            let mut points = vec![Vector3::new(first.x, first.y, 0.0)];
+        .zip(bases)
+        .map(|(c, base)| {
+            let mut points = vec![base.translation];
             points.extend((0..c.dof()).map(|i| c.frame_rotation_translation(i).1));
             points.push(c.ee.translation());
             points
@@ -316,15 +324,15 @@ fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(s: &CooperativeState<A, B
 
 fn figure<B: ConformalBackend>(
     title: &str,
-    initial: &CooperativeState<Cga>,
-    last: &CooperativeState<Cga, B>,
+    bases: &[Pose],
+    (initial, last): (&CooperativeState<Cga>, &CooperativeState<Cga, B>),
     draw: impl Fn(&mut Scene),
 ) -> Figure {
     let mut scene = Scene::new(title);
-    for a in arms(initial) {
+    for a in arms(initial, bases) {
         scene.arm(a, "#b0b0b0", false);
     }
-    for a in arms(last) {
+    for a in arms(last, bases) {
         scene.arm(a, "#3a6fd8", false);
     }
     draw(&mut scene);
@@ -379,10 +387,12 @@ pub fn three_arm_circle<B: ConformalBackend>() -> Result<Experiment, ExperimentE
     let target_of = (&center, &normal, radius);
     let mut checks = circle_checks("primitive", &by_primitive, &first, target_of);
     checks.extend(circle_checks("similarity", &by_similarity, &last, target_of));
-    let figure =
-        figure("three-arm-circle: three Pandas onto a circle (X1 ∧ X2 ∧ X3)", &initial_state(3)?, &last, |s| {
-            s.circle(&center, &normal, radius, "#d62728")
-        });
+    let figure = figure(
+        "three-arm-circle: three Pandas onto a circle (X1 ∧ X2 ∧ X3)",
+        &ring_bases(3),
+        (&initial_state(3)?, &last),
+        |s| s.circle(&center, &normal, radius, "#d62728"),
+    );
     let target_json = serde_json::json!({"kind": "circle", "center": center.as_slice(), "normal": normal.as_slice(), "radius": radius});
     Ok(multi_experiment::<B>("three-arm-circle", "Three Pandas 120° apart reach a target circle through their cooperative circle X1 ∧ X2 ∧ X3 (Löw, Bilaloglu, Calinon 2025), once by the normalized primitive, once by the cooperative similarity V = T R D (log(V_t⁻¹ V), the rotation about the normal left free), Gauss-Newton with the null space pulled to the start, CGA", 3, target_json, vec![by_primitive, by_similarity], checks, figure))
 }
@@ -426,11 +436,15 @@ pub fn four_arm_sphere<B: ConformalBackend>() -> Result<Experiment, ExperimentEr
     let (by_similarity, last) = reach_similarity::<B>(4, task)?;
     let mut checks = sphere_checks("primitive", &by_primitive, &first, &center, radius)?;
     checks.extend(sphere_checks("similarity", &by_similarity, &last, &center, radius)?);
-    let figure =
-        figure("four-arm-sphere: four Pandas onto a sphere (X1 ∧ … ∧ X4)", &initial_state(4)?, &last, |s| {
+    let figure = figure(
+        "four-arm-sphere: four Pandas onto a sphere (X1 ∧ … ∧ X4)",
+        &ring_bases(4),
+        (&initial_state(4)?, &last),
+        |s| {
             s.circle(&center, &Vector3::z(), radius, "#d62728");
             s.circle(&center, &Vector3::x(), radius, "#d62728");
-        });
+        },
+    );
     let target_json = serde_json::json!({"kind": "sphere", "center": center.as_slice(), "radius": radius});
     Ok(multi_experiment::<B>("four-arm-sphere", "Four Pandas 90° apart reach a target sphere through their cooperative sphere X1 ∧ X2 ∧ X3 ∧ X4, once by the normalized primitive, once by the cooperative similarity (log(V_t⁻¹ V), translation and scale), Gauss-Newton with the null space pulled to the start, CGA", 4, target_json, vec![by_primitive, by_similarity], checks, figure))
 }
@@ -488,6 +502,7 @@ fn multi_experiment<B: ConformalBackend>(
         figure,
         view,
         extra,
+        timing: crate::Timing::default(),
     }
 }
 
@@ -582,11 +597,16 @@ pub fn three_arm_mean<B: ConformalBackend>() -> Result<Experiment, ExperimentErr
         space.evaluate(&cga.q_final, &mut s)?;
         s
     };
-    let figure = figure("three-arm-mean: the mean motor of three Pandas reaches a pose", &initial, &last, |s| {
-        let axis = rotation * Vector3::z();
-        s.shapes.push(Shape::Segment { from: translation, to: translation + axis * 0.15, color: "#d62728".into() });
-        s.shapes.push(Shape::Point { at: translation, color: "#d62728".into() });
-    });
+    let figure = figure(
+        "three-arm-mean: the mean motor of three Pandas reaches a pose",
+        &ceiling_bases(3),
+        (&initial, &last),
+        |s| {
+            let axis = rotation * Vector3::z();
+            s.shapes.push(Shape::Segment { from: translation, to: translation + axis * 0.15, color: "#d62728".into() });
+            s.shapes.push(Shape::Point { at: translation, color: "#d62728".into() });
+        },
+    );
     let q = rotation.quaternion();
     let target_json =
         serde_json::json!({"kind": "pose", "translation": translation.as_slice(), "quaternion": [q.w, q.i, q.j, q.k]});

@@ -63,7 +63,7 @@ fn series_scene(s: &super::balance::TimeSeries) -> Result<ViewScene, ExperimentE
     let mut frames = Vec::with_capacity(s.q.len());
     for (t, q) in s.time.iter().zip(&s.q) {
         arm.evaluate(q, &mut state)?;
-        let arms = chains(&state, bases(&state));
+        let arms = chains(&state, bases(&arm));
         let (p1, p2) = (state.arm1.ee.translation(), state.arm2.ee.translation());
         let mut shapes = vec![plate(&p1, &p2)];
         for p in pushes.iter().filter(|p| p.time <= *t && *t < p.time + PUSH_DURATION) {

@@ -63,6 +63,9 @@ impl<E: F64Evaluator> Evaluator for Recording<'_, E> {
     fn upper_limits(&self) -> Vec<f64> {
         self.inner.upper_limits()
     }
+    fn base_poses(&self) -> [cdts_core::robot::Pose; 2] {
+        self.inner.base_poses()
+    }
 }
 
 /// The counted operations of the kinematics and the task stack at every recorded configuration.

@@ -274,6 +274,8 @@ pub trait Evaluator {
     fn lower_limits(&self) -> Vec<f64>;
     /// Upper joint limits, both arms.
     fn upper_limits(&self) -> Vec<f64>;
+    /// The two arms' base poses in the world (where a picture draws them).
+    fn base_poses(&self) -> [crate::robot::Pose; 2];
 }
 
 /// An [`Evaluator`] whose states are made of `f64`: what the solvers, the optimal control and the
@@ -303,6 +305,9 @@ impl<A: OwnKinematics, B: CdtsBackend> Evaluator for DualArm<A, B> {
     }
     fn upper_limits(&self) -> Vec<f64> {
         limits(self, true)
+    }
+    fn base_poses(&self) -> [crate::robot::Pose; 2] {
+        [*self.arm1.base_pose(), *self.arm2.base_pose()]
     }
 }
 
