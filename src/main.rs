@@ -41,6 +41,10 @@ enum Command {
         /// expresses it, and checked against them).
         #[arg(long, value_enum)]
         algebra: Option<Algebra>,
+        /// Also write each time-series chart as a PNG, `<name>.chart.png` (for papers; the SVG is
+        /// always written).
+        #[arg(long)]
+        png: bool,
         /// Experiments to run (default: all): reach-point, reach-circle, align-axes,
         /// absolute-axis, reach-plane, balance-plate, three-arm-circle, four-arm-sphere,
         /// three-arm-mean, cross-arms.
@@ -265,17 +269,22 @@ fn main() -> ExitCode {
         Command::Algebra { samples } => {
             report("algebra", |out| emit(out, &cdts::algebra_report::run(samples).map_err(|e| e.to_string())?))
         }
-        Command::Experiments { out, plant, backend, algebra, names } => {
+        Command::Experiments { out, plant, backend, algebra, png, names } => {
             let plant = match plant {
                 PlantArg::RigidBody => cdts::experiments::balance::PlantKind::RigidBody,
                 PlantArg::DoubleIntegrator => cdts::experiments::balance::PlantKind::DoubleIntegrator,
             };
             report("experiments", |stdout| {
-                let results =
-                    cdts::experiments::run(&names, &out, plant, backend.into(), algebra.map(Algebra::name), |line| {
-                        eprintln!("cdts experiments: {line}")
-                    })
-                    .map_err(|e| e.to_string())?;
+                let results = cdts::experiments::run(
+                    &names,
+                    &out,
+                    plant,
+                    backend.into(),
+                    algebra.map(Algebra::name),
+                    png,
+                    |line| eprintln!("cdts experiments: {line}"),
+                )
+                .map_err(|e| e.to_string())?;
                 emit(stdout, &cdts::experiments::summary(&results))?;
                 match results.iter().all(|e| e.passed()) {
                     true => Ok(()),

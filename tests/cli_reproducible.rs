@@ -57,3 +57,21 @@ fn the_repository_ignores_the_timing_files() {
         assert!(ignore.lines().any(|l| l == pattern), "{pattern} not in .gitignore");
     }
 }
+
+#[test]
+fn png_writes_each_chart_for_papers() {
+    let dir = std::env::temp_dir().join(format!("cdts-png-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out =
+        common::cli::run(&["experiments", "--png", "--out", dir.to_str().unwrap(), "cross-arms", "reach-point"], "");
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let png = std::fs::read(dir.join("cross-arms.chart.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    // The page's screenshot keeps its name; a figure that is not a chart has no chart PNG.
+    assert!(!dir.join("cross-arms.png").exists() && !dir.join("reach-point.chart.png").exists());
+    let svg = std::fs::read_to_string(dir.join("cross-arms.svg")).unwrap();
+    for text in ["time (s)", "minimum link distance (mm)", "d_safe = 30 mm", "PGA with VFIs", "DQ without VFIs"] {
+        assert!(svg.contains(text), "no '{text}' in cross-arms.svg");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

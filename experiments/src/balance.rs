@@ -11,7 +11,7 @@
 //! Weights were tuned on this machine; stiffer grasp weights (100) make the 0.1 s-horizon MPC
 //! oscillate and lose the plate under the rigid-body pushes (measured), softer ones keep it.
 
-use super::figure::{plot, Curve, Panel};
+use super::chart::{Bound, Chart, Curve, Panel};
 use super::{Check, Experiment};
 use crate::error::ExperimentError;
 use crate::welded::WeldedPlant;
@@ -739,7 +739,7 @@ fn outcome_checks(series: &[&TimeSeries], kind: PlantKind) -> Vec<Check> {
 }
 
 /// The figure of every algebra's run (CGA, DQ, PGA), and the figure of their MPC step times.
-fn plate_figures(series: &[&TimeSeries], kind: PlantKind) -> (String, String) {
+fn plate_figures(series: &[&TimeSeries], kind: PlantKind) -> (Chart, Chart) {
     let style = |algebra: &str| match algebra {
         "cga" => ("#3a6fd8", false),
         "dq" => ("#e08a1e", true),
@@ -760,19 +760,22 @@ fn plate_figures(series: &[&TimeSeries], kind: PlantKind) -> (String, String) {
         Panel {
             label: "plate tilt (deg)".into(),
             curves: curves(&|s| s.tilt_deg.clone(), 1.0),
-            limit: Some(1.0),
+            bound: Some(Bound { value: TILT_BOUND_DEG, label: format!("check: ≤ {TILT_BOUND_DEG} deg") }),
             log: false,
         },
         Panel {
             label: "grasp error (mm, log)".into(),
             curves: curves(&|s| s.grasp_error_m.clone(), 1e3),
-            limit: Some(1.0),
+            bound: Some(Bound { value: WELD_DRIFT_M * 1e3, label: format!("check: ≤ {} mm", WELD_DRIFT_M * 1e3) }),
             log: true,
         },
         Panel {
             label: "plate height (m)".into(),
             curves: curves(&|s| s.height_m.clone(), 1.0),
-            limit: Some(LIFT),
+            bound: Some(Bound {
+                value: LIFT - HEIGHT_LOSS_M,
+                label: format!("check: ≥ {:.2} m after {LIFT_END} s", LIFT - HEIGHT_LOSS_M),
+            }),
             log: false,
         },
     ];
@@ -783,27 +786,22 @@ fn plate_figures(series: &[&TimeSeries], kind: PlantKind) -> (String, String) {
             Panel {
                 label: "torque / effort limit".into(),
                 curves: curves(&|s| s.torque_ratio.clone(), 1.0),
-                limit: Some(1.0),
+                bound: Some(Bound { value: 1.0, label: "effort limit".into() }),
                 log: false,
             },
         );
     }
     let mut markers = vec![(LIFT_END, "hold".to_string())];
     markers.extend(pushes().iter().map(|p| (p.time, format!("push on {}", p.body))));
-    let timing = [Panel {
-        label: "MPC step (µs, log; line: 1 ms)".into(),
+    let timing = Panel {
+        label: "MPC step (µs, log)".into(),
         curves: curves(&|s| s.solve_time_us.clone(), 1.0),
-        limit: Some(1000.0),
+        bound: Some(Bound { value: 1000.0, label: "1 ms".into() }),
         log: true,
-    }];
-    (
-        plot(
-            &format!("balance-plate: MPC holding a plate level through pushes (eq. 26), {} plant", kind.name()),
-            &panels,
-            &markers,
-        ),
-        plot(&format!("balance-plate: MPC step times, {} plant (this machine)", kind.name()), &timing, &markers),
-    )
+    };
+    let title = format!("balance-plate: MPC holding a plate level through pushes (eq. 26), {} plant", kind.name());
+    let timing_title = format!("balance-plate: MPC step times, {} plant (this machine)", kind.name());
+    (Chart { title, panels, markers: markers.clone() }, Chart { title: timing_title, panels: vec![timing], markers })
 }
 
 #[cfg(test)]

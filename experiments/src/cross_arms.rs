@@ -7,7 +7,7 @@
 //! links pass through each other (the minimum distance between capsule surfaces goes below
 //! zero); with them the arms keep `d_safe` apart and go round.
 
-use super::figure::{plot, Curve, Panel};
+use super::chart::{Bound, Chart, Curve, Panel};
 use super::view::{frame, point, MAX_FRAMES};
 use super::{bases, chains, Check, Experiment};
 use crate::error::ExperimentError;
@@ -257,7 +257,7 @@ fn checks(runs: &[Run]) -> Result<Vec<Check>, ExperimentError> {
 }
 
 /// The figure of the runs, and the figure of their step times.
-fn figures(runs: &[Run]) -> (String, String) {
+fn figures(runs: &[Run]) -> (Chart, Chart) {
     let colors = [("dq", "#e08a1e"), ("cga", "#3a6fd8"), ("pga", "#2ca02c")];
     let curves = |f: &dyn Fn(&Run) -> &Vec<f64>, scale: f64| -> Vec<Curve> {
         runs.iter()
@@ -271,22 +271,30 @@ fn figures(runs: &[Run]) -> (String, String) {
     };
     let panels = [
         Panel {
-            label: format!("minimum link distance (mm; line: d_safe = {} mm)", SAFE_DISTANCE * 1e3),
+            label: "minimum link distance (mm)".into(),
             curves: curves(&|r| &r.min_distance, 1e3),
-            limit: Some(SAFE_DISTANCE * 1e3),
+            bound: Some(Bound { value: SAFE_DISTANCE * 1e3, label: format!("d_safe = {} mm", SAFE_DISTANCE * 1e3) }),
             log: false,
         },
-        Panel { label: "task error |e| (log)".into(), curves: curves(&|r| &r.task_error, 1.0), limit: None, log: true },
+        Panel { label: "task error |e| (log)".into(), curves: curves(&|r| &r.task_error, 1.0), bound: None, log: true },
     ];
-    let timing = [Panel {
+    let timing = Panel {
         label: "control step (µs, log)".into(),
         curves: curves(&|r| &r.step_time_us, 1.0),
-        limit: None,
+        bound: None,
         log: true,
-    }];
+    };
     (
-        plot("cross-arms: the hands swap sides, with and without link VFIs", &panels, &[]),
-        plot("cross-arms: QP control step times (this machine)", &timing, &[]),
+        Chart {
+            title: "cross-arms: the hands swap sides, with and without link VFIs".into(),
+            panels: panels.to_vec(),
+            markers: Vec::new(),
+        },
+        Chart {
+            title: "cross-arms: QP control step times (this machine)".into(),
+            panels: vec![timing],
+            markers: Vec::new(),
+        },
     )
 }
 

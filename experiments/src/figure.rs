@@ -232,11 +232,19 @@ pub struct Figure {
     pub svg: String,
     /// Points, polygons and segments of every scene, deduplicated.
     pub targets: Vec<cdts_view::Shape>,
+    /// The time-series chart the SVG was drawn from, if the figure is one (its PNG on request).
+    pub chart: Option<crate::chart::Chart>,
 }
 
 impl From<String> for Figure {
     fn from(svg: String) -> Self {
-        Figure { svg, targets: Vec::new() }
+        Figure { svg, targets: Vec::new(), chart: None }
+    }
+}
+
+impl From<crate::chart::Chart> for Figure {
+    fn from(chart: crate::chart::Chart) -> Self {
+        Figure { svg: chart.svg(), targets: Vec::new(), chart: Some(chart) }
     }
 }
 
@@ -262,7 +270,7 @@ fn targets(scenes: &[Scene]) -> Vec<cdts_view::Shape> {
 
 /// The figure of scenes stacked vertically, each with an oblique and a top view side by side.
 pub fn render(title: &str, scenes: &[Scene]) -> Figure {
-    Figure { svg: render_svg(title, scenes), targets: targets(scenes) }
+    Figure { svg: render_svg(title, scenes), targets: targets(scenes), chart: None }
 }
 
 fn render_svg(title: &str, scenes: &[Scene]) -> String {
@@ -293,187 +301,6 @@ fn render_svg(title: &str, scenes: &[Scene]) -> String {
             );
         }
     }
-    out.push_str("</svg>\n");
-    out
-}
-
-/// One curve of a time-series plot.
-#[derive(Clone, Debug)]
-pub struct Curve {
-    /// Legend label.
-    pub label: String,
-    /// CSS colour.
-    pub color: String,
-    /// Dashed stroke.
-    pub dashed: bool,
-    /// `(t, y)` samples.
-    pub points: Vec<(f64, f64)>,
-}
-
-/// One panel of a time-series plot: a y-axis label, curves, and an optional limit line.
-#[derive(Clone, Debug)]
-pub struct Panel {
-    /// Y-axis label.
-    pub label: String,
-    /// Curves.
-    pub curves: Vec<Curve>,
-    /// A horizontal line (a bound) drawn dotted.
-    pub limit: Option<f64>,
-    /// Plot `log10(y)` (positive data spanning decades).
-    pub log: bool,
-}
-
-/// Where one panel of a time-series plot sits, and its value range.
-struct PanelBox {
-    left: f64,
-    y0: f64,
-    width: f64,
-    height: f64,
-    t_max: f64,
-    lo: f64,
-    hi: f64,
-    log: bool,
-}
-
-impl PanelBox {
-    fn new(panel: &Panel, y0: f64, t_max: f64) -> Self {
-        let value = |y: f64| if panel.log { y.max(1e-12).log10() } else { y };
-        let ys = panel.curves.iter().flat_map(|c| c.points.iter().map(|p| value(p.1))).chain(panel.limit.map(value));
-        let (mut lo, mut hi) = (f64::MAX, f64::MIN);
-        for y in ys.filter(|y| y.is_finite()) {
-            lo = lo.min(y);
-            hi = hi.max(y);
-        }
-        if !panel.log {
-            lo = lo.min(0.0);
-        }
-        if hi - lo < 1e-12 {
-            hi = lo + 1.0;
-        }
-        PanelBox { left: 70.0, y0, width: 810.0, height: 190.0, t_max, lo, hi, log: panel.log }
-    }
-
-    fn x(&self, t: f64) -> f64 {
-        self.left + t / self.t_max * self.width
-    }
-
-    fn y(&self, y: f64) -> f64 {
-        let v = if self.log { y.max(1e-12).log10() } else { y };
-        self.y0 + self.height - (v - self.lo) / (self.hi - self.lo) * self.height
-    }
-
-    /// The frame, the y-axis label and the range's two ends.
-    fn frame(&self, out: &mut String, label: &str) {
-        let (left, y0, w, h) = (self.left, self.y0, self.width, self.height);
-        let _ = writeln!(out, "<rect x='{left}' y='{y0}' width='{w}' height='{h}' fill='none' stroke='#999'/>");
-        let mid = y0 + h / 2.0;
-        let _ = writeln!(
-            out,
-            "<text x='12' y='{mid:.1}' font-size='12' transform='rotate(-90 12 {mid:.1})' text-anchor='middle'>{label}</text>"
-        );
-        for (v, anchor) in [(self.lo, y0 + h), (self.hi, y0 + 10.0)] {
-            let shown = if self.log { format!("1e{v:.0}") } else { format!("{v:.3}") };
-            let _ = writeln!(
-                out,
-                "<text x='{:.1}' y='{anchor:.1}' font-size='10' text-anchor='end'>{shown}</text>",
-                left - 4.0
-            );
-        }
-    }
-
-    /// Time ticks every 0.5 s, labelled under the last panel.
-    fn ticks(&self, out: &mut String, labelled: bool) {
-        let bottom = self.y0 + self.height;
-        let mut tick = 0.0;
-        while tick <= self.t_max + 1e-9 {
-            let x = self.x(tick);
-            let _ = writeln!(
-                out,
-                "<line x1='{x:.1}' y1='{bottom:.1}' x2='{x:.1}' y2='{:.1}' stroke='#999'/>",
-                bottom + 4.0
-            );
-            if labelled {
-                let y = bottom + 28.0;
-                let _ =
-                    writeln!(out, "<text x='{x:.1}' y='{y:.1}' font-size='10' text-anchor='middle'>{tick:.1}</text>");
-            }
-            tick += 0.5;
-        }
-    }
-
-    /// The event markers (labelled in the first panel) and the panel's limit line.
-    fn markers(&self, out: &mut String, markers: &[(f64, String)], labelled: bool, limit: Option<f64>) {
-        let (y0, bottom) = (self.y0, self.y0 + self.height);
-        for (t, label) in markers {
-            let x = self.x(*t);
-            let dash = "stroke='#d62728' stroke-dasharray='5,4'";
-            let _ = writeln!(out, "<line x1='{x:.1}' y1='{y0}' x2='{x:.1}' y2='{bottom:.1}' {dash}/>");
-            if labelled {
-                let _ = writeln!(
-                    out,
-                    "<text x='{:.1}' y='{:.1}' font-size='11' fill='#d62728'>{label}</text>",
-                    x + 3.0,
-                    y0 + 12.0
-                );
-            }
-        }
-        if let Some(limit) = limit {
-            let (y, right) = (self.y(limit), self.left + self.width);
-            let dash = "stroke='#2ca02c' stroke-dasharray='2,3'";
-            let _ = writeln!(out, "<line x1='{}' y1='{y:.1}' x2='{right:.1}' y2='{y:.1}' {dash}/>", self.left);
-        }
-    }
-
-    /// The curves and their legend under the panel.
-    fn curves(&self, out: &mut String, curves: &[Curve]) {
-        for curve in curves {
-            let finite = curve.points.iter().filter(|p| p.1.is_finite()).enumerate();
-            let d: String = finite
-                .map(|(i, p)| format!("{}{:.1},{:.1}", if i == 0 { "M" } else { " L" }, self.x(p.0), self.y(p.1)))
-                .collect();
-            let dash = if curve.dashed { " stroke-dasharray='6,4'" } else { "" };
-            let _ = writeln!(out, "<path d='{d}' fill='none' stroke='{}' stroke-width='1.6'{dash}/>", curve.color);
-        }
-        for (i, curve) in curves.iter().enumerate() {
-            let (lx, ly) = (self.left + 10.0 + i as f64 * 260.0, self.y0 + self.height + 16.0);
-            let _ = writeln!(
-                out,
-                "<rect x='{lx:.1}' y='{:.1}' width='20' height='4' fill='{}'/><text x='{:.1}' y='{ly:.1}' font-size='11'>{}</text>",
-                ly - 5.0,
-                curve.color,
-                lx + 26.0,
-                curve.label
-            );
-        }
-    }
-}
-
-/// A time-series figure: panels stacked vertically over a shared time axis, with vertical
-/// markers `(t, label)` (pushes, phase changes).
-pub fn plot(title: &str, panels: &[Panel], markers: &[(f64, String)]) -> String {
-    let (width, panel_h) = (900.0, 190.0);
-    let height = 50.0 + panels.len() as f64 * (panel_h + 40.0) + 30.0;
-    let t_max =
-        panels.iter().flat_map(|p| p.curves.iter().flat_map(|c| c.points.iter().map(|q| q.0))).fold(1e-9_f64, f64::max);
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "<svg xmlns='http://www.w3.org/2000/svg' width='{width}' height='{height}' viewBox='0 0 {width} {height}' font-family='sans-serif'>\
-         <rect width='100%' height='100%' fill='white'/><text x='10' y='26' font-size='18' font-weight='bold'>{title}</text>"
-    );
-    for (k, panel) in panels.iter().enumerate() {
-        let frame = PanelBox::new(panel, 50.0 + k as f64 * (panel_h + 40.0), t_max);
-        frame.frame(&mut out, &panel.label);
-        frame.ticks(&mut out, k + 1 == panels.len());
-        frame.markers(&mut out, markers, k == 0, panel.limit);
-        frame.curves(&mut out, &panel.curves);
-    }
-    let _ = writeln!(
-        out,
-        "<text x='{:.1}' y='{:.1}' font-size='12' text-anchor='middle'>time (s)</text>",
-        70.0 + 810.0 / 2.0,
-        height - 8.0
-    );
     out.push_str("</svg>\n");
     out
 }

@@ -13,6 +13,7 @@ use cdts_core::space::CdtsBackend;
 mod error;
 pub use error::ExperimentError;
 pub mod balance;
+pub mod chart;
 pub mod cross_arms;
 pub mod figure;
 pub mod multi;
@@ -161,9 +162,9 @@ pub struct Experiment {
 pub struct Timing {
     /// Per-step wall times of runs kept in the experiment's `extra` (label, times in µs).
     pub runs: Vec<RunTiming>,
-    /// The figure of the step times (SVG), for experiments that step in time.
+    /// The chart of the step times, for experiments that step in time.
     #[serde(skip)]
-    pub figure: Option<String>,
+    pub figure: Option<chart::Chart>,
 }
 
 /// One run's wall time per step.
@@ -503,14 +504,16 @@ pub fn algebras_of(name: &str) -> Vec<&'static str> {
     Algebra::ALL.iter().filter(|a| expresses_all(a)).map(|a| a.name()).collect()
 }
 
-/// Runs the named experiments (all when `names` is empty; with `algebra`, those it expresses), writes `<dir>/<name>.json` and
-/// `<dir>/<name>.svg`, reports progress through `progress`, and returns the results.
+/// Runs the named experiments (all when `names` is empty; with `algebra`, those it expresses), writes `<dir>/<name>.json`,
+/// `<dir>/<name>.svg`, the page `<dir>/<name>.html`, the wall times `<dir>/<name>.timing.json` (and `.timing.svg`), with
+/// `png` each chart as `<dir>/<name>.chart.png`, reports progress through `progress`, and returns the results.
 pub fn run(
     names: &[String],
     dir: &std::path::Path,
     plant: balance::PlantKind,
     backend: cdts_algebra::Backend,
     algebra: Option<&str>,
+    png: bool,
     mut progress: impl FnMut(&str),
 ) -> Result<Vec<Experiment>, ExperimentError> {
     let expresses = |n: &str| algebra.is_none_or(|a| algebras_of(n).contains(&a));
@@ -547,8 +550,14 @@ pub fn run(
         let timing =
             serde_json::to_string_pretty(&e.timing_json()).map_err(|e| ExperimentError::Failed(e.to_string()))?;
         write("timing.json", &timing)?;
-        if let Some(svg) = &e.timing.figure {
-            write("timing.svg", svg)?;
+        if let Some(chart) = &e.timing.figure {
+            write("timing.svg", &chart.svg())?;
+        }
+        if let Some(chart) = e.figure.chart.as_ref().filter(|_| png) {
+            let path = dir.join(format!("{name}.chart.png"));
+            chart
+                .png(&path)
+                .map_err(|message| ExperimentError::Output { path: path.display().to_string(), message })?;
         }
         if let Some(v) = &e.view {
             write("html", &cdts_view::page(v))?;
