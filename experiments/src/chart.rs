@@ -81,17 +81,18 @@ fn color(css: &str) -> RGBColor {
 
 /// The title's lines, at most `width` characters each, broken at spaces.
 fn wrap(title: &str, width: usize) -> Vec<String> {
-    let mut lines = vec![String::new()];
+    let mut lines: Vec<String> = Vec::new();
     for word in title.split_whitespace() {
-        let line = lines.last_mut().expect("one line at least");
-        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
-            lines.push(word.to_string());
-        } else {
-            if !line.is_empty() {
+        match lines.last_mut() {
+            Some(line) if line.chars().count() + 1 + word.chars().count() <= width => {
                 line.push(' ');
+                line.push_str(word);
             }
-            line.push_str(word);
+            _ => lines.push(word.to_string()),
         }
+    }
+    if lines.is_empty() {
+        lines.push(String::new());
     }
     lines
 }

@@ -9,15 +9,18 @@ use cdts_dq::DualQuaternion;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde_json::Value;
 
-/// The end effectors of Pandas at `bases` at `q` (7 joints each), by the native dual-quaternion
-/// kinematics.
-fn end_effectors(bases: &[Pose], q: &[f64]) -> Vec<Vector3<f64>> {
+/// Pandas at `bases`, by the native dual-quaternion kinematics.
+fn pandas(bases: &[Pose]) -> Vec<Chain<DualQuaternion<f64>, Native>> {
     let model = panda(DEFAULT_EE_FRAME).unwrap();
-    bases
+    bases.iter().map(|base| Chain::new(model.clone(), base)).collect()
+}
+
+/// The end effectors of `chains` at `q` (7 joints each).
+fn end_effectors(chains: &[Chain<DualQuaternion<f64>, Native>], q: &[f64]) -> Vec<Vector3<f64>> {
+    chains
         .iter()
         .enumerate()
-        .map(|(k, base)| {
-            let chain = Chain::<DualQuaternion<f64>, Native>::new(model.clone(), base);
+        .map(|(k, chain)| {
             let mut s = chain.state();
             chain.evaluate(&q[7 * k..7 * k + 7], &mut s).unwrap();
             s.ee.translation()
@@ -59,8 +62,6 @@ fn drawn_bases(e: &Experiment) -> Vec<Pose> {
     let Some(bases) = e.extra.get("workcell").and_then(|w| w["bases"].as_array()) else {
         return default_bases().to_vec();
     };
-    let numbers =
-        |v: &serde_json::Value| -> Vec<f64> { v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect() };
     bases
         .iter()
         .map(|b| {
@@ -78,6 +79,7 @@ fn drawn_bases(e: &Experiment) -> Vec<Pose> {
 /// end effectors their records give. Points are drawn to 0.1 mm.
 pub fn check_drawn_geometry(e: &Experiment) {
     let bases = drawn_bases(e);
+    let chains = pandas(&bases);
     let first_joint = panda(DEFAULT_EE_FRAME).unwrap().joints[0].placement.translation;
     let near = |a: [f64; 3], b: Vector3<f64>, what: &str| {
         let d = (Vector3::from(a) - b).norm();
@@ -100,7 +102,7 @@ pub fn check_drawn_geometry(e: &Experiment) {
                 .iter()
                 .find(|(t, _)| (t - frame.at).abs() < 1e-9)
                 .unwrap_or_else(|| panic!("{}: {} frame {i} at {} has no configuration", e.name, scene.name, frame.at));
-            let ends = end_effectors(&bases, q);
+            let ends = end_effectors(&chains, q);
             for (k, arm) in frame.arms.iter().enumerate() {
                 check_arm(arm, k, &format!("{} frame {i}", scene.name));
                 near(*arm.last().unwrap(), ends[k], &format!("{} frame {i}, arm {} end effector", scene.name, k + 1));
