@@ -33,6 +33,7 @@ fn chains_longer_than_one_batch_of_half_angles() {
         tip: Pose::identity(),
         warnings: vec![],
         collisions: vec![],
+        visuals: vec![],
     };
     let q: Vec<f64> = (0..17).map(|k| 0.3 * (k as f64).cos()).collect();
     each_backend!(B => {

@@ -118,6 +118,24 @@ fn visuals_never_stop_a_model_and_parse_errors_name_the_line() {
     let text = arm(&[link("base", "1", UNIT), visual.to_string()], &[joint("j0", "revolute", "base", "l1", LIMIT)]);
     let model = ArmModel::from_urdf_str(&text, "l1").unwrap();
     assert_eq!((model.dof(), model.joints[0].inertial), (1, None));
+    assert_eq!(
+        (model.visuals.len(), model.visuals[0].filename.as_str(), model.visuals[0].joint),
+        (1, "x.stl", Some(0))
+    );
+    // Visuals that cannot be read are dropped, the model loads: a bad scale, no file name, a
+    // non-numeric origin, an origin beyond the length limit.
+    for bad in [
+        r#"<mesh filename="x.stl" scale="1 0 1"/>"#,
+        r#"<mesh scale="1 1 1"/>"#,
+        r#"<mesh filename="x.stl" scale="a b c"/>"#,
+        r#"<mesh filename="x.stl"/></geometry><origin xyz="one 0 0"/><geometry>"#,
+        r#"<mesh filename="x.stl"/></geometry><origin xyz="1e9 0 0"/><geometry>"#,
+    ] {
+        let visual = format!(r#"<link name="l1"><visual><geometry>{bad}</geometry></visual></link>"#);
+        let text = arm(&[link("base", "1", UNIT), visual], &[joint("j0", "revolute", "base", "l1", LIMIT)]);
+        let model = ArmModel::from_urdf_str(&text, "l1").unwrap_or_else(|e| panic!("{bad}: {e}"));
+        assert!(model.visuals.is_empty(), "{bad}");
+    }
     // Malformed XML: the line of the fault.
     let broken = "<robot name=\"r\">\n<link name=\"a\">\n</joint>\n</robot>";
     match ArmModel::from_urdf_str(broken, "a") {

@@ -101,6 +101,7 @@ pub fn arm(max_joints: usize) -> impl Strategy<Value = ArmModel> {
         tip,
         warnings: vec![],
         collisions: vec![],
+        visuals: vec![],
     })
 }
 

@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <!-- Franka Emika Panda: kinematics, joint limits and inertias with the numbers of franka_description
-     (Apache-2.0, as shipped by example-robot-data 5.0.0). Visual and collision meshes are omitted.
+     (Apache-2.0, as shipped by example-robot-data 5.0.0). Visuals: the decimated meshes of
+     meshes/panda (README there); collision meshes are omitted.
      Frames: panda_link8 = flange, panda_hand, panda_hand_tcp = hand + 0.1034 m. -->
 <robot name="panda">
   <link name="panda_link0">
@@ -9,6 +10,11 @@
       <mass value="0.629769"/>
       <inertia ixx="0.00315" ixy="8.2904e-07" ixz="0.00015" iyy="0.00388" iyz="8.2299e-06" izz="0.004285"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/link0.stl"/>
+      </geometry>
+    </visual>
   </link>
   <link name="panda_link1">
     <inertial>
@@ -16,6 +22,11 @@
       <mass value="4.970684"/>
       <inertia ixx="0.70337" ixy="-0.000139" ixz="0.006772" iyy="0.70661" iyz="0.019169" izz="0.009117"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/link1.stl"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint1" type="revolute">
     <origin rpy="0 0 0" xyz="0 0 0.333"/>
@@ -30,6 +41,11 @@
       <mass value="0.646926"/>
       <inertia ixx="0.007962" ixy="-0.003925" ixz="0.010254" iyy="0.02811" iyz="0.000704" izz="0.025995"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/link2.stl"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint2" type="revolute">
     <origin rpy="-1.5707963267948966 0 0" xyz="0 0 0"/>
@@ -44,6 +60,11 @@
       <mass value="3.228604"/>
       <inertia ixx="0.037242" ixy="-0.004761" ixz="-0.011396" iyy="0.036155" iyz="-0.012805" izz="0.01083"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/link3.stl"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint3" type="revolute">
     <origin rpy="1.5707963267948966 0 0" xyz="0 -0.316 0"/>
@@ -58,6 +79,11 @@
       <mass value="3.587895"/>
       <inertia ixx="0.025853" ixy="0.007796" ixz="-0.001332" iyy="0.019552" iyz="0.008641" izz="0.028323"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/link4.stl"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint4" type="revolute">
     <origin rpy="1.5707963267948966 0 0" xyz="0.0825 0 0"/>
@@ -72,6 +98,11 @@
       <mass value="1.225946"/>
       <inertia ixx="0.035549" ixy="-0.002117" ixz="-0.004037" iyy="0.029474" iyz="0.000229" izz="0.008627"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/link5.stl"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint5" type="revolute">
     <origin rpy="-1.5707963267948966 0 0" xyz="-0.0825 0.384 0"/>
@@ -86,6 +117,11 @@
       <mass value="1.666555"/>
       <inertia ixx="0.001964" ixy="0.000109" ixz="-0.001158" iyy="0.004354" iyz="0.000341" izz="0.005433"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/link6.stl"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint6" type="revolute">
     <origin rpy="1.5707963267948966 0 0" xyz="0 0 0"/>
@@ -100,6 +136,11 @@
       <mass value="0.735522"/>
       <inertia ixx="0.012516" ixy="-0.000428" ixz="-0.001196" iyy="0.010027" iyz="-0.000741" izz="0.004815"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/link7.stl"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint7" type="revolute">
     <origin rpy="1.5707963267948966 0 0" xyz="0.088 0 0"/>
@@ -131,6 +172,11 @@
       <mass value="0.73"/>
       <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0017"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/hand.stl"/>
+      </geometry>
+    </visual>
   </link>
   <link name="panda_hand_tcp">
     <inertial>
@@ -150,6 +196,11 @@
       <mass value="0.015"/>
       <inertia ixx="2.3749999999999997e-06" ixy="0" ixz="0" iyy="2.3749999999999997e-06" iyz="0" izz="7.5e-07"/>
     </inertial>
+    <visual>
+      <geometry>
+        <mesh filename="meshes/panda/finger.stl"/>
+      </geometry>
+    </visual>
   </link>
   <link name="panda_rightfinger">
     <inertial>
@@ -157,6 +208,12 @@
       <mass value="0.015"/>
       <inertia ixx="2.3749999999999997e-06" ixy="0" ixz="0" iyy="2.3749999999999997e-06" iyz="0" izz="7.5e-07"/>
     </inertial>
+    <visual>
+      <origin rpy="0 0 3.141592653589793" xyz="0 0 0"/>
+      <geometry>
+        <mesh filename="meshes/panda/finger.stl"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_finger_joint1" type="prismatic">
     <origin rpy="0 0 0" xyz="0 0 0.0584"/>

@@ -3,11 +3,13 @@
 //! An [`ArmModel`] is immutable and algebra-free (poses in `f64` rotation quaternion +
 //! translation); kinematics instantiate it for an algebra ([`crate::kinematics::Chain`]).
 
+mod meshes;
 mod model;
 mod urdf;
 pub mod urdf_xml;
 
-pub use model::{ArmModel, CollisionShape, Inertial, Joint, JointKind, Pose};
+pub use meshes::built_in_mesh;
+pub use model::{ArmModel, CollisionShape, Inertial, Joint, JointKind, Pose, VisualMesh};
 
 /// The validity range of lengths, in metres: a URDF origin (and, in the command-line program,
 /// a base translation or a prismatic joint value) beyond it in magnitude is refused. Double

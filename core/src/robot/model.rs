@@ -95,6 +95,23 @@ pub struct CollisionShape {
     pub radius: f64,
 }
 
+/// A mesh of a body from its URDF `<visual>`, in the frame of the joint that moves the body (or
+/// of the chain's root, for the base), fixed links merged into the body that carries them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VisualMesh {
+    /// The link it belongs to.
+    pub link: String,
+    /// The joint whose frame carries it (0-based); `None` for the root link's (the base).
+    pub joint: Option<usize>,
+    /// The mesh's file name as the URDF writes it (relative to the URDF's directory, or a
+    /// `package://` address).
+    pub filename: String,
+    /// The mesh's scale along its own axes.
+    pub scale: [f64; 3],
+    /// The mesh's frame in the carrying frame.
+    pub placement: Pose,
+}
+
 /// An immutable serial chain from a root link to an end-effector frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArmModel {
@@ -113,6 +130,8 @@ pub struct ArmModel {
     pub warnings: Vec<String>,
     /// The bodies' `<collision>` cylinders and spheres (empty when the URDF has none).
     pub collisions: Vec<CollisionShape>,
+    /// The bodies' `<visual>` meshes, the root link's first (empty when the URDF has none).
+    pub visuals: Vec<VisualMesh>,
 }
 
 impl ArmModel {

@@ -9,7 +9,7 @@
 //! line. Inertias no rigid body has (indefinite, or breaking the triangle inequality of
 //! principal moments), common in real files, load with a warning in [`ArmModel::warnings`].
 
-use super::model::{ArmModel, CollisionShape, Inertial, Joint, JointKind, Pose};
+use super::model::{ArmModel, CollisionShape, Inertial, Joint, JointKind, Pose, VisualMesh};
 use super::urdf_xml::{self, Description, InertialElement, JointElement};
 use super::{LENGTH_LIMIT, URDF_SIZE_LIMIT};
 use nalgebra::{Matrix3, Unit, Vector3};
@@ -292,6 +292,33 @@ impl<'a> Tree<'a> {
         }
     }
 
+    /// The `<visual>` meshes of `link` and of everything rigidly attached to it (up to the joint
+    /// `stop`), in the frame where `link` sits at `frame`, carried by `joint`. A visual whose
+    /// origin is out of range is dropped (a visual never stops a model from loading).
+    fn subtree_visuals(
+        &self,
+        link: &str,
+        stop: Option<&str>,
+        frame: &Pose,
+        joint: Option<usize>,
+        out: &mut Vec<VisualMesh>,
+    ) {
+        for v in &self.d.links[self.link[link]].visuals {
+            if check_origin(&v.origin, 0, "visual").is_ok() {
+                out.push(VisualMesh {
+                    link: link.to_string(),
+                    joint,
+                    filename: v.filename.clone(),
+                    scale: v.scale,
+                    placement: frame.compose(&v.origin),
+                });
+            }
+        }
+        for j in self.children_of(link).filter(|j| Some(j.name.as_str()) != stop) {
+            self.subtree_visuals(&j.child, stop, &frame.compose(&j.origin), joint, out);
+        }
+    }
+
     fn subtree_inertial(
         &self,
         link: &str,
@@ -502,6 +529,14 @@ impl ArmModel {
             let next = actuated.get(i + 1).map(|j| j.name.as_str());
             tree.subtree_collisions(&actuated[i].child, next, &Pose::identity(), i, &mut collisions);
         }
+        // The base: the root link and what is fixed to it, up to the chain's first moving joint.
+        let first_moving = path.iter().find(|j| j.kind != "fixed").map(|j| j.name.as_str());
+        let mut visuals = vec![];
+        tree.subtree_visuals(&root, first_moving, &Pose::identity(), None, &mut visuals);
+        for i in 0..joints.len() {
+            let next = actuated.get(i + 1).map(|j| j.name.as_str());
+            tree.subtree_visuals(&actuated[i].child, next, &Pose::identity(), Some(i), &mut visuals);
+        }
         let model = ArmModel {
             name: d.name.clone(),
             root,
@@ -510,6 +545,7 @@ impl ArmModel {
             tip: pending,
             warnings,
             collisions,
+            visuals,
         };
         Ok((model, locked))
     }

@@ -1,8 +1,9 @@
-//! URDF text to a [`Description`]: the elements that kinematics, dynamics and collision
-//! avoidance need (links with their inertials and their `<collision>` cylinders and spheres,
-//! joints with origin, axis and limits), each with the line it starts on. Everything else
-//! (visuals, meshes and boxes, materials, textures, transmissions, plug-ins) is skipped unread,
-//! so that an unusual visual never stops a model from loading.
+//! URDF text to a [`Description`]: the elements that kinematics, dynamics, collision avoidance
+//! and the 3-D pages need (links with their inertials, their `<collision>` cylinders and spheres
+//! and their `<visual>` meshes, joints with origin, axis and limits), each with the line it
+//! starts on. Everything else (other visual geometry, materials, textures, transmissions,
+//! plug-ins) is skipped unread, and a visual that cannot be read is dropped, so that an unusual
+//! visual never stops a model from loading.
 
 use super::model::Pose;
 use super::urdf::ModelError;
@@ -20,6 +21,19 @@ pub struct LinkElement {
     pub inertial: Option<InertialElement>,
     /// Its `<collision>` cylinders and spheres (other geometry is not read).
     pub collisions: Vec<CollisionElement>,
+    /// Its `<visual>` meshes (other geometry is not read).
+    pub visuals: Vec<VisualElement>,
+}
+
+/// A `<visual>` whose geometry is a `<mesh>`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VisualElement {
+    /// The mesh's frame in the link's.
+    pub origin: Pose,
+    /// The mesh's `filename`, as written.
+    pub filename: String,
+    /// The mesh's `scale` (default `1 1 1`).
+    pub scale: [f64; 3],
 }
 
 /// A `<collision>` whose geometry is a cylinder or a sphere.
@@ -185,9 +199,28 @@ impl Element {
 /// What is being read: the element under construction.
 enum Open {
     Link(LinkElement),
-    Inertial { link: LinkElement, inertial: InertialElement, mass: Option<f64>, inertia: Option<[f64; 6]> },
-    Joint { joint: JointElement, parent: Option<String>, child: Option<String> },
-    Collision { link: LinkElement, origin: Pose, geometry: Option<(f64, f64)> },
+    Inertial {
+        link: LinkElement,
+        inertial: InertialElement,
+        mass: Option<f64>,
+        inertia: Option<[f64; 6]>,
+    },
+    Joint {
+        joint: JointElement,
+        parent: Option<String>,
+        child: Option<String>,
+    },
+    Collision {
+        link: LinkElement,
+        origin: Pose,
+        geometry: Option<(f64, f64)>,
+    },
+    /// A visual; `origin` is `None` once something of it could not be read (it is dropped).
+    Visual {
+        link: LinkElement,
+        origin: Option<Pose>,
+        mesh: Option<(String, [f64; 3])>,
+    },
 }
 
 /// Parses the URDF `text` into its links and joints.
@@ -270,7 +303,7 @@ fn open_element(
         (1, other, _) => return Err(element.error(format_args!("the root element is <{other}>, not <robot>"))),
         (2, "link", None) => {
             let name = element.required("name")?.into();
-            *open = Some(Open::Link(LinkElement { name, line, inertial: None, collisions: vec![] }));
+            *open = Some(Open::Link(LinkElement { name, line, inertial: None, collisions: vec![], visuals: vec![] }));
         }
         (2, "joint", None) => {
             let joint = JointElement {
@@ -311,6 +344,19 @@ fn open_element(
             *geometry = Some((positive(element, "radius")?, positive(element, "length")?));
         }
         (5, "sphere", Some(Open::Collision { geometry, .. })) => *geometry = Some((positive(element, "radius")?, 0.0)),
+        (3, "visual", Some(Open::Link(link))) => {
+            *open = Some(Open::Visual { link: link.clone(), origin: Some(Pose::identity()), mesh: None });
+        }
+        (4, "origin", Some(Open::Visual { origin, .. })) => *origin = origin.and(element.pose().ok()),
+        (4, "geometry", Some(Open::Visual { .. })) => {}
+        (5, "mesh", Some(Open::Visual { origin, mesh, .. })) => {
+            match (element.get("filename"), element.numbers::<3>("scale", [1.0; 3])) {
+                (Some(name), Ok(scale)) if scale.iter().all(|s| s.is_finite() && *s > 0.0) => {
+                    *mesh = Some((name.into(), scale))
+                }
+                _ => *origin = None,
+            }
+        }
         (3, "origin", Some(Open::Joint { joint, .. })) => joint.origin = element.pose()?,
         (3, "parent", Some(Open::Joint { parent, .. })) => *parent = Some(element.required("link")?.into()),
         (3, "child", Some(Open::Joint { child, .. })) => *child = Some(element.required("link")?.into()),
@@ -339,7 +385,8 @@ fn positive(element: &Element, key: &str) -> Result<f64, ModelError> {
     }
 }
 
-/// Finishes the element at `depth` when it is a link, an inertial, a collision or a joint.
+/// Finishes the element at `depth` when it is a link, an inertial, a collision, a visual or a
+/// joint.
 fn close(depth: usize, open: &mut Option<Open>, description: &mut Description) -> Result<(), ModelError> {
     match (depth, open.take()) {
         (2, Some(Open::Link(link))) => description.links.push(link),
@@ -353,6 +400,12 @@ fn close(depth: usize, open: &mut Option<Open>, description: &mut Description) -
         (3, Some(Open::Collision { mut link, origin, geometry })) => {
             if let Some(radius_length) = geometry {
                 link.collisions.push(CollisionElement { origin, radius_length });
+            }
+            *open = Some(Open::Link(link));
+        }
+        (3, Some(Open::Visual { mut link, origin, mesh })) => {
+            if let (Some(origin), Some((filename, scale))) = (origin, mesh) {
+                link.visuals.push(VisualElement { origin, filename, scale });
             }
             *open = Some(Open::Link(link));
         }
