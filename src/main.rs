@@ -252,7 +252,8 @@ fn view(
         }
     }
     let result = files::read_result(&source)?;
-    let page = cdts_view::page_of_view(result.view).map_err(|e| format!("{}: {e}", source.name()))?;
+    let page = cdts_view::page_of_view(result.view, &cdts_view::built_in_meshes)
+        .map_err(|e| format!("{}: {e}", source.name()))?;
     match target {
         Some(path) => {
             std::fs::write(&path, page).map_err(|e| format!("cannot write {}: {e}", path.display()))?;

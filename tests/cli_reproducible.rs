@@ -65,10 +65,16 @@ fn png_writes_each_chart_for_papers() {
     let out =
         common::cli::run(&["experiments", "--png", "--out", dir.to_str().unwrap(), "cross-arms", "reach-point"], "");
     assert_eq!(out.code, 0, "{}", out.stderr);
-    let png = std::fs::read(dir.join("cross-arms.chart.png")).unwrap();
-    assert_eq!(&png[1..4], b"PNG");
-    // The page's screenshot keeps its name; a figure that is not a chart has no chart PNG.
-    assert!(!dir.join("cross-arms.png").exists() && !dir.join("reach-point.chart.png").exists());
+    for name in ["cross-arms", "reach-point"] {
+        let png = std::fs::read(dir.join(format!("{name}.chart.png"))).unwrap();
+        assert_eq!(&png[1..4], b"PNG", "{name}");
+    }
+    // The page's screenshot keeps its name.
+    assert!(!dir.join("cross-arms.png").exists() && !dir.join("reach-point.png").exists());
+    let svg = std::fs::read_to_string(dir.join("reach-point.svg")).unwrap();
+    for text in ["oblique view", "top view", "x (m)", "y (m)", "z (m)", "initial"] {
+        assert!(svg.contains(text), "no '{text}' in reach-point.svg");
+    }
     let svg = std::fs::read_to_string(dir.join("cross-arms.svg")).unwrap();
     for text in ["time (s)", "minimum link distance (mm)", "d_safe = 30 mm", "PGA with VFIs", "DQ without VFIs"] {
         assert!(svg.contains(text), "no '{text}' in cross-arms.svg");

@@ -70,7 +70,7 @@ fn hostile_strings_reach_the_page_as_text() {
     let out = common::cli::run(&["view", "-"], &result_with(hostile, 3, point()));
     assert_eq!(out.code, 0, "{}", out.stderr);
     let page = &out.stdout;
-    assert_eq!(page.matches("<script").count(), 2, "only the page's own script elements");
+    assert_eq!(page.matches("<script").count(), 3, "only the page's own script elements");
     assert_eq!(page.matches("<img").count(), 0);
     assert_eq!(page.matches("window.cdtsView =").count(), 1, "the script is written once");
     // The data element holds the strings as they were, the title element their text.

@@ -129,7 +129,7 @@ fn an_algebra_plugged_in_is_measured_by_the_same_code() {
         header,
         "| kernel | backend | DQ mul / add / sqrt / trig | CGA | PGA | TWIN | DQ ns | CGA ns | PGA ns | TWIN ns |"
     );
-    assert!(compare::chart::svg(r).contains(">TWIN</text>"));
+    assert!(compare::chart::svg(r).contains("\nTWIN\n"), "the legend names the plugged-in algebra");
 }
 
 #[test]

@@ -60,7 +60,10 @@ fn experiment(name: &str) -> Experiment {
             assert!(f.arms.iter().flatten().flatten().all(|x| x.is_finite()));
         }
     }
-    assert!(cdts_view::page(view).len() <= 2 << 20, "{name}: page over 2 MB");
+    assert!(
+        cdts_view::page(&view.clone().with_meshes(&cdts_view::built_in_meshes)).len() <= 2 << 20,
+        "{name}: page over 2 MB"
+    );
     assert!(e.passed(), "{name}: {:#?}", e.checks.iter().filter(|c| !c.passed).collect::<Vec<_>>());
     e
 }

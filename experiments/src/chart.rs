@@ -60,11 +60,11 @@ pub struct Chart {
 
 const WIDTH: u32 = 960;
 const PANEL_HEIGHT: u32 = 230;
-const TITLE_LINE: u32 = 24;
-const FONT: &str = "sans-serif";
+pub(crate) const TITLE_LINE: u32 = 24;
+pub(crate) const FONT: &str = "sans-serif";
 
 /// Registers the embedded font once per process (plotters' `ab_glyph` text).
-fn embedded_font() {
+pub(crate) fn embedded_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // The only failure is a font that does not parse: the embedded one does.
@@ -73,14 +73,14 @@ fn embedded_font() {
 }
 
 /// `#rrggbb` as a colour (black if malformed).
-fn color(css: &str) -> RGBColor {
+pub(crate) fn color(css: &str) -> RGBColor {
     let hex = css.trim_start_matches('#');
     let byte = |i: usize| hex.get(i..i + 2).and_then(|h| u8::from_str_radix(h, 16).ok()).unwrap_or(0);
     RGBColor(byte(0), byte(2), byte(4))
 }
 
 /// The title's lines, at most `width` characters each, broken at spaces.
-fn wrap(title: &str, width: usize) -> Vec<String> {
+pub(crate) fn wrap(title: &str, width: usize) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     for word in title.split_whitespace() {
         match lines.last_mut() {
@@ -97,46 +97,72 @@ fn wrap(title: &str, width: usize) -> Vec<String> {
     lines
 }
 
-impl Chart {
-    fn size(&self) -> (u32, u32) {
-        let lines = wrap(&self.title, 90).len() as u32;
-        (WIDTH, 16 + lines * TITLE_LINE + self.panels.len().max(1) as u32 * PANEL_HEIGHT + 40)
-    }
+/// A figure plotters draws: its size, and how it draws itself on any backend; written as SVG
+/// (the result's figure) or as PNG (for papers).
+pub trait Drawing {
+    /// Width and height in pixels.
+    fn size(&self) -> (u32, u32);
 
-    fn t_max(&self) -> f64 {
-        let times = self.panels.iter().flat_map(|p| p.curves.iter().flat_map(|c| c.points.iter().map(|q| q.0)));
-        times.filter(|t| t.is_finite()).fold(1e-9_f64, f64::max)
-    }
+    /// Draws the figure on `root`.
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>;
 
-    /// The chart as an SVG document.
-    pub fn svg(&self) -> String {
+    /// The figure as an SVG document.
+    fn svg(&self) -> String {
         let mut out = String::new();
         {
             let root = SVGBackend::with_string(&mut out, self.size()).into_drawing_area();
-            // Drawing into a string fails only on a malformed chart; what was drawn stays.
+            // Drawing into a string fails only on a malformed figure; what was drawn stays.
             let _ = self.draw(&root).and_then(|()| root.present());
         }
         out
     }
 
-    /// The chart as a PNG file at `path`.
-    pub fn png(&self, path: &std::path::Path) -> Result<(), String> {
+    /// The figure as a PNG file at `path`.
+    fn png(&self, path: &std::path::Path) -> Result<(), String> {
         let root = BitMapBackend::new(path, self.size()).into_drawing_area();
         self.draw(&root).and_then(|()| root.present()).map_err(|e| format!("{}: {e}", path.display()))
+    }
+}
+
+/// Fills `root` white and writes `title` on it, wrapped at `width` characters in `size` points;
+/// the height the title takes.
+pub(crate) fn titled<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    (width, size): (usize, u32),
+) -> Result<u32, DrawingAreaErrorKind<DB::ErrorType>> {
+    embedded_font();
+    root.fill(&WHITE)?;
+    let lines = wrap(title, width);
+    for (k, line) in lines.iter().enumerate() {
+        let y = 8 + k as i32 * TITLE_LINE as i32;
+        root.draw(&Text::new(line.as_str(), (12, y), (FONT, size).into_font().color(&BLACK)))?;
+    }
+    Ok(16 + lines.len() as u32 * TITLE_LINE)
+}
+
+impl Chart {
+    fn t_max(&self) -> f64 {
+        let times = self.panels.iter().flat_map(|p| p.curves.iter().flat_map(|c| c.points.iter().map(|q| q.0)));
+        times.filter(|t| t.is_finite()).fold(1e-9_f64, f64::max)
+    }
+}
+
+impl Drawing for Chart {
+    fn size(&self) -> (u32, u32) {
+        let lines = wrap(&self.title, 90).len() as u32;
+        (WIDTH, 16 + lines * TITLE_LINE + self.panels.len().max(1) as u32 * PANEL_HEIGHT + 40)
     }
 
     fn draw<DB: DrawingBackend>(
         &self,
         root: &DrawingArea<DB, Shift>,
     ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-        embedded_font();
-        root.fill(&WHITE)?;
-        let lines = wrap(&self.title, 90);
-        for (k, line) in lines.iter().enumerate() {
-            let y = 8 + k as i32 * TITLE_LINE as i32;
-            root.draw(&Text::new(line.as_str(), (12, y), (FONT, 19).into_font().color(&BLACK)))?;
-        }
-        let body = root.margin(16 + lines.len() as u32 * TITLE_LINE, 0, 0, 0);
+        let top = titled(root, &self.title, (90, 19))?;
+        let body = root.margin(top, 0, 0, 0);
         let areas = body.split_evenly((self.panels.len().max(1), 1));
         let t_max = self.t_max();
         for (k, (panel, area)) in self.panels.iter().zip(&areas).enumerate() {

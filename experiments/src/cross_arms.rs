@@ -8,7 +8,7 @@
 //! zero); with them the arms keep `d_safe` apart and go round.
 
 use super::chart::{Bound, Chart, Curve, Panel};
-use super::view::{frame, point, MAX_FRAMES};
+use super::view::{frame, panda_view, pandas_at, point, MAX_FRAMES};
 use super::{bases, chains, Check, Experiment};
 use crate::error::ExperimentError;
 use cdts_algebra::{LogConvention, MotorAlgebra, MotorChart};
@@ -17,6 +17,7 @@ use cdts_core::qp_control::{ControlStep, QpController, QpSettings, Workcell};
 use cdts_core::robot::panda;
 use cdts_core::space::{CdtsBackend, CdtsState, DualArm};
 use cdts_core::tasks::generic::MotorTarget;
+use cdts_core::tasks::Evaluator as _;
 use cdts_core::tasks::{MotorSource, TaskStack};
 use cdts_core::workcell::{default_bases, ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_solvers::qp::QpMethod;
@@ -302,21 +303,22 @@ fn view(runs: &[Run]) -> Result<View, ExperimentError> {
     let arms = two_pandas::<cdts_dq::DualQuaternion<f64>>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?;
     let mut state = arms.state();
     let [(p1, _), (p2, _)] = targets();
-    let marks = vec![Shape::point(point(&p1), "#d62728"), Shape::point(point(&p2), "#d62728")];
+    let mark = |p: &Vector3<f64>| Shape::point(point(p), "#d62728").labelled("hands' targets");
+    let marks = vec![mark(&p1), mark(&p2)];
     let mut scenes = Vec::new();
     for r in runs.iter().filter(|r| r.algebra == "dq" || r.algebra == "cga") {
         let mut frames = Vec::with_capacity(r.q.len());
         for (t, q) in r.time.iter().zip(&r.q) {
             arms.evaluate(q, &mut state)?;
-            frames.push(frame(*t, &chains(&state, bases(&arms)), Vec::new()));
+            frames.push(frame(*t, &chains(&state, bases(&arms)), q, Vec::new()));
         }
         let name = format!("{} {} VFIs", r.algebra, if r.vfi { "with" } else { "without" });
-        scenes.push(
-            ViewScene { name, axis: "time".into(), frames, shapes: marks.clone(), markers: Vec::new() }
-                .thinned(MAX_FRAMES),
-        );
+        let placed = pandas_at(&arms.base_poses());
+        let scene =
+            ViewScene { name, axis: "time".into(), frames, shapes: marks.clone(), markers: vec![], arms: placed };
+        scenes.push(scene.thinned(MAX_FRAMES));
     }
-    Ok(View { title: "cross-arms: the hands swap sides under the QP controller".into(), scenes })
+    panda_view("cross-arms: the hands swap sides under the QP controller".into(), scenes)
 }
 
 /// The experiment: six runs (three algebras, with and without VFIs), their checks, figure and

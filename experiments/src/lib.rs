@@ -13,6 +13,7 @@ use cdts_core::space::CdtsBackend;
 mod error;
 pub use error::ExperimentError;
 pub mod balance;
+pub mod bar_chart;
 pub mod chart;
 pub mod cross_arms;
 pub mod figure;
@@ -27,6 +28,7 @@ use cdts_core::space::CdtsState;
 use cdts_core::tasks::problem::TaskProblem;
 use cdts_core::tasks::{CdtsView, Evaluator, F64Evaluator, TaskStack};
 use cdts_solvers::{least_squares, solve_constrained, solve_sqp, ConstrainedOptions, Options, SqpOptions};
+use chart::Drawing as _;
 use figure::Scene;
 use nalgebra::Vector3;
 use serde::Serialize;
@@ -506,7 +508,7 @@ pub fn algebras_of(name: &str) -> Vec<&'static str> {
 
 /// Runs the named experiments (all when `names` is empty; with `algebra`, those it expresses), writes `<dir>/<name>.json`,
 /// `<dir>/<name>.svg`, the page `<dir>/<name>.html`, the wall times `<dir>/<name>.timing.json` (and `.timing.svg`), with
-/// `png` each chart as `<dir>/<name>.chart.png`, reports progress through `progress`, and returns the results.
+/// `png` each figure as `<dir>/<name>.chart.png`, reports progress through `progress`, and returns the results.
 pub fn run(
     names: &[String],
     dir: &std::path::Path,
@@ -553,14 +555,12 @@ pub fn run(
         if let Some(chart) = &e.timing.figure {
             write("timing.svg", &chart.svg())?;
         }
-        if let Some(chart) = e.figure.chart.as_ref().filter(|_| png) {
-            let path = dir.join(format!("{name}.chart.png"));
-            chart
-                .png(&path)
-                .map_err(|message| ExperimentError::Output { path: path.display().to_string(), message })?;
+        let chart_png = dir.join(format!("{name}.chart.png"));
+        if let Some(Err(message)) = png.then(|| e.figure.png(&chart_png)).flatten() {
+            return Err(ExperimentError::Output { path: chart_png.display().to_string(), message });
         }
         if let Some(v) = &e.view {
-            write("html", &cdts_view::page(v))?;
+            write("html", &cdts_view::page(&v.clone().with_meshes(&cdts_view::built_in_meshes)))?;
         }
         let passed = e.checks.iter().filter(|c| c.passed).count();
         progress(&format!(

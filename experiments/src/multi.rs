@@ -33,7 +33,7 @@ use cdts_core::robot::{panda, Pose};
 use cdts_core::space::CdtsBackend;
 use cdts_core::workcell::{DEFAULT_EE_FRAME, PANDA_READY};
 use cdts_solvers::{least_squares, FnLeastSquares, Method, NullSpacePull, Options, ProblemError};
-use cdts_view::{Shape as ViewShape, View, ViewScene};
+use cdts_view::{Shape as ViewShape, ViewScene};
 use nalgebra::{DMatrix, DVector, UnitQuaternion, Vector3};
 use serde::Serialize;
 
@@ -288,18 +288,19 @@ fn primitive_through(arms: &[Vec<Vector3<f64>>]) -> Vec<ViewShape> {
         3 => {
             let (c, n, r) = circle_through(&p);
             if c.iter().chain(n.iter()).all(|x| x.is_finite()) && r < 10.0 {
-                vec![ViewShape::circle(view::point(&c), view::point(&n), r, color)]
+                vec![ViewShape::circle(view::point(&c), view::point(&n), r, color)
+                    .labelled("cooperative circle X1 ∧ X2 ∧ X3")]
             } else {
                 Vec::new()
             }
         }
         4 => sphere_through(&p)
             .filter(|(_, r)| *r < 10.0)
-            .map(|(c, r)| vec![ViewShape::sphere(view::point(&c), r, color)])
+            .map(|(c, r)| vec![ViewShape::sphere(view::point(&c), r, color).labelled("cooperative sphere X1 ∧ … ∧ X4")])
             .unwrap_or_default(),
         _ => {
             let mean = p.iter().sum::<Vector3<f64>>() / p.len().max(1) as f64;
-            vec![ViewShape::point(view::point(&mean), color)]
+            vec![ViewShape::point(view::point(&mean), color).labelled("mean of the hands")]
         }
     }
 }
@@ -328,7 +329,7 @@ fn figure<B: ConformalBackend>(
     (initial, last): (&CooperativeState<Cga>, &CooperativeState<Cga, B>),
     draw: impl Fn(&mut Scene),
 ) -> Figure {
-    let mut scene = Scene::new(title);
+    let mut scene = Scene::new("the arms at the start (grey) and at the solution (blue)");
     for a in arms(initial, bases) {
         scene.arm(a, "#b0b0b0", false);
     }
@@ -467,14 +468,16 @@ fn multi_experiment<B: ConformalBackend>(
     checks: Vec<Check>,
     figure: Figure,
 ) -> Experiment {
+    let bases = if name == "three-arm-mean" { ceiling_bases(n) } else { ring_bases(n) };
     let scenes = solves
         .iter()
         .map(|s| {
+            let q = |k: usize| s.iterates.get(k).map_or(&[][..], Vec::as_slice);
             let frames = s
                 .frames
                 .iter()
                 .enumerate()
-                .map(|(k, arms)| view::frame(k as f64, arms, primitive_through(arms)))
+                .map(|(k, arms)| view::frame(k as f64, arms, q(k), primitive_through(arms)))
                 .collect();
             ViewScene {
                 name: format!("{} ({})", s.residual, s.algebra),
@@ -482,13 +485,13 @@ fn multi_experiment<B: ConformalBackend>(
                 frames,
                 shapes: figure.targets.clone(),
                 markers: Vec::new(),
+                arms: view::pandas_at(&bases),
             }
             .thinned(view::MAX_FRAMES)
         })
         .collect();
-    let view = Some(View { title: format!("{name}: {description}"), scenes });
+    let view = view::panda_view(format!("{name}: {description}"), scenes).ok();
     let mut extra = serde_json::Map::new();
-    let bases = if name == "three-arm-mean" { ceiling_bases(n) } else { ring_bases(n) };
     extra.insert("workcell".into(), serde_json::to_value(workcell(&bases)).unwrap_or_default());
     extra.insert("target".into(), target);
     extra.insert("multi_solves".into(), serde_json::to_value(&solves).unwrap_or_default());

@@ -271,6 +271,11 @@ def urdf_tree(text: str) -> dict:
     origin, axis and limits)."""
     ...
 
+def panda_view_robot() -> str:
+    """The built-in Panda's shape for a 3-D page's ``"robots"`` (JSON text): its moving joints and
+    its meshes on its bodies. A scene's ``"arms"`` place it and its frames' ``"q"`` move it."""
+    ...
+
 def view_page(result_json: str) -> str:
     """The self-contained 3-D page (HTML) of a result file's JSON text (its ``"view"``)."""
     ...

@@ -247,18 +247,21 @@ def view_frame(t, data, links, plate_body, spec, model):
     pose = mujoco_scene.pose_matrix(data.xpos[plate_body], data.xquat[plate_body])
     hx, hy, hz = spec["half_size"]
     corners = [pose[:3, :3] @ np.array([sx * hx, sy * hy, hz]) + pose[:3, 3] for sx, sy in [(-1, -1), (1, -1), (1, 1), (-1, 1)]]
-    shapes = [{"kind": "polygon", "points": [r4(c) for c in corners], "color": "#8c6d31", "filled": True}]
+    shapes = [{"kind": "polygon", "points": [r4(c) for c in corners], "color": "#8c6d31", "filled": True, "label": "plate"}]
     for p in PUSHES:
         if p["time"] <= t < p["time"] + p["duration"] + DT:
             at = data.xipos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, p["body"])]
             tail = at - 0.01 * np.array(p["force"])
-            shapes.append({"kind": "arrow", "points": [r4(tail), r4(at)], "color": "#d62728"})
-    return {"at": round(t, 4), "arms": arms, "shapes": shapes}
+            shapes.append({"kind": "arrow", "points": [r4(tail), r4(at)], "color": "#d62728", "label": "push (1 cm per N)"})
+    q = [[round(float(x), 5) for x in data.qpos[7 * k:7 * k + 7]] for k in range(2)]
+    return {"at": round(t, 4), "arms": arms, "shapes": shapes, "q": q}
 
 
 def view_scene(algebra, frames):
     markers = [{"at": p["time"], "label": f"push on {p['body']}"} for p in PUSHES]
-    return {"name": f"MuJoCo ({algebra})", "axis": "time", "frames": frames, "shapes": [], "markers": markers}
+    # The Pandas drawn from their meshes (cdts.panda_view_robot, the view's robot 0) at the bases.
+    arms = [{"robot": 0, "base": list(t) + list(q)} for t, q in BASES]
+    return {"name": f"MuJoCo ({algebra})", "axis": "time", "frames": frames, "shapes": [], "markers": markers, "arms": arms}
 
 
 #: How far the MuJoCo run's plate may be from the Rust closed chain's at any step: position (m)
@@ -294,47 +297,40 @@ def window_max(series, key, lo, hi, reduce=max):
 
 
 def figure(runs, path):
-    """Tilt, height and weld force against time, both algebras, the pushes marked; and the plate."""
-    panels = [("tilt (deg)", "tilt_deg", None), ("plate height (m)", "height_m", None), ("weld force (N)", "weld_force_n", max)]
-    width, height, margin, side = 760, 180, 50, 150
-    colors = {"cga": "#3a6fd8", "dq": "#d62728"}
-    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height * len(panels) + side + 30}" font-family="sans-serif" font-size="11">']
-    parts.append('<text x="10" y="16">balance-plate in MuJoCo: two Pandas, one welded plate, three pushes (grey)</text>')
-    for i, (label, key, reduce) in enumerate(panels):
-        top = 30 + i * height
-        values = [[(reduce(v) if reduce else v) for v in s[key]] for s in runs.values()]
-        lo, hi = min(map(min, values)), max(map(max, values))
-        hi = hi if hi > lo else lo + 1.0
-        x = lambda t: margin + (width - 2 * margin) * t / DURATION
-        y = lambda v: top + height - 25 - (height - 45) * (v - lo) / (hi - lo)
-        parts.append(f'<rect x="{margin}" y="{top + 10}" width="{width - 2 * margin}" height="{height - 35}" fill="none" stroke="#999"/>')
-        parts.append(f'<text x="{margin}" y="{top + 6}">{label}: {lo:.3g} .. {hi:.3g}</text>')
+    """Tilt, plate height and weld force against time, every algebra that ran, the pushes marked
+    and named, the checks' bounds drawn and labelled; drawn by matplotlib as SVG and, beside it,
+    PNG (``<name>.chart.png``, as ``cdts experiments --png`` names its charts). The text is
+    matplotlib's bundled DejaVu Sans, so the output is the same on every machine."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib import pyplot as plt
+    plt.rcParams.update({"font.family": "DejaVu Sans", "font.size": 10, "svg.hashsalt": "cdts", "svg.fonttype": "path"})
+    styles = {"cga": ("#3a6fd8", "-", "CGA"), "dq": ("#e08a1e", "--", "DQ"), "pga": ("#2ca02c", ":", "PGA")}
+    panels = [
+        ("tilt (deg)", lambda s: s["tilt_deg"], (1.0, "tilt bound 1 deg, from 1 s after each push")),
+        ("plate height (m)", lambda s: s["height_m"], (LIFT, f"lifted height {LIFT} m (bound ±5 mm once settled)")),
+        ("weld force (N)", lambda s: [max(v) for v in s["weld_force_n"]], (WELD_FORCE_BOUND, f"bound {WELD_FORCE_BOUND:g} N")),
+    ]
+    fig, axes = plt.subplots(len(panels), 1, sharex=True, figsize=(11.5, 7.6), constrained_layout=True)
+    fig.suptitle("balance-plate in MuJoCo: two Pandas hold one welded plate through three pushes", fontsize=12)
+    for ax, (label, values, (bound, bound_label)) in zip(axes, panels):
+        for algebra, s in runs.items():
+            color, dash, name = styles.get(algebra, ("#555555", "-", algebra))
+            ax.plot(s["time"], values(s), color=color, linestyle=dash, linewidth=1.3, label=name)
+        ax.axhline(bound, color="#2ca02c", linestyle=(0, (2, 3)), linewidth=1.0, label=bound_label)
         for p in PUSHES:
-            parts.append(f'<line x1="{x(p["time"]):.1f}" y1="{top + 10}" x2="{x(p["time"]):.1f}" y2="{top + height - 25}" stroke="#bbb" stroke-width="6"/>')
-        for (algebra, s), vs in zip(runs.items(), values):
-            points = " ".join(f"{x(t):.1f},{y(v):.1f}" for t, v in zip(s["time"], vs))
-            parts.append(f'<polyline fill="none" stroke="{colors[algebra]}" stroke-width="1.2" points="{points}"/>')
-    for k, (algebra, color) in enumerate(colors.items()):
-        parts.append(f'<text x="{width - 140 + 60 * k}" y="16" fill="{color}">{algebra}</text>')
-    # The plate itself, seen along x (its long axis along y), every 0.25 s: grey before the
-    # first push, then darker with time; the tilt is exaggerated 20 times.
-    top = 30 + len(panels) * height
-    s = runs["cga"]
-    half = 0.4
-    ys = lambda v: width / 2 + 300 * v
-    zs = lambda v: top + side - 20 - 300 * (v - min(p[2] for p in s["plate_position"]) + 0.02)
-    parts.append(f'<text x="{margin}" y="{top + 6}">the plate seen along x every 0.25 s (CGA; tilt x20; red: during and after the pushes)</text>')
-    for i, (t, position, quaternion) in enumerate(zip(s["time"], s["plate_position"], s["plate_quaternion"])):
-        if i % 25:
-            continue
-        axis = mujoco_scene.pose_matrix(position, quaternion)[:3, 1]
-        dz = 20.0 * axis[2] * half
-        color = "#bbbbbb" if t < PUSHES[0]["time"] else "#d62728"
-        a, b = (position[1] - half, position[2] - dz), (position[1] + half, position[2] + dz)
-        parts.append(f'<line x1="{ys(a[0]):.1f}" y1="{zs(a[1]):.1f}" x2="{ys(b[0]):.1f}" y2="{zs(b[1]):.1f}" stroke="{color}" stroke-opacity="0.6"/>')
-    parts.append("</svg>")
-    with open(path, "w") as f:
-        f.write("\n".join(parts))
+            ax.axvline(p["time"], color="#d62728", linestyle=(0, (5, 4)), linewidth=0.8)
+        ax.set_ylabel(label)
+        ax.grid(True, color="#eeeeee")
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
+    for p in PUSHES:
+        axes[0].annotate(f"push on {p['body']}", (p["time"], 1.0), xycoords=("data", "axes fraction"),
+                         xytext=(3, -12), textcoords="offset points", color="#d62728", fontsize=8)
+    axes[-1].set_xlabel("time (s)")
+    axes[-1].set_xlim(0.0, DURATION)
+    fig.savefig(path, format="svg", metadata={"Date": None})
+    fig.savefig(path[:-len(".svg")] + ".chart.png", format="png", dpi=100, metadata={"Software": None})
+    plt.close(fig)
 
 
 def main():
@@ -402,7 +398,8 @@ def main():
             "pushes": PUSHES,
             "agreement_with_rust": None if agreement is None else {a: {"plate_position_m": p, "tilt_deg": t} for a, (p, t) in agreement.items()},
             "series": [{"algebra": a, "plant": "mujoco", **s} for a, s in runs.items()],
-            "view": {"title": "balance-plate-mujoco: two Pandas hold a welded plate through three pushes (MuJoCo 3.17)", "scenes": scenes},
+            "view": {"title": "balance-plate-mujoco: two Pandas hold a welded plate through three pushes (MuJoCo 3.17)", "scenes": scenes,
+                     "robots": [json.loads(cdts.panda_view_robot())]},
             "checks": [{"name": n, "value": float(v), "bound": float(b), "passed": bool(v <= b)} for n, v, b in checks],
         }
         with open(os.path.join(args.out, "balance-plate-mujoco.json"), "w") as f:

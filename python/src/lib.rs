@@ -26,7 +26,17 @@ use pyo3::prelude::*;
 /// view or a malformed one.
 #[pyfunction]
 fn view_page(result_json: &str) -> PyResult<String> {
-    cdts_view::page_of_result(result_json).map_err(PyValueError::new_err)
+    cdts_view::page_of_result(result_json, &cdts_view::built_in_meshes).map_err(PyValueError::new_err)
+}
+
+/// The built-in Panda's shape for a 3-D page's ``"robots"`` (JSON text): its moving joints and
+/// its meshes on its bodies, as ``cdts experiments`` writes it. A scene's ``"arms"`` place it
+/// (``{"robot": 0, "base": [x, y, z, w, i, j, k]}``) and its frames' ``"q"`` move it.
+#[pyfunction]
+fn panda_view_robot() -> PyResult<String> {
+    let model = cdts_core::robot::panda(cdts_core::workcell::DEFAULT_EE_FRAME)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    serde_json::to_string(&cdts_view::robot_shape("Panda", &model)).map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
 /// The JSON Schema (draft 2020-12) of a batch interface, ``"eval"`` or ``"dynamics"``, as JSON
@@ -121,6 +131,7 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
     m.add_function(wrap_pyfunction!(solve::residual, m)?)?;
     m.add_function(wrap_pyfunction!(view_page, m)?)?;
+    m.add_function(wrap_pyfunction!(panda_view_robot, m)?)?;
     m.add_function(wrap_pyfunction!(schema, m)?)?;
     m.add_function(wrap_pyfunction!(urdf_tree, m)?)?;
     m.add_function(wrap_pyfunction!(cooperative::cooperative_evaluate, m)?)?;

@@ -1,9 +1,11 @@
-"""Every result's 3-D page in a real browser: headless Chromium (Debian's ``chromium``), driven by
-Playwright, opens each page of ``results/*.json`` (made by ``cdts.view_page``, as ``cdts view``
-makes it) from disk. A test fails on any console error or uncaught exception, on a blank canvas
-(pixel statistics of a screenshot) and when moving the slider does not move the arms (two
-screenshots differ). With ``CDTS_UPDATE_SCREENSHOTS=1`` the screenshots go to ``results/<name>.png``
-(the book shows them)."""
+"""Every result's 3-D page in a real browser: headless Chromium (Debian's ``chromium``, WebGL in
+software by SwiftShader), driven by Playwright, opens each page of ``results/*.json`` (made by
+``cdts.view_page``, as ``cdts view`` makes it) from disk. A test fails on any console error or
+uncaught exception, on a blank drawing (pixel statistics of a screenshot), when moving the slider
+does not move the arms (two screenshots differ), when the Pandas are not drawn from their meshes
+by WebGL or stand elsewhere than the result's joint positions, and when the legend lacks the
+arms, the axes or the grid's scale. With ``CDTS_UPDATE_SCREENSHOTS=1`` the screenshots go to
+``results/<name>.png`` (the book shows them)."""
 
 import glob
 import io
@@ -24,9 +26,12 @@ if not REQUIRED and not os.path.exists(CHROMIUM):
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 RESULTS = sorted(p for p in glob.glob(os.path.join(ROOT, "results", "*.json")) if '"view"' in open(p).read())
-# Chromium as root in a container, offline: no sandbox, no GPU (the canvas is 2-D), no network.
-ARGS = ["--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
-        "--disable-component-update", "--disable-sync", "--disable-quic"]
+# Chromium as root in a container, offline: no sandbox, WebGL by SwiftShader on the CPU (not
+# --disable-gpu, which takes WebGL away), no network.
+ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-first-run",
+        "--disable-background-networking", "--disable-component-update", "--disable-sync", "--disable-quic"]
+#: Triangles of one Panda's meshes, at least (core/robots/meshes/panda: 8,710 with both fingers).
+PANDA_TRIANGLES = 8000
 
 
 @pytest.fixture(scope="module")
@@ -61,7 +66,8 @@ def test_the_page_renders_and_moves(browser, result, tmp_path):
     page.wait_for_function("window.cdtsView !== undefined")
     frames = page.evaluate("window.cdtsView.frames()")
     assert frames >= 2, f"{name}: {frames} frames"
-    canvas = page.locator("canvas")
+    check_meshes_and_legend(page, name)
+    canvas = page.locator("#stage")
     first = canvas.screenshot()
     # The slider as a user moves it: to the last frame.
     page.fill("#frame", str(frames - 1))
@@ -79,6 +85,53 @@ def test_the_page_renders_and_moves(browser, result, tmp_path):
     if os.environ.get("CDTS_UPDATE_SCREENSHOTS"):
         page.fill("#frame", str(frames - 1))
         page.screenshot(path=os.path.join(ROOT, "results", f"{name}.png"))
+    page.close()
+
+
+def check_meshes_and_legend(page, name):
+    """Every scene: WebGL draws each arm's meshes where the result's joint positions are (the
+    page's own kinematics from the frames' joint values, at the first and the last frame), and
+    the legend names the arms, the axes and the grid's scale."""
+    for scene in range(page.evaluate("window.cdtsView.scenes()")):
+        page.evaluate(f"window.cdtsView.setScene({scene})")
+        label = f"{name}, scene {scene}"
+        assert page.evaluate("window.cdtsView.renderer()") == "webgl", f"{label}: not drawn by WebGL"
+        arms = page.evaluate("window.cdtsView.legend().filter(t => t.startsWith('arm ')).length")
+        assert arms >= 2, f"{label}: the legend has {arms} arms"
+        meshes, drawn = page.evaluate("[window.cdtsView.meshTriangles(), window.cdtsView.triangles()]")
+        assert meshes >= arms * PANDA_TRIANGLES, f"{label}: {meshes} triangles of meshes for {arms} arms"
+        # The camera sees most of them (the rest is outside the frame).
+        assert drawn >= 0.5 * meshes, f"{label}: {drawn} of {meshes} triangles drawn"
+        legend = page.evaluate("window.cdtsView.legend()")
+        assert "arm 1 (Panda)" in legend and any("axes" in t for t in legend), f"{label}: {legend}"
+        assert "ground grid: 100 mm squares" in legend, f"{label}: {legend}"
+        for frame in [0, page.evaluate("window.cdtsView.frames()") - 1]:
+            page.evaluate(f"window.cdtsView.setFrame({frame})")
+            for arm in range(arms):
+                points = np.array(page.evaluate(f"window.cdtsView.armPoints({arm})"))
+                bodies = np.array(page.evaluate(f"window.cdtsView.bodyOrigins({arm})"))
+                gap = np.abs(bodies - points[:len(bodies)]).max()
+                assert len(bodies) == 8 and gap < 5e-4, f"{label}, frame {frame}, arm {arm}: meshes {gap:.2e} m off"
+    page.evaluate("window.cdtsView.setScene(0)")
+
+
+def test_without_webgl_the_canvas_draws(browser, tmp_path):
+    """The fallback: with ?renderer=canvas (as without WebGL) the page paints capsules, the
+    legend stays."""
+    result = next(p for p in RESULTS if p.endswith("reach-point.json"))
+    path = tmp_path / "reach-point.html"
+    path.write_text(cdts.view_page(open(result).read()))
+    page = browser.new_page(viewport={"width": 800, "height": 500})
+    errors = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(path.as_uri() + "?renderer=canvas&scene=1&frame=2")
+    page.wait_for_function("window.cdtsView !== undefined")
+    assert page.evaluate("[window.cdtsView.renderer(), window.cdtsView.scene(), window.cdtsView.frame()]") == ["canvas", 1, 2]
+    shot = pixels(page.locator("#stage").screenshot())
+    drawn = np.abs(shot - np.array([247, 247, 245], dtype=float)).sum(axis=2) > 30
+    assert drawn.mean() > 0.01, f"the canvas is blank ({drawn.mean():.4f} of it drawn)"
+    assert "arm 2 (Panda)" in page.evaluate("window.cdtsView.legend()")
+    assert not errors, errors
     page.close()
 
 

@@ -4,8 +4,13 @@
 //! list of [`Frame`]s (the arms' joint positions at an iteration or an instant, and the shapes that
 //! move with them) over static [`Shape`]s (the targets) with [`Marker`]s on the time axis (the
 //! pushes). [`page`] writes it as one HTML file that opens offline from disk: the scene as JSON,
-//! and a small canvas renderer of this crate's own (`page.js`: perspective projection, capsules
-//! along the links, depth-sorted painting, orbit, zoom, play, a slider), no third-party script.
+//! three.js (its npm release, bundled once by `view/js/build.sh` into `three.bundle.js`, MIT
+//! licence in `three.LICENSE`) and this crate's `page.js`. With WebGL the page draws each robot
+//! from its meshes ([`RobotShape`], placed from the frames' joint values) with a depth buffer,
+//! a ground grid with its scale, world axes and a legend; without WebGL it falls back to its own
+//! canvas drawing (capsules along the links, depth-sorted painting). Both orbit, zoom, play and
+//! have a slider. `?scene=N&frame=M` in the page's address opens scene `N` (0-based, as the
+//! selector lists them) at frame `M`.
 //!
 //! Result files of `cdts experiments` carry their view in a `"view"` field; `cdts view` and the
 //! Python package's `cdts.view_page` turn any such file into its page.
@@ -17,15 +22,19 @@
 //! let scene = ViewScene {
 //!     name: "solve".into(),
 //!     axis: "iteration".into(),
-//!     frames: vec![Frame { at: 0.0, arms: vec![arm], shapes: vec![] }],
-//!     shapes: vec![Shape::point([0.3, 0.0, 0.4], "#d62728")],
-//!     markers: vec![],
+//!     frames: vec![Frame { at: 0.0, arms: vec![arm], ..Frame::default() }],
+//!     shapes: vec![Shape::point([0.3, 0.0, 0.4], "#d62728").labelled("target")],
+//!     ..ViewScene::default()
 //! };
-//! let html = page(&View { title: "example".into(), scenes: vec![scene] });
+//! let html = page(&View { title: "example".into(), scenes: vec![scene], ..View::default() });
 //! assert!(html.starts_with("<!DOCTYPE html>") && html.contains("\"example\""));
 //! ```
 
 use serde::{Deserialize, Serialize};
+
+mod robot;
+pub use robot::{built_in_meshes, check_pose, pose_array, robot_shape};
+pub use robot::{ArmPlacement, JointShape, Mesh, MeshPart, PoseArray, RobotShape, IDENTITY};
 
 /// Everything a page shows.
 #[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
@@ -34,6 +43,14 @@ pub struct View {
     pub title: String,
     /// The scenes a selector switches between.
     pub scenes: Vec<ViewScene>,
+    /// The robots the scenes' arms are ([`ViewScene::arms`]); none: the arms are drawn as
+    /// capsules through their frames' points.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub robots: Vec<RobotShape>,
+    /// The meshes the robots' parts name, each once: read when the page is written
+    /// ([`View::with_meshes`]), absent from result files.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub meshes: Vec<Mesh>,
 }
 
 /// One animated scene: a solve over its iterations, or a time series.
@@ -49,6 +66,10 @@ pub struct ViewScene {
     pub shapes: Vec<Shape>,
     /// Marks on the time axis (pushes).
     pub markers: Vec<Marker>,
+    /// Which robot each arm is and where it stands, when the frames carry joint values
+    /// ([`Frame::q`]); empty: capsules through the frames' points.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub arms: Vec<ArmPlacement>,
 }
 
 /// One instant.
@@ -60,6 +81,9 @@ pub struct Frame {
     pub arms: Vec<Vec<[f64; 3]>>,
     /// Shapes of this frame only (a plate, a cooperative primitive, a push).
     pub shapes: Vec<Shape>,
+    /// Each arm's joint values (rad, m), when the scene places robots ([`ViewScene::arms`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub q: Vec<Vec<f64>>,
 }
 
 /// A mark on the time axis.
@@ -86,6 +110,9 @@ pub struct Shape {
     /// A polygon filled (translucent) rather than outlined.
     #[serde(default, skip_serializing_if = "is_false")]
     pub filled: bool,
+    /// What it is, for the legend (shapes of one colour and label share a line).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub label: String,
 }
 
 fn is_zero(x: &f64) -> bool {
@@ -134,6 +161,11 @@ impl Shape {
     /// A sphere.
     pub fn sphere(center: [f64; 3], radius: f64, color: &str) -> Self {
         Shape { radius, ..Shape::new("sphere", vec![center], color) }
+    }
+
+    /// This shape with a legend label.
+    pub fn labelled(self, label: &str) -> Self {
+        Shape { label: label.into(), ..self }
     }
 
     /// The circle of `center`, unit `normal` and `radius` as a closed 64-gon.
@@ -186,9 +218,11 @@ impl ViewScene {
     }
 }
 
-/// Rounds every arm point of `frame` to [`round`]'s resolution.
+/// Rounds every arm point of `frame` to [`round`]'s resolution, and its joint values to 1e-5
+/// (at a metre's reach, 0.01 mm).
 pub fn rounded(mut frame: Frame) -> Frame {
     frame.arms.iter_mut().for_each(|a| a.iter_mut().for_each(|p| *p = round(*p)));
+    frame.q.iter_mut().flatten().for_each(|x| *x = (*x * 1e5).round() / 1e5);
     frame
 }
 
@@ -228,8 +262,15 @@ impl View {
         if self.scenes.iter().all(|s| s.frames.is_empty()) {
             return Err("its \"view\" has no frames".into());
         }
+        for m in &self.meshes {
+            m.check()?;
+        }
+        for (k, r) in self.robots.iter().enumerate() {
+            r.check().map_err(|e| format!("robot {k} ({:?}), {e}", r.name))?;
+        }
         for (i, scene) in self.scenes.iter().enumerate() {
             let at = |what: &str, e: String| format!("scene {i} ({:?}), {what}: {e}", scene.name);
+            self.check_arms(scene).map_err(|e| at("arms", e))?;
             for (k, s) in scene.shapes.iter().enumerate() {
                 s.check().map_err(|e| at(&format!("shape {k}"), e))?;
             }
@@ -248,6 +289,41 @@ impl View {
         Ok(())
     }
 
+    /// Why the robots of `scene` cannot be placed, if they cannot: a missing robot, a bad base,
+    /// a frame whose joint values do not fit the arms.
+    fn check_arms(&self, scene: &ViewScene) -> Result<(), String> {
+        let mut dofs = Vec::with_capacity(scene.arms.len());
+        for a in &scene.arms {
+            let robot = self.robots.get(a.robot).ok_or(format!("robot {} does not exist", a.robot))?;
+            check_pose(&a.base)?;
+            dofs.push(robot.joints.len());
+        }
+        for (f, frame) in scene.frames.iter().enumerate() {
+            let fits = frame.q.len() == dofs.len() && frame.q.iter().zip(&dofs).all(|(q, n)| q.len() == *n);
+            if !scene.arms.is_empty() && !fits {
+                return Err(format!("frame {f}: joint values do not fit arms of {dofs:?} joints"));
+            }
+            if !frame.q.iter().flatten().all(|x| x.is_finite()) {
+                return Err(format!("frame {f}: a non-finite joint value"));
+            }
+        }
+        Ok(())
+    }
+
+    /// This view with the meshes its robots' parts name, each read once by `read` (a file name
+    /// to STL bytes; e.g. `cdts_core::robot::built_in_mesh` for the built-in Panda). A mesh that
+    /// `read` does not know or that is not STL is left out, and the page draws its part not.
+    pub fn with_meshes(mut self, read: &dyn Fn(&str) -> Option<Vec<u8>>) -> Self {
+        for part in self.robots.iter().flat_map(|r| &r.parts) {
+            if !self.meshes.iter().any(|m| m.name == part.mesh) {
+                if let Some(mesh) = read(&part.mesh).and_then(|bytes| Mesh::from_stl(&part.mesh, &bytes)) {
+                    self.meshes.push(mesh);
+                }
+            }
+        }
+        self
+    }
+
     /// This view with every scene [thinned](ViewScene::thinned) to [`MAX_FRAMES`].
     pub fn thinned(mut self) -> Self {
         self.scenes = self.scenes.into_iter().map(|s| s.thinned(MAX_FRAMES)).collect();
@@ -263,9 +339,15 @@ pub struct ResultFile {
     pub view: Option<View>,
 }
 
+/// A mesh source that knows no mesh: the pages draw capsules.
+pub fn no_meshes(_: &str) -> Option<Vec<u8>> {
+    None
+}
+
 /// The page of a result file's text (its `"view"` field), or why there is none: not JSON, no
-/// view, or a view of the wrong shape ([`View::check`]). Scenes are thinned to [`MAX_FRAMES`].
-pub fn page_of_result(json: &str) -> Result<String, String> {
+/// view, or a view of the wrong shape ([`View::check`]). Scenes are thinned to [`MAX_FRAMES`];
+/// the robots' meshes are read by `meshes` ([`View::with_meshes`]).
+pub fn page_of_result(json: &str, meshes: &dyn Fn(&str) -> Option<Vec<u8>>) -> Result<String, String> {
     let result: ResultFile = serde_json::from_str(json).map_err(|e| {
         if e.is_data() && serde_json::from_str::<serde::de::IgnoredAny>(json).is_ok() {
             format!("its \"view\" is malformed: {e}")
@@ -273,16 +355,16 @@ pub fn page_of_result(json: &str) -> Result<String, String> {
             format!("not a JSON result: {e}")
         }
     })?;
-    page_of_view(result.view)
+    page_of_view(result.view, meshes)
 }
 
 /// The page of a result's view ([`page_of_result`] after parsing).
-pub fn page_of_view(view: Option<View>) -> Result<String, String> {
+pub fn page_of_view(view: Option<View>, meshes: &dyn Fn(&str) -> Option<Vec<u8>>) -> Result<String, String> {
     let view = view.ok_or(
         "the result has no \"view\" (written by `cdts experiments` and python/examples/balance_plate_mujoco.py)",
     )?;
     view.check()?;
-    Ok(page(&view.thinned()))
+    Ok(page(&view.thinned().with_meshes(meshes)))
 }
 
 /// The page of `view`: one self-contained HTML file. Every string of the view reaches the page
@@ -293,7 +375,8 @@ pub fn page(view: &View) -> String {
     let json = serde_json::to_string(view).unwrap_or_else(|_| "{}".into());
     let title = html_text(&view.title);
     let data = script_json(&json);
-    fill(TEMPLATE, &[("TITLE", &title), ("STYLE", STYLE), ("SCRIPT", SCRIPT), ("DATA", &data)])
+    let values = [("TITLE", &*title), ("STYLE", STYLE), ("THREE", THREE), ("SCRIPT", SCRIPT), ("DATA", &data)];
+    fill(TEMPLATE, &values)
 }
 
 /// `text` as HTML character data: `&`, `<`, `>`, `"` and `'` as references.
@@ -348,6 +431,8 @@ fn fill(template: &str, values: &[(&str, &str)]) -> String {
 const TEMPLATE: &str = include_str!("page.html");
 const STYLE: &str = include_str!("page.css");
 const SCRIPT: &str = include_str!("page.js");
+/// three.js, bundled once (`view/js/build.sh`); the page's WebGL drawing.
+const THREE: &str = include_str!("three.bundle.js");
 
 #[cfg(test)]
 mod tests {
@@ -369,15 +454,28 @@ mod tests {
     fn filling_is_one_pass_and_strings_are_escaped() {
         assert_eq!(fill("a{{X}}b{{Y}}c{{Z}}", &[("X", "{{Y}}"), ("Y", "<")]), "a{{Y}}b<c{{Z}}");
         let hostile = "</script><!--<script>{{DATA}}<img src=x onerror=alert(1)>&";
-        let view = View { title: hostile.into(), scenes: vec![] };
+        let view = View { title: hostile.into(), ..View::default() };
         let html = page(&view);
         let data_start = html.find("id=\"view-data\">").unwrap();
         let data = &html[data_start + 15..html[data_start..].find("</script>").unwrap() + data_start];
         assert!(!data.contains('<') && !data.contains('>') && !data.contains('&'), "{data}");
-        assert_eq!(html.matches("<script").count(), 2, "only the page's own two script elements");
+        assert_eq!(html.matches("<script").count(), 3, "only the page's own three script elements");
         assert!(html.contains("<title>&lt;/script&gt;&lt;!--&lt;script&gt;{{DATA}}&lt;img"));
         let parsed: View = serde_json::from_str(data).unwrap();
         assert_eq!(parsed.title, hostile);
+    }
+
+    #[test]
+    fn meshes_are_read_once_each_and_unknown_ones_left_out() {
+        let model = cdts_core::robot::panda("panda_hand_tcp").unwrap();
+        let mut robot = robot_shape("Panda", &model);
+        robot.parts.push(MeshPart { mesh: "meshes/elsewhere.stl".into(), ..robot.parts[0].clone() });
+        let view = View { robots: vec![robot], ..View::default() }.with_meshes(&built_in_meshes);
+        // Ten built-in meshes (the finger serves both fingers); the unknown one is left out.
+        assert_eq!(view.meshes.len(), 10);
+        assert_eq!(view.meshes.iter().map(Mesh::triangle_count).sum::<usize>(), 8550);
+        assert!(view.meshes.iter().all(|m| m.check().is_ok()));
+        assert!(view.robots[0].check().is_ok());
     }
 
     #[test]
