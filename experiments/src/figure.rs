@@ -117,12 +117,6 @@ pub struct Figure {
     pub scenes: Option<SceneFigure>,
 }
 
-impl From<String> for Figure {
-    fn from(svg: String) -> Self {
-        Figure { svg, ..Figure::default() }
-    }
-}
-
 impl From<crate::chart::Chart> for Figure {
     fn from(chart: crate::chart::Chart) -> Self {
         Figure { svg: chart.svg(), chart: Some(chart), ..Figure::default() }
