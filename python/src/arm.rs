@@ -1,21 +1,22 @@
 //! `cdts.DualArm`: two arms in the cooperative dual-task space, in CGA, DQ or PGA.
 
 use crate::chain::frame_of;
-use crate::chain::{Chain as PyChain, Source};
+use crate::chain::{read_urdf, Chain as PyChain, Source};
 use crate::convert::{rows, value_error, vector, with_vector, Evaluation};
 use crate::instances::{for_each_instance, for_each_pair, instance_enum, instance_of, Cga, Dq, Pga};
 use crate::kernel::{batch, batch_into, single, Field, Kernel, Outputs};
 use crate::kernels::{CdtsKernel, CdtsRatesKernel, ConformalKernel, ConformalRatesKernel};
 use crate::options::{parse_algebra, parse_backend, parse_bases, parse_convention, parse_order, Algebra};
+use crate::pickling::{reduce_with, source_of, source_state, Reduced, SourceState};
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra, RigidMotion};
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::kinematics::{Chain, TwistFrame};
-use cdts_core::robot::{panda, ArmModel, ChainCut, LockedJoint, Pose};
+use cdts_core::robot::{ArmModel, ChainCut, LockedJoint, Pose, PANDA_URDF};
 use cdts_core::space::{CdtsBackend, CdtsState, DualArm as Arms};
 use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use std::collections::BTreeMap;
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
 instance_enum! {
     /// The arms in their algebra and backend.
@@ -89,6 +90,8 @@ pub struct DualArm {
     joint_names: Vec<String>,
     /// The joints held still (shared by the two arms, or above a chain's root).
     locked: Vec<LockedJoint>,
+    /// What each arm was built from (for pickling).
+    sources: [Source; 2],
 }
 
 impl DualArm {
@@ -106,14 +109,26 @@ impl DualArm {
         for_each_instance!(rates, AnyRates, w => single(&w.0, &mut w.1, &q)).map_err(value_error)
     }
 
-    pub fn build(models: [ArmModel; 2], bases: [Pose; 2], algebra: Algebra, c: LogConvention, b: Backend) -> Self {
+    pub fn build(sources: [Source; 2], algebra: Algebra, c: LogConvention, b: Backend) -> Self {
+        let models = [sources[0].model.clone(), sources[1].model.clone()];
+        let bases = [sources[0].base, sources[1].base];
         let arms = instance_of!(algebra, b, AnyArms, |A, B|
             cga: ConformalKernel(ConformalDualArm(arms_of::<A, B>(&models, &bases, c))),
             motor: CdtsKernel(arms_of::<A, B>(&models, &bases, c)));
         let state = state_of(&arms);
         let joint_names = models.iter().flat_map(|m| m.joints.iter().map(|j| j.name.clone())).collect();
         let (rates, locked) = (Mutex::new(None), vec![]);
-        DualArm { arms, state: Mutex::new(state), rates, algebra, convention: c, backend: b, joint_names, locked }
+        DualArm {
+            arms,
+            state: Mutex::new(state),
+            rates,
+            algebra,
+            convention: c,
+            backend: b,
+            joint_names,
+            locked,
+            sources,
+        }
     }
 
     /// `"cga"`, `"dq"` or `"pga"`.
@@ -169,8 +184,13 @@ fn state_of(arms: &AnyArms) -> AnyState {
     }
 }
 
+/// Two arms as a pickle carries them: both sources, the joints held, and the algebra, the log
+/// convention and the backend by name.
+type ArmsState = ([SourceState; 2], BTreeMap<String, f64>, [&'static str; 3]);
+
+/// Two copies of the chain of `urdf` to `ee_frame` at `bases`.
 fn new_arm(
-    model: ArmModel,
+    (urdf, ee_frame): (Arc<str>, &str),
     bases: Option<&Bound<'_, PyAny>>,
     algebra: &str,
     log: &str,
@@ -179,8 +199,10 @@ fn new_arm(
 ) -> PyResult<DualArm> {
     let algebra = parse_algebra(algebra)?;
     let (c, b) = (parse_convention(log)?, parse_backend(backend)?);
-    let bases = parse_bases(bases, parse_order(quaternion_order)?)?;
-    Ok(DualArm::build([model.clone(), model], bases, algebra, c, b))
+    let [b1, b2] = parse_bases(bases, parse_order(quaternion_order)?)?;
+    let one = Source::new(urdf, ee_frame, ChainCut::default(), b1)?;
+    let other = Source { base: b2, ..one.clone() };
+    Ok(DualArm::build([one, other], algebra, c, b))
 }
 
 /// The two chains' sources, with the joints both actuate (a torso: the same URDF text, base and
@@ -248,14 +270,28 @@ impl DualArm {
             )));
         }
         let (a, b, held) = without_shared_joints(&chain1.source, &chain2.source, &locked.unwrap_or_default())?;
-        let mut arm = DualArm::build(
-            [a.model, b.model],
-            [a.base, b.base],
-            chain1.algebra_of(),
-            parse_convention(log)?,
-            chain1.backend_of(),
-        );
+        let mut arm = DualArm::build([a, b], chain1.algebra_of(), parse_convention(log)?, chain1.backend_of());
         arm.locked = held;
+        Ok(arm)
+    }
+
+    /// Pickling: both arms' sources (the URDF's text, not its path), the joints held, the
+    /// algebra, the log convention and the backend.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> Reduced<'py, ArmsState> {
+        let sources = [source_state(&self.sources[0]), source_state(&self.sources[1])];
+        let names = [self.algebra.name(), self.convention.name(), self.backend.name()];
+        reduce_with(py, "DualArm", "_unpickle", (sources, self.locked_joints(), names))
+    }
+
+    /// The arms a pickle carried ([`DualArm::__reduce__`]).
+    #[staticmethod]
+    fn _unpickle(sources: [SourceState; 2], locked: BTreeMap<String, f64>, names: [String; 3]) -> PyResult<Self> {
+        let [a, b] = sources;
+        let sources = [source_of(a)?, source_of(b)?];
+        let (algebra, convention, backend) =
+            (parse_algebra(&names[0])?, parse_convention(&names[1])?, parse_backend(&names[2])?);
+        let mut arm = DualArm::build(sources, algebra, convention, backend);
+        arm.locked = locked.into_iter().map(|(name, value)| LockedJoint { name, value }).collect();
         Ok(arm)
     }
 
@@ -284,8 +320,7 @@ impl DualArm {
         bases: Option<&Bound<'_, PyAny>>,
         quaternion_order: &str,
     ) -> PyResult<Self> {
-        let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
-        new_arm(model, bases, algebra, log, backend, quaternion_order)
+        new_arm((PANDA_URDF.into(), ee_frame), bases, algebra, log, backend, quaternion_order)
     }
 
     /// Two copies of the arm of a URDF file, from its root to `ee_frame`, at `bases`.
@@ -300,9 +335,7 @@ impl DualArm {
         backend: &str,
         quaternion_order: &str,
     ) -> PyResult<Self> {
-        let model =
-            ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
-        new_arm(model, Some(bases), algebra, log, backend, quaternion_order)
+        new_arm((read_urdf(path)?, ee_frame), Some(bases), algebra, log, backend, quaternion_order)
     }
 
     /// `"cga"`, `"dq"` or `"pga"`.

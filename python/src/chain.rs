@@ -5,6 +5,7 @@ use crate::instances::{for_each_instance, for_each_pair, instance_enum, instance
 use crate::kernel::{batch, single, Failure, Kernel, Outputs};
 use crate::kernels::{ChainKernel, ChainOutput};
 use crate::options::{parse_algebra, parse_backend, parse_base, parse_order, Algebra};
+use crate::pickling::{reduce_with, source_of, source_state, Reduced, SourceState};
 use cdts_algebra::MotorChart;
 use cdts_algebra::{Backend, Canonical, MotorAlgebra};
 use cdts_core::kinematics::{Chain as RustChain, TwistFrame};
@@ -320,6 +321,18 @@ impl Chain {
         let base = parse_optional_base(base, quaternion_order)?;
         let source = Source::new(read_urdf(path)?, ee_frame, cut_of(root, locked), base)?;
         Ok(Chain::build(source, parse_algebra(algebra)?, parse_backend(backend)?))
+    }
+
+    /// Pickling: the chain's source (the URDF's text, not its path), algebra and backend.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> Reduced<'py, (SourceState, &'static str, &'static str)> {
+        let args = (source_state(&self.source), self.algebra.name(), self.backend.name());
+        reduce_with(py, "Chain", "_unpickle", args)
+    }
+
+    /// The chain a pickle carried ([`Chain::__reduce__`]).
+    #[staticmethod]
+    fn _unpickle(source: SourceState, algebra: &str, backend: &str) -> PyResult<Self> {
+        Ok(Chain::build(source_of(source)?, parse_algebra(algebra)?, parse_backend(backend)?))
     }
 
     /// The names of the actuated joints, root first.

@@ -1,12 +1,14 @@
 //! `cdts.Dynamics`: rigid-body dynamics of one arm (RNEA, CRBA, gravity, ABA), named as
 //! Pinocchio's `rnea`, `crba`, `computeGeneralizedGravity` and `aba`.
 
+use crate::chain::{read_urdf, Source};
 use crate::convert::{value_error, vector};
 use crate::kernels::copy_rows;
 use crate::options::{parse_backend, parse_base, parse_order};
+use crate::pickling::{reduce_with, source_of, source_state, Reduced, SourceState};
 use cdts_algebra::{Backend, Canonical, Native};
 use cdts_core::dynamics::{Dynamics as RustDynamics, DynamicsState};
-use cdts_core::robot::{panda, ArmModel, Pose};
+use cdts_core::robot::{ChainCut, Pose, PANDA_URDF};
 use nalgebra::DMatrix;
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
@@ -24,6 +26,8 @@ type Algebra = cdts_dq::DualQuaternion<f64>;
 pub struct Dynamics {
     dynamics: AnyDynamics,
     dof: usize,
+    /// What it was built from (for pickling): the chain's source and the backend.
+    source: Source,
 }
 
 /// The dynamics and its workspace, by the backend of the kinematics pass under it.
@@ -49,7 +53,8 @@ macro_rules! with_state {
 }
 
 impl Dynamics {
-    fn build(model: ArmModel, base: &Pose, backend: &str) -> PyResult<Self> {
+    fn build(source: Source, backend: &str) -> PyResult<Self> {
+        let (model, base) = (source.model.clone(), &source.base);
         let dof = model.dof();
         let dynamics = match parse_backend(backend)? {
             Backend::Canonical => {
@@ -63,28 +68,41 @@ impl Dynamics {
                 AnyDynamics::Native(d, s)
             }
         };
-        Ok(Dynamics { dynamics, dof })
+        Ok(Dynamics { dynamics, dof, source })
+    }
+
+    fn backend_name(&self) -> &'static str {
+        match self.dynamics {
+            AnyDynamics::Canonical(..) => "canonical",
+            AnyDynamics::Native(..) => "native",
+        }
     }
 }
 
 #[pymethods]
 impl Dynamics {
     fn __repr__(&self) -> String {
-        let backend = match self.dynamics {
-            AnyDynamics::Canonical(..) => "canonical",
-            AnyDynamics::Native(..) => "native",
-        };
-        format!("cdts.Dynamics(dof={}, backend={backend:?})", self.dof)
+        format!("cdts.Dynamics(dof={}, backend={:?})", self.dof, self.backend_name())
+    }
+
+    /// Pickling: the arm's source (the URDF's text, not its path) and the backend.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> Reduced<'py, (SourceState, &'static str)> {
+        reduce_with(py, "Dynamics", "_unpickle", (source_state(&self.source), self.backend_name()))
+    }
+
+    /// The dynamics a pickle carried ([`Dynamics::__reduce__`]).
+    #[staticmethod]
+    fn _unpickle(source: SourceState, backend: &str) -> PyResult<Self> {
+        Dynamics::build(source_of(source)?, backend)
     }
 
     /// The built-in Panda (its root at `base`, default the world origin).
     #[staticmethod]
     #[pyo3(signature = (ee_frame = "panda_hand_tcp", backend = "native", base = None, quaternion_order = "wxyz"))]
     fn panda(ee_frame: &str, backend: &str, base: Option<&Bound<'_, PyAny>>, quaternion_order: &str) -> PyResult<Self> {
-        let model = panda(ee_frame).map_err(|e| value_error(e.to_string()))?;
         let order = parse_order(quaternion_order)?;
         let base = base.map(|b| parse_base(b, 0, order)).transpose()?.unwrap_or_else(Pose::identity);
-        Dynamics::build(model, &base, backend)
+        Dynamics::build(Source::new(PANDA_URDF.into(), ee_frame, ChainCut::default(), base)?, backend)
     }
 
     /// The arm of a URDF file from its root to `ee_frame`, with the file's inertias.
@@ -97,11 +115,9 @@ impl Dynamics {
         base: Option<&Bound<'_, PyAny>>,
         quaternion_order: &str,
     ) -> PyResult<Self> {
-        let model =
-            ArmModel::from_urdf_file(std::path::Path::new(path), ee_frame).map_err(|e| value_error(e.to_string()))?;
         let order = parse_order(quaternion_order)?;
         let base = base.map(|b| parse_base(b, 0, order)).transpose()?.unwrap_or_else(Pose::identity);
-        Dynamics::build(model, &base, backend)
+        Dynamics::build(Source::new(read_urdf(path)?, ee_frame, ChainCut::default(), base)?, backend)
     }
 
     /// Number of joints.

@@ -13,6 +13,7 @@ mod instances;
 mod kernel;
 mod kernels;
 mod options;
+mod pickling;
 mod poses;
 mod qp_control;
 mod solve;
