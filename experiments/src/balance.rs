@@ -124,6 +124,14 @@ pub struct Push {
     pub joint_impulse: [f64; 14],
 }
 
+impl Push {
+    /// A push of `force` (N, world axes) on `target` from `time` for [`PUSH_DURATION`], on the
+    /// rigid-body plant (no double-integrator stand-in).
+    pub fn force(time: f64, target: PushedBody, force: [f64; 3]) -> Push {
+        push(time, target, force, [0.0; 14], [0.0; 14])
+    }
+}
+
 fn push(time: f64, target: PushedBody, force: [f64; 3], displacement: [f64; 14], impulse: [f64; 14]) -> Push {
     let body = target.name();
     Push {
@@ -338,11 +346,11 @@ pub fn active_pushes(pushes: &[Push], t: f64) -> Vec<(PushedBody, Vector3<f64>)>
     pushes.iter().filter(on).map(|p| (p.target, Vector3::from(p.force))).collect()
 }
 
-fn run<E: F64Evaluator>(
+pub(crate) fn run<E: F64Evaluator>(
     evaluator: &E,
     phases: &Phases<E::State>,
     q0: &[f64],
-    kind: PlantKind,
+    (kind, pushes): (PlantKind, &[Push]),
 ) -> Result<TimeSeries, ExperimentError>
 where
     E::State: CdtsView,
@@ -363,7 +371,6 @@ where
     let steps = (DURATION / DT).round() as usize;
     let substeps = (DT / PLANT_DT).round() as usize;
     let mut series = TimeSeries::with_capacity(<E::State as CdtsView>::Algebra::NAME, kind, steps);
-    let pushes = pushes();
     let mut rigid = match kind {
         PlantKind::RigidBody => Some(WeldedPlant::new(q0)?),
         PlantKind::DoubleIntegrator => None,
@@ -376,7 +383,7 @@ where
     for step in 0..steps {
         let t = step as f64 * DT;
         if rigid.is_none() {
-            apply_impulses(&mut x, &pushes, t, n);
+            apply_impulses(&mut x, pushes, t, n);
         }
         if t >= LIFT_END {
             cost.set_tasks(&phases.hold, &phases.hold);
@@ -414,7 +421,7 @@ where
         }
         let torque_ratio = match rigid.as_mut() {
             Some(plant) => {
-                let report = plant.period(&mut x, &u, &active_pushes(&pushes, t))?;
+                let report = plant.period(&mut x, &u, &active_pushes(pushes, t))?;
                 series.weld_force_n.push(report.weld_force);
                 series.weld_position_m.push(report.weld_position);
                 series.weld_angle_deg.push(report.weld_angle_deg);
@@ -554,14 +561,15 @@ pub fn balance_plate<B: ConformalBackend>(kind: PlantKind) -> Result<Experiment,
     let (cga_arms, cga) = cga_phases::<B>(&q0)?;
     let (dq_arms, dq) = dq_phases::<B>(&q0)?;
     let (pga_arms, pga) = motor_phases::<cdts_pga::Motor<f64>, B>(&q0)?;
-    let cga = run(&cga_arms, &cga, &q0, kind)?;
-    let dq = run(&dq_arms, &dq, &q0, kind)?;
-    let pga = run(&pga_arms, &pga, &q0, kind)?;
+    let pushes = pushes();
+    let cga = run(&cga_arms, &cga, &q0, (kind, &pushes))?;
+    let dq = run(&dq_arms, &dq, &q0, (kind, &pushes))?;
+    let pga = run(&pga_arms, &pga, &q0, (kind, &pushes))?;
     let checks = outcome_checks(&[&cga, &dq, &pga], kind);
     let (figure, timing_figure) = plate_figures(&[&cga, &dq, &pga], kind);
     let mut extra = serde_json::Map::new();
     let bases = cdts_core::workcell::default_bases();
-    extra.insert("pushes".into(), serde_json::to_value(pushes()).unwrap_or_default());
+    extra.insert("pushes".into(), serde_json::to_value(&pushes).unwrap_or_default());
     extra.insert("workcell".into(), serde_json::to_value(crate::multi::workcell(&bases)).unwrap_or_default());
     Ok(Experiment {
         extra,

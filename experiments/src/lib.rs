@@ -16,6 +16,7 @@ pub mod balance;
 pub mod bar_chart;
 pub mod chart;
 pub mod cross_arms;
+pub mod episodes;
 pub mod figure;
 pub mod multi;
 mod scenarios;
