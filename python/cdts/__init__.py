@@ -12,10 +12,10 @@ command line. Names follow ``cdts eval`` and the Rust API (``M1 M2 Mr Ma``, ``J1
 ((8,), (8, 14), (10,))
 """
 
-from . import cga, dq, pga
+from . import cga, dq, episodes, pga
 from .cooperative import CooperativeArms
 from ._cdts import PANDA_URDF, Chain, ClosedChain, DualArm, Dynamics, Mpc, QPController, Result, Task, __version__, panda_view_robot, residual, schema, solve, solve_qp, urdf_tree, view_page
 
-__all__ = ["cga", "dq", "pga", "mujoco_scene", "CooperativeArms", "PANDA_URDF", "Chain", "ClosedChain", "DualArm", "Dynamics", "Mpc", "QPController", "Result", "Task", "__version__", "panda_view_robot", "residual", "schema", "solve", "solve_qp", "urdf_tree", "view_page"]
+__all__ = ["cga", "dq", "episodes", "pga", "mujoco_scene", "CooperativeArms", "PANDA_URDF", "Chain", "ClosedChain", "DualArm", "Dynamics", "Mpc", "QPController", "Result", "Task", "__version__", "panda_view_robot", "residual", "schema", "solve", "solve_qp", "urdf_tree", "view_page"]
 
 from . import mujoco_scene  # noqa: E402 (it reads PANDA_URDF and urdf_tree above)

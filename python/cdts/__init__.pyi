@@ -9,7 +9,7 @@ __version__: str
 #: The built-in Panda's URDF (the model behind ``DualArm.panda``, ``Chain.panda``, ``Dynamics.panda``).
 PANDA_URDF: str
 
-from . import cga as cga, dq as dq, mujoco_scene as mujoco_scene, pga as pga
+from . import cga as cga, dq as dq, episodes as episodes, mujoco_scene as mujoco_scene, pga as pga
 from .cooperative import CooperativeArms as CooperativeArms
 
 ArrayLike = Union[npt.NDArray[np.float64], Sequence[float]]

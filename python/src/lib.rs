@@ -9,6 +9,7 @@ mod closed_chain;
 mod convert;
 mod cooperative;
 mod dynamics;
+mod episodes;
 mod instances;
 mod kernel;
 mod kernels;
@@ -133,6 +134,7 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve::residual, m)?)?;
     m.add_function(wrap_pyfunction!(view_page, m)?)?;
     m.add_function(wrap_pyfunction!(panda_view_robot, m)?)?;
+    m.add_function(wrap_pyfunction!(episodes::balance_plate_episode, m)?)?;
     m.add_function(wrap_pyfunction!(schema, m)?)?;
     m.add_function(wrap_pyfunction!(urdf_tree, m)?)?;
     m.add_function(wrap_pyfunction!(cooperative::cooperative_evaluate, m)?)?;
