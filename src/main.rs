@@ -41,8 +41,8 @@ enum Command {
         /// expresses it, and checked against them).
         #[arg(long, value_enum)]
         algebra: Option<Algebra>,
-        /// Also write each time-series chart as a PNG, `<name>.chart.png` (for papers; the SVG is
-        /// always written).
+        /// Also write each figure as a PNG, `<name>.chart.png` (for papers; the SVG is always
+        /// written).
         #[arg(long)]
         png: bool,
         /// Experiments to run (default: all): reach-point, reach-circle, align-axes,
