@@ -45,7 +45,7 @@ pub fn panda_view(title: String, scenes: Vec<ViewScene>) -> Result<View, Experim
 
 /// The view of `e`: its solves' iterations, or its time series.
 pub fn of_experiment(e: &Experiment) -> Option<View> {
-    let base_poses = two_pandas::<Dq>(DEFAULT_EE_FRAME, LogConvention::Decoupled).ok()?.base_poses();
+    let base_poses = cdts_core::workcell::default_bases();
     let mut scenes: Vec<ViewScene> = e
         .solves
         .iter()

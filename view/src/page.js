@@ -273,9 +273,15 @@
     }
   }
 
+  // One material per colour and opacity, made once: shapes are rebuilt every frame, and a new
+  // material each time would pile up in the renderer while the page plays.
+  var materials = {};
   function material(color, opacity) {
+    var key = (color || "#d62728") + "/" + opacity;
+    if (materials[key]) { return materials[key]; }
     var m = new THREE.MeshLambertMaterial({ color: new THREE.Color(color || "#d62728") });
     if (opacity < 1) { m.transparent = true; m.opacity = opacity; m.depthWrite = false; m.side = THREE.DoubleSide; }
+    materials[key] = m;
     return m;
   }
 
@@ -349,7 +355,9 @@
         var g = new THREE.BufferGeometry();
         g.setAttribute("position", new THREE.Float32BufferAttribute([].concat.apply([], fan), 3));
         g.computeVertexNormals();
-        group.add(new THREE.Mesh(g, material(sh.color, 0.35)));
+        var fill = new THREE.Mesh(g, material(sh.color, 0.35));
+        fill.userData.own = true;
+        group.add(fill);
       }
     }
     return group;
@@ -366,7 +374,12 @@
         W.arms[i][k].quaternion.set(at.q[1], at.q[2], at.q[3], at.q[0]);
       });
     });
-    W.shapes.children.slice().forEach(function (c) { W.shapes.remove(c); });
+    // The last frame's shapes go, with the polygon fills' own geometries (the rods, dots and
+    // cones share the unit ones).
+    W.shapes.children.slice().forEach(function (c) {
+      c.traverse(function (o) { if (o.userData.own) { o.geometry.dispose(); } });
+      W.shapes.remove(c);
+    });
     (s.shapes || []).concat(f ? f.shapes || [] : []).forEach(function (sh) { W.shapes.add(webglShape(sh)); });
     var c = camera();
     W.camera.aspect = w / h;
