@@ -335,7 +335,7 @@ pub enum ConstrainedSolver {
 /// `(status, x, iterations, |f|, |c|, history, iterates)` of either constrained solver.
 type ConstrainedOutcome = (String, Vec<f64>, usize, f64, f64, Vec<(f64, f64)>, Vec<Vec<f64>>);
 
-fn run_constrained<P: cdts_solvers::Constrained>(
+pub(crate) fn run_constrained<P: cdts_solvers::Constrained>(
     problem: &mut P,
     q0: &[f64],
     solver: &ConstrainedSolver,

@@ -83,14 +83,14 @@ fn run_named<B: ConformalBackend>(name: &str, plant: super::balance::PlantKind) 
     }
 }
 
-fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() -> Result<DualArm<A, B>, ExperimentError> {
+pub(crate) fn arms<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>() -> Result<DualArm<A, B>, ExperimentError> {
     Ok(two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled)?.with_backend::<B>())
 }
 
 /// Gauss-Newton with a small relative damping: the arms are redundant, so the Jacobians are rank
 /// deficient, and a vanishing damping would amplify rounding along the solution manifold (the
 /// DQ and CGA solves, whose normal equations agree to 1e-15, would then drift apart by 1e-5).
-fn gauss_newton() -> Options {
+pub(crate) fn gauss_newton() -> Options {
     Options {
         max_iterations: 200,
         residual_tolerance: 1e-12,
@@ -101,7 +101,7 @@ fn gauss_newton() -> Options {
 
 /// Gauss-Newton SQP with the joint limits as bounds (damped like [`gauss_newton`], for the same
 /// reason).
-fn constrained<E: F64Evaluator>(evaluator: &E) -> ConstrainedSolver {
+pub(crate) fn constrained<E: F64Evaluator>(evaluator: &E) -> ConstrainedSolver {
     ConstrainedSolver::Sqp(SqpOptions {
         max_iterations: 200,
         relative_damping: 1e-6,
@@ -115,7 +115,7 @@ fn constrained<E: F64Evaluator>(evaluator: &E) -> ConstrainedSolver {
 /// The augmented Lagrangian, for `reach-circle`: there the objective (keep the relative motor)
 /// fights the rank-deficient circle constraint, and SQP's merit line search stalls (measured: it
 /// ends 0.1 m off the circle after 200 iterations) where the penalty method converges.
-fn augmented_lagrangian<E: F64Evaluator>(evaluator: &E) -> ConstrainedSolver {
+pub(crate) fn augmented_lagrangian<E: F64Evaluator>(evaluator: &E) -> ConstrainedSolver {
     // The objective keeps a non-zero residual: stationarity, not a zero residual, ends each inner
     // solve. Levenberg-Marquardt inside: its adaptive damping copes with the penalty's growing
     // scale (Gauss-Newton with a damping relative to it took 1100 iterations, measured).
@@ -250,7 +250,7 @@ fn target_circle() -> (Vector3<f64>, Vector3<f64>, f64) {
 }
 
 /// Distance of a point to a circle (centre, unit normal, radius).
-fn circle_distance(p: &Vector3<f64>, center: &Vector3<f64>, normal: &Vector3<f64>, radius: f64) -> f64 {
+pub(crate) fn circle_distance(p: &Vector3<f64>, center: &Vector3<f64>, normal: &Vector3<f64>, radius: f64) -> f64 {
     let d = p - center;
     let along = d.dot(normal);
     let in_plane = (d - normal * along).norm();

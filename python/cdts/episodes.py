@@ -3,13 +3,17 @@ seed gives the same row on any worker, its timing fields aside), run single-thre
 
 ``balance_plate(seed, pushes, algebra, backend)`` is the Rust ``balance-plate`` experiment's own
 loop (the welded plant at 1 kHz, the MPC at 100 Hz) under ``pushes``, not a re-write in Python;
-``random_pushes(seed, magnitude)`` draws the pushes of a seed."""
+``random_pushes(seed, magnitude)`` draws the pushes of a seed.
+
+``ik_basin(seed, task, formulation, algebra, backend, spread)`` solves one of the paper's
+inverse-kinematics tasks by the experiments' own formulation and solver from the start and towards
+the target ``random_ik_problem(seed, task, spread)`` draws; ``FORMULATIONS`` lists them."""
 
 import json
 
 import numpy as np
 
-from ._cdts import balance_plate_episode
+from ._cdts import Chain, balance_plate_episode, ik_basin_episode, ik_formulations, ready_configuration
 
 #: The bodies a push may act on, by their MuJoCo names (the plate, and every link of either arm).
 BODIES = ["plate"] + [f"a{arm}_panda_link{link}" for arm in (1, 2) for link in range(1, 8)]
@@ -42,3 +46,63 @@ def balance_plate(seed, pushes, algebra="cga", backend="native"):
     input is a ``ValueError``."""
     outcome = json.loads(balance_plate_episode(pushes, algebra, backend))
     return {"seed": int(seed), "algebra": algebra, "backend": backend, **outcome}
+
+
+#: Every ``ik-basin`` formulation, as ``(task, formulation, algebra)``: ``point-pair`` is the
+#: cooperative point pair (CGA's own), ``lines`` the end effectors' lines, ``axis-constraint`` the
+#: absolute axis as a constraint, ``individual`` per-arm residuals stacked.
+FORMULATIONS = [tuple(f) for f in ik_formulations()]
+
+#: The tasks of ``ik-basin``, in the paper's order.
+TASKS = list(dict.fromkeys(task for task, _, _ in FORMULATIONS))
+
+#: How far inside the built-in Panda's joint limits starts are drawn (rad).
+_MARGIN = 0.05
+_PANDA = Chain.panda()
+_LOWER, _UPPER = np.tile(_PANDA.lower, 2), np.tile(_PANDA.upper, 2)
+
+
+def _unit(v):
+    return [float(x) for x in v / np.linalg.norm(v)]
+
+
+def random_ik_problem(seed, task, spread):
+    """The start and target of ``task`` for ``seed``: ``{"q0": [14 values], "target": {...}}``.
+    The start is the ready configuration with every joint moved by a uniform draw in
+    ``[-spread, spread]`` rad, kept ``0.05`` rad inside the joint limits; the target is drawn
+    around the experiment's own (``reach-point``: ``point``; ``reach-circle``: ``center``,
+    ``normal``, ``radius``; ``align-axes``: none; ``absolute-axis``: ``raise``; ``reach-plane``:
+    ``normal``, ``offset``). The same seed gives the same problem on any machine."""
+    if task not in TASKS:
+        raise ValueError(f"unknown task {task!r}: expected one of {TASKS}")
+    if not (np.isfinite(spread) and 0.0 <= spread <= 2 * np.pi):
+        raise ValueError(f"spread: {spread} is not in [0, 2 pi] rad")
+    rng = np.random.default_rng([int(seed), TASKS.index(task)])
+    q0 = np.clip(np.array(ready_configuration()) + rng.uniform(-spread, spread, 14), _LOWER + _MARGIN, _UPPER - _MARGIN)
+    u = lambda low, high: rng.uniform(low, high)  # noqa: E731
+    if task == "reach-point":
+        target = {"point": [0.45 + u(-0.1, 0.1), u(-0.35, 0.35), 0.34 + u(-0.1, 0.1)]}
+    elif task == "reach-circle":
+        center = [0.45 + u(-0.05, 0.05), u(-0.05, 0.05), 0.42 + u(-0.05, 0.05)]
+        target = {"center": center, "normal": _unit(np.array([1.0, 0, 0]) + rng.normal(0, 0.2, 3)), "radius": u(0.2, 0.35)}
+    elif task == "align-axes":
+        target = {}
+    elif task == "absolute-axis":
+        target = {"raise": [u(-0.05, 0.05), u(-0.05, 0.05), u(0.05, 0.2)]}
+    else:
+        normal = _unit(np.array([-0.35, 0, 1.0]) + rng.normal(0, 0.2, 3))
+        point = np.array([0.45, 0.0, 0.3]) + rng.uniform(-0.05, 0.05, 3)
+        target = {"normal": normal, "offset": float(np.dot(normal, point))}
+    return {"q0": [float(x) for x in q0], "target": target}
+
+
+def ik_basin(seed, task, formulation, algebra="cga", backend="native", spread=0.5):
+    """One ``ik-basin`` episode as a dict: ``seed``, ``task``, ``formulation``, ``algebra``,
+    ``backend``, ``spread``, and the outcome (``converged``: the task's own error, measured by
+    forward kinematics apart from the solver, at most 1e-6; ``status``, ``iterations``,
+    ``residual_norm``, ``constraint_norm``, ``task_error``, and the timing field ``solve_us``).
+    Bad input is a ``ValueError``."""
+    problem = random_ik_problem(seed, task, spread)
+    outcome = json.loads(ik_basin_episode(task, formulation, algebra, problem["q0"], problem["target"], backend))
+    row = {"seed": int(seed), "task": task, "formulation": formulation, "algebra": algebra, "backend": backend}
+    return {**row, "spread": float(spread), **outcome}

@@ -1,9 +1,12 @@
-//! `cdts.episodes`: one `balance-plate` episode under given pushes, the Rust experiment's own loop
+//! `cdts.episodes`: one `balance-plate` episode under given pushes, the Rust experiment's own loop,
+//! and one `ik-basin` episode, the experiments' own formulations and solvers
 //! (`cdts_experiments::episodes`), for research sweeps (`python -m cdts.sweep`).
 
-use crate::convert::value_error;
+use crate::convert::{value_error, vector};
 use crate::options::parse_backend;
 use cdts_experiments::balance::{Push, PushedBody, DURATION};
+use cdts_experiments::episodes::{IkTarget, FORMULATIONS};
+use nalgebra::Vector3;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -67,4 +70,87 @@ pub fn balance_plate_episode(
         .detach(|| cdts_experiments::episodes::balance_plate(&algebra, backend, &pushes))
         .map_err(|e| value_error(e.to_string()))?;
     serde_json::to_string(&outcome).map_err(|e| value_error(e.to_string()))
+}
+
+/// Every `ik-basin` formulation: `(task, formulation, algebra)`.
+#[pyfunction]
+pub fn ik_formulations() -> Vec<(&'static str, &'static str, &'static str)> {
+    FORMULATIONS.iter().map(|f| (f.task, f.name, f.algebra)).collect()
+}
+
+/// A finite 3-vector from `target[name]`.
+fn point(target: &Bound<'_, PyDict>, name: &str) -> PyResult<Vector3<f64>> {
+    let item = target.get_item(name)?.ok_or_else(|| value_error(format!("target: no \"{name}\"")))?;
+    let v: [f64; 3] = item.extract().map_err(|_| value_error(format!("target.{name}: expected 3 numbers")))?;
+    if !v.iter().all(|x| x.is_finite() && x.abs() <= 1e3) {
+        return Err(value_error(format!("target.{name}: {v:?} is not finite or beyond 1 km")));
+    }
+    Ok(Vector3::from(v))
+}
+
+/// A unit 3-vector from `target[name]`, normalised.
+fn direction(target: &Bound<'_, PyDict>, name: &str) -> PyResult<Vector3<f64>> {
+    let v = point(target, name)?;
+    v.try_normalize(1e-9).ok_or_else(|| value_error(format!("target.{name}: a direction cannot be zero")))
+}
+
+/// A finite number from `target[name]`, at least `low`.
+fn number(target: &Bound<'_, PyDict>, name: &str, low: f64) -> PyResult<f64> {
+    let item = target.get_item(name)?.ok_or_else(|| value_error(format!("target: no \"{name}\"")))?;
+    let x: f64 = item.extract().map_err(|_| value_error(format!("target.{name}: expected a number")))?;
+    if !(x.is_finite() && x >= low && x <= 1e3) {
+        return Err(value_error(format!("target.{name}: {x} is not a finite number in [{low}, 1e3]")));
+    }
+    Ok(x)
+}
+
+/// The target of `task` from its dict (see `cdts.episodes.random_ik_problem`).
+fn ik_target(task: &str, target: &Bound<'_, PyDict>) -> PyResult<IkTarget> {
+    Ok(match task {
+        "reach-point" => IkTarget::ReachPoint { point: point(target, "point")? },
+        "reach-circle" => IkTarget::ReachCircle {
+            center: point(target, "center")?,
+            normal: direction(target, "normal")?,
+            radius: number(target, "radius", 1e-3)?,
+        },
+        "align-axes" => IkTarget::AlignAxes,
+        "absolute-axis" => IkTarget::AbsoluteAxis { raise: point(target, "raise")? },
+        "reach-plane" => {
+            IkTarget::ReachPlane { normal: direction(target, "normal")?, offset: number(target, "offset", -1e3)? }
+        }
+        other => {
+            let tasks: Vec<&str> = FORMULATIONS.iter().map(|f| f.task).collect();
+            return Err(value_error(format!("unknown task {other:?}: expected one of {tasks:?}")));
+        }
+    })
+}
+
+/// One `ik-basin` episode: `formulation` of `task` in `algebra` on `backend`, from `q0` (14 joint
+/// values) towards `target` (a dict, by task): the outcome as JSON text.
+#[pyfunction]
+#[pyo3(signature = (task, formulation, algebra, q0, target, backend = "native"))]
+pub fn ik_basin_episode(
+    py: Python<'_>,
+    task: &str,
+    formulation: &str,
+    algebra: &str,
+    q0: &Bound<'_, PyAny>,
+    target: &Bound<'_, PyAny>,
+    backend: &str,
+) -> PyResult<String> {
+    let target = target.cast::<PyDict>().map_err(|_| value_error("target: expected a dict"))?;
+    let target = ik_target(task, target)?;
+    let q0 = vector(q0, "q0")?;
+    let backend = parse_backend(backend)?;
+    let (formulation, algebra) = (formulation.to_string(), algebra.to_string());
+    let outcome = py
+        .detach(|| cdts_experiments::episodes::ik_basin(&formulation, &algebra, backend, &target, &q0))
+        .map_err(|e| value_error(e.to_string()))?;
+    serde_json::to_string(&outcome).map_err(|e| value_error(e.to_string()))
+}
+
+/// The workcell's start: both arms in the Panda's ready configuration (14 values).
+#[pyfunction]
+pub fn ready_configuration() -> Vec<f64> {
+    cdts_core::workcell::ready_configuration().to_vec()
 }

@@ -1,7 +1,6 @@
-//! Episodes of the research sweeps: one `balance-plate` run under given pushes, the experiment's
-//! own loop ([`crate::balance`]: the welded plant at 1 kHz, the MPC at 100 Hz), summarised by its
-//! outcome against the experiment's bounds. A pure function of its arguments: the same pushes
-//! give the same outcome, bit for bit, timing fields aside.
+//! The `balance-plate` episode: one run under given pushes, the experiment's own loop
+//! ([`crate::balance`]: the welded plant at 1 kHz, the MPC at 100 Hz), summarised by its outcome
+//! against the experiment's bounds.
 
 use crate::balance::{
     cga_phases, dq_phases, motor_phases, run, PlantKind, Push, TimeSeries, HEIGHT_LOSS_M, HEIGHT_RECOVERED_M, LIFT,
