@@ -6,6 +6,7 @@
 use crate::arm::{AnyArms, DualArm};
 use crate::convert::{value_error, vector};
 use crate::instances::{for_each_instance, for_each_pair, instance_enum};
+use crate::pickling::{reduce_with, Reduced};
 use crate::tasks::{stack, weighted, Task, TaskBuilder};
 use cdts_conformal::ConformalState;
 use cdts_core::space::CdtsState;
@@ -267,8 +268,20 @@ instance_enum! {
 struct Control {
     mpc: cdts_solvers::Mpc,
     stacks: AnyStacks,
+    /// The stage and terminal tasks the stacks were built from (for pickling).
+    tasks: (Weighted, Weighted),
     report: Option<(String, usize, f64)>,
 }
+
+/// Tasks with their weights.
+type Weighted = Vec<(Task, f64)>;
+
+/// An `Mpc`'s warm start as its pickle carries it: one control per step of the horizon.
+type WarmStart = Option<Vec<Vec<f64>>>;
+
+/// The settings an `Mpc` was made with, as its pickle carries them: `(horizon, dt,
+/// velocity_weight, terminal_velocity_weight, control_weight, bound, iterations, max_rows)`.
+type MpcSettings = (usize, f64, f64, f64, f64, f64, usize, Option<usize>);
 
 /// Model-predictive control over the joint-space double integrator `x = [q; v]`, `u` the joint
 /// accelerations (paper eq. 26): each `step(x)` runs warm-started iLQR over `horizon` steps of
@@ -282,6 +295,8 @@ pub struct Mpc {
     velocity_weight: f64,
     terminal_velocity_weight: f64,
     rows: usize,
+    /// `(control_weight, bound, iterations)` as given (for pickling).
+    given: (f64, f64, usize),
     control: Mutex<Control>,
 }
 
@@ -370,6 +385,7 @@ impl Mpc {
         let terminal = terminal.map(|t| weighted(t, "terminal")).transpose()?.unwrap_or_else(|| stage.clone());
         let a = arm.get();
         let (stacks, m) = stacks(a, &stage, &terminal)?;
+        let tasks = (stage, terminal);
         let n = a.input_len();
         let rows = max_rows.unwrap_or(m).max(m) + n;
         let bytes = cdts_solvers::Ilqr::workspace_bytes(2 * n, n, horizon, rows);
@@ -398,8 +414,47 @@ impl Mpc {
             velocity_weight,
             terminal_velocity_weight,
             rows,
-            control: Mutex::new(Control { mpc, stacks, report: None }),
+            given: (control_weight, bound, iterations),
+            control: Mutex::new(Control { mpc, stacks, tasks, report: None }),
         })
+    }
+
+    /// Pickles as what it was made from, its current tasks, and its warm start: an unpickled
+    /// `Mpc` steps on bit for bit as the original would.
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> Reduced<'py, (Py<DualArm>, Weighted, Weighted, MpcSettings, WarmStart)> {
+        let guard = self.control.lock().map_err(|_| value_error("a previous step panicked"))?;
+        let (control_weight, bound, iterations) = self.given;
+        // The rows it was made for, not those of its current tasks (a phase may have fewer).
+        let max_rows = Some(self.rows - self.arm.bind(py).get().input_len());
+        let settings = (self.horizon, self.dt, self.velocity_weight, self.terminal_velocity_weight);
+        let settings = (settings.0, settings.1, settings.2, settings.3, control_weight, bound, iterations, max_rows);
+        let warm = guard.mpc.warm_start().map(|us| us.iter().map(|u| u.iter().copied().collect()).collect());
+        let (stage, terminal) = guard.tasks.clone();
+        reduce_with(py, "Mpc", "_unpickle", (self.arm.clone_ref(py), stage, terminal, settings, warm))
+    }
+
+    /// The controller a pickle carried ([`Mpc::__reduce__`]).
+    #[staticmethod]
+    fn _unpickle(
+        arm: Bound<'_, DualArm>,
+        stage: &Bound<'_, PyAny>,
+        terminal: &Bound<'_, PyAny>,
+        settings: MpcSettings,
+        warm: WarmStart,
+    ) -> PyResult<Self> {
+        let (horizon, dt, vw, tvw, cw, bound, iterations, max_rows) = settings;
+        let mpc = Mpc::new(arm, stage, Some(terminal), horizon, dt, vw, tvw, cw, bound, iterations, max_rows)?;
+        if let Some(warm) = warm {
+            let controls: Vec<DVector<f64>> = warm.into_iter().map(DVector::from_vec).collect();
+            let mut guard = mpc.control.lock().map_err(|_| value_error("a previous step panicked"))?;
+            if !controls.iter().all(|u| u.iter().all(|v| v.is_finite())) || !guard.mpc.set_warm_start(&controls) {
+                return Err(value_error(format!("warm start: expected {horizon} finite controls of the arm's size")));
+            }
+        }
+        Ok(mpc)
     }
 
     /// Replaces the tasks (a phase change); their rows must fit `max_rows` given at construction.
@@ -415,7 +470,8 @@ impl Mpc {
                 self.rows - arm.input_len()
             )));
         }
-        self.control.lock().map_err(|_| value_error("a previous step panicked"))?.stacks = stacks;
+        let mut guard = self.control.lock().map_err(|_| value_error("a previous step panicked"))?;
+        (guard.stacks, guard.tasks) = (stacks, (stage, terminal));
         Ok(())
     }
 

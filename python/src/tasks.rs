@@ -7,6 +7,7 @@ use cdts_core::robot::LENGTH_LIMIT;
 use cdts_core::tasks::{MotorSource, TaskStack};
 use nalgebra::Vector3;
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 
 pub use cdts_api::tasks::TaskBuilder;
 /// What a task is, in plain data: the catalogue's, built per algebra by its `TaskBuilder`.
@@ -165,6 +166,44 @@ impl Task {
 
     fn __repr__(&self) -> String {
         format!("cdts.Task({:?})", self.spec)
+    }
+
+    /// Pickles as the constructor call that made it, with the numbers it kept (so that an
+    /// unpickled task passed the same checks).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let v = |x: &Vector3<f64>| [x.x, x.y, x.z];
+        let (name, args) = match &self.spec {
+            Spec::ReachMotor { source, motor } => ("reach_motor", (source.name(), motor.clone()).into_pyobject(py)?),
+            Spec::ReachPose { source, rotation: r, translation: t } => {
+                let pose = (v(t), [r.w, r.i, r.j, r.k]);
+                ("reach_pose", (source.name(), pose, "wxyz").into_pyobject(py)?)
+            }
+            Spec::Position { source, target } => ("position", (source.name(), v(target)).into_pyobject(py)?),
+            Spec::Distance(d) => ("distance", (*d,).into_pyobject(py)?),
+            Spec::PointOnPlane { source, normal, offset } => {
+                ("point_on_plane", (source.name(), v(normal), *offset).into_pyobject(py)?)
+            }
+            Spec::PointOnSphere { source, center, radius } => {
+                ("point_on_sphere", (source.name(), v(center), *radius).into_pyobject(py)?)
+            }
+            Spec::LineAlignment { lines: [(p1, d1), (p2, d2)] } => {
+                ("line_alignment", ((v(p1), v(d1)), (v(p2), v(d2))).into_pyobject(py)?)
+            }
+            Spec::AbsoluteAxis(axis) => ("absolute_axis", (v(axis),).into_pyobject(py)?),
+            Spec::CooperativePoint(p) => ("cooperative_point", (v(p),).into_pyobject(py)?),
+            Spec::PointPairInCircle { center, normal, radius } => {
+                ("point_pair_in_circle", (v(center), v(normal), *radius).into_pyobject(py)?)
+            }
+            Spec::PointPairInSphere { center, radius } => {
+                ("point_pair_in_sphere", (v(center), *radius).into_pyobject(py)?)
+            }
+            Spec::PointPairInPlane { .. } => {
+                return Err(value_error("a point-pair-in-plane task has no Python constructor to pickle by"))
+            }
+            Spec::JointTarget(q0) => ("joint_target", (q0.clone(),).into_pyobject(py)?),
+            Spec::JointLimits { lower, upper } => ("joint_limits", (lower.clone(), upper.clone()).into_pyobject(py)?),
+        };
+        crate::pickling::reduce_with(py, "Task", name, args)
     }
 }
 

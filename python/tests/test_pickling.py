@@ -1,6 +1,7 @@
-"""Objects that travel: `Chain`, `DualArm` and `Dynamics` pickle (so they work with Ray, Dask and
-`multiprocessing` alike), carrying the URDF's text rather than its path, and evaluate bit for
-bit as the originals do after the round trip, also where the file is gone."""
+"""Objects that travel: `Chain`, `DualArm`, `Dynamics`, `Task` and `Mpc` pickle (so they work with
+Ray, Dask and `multiprocessing` alike), carrying the URDF's text rather than its path (and an
+`Mpc` its tasks and warm start), and evaluate bit for bit as the originals do after the round
+trip, also where the file is gone."""
 
 import copy
 import os
@@ -84,3 +85,68 @@ def test_a_broken_state_is_refused_with_a_message():
         cdts.Chain._unpickle((urdf, "no_such_link", root, locked, base), "cga", "native")
     with pytest.raises(ValueError):
         cdts.Chain._unpickle((urdf, ee_frame, root, locked, base), "quaternions", "native")
+
+
+def every_task(arm):
+    q0 = np.zeros(arm.dof)
+    return [
+        cdts.Task.reach_motor("Mr", arm.evaluate(Q14).Mr),
+        cdts.Task.reach_pose("M1", BASES[0]),
+        cdts.Task.position("Ma", [0.4, 0.1, 0.3]),
+        cdts.Task.distance(0.3),
+        cdts.Task.point_on_plane("M2", [0.1, 0.2, 1.0], 0.2),
+        cdts.Task.line_alignment(([0, 0, 0], [1, 0, 0]), ([0, 0.1, 0], [0, 1, 0])),
+        cdts.Task.absolute_axis([0, 0, 1]),
+        cdts.Task.joint_target(q0 + 0.1),
+        cdts.Task.joint_limits(q0 - 0.5, q0 + 0.5),
+    ] + ([cdts.Task.cooperative_point([0.45, 0.3, 0.3]),
+          cdts.Task.point_pair_in_circle([0.45, 0, 0.4], [1, 0, 0], 0.3),
+          cdts.Task.point_pair_in_sphere([0.45, 0, 0.4], 0.3),
+          cdts.Task.point_on_sphere("M1", [0.45, 0, 0.4], 0.3)] if arm.algebra == "cga" else [])
+
+
+@pytest.mark.parametrize("algebra", ["cga", "dq", "pga"])
+def test_every_task_round_trips_to_the_same_residual_bit_for_bit(algebra):
+    arm = cdts.DualArm.panda(algebra=algebra)
+    tasks = every_task(arm)
+    back = pickle.loads(pickle.dumps(tasks))
+    assert [repr(t) for t in back] == [repr(t) for t in tasks]
+    r, j = cdts.residual(arm, tasks, Q14)
+    rb, jb = cdts.residual(arm, back, Q14)
+    same(r, rb)
+    same(j, jb)
+
+
+def test_an_mpc_carries_its_tasks_and_warm_start_and_steps_on_bit_for_bit():
+    arm = cdts.DualArm.panda(algebra="dq", backend="canonical")
+    stage = [(cdts.Task.position("Ma", [0.45, 0.0, 0.45]), 2.0), cdts.Task.distance(0.35)]
+    mpc = cdts.Mpc(arm, stage, terminal=[cdts.Task.distance(0.35)], horizon=6, dt=0.02, iterations=1,
+                   control_weight=2e-3, bound=9.0)
+    x = np.concatenate([Q14 * 0.3, np.zeros(14)])
+    for _ in range(3):
+        mpc.step(x)
+    mpc.set_tasks([cdts.Task.position("Ma", [0.45, 0.05, 0.5])])
+    back = pickle.loads(pickle.dumps(mpc))
+    cold = pickle.loads(pickle.dumps(cdts.Mpc(arm, [cdts.Task.position("Ma", [0.45, 0.05, 0.5])], horizon=6,
+                                              dt=0.02, iterations=1, control_weight=2e-3, bound=9.0)))
+    assert repr(back) == repr(mpc) and back.report is None
+    first = []
+    for _ in range(3):
+        u, ub, uc = mpc.step(x), back.step(x), cold.step(x)
+        same(u, ub)
+        assert mpc.report == back.report
+        first = first or [u, uc]
+    # A controller without the warm start (the same tasks and settings) steps elsewhere.
+    assert np.abs(first[0] - first[1]).max() > 1e-6, first
+
+
+def test_a_broken_mpc_state_is_a_value_error():
+    arm = cdts.DualArm.panda(algebra="cga")
+    tasks = [cdts.Task.distance(0.3)]
+    settings = (4, 0.01, 0.1, 0.3, 1e-3, 15.0, 2, None)
+    with pytest.raises(ValueError, match="warm start"):
+        cdts.Mpc._unpickle(arm, tasks, tasks, settings, [[0.0] * 14] * 3)
+    with pytest.raises(ValueError, match="warm start"):
+        cdts.Mpc._unpickle(arm, tasks, tasks, settings, [[float("nan")] * 14] * 4)
+    with pytest.raises(ValueError, match="horizon"):
+        cdts.Mpc._unpickle(arm, tasks, tasks, (0,) + settings[1:], None)

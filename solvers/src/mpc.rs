@@ -25,6 +25,25 @@ impl Mpc {
         &self.solver
     }
 
+    /// The warm start the next step begins from: the last solve's controls (`None` before the
+    /// first step or after [`Mpc::reset`]).
+    pub fn warm_start(&self) -> Option<&[DVector<f64>]> {
+        self.warm.then(|| self.solver.controls())
+    }
+
+    /// Takes `controls` (one per step of the horizon, each of the controls' size) as the warm
+    /// start, as if the last solve had ended with them: how a controller carried elsewhere
+    /// resumes. `false` (and nothing changed) if their number or sizes do not fit.
+    pub fn set_warm_start(&mut self, controls: &[DVector<f64>]) -> bool {
+        let own = self.solver.controls();
+        if controls.len() != own.len() || controls.iter().zip(own).any(|(a, b)| a.len() != b.len()) {
+            return false;
+        }
+        self.solver.set_controls(controls);
+        self.warm = true;
+        true
+    }
+
     /// Forgets the warm start (the next step starts from zero controls).
     pub fn reset(&mut self) {
         self.warm = false;

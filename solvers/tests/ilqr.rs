@@ -176,3 +176,33 @@ fn mpc_tracks_with_warm_starts() {
     }
     assert!((x[0] - 0.3).abs() < 1e-3 && (x[1] + 0.2).abs() < 1e-3, "{x}");
 }
+
+#[test]
+fn a_warm_start_carried_to_another_controller_resumes_it_bit_for_bit() {
+    let di = DoubleIntegrator { dof: 2, dt: 0.01 };
+    let w = DMatrix::from_fn(2, 4, |i, j| if i == j { 10.0 } else { 0.0 });
+    let mut cost = Tracking { w, reference: DVector::from_vec(vec![0.3, -0.2, 0.0, 0.0]), n: 10 };
+    let options = IlqrOptions { max_iterations: 2, control_weight: vec![1e-3; 2], ..IlqrOptions::default() };
+    let mut a = Mpc::new(4, 2, 10, 2, options.clone());
+    assert!(a.warm_start().is_none());
+    let x = DVector::from_vec(vec![0.05, 0.02, 0.1, -0.1]);
+    let mut u = DVector::zeros(2);
+    for _ in 0..5 {
+        a.step(&di, &mut cost, &x, &mut u);
+    }
+    let warm: Vec<DVector<f64>> = a.warm_start().expect("warm after a step").to_vec();
+    let (mut b, mut cold) = (Mpc::new(4, 2, 10, 2, options.clone()), Mpc::new(4, 2, 10, 2, options));
+    assert!(
+        !b.set_warm_start(&warm[1..]) && !b.set_warm_start(&vec![DVector::zeros(3); 10]) && b.warm_start().is_none()
+    );
+    assert!(b.set_warm_start(&warm));
+    let (mut ua, mut ub, mut uc) = (DVector::zeros(2), DVector::zeros(2), DVector::zeros(2));
+    let ra = a.step(&di, &mut cost, &x, &mut ua);
+    let rb = b.step(&di, &mut cost, &x, &mut ub);
+    let rc = cold.step(&di, &mut cost, &x, &mut uc);
+    assert_eq!((ua, ra.clone()), (ub, rb));
+    // From zero controls the first rollout costs more: the warm start is what was carried.
+    assert!(rc.initial_cost > ra.initial_cost * 1.01, "{rc:?} {ra:?}");
+    b.reset();
+    assert!(b.warm_start().is_none());
+}
