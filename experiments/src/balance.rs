@@ -180,7 +180,7 @@ pub fn pushes() -> Vec<Push> {
 }
 
 /// The time series of one run.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Default, Serialize)]
 pub struct TimeSeries {
     /// `"cga"` or `"dq"`.
     pub algebra: String,

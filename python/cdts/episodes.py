@@ -2,7 +2,8 @@
 seed gives the same row on any worker, its timing fields aside), run single-threaded.
 
 ``balance_plate(seed, pushes, algebra, backend)`` is the Rust ``balance-plate`` experiment's own
-loop (the welded plant at 1 kHz, the MPC at 100 Hz) under ``pushes``, not a re-write in Python;
+loop (the welded plant at 1 kHz, the MPC at 100 Hz) under ``pushes``, not a re-write in Python
+(``plant="mujoco"``: the same controller on MuJoCo's welded plate, judged by the same rule);
 ``random_pushes(seed, magnitude)`` draws the pushes of a seed.
 
 ``ik_basin(seed, task, formulation, algebra, backend, spread)`` solves one of the paper's
@@ -13,7 +14,12 @@ import json
 
 import numpy as np
 
-from ._cdts import Chain, balance_plate_episode, ik_basin_episode, ik_formulations, ready_configuration
+from ._cdts import (Chain, balance_outcome, balance_plate_episode, balance_pushes, ik_basin_episode, ik_formulations,
+                    ready_configuration)
+
+#: The plants a balance-plate episode runs on: the Rust closed chain, or MuJoCo (``mujoco``
+#: installed).
+PLANTS = ("rust", "mujoco")
 
 #: The bodies a push may act on, by their MuJoCo names (the plate, and every link of either arm).
 BODIES = ["plate"] + [f"a{arm}_panda_link{link}" for arm in (1, 2) for link in range(1, 8)]
@@ -37,15 +43,48 @@ def random_pushes(seed, magnitude, count=1):
     return pushes
 
 
-def balance_plate(seed, pushes, algebra="cga", backend="native"):
+def balance_plate(seed, pushes, algebra="cga", backend="native", plant="rust"):
     """One ``balance-plate`` episode under ``pushes`` (a list of ``{"time", "body", "force"}``) as
-    a dict: ``seed``, ``algebra``, ``backend``, and the outcome (``success``, ``max_tilt_deg``,
-    ``max_grasp_drift_m``, ``max_grasp_turn_deg``, ``max_height_loss_m``, ``recovery_s``,
-    ``failed_steps``, ``failure``, and the timing fields ``step_us_median``, ``step_us_max``).
-    A simulation that fails is a row with ``success`` false and ``failure`` saying why; bad
-    input is a ``ValueError``."""
-    outcome = json.loads(balance_plate_episode(pushes, algebra, backend))
-    return {"seed": int(seed), "algebra": algebra, "backend": backend, **outcome}
+    a dict: ``seed``, ``algebra``, ``backend``, ``plant``, and the outcome (``success``,
+    ``max_tilt_deg``, ``max_grasp_drift_m``, ``max_grasp_turn_deg``, ``max_height_loss_m``,
+    ``recovery_s``, ``failed_steps``, ``failure``, and the timing fields ``step_us_median``,
+    ``step_us_max``). ``plant="rust"`` is the Rust experiment's loop; ``plant="mujoco"`` the same
+    controller on MuJoCo's welded plate (``cdts.balance_scenario``), its outcome judged by the
+    Rust episode's own rule and bounds. A simulation that fails is a row with ``success`` false
+    and ``failure`` saying why; bad input is a ``ValueError``."""
+    if plant == "rust":
+        outcome = json.loads(balance_plate_episode(pushes, algebra, backend))
+    elif plant == "mujoco":
+        outcome = _mujoco_outcome(pushes, algebra, backend)
+    else:
+        raise ValueError(f"unknown plant {plant!r}: expected one of {PLANTS}")
+    return {"seed": int(seed), "algebra": algebra, "backend": backend, "plant": plant, **outcome}
+
+
+def _failed(reason):
+    """The row of a simulation that stopped: as the Rust episode writes one."""
+    measures = ["max_tilt_deg", "max_grasp_drift_m", "max_grasp_turn_deg", "max_height_loss_m", "recovery_s",
+                "step_us_median", "step_us_max"]
+    return {"failure": reason, **{m: None for m in measures}, "success": False, "failed_steps": 0}
+
+
+def _mujoco_outcome(pushes, algebra, backend):
+    from . import balance_scenario
+
+    if algebra not in ("cga", "dq", "pga"):
+        raise ValueError(f"unknown algebra {algebra!r}: expected \"cga\", \"dq\" or \"pga\"")
+    checked = [{"time": t, "body": b, "force": list(f), "duration": d} for t, b, f, d in balance_pushes(pushes)]
+    try:
+        s = balance_scenario.simulate(algebra, np.array(ready_configuration()), checked, backend, frames=False)[0]
+    except ValueError as e:  # the MPC refuses a state that is no longer finite
+        if "backend" in str(e):
+            raise
+        return _failed(str(e))
+    if s["bad_qacc"]:
+        return _failed("MuJoCo reset the simulation: its accelerations left double precision")
+    series = {"time": s["time"], "tilt_deg": s["tilt_deg"], "height_m": s["height_m"], "status": s["status"],
+              "weld_position_m": s["hand_drift_m"], "weld_angle_deg": s["hand_turn_deg"], "solve_time_us": s["step_us"]}
+    return json.loads(balance_outcome(series, checked))
 
 
 #: Every ``ik-basin`` formulation, as ``(task, formulation, algebra)``: ``point-pair`` is the

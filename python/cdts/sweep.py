@@ -31,7 +31,7 @@ TIMING = ("step_us_median", "step_us_max", "solve_us", "episode_s")
 
 #: The parameters that name an episode, by kind: no two rows of a dataset share them.
 KEYS = {
-    "balance-plate": ("seed", "magnitude", "pushes", "algebra", "backend"),
+    "balance-plate": ("seed", "magnitude", "pushes", "plant", "algebra", "backend"),
     "ik-basin": ("seed", "spread", "task", "formulation", "algebra", "backend"),
 }
 
@@ -48,7 +48,7 @@ def _schema(kind):
     common = [("key", text), ("seed", i64), ("algebra", text), ("backend", text)]
     if kind == "balance-plate":
         columns = common + [
-            ("magnitude", f64), ("pushes", i64), ("push_list", text), ("success", flag), ("failure", text),
+            ("magnitude", f64), ("pushes", i64), ("plant", text), ("push_list", text), ("success", flag), ("failure", text),
             ("max_tilt_deg", f64), ("max_grasp_drift_m", f64), ("max_grasp_turn_deg", f64),
             ("max_height_loss_m", f64), ("recovery_s", f64), ("failed_steps", i64),
             ("step_us_median", f64), ("step_us_max", f64), ("episode_s", f64),
@@ -76,7 +76,8 @@ def episode_specs(kind, args):
             for seed in seeds:
                 for algebra in args.algebras:
                     for backend in args.backends:
-                        spec = {"seed": seed, "magnitude": float(magnitude), "pushes": args.pushes}
+                        spec = {"seed": seed, "magnitude": float(magnitude), "pushes": args.pushes,
+                                "plant": args.plant}
                         specs.append({**spec, "algebra": algebra, "backend": backend})
     else:
         formulations = [f for f in episodes.FORMULATIONS if f[2] in args.algebras and f[0] in args.tasks]
@@ -94,7 +95,7 @@ def run_episode(kind, spec):
     start = time.perf_counter()
     if kind == "balance-plate":
         pushes = episodes.random_pushes(spec["seed"], spec["magnitude"], spec["pushes"])
-        row = episodes.balance_plate(spec["seed"], pushes, spec["algebra"], spec["backend"])
+        row = episodes.balance_plate(spec["seed"], pushes, spec["algebra"], spec["backend"], spec["plant"])
         row.update(magnitude=spec["magnitude"], pushes=spec["pushes"], push_list=json.dumps(pushes))
     else:
         row = episodes.ik_basin(spec["seed"], spec["task"], spec["formulation"], spec["algebra"], spec["backend"],
@@ -266,6 +267,8 @@ def parser():
     p.add_argument("--magnitudes", nargs="+", type=float, default=[40.0, 80.0, 120.0, 160.0],
                    help="push magnitudes (N), one level each")
     p.add_argument("--pushes", type=int, default=1, help="pushes per episode (default 1)")
+    p.add_argument("--plant", choices=episodes.PLANTS, default="rust",
+                   help="the Rust closed chain (default) or MuJoCo's welded plate (mujoco installed)")
     p = _sweep_parser(sub, "ik-basin", "the paper's IK tasks from random starts, every formulation")
     p.add_argument("--spreads", nargs="+", type=float, default=[0.3, 0.6, 1.0],
                    help="start spreads around the ready configuration (rad), one level each")

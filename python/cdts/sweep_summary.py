@@ -109,19 +109,19 @@ def _figure(cells, stats, panels, level_label, rate_label, path_stem):
 
 
 def _balance(rows, out):
-    cells, stats = _groups(rows, ("algebra", "backend"), "magnitude", "success")
-    lines = ["| algebra | backend | push (N) | episodes | succeeded | rate | 95 % interval | median max tilt (deg) "
-             "| median MPC step (µs) |", "|---|---|---|---|---|---|---|---|---|"]
+    cells, stats = _groups(rows, ("plant", "algebra", "backend"), "magnitude", "success")
+    lines = ["| plant | algebra | backend | push (N) | episodes | succeeded | rate | 95 % interval | median max tilt (deg) "
+             "| median MPC step (µs) |", "|---|---|---|---|---|---|---|---|---|---|"]
     for name in sorted(cells):
         for x in sorted(cells[name]):
             n, k, low, high = stats[name, x]
             rs = cells[name][x]
-            lines.append(f"| {name[0]} | {name[1]} | {x:g} | {n} | {k} | {k / n:.2f} | [{low:.2f}, {high:.2f}] | "
+            lines.append(f"| {' | '.join(name)} | {x:g} | {n} | {k} | {k / n:.2f} | [{low:.2f}, {high:.2f}] | "
                          f"{_fmt(_median([r['max_tilt_deg'] for r in rs]))} | "
                          f"{_fmt(_median([r['step_us_median'] for r in rs]))} |")
     _figure(cells, stats, lambda n: "balance-plate", "push magnitude (N)", "success rate (95 % Wilson interval)",
             os.path.join(out, "summary"))
-    return lines, _separations(stats, "push (N)"), _disagreements(rows, ["seed", "magnitude", "pushes"], [], "success")
+    return lines, _separations(stats, "push (N)"), _disagreements(rows, ["seed", "magnitude", "pushes"], ["plant"], "success")
 
 
 def _ik(rows, out):

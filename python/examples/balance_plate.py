@@ -21,7 +21,7 @@ import cdts
 from example_checks import failed_steps, report
 
 DT, PLANT_DT, DURATION, LIFT_END, LIFT = 0.01, 0.001, 7.0, 1.5, 0.2
-WEIGHTS = dict(lift=60.0, grasp=30.0, axis=30.0, distance=30.0, hold=30.0)
+from cdts.balance_scenario import WEIGHTS, grasp  # the Rust experiment's weights and grasp geometry
 # The Rust experiment's pushes on the double integrator (experiments/src/balance.rs, `pushes`):
 # at 2 s (arm 2's link 4 in the rigid-body plants), 3.5 s (arm 1's link 5) and 5 s (the plate),
 # each a displacement and a velocity impulse of [q1; q2].
@@ -40,14 +40,6 @@ PUSHES = [
 def ready():
     q = np.array([0.0, -np.pi / 4, 0.0, -3 * np.pi / 4, 0.0, np.pi / 2, np.pi / 4])
     return np.concatenate([q, q])
-
-
-def grasp(s):
-    """The grasp: each hand's line toward the other (in its own frame), and their distance."""
-    r1, p1, r2, p2 = s.T1[:3, :3], s.T1[:3, 3], s.T2[:3, :3], s.T2[:3, 3]
-    d = p2 - p1
-    u = d / np.linalg.norm(d)
-    return r1.T @ u, r2.T @ -u, float(np.linalg.norm(d))
 
 
 def metrics(s, g, z0):

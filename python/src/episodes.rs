@@ -48,6 +48,15 @@ fn push(item: &Bound<'_, PyAny>, k: usize) -> PyResult<Push> {
     Ok(Push::force(time, body(&name)?, force))
 }
 
+/// The pushes of a list of dicts, at most 100.
+fn pushes_of(pushes: &Bound<'_, PyAny>) -> PyResult<Vec<Push>> {
+    let list: Vec<Bound<'_, PyAny>> = pushes.extract().map_err(|_| value_error("pushes: expected a list of dicts"))?;
+    if list.len() > 100 {
+        return Err(value_error(format!("pushes: {} pushes, more than the 100 an episode takes", list.len())));
+    }
+    list.iter().enumerate().map(|(k, p)| push(p, k)).collect()
+}
+
 /// One `balance-plate` episode on the welded plant under `pushes` (a list of
 /// `{"time", "body", "force"}`), for `algebra` on `backend`: the outcome as JSON text.
 #[pyfunction]
@@ -58,11 +67,7 @@ pub fn balance_plate_episode(
     algebra: &str,
     backend: &str,
 ) -> PyResult<String> {
-    let list: Vec<Bound<'_, PyAny>> = pushes.extract().map_err(|_| value_error("pushes: expected a list of dicts"))?;
-    if list.len() > 100 {
-        return Err(value_error(format!("pushes: {} pushes, more than the 100 an episode takes", list.len())));
-    }
-    let pushes = list.iter().enumerate().map(|(k, p)| push(p, k)).collect::<PyResult<Vec<_>>>()?;
+    let pushes = pushes_of(pushes)?;
     let backend = parse_backend(backend)?;
     let algebra = algebra.to_string();
     // Seconds of simulation: let other Python threads run meanwhile.
@@ -153,4 +158,78 @@ pub fn ik_basin_episode(
 #[pyfunction]
 pub fn ready_configuration() -> Vec<f64> {
     cdts_core::workcell::ready_configuration().to_vec()
+}
+
+/// A series of `series` (a dict of lists) by its name: `len` finite-or-NaN numbers.
+fn column(series: &Bound<'_, PyDict>, name: &str, len: Option<usize>) -> PyResult<Vec<f64>> {
+    let item = series.get_item(name)?.ok_or_else(|| value_error(format!("series: no \"{name}\"")))?;
+    let values: Vec<f64> = item.extract().map_err(|_| value_error(format!("series.{name}: expected numbers")))?;
+    match len {
+        Some(n) if values.len() != n => {
+            Err(value_error(format!("series.{name}: {} values, the series has {n} steps", values.len())))
+        }
+        _ if values.len() > 1_000_000 => Err(value_error(format!("series.{name}: more than 10^6 steps"))),
+        _ => Ok(values),
+    }
+}
+
+/// The outcome of a `balance-plate` run simulated elsewhere (the MuJoCo plant) under `pushes`,
+/// judged by the Rust episode's own rule and bounds: `series` holds per control step `time`,
+/// `tilt_deg`, `height_m` (above the start), `weld_position_m` and `weld_angle_deg` (the hands'
+/// drift from their grasp), `solve_time_us` and `status` (the MPC's). The outcome as JSON text.
+#[pyfunction]
+pub fn balance_outcome(series: &Bound<'_, PyAny>, pushes: &Bound<'_, PyAny>) -> PyResult<String> {
+    let series = series.cast::<PyDict>().map_err(|_| value_error("series: expected a dict"))?;
+    let time = column(series, "time", None)?;
+    let n = Some(time.len());
+    let status: Vec<String> = series
+        .get_item("status")?
+        .ok_or_else(|| value_error("series: no \"status\""))?
+        .extract()
+        .map_err(|_| value_error("series.status: expected strings"))?;
+    if status.len() != time.len() {
+        return Err(value_error(format!(
+            "series.status: {} values, the series has {} steps",
+            status.len(),
+            time.len()
+        )));
+    }
+    let pushes = pushes_of(pushes)?;
+    let s = cdts_experiments::balance::TimeSeries {
+        tilt_deg: column(series, "tilt_deg", n)?,
+        height_m: column(series, "height_m", n)?,
+        weld_position_m: column(series, "weld_position_m", n)?,
+        weld_angle_deg: column(series, "weld_angle_deg", n)?,
+        solve_time_us: column(series, "solve_time_us", n)?,
+        status,
+        time,
+        ..Default::default()
+    };
+    serde_json::to_string(&cdts_experiments::episodes::outcome(&s, &pushes)).map_err(|e| value_error(e.to_string()))
+}
+
+/// The bounds an episode is judged by (`success`): `{name: value}`.
+#[pyfunction]
+pub fn balance_bounds() -> Vec<(&'static str, f64)> {
+    use cdts_experiments::balance as b;
+    vec![
+        ("tilt_deg", b::TILT_BOUND_DEG),
+        ("tilt_recovered_deg", b::TILT_RECOVERED_DEG),
+        ("height_loss_m", b::HEIGHT_LOSS_M),
+        ("height_recovered_m", b::HEIGHT_RECOVERED_M),
+        ("grasp_drift_m", b::WELD_DRIFT_M),
+        ("grasp_turn_deg", b::WELD_DRIFT_DEG),
+        ("recovery_s", cdts_experiments::episodes::RECOVERY_BOUND_S),
+        ("push_duration_s", b::PUSH_DURATION),
+    ]
+}
+
+/// A push as Python gets it back: `(time, body, force, duration)`.
+type PushTuple = (f64, String, [f64; 3], f64);
+
+/// The pushes of a list of dicts as an episode takes them, checked (bodies, times, forces) and
+/// with their duration: `[(time, body, force, duration)]`.
+#[pyfunction]
+pub fn balance_pushes(pushes: &Bound<'_, PyAny>) -> PyResult<Vec<PushTuple>> {
+    Ok(pushes_of(pushes)?.into_iter().map(|p| (p.time, p.body, p.force, p.duration)).collect())
 }

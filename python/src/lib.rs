@@ -138,6 +138,9 @@ fn _cdts(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(episodes::ik_basin_episode, m)?)?;
     m.add_function(wrap_pyfunction!(episodes::ik_formulations, m)?)?;
     m.add_function(wrap_pyfunction!(episodes::ready_configuration, m)?)?;
+    m.add_function(wrap_pyfunction!(episodes::balance_outcome, m)?)?;
+    m.add_function(wrap_pyfunction!(episodes::balance_bounds, m)?)?;
+    m.add_function(wrap_pyfunction!(episodes::balance_pushes, m)?)?;
     m.add_function(wrap_pyfunction!(schema, m)?)?;
     m.add_function(wrap_pyfunction!(urdf_tree, m)?)?;
     m.add_function(wrap_pyfunction!(cooperative::cooperative_evaluate, m)?)?;

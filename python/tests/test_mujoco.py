@@ -88,3 +88,28 @@ def test_a_wrong_inertia_is_seen(free_panda):
     d.qpos[:], d.qvel[:], d.qacc[:] = q, v, a
     mujoco.mj_inverse(heavier, d)
     assert relative(cdts.Dynamics.panda(base=BASE).rnea(q, v, a), d.qfrc_inverse) > 1e-6
+
+
+def test_the_scenario_on_mujoco_is_a_successful_episode_and_a_shove_a_failed_one():
+    from cdts import balance_scenario, episodes
+
+    scenario = [{k: p[k] for k in ("time", "body", "force")} for p in balance_scenario.PUSHES]
+    row = episodes.balance_plate(0, scenario, "dq", "native", plant="mujoco")
+    assert row["plant"] == "mujoco" and row["success"] and row["failure"] is None, row
+    bounds = balance_scenario.balance_bounds()
+    assert 0.01 < row["max_tilt_deg"] <= bounds["tilt_deg"] and row["max_grasp_drift_m"] <= bounds["grasp_drift_m"], row
+    assert row["recovery_s"] <= bounds["recovery_s"] and row["step_us_median"] > 0, row
+    shove = episodes.balance_plate(0, [{"time": 2.0, "body": "plate", "force": [0.0, 200.0, 0.0]}], "cga", "canonical",
+                                   plant="mujoco")
+    assert not shove["success"] and shove["max_tilt_deg"] > bounds["tilt_deg"], shove
+
+
+def test_bad_pushes_and_plants_are_refused_before_mujoco_runs():
+    from cdts import episodes
+
+    with pytest.raises(ValueError, match="body"):
+        episodes.balance_plate(0, [{"time": 2.0, "body": "a3_panda_link1", "force": [1, 0, 0]}], plant="mujoco")
+    with pytest.raises(ValueError, match="plant"):
+        episodes.balance_plate(0, [], plant="bullet")
+    with pytest.raises(ValueError, match="algebra"):
+        episodes.balance_plate(0, [], "quaternion", plant="mujoco")

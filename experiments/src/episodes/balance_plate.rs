@@ -12,6 +12,9 @@ use cdts_conformal::ConformalBackend;
 use cdts_core::workcell::ready_configuration;
 use serde::Serialize;
 
+/// The longest a successful episode takes to recover after its last push (s).
+pub const RECOVERY_BOUND_S: f64 = 1.0;
+
 /// The outcome of one `balance-plate` episode. An episode whose simulation fails (a push so hard
 /// that the torques leave double precision) is an outcome too: `failure` says why, `success` is
 /// false, and the measures it could not take are `None`.
@@ -100,7 +103,7 @@ pub fn outcome(s: &TimeSeries, pushes: &[Push]) -> BalanceOutcome {
         && max_grasp_drift_m <= WELD_DRIFT_M
         && max_grasp_turn_deg <= WELD_DRIFT_DEG
         && max_height_loss_m <= HEIGHT_LOSS_M
-        && recovery_s.is_some_and(|r| r <= 1.0)
+        && recovery_s.is_some_and(|r| r <= RECOVERY_BOUND_S)
         && failed_steps == 0;
     let mut times = s.solve_time_us.clone();
     times.sort_by(f64::total_cmp);

@@ -10,5 +10,5 @@
 mod balance_plate;
 mod ik_basin;
 
-pub use balance_plate::{balance_plate, outcome, BalanceOutcome};
+pub use balance_plate::{balance_plate, outcome, BalanceOutcome, RECOVERY_BOUND_S};
 pub use ik_basin::{ik_basin, Formulation, IkOutcome, IkTarget, CONVERGED, FORMULATIONS};
