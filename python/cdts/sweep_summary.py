@@ -85,8 +85,12 @@ def _figure(cells, stats, panels, level_label, rate_label, path_stem):
     plt.rcParams["svg.hashsalt"] = "cdts-sweep"
     names = sorted(cells)
     panel_names = sorted({panels(n) for n in names})
-    fig, axes = plt.subplots(1, len(panel_names), figsize=(5.2 * len(panel_names), 4.2), squeeze=False)
-    for ax, panel in zip(axes[0], panel_names):
+    cols = min(3, len(panel_names))
+    rows = math.ceil(len(panel_names) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols, 4.2 * rows), squeeze=False)
+    for ax in axes.flat[len(panel_names):]:
+        ax.set_visible(False)
+    for ax, panel in zip(axes.flat, panel_names):
         series = [n for n in names if panels(n) == panel]
         for i, name in enumerate(series):
             xs = sorted(cells[name])
