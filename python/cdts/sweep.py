@@ -38,6 +38,9 @@ KEYS = {
 #: Ray retries a task whose worker died this many times.
 RETRIES = 4
 
+#: The most episodes one sweep takes (its specs and keys are held in the driver's memory).
+MAX_EPISODES = 1_000_000
+
 _MANIFEST = "_sweep.json"
 
 
@@ -202,9 +205,15 @@ def _chunks(specs, size):
 def sweep(kind, args):
     """Runs the sweep; returns the process's exit status (0: every episode is in the dataset)."""
     parameters = {k: v for k, v in vars(args).items() if k not in ("command", "out", "address", "resume", "progress")}
-    data = Dataset(args.out, kind, parameters, args.resume)
+    try:
+        data = Dataset(args.out, kind, parameters, args.resume)
+    except (OSError, ValueError, KeyError) as e:  # pyarrow's errors are ValueErrors or OSErrors
+        raise SystemExit(f"--out {args.out}: {e}") from None
     todo = [s for s in episode_specs(kind, args) if episode_key(kind, s) not in data.keys]
-    ray = start_ray(args.address, args.workers)
+    try:
+        ray = start_ray(args.address, args.workers)
+    except (ConnectionError, RuntimeError, ValueError) as e:
+        raise SystemExit(f"Ray did not start{f' at --address {args.address}' if args.address else ''}: {e}") from None
     remote = ray.remote(num_cpus=1, max_retries=RETRIES)(run_chunk)
     chunks = _chunks(todo, args.chunk or (1 if kind == "balance-plate" else 24))
     window = 4 * max(1, int(ray.cluster_resources().get("CPU", 1)))
@@ -281,6 +290,12 @@ def parser():
 def _check(args):
     if args.episodes < 1 or (args.chunk is not None and args.chunk < 1) or args.flush_rows < 1:
         raise SystemExit("--episodes, --chunk and --flush-rows must be at least 1")
+    if args.workers is not None and args.workers < 1:
+        raise SystemExit("--workers must be at least 1")
+    levels = len(getattr(args, "magnitudes", getattr(args, "spreads", [])))
+    per_level = len(args.algebras) * len(args.backends) * (len(episodes.FORMULATIONS) if hasattr(args, "spreads") else 1)
+    if args.episodes * levels * per_level > MAX_EPISODES:
+        raise SystemExit(f"--episodes: {args.episodes} seeds make more than the {MAX_EPISODES:,} episodes a sweep takes")
     for name, top in (("magnitudes", 1e4), ("spreads", 2 * math.pi)):
         for v in getattr(args, name, []):
             if not (math.isfinite(v) and 0 <= v <= top):

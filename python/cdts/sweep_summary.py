@@ -150,9 +150,12 @@ def summarize(out):
     ``out``; returns the Markdown."""
     if not os.path.isfile(os.path.join(out, "_sweep.json")):
         raise SystemExit(f"{out}: not a sweep's directory (no _sweep.json)")
-    with open(os.path.join(out, "_sweep.json")) as f:
-        kind = json.load(f)["kind"]
-    rows = read_table(out).to_pylist()
+    try:
+        with open(os.path.join(out, "_sweep.json")) as f:
+            kind = json.load(f)["kind"]
+        rows = read_table(out).to_pylist()
+    except (OSError, ValueError, KeyError) as e:  # pyarrow's errors are ValueErrors or OSErrors
+        raise SystemExit(f"{out}: not a readable sweep: {e}") from None
     if not rows:
         raise SystemExit(f"{out}: no episodes yet")
     lines, separated, (disagree, compared) = (_balance if kind == "balance-plate" else _ik)(rows, out)

@@ -200,6 +200,8 @@ def test_only_intervals_that_do_not_overlap_are_reported_as_separate():
     (["balance-plate", "--magnitudes", "nan", "--out", "x"], "magnitudes"),
     (["ik-basin", "--spreads", "-1", "--out", "x"], "spreads"),
     (["balance-plate", "--pushes", "1000", "--out", "x"], "pushes"),
+    (["ik-basin", "--episodes", "1000000000", "--out", "x"], "more than"),
+    (["balance-plate", "--workers", "0", "--out", "x"], "workers"),
 ])
 def test_bad_arguments_are_refused_before_ray_starts(argv, message):
     with pytest.raises(SystemExit, match=message):
@@ -209,6 +211,17 @@ def test_bad_arguments_are_refused_before_ray_starts(argv, message):
 def test_a_directory_that_is_not_a_sweep_is_refused(tmp_path):
     with pytest.raises(SystemExit, match="not a sweep"):
         summarize(str(tmp_path))
+    # --out a file, and a dataset with a part that is not Parquet: messages, not tracebacks.
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(SystemExit, match="--out"):
+        sweep.main(["balance-plate", "--out", str(tmp_path / "file")])
+    broken = tmp_path / "broken"
+    sweep.Dataset(str(broken), "ik-basin", {}, resume=False)
+    (broken / "part-0.parquet").write_text("not parquet")
+    with pytest.raises(SystemExit, match="not a readable sweep"):
+        summarize(str(broken))
+    with pytest.raises(SystemExit, match="--out"):
+        sweep.main(["ik-basin", "--resume", "--out", str(broken)])
     other = tmp_path / "plate"
     sweep.Dataset(str(other), "balance-plate", {}, resume=False)
     with pytest.raises(SystemExit, match="balance-plate sweep, not ik-basin"):
