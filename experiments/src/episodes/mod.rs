@@ -11,4 +11,4 @@ mod balance_plate;
 mod ik_basin;
 
 pub use balance_plate::{balance_plate, outcome, BalanceOutcome, RECOVERY_BOUND_S};
-pub use ik_basin::{ik_basin, Formulation, IkOutcome, IkTarget, CONVERGED, FORMULATIONS};
+pub use ik_basin::{ik_basin, task_error, Formulation, IkOutcome, IkTarget, CONVERGED, FORMULATIONS};
