@@ -199,11 +199,11 @@ def start_ray(address, workers):
 
 
 def _chunks(specs, size):
-    return [specs[i:i + size] for i in range(0, len(specs), size)]
+    return (specs[i:i + size] for i in range(0, len(specs), size))
 
 
-def sweep(kind, args):
-    """Runs the sweep; returns the process's exit status (0: every episode is in the dataset)."""
+def _open(kind, args):
+    """The dataset in ``--out``, the episodes it lacks, and Ray started or joined."""
     parameters = {k: v for k, v in vars(args).items() if k not in ("command", "out", "address", "resume", "progress")}
     try:
         data = Dataset(args.out, kind, parameters, args.resume)
@@ -214,39 +214,52 @@ def sweep(kind, args):
         ray = start_ray(args.address, args.workers)
     except (ConnectionError, RuntimeError, ValueError) as e:
         raise SystemExit(f"Ray did not start{f' at --address {args.address}' if args.address else ''}: {e}") from None
+    return data, todo, ray
+
+
+def _run(ray, kind, todo, data, args, bar):
+    """Submits ``todo`` in chunks (a bounded window of them in flight), keeps each result's new
+    rows and writes parts as they fill; returns ``(failed, lost)`` episodes."""
     remote = ray.remote(num_cpus=1, max_retries=RETRIES)(run_chunk)
     chunks = _chunks(todo, args.chunk or (1 if kind == "balance-plate" else 24))
     window = 4 * max(1, int(ray.cluster_resources().get("CPU", 1)))
+    failed, lost, pending = 0, 0, {}
+    while True:
+        while len(pending) < window and (chunk := next(chunks, None)) is not None:
+            pending[remote.remote(kind, chunk)] = chunk
+        if not pending:
+            return failed, lost
+        done, _ = ray.wait(list(pending), num_returns=1)
+        chunk = pending.pop(done[0])
+        try:
+            rows = ray.get(done[0])
+        except (ray.exceptions.RayError, ValueError) as e:
+            lost += len(chunk)
+            print(f"{len(chunk)} episodes lost ({type(e).__name__}): {e}", file=sys.stderr)
+            continue
+        kept = data.add(rows)
+        failed += sum(not passed(kind, r) for r in kept)
+        bar.update(len(rows))
+        bar.set_postfix(failed=failed, refresh=False)
+        if len(data.buffer) >= args.flush_rows or time.monotonic() - data.flushed_at >= args.flush_seconds:
+            data.flush()
+
+
+def sweep(kind, args):
+    """Runs the sweep; returns the process's exit status (0: every episode is in the dataset)."""
     from tqdm import tqdm
 
+    data, todo, ray = _open(kind, args)
     bar = tqdm(total=len(todo), unit="episode", disable=not args.progress, file=sys.stderr)
-    failed, lost, pending, start = 0, 0, {}, time.perf_counter()
+    start = time.perf_counter()
     try:
-        while chunks or pending:
-            while chunks and len(pending) < window:
-                chunk = chunks.pop(0)
-                pending[remote.remote(kind, chunk)] = chunk
-            done, _ = ray.wait(list(pending), num_returns=1)
-            chunk = pending.pop(done[0])
-            try:
-                rows = ray.get(done[0])
-            except (ray.exceptions.RayError, ValueError) as e:
-                lost += len(chunk)
-                print(f"{len(chunk)} episodes lost ({type(e).__name__}): {e}", file=sys.stderr)
-                continue
-            kept = data.add(rows)
-            failed += sum(not passed(kind, r) for r in kept)
-            bar.update(len(rows))
-            bar.set_postfix(failed=failed, refresh=False)
-            if len(data.buffer) >= args.flush_rows or time.monotonic() - data.flushed_at >= args.flush_seconds:
-                data.flush()
+        failed, lost = _run(ray, kind, todo, data, args, bar)
     finally:
         data.flush()
         bar.close()
-    elapsed = time.perf_counter() - start
-    print(json.dumps({"episodes": len(todo) - lost, "failed": failed, "lost": lost, "duplicates_dropped": data.dropped,
-                      "seconds": round(elapsed, 3), "episodes_per_second": round((len(todo) - lost) / elapsed, 3)
-                      if elapsed > 0 else None}))
+    elapsed, ran = time.perf_counter() - start, len(todo) - lost
+    print(json.dumps({"episodes": ran, "failed": failed, "lost": lost, "duplicates_dropped": data.dropped,
+                      "seconds": round(elapsed, 3), "episodes_per_second": round(ran / elapsed, 3) if elapsed > 0 else None}))
     ray.shutdown()
     return 1 if lost else 0
 
@@ -254,7 +267,7 @@ def sweep(kind, args):
 def _sweep_parser(sub, kind, help_):
     p = sub.add_parser(kind, help=help_)
     p.add_argument("--episodes", type=int, default=10, help="seeds per level (default 10)")
-    p.add_argument("--first-seed", type=int, default=0)
+    p.add_argument("--first-seed", type=int, default=0, help="the first seed (default 0)")
     p.add_argument("--algebras", nargs="+", choices=["cga", "dq", "pga"], default=["cga", "dq", "pga"])
     p.add_argument("--backends", nargs="+", choices=["native", "canonical"], default=["native", "canonical"])
     p.add_argument("--out", required=True, help="the dataset's directory")
@@ -272,7 +285,7 @@ def parser():
     """The command line of ``python -m cdts.sweep``."""
     top = argparse.ArgumentParser(prog="python -m cdts.sweep", description=__doc__.split("\n\n")[0])
     sub = top.add_subparsers(dest="command", required=True)
-    p = _sweep_parser(sub, "balance-plate", "random pushes on the welded plate, the Rust plant and MPC")
+    p = _sweep_parser(sub, "balance-plate", "random pushes on the welded plate: the Rust plant (or MuJoCo's) and MPC")
     p.add_argument("--magnitudes", nargs="+", type=float, default=[40.0, 80.0, 120.0, 160.0],
                    help="push magnitudes (N), one level each")
     p.add_argument("--pushes", type=int, default=1, help="pushes per episode (default 1)")
@@ -290,6 +303,8 @@ def parser():
 def _check(args):
     if args.episodes < 1 or (args.chunk is not None and args.chunk < 1) or args.flush_rows < 1:
         raise SystemExit("--episodes, --chunk and --flush-rows must be at least 1")
+    if args.first_seed < 0:
+        raise SystemExit("--first-seed must be at least 0")
     if args.workers is not None and args.workers < 1:
         raise SystemExit("--workers must be at least 1")
     levels = len(getattr(args, "magnitudes", getattr(args, "spreads", [])))

@@ -202,6 +202,7 @@ def test_only_intervals_that_do_not_overlap_are_reported_as_separate():
     (["balance-plate", "--pushes", "1000", "--out", "x"], "pushes"),
     (["ik-basin", "--episodes", "1000000000", "--out", "x"], "more than"),
     (["balance-plate", "--workers", "0", "--out", "x"], "workers"),
+    (["ik-basin", "--first-seed", "-1", "--out", "x"], "first-seed"),
 ])
 def test_bad_arguments_are_refused_before_ray_starts(argv, message):
     with pytest.raises(SystemExit, match=message):
