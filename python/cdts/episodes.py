@@ -73,12 +73,12 @@ def _mujoco_outcome(pushes, algebra, backend):
 
     if algebra not in ("cga", "dq", "pga"):
         raise ValueError(f"unknown algebra {algebra!r}: expected \"cga\", \"dq\" or \"pga\"")
+    if backend not in ("native", "canonical"):
+        raise ValueError(f"unknown backend {backend!r}: expected \"native\" or \"canonical\"")
     checked = [{"time": t, "body": b, "force": list(f), "duration": d} for t, b, f, d in balance_pushes(pushes)]
     try:
         s = balance_scenario.simulate(algebra, np.array(ready_configuration()), checked, backend, frames=False)[0]
     except ValueError as e:  # the MPC refuses a state that is no longer finite
-        if "backend" in str(e):
-            raise
         return _failed(str(e))
     if s["bad_qacc"]:
         return _failed("MuJoCo reset the simulation: its accelerations left double precision")

@@ -112,17 +112,25 @@ def _figure(cells, stats, panels, level_label, rate_label, path_stem):
     plt.close(fig)
 
 
-def _balance(rows, out):
-    cells, stats = _groups(rows, ("plant", "algebra", "backend"), "magnitude", "success")
-    lines = ["| plant | algebra | backend | push (N) | episodes | succeeded | rate | 95 % interval | median max tilt (deg) "
-             "| median MPC step (µs) |", "|---|---|---|---|---|---|---|---|---|---|"]
+def _table(cells, stats, header, passed, medians):
+    """The Markdown rows: the series' fields and level (``header`` names them), the episodes and
+    those that ``passed`` (its column's name), the rate with its interval, and the median of each
+    of ``medians`` (``{row field: column name}``)."""
+    names = header + ["episodes", passed, "rate", "95 % interval"] + [f"median {m}" for m in medians.values()]
+    lines = ["| " + " | ".join(names) + " |", "|" + "---|" * len(names)]
     for name in sorted(cells):
         for x in sorted(cells[name]):
             n, k, low, high = stats[name, x]
-            rs = cells[name][x]
+            middle = [_fmt(_median([r[m] for r in cells[name][x]])) for m in medians]
             lines.append(f"| {' | '.join(name)} | {x:g} | {n} | {k} | {k / n:.2f} | [{low:.2f}, {high:.2f}] | "
-                         f"{_fmt(_median([r['max_tilt_deg'] for r in rs]))} | "
-                         f"{_fmt(_median([r['step_us_median'] for r in rs]))} |")
+                         + " | ".join(middle) + " |")
+    return lines
+
+
+def _balance(rows, out):
+    cells, stats = _groups(rows, ("plant", "algebra", "backend"), "magnitude", "success")
+    lines = _table(cells, stats, ["plant", "algebra", "backend", "push (N)"], "succeeded",
+                   {"max_tilt_deg": "max tilt (deg)", "step_us_median": "MPC step (µs)"})
     _figure(cells, stats, lambda n: "balance-plate", "push magnitude (N)", "success rate (95 % Wilson interval)",
             os.path.join(out, "summary"))
     return lines, _separations(stats, "push (N)"), _disagreements(rows, ["seed", "magnitude", "pushes"], ["plant"], "success")
@@ -130,15 +138,8 @@ def _balance(rows, out):
 
 def _ik(rows, out):
     cells, stats = _groups(rows, ("task", "formulation", "algebra", "backend"), "spread", "converged")
-    lines = ["| task | formulation | algebra | backend | spread (rad) | episodes | converged | rate | 95 % interval "
-             "| median iterations | median solve (µs) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for name in sorted(cells):
-        for x in sorted(cells[name]):
-            n, k, low, high = stats[name, x]
-            rs = cells[name][x]
-            lines.append(f"| {' | '.join(name)} | {x:g} | {n} | {k} | {k / n:.2f} | [{low:.2f}, {high:.2f}] | "
-                         f"{_fmt(_median([r['iterations'] for r in rs]))} | "
-                         f"{_fmt(_median([r['solve_us'] for r in rs]))} |")
+    lines = _table(cells, stats, ["task", "formulation", "algebra", "backend", "spread (rad)"], "converged",
+                   {"iterations": "iterations", "solve_us": "solve (µs)"})
     _figure(cells, stats, lambda n: n[0], "start spread (rad)", "convergence rate (95 % Wilson interval)",
             os.path.join(out, "summary"))
     problem = ["seed", "spread", "task"]

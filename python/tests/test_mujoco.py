@@ -113,3 +113,5 @@ def test_bad_pushes_and_plants_are_refused_before_mujoco_runs():
         episodes.balance_plate(0, [], plant="bullet")
     with pytest.raises(ValueError, match="algebra"):
         episodes.balance_plate(0, [], "quaternion", plant="mujoco")
+    with pytest.raises(ValueError, match="backend"):
+        episodes.balance_plate(0, [], "dq", "fast", plant="mujoco")

@@ -11,7 +11,7 @@ use cdts_algebra::{Backend, LogConvention, MotorAlgebra, MotorChart, RigidMotion
 use cdts_cga::{Circle, Plane};
 use cdts_conformal::tasks::{self as conformal, axis_line};
 use cdts_conformal::{ConformalBackend, ConformalDualArm};
-use cdts_core::space::CdtsBackend;
+use cdts_core::space::{CdtsBackend, DualArm};
 use cdts_core::tasks::generic::{self, line_element};
 use cdts_core::tasks::problem::TaskProblem;
 use cdts_core::tasks::{Evaluator, F64Evaluator, MotorSource, TaskStack};
@@ -161,8 +161,11 @@ pub fn ik_basin(
     if q0.len() != 14 || !q0.iter().all(|q| q.is_finite()) {
         return Err(ExperimentError::Failed(format!("q0: expected 14 finite joint values, found {}", q0.len())));
     }
-    let solved = cdts_api::with_backend!(backend, B => solve::<B>(f, target, q0))?;
-    let task_error = task_error(target, q0, &solved.q)?;
+    // One DQ workcell measures the absolute frame's goal and the solution's error.
+    let dq = arms::<Dq, cdts_algebra::Native>()?;
+    let goal = absolute_goal(&dq, target, q0)?;
+    let solved = cdts_api::with_backend!(backend, B => solve::<B>(f, target, goal, q0))?;
+    let task_error = error_at(&dq, target, goal, &solved.q)?;
     Ok(IkOutcome {
         converged: task_error <= CONVERGED,
         status: solved.status,
@@ -202,7 +205,13 @@ fn constrained_once<E: F64Evaluator>(
     Solved { q, status, iterations, residual_norm, constraint_norm: Some(constraint_norm), solve_us }
 }
 
-fn solve<B: ConformalBackend>(f: &Formulation, target: &IkTarget, q0: &[f64]) -> Result<Solved, ExperimentError> {
+/// `goal`: where `absolute-axis` moves the absolute frame ([`absolute_goal`]).
+fn solve<B: ConformalBackend>(
+    f: &Formulation,
+    target: &IkTarget,
+    goal: Vector3<f64>,
+    q0: &[f64],
+) -> Result<Solved, ExperimentError> {
     match (target, f.algebra) {
         (IkTarget::ReachPoint { point }, _) => {
             let e = ConformalDualArm(arms::<Cga, B>()?);
@@ -216,7 +225,7 @@ fn solve<B: ConformalBackend>(f: &Formulation, target: &IkTarget, q0: &[f64]) ->
         }
         (IkTarget::AlignAxes, "dq") => motor_lines::<Dq, B>(q0),
         (IkTarget::AlignAxes, _) => motor_lines::<Pga, B>(q0),
-        (IkTarget::AbsoluteAxis { raise }, algebra) => absolute_axis::<B>(algebra, &absolute_target(q0, raise)?, q0),
+        (IkTarget::AbsoluteAxis { .. }, algebra) => absolute_axis::<B>(algebra, &goal, q0),
         (IkTarget::ReachPlane { normal, offset }, algebra) => reach_plane::<B>(f.name, algebra, normal, *offset, q0),
     }
 }
@@ -243,9 +252,10 @@ fn motor_lines<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(q0: &[f64]) -> Res
     Ok(least_squares_once(&e, &TaskStack::new().with(generic::LineAlignment { line1: x, line2: x }, 1.0), q0))
 }
 
-/// Where the absolute frame must go: its start moved by `raise`.
-fn absolute_target(q0: &[f64], raise: &Vector3<f64>) -> Result<Vector3<f64>, ExperimentError> {
-    let dq = arms::<Dq, cdts_algebra::Native>()?;
+/// Where `absolute-axis` moves the absolute frame: its start moved by `raise` (the origin for
+/// the other tasks, which have no such goal).
+fn absolute_goal(dq: &DualArm<Dq>, target: &IkTarget, q0: &[f64]) -> Result<Vector3<f64>, ExperimentError> {
+    let IkTarget::AbsoluteAxis { raise } = target else { return Ok(Vector3::zeros()) };
     let mut s = dq.state();
     dq.evaluate(q0, &mut s)?;
     Ok(s.absolute.translation() + raise)
@@ -285,7 +295,6 @@ fn reach_plane<B: ConformalBackend>(
     offset: f64,
     q0: &[f64],
 ) -> Result<Solved, ExperimentError> {
-    let per_arm = |source| generic::PointOnPlane::new(source, normal, offset);
     match (name, algebra) {
         ("point-pair", _) | ("individual", "cga") => {
             let e = ConformalDualArm(arms::<Cga, B>()?);
@@ -301,23 +310,20 @@ fn reach_plane<B: ConformalBackend>(
             };
             Ok(least_squares_once(&e, &stack, q0))
         }
-        (_, "dq") => {
-            let e = arms::<Dq, B>()?;
-            Ok(least_squares_once(
-                &e,
-                &TaskStack::new().with(per_arm(MotorSource::Arm1)?, 1.0).with(per_arm(MotorSource::Arm2)?, 1.0),
-                q0,
-            ))
-        }
-        _ => {
-            let e = arms::<Pga, B>()?;
-            Ok(least_squares_once(
-                &e,
-                &TaskStack::new().with(per_arm(MotorSource::Arm1)?, 1.0).with(per_arm(MotorSource::Arm2)?, 1.0),
-                q0,
-            ))
-        }
+        (_, "dq") => per_arm_plane::<Dq, B>(normal, offset, q0),
+        _ => per_arm_plane::<Pga, B>(normal, offset, q0),
     }
+}
+
+/// `reach-plane` per arm in a motor algebra `A`: `[n·t1 - d; n·t2 - d]`.
+fn per_arm_plane<A: MotorAlgebra<Scalar = f64>, B: CdtsBackend>(
+    normal: &Vector3<f64>,
+    offset: f64,
+    q0: &[f64],
+) -> Result<Solved, ExperimentError> {
+    let per_arm = |source| generic::PointOnPlane::new(source, normal, offset);
+    let stack = TaskStack::new().with(per_arm(MotorSource::Arm1)?, 1.0).with(per_arm(MotorSource::Arm2)?, 1.0);
+    Ok(least_squares_once(&arms::<A, B>()?, &stack, q0))
 }
 
 /// The task's error at `q`, from DQ forward kinematics: `reach-point`, the nearer end effector's
@@ -326,10 +332,15 @@ fn reach_plane<B: ConformalBackend>(
 /// of `|z × e3|` and the absolute frame's distance to its target; `reach-plane`, the farther end
 /// effector's distance to the plane. Infinite if `q` or the error is not finite.
 pub fn task_error(target: &IkTarget, q0: &[f64], q: &[f64]) -> Result<f64, ExperimentError> {
+    let dq = arms::<Dq, cdts_algebra::Native>()?;
+    error_at(&dq, target, absolute_goal(&dq, target, q0)?, q)
+}
+
+/// [`task_error`] by the DQ workcell `dq`, the absolute frame's goal known.
+fn error_at(dq: &DualArm<Dq>, target: &IkTarget, goal: Vector3<f64>, q: &[f64]) -> Result<f64, ExperimentError> {
     if !q.iter().all(|x| x.is_finite()) {
         return Ok(f64::INFINITY);
     }
-    let dq = arms::<Dq, cdts_algebra::Native>()?;
     let mut s = dq.state();
     dq.evaluate(q, &mut s)?;
     let [(r1, p1), (r2, p2)] = [&s.arm1.ee, &s.arm2.ee].map(|m| m.to_rotation_translation());
@@ -342,9 +353,9 @@ pub fn task_error(target: &IkTarget, q0: &[f64], q: &[f64]) -> Result<f64, Exper
             let (u1, u2) = (r1 * Vector3::x(), r2 * Vector3::x());
             u1.cross(&u2).norm().max((p2 - p1).cross(&u1).norm())
         }
-        IkTarget::AbsoluteAxis { raise } => {
+        IkTarget::AbsoluteAxis { .. } => {
             let (r, t) = s.absolute.to_rotation_translation();
-            (r * Vector3::z()).cross(&Vector3::z()).norm().max((t - absolute_target(q0, raise)?).norm())
+            (r * Vector3::z()).cross(&Vector3::z()).norm().max((t - goal).norm())
         }
         IkTarget::ReachPlane { normal, offset } => {
             (normal.dot(&p1) - offset).abs().max((normal.dot(&p2) - offset).abs())
