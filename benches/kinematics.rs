@@ -35,6 +35,13 @@ fn bench_kinematics<A: MotorAlgebra<Scalar = f64> + cdts_core::kinematics::Rates
             c.bench_function(&format!("{name}/jacobian"), |b| {
                 b.iter(|| arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1))
             });
+            // One arm's J with J̇ (the backend's own rates where it has them).
+            let chain_rates = arms.arm1.rates();
+            let mut chain_state = chain_rates.state();
+            let dq: Vec<f64> = (0..7).map(|k| 0.3 * (k as f64 * 0.7).cos()).collect();
+            c.bench_function(&format!("{name}/jacobian_with_rates"), |b| {
+                b.iter(|| chain_rates.evaluate(black_box(&q[..7]), &dq, &mut chain_state))
+            });
             let mut out = Matrix6xX::zeros(7);
             c.bench_function(&format!("{name}/geometric_jacobian"), |b| {
                 b.iter(|| {
@@ -52,8 +59,8 @@ fn bench_kinematics<A: MotorAlgebra<Scalar = f64> + cdts_core::kinematics::Rates
         c.bench_function(&format!("{name}/cdts/{}", convention.name()), |b| {
             b.iter(|| arms.evaluate(black_box(&q), &mut s))
         });
-        // The CDTS with every time derivative (J̇1, J̇2, J̇r, J̇a): the same pass over dual
-        // numbers. The target: at most 2x the CDTS alone.
+        // The CDTS with every time derivative (J̇1, J̇2, J̇r, J̇a): the backend's own rates where
+        // it has them, else the pass over dual numbers. The target: at most 2x the CDTS alone.
         let rates = arms.rates();
         let mut r = rates.state();
         let dq: Vec<f64> = (0..14).map(|k| 0.3 * (k as f64 * 0.7).cos()).collect();

@@ -241,18 +241,7 @@ impl<T: Scalar> ExpLogChain<T> {
     /// The chain applied to one relative-Jacobian column.
     #[inline(always)]
     pub fn apply<A: MotorAlgebra<Scalar = T>>(&self, x: &[T; 8]) -> [T; 8] {
-        let null = const { null_slots(&A::PRODUCTS) };
-        let mut out = [T::zero(); 8];
-        for (j, column) in self.columns.iter().enumerate() {
-            for (i, o) in out.iter_mut().enumerate() {
-                // M2 times a null-only column is null-only.
-                if null & (1 << j) != 0 && null & (1 << i) == 0 {
-                    continue;
-                }
-                *o += column[i] * x[j];
-            }
-        }
-        out
+        apply::<A, T>(&self.columns, x)
     }
 }
 
@@ -301,19 +290,103 @@ impl<T: Scalar> ExpLogChain<T> {
     /// time derivative from one of `Jr` and its.
     #[inline(always)]
     pub fn apply_moving<A: MotorAlgebra<Scalar = T>>(&self, rate: &Self, x: &[T; 8], x_dot: &[T; 8]) -> [[T; 8]; 2] {
-        let null = const { null_slots(&A::PRODUCTS) };
-        let (mut out, mut out_dot) = ([T::zero(); 8], [T::zero(); 8]);
-        for (j, (column, column_dot)) in self.columns.iter().zip(&rate.columns).enumerate() {
-            for i in 0..8 {
-                if null & (1 << j) != 0 && null & (1 << i) == 0 {
-                    continue;
-                }
-                out[i] += column[i] * x[j];
-                out_dot[i] += column_dot[i] * x[j] + column[i] * x_dot[j];
-            }
-        }
-        [out, out_dot]
+        apply_moving::<A, T>(&self.columns, &rate.columns, x, x_dot)
     }
+}
+
+/// `(C x, Ċ x + C ẋ)` for a linear map `C` (columns) that sends null slots to null slots only,
+/// and its rate `Ċ`: the terms a null column has in a rotor row are skipped.
+#[inline(always)]
+fn apply_moving<A: MotorAlgebra<Scalar = T>, T: Scalar>(
+    columns: &[[T; 8]; 8],
+    rates: &[[T; 8]; 8],
+    x: &[T; 8],
+    x_dot: &[T; 8],
+) -> [[T; 8]; 2] {
+    let null = const { null_slots(&A::PRODUCTS) };
+    let (mut out, mut out_dot) = ([T::zero(); 8], [T::zero(); 8]);
+    for (j, (column, column_dot)) in columns.iter().zip(rates).enumerate() {
+        for i in 0..8 {
+            if null & (1 << j) != 0 && null & (1 << i) == 0 {
+                continue;
+            }
+            out[i] += column[i] * x[j];
+            out_dot[i] += column_dot[i] * x[j] + column[i] * x_dot[j];
+        }
+    }
+    [out, out_dot]
+}
+
+/// A product with a fixed element as a linear map on coefficients, from the algebra's own blade
+/// table: `x ↦ m x` ([`ProductMap::left`]) or `x ↦ x m` ([`ProductMap::right`]). Column j is
+/// `m e_j` (or `e_j m`): one signed coefficient of `m` per entry, so building it costs no
+/// multiplication; a null blade times a null blade is zero in every motor algebra, so a column
+/// costs 48 multiplications, laid out column by column as the compiler vectorises best. With the
+/// map of `ṁ` beside it, [`ProductMap::apply_moving`] gives a moving product and its rate.
+#[derive(Clone, Copy, Debug)]
+pub struct ProductMap<T> {
+    columns: [[T; 8]; 8],
+}
+
+impl<T: Scalar> ProductMap<T> {
+    /// `x ↦ m x`.
+    #[inline(always)]
+    pub fn left<A: MotorAlgebra<Scalar = T>>(m: &[T; 8]) -> Self {
+        ProductMap { columns: product_columns::<A, true>(m) }
+    }
+
+    /// `x ↦ x m`.
+    #[inline(always)]
+    pub fn right<A: MotorAlgebra<Scalar = T>>(m: &[T; 8]) -> Self {
+        ProductMap { columns: product_columns::<A, false>(m) }
+    }
+
+    /// The product with `x`: `m x` (or `x m`).
+    #[inline(always)]
+    pub fn apply<A: MotorAlgebra<Scalar = T>>(&self, x: &[T; 8]) -> [T; 8] {
+        apply::<A, T>(&self.columns, x)
+    }
+
+    /// The product of the moving `(m, ṁ)` (`self` and `rate`, the map of `ṁ`) with the moving
+    /// `(x, ẋ)`, and its rate: `[m x, ṁ x + m ẋ]` (or `x m`, ...), the value bit for bit
+    /// [`ProductMap::apply`]'s.
+    #[inline(always)]
+    pub fn apply_moving<A: MotorAlgebra<Scalar = T>>(&self, rate: &Self, x: &[T; 8], x_dot: &[T; 8]) -> [[T; 8]; 2] {
+        apply_moving::<A, T>(&self.columns, &rate.columns, x, x_dot)
+    }
+}
+
+/// `C x` for a linear map `C` (columns) that sends null slots to null slots only: the terms a
+/// null column has in a rotor row are skipped (in [`apply_moving`]'s order).
+#[inline(always)]
+fn apply<A: MotorAlgebra<Scalar = T>, T: Scalar>(columns: &[[T; 8]; 8], x: &[T; 8]) -> [T; 8] {
+    let null = const { null_slots(&A::PRODUCTS) };
+    let mut out = [T::zero(); 8];
+    for (j, column) in columns.iter().enumerate() {
+        for (i, o) in out.iter_mut().enumerate() {
+            if null & (1 << j) != 0 && null & (1 << i) == 0 {
+                continue;
+            }
+            *o += column[i] * x[j];
+        }
+    }
+    out
+}
+
+/// The columns of `x ↦ m x` (`LEFT`) or `x ↦ x m`: column j gets `± m_i` in the slot of
+/// `e_i e_j` (or `e_j e_i`).
+#[inline(always)]
+fn product_columns<A: MotorAlgebra, const LEFT: bool>(m: &[A::Scalar; 8]) -> [[A::Scalar; 8]; 8] {
+    let mut columns = [[nalgebra::zero::<A::Scalar>(); 8]; 8];
+    each_slot!(I => {
+        each_slot!(J => {
+            let (k, sign) = if LEFT { A::PRODUCTS[I][J] } else { A::PRODUCTS[J][I] };
+            if sign != 0 {
+                accumulate(&mut columns[J][k as usize], sign, m[I]);
+            }
+        });
+    });
+    columns
 }
 
 impl ExpLogChain<f64> {

@@ -3,7 +3,8 @@
 //!
 //! - `Jr` columns are products of an arm's column with the other arm's motor (eq. 7), so their
 //!   rates are two products each: `(M̃2 J1_k)˙ = Ṁ̃2 J1_k + M̃2 J̇1_k`, `(J̃2_k M1)˙ = J̇̃2_k M1 +
-//!   J̃2_k Ṁ1`.
+//!   J̃2_k Ṁ1`. Each product with a moving motor is its linear map, built once from the blade
+//!   table ([`cdts_algebra::sparse::ProductMap`]) and applied column by column.
 //! - `Ja` columns are the chain `C = M2 · ½ J_exp J_log` applied to `Jr`'s (eq. 9-10), plus
 //!   `J2_k Mr^½` for arm 2's joints: `(C jr)˙ = Ċ jr + C J̇r`. `C` depends on the configuration
 //!   only through `M2` and `Mr`, so `C` and `Ċ` are built once, by the blade-sparse chain over
@@ -13,6 +14,7 @@
 use super::native::RelativeMotors;
 use super::{CdtsError, CdtsRateState};
 use crate::kinematics::{AnalyticJacobian, Rates};
+use cdts_algebra::sparse::ProductMap;
 use cdts_algebra::{Coefficients, LogConvention, MotorAlgebra, Native};
 
 type Pair<A> = (A, A);
@@ -31,15 +33,6 @@ fn coeffs<A: MotorAlgebra<Scalar = f64>>(m: &A) -> Coeffs {
 fn signed<A: MotorAlgebra<Scalar = f64>>((m, rate): &Pair<A>, flip: bool) -> [Coeffs; 2] {
     let sign = if flip { -1.0 } else { 1.0 };
     [coeffs(m).map(|x| sign * x), coeffs(rate).map(|x| sign * x)]
-}
-
-/// The product `a b` of two moving elements and its rate `ȧ b + a ḃ`, by the algebra's own
-/// product (the value bit for bit the `f64` step's).
-#[inline(always)]
-fn product<A: MotorAlgebra<Scalar = f64>>([a, a_dot]: &[Coeffs; 2], [b, b_dot]: &[Coeffs; 2]) -> [Coeffs; 2] {
-    let p = |x: &Coeffs, y: &Coeffs| coeffs(&element::<A>(x).compose(&element::<A>(y)));
-    let (left, right) = (p(a_dot, b), p(a, b_dot));
-    [p(a, b), core::array::from_fn(|k| left[k] + right[k])]
 }
 
 fn element<A: MotorAlgebra<Scalar = f64>>(c: &Coeffs) -> A {
@@ -80,17 +73,26 @@ pub fn blade_relative_absolute_rates<A: MotorAlgebra<Scalar = f64> + Rates>(
     let [chain, chain_rate] = A::exp_log_chain_rate(&d2, &r.exp_jacobian, &r.log_jacobian)?;
     let m = &mut state.motors;
     (m.relative, m.half, m.absolute) = (split::<A>(&r.relative), split::<A>(&r.half), split::<A>(&r.absolute));
-    let half = signed(&m.half, false);
+    let [half, half_dot] = signed(&m.half, false);
     // The antipode's sign folded into M̃2 for arm 1's columns and into M1 for arm 2's.
-    let m2_reverse = signed(&(ee2.0.reverse(), ee2.1.reverse()), r.flip);
-    let m1 = signed(&ee1, r.flip);
+    let [m2_reverse, m2_reverse_dot] = signed(&(ee2.0.reverse(), ee2.1.reverse()), r.flip);
+    let [m1, m1_dot] = signed(&ee1, r.flip);
+    let moving = |m: &Coeffs, m_dot: &Coeffs, left: bool| {
+        let map = |x: &Coeffs| if left { ProductMap::left::<A>(x) } else { ProductMap::right::<A>(x) };
+        (map(m), map(m_dot))
+    };
+    let by_m2_reverse = moving(&m2_reverse, &m2_reverse_dot, true);
+    let (by_m1, by_half) = (moving(&m1, &m1_dot, false), moving(&half, &half_dot, false));
     let n1 = state.arm1.0.ncols();
     for k in 0..state.relative.0.ncols() {
         let (jr, tail) = if k < n1 {
-            (product::<A>(&m2_reverse, &columns(&state.arm1, k)), None)
+            let [j1, j1_dot] = columns(&state.arm1, k);
+            (by_m2_reverse.0.apply_moving::<A>(&by_m2_reverse.1, &j1, &j1_dot), None)
         } else {
-            let j2 = columns(&state.arm2, k - n1);
-            (product::<A>(&reversed::<A>(&j2), &m1), Some(product::<A>(&j2, &half)))
+            let [j2, j2_dot] = columns(&state.arm2, k - n1);
+            let [j2_reverse, j2_reverse_dot] = reversed::<A>(&[j2, j2_dot]);
+            let jr = by_m1.0.apply_moving::<A>(&by_m1.1, &j2_reverse, &j2_reverse_dot);
+            (jr, Some(by_half.0.apply_moving::<A>(&by_half.1, &j2, &j2_dot)))
         };
         let mut ja = chain.apply_moving::<A>(&chain_rate, &jr[0], &jr[1]);
         if let Some(tail) = tail {

@@ -5,7 +5,7 @@
 
 use super::{CdtsBackend, CdtsError, CdtsRateState, CdtsState, DualArm};
 use crate::kinematics::{column_rate, set_column_rate, OwnKinematics, Rates};
-use cdts_algebra::sparse::ExpLogChain;
+use cdts_algebra::sparse::{ExpLogChain, ProductMap};
 use cdts_algebra::{lit, Coefficients, LogConvention, MotorAlgebra, Native};
 use cdts_algebra::{CoefficientVector, ExpJacobianOf, LogJacobianOf};
 
@@ -104,9 +104,9 @@ pub fn composed_relative_absolute<A: OwnKinematics>(
     Ok(())
 }
 
-/// eq. 6-10 for an 8-blade motor algebra: the composed step with the bilinear product's rates
-/// written as products, and the absolute chain `M2 · ½ J_exp J_log` reduced to the blades
-/// ([`ExpLogChain`]).
+/// eq. 6-10 for an 8-blade motor algebra: the composed step with each product by a fixed motor
+/// (`M̃2`, `M1`, `Mr^½`) as its linear map from the blade table ([`ProductMap`]), and the
+/// absolute chain `M2 · ½ J_exp J_log` reduced to the blades ([`ExpLogChain`]).
 pub fn blade_relative_absolute<A: MotorAlgebra>(
     arms: &DualArm<A, Native>,
     state: &mut CdtsState<A, Native>,
@@ -116,23 +116,27 @@ pub fn blade_relative_absolute<A: MotorAlgebra>(
     let (flip, log_jacobian, exp_jacobian) = relative_motors(arms, state)?;
     let half = state.half_relative;
     // The antipode is -M: the sign folded into M̃2 for arm 1's columns and into M1 for arm 2's.
-    let signed = |m: &A| if flip { m.antipode() } else { *m };
-    let (m2_rev, m1) = (signed(&m2.reverse()), signed(&m1));
+    let signed = |m: &A| -> [A::Scalar; 8] { (if flip { m.antipode() } else { *m }).coefficients().into() };
+    // Each product with a fixed motor as its linear map, as the rates' step applies it
+    // (`blade_rates.rs`: the same `Jr`, bit for bit).
+    let by_m2_rev = ProductMap::left::<A>(&signed(&m2.reverse()));
+    let (by_m1, by_half) = (ProductMap::right::<A>(&signed(&m1)), ProductMap::right::<A>(&half.coefficients().into()));
     // δMa = M2 · ½ J_exp J_log · δMr for arm 1's motion and arm 2's through Mr.
     let chain = ExpLogChain::new::<A>(&m2.coefficients().into(), &exp_jacobian, &log_jacobian);
     for k in 0..arms.dof() {
+        let coefficients = |m: A| -> [A::Scalar; 8] { m.coefficients().into() };
         let (jr, tail) = if k < n1 {
             let j1 = column_rate::<A>(&state.arm1.jacobian, k);
-            (m2_rev.compose(&j1), None)
+            (by_m2_rev.apply::<A>(&coefficients(j1)), None)
         } else {
             let j2 = column_rate::<A>(&state.arm2.jacobian, k - n1);
-            (j2.reverse().compose(&m1), Some(j2.compose(&half)))
+            (by_m1.apply::<A>(&coefficients(j2.reverse())), Some(by_half.apply::<A>(&coefficients(j2))))
         };
-        let jr = jr.coefficients();
-        let mut ja = Coefficients::from(chain.apply::<A>(&jr.into()));
+        let mut ja = Coefficients::from(chain.apply::<A>(&jr));
         if let Some(tail) = tail {
-            ja += tail.coefficients();
+            ja += Coefficients::from(tail);
         }
+        let jr = Coefficients::from(jr);
         set_column_rate(&mut state.relative_jacobian, k, &A::from_coefficients(&jr));
         set_column_rate(&mut state.absolute_jacobian, k, &A::from_coefficients(&ja));
     }
