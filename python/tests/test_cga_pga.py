@@ -138,6 +138,30 @@ def test_bad_motors_raise():
         cga.Motor() * pga.Motor()
 
 
+def test_primitives_that_overflow_are_refused():
+    # ½|x|² of a point at 1e154 overflows: the primitive is refused, not made of inf and nan (a
+    # point pair of two such points was, found by the bad-input property test).
+    far, near = [0.0, 0.0, 1.3407807929942597e154], [0.0, 0.0, 0.0]
+    for make in (lambda: cga.Point(far), lambda: cga.PointPair(near, far), lambda: cga.Point(near).wedge(cga.Point(far)),
+                 lambda: cga.Sphere.from_center_radius(far, 1.0), lambda: cga.Circle(near, far, [1.0, 0.0, 0.0]),
+                 lambda: cga.Plane.from_normal_distance([0.0, 0.0, 1.0], 1e308)):
+        try:
+            x = make()
+        except ValueError as e:
+            assert "not finite" in str(e) or "too large" in str(e) or "degenerate" in str(e), e
+        else:
+            assert np.all(np.isfinite(x.coefficients)), x
+    with pytest.raises(ValueError, match="not finite"):
+        cga.PointPair(near, far)
+    # A point at 1e308 moved by 1e308 more: refused, or finite.
+    try:
+        x = pga.Motor.exp([0.0, 0.0, 0.0, 1e308, 1e308, 1e308]).apply(pga.Point([1e308, 1e308, 1e308]))
+    except ValueError as e:
+        assert "not finite" in str(e), e
+    else:
+        assert np.all(np.isfinite(x.coefficients)), x
+
+
 @settings(max_examples=100, deadline=None)
 @given(st.lists(st.floats(-3, 3), min_size=6, max_size=6), st.lists(st.floats(-3, 3), min_size=6, max_size=6))
 def test_products_agree_through_the_isomorphism(a, b):

@@ -72,7 +72,7 @@ fn apply<'py>(m: &Motor<f64>, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAn
     macro_rules! each {
         ($($class:ident),*) => {
             $(if let Ok(p) = x.cast::<$class>() {
-                return Ok(Bound::new(py, $class(p.get().0.transform(m)))?.into_any());
+                return Ok(Bound::new(py, $class::made(p.get().0.transform(m))?)?.into_any());
             })*
         };
     }
@@ -285,6 +285,17 @@ macro_rules! primitive_class {
         #[derive(Clone, Copy, Debug)]
         pub struct $class(pub $rust<f64>);
 
+        impl $class {
+            /// The primitive, refused when a coefficient is not finite: an overflow, the
+            /// coordinates too large for double precision (`½|x|²` of a point at 1e154).
+            fn made(x: $rust<f64>) -> PyResult<Self> {
+                match x.c.iter().all(|c| c.is_finite()) {
+                    true => Ok($class(x)),
+                    false => Err(value_error(concat!($name, ": a coefficient is not finite (the coordinates are too large for double precision)"))),
+                }
+            }
+        }
+
         #[pymethods]
         impl $class {
             /// From its coefficients in `basis()`'s order.
@@ -311,8 +322,8 @@ macro_rules! primitive_class {
             }
 
             /// `M X M̃`.
-            fn transform(&self, motor: &CgaMotor) -> Self {
-                $class(self.0.transform(&motor.0))
+            fn transform(&self, motor: &CgaMotor) -> PyResult<Self> {
+                $class::made(self.0.transform(&motor.0))
             }
 
             /// `max |X ∧ self|` of a point `X`: zero when the point lies on it.
@@ -338,7 +349,7 @@ primitive_class!(
     CgaPoint, Point, "Point", 5, {
         #[new]
         fn new(x: &Bound<'_, PyAny>) -> PyResult<Self> {
-            Ok(CgaPoint(Point::new(&point3(x, "x")?)))
+            CgaPoint::made(Point::new(&point3(x, "x")?))
         }
 
         /// The Euclidean position (numpy, 3); `ValueError` for a point at infinity.
@@ -353,8 +364,8 @@ primitive_class!(
         }
 
         /// The point pair `self ∧ other`.
-        fn wedge(&self, other: &CgaPoint) -> CgaPointPair {
-            CgaPointPair(self.0.wedge(&other.0))
+        fn wedge(&self, other: &CgaPoint) -> PyResult<CgaPointPair> {
+            CgaPointPair::made(self.0.wedge(&other.0))
         }
     }
 );
@@ -364,7 +375,7 @@ primitive_class!(
     CgaPointPair, PointPair, "PointPair", 10, {
         #[new]
         fn new(x1: &Bound<'_, PyAny>, x2: &Bound<'_, PyAny>) -> PyResult<Self> {
-            Ok(CgaPointPair(PointPair::from_points(&point3(x1, "x1")?, &point3(x2, "x2")?)))
+            CgaPointPair::made(PointPair::from_points(&point3(x1, "x1")?, &point3(x2, "x2")?))
         }
 
         /// The two points (numpy, 2 x 3); `ValueError` for an imaginary or degenerate pair.
@@ -380,14 +391,14 @@ primitive_class!(
     CgaLine, Line, "Line", 10, {
         #[new]
         fn new(x1: &Bound<'_, PyAny>, x2: &Bound<'_, PyAny>) -> PyResult<Self> {
-            Ok(CgaLine(Line::through(&point3(x1, "x1")?, &point3(x2, "x2")?).map_err(algebra_error)?))
+            CgaLine::made(Line::through(&point3(x1, "x1")?, &point3(x2, "x2")?).map_err(algebra_error)?)
         }
 
         /// The line through `point` along `direction`.
         #[staticmethod]
         fn from_point_direction(point: &Bound<'_, PyAny>, direction: &Bound<'_, PyAny>) -> PyResult<Self> {
             let (p, d) = (point3(point, "point")?, point3(direction, "direction")?);
-            Ok(CgaLine(Line::from_point_direction(&p, &d).map_err(algebra_error)?))
+            CgaLine::made(Line::from_point_direction(&p, &d).map_err(algebra_error)?)
         }
 
         /// The direction (numpy, 3; its length the weight).
@@ -408,14 +419,14 @@ primitive_class!(
         #[new]
         fn new(x1: &Bound<'_, PyAny>, x2: &Bound<'_, PyAny>, x3: &Bound<'_, PyAny>) -> PyResult<Self> {
             let (a, b, c) = (point3(x1, "x1")?, point3(x2, "x2")?, point3(x3, "x3")?);
-            Ok(CgaCircle(Circle::through(&a, &b, &c).map_err(algebra_error)?))
+            CgaCircle::made(Circle::through(&a, &b, &c).map_err(algebra_error)?)
         }
 
         /// The circle of a center, radius and normal.
         #[staticmethod]
         fn from_center_radius_normal(center: &Bound<'_, PyAny>, radius: f64, normal: &Bound<'_, PyAny>) -> PyResult<Self> {
             let (c, n) = (point3(center, "center")?, point3(normal, "normal")?);
-            Ok(CgaCircle(Circle::from_center_radius_normal(&c, radius, &n).map_err(algebra_error)?))
+            CgaCircle::made(Circle::from_center_radius_normal(&c, radius, &n).map_err(algebra_error)?)
         }
 
         /// The center (numpy, 3).
@@ -442,13 +453,13 @@ primitive_class!(
         #[new]
         fn new(x1: &Bound<'_, PyAny>, x2: &Bound<'_, PyAny>, x3: &Bound<'_, PyAny>) -> PyResult<Self> {
             let (a, b, c) = (point3(x1, "x1")?, point3(x2, "x2")?, point3(x3, "x3")?);
-            Ok(CgaPlane(Plane::through(&a, &b, &c).map_err(algebra_error)?))
+            CgaPlane::made(Plane::through(&a, &b, &c).map_err(algebra_error)?)
         }
 
         /// The plane `n · x = d`.
         #[staticmethod]
         fn from_normal_distance(normal: &Bound<'_, PyAny>, distance: f64) -> PyResult<Self> {
-            Ok(CgaPlane(Plane::from_normal_distance(&point3(normal, "normal")?, distance).map_err(algebra_error)?))
+            CgaPlane::made(Plane::from_normal_distance(&point3(normal, "normal")?, distance).map_err(algebra_error)?)
         }
 
         /// `(n, d)` with `n · x = d`, `n` a unit vector (numpy, 3; float).
@@ -466,13 +477,13 @@ primitive_class!(
         #[new]
         fn new(x1: &Bound<'_, PyAny>, x2: &Bound<'_, PyAny>, x3: &Bound<'_, PyAny>, x4: &Bound<'_, PyAny>) -> PyResult<Self> {
             let (a, b, c, d) = (point3(x1, "x1")?, point3(x2, "x2")?, point3(x3, "x3")?, point3(x4, "x4")?);
-            Ok(CgaSphere(Sphere::through(&a, &b, &c, &d).map_err(algebra_error)?))
+            CgaSphere::made(Sphere::through(&a, &b, &c, &d).map_err(algebra_error)?)
         }
 
         /// The sphere of a center and a radius.
         #[staticmethod]
         fn from_center_radius(center: &Bound<'_, PyAny>, radius: f64) -> PyResult<Self> {
-            Ok(CgaSphere(Sphere::from_center_radius(&point3(center, "center")?, radius).map_err(algebra_error)?))
+            CgaSphere::made(Sphere::from_center_radius(&point3(center, "center")?, radius).map_err(algebra_error)?)
         }
 
         /// `(center (numpy, 3), radius)`.

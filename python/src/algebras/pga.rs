@@ -25,13 +25,13 @@ motor_class!(
         fn apply<'py>(&self, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
             let py = x.py();
             if let Ok(p) = x.cast::<PgaPoint>() {
-                return Ok(Bound::new(py, PgaPoint(p.get().0.transform(&self.0)))?.into_any());
+                return Ok(Bound::new(py, PgaPoint::made(p.get().0.transform(&self.0))?)?.into_any());
             }
             if let Ok(l) = x.cast::<PgaLine>() {
-                return Ok(Bound::new(py, PgaLine(l.get().0.transform(&self.0)))?.into_any());
+                return Ok(Bound::new(py, PgaLine::made(l.get().0.transform(&self.0))?)?.into_any());
             }
             if let Ok(p) = x.cast::<PgaPlane>() {
-                return Ok(Bound::new(py, PgaPlane(p.get().0.transform(&self.0)))?.into_any());
+                return Ok(Bound::new(py, PgaPlane::made(p.get().0.transform(&self.0))?)?.into_any());
             }
             Err(pyo3::exceptions::PyTypeError::new_err("apply: expected a cdts.pga Point, Line or Plane"))
         }
@@ -45,6 +45,17 @@ macro_rules! pga_primitive {
         #[pyclass(module = "cdts.pga", name = $name, frozen)]
         #[derive(Clone, Copy, Debug)]
         pub struct $class(pub $rust<f64>);
+
+        impl $class {
+            /// The primitive, refused when a coefficient is not finite: an overflow, the
+            /// coordinates too large for double precision (`½|x|²` of a point at 1e154).
+            fn made(x: $rust<f64>) -> PyResult<Self> {
+                match x.c.iter().all(|c| c.is_finite()) {
+                    true => Ok($class(x)),
+                    false => Err(value_error(concat!($name, ": a coefficient is not finite (the coordinates are too large for double precision)"))),
+                }
+            }
+        }
 
         #[pymethods]
         impl $class {
@@ -67,8 +78,8 @@ macro_rules! pga_primitive {
             }
 
             /// `M X M̃`.
-            fn transform(&self, motor: &PgaMotor) -> Self {
-                $class(self.0.transform(&motor.0))
+            fn transform(&self, motor: &PgaMotor) -> PyResult<Self> {
+                $class::made(self.0.transform(&motor.0))
             }
 
             fn __repr__(&self) -> String {
@@ -89,7 +100,7 @@ pga_primitive!(
     PgaPoint, Point, "Point", 4, ["e012", "e013", "e023", "e123"], {
         #[new]
         fn new(x: &Bound<'_, PyAny>) -> PyResult<Self> {
-            Ok(PgaPoint(Point::new(&vector3(x, "x")?)))
+            PgaPoint::made(Point::new(&vector3(x, "x")?))
         }
 
         /// The Euclidean position (numpy, 3); `ValueError` for an ideal point.
@@ -106,7 +117,7 @@ pga_primitive!(
         #[new]
         fn new(point: &Bound<'_, PyAny>, direction: &Bound<'_, PyAny>) -> PyResult<Self> {
             let (p, d) = (vector3(point, "point")?, vector3(direction, "direction")?);
-            Ok(PgaLine(Line::from_point_direction(&p, &d).map_err(algebra_error)?))
+            PgaLine::made(Line::from_point_direction(&p, &d).map_err(algebra_error)?)
         }
 
         /// The Plücker coordinates `(u, p × u)` (numpy, 3 each).
@@ -122,7 +133,7 @@ pga_primitive!(
     PgaPlane, Plane, "Plane", 4, ["e0", "e1", "e2", "e3"], {
         #[new]
         fn new(normal: &Bound<'_, PyAny>, distance: f64) -> PyResult<Self> {
-            Ok(PgaPlane(Plane::from_normal_distance(&vector3(normal, "normal")?, distance).map_err(algebra_error)?))
+            PgaPlane::made(Plane::from_normal_distance(&vector3(normal, "normal")?, distance).map_err(algebra_error)?)
         }
 
         /// `p ∧ X` of a point: zero iff the point lies on the plane.
