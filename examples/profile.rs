@@ -1,6 +1,6 @@
 //! A fixed workload per kernel for instruction counting (valgrind's callgrind counts
 //! repeatably on a noisy machine): `valgrind --tool=callgrind target/release/examples/profile
-//! <kernel> <algebra> <iterations> [native|canonical]` (kernel `fk`, `jacobian`, `cdts`,
+//! <kernel> <algebra> <iterations> [native|canonical]` (kernel `fk`, `jacobian`, `jacobian_with_rates`, `cdts`,
 //! `cdts_with_rates` or `cdts_with_rates_dual`, the same over dual numbers), or `x mpc
 //! <iterations>`, `x pointpair <iterations>`, `x closed_chain <iterations>` (DQ); instructions
 //! per call = (total - setup) / iterations.
@@ -19,6 +19,7 @@ fn run<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(kernel: &str, iter
         two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Decoupled).map_err(|e| e.to_string())?.with_backend::<B>();
     let mut s = arms.state();
     let (rates, mut r) = (arms.rates(), arms.rates().state());
+    let (chain_rates, mut chain_state) = (arms.arm1.rates(), arms.arm1.rates().state());
     let dq: [f64; 14] = std::array::from_fn(|k| 0.3 * (k as f64 * 0.7).cos());
     let mut q = ready_configuration();
     for k in 0..iterations {
@@ -26,6 +27,9 @@ fn run<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(kernel: &str, iter
         match kernel {
             "fk" => drop(black_box(arms.arm1.forward(black_box(&q[..7])))),
             "jacobian" => drop(black_box(arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1))),
+            "jacobian_with_rates" => {
+                drop(black_box(chain_rates.evaluate(black_box(&q[..7]), &dq[..7], &mut chain_state)))
+            }
             "cdts" => drop(black_box(arms.evaluate(black_box(&q), &mut s))),
             "cdts_with_rates" => drop(black_box(rates.evaluate(black_box(&q), &dq, &mut r))),
             "cdts_with_rates_dual" => drop(black_box(rates.evaluate_dual(black_box(&q), &dq, &mut r))),
