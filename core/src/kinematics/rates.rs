@@ -10,6 +10,10 @@
 //!   algebra's own product, exp and chart, each backend's own pass, and the derivative exact to
 //!   rounding (no step size). Any other representation, and the canonical backend, take it.
 //!
+//! The geometric Jacobians' `J̇` come from the geometric Jacobian itself, the bracket of each
+//! joint's twist with the motion of the joints before it
+//! ([`ChainRateState::twist_jacobian_derivative_into`]), as Pinocchio computes it.
+//!
 //! ```
 //! use cdts_algebra::RigidMotion;
 //! use cdts_core::kinematics::{Chain, TwistFrame};
@@ -35,7 +39,7 @@ use super::{twist_jacobian_into, zero_jacobian, AnalyticJacobian, Chain, ChainSt
 use super::{KinematicsError, OwnKinematics, TwistFrame};
 use cdts_algebra::dual::{along_into, Differentiable, Dual};
 use cdts_algebra::{MotorChart, Native};
-use nalgebra::{DMatrix, Dim, Matrix, Matrix6xX, RawStorage, RawStorageMut};
+use nalgebra::{DMatrix, Dim, Matrix, Matrix6xX, RawStorage, Vector6};
 
 /// A representation whose kinematics run over dual numbers too: every [`OwnKinematics`] over
 /// `f64` whose [`Differentiable::Dual`] is one (the three algebras, and any representation
@@ -60,16 +64,6 @@ pub fn split_dual<R: Dim, C: Dim, S: RawStorage<Dual, R, C>>(
     for (k, d) in dual.iter().enumerate() {
         value[k] = d.re;
         rate[k] = d.eps;
-    }
-}
-
-/// The derivative parts of a matrix of dual numbers into `rate` (same shape).
-fn rates_into<R: Dim, C: Dim, S: RawStorage<Dual, R, C>, T: RawStorageMut<f64, R, C>>(
-    dual: &Matrix<Dual, R, C, S>,
-    rate: &mut Matrix<f64, R, C, T>,
-) {
-    for (r, d) in rate.iter_mut().zip(dual.iter()) {
-        *r = d.eps;
     }
 }
 
@@ -111,8 +105,8 @@ pub struct ChainRateState<A: Rates, B: KinematicsBackend = Native> {
     pub jacobian: AnalyticJacobian<f64>,
     /// Its time derivative `J̇`.
     pub jacobian_dot: AnalyticJacobian<f64>,
-    along: AnalyticJacobian<Dual>,
-    twist: Matrix6xX<Dual>,
+    velocity: Vec<f64>,
+    twists: Matrix6xX<f64>,
 }
 
 impl<A: Rates, B: KinematicsBackend> Chain<A, B> {
@@ -144,8 +138,8 @@ impl<A: Rates, B: KinematicsBackend> ChainRates<A, B> {
             ee_rate: A::identity(),
             jacobian: zero_jacobian::<A>(n),
             jacobian_dot: zero_jacobian::<A>(n),
-            along: zero_jacobian::<A::Dual>(n),
-            twist: Matrix6xX::zeros(n),
+            velocity: vec![0.0; n],
+            twists: Matrix6xX::zeros(n),
         }
     }
 
@@ -162,6 +156,7 @@ impl<A: Rates, B: KinematicsBackend> ChainRates<A, B> {
     /// numbers.
     pub fn evaluate(&self, q: &[f64], dq: &[f64], state: &mut ChainRateState<A, B>) -> Result<(), KinematicsError> {
         self.check(q, dq)?;
+        state.velocity.copy_from_slice(dq);
         match self.plain.evaluate_rates(q, dq, &mut state.plain, &mut state.jacobian_dot)? {
             Some(rate) => {
                 (state.ee, state.ee_rate) = (state.plain.ee, rate);
@@ -181,6 +176,7 @@ impl<A: Rates, B: KinematicsBackend> ChainRates<A, B> {
         state: &mut ChainRateState<A, B>,
     ) -> Result<(), KinematicsError> {
         self.check(q, dq)?;
+        state.velocity.copy_from_slice(dq);
         along_into(q, dq, &mut state.q);
         self.chain.evaluate(&state.q, &mut state.dual)?;
         state.ee = A::value_of(&state.dual.ee);
@@ -200,13 +196,44 @@ pub(crate) fn join_dual(value: &AnalyticJacobian<f64>, rate: &AnalyticJacobian<f
 impl<A: Rates, B: KinematicsBackend> ChainRateState<A, B> {
     /// The time derivative of the geometric Jacobian in `frame` (6 x n, rows `[v; ω]`, as
     /// [`twist_jacobian_into`]) into `out`: Pinocchio's `getFrameJacobianTimeVariation`.
+    ///
+    /// From the geometric Jacobian itself, with no second pass: in a serial chain, joint k's world
+    /// twist `ξ_k` moves with the joints before it, `ξ̇_k = [V_<k, ξ_k]` (`V_<k = Σ_{j<k} q̇_j ξ_j`,
+    /// the bracket of twists); the body twists move with the joints after, `ξ̇ᵇ_k = [ξᵇ_k, Vᵇ_>k]`;
+    /// and `LOCAL_WORLD_ALIGNED`'s `ṫ_k = v_k + ω_k × t` has the rate `v̇_k + ω̇_k × t + ω_k × ṫ`.
+    /// The algebra's own `J̇` mapped into twists over dual numbers gives the same to 1e-12
+    /// (`bracket_is_the_rate_of_the_twists`).
     pub fn twist_jacobian_derivative_into(&mut self, frame: TwistFrame, out: &mut Matrix6xX<f64>) {
-        join_dual(&self.jacobian, &self.jacobian_dot, &mut self.along);
-        twist_jacobian_into(&A::dual_of(&self.ee, &self.ee_rate), &self.along, frame, &mut self.twist);
-        if out.ncols() != self.twist.ncols() {
-            *out = Matrix6xX::zeros(self.twist.ncols());
+        let n = self.jacobian.ncols();
+        if out.ncols() != n {
+            *out = Matrix6xX::zeros(n);
         }
-        rates_into(&self.twist, out);
+        let own = if frame == TwistFrame::Local { TwistFrame::Local } else { TwistFrame::World };
+        twist_jacobian_into(&self.ee, &self.jacobian, own, &mut self.twists);
+        let twist = |k: usize| Vector6::from_column_slice(self.twists.fixed_view::<6, 1>(0, k).as_slice());
+        let mut sum = Vector6::zeros();
+        if frame == TwistFrame::Local {
+            for k in (0..n).rev() {
+                out.set_column(k, &bracket(&twist(k), &sum));
+                sum += twist(k) * self.velocity[k];
+            }
+            return;
+        }
+        for k in 0..n {
+            out.set_column(k, &bracket(&sum, &twist(k)));
+            sum += twist(k) * self.velocity[k];
+        }
+        if frame == TwistFrame::LocalWorldAligned {
+            let t = self.ee.translation();
+            // ṫ = v + ω × t of the whole motion (`sum` is now V).
+            let t_dot = sum.fixed_rows::<3>(0) + sum.fixed_rows::<3>(3).cross(&t);
+            for k in 0..n {
+                let (xi, rate) = (twist(k), out.column(k).into_owned());
+                let w = xi.fixed_rows::<3>(3);
+                let v_dot = rate.fixed_rows::<3>(0) + rate.fixed_rows::<3>(3).cross(&t) + w.cross(&t_dot);
+                out.fixed_view_mut::<3, 1>(0, k).copy_from(&v_dot);
+            }
+        }
     }
 
     /// [`ChainRateState::twist_jacobian_derivative_into`], allocating the result.
@@ -214,5 +241,58 @@ impl<A: Rates, B: KinematicsBackend> ChainRateState<A, B> {
         let mut out = Matrix6xX::zeros(self.jacobian.ncols());
         self.twist_jacobian_derivative_into(frame, &mut out);
         out
+    }
+}
+
+/// The bracket of twists `[a, b] = [ω_a × v_b + v_a × ω_b; ω_a × ω_b]` (rows `[v; ω]`): the rate
+/// of `b` carried by the motion `a`, Pinocchio's motion cross product `a ×ₘ b`.
+fn bracket(a: &Vector6<f64>, b: &Vector6<f64>) -> Vector6<f64> {
+    let (va, wa, vb, wb) = (a.fixed_rows::<3>(0), a.fixed_rows::<3>(3), b.fixed_rows::<3>(0), b.fixed_rows::<3>(3));
+    let (v, w) = (wa.cross(&vb) + va.cross(&wb), wa.cross(&wb));
+    Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::{panda, Pose};
+    use cdts_dq::DualQuaternion;
+    use nalgebra::RawStorageMut;
+
+    /// The derivative parts of a matrix of dual numbers into `rate` (same shape).
+    fn rates_into<R: Dim, C: Dim, S: RawStorage<Dual, R, C>, T: RawStorageMut<f64, R, C>>(
+        dual: &Matrix<Dual, R, C, S>,
+        rate: &mut Matrix<f64, R, C, T>,
+    ) {
+        for (r, d) in rate.iter_mut().zip(dual.iter()) {
+            *r = d.eps;
+        }
+    }
+
+    /// The algebra's own `J̇` carried into twists over dual numbers, the way the bracket is checked.
+    fn twist_rates_over_duals(s: &ChainRateState<DualQuaternion<f64>>, frame: TwistFrame) -> Matrix6xX<f64> {
+        let n = s.jacobian.ncols();
+        let mut along = zero_jacobian::<<DualQuaternion<f64> as Differentiable>::Dual>(n);
+        join_dual(&s.jacobian, &s.jacobian_dot, &mut along);
+        let mut twist = Matrix6xX::<Dual>::zeros(n);
+        twist_jacobian_into(&DualQuaternion::dual_of(&s.ee, &s.ee_rate), &along, frame, &mut twist);
+        let mut out = Matrix6xX::zeros(n);
+        rates_into(&twist, &mut out);
+        out
+    }
+
+    #[test]
+    fn bracket_is_the_rate_of_the_twists() {
+        let chain = Chain::<DualQuaternion<f64>>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity());
+        let (rates, mut s) = (chain.rates(), chain.rates().state());
+        for sample in 0..20 {
+            let q: Vec<f64> = (0..7).map(|k| (1.7 * (sample * 7 + k) as f64).sin() * 2.0).collect();
+            let dq: Vec<f64> = (0..7).map(|k| (0.9 * (sample * 7 + k) as f64).cos() * 1.5).collect();
+            rates.evaluate(&q, &dq, &mut s).unwrap();
+            for frame in [TwistFrame::World, TwistFrame::Local, TwistFrame::LocalWorldAligned] {
+                let (bracket, duals) = (s.twist_jacobian_derivative(frame), twist_rates_over_duals(&s, frame));
+                assert!((&bracket - &duals).amax() <= 1e-12 * duals.amax().max(1.0), "{frame:?}: {bracket} {duals}");
+            }
+        }
     }
 }
