@@ -35,6 +35,7 @@ rows = [
     ("FK (end-effector motor)", "fk", "FK + tcp frame", pin(kin, "fk_plus_tcp_frame_ns")),
     ("FK + analytic Jacobian 8x7", "jacobian", "frame Jacobian LWA", pin(kin, "frame_jacobian_tcp_LWA_ns")),
     ("FK + geometric Jacobian (LWA)", "geometric_jacobian", "frame Jacobian LWA", pin(kin, "frame_jacobian_tcp_LWA_ns")),
+    ("FK + geometric J and J̇ (LWA)", "geometric_jacobian_with_rates", "frame Jacobian + time variation LWA", pin(dyn, "frame_jacobian_time_variation_LWA_ns")),
     ("RNEA", "rnea", "rnea", pin(dyn, next(k for k in dyn_keys if k.startswith("rnea")))),
     ("forward dynamics", "forward_dynamics", "aba", pin(dyn, next(k for k in dyn_keys if k.startswith("aba")))),
     ("closed chain: 2 Pandas + plate, forward dynamics", "closed_chain_forward_dynamics", "constraintDynamics", pin(dyn, "constraint_dynamics_ns")),

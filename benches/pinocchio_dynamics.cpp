@@ -1,5 +1,6 @@
 // Native Pinocchio RNEA, ABA and CRBA timings for the Panda arm (hand and fingers merged into link
-// 7), and constraintDynamics of two Pandas welded to one plate on a free-flyer joint (two 6-D
+// 7), its TCP frame's Jacobian with its time variation (computeJointJacobiansTimeVariation, then
+// getFrameJacobian and getFrameJacobianTimeVariation in LOCAL_WORLD_ALIGNED), and constraintDynamics of two Pandas welded to one plate on a free-flyer joint (two 6-D
 // rigid constraints, as tests/data/pinocchio_closed_chain.py), for comparison with
 // `cargo bench --bench dynamics` and `cdts bench`.
 // Build and run: benches/pinocchio_dynamics.sh, which benches/compare.sh calls after installing Pinocchio.
@@ -10,6 +11,8 @@
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/constrained-dynamics.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/jacobian.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -92,6 +95,8 @@ int main() {
     parent = model.addJoint(parent, JointModelRZ(), orig[i], "panda_joint" + std::to_string(i + 1));
     model.appendBodyToJoint(parent, Inertia(mass[i], Eigen::Vector3d(0.01, -0.02, 0.03), Eigen::Matrix3d::Identity() * 0.01));
   }
+  // The TCP (0.2104 m beyond joint 7, turned -45° about z), as the project's panda_hand_tcp.
+  const FrameIndex tcp = model.addFrame(Frame("tcp", parent, X(0, 0, 0.2104, 0, 0, -M_PI / 4), OP_FRAME));
   Data data(model);
   std::vector<Eigen::VectorXd> qs, vs, as;
   for (int i = 0; i < 64; ++i) {
@@ -104,8 +109,19 @@ int main() {
   double rnea_ns = med_ns([&](int i) { sink += rnea(model, data, qs[i & 63], vs[i & 63], as[i & 63])[0]; }, n);
   double aba_ns = med_ns([&](int i) { sink += aba(model, data, qs[i & 63], vs[i & 63], as[i & 63])[0]; }, n);
   double crba_ns = med_ns([&](int i) { sink += crba(model, data, qs[i & 63])(0, 0); }, n);
+  Data::Matrix6x J(6, 7), dJ(6, 7);
+  J.setZero();
+  dJ.setZero();
+  double jacobian_rates_ns = med_ns([&](int i) {
+    computeJointJacobiansTimeVariation(model, data, qs[i & 63], vs[i & 63]);
+    updateFramePlacement(model, data, tcp);
+    getFrameJacobian(model, data, tcp, LOCAL_WORLD_ALIGNED, J);
+    getFrameJacobianTimeVariation(model, data, tcp, LOCAL_WORLD_ALIGNED, dJ);
+    sink += J(0, 0) + dJ(0, 0);
+  }, n);
   double closed_ns = closed_chain_ns(n / 10);
-  std::printf("{\"rnea_ns\": %.1f, \"aba_ns\": %.1f, \"crba_ns\": %.1f, \"constraint_dynamics_ns\": %.1f}\n", rnea_ns, aba_ns,
-              crba_ns, closed_ns);
+  std::printf("{\"rnea_ns\": %.1f, \"aba_ns\": %.1f, \"crba_ns\": %.1f, \"frame_jacobian_time_variation_LWA_ns\": %.1f, "
+              "\"constraint_dynamics_ns\": %.1f}\n",
+              rnea_ns, aba_ns, crba_ns, jacobian_rates_ns, closed_ns);
   return sink == 12345.678;
 }

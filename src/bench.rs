@@ -94,11 +94,27 @@ fn kinematics<A: MotorAlgebra<Scalar = f64> + cdts_core::kinematics::Rates, B: C
             twist_jacobian_into(&s.arm1.ee, &s.arm1.jacobian, TwistFrame::LocalWorldAligned, &mut twist);
         }),
     );
+    let dq: [f64; 14] = std::array::from_fn(|k| 0.3 * (k as f64 * 0.7).cos());
+    // One arm's J with J̇ along a motion, and the same with both in LOCAL_WORLD_ALIGNED (what
+    // Pinocchio's computeJointJacobiansTimeVariation, getFrameJacobian and
+    // getFrameJacobianTimeVariation give).
+    let (chain, mut c) = (arms.arm1.rates(), arms.arm1.rates().state());
+    let jacobian_rates = |c: &mut _| chain.evaluate(black_box(&q[..7]), &dq[..7], c);
+    put(out, "jacobian_with_rates", median_ns(budget, || drop(black_box(jacobian_rates(&mut c)))));
+    let mut twist_dot = Matrix6xX::zeros(7);
+    put(
+        out,
+        "geometric_jacobian_with_rates",
+        median_ns(budget, || {
+            let _ = jacobian_rates(&mut c);
+            twist_jacobian_into(&c.ee, &c.jacobian, TwistFrame::LocalWorldAligned, &mut twist);
+            c.twist_jacobian_derivative_into(TwistFrame::LocalWorldAligned, &mut twist_dot);
+        }),
+    );
     put(out, "cdts", median_ns(budget, || drop(black_box(arms.evaluate(black_box(&q), &mut s)))));
     // The CDTS with J̇1, J̇2, J̇r and J̇a along a motion (issue target: at most 2x `cdts`).
     let rates = arms.rates();
     let mut r = rates.state();
-    let dq: [f64; 14] = std::array::from_fn(|k| 0.3 * (k as f64 * 0.7).cos());
     put(out, "cdts_with_rates", median_ns(budget, || drop(black_box(rates.evaluate(black_box(&q), &dq, &mut r)))));
     let screw = two_pandas::<A>(DEFAULT_EE_FRAME, LogConvention::Screw).map_err(|e| e.to_string())?.with_backend::<B>();
     put(out, "cdts_screw", median_ns(budget, || drop(black_box(screw.evaluate(black_box(&q), &mut s)))));
