@@ -1,7 +1,7 @@
 //! A fixed workload per kernel for instruction counting (valgrind's callgrind counts
 //! repeatably on a noisy machine): `valgrind --tool=callgrind target/release/examples/profile
 //! <kernel> <algebra> <iterations> [native|canonical]` (kernel `fk`, `jacobian`, `jacobian_with_rates`,
-//! `geometric_jacobian_with_rates` (its J̇ in LOCAL_WORLD_ALIGNED), `cdts`,
+//! `geometric_jacobian_with_rates` (J and the geometric J̇ in LOCAL_WORLD_ALIGNED), `cdts`,
 //! `cdts_with_rates` or `cdts_with_rates_dual`, the same over dual numbers), or `x mpc
 //! <iterations>`, `x pointpair <iterations>`, `x closed_chain <iterations>` (DQ); instructions
 //! per call = (total - setup) / iterations.
@@ -9,7 +9,7 @@
 use cdts_algebra::{Backend, LogConvention, MotorAlgebra};
 use cdts_cga::Motor;
 use cdts_conformal::point_pair::PointPairState;
-use cdts_core::kinematics::{Rates, TwistFrame};
+use cdts_core::kinematics::{twist_jacobian_derivative_into, twist_jacobian_into, Rates, TwistFrame};
 use cdts_core::space::CdtsBackend;
 use cdts_core::workcell::{ready_configuration, two_pandas, DEFAULT_EE_FRAME};
 use cdts_dq::DualQuaternion;
@@ -21,7 +21,7 @@ fn run<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(kernel: &str, iter
     let mut s = arms.state();
     let (rates, mut r) = (arms.rates(), arms.rates().state());
     let (chain_rates, mut chain_state) = (arms.arm1.rates(), arms.arm1.rates().state());
-    let mut twist_dot = nalgebra::Matrix6xX::zeros(7);
+    let (mut twist, mut twist_dot) = (nalgebra::Matrix6xX::zeros(7), nalgebra::Matrix6xX::zeros(7));
     let dq: [f64; 14] = std::array::from_fn(|k| 0.3 * (k as f64 * 0.7).cos());
     let mut q = ready_configuration();
     for k in 0..iterations {
@@ -33,9 +33,12 @@ fn run<A: MotorAlgebra<Scalar = f64> + Rates, B: CdtsBackend>(kernel: &str, iter
                 drop(black_box(chain_rates.evaluate(black_box(&q[..7]), &dq[..7], &mut chain_state)))
             }
             "geometric_jacobian_with_rates" => {
-                let _ = chain_rates.evaluate(black_box(&q[..7]), &dq[..7], &mut chain_state);
-                chain_state.twist_jacobian_derivative_into(TwistFrame::LocalWorldAligned, &mut twist_dot);
-                black_box(&twist_dot);
+                let _ = arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1);
+                let (ee, j) = (&s.arm1.ee, &s.arm1.jacobian);
+                let lwa = TwistFrame::LocalWorldAligned;
+                twist_jacobian_into(ee, j, lwa, &mut twist);
+                let _ = twist_jacobian_derivative_into(ee, j, &dq[..7], lwa, &mut twist_dot);
+                black_box((&twist, &twist_dot));
             }
             "cdts" => drop(black_box(arms.evaluate(black_box(&q), &mut s))),
             "cdts_with_rates" => drop(black_box(rates.evaluate(black_box(&q), &dq, &mut r))),

@@ -10,7 +10,7 @@ use cdts_conformal::tasks::CooperativePointReach;
 use cdts_conformal::ConformalBackend;
 use cdts_conformal::{ConformalDualArm, ConformalState};
 use cdts_core::dynamics::Dynamics;
-use cdts_core::kinematics::{twist_jacobian_into, TwistFrame};
+use cdts_core::kinematics::{twist_jacobian_derivative_into, twist_jacobian_into, TwistFrame};
 use cdts_core::robot::{panda, Pose};
 use cdts_core::space::CdtsBackend;
 use cdts_core::tasks::problem::TaskProblem;
@@ -95,20 +95,24 @@ fn kinematics<A: MotorAlgebra<Scalar = f64> + cdts_core::kinematics::Rates, B: C
         }),
     );
     let dq: [f64; 14] = std::array::from_fn(|k| 0.3 * (k as f64 * 0.7).cos());
-    // One arm's J with J̇ along a motion, and the same with both in LOCAL_WORLD_ALIGNED (what
+    // One arm's J with J̇ along a motion; and its geometric J with J̇ in LOCAL_WORLD_ALIGNED, what
     // Pinocchio's computeJointJacobiansTimeVariation, getFrameJacobian and
-    // getFrameJacobianTimeVariation give).
+    // getFrameJacobianTimeVariation give (the twists' brackets: no analytic J̇ needed).
     let (chain, mut c) = (arms.arm1.rates(), arms.arm1.rates().state());
-    let jacobian_rates = |c: &mut _| chain.evaluate(black_box(&q[..7]), &dq[..7], c);
-    put(out, "jacobian_with_rates", median_ns(budget, || drop(black_box(jacobian_rates(&mut c)))));
+    put(
+        out,
+        "jacobian_with_rates",
+        median_ns(budget, || drop(black_box(chain.evaluate(black_box(&q[..7]), &dq[..7], &mut c)))),
+    );
     let mut twist_dot = Matrix6xX::zeros(7);
     put(
         out,
         "geometric_jacobian_with_rates",
         median_ns(budget, || {
-            let _ = jacobian_rates(&mut c);
-            twist_jacobian_into(&c.ee, &c.jacobian, TwistFrame::LocalWorldAligned, &mut twist);
-            c.twist_jacobian_derivative_into(TwistFrame::LocalWorldAligned, &mut twist_dot);
+            let _ = arms.arm1.evaluate(black_box(&q[..7]), &mut s.arm1);
+            let (ee, j) = (&s.arm1.ee, &s.arm1.jacobian);
+            twist_jacobian_into(ee, j, TwistFrame::LocalWorldAligned, &mut twist);
+            let _ = twist_jacobian_derivative_into(ee, j, &dq[..7], TwistFrame::LocalWorldAligned, &mut twist_dot);
         }),
     );
     put(out, "cdts", median_ns(budget, || drop(black_box(arms.evaluate(black_box(&q), &mut s)))));

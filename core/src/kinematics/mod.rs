@@ -32,7 +32,7 @@ pub use frame::Frame as CanonicalFrame;
 pub use native::NativeArm;
 pub use own::{OwnArm, OwnKinematics};
 pub(crate) use rates::check_velocity;
-pub use rates::{split_dual, ChainRateState, ChainRates, Rates};
+pub use rates::{split_dual, twist_jacobian_derivative_into, ChainRateState, ChainRates, Rates};
 
 /// An analytic Jacobian, `N x n` for a representation of `N` coefficients: column i is
 /// `∂M/∂q_i`, the rate of the motor in the representation's own coefficients.

@@ -38,6 +38,7 @@
 use super::{twist_jacobian_into, zero_jacobian, AnalyticJacobian, Chain, ChainState, KinematicsBackend};
 use super::{KinematicsError, OwnKinematics, TwistFrame};
 use cdts_algebra::dual::{along_into, Differentiable, Dual};
+use cdts_algebra::RigidMotion;
 use cdts_algebra::{MotorChart, Native};
 use nalgebra::{DMatrix, Dim, Matrix, Matrix6xX, RawStorage, Vector6};
 
@@ -106,7 +107,6 @@ pub struct ChainRateState<A: Rates, B: KinematicsBackend = Native> {
     /// Its time derivative `J̇`.
     pub jacobian_dot: AnalyticJacobian<f64>,
     velocity: Vec<f64>,
-    twists: Matrix6xX<f64>,
 }
 
 impl<A: Rates, B: KinematicsBackend> Chain<A, B> {
@@ -139,7 +139,6 @@ impl<A: Rates, B: KinematicsBackend> ChainRates<A, B> {
             jacobian: zero_jacobian::<A>(n),
             jacobian_dot: zero_jacobian::<A>(n),
             velocity: vec![0.0; n],
-            twists: Matrix6xX::zeros(n),
         }
     }
 
@@ -197,50 +196,103 @@ impl<A: Rates, B: KinematicsBackend> ChainRateState<A, B> {
     /// The time derivative of the geometric Jacobian in `frame` (6 x n, rows `[v; ω]`, as
     /// [`twist_jacobian_into`]) into `out`: Pinocchio's `getFrameJacobianTimeVariation`.
     ///
-    /// From the geometric Jacobian itself, with no second pass: in a serial chain, joint k's world
-    /// twist `ξ_k` moves with the joints before it, `ξ̇_k = [V_<k, ξ_k]` (`V_<k = Σ_{j<k} q̇_j ξ_j`,
-    /// the bracket of twists); the body twists move with the joints after, `ξ̇ᵇ_k = [ξᵇ_k, Vᵇ_>k]`;
-    /// and `LOCAL_WORLD_ALIGNED`'s `ṫ_k = v_k + ω_k × t` has the rate `v̇_k + ω̇_k × t + ω_k × ṫ`.
-    /// The algebra's own `J̇` mapped into twists over dual numbers gives the same to 1e-12
+    /// From the geometric Jacobian itself ([`twist_jacobian_derivative_into`]); the algebra's own
+    /// `J̇` mapped into twists over dual numbers gives the same to 1e-12
     /// (`bracket_is_the_rate_of_the_twists`).
-    pub fn twist_jacobian_derivative_into(&mut self, frame: TwistFrame, out: &mut Matrix6xX<f64>) {
-        let n = self.jacobian.ncols();
-        if out.ncols() != n {
-            *out = Matrix6xX::zeros(n);
-        }
-        let own = if frame == TwistFrame::Local { TwistFrame::Local } else { TwistFrame::World };
-        twist_jacobian_into(&self.ee, &self.jacobian, own, &mut self.twists);
-        let twist = |k: usize| Vector6::from_column_slice(self.twists.fixed_view::<6, 1>(0, k).as_slice());
-        let mut sum = Vector6::zeros();
-        if frame == TwistFrame::Local {
-            for k in (0..n).rev() {
-                out.set_column(k, &bracket(&twist(k), &sum));
-                sum += twist(k) * self.velocity[k];
-            }
-            return;
-        }
-        for k in 0..n {
-            out.set_column(k, &bracket(&sum, &twist(k)));
-            sum += twist(k) * self.velocity[k];
-        }
-        if frame == TwistFrame::LocalWorldAligned {
-            let t = self.ee.translation();
-            // ṫ = v + ω × t of the whole motion (`sum` is now V).
-            let t_dot = sum.fixed_rows::<3>(0) + sum.fixed_rows::<3>(3).cross(&t);
-            for k in 0..n {
-                let (xi, rate) = (twist(k), out.column(k).into_owned());
-                let w = xi.fixed_rows::<3>(3);
-                let v_dot = rate.fixed_rows::<3>(0) + rate.fixed_rows::<3>(3).cross(&t) + w.cross(&t_dot);
-                out.fixed_view_mut::<3, 1>(0, k).copy_from(&v_dot);
-            }
-        }
+    pub fn twist_jacobian_derivative_into(&self, frame: TwistFrame, out: &mut Matrix6xX<f64>) {
+        twist_rates_into(&self.ee, &self.jacobian, &self.velocity, frame, out);
     }
 
     /// [`ChainRateState::twist_jacobian_derivative_into`], allocating the result.
-    pub fn twist_jacobian_derivative(&mut self, frame: TwistFrame) -> Matrix6xX<f64> {
+    pub fn twist_jacobian_derivative(&self, frame: TwistFrame) -> Matrix6xX<f64> {
         let mut out = Matrix6xX::zeros(self.jacobian.ncols());
         self.twist_jacobian_derivative_into(frame, &mut out);
         out
+    }
+}
+
+/// The time derivative of a serial chain's geometric Jacobian in `frame` (6 x n, rows `[v; ω]`,
+/// Pinocchio's `getFrameJacobianTimeVariation`) from its end-effector motor and analytic Jacobian
+/// at `q` (a [`ChainState`]'s `ee` and `jacobian`) and the joint velocities `dq`, into `out`
+/// (resized only if its width differs); no pass over the chain, no allocation.
+///
+/// Joint k's world twist `ξ_k` moves with the joints before it, `ξ̇_k = [V_<k, ξ_k]` (`V_<k =
+/// Σ_{j<k} q̇_j ξ_j`, the bracket of twists); the body twists move with the joints after it,
+/// `ξ̇ᵇ_k = [ξᵇ_k, Vᵇ_>k]`; and `LOCAL_WORLD_ALIGNED`'s `ṫ_k = v_k + ω_k × t` has the rate
+/// `v̇_k + ω̇_k × t + ω_k × ṫ`.
+///
+/// ```
+/// use cdts_core::kinematics::{twist_jacobian_derivative_into, Chain, TwistFrame};
+/// use cdts_core::robot::{panda, Pose};
+/// use cdts_core::workcell::{DEFAULT_EE_FRAME, PANDA_READY};
+/// use cdts_dq::DualQuaternion;
+///
+/// let chain = Chain::<DualQuaternion<f64>>::new(panda(DEFAULT_EE_FRAME)?, &Pose::identity());
+/// let mut state = chain.state();
+/// chain.evaluate(&PANDA_READY, &mut state)?;
+/// let dq = [0.1, -0.2, 0.3, 0.1, 0.2, -0.1, 0.5];
+/// let mut j_dot = nalgebra::Matrix6xX::zeros(7);
+/// twist_jacobian_derivative_into(&state.ee, &state.jacobian, &dq, TwistFrame::LocalWorldAligned, &mut j_dot)?;
+/// // The same as the rates' state gives.
+/// let rates = chain.rates();
+/// let mut moving = rates.state();
+/// rates.evaluate(&PANDA_READY, &dq, &mut moving)?;
+/// assert_eq!(j_dot, moving.twist_jacobian_derivative(TwistFrame::LocalWorldAligned));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+///
+/// # Errors
+///
+/// [`KinematicsError::VelocityDimension`] when `dq` has not one entry per column, and
+/// [`KinematicsError::NonFiniteVelocity`] when one is not finite.
+pub fn twist_jacobian_derivative_into<A: RigidMotion<Scalar = f64>>(
+    motor: &A,
+    jacobian: &AnalyticJacobian<f64>,
+    dq: &[f64],
+    frame: TwistFrame,
+    out: &mut Matrix6xX<f64>,
+) -> Result<(), KinematicsError> {
+    check_velocity(dq, jacobian.ncols())?;
+    twist_rates_into(motor, jacobian, dq, frame, out);
+    Ok(())
+}
+
+/// [`twist_jacobian_derivative_into`] for a `dq` of the right length: the twists are written
+/// into `out`, then each column replaced by its rate.
+fn twist_rates_into<A: RigidMotion<Scalar = f64>>(
+    motor: &A,
+    jacobian: &AnalyticJacobian<f64>,
+    dq: &[f64],
+    frame: TwistFrame,
+    out: &mut Matrix6xX<f64>,
+) {
+    let n = jacobian.ncols();
+    let own = if frame == TwistFrame::Local { TwistFrame::Local } else { TwistFrame::World };
+    twist_jacobian_into(motor, jacobian, own, out);
+    let twist = |out: &Matrix6xX<f64>, k: usize| Vector6::from_column_slice(out.fixed_view::<6, 1>(0, k).as_slice());
+    let mut sum = Vector6::zeros();
+    if frame == TwistFrame::Local {
+        for k in (0..n).rev() {
+            let xi = twist(out, k);
+            out.set_column(k, &bracket(&xi, &sum));
+            sum += xi * dq[k];
+        }
+        return;
+    }
+    // ṫ = v + ω × t of the whole motion, for LOCAL_WORLD_ALIGNED.
+    let t = motor.translation();
+    let velocity: Vector6<f64> = (0..n).map(|k| twist(out, k) * dq[k]).sum();
+    let t_dot = velocity.fixed_rows::<3>(0) + velocity.fixed_rows::<3>(3).cross(&t);
+    for (k, &q_dot) in dq.iter().enumerate() {
+        let xi = twist(out, k);
+        let mut rate = bracket(&sum, &xi);
+        if frame == TwistFrame::LocalWorldAligned {
+            let v_dot =
+                rate.fixed_rows::<3>(0) + rate.fixed_rows::<3>(3).cross(&t) + xi.fixed_rows::<3>(3).cross(&t_dot);
+            rate.fixed_rows_mut::<3>(0).copy_from(&v_dot);
+        }
+        out.set_column(k, &rate);
+        sum += xi * q_dot;
     }
 }
 
@@ -294,5 +346,19 @@ mod tests {
                 assert!((&bracket - &duals).amax() <= 1e-12 * duals.amax().max(1.0), "{frame:?}: {bracket} {duals}");
             }
         }
+    }
+
+    #[test]
+    fn a_bad_velocity_is_refused() {
+        let chain = Chain::<DualQuaternion<f64>>::new(panda("panda_hand_tcp").unwrap(), &Pose::identity());
+        let mut s = chain.state();
+        chain.evaluate(&[0.0; 7], &mut s).unwrap();
+        let mut out = Matrix6xX::zeros(7);
+        let refused = |dq: &[f64], out: &mut Matrix6xX<f64>| {
+            twist_jacobian_derivative_into(&s.ee, &s.jacobian, dq, TwistFrame::World, out).unwrap_err()
+        };
+        assert_eq!(refused(&[0.0; 6], &mut out), KinematicsError::VelocityDimension { expected: 7, found: 6 });
+        let nan = [0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0];
+        assert_eq!(refused(&nan, &mut out), KinematicsError::NonFiniteVelocity { joint: 2 });
     }
 }
