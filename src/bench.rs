@@ -113,6 +113,7 @@ fn kinematics<A: MotorAlgebra<Scalar = f64> + cdts_core::kinematics::Rates, B: C
             let (ee, j) = (&s.arm1.ee, &s.arm1.jacobian);
             twist_jacobian_into(ee, j, TwistFrame::LocalWorldAligned, &mut twist);
             let _ = twist_jacobian_derivative_into(ee, j, &dq[..7], TwistFrame::LocalWorldAligned, &mut twist_dot);
+            black_box((&twist, &twist_dot));
         }),
     );
     put(out, "cdts", median_ns(budget, || drop(black_box(arms.evaluate(black_box(&q), &mut s)))));

@@ -279,16 +279,17 @@ fn twist_rates_into<A: RigidMotion<Scalar = f64>>(
         }
         return;
     }
-    // ṫ = v + ω × t of the whole motion, for LOCAL_WORLD_ALIGNED.
-    let t = motor.translation();
-    let velocity: Vector6<f64> = (0..n).map(|k| twist(out, k) * dq[k]).sum();
-    let t_dot = velocity.fixed_rows::<3>(0) + velocity.fixed_rows::<3>(3).cross(&t);
+    // LOCAL_WORLD_ALIGNED's point t and its rate ṫ = v + ω × t of the whole motion.
+    let aligned = (frame == TwistFrame::LocalWorldAligned).then(|| {
+        let t = motor.translation();
+        let velocity: Vector6<f64> = (0..n).map(|k| twist(out, k) * dq[k]).sum();
+        (t, velocity.fixed_rows::<3>(0) + velocity.fixed_rows::<3>(3).cross(&t))
+    });
     for (k, &q_dot) in dq.iter().enumerate() {
         let xi = twist(out, k);
         let mut rate = bracket(&sum, &xi);
-        if frame == TwistFrame::LocalWorldAligned {
-            let v_dot =
-                rate.fixed_rows::<3>(0) + rate.fixed_rows::<3>(3).cross(&t) + xi.fixed_rows::<3>(3).cross(&t_dot);
+        if let Some((t, t_dot)) = &aligned {
+            let v_dot = rate.fixed_rows::<3>(0) + rate.fixed_rows::<3>(3).cross(t) + xi.fixed_rows::<3>(3).cross(t_dot);
             rate.fixed_rows_mut::<3>(0).copy_from(&v_dot);
         }
         out.set_column(k, &rate);

@@ -44,6 +44,17 @@ pub fn finite<const N: usize>(obj: &Bound<'_, PyAny>, what: &str, basis: &[&str]
     Err(crate::convert::value_error(format!("{what}: expected {N} finite numbers{order}")))
 }
 
+/// A primitive's coefficients, refused when one is not finite: an overflow, the coordinates too
+/// large for double precision (`½|x|²` of a point at 1e154), named by the primitive's class.
+pub fn finite_primitive(coefficients: &[f64], class: &str) -> PyResult<()> {
+    match coefficients.iter().all(|c| c.is_finite()) {
+        true => Ok(()),
+        false => Err(crate::convert::value_error(format!(
+            "{class}: a coefficient is not finite (the coordinates are too large for double precision)"
+        ))),
+    }
+}
+
 /// A matrix as a numpy array of its shape (row-major).
 pub fn matrix<'py, R: Dim, C: Dim, S: RawStorage<f64, R, C>>(
     py: Python<'py>,

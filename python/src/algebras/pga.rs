@@ -47,13 +47,10 @@ macro_rules! pga_primitive {
         pub struct $class(pub $rust<f64>);
 
         impl $class {
-            /// The primitive, refused when a coefficient is not finite: an overflow, the
-            /// coordinates too large for double precision (`½|x|²` of a point at 1e154).
+            /// The primitive, refused when a coefficient is not finite
+            /// ([`super::finite_primitive`]).
             fn made(x: $rust<f64>) -> PyResult<Self> {
-                match x.c.iter().all(|c| c.is_finite()) {
-                    true => Ok($class(x)),
-                    false => Err(value_error(concat!($name, ": a coefficient is not finite (the coordinates are too large for double precision)"))),
-                }
+                super::finite_primitive(&x.c, $name).map(|()| $class(x))
             }
         }
 
